@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(mosaic VERSION 0.1.0 LANGUAGES C CXX)
+
+# Mosaic: a Vulkan 1.3 driver that runs on the CPU. See ../shared/DESIGN.md and README.md.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(MOSAIC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MOSAIC_WERROR "Treat warnings as errors" OFF)
+option(MOSAIC_TESTS "Build the test suite" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_compile_options(-Wall -Wextra -fno-strict-aliasing)
+# Floating point is never contracted, so every target gives the same bits (DESIGN §2).
+add_compile_options(-ffp-contract=off)
+if(MOSAIC_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(MOSAIC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_package(Threads REQUIRED)
+find_package(Vulkan REQUIRED)
+set(MOSAIC_VK_XML /usr/share/vulkan/registry/vk.xml CACHE FILEPATH "Vulkan registry")
+set(MOSAIC_SPIRV_GRAMMAR /usr/include/spirv/unified1/spirv.core.grammar.json CACHE FILEPATH "SPIR-V grammar")
+
+add_subdirectory(compiler)
+add_subdirectory(raster)
+add_subdirectory(icd)
+add_subdirectory(tools)
+if(MOSAIC_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,15 @@
+"""The extensions Mosaic exposes. List one only once it is implemented and tested:
+the generator makes its commands reachable through the proc-address queries."""
+
+INSTANCE = [
+    "VK_KHR_get_physical_device_properties2",
+]
+
+DEVICE = [
+    "VK_KHR_bind_memory2",
+    "VK_KHR_copy_commands2",
+    "VK_KHR_dedicated_allocation",
+    "VK_KHR_get_memory_requirements2",
+    "VK_KHR_synchronization2",
+    "VK_KHR_timeline_semaphore",
+]

@@ -1,0 +1,1 @@
+# Benchmarks and tools (mosaic-bench, image diff) live here.

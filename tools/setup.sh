@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages Mosaic needs, only those missing. Run as root or
+# with sudo available. Safe to run again.
+set -euo pipefail
+packages=(
+  build-essential cmake ninja-build ccache python3 pkg-config clang
+  libvulkan-dev vulkan-tools vulkan-validationlayers mesa-vulkan-drivers
+  spirv-headers spirv-tools glslang-tools glslang-dev
+  libglm-dev libgtest-dev libgmock-dev libbenchmark-dev libpng-dev xvfb
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO=sudo
+echo "setup: installing ${missing[*]}"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
