@@ -1,1 +1,72 @@
-# placeholder
+# The Vulkan API layer: loader interface, objects, command recording, queues.
+set(GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_command(
+  OUTPUT ${GEN_DIR}/entrypoints.h ${GEN_DIR}/entrypoints.cpp ${GEN_DIR}/vk_names.h ${GEN_DIR}/vk_names.cpp
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gen/gen_entrypoints.py ${MOSAIC_VK_XML} ${GEN_DIR}
+  DEPENDS gen/gen_entrypoints.py gen/extensions.py ${MOSAIC_VK_XML}
+  COMMENT "Generating entry points from vk.xml")
+add_custom_command(
+  OUTPUT ${GEN_DIR}/features_gen.cpp
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${GEN_DIR}
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gen/gen_feature_structs.py ${MOSAIC_VK_XML} ${GEN_DIR}/features_gen.cpp
+  DEPENDS gen/gen_feature_structs.py ${MOSAIC_VK_XML}
+  COMMENT "Generating feature/property structure copies from vk.xml")
+
+add_library(mosaic_icd SHARED
+  ${GEN_DIR}/entrypoints.cpp
+  ${GEN_DIR}/vk_names.cpp
+  ${GEN_DIR}/features_gen.cpp
+  alloc.cpp
+  arena.cpp
+  buffer.cpp
+  cmd_image.cpp
+  cmd_sync.cpp
+  cmd_transfer.cpp
+  command_buffer.cpp
+  debug.cpp
+  device.cpp
+  format_properties.cpp
+  image.cpp
+  instance.cpp
+  loader_interface.cpp
+  memory.cpp
+  physical_device.cpp
+  queue.cpp
+  sync.cpp
+)
+target_include_directories(mosaic_icd PUBLIC ${PROJECT_SOURCE_DIR} ${GEN_DIR})
+target_link_libraries(mosaic_icd PRIVATE mosaic_raster mosaic_compiler Threads::Threads)
+# Only the loader interface is exported; everything else is reached through it.
+set_target_properties(mosaic_icd PROPERTIES
+  OUTPUT_NAME mosaic_icd
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_options(mosaic_icd PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/mosaic_icd.map -Wl,--no-undefined)
+set_property(TARGET mosaic_icd APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mosaic_icd.map)
+
+# The build tree's manifest points at the built library, so that
+# VK_ICD_FILENAMES=<build>/mosaic_icd.x86_64.json works without installing.
+set(MOSAIC_LIBRARY_PATH $<TARGET_FILE:mosaic_icd>)
+file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/mosaic_icd.x86_64.json CONTENT
+"{
+    \"file_format_version\": \"1.0.0\",
+    \"ICD\": {
+        \"library_path\": \"$<TARGET_FILE:mosaic_icd>\",
+        \"api_version\": \"1.3.${Vulkan_VERSION_PATCH}\"
+    }
+}
+")
+include(GNUInstallDirs)
+install(TARGETS mosaic_icd LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/install/mosaic_icd.x86_64.json CONTENT
+"{
+    \"file_format_version\": \"1.0.0\",
+    \"ICD\": {
+        \"library_path\": \"${CMAKE_INSTALL_FULL_LIBDIR}/$<TARGET_FILE_NAME:mosaic_icd>\",
+        \"api_version\": \"1.3.${Vulkan_VERSION_PATCH}\"
+    }
+}
+")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/install/mosaic_icd.x86_64.json
+        DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/vulkan/icd.d)

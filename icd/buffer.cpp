@@ -1,0 +1,77 @@
+// vkCreateBuffer, buffer views and buffer memory binding.
+#include "icd/physical_device.h"
+#include "icd/resource.h"
+
+using namespace mosaic;
+
+static VkMemoryRequirements buffer_requirements(VkDeviceSize size) {
+  VkMemoryRequirements r;
+  r.alignment = kMinMemoryAlignment;
+  r.size = (size + r.alignment - 1) & ~(r.alignment - 1);
+  r.memoryTypeBits = (1u << kMemoryTypeCount) - 1;
+  return r;
+}
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateBuffer(VkDevice device, const VkBufferCreateInfo* pCreateInfo,
+                                                   const VkAllocationCallbacks* pAllocator, VkBuffer* pBuffer) {
+  if (pCreateInfo->flags & (VK_BUFFER_CREATE_SPARSE_BINDING_BIT | VK_BUFFER_CREATE_PROTECTED_BIT))
+    MOSAIC_FAIL(VK_ERROR_FEATURE_NOT_PRESENT, "vkCreateBuffer: sparse and protected buffers are not supported");
+  Buffer* b;
+  if (VkResult r = create_object(device, pAllocator, &b)) return r;
+  b->size = pCreateInfo->size;
+  b->usage = pCreateInfo->usage;
+  b->flags = pCreateInfo->flags;
+  *pBuffer = to_handle<VkBuffer>(b);
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_DestroyBuffer(VkDevice, VkBuffer buffer, const VkAllocationCallbacks* pAllocator) {
+  destroy_object(from_handle<Buffer>(buffer), pAllocator);
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_GetBufferMemoryRequirements(VkDevice, VkBuffer buffer,
+                                                              VkMemoryRequirements* pReqs) {
+  *pReqs = buffer_requirements(from_handle<Buffer>(buffer)->size);
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_GetBufferMemoryRequirements2(VkDevice, const VkBufferMemoryRequirementsInfo2* pInfo,
+                                                               VkMemoryRequirements2* pReqs) {
+  pReqs->memoryRequirements = buffer_requirements(from_handle<Buffer>(pInfo->buffer)->size);
+  fill_dedicated_requirements(pReqs->pNext);
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_GetDeviceBufferMemoryRequirements(VkDevice, const VkDeviceBufferMemoryRequirements* pInfo,
+                                                                    VkMemoryRequirements2* pReqs) {
+  pReqs->memoryRequirements = buffer_requirements(pInfo->pCreateInfo->size);
+  fill_dedicated_requirements(pReqs->pNext);
+}
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_BindBufferMemory(VkDevice, VkBuffer buffer, VkDeviceMemory memory,
+                                                       VkDeviceSize offset) {
+  from_handle<Buffer>(buffer)->data = from_handle<DeviceMemory>(memory)->data + offset;
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_BindBufferMemory2(VkDevice device, uint32_t count,
+                                                        const VkBindBufferMemoryInfo* pInfos) {
+  for (uint32_t i = 0; i < count; ++i)
+    mosaic_BindBufferMemory(device, pInfos[i].buffer, pInfos[i].memory, pInfos[i].memoryOffset);
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateBufferView(VkDevice device, const VkBufferViewCreateInfo* pCreateInfo,
+                                                       const VkAllocationCallbacks* pAllocator, VkBufferView* pView) {
+  BufferView* v;
+  if (VkResult r = create_object(device, pAllocator, &v)) return r;
+  v->buffer = from_handle<Buffer>(pCreateInfo->buffer);
+  v->format = pCreateInfo->format;
+  v->offset = pCreateInfo->offset;
+  v->range = pCreateInfo->range == VK_WHOLE_SIZE ? v->buffer->size - v->offset : pCreateInfo->range;
+  *pView = to_handle<VkBufferView>(v);
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_DestroyBufferView(VkDevice, VkBufferView view,
+                                                    const VkAllocationCallbacks* pAllocator) {
+  destroy_object(from_handle<BufferView>(view), pAllocator);
+}

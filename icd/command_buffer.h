@@ -1,0 +1,94 @@
+// Command pools and command buffers. vkCmd* calls append compact commands to the
+// command buffer's arena (DESIGN §2, recording); nothing runs until the queue
+// worker executes the buffer.
+#pragma once
+#include <cstring>
+#include <type_traits>
+#include <vector>
+
+#include "icd/arena.h"
+#include "icd/device.h"
+
+namespace mosaic {
+
+struct CommandBuffer;
+
+// State the queue worker carries while it executes command buffers.
+struct ExecContext {
+  Queue* queue;
+  Device* device;
+};
+
+// A recorded command: a node in the buffer's list with the function that runs it.
+struct Cmd {
+  void (*execute)(const Cmd*, ExecContext&);
+  Cmd* next;
+};
+
+struct CommandPool : Object {
+  CommandPool() : Object(VK_OBJECT_TYPE_COMMAND_POOL) {}
+  Device* device = nullptr;
+  VkCommandPoolCreateFlags flags = 0;
+  std::vector<CommandBuffer*> buffers;  // allocated from this pool, for reset and destroy
+};
+
+struct CommandBuffer : DispatchableObject {
+  CommandBuffer() : DispatchableObject(VK_OBJECT_TYPE_COMMAND_BUFFER) {}
+  enum class State { Initial, Recording, Executable, Invalid };
+  Device* device = nullptr;
+  CommandPool* pool = nullptr;
+  VkCommandBufferLevel level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  VkCommandBufferUsageFlags usage = 0;
+  State state = State::Initial;
+  VkResult record_result = VK_SUCCESS;  // first failure while recording, reported by vkEndCommandBuffer
+  Arena arena;
+  Cmd* first = nullptr;
+  Cmd* last = nullptr;
+
+  void clear();  // back to the initial state, keeping one arena chunk
+
+  // Copies n items into the arena; nullptr (and record_result set) when out of memory.
+  template <class T>
+  T* copy_array(const T* src, uint32_t n) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    if (n == 0) return nullptr;
+    void* mem = arena.alloc(sizeof(T) * n, alignof(T));
+    if (!mem) {
+      record_result = VK_ERROR_OUT_OF_HOST_MEMORY;
+      return nullptr;
+    }
+    std::memcpy(mem, src, sizeof(T) * n);
+    return static_cast<T*>(mem);
+  }
+};
+
+// Appends a command of type T (a Cmd with a `void run(ExecContext&) const`).
+// Returns nullptr when out of memory; recording then fails at vkEndCommandBuffer.
+template <class T>
+T* record(CommandBuffer* cb) {
+  static_assert(std::is_trivially_destructible_v<T>, "commands are freed with the arena");
+  void* mem = cb->arena.alloc(sizeof(T), alignof(T));
+  if (!mem) {
+    cb->record_result = VK_ERROR_OUT_OF_HOST_MEMORY;
+    return nullptr;
+  }
+  T* c = new (mem) T();
+  c->execute = [](const Cmd* self, ExecContext& ctx) { static_cast<const T*>(self)->run(ctx); };
+  c->next = nullptr;
+  if (cb->last)
+    cb->last->next = c;
+  else
+    cb->first = c;
+  cb->last = c;
+  return c;
+}
+
+inline CommandBuffer* cmd_buffer(VkCommandBuffer h) { return from_handle<CommandBuffer>(h); }
+
+// Run by the queue worker.
+void execute_command_buffer(Queue* q, CommandBuffer* cb);
+void execute_commands(const CommandBuffer* cb, ExecContext& ctx);
+// Called at submission (one-time-submit buffers become invalid once submitted).
+void command_buffer_submitted(CommandBuffer* cb);
+
+}  // namespace mosaic

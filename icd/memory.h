@@ -1,0 +1,23 @@
+// VkDeviceMemory: host memory that Mosaic hands out as its one heap.
+#pragma once
+#include "icd/device.h"
+
+namespace mosaic {
+
+struct DeviceMemory : Object {
+  DeviceMemory() : Object(VK_OBJECT_TYPE_DEVICE_MEMORY) {}
+  uint8_t* data = nullptr;
+  VkDeviceSize size = 0;
+  VkDeviceSize reserved = 0;  // bytes counted against the heap (size rounded up)
+  bool mapped_pages = false;  // from mmap (large) rather than the C heap
+};
+
+// Mosaic neither prefers nor requires dedicated allocations.
+inline void fill_dedicated_requirements(void* chain) {
+  if (auto* d = find_in_chain_mut<VkMemoryDedicatedRequirements>(chain, VK_STRUCTURE_TYPE_MEMORY_DEDICATED_REQUIREMENTS)) {
+    d->prefersDedicatedAllocation = VK_FALSE;
+    d->requiresDedicatedAllocation = VK_FALSE;
+  }
+}
+
+}  // namespace mosaic

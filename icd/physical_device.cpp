@@ -1,0 +1,327 @@
+// Properties, features, limits, queue families and memory of the Mosaic device.
+// Limits state capacities of the implementation; features are switched on only
+// once implemented and tested (DESIGN §6). Subgroup and shader-related values
+// are the ones the compiler layer is built to.
+#include "icd/physical_device.h"
+
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+
+using namespace mosaic;
+
+namespace {
+
+void fill_limits(VkPhysicalDeviceLimits& l) {
+  l.maxImageDimension1D = 16384;
+  l.maxImageDimension2D = 16384;
+  l.maxImageDimension3D = 2048;
+  l.maxImageDimensionCube = 16384;
+  l.maxImageArrayLayers = 2048;
+  l.maxTexelBufferElements = 128 * 1024 * 1024;
+  l.maxUniformBufferRange = 65536;
+  l.maxStorageBufferRange = 1u << 30;
+  l.maxPushConstantsSize = 256;
+  l.maxMemoryAllocationCount = 1u << 20;
+  l.maxSamplerAllocationCount = 1u << 20;
+  l.bufferImageGranularity = 64;
+  l.sparseAddressSpaceSize = 0;
+  l.maxBoundDescriptorSets = 8;
+  l.maxPerStageDescriptorSamplers = 1u << 20;
+  l.maxPerStageDescriptorUniformBuffers = 1u << 20;
+  l.maxPerStageDescriptorStorageBuffers = 1u << 20;
+  l.maxPerStageDescriptorSampledImages = 1u << 20;
+  l.maxPerStageDescriptorStorageImages = 1u << 20;
+  l.maxPerStageDescriptorInputAttachments = 1u << 20;
+  l.maxPerStageResources = 1u << 20;
+  l.maxDescriptorSetSamplers = 1u << 20;
+  l.maxDescriptorSetUniformBuffers = 1u << 20;
+  l.maxDescriptorSetUniformBuffersDynamic = 16;
+  l.maxDescriptorSetStorageBuffers = 1u << 20;
+  l.maxDescriptorSetStorageBuffersDynamic = 16;
+  l.maxDescriptorSetSampledImages = 1u << 20;
+  l.maxDescriptorSetStorageImages = 1u << 20;
+  l.maxDescriptorSetInputAttachments = 1u << 20;
+  l.maxVertexInputAttributes = 32;
+  l.maxVertexInputBindings = 32;
+  l.maxVertexInputAttributeOffset = 2047;
+  l.maxVertexInputBindingStride = 2048;
+  l.maxVertexOutputComponents = 128;
+  l.maxTessellationGenerationLevel = 0;
+  l.maxGeometryShaderInvocations = 0;
+  l.maxFragmentInputComponents = 128;
+  l.maxFragmentOutputAttachments = 8;
+  l.maxFragmentDualSrcAttachments = 0;
+  l.maxFragmentCombinedOutputResources = 8 + 1024;
+  l.maxComputeSharedMemorySize = 32768;
+  l.maxComputeWorkGroupCount[0] = l.maxComputeWorkGroupCount[1] = l.maxComputeWorkGroupCount[2] = 65535;
+  l.maxComputeWorkGroupInvocations = 1024;
+  l.maxComputeWorkGroupSize[0] = l.maxComputeWorkGroupSize[1] = 1024;
+  l.maxComputeWorkGroupSize[2] = 64;
+  l.subPixelPrecisionBits = 8;
+  l.subTexelPrecisionBits = 8;
+  l.mipmapPrecisionBits = 8;
+  l.maxDrawIndexedIndexValue = UINT32_MAX;
+  l.maxDrawIndirectCount = UINT32_MAX;
+  l.maxSamplerLodBias = 16.0f;
+  l.maxSamplerAnisotropy = 1.0f;
+  l.maxViewports = 1;
+  l.maxViewportDimensions[0] = l.maxViewportDimensions[1] = 16384;
+  l.viewportBoundsRange[0] = -32768.0f;
+  l.viewportBoundsRange[1] = 32767.0f;
+  l.viewportSubPixelBits = 8;
+  l.minMemoryMapAlignment = 64;
+  l.minTexelBufferOffsetAlignment = 16;
+  l.minUniformBufferOffsetAlignment = 16;
+  l.minStorageBufferOffsetAlignment = 16;
+  l.minTexelOffset = -32;
+  l.maxTexelOffset = 31;
+  l.minTexelGatherOffset = -32;
+  l.maxTexelGatherOffset = 31;
+  l.minInterpolationOffset = -0.5f;
+  l.maxInterpolationOffset = 0.4375f;
+  l.subPixelInterpolationOffsetBits = 4;
+  l.maxFramebufferWidth = 16384;
+  l.maxFramebufferHeight = 16384;
+  l.maxFramebufferLayers = 2048;
+  l.framebufferColorSampleCounts = VK_SAMPLE_COUNT_1_BIT | VK_SAMPLE_COUNT_4_BIT;
+  l.framebufferDepthSampleCounts = VK_SAMPLE_COUNT_1_BIT | VK_SAMPLE_COUNT_4_BIT;
+  l.framebufferStencilSampleCounts = VK_SAMPLE_COUNT_1_BIT | VK_SAMPLE_COUNT_4_BIT;
+  l.framebufferNoAttachmentsSampleCounts = VK_SAMPLE_COUNT_1_BIT | VK_SAMPLE_COUNT_4_BIT;
+  l.maxColorAttachments = 8;
+  l.sampledImageColorSampleCounts = VK_SAMPLE_COUNT_1_BIT | VK_SAMPLE_COUNT_4_BIT;
+  l.sampledImageIntegerSampleCounts = VK_SAMPLE_COUNT_1_BIT | VK_SAMPLE_COUNT_4_BIT;
+  l.sampledImageDepthSampleCounts = VK_SAMPLE_COUNT_1_BIT | VK_SAMPLE_COUNT_4_BIT;
+  l.sampledImageStencilSampleCounts = VK_SAMPLE_COUNT_1_BIT | VK_SAMPLE_COUNT_4_BIT;
+  l.storageImageSampleCounts = VK_SAMPLE_COUNT_1_BIT;
+  l.maxSampleMaskWords = 1;
+  l.timestampComputeAndGraphics = VK_TRUE;
+  l.timestampPeriod = 1.0f;  // nanoseconds
+  l.maxClipDistances = 8;
+  l.maxCullDistances = 8;
+  l.maxCombinedClipAndCullDistances = 8;
+  l.discreteQueuePriorities = 2;
+  l.pointSizeRange[0] = 1.0f;
+  l.pointSizeRange[1] = 1.0f;
+  l.lineWidthRange[0] = 1.0f;
+  l.lineWidthRange[1] = 1.0f;
+  l.pointSizeGranularity = 0.0f;
+  l.lineWidthGranularity = 0.0f;
+  l.strictLines = VK_FALSE;
+  l.standardSampleLocations = VK_TRUE;
+  l.optimalBufferCopyOffsetAlignment = 16;
+  l.optimalBufferCopyRowPitchAlignment = 16;
+  l.nonCoherentAtomSize = 64;
+}
+
+// A stable UUID derived from a name, so that caches from another build or
+// driver are never taken for Mosaic's.
+void make_uuid(uint8_t out[VK_UUID_SIZE], const char* name) {
+  uint64_t h1 = 1469598103934665603ull, h2 = 1099511628211ull;
+  for (const char* c = name; *c; ++c) {
+    h1 = (h1 ^ uint8_t(*c)) * 1099511628211ull;
+    h2 = (h2 ^ uint8_t(*c)) * 6364136223846793005ull + 1442695040888963407ull;
+  }
+  std::memcpy(out, &h1, 8);
+  std::memcpy(out + 8, &h2, 8);
+}
+
+void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
+  // Features: implemented and tested ones only.
+  c.v12.timelineSemaphore = VK_TRUE;
+  c.v12.separateDepthStencilLayouts = VK_TRUE;  // layouts are bookkeeping only on a CPU device
+  c.v13.synchronization2 = VK_TRUE;
+  c.v13.privateData = VK_TRUE;
+  c.v13.maintenance4 = VK_TRUE;
+
+  VkPhysicalDeviceProperties& p = c.properties;
+  p.apiVersion = kApiVersion;
+  p.driverVersion = VK_MAKE_VERSION(0, 1, 0);
+  p.vendorID = 0;  // not a PCI device and no Khronos vendor id of its own
+  p.deviceID = 0;
+  p.deviceType = VK_PHYSICAL_DEVICE_TYPE_CPU;
+  std::snprintf(p.deviceName, sizeof(p.deviceName), "Mosaic (CPU, %u threads)", pd->thread_count);
+  make_uuid(p.pipelineCacheUUID, "mosaic-pipeline-cache-" __DATE__ " " __TIME__);
+  fill_limits(p.limits);
+  p.sparseProperties = {};
+
+  make_uuid(c.p11.deviceUUID, "mosaic-device");
+  make_uuid(c.p11.driverUUID, "mosaic-driver-0.1");
+  c.p11.deviceNodeMask = 0;
+  c.p11.deviceLUIDValid = VK_FALSE;
+  c.p11.subgroupSize = 8;
+  c.p11.subgroupSupportedStages = VK_SHADER_STAGE_COMPUTE_BIT;
+  c.p11.subgroupSupportedOperations = VK_SUBGROUP_FEATURE_BASIC_BIT;
+  c.p11.subgroupQuadOperationsInAllStages = VK_FALSE;
+  c.p11.pointClippingBehavior = VK_POINT_CLIPPING_BEHAVIOR_ALL_CLIP_PLANES;
+  c.p11.maxMultiviewViewCount = 0;
+  c.p11.maxMultiviewInstanceIndex = 0;
+  c.p11.protectedNoFault = VK_FALSE;
+  c.p11.maxPerSetDescriptors = 1u << 20;
+  c.p11.maxMemoryAllocationSize = pd->heap_size;
+
+  c.p12.driverID = VkDriverId(0);  // no registered driver id
+  std::snprintf(c.p12.driverName, sizeof(c.p12.driverName), "Mosaic");
+  std::snprintf(c.p12.driverInfo, sizeof(c.p12.driverInfo), "Mosaic 0.1 (software rasterizer)");
+  c.p12.conformanceVersion = {0, 0, 0, 0};
+  c.p12.denormBehaviorIndependence = VK_SHADER_FLOAT_CONTROLS_INDEPENDENCE_ALL;
+  c.p12.roundingModeIndependence = VK_SHADER_FLOAT_CONTROLS_INDEPENDENCE_ALL;
+  c.p12.maxUpdateAfterBindDescriptorsInAllPools = 0;
+  c.p12.supportedDepthResolveModes = VK_RESOLVE_MODE_SAMPLE_ZERO_BIT;
+  c.p12.supportedStencilResolveModes = VK_RESOLVE_MODE_SAMPLE_ZERO_BIT;
+  c.p12.independentResolveNone = VK_FALSE;
+  c.p12.independentResolve = VK_FALSE;
+  c.p12.filterMinmaxSingleComponentFormats = VK_FALSE;
+  c.p12.filterMinmaxImageComponentMapping = VK_FALSE;
+  c.p12.maxTimelineSemaphoreValueDifference = UINT64_MAX;
+  c.p12.framebufferIntegerColorSampleCounts = VK_SAMPLE_COUNT_1_BIT;
+
+  c.p13.minSubgroupSize = 8;
+  c.p13.maxSubgroupSize = 8;
+  c.p13.maxComputeWorkgroupSubgroups = 1024 / 8;
+  c.p13.requiredSubgroupSizeStages = 0;
+  c.p13.maxInlineUniformBlockSize = 0;
+  c.p13.maxBufferSize = pd->heap_size;
+  c.p13.storageTexelBufferOffsetAlignmentBytes = 16;
+  c.p13.uniformTexelBufferOffsetAlignmentBytes = 16;
+}
+
+}  // namespace
+
+namespace mosaic {
+
+const DeviceCaps& device_caps(const PhysicalDevice* pd) {
+  // One physical device per instance, all with the same capabilities except the
+  // thread count in the name: built once per process per thread count.
+  static std::mutex m;
+  static DeviceCaps caps;
+  static uint32_t built_for = 0;
+  std::lock_guard<std::mutex> lock(m);
+  if (built_for != pd->thread_count + 1) {
+    caps = DeviceCaps{};
+    build_caps(caps, pd);
+    built_for = pd->thread_count + 1;
+  }
+  return caps;
+}
+
+}  // namespace mosaic
+
+static PhysicalDevice* pdev(VkPhysicalDevice h) { return from_handle<PhysicalDevice>(h); }
+
+VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceFeatures(VkPhysicalDevice physicalDevice,
+                                                            VkPhysicalDeviceFeatures* pFeatures) {
+  *pFeatures = device_caps(pdev(physicalDevice)).features;
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceFeatures2(VkPhysicalDevice physicalDevice,
+                                                             VkPhysicalDeviceFeatures2* pFeatures) {
+  const DeviceCaps& c = device_caps(pdev(physicalDevice));
+  pFeatures->features = c.features;
+  fill_features_chain(pFeatures->pNext, c.v11, c.v12, c.v13);
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceProperties(VkPhysicalDevice physicalDevice,
+                                                              VkPhysicalDeviceProperties* pProperties) {
+  *pProperties = device_caps(pdev(physicalDevice)).properties;
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceProperties2(VkPhysicalDevice physicalDevice,
+                                                               VkPhysicalDeviceProperties2* pProperties) {
+  const DeviceCaps& c = device_caps(pdev(physicalDevice));
+  pProperties->properties = c.properties;
+  fill_properties_chain(pProperties->pNext, c.p11, c.p12, c.p13);
+  // Structures whose member names differ from the VulkanNNProperties ones.
+  for (auto* s = static_cast<VkBaseOutStructure*>(pProperties->pNext); s; s = s->pNext) {
+    if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES) {
+      auto* sp = reinterpret_cast<VkPhysicalDeviceSubgroupProperties*>(s);
+      sp->subgroupSize = c.p11.subgroupSize;
+      sp->supportedStages = c.p11.subgroupSupportedStages;
+      sp->supportedOperations = c.p11.subgroupSupportedOperations;
+      sp->quadOperationsInAllStages = c.p11.subgroupQuadOperationsInAllStages;
+    }
+  }
+}
+
+static const VkQueueFamilyProperties kQueueFamily = {
+    VK_QUEUE_GRAPHICS_BIT | VK_QUEUE_COMPUTE_BIT | VK_QUEUE_TRANSFER_BIT,
+    2,      // queues, each with its own worker thread
+    64,     // timestampValidBits
+    {1, 1, 1},
+};
+
+VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceQueueFamilyProperties(VkPhysicalDevice, uint32_t* pCount,
+                                                                         VkQueueFamilyProperties* pProps) {
+  fill_array(pCount, pProps, &kQueueFamily, 1);
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceQueueFamilyProperties2(VkPhysicalDevice, uint32_t* pCount,
+                                                                          VkQueueFamilyProperties2* pProps) {
+  if (!pProps) {
+    *pCount = 1;
+    return;
+  }
+  if (*pCount == 0) return;
+  pProps[0].queueFamilyProperties = kQueueFamily;
+  *pCount = 1;
+}
+
+static void memory_properties(const PhysicalDevice* pd, VkPhysicalDeviceMemoryProperties* m) {
+  *m = {};
+  m->memoryHeapCount = 1;
+  m->memoryHeaps[0].size = pd->heap_size;
+  m->memoryHeaps[0].flags = VK_MEMORY_HEAP_DEVICE_LOCAL_BIT;
+  m->memoryTypeCount = kMemoryTypeCount;
+  m->memoryTypes[0].heapIndex = 0;
+  m->memoryTypes[0].propertyFlags = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
+                                    VK_MEMORY_PROPERTY_HOST_COHERENT_BIT | VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceMemoryProperties(VkPhysicalDevice physicalDevice,
+                                                                    VkPhysicalDeviceMemoryProperties* pProps) {
+  memory_properties(pdev(physicalDevice), pProps);
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceMemoryProperties2(VkPhysicalDevice physicalDevice,
+                                                                     VkPhysicalDeviceMemoryProperties2* pProps) {
+  memory_properties(pdev(physicalDevice), &pProps->memoryProperties);
+}
+
+// No external memory, fence or semaphore handle types are supported: report none.
+VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceExternalBufferProperties(
+    VkPhysicalDevice, const VkPhysicalDeviceExternalBufferInfo*, VkExternalBufferProperties* pProps) {
+  pProps->externalMemoryProperties = {};
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceExternalFenceProperties(
+    VkPhysicalDevice, const VkPhysicalDeviceExternalFenceInfo*, VkExternalFenceProperties* pProps) {
+  pProps->exportFromImportedHandleTypes = 0;
+  pProps->compatibleHandleTypes = 0;
+  pProps->externalFenceFeatures = 0;
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceExternalSemaphoreProperties(
+    VkPhysicalDevice, const VkPhysicalDeviceExternalSemaphoreInfo*, VkExternalSemaphoreProperties* pProps) {
+  pProps->exportFromImportedHandleTypes = 0;
+  pProps->compatibleHandleTypes = 0;
+  pProps->externalSemaphoreFeatures = 0;
+}
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_GetPhysicalDeviceToolProperties(VkPhysicalDevice, uint32_t* pCount,
+                                                                      VkPhysicalDeviceToolProperties*) {
+  *pCount = 0;
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_EnumerateDeviceExtensionProperties(VkPhysicalDevice, const char* pLayerName,
+                                                                          uint32_t* pCount,
+                                                                          VkExtensionProperties* pProps) {
+  if (pLayerName) return VK_ERROR_LAYER_NOT_PRESENT;
+  return fill_array(pCount, pProps, kDeviceExtensions, kDeviceExtensionCount);
+}
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_EnumerateDeviceLayerProperties(VkPhysicalDevice, uint32_t* pCount,
+                                                                      VkLayerProperties*) {
+  *pCount = 0;
+  return VK_SUCCESS;
+}

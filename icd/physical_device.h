@@ -1,0 +1,37 @@
+// What the Mosaic physical device reports: the one source of its features,
+// properties and limits. Everything reported here is implemented and tested.
+#pragma once
+#include "icd/instance.h"
+
+namespace mosaic {
+
+struct DeviceCaps {
+  VkPhysicalDeviceFeatures features{};
+  VkPhysicalDeviceVulkan11Features v11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
+  VkPhysicalDeviceVulkan12Features v12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceProperties properties{};
+  VkPhysicalDeviceVulkan11Properties p11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_PROPERTIES};
+  VkPhysicalDeviceVulkan12Properties p12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_PROPERTIES};
+  VkPhysicalDeviceVulkan13Properties p13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_PROPERTIES};
+};
+
+const DeviceCaps& device_caps(const PhysicalDevice* pd);
+
+// Generated (icd/gen/gen_feature_structs.py): copy capabilities into a pNext chain,
+// and name the first requested feature that Mosaic lacks (nullptr if none).
+void fill_features_chain(void* chain, const VkPhysicalDeviceVulkan11Features& v11,
+                         const VkPhysicalDeviceVulkan12Features& v12, const VkPhysicalDeviceVulkan13Features& v13);
+void fill_properties_chain(void* chain, const VkPhysicalDeviceVulkan11Properties& p11,
+                           const VkPhysicalDeviceVulkan12Properties& p12,
+                           const VkPhysicalDeviceVulkan13Properties& p13);
+const char* unsupported_feature_in_chain(const void* chain, const VkPhysicalDeviceVulkan11Features& v11,
+                                         const VkPhysicalDeviceVulkan12Features& v12,
+                                         const VkPhysicalDeviceVulkan13Features& v13);
+const char* unsupported_feature(const VkPhysicalDeviceFeatures& requested, const VkPhysicalDeviceFeatures& have);
+
+// Memory: one heap and one memory type, host visible, coherent and cached.
+inline constexpr uint32_t kMemoryTypeCount = 1;
+inline constexpr VkDeviceSize kMinMemoryAlignment = 64;
+
+}  // namespace mosaic

@@ -1,0 +1,128 @@
+// Queue workers and vkQueueSubmit(2). A submission becomes a QueueJob that the
+// queue's own thread executes in order; the call returns at once.
+#include <exception>
+
+#include "icd/command_buffer.h"
+#include "icd/sync.h"
+
+using namespace mosaic;
+
+namespace mosaic {
+
+void Queue::start() { worker = std::thread([this] { run(); }); }
+
+void Queue::shut_down() {
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    stop = true;
+  }
+  work_cv.notify_all();
+  if (worker.joinable()) worker.join();
+}
+
+void Queue::push(QueueJob&& job) {
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    jobs.push_back(std::move(job));
+  }
+  work_cv.notify_one();
+}
+
+void Queue::wait_idle() {
+  std::unique_lock<std::mutex> lock(mutex);
+  idle_cv.wait(lock, [&] { return jobs.empty() && !busy; });
+}
+
+void Queue::run() {
+  std::unique_lock<std::mutex> lock(mutex);
+  for (;;) {
+    work_cv.wait(lock, [&] { return stop || !jobs.empty(); });
+    if (jobs.empty()) return;  // stop requested and nothing left to do
+    QueueJob job = std::move(jobs.front());
+    jobs.pop_front();
+    busy = true;
+    lock.unlock();
+    execute(job);
+    lock.lock();
+    busy = false;
+    if (jobs.empty()) idle_cv.notify_all();
+  }
+}
+
+void Queue::execute(QueueJob& job) {
+  for (SubmitBatch& b : job.batches) {
+    for (const SemaphoreOp& w : b.waits) wait_semaphore(device, w);
+    for (CommandBuffer* cb : b.command_buffers) execute_command_buffer(this, cb);
+    for (const SemaphoreOp& s : b.signals) signal_semaphore(device, s);
+  }
+  if (job.fence) signal_fence(device, job.fence);
+}
+
+}  // namespace mosaic
+
+static uint64_t timeline_value(const VkTimelineSemaphoreSubmitInfo* t, bool wait, uint32_t i) {
+  if (!t) return 0;
+  if (wait) return i < t->waitSemaphoreValueCount ? t->pWaitSemaphoreValues[i] : 0;
+  return i < t->signalSemaphoreValueCount ? t->pSignalSemaphoreValues[i] : 0;
+}
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_QueueSubmit(VkQueue queue, uint32_t count, const VkSubmitInfo* pSubmits,
+                                                  VkFence fence) {
+  Queue* q = from_handle<Queue>(queue);
+  QueueJob job;
+  try {
+    job.batches.resize(count);
+    for (uint32_t i = 0; i < count; ++i) {
+      const VkSubmitInfo& s = pSubmits[i];
+      auto* tl = find_in_chain<VkTimelineSemaphoreSubmitInfo>(s.pNext,
+                                                              VK_STRUCTURE_TYPE_TIMELINE_SEMAPHORE_SUBMIT_INFO);
+      SubmitBatch& b = job.batches[i];
+      for (uint32_t k = 0; k < s.waitSemaphoreCount; ++k)
+        b.waits.push_back({from_handle<Semaphore>(s.pWaitSemaphores[k]), timeline_value(tl, true, k)});
+      for (uint32_t k = 0; k < s.commandBufferCount; ++k)
+        b.command_buffers.push_back(from_handle<CommandBuffer>(s.pCommandBuffers[k]));
+      for (uint32_t k = 0; k < s.signalSemaphoreCount; ++k)
+        b.signals.push_back({from_handle<Semaphore>(s.pSignalSemaphores[k]), timeline_value(tl, false, k)});
+    }
+    job.fence = from_handle<Fence>(fence);
+    for (auto& b : job.batches)
+      for (CommandBuffer* cb : b.command_buffers) command_buffer_submitted(cb);
+    q->push(std::move(job));
+  } catch (const std::bad_alloc&) {
+    return VK_ERROR_OUT_OF_HOST_MEMORY;
+  }
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_QueueSubmit2(VkQueue queue, uint32_t count, const VkSubmitInfo2* pSubmits,
+                                                   VkFence fence) {
+  Queue* q = from_handle<Queue>(queue);
+  QueueJob job;
+  try {
+    job.batches.resize(count);
+    for (uint32_t i = 0; i < count; ++i) {
+      const VkSubmitInfo2& s = pSubmits[i];
+      SubmitBatch& b = job.batches[i];
+      for (uint32_t k = 0; k < s.waitSemaphoreInfoCount; ++k)
+        b.waits.push_back({from_handle<Semaphore>(s.pWaitSemaphoreInfos[k].semaphore),
+                           s.pWaitSemaphoreInfos[k].value});
+      for (uint32_t k = 0; k < s.commandBufferInfoCount; ++k)
+        b.command_buffers.push_back(from_handle<CommandBuffer>(s.pCommandBufferInfos[k].commandBuffer));
+      for (uint32_t k = 0; k < s.signalSemaphoreInfoCount; ++k)
+        b.signals.push_back({from_handle<Semaphore>(s.pSignalSemaphoreInfos[k].semaphore),
+                             s.pSignalSemaphoreInfos[k].value});
+    }
+    job.fence = from_handle<Fence>(fence);
+    for (auto& b : job.batches)
+      for (CommandBuffer* cb : b.command_buffers) command_buffer_submitted(cb);
+    q->push(std::move(job));
+  } catch (const std::bad_alloc&) {
+    return VK_ERROR_OUT_OF_HOST_MEMORY;
+  }
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_QueueWaitIdle(VkQueue queue) {
+  from_handle<Queue>(queue)->wait_idle();
+  return VK_SUCCESS;
+}
