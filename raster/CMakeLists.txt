@@ -1,8 +1,22 @@
 # The rendering engine: formats, transfers, (later) binning, tiles, sampling.
 # Knows neither Vulkan objects nor SPIR-V.
+set(MOSAIC_RASTER_GEN ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_command(
+  OUTPUT ${MOSAIC_RASTER_GEN}/format_table.inc ${MOSAIC_RASTER_GEN}/raster/format_ids.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${MOSAIC_RASTER_GEN}/raster
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gen/gen_formats.py ${MOSAIC_VK_XML} ${MOSAIC_RASTER_GEN}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gen/gen_formats.py ${MOSAIC_VK_XML}
+  COMMENT "Generating the format table from vk.xml"
+  VERBATIM)
+
 add_library(mosaic_raster STATIC
   format.cpp
+  format_convert.cpp
+  srgb.cpp
   transfer.cpp
+  blit.cpp
+  ${MOSAIC_RASTER_GEN}/format_table.inc
+  ${MOSAIC_RASTER_GEN}/raster/format_ids.h
 )
-target_include_directories(mosaic_raster PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(mosaic_raster PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${MOSAIC_RASTER_GEN})
 target_link_libraries(mosaic_raster PUBLIC mosaic_compiler Threads::Threads)

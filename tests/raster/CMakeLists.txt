@@ -1,1 +1,7 @@
 # Tests of this layer; see tests/CMakeLists.txt for mosaic_add_test.
+mosaic_add_test(NAME raster_format_tests
+  SOURCES format_table_test.cpp half_test.cpp convert_test.cpp
+  LIBS mosaic_raster)
+mosaic_add_test(NAME raster_transfer_tests
+  SOURCES transfer_test.cpp blit_test.cpp
+  LIBS mosaic_raster)

@@ -1,0 +1,80 @@
+// Table access, plane formats and capabilities. The table is generated from vk.xml
+// (raster/gen/gen_formats.py) and sorted by FormatId.
+#include "raster/format.h"
+
+#include <algorithm>
+#include <iterator>
+
+#include "raster/format_ids.h"
+
+namespace mosaic::raster {
+namespace {
+
+constexpr FormatInfo kFormats[] = {
+#include "format_table.inc"
+};
+constexpr int kCount = int(std::size(kFormats));
+
+constexpr bool sorted() {
+  for (int i = 1; i < kCount; ++i)
+    if (kFormats[i - 1].id >= kFormats[i].id) return false;
+  return true;
+}
+static_assert(sorted(), "format table must be sorted by id");
+// Core formats 1..184 sit at index id - 1, so the common lookup is direct.
+static_assert(kFormats[0].id == 1 && kFormats[183].id == 184);
+
+bool has_64bit_component(const FormatInfo& f) {
+  for (int i = 0; i < f.component_count; ++i)
+    if (f.components[i].bits == 64) return true;
+  return false;
+}
+
+}  // namespace
+
+const FormatInfo* format_info(FormatId id) {
+  if (id >= 1 && id <= 184) return &kFormats[id - 1];
+  auto it = std::lower_bound(std::begin(kFormats), std::end(kFormats), id,
+                             [](const FormatInfo& f, FormatId v) { return f.id < v; });
+  return it != std::end(kFormats) && it->id == id ? &*it : nullptr;
+}
+
+FormatId depth_plane_format(FormatId id) {
+  switch (id) {
+    case fmt::D16_UNORM: case fmt::D16_UNORM_S8_UINT: return fmt::D16_UNORM;
+    case fmt::X8_D24_UNORM_PACK32: case fmt::D24_UNORM_S8_UINT: return fmt::X8_D24_UNORM_PACK32;
+    case fmt::D32_SFLOAT: case fmt::D32_SFLOAT_S8_UINT: return fmt::D32_SFLOAT;
+    default: return fmt::UNDEFINED;
+  }
+}
+
+FormatId stencil_plane_format(FormatId id) {
+  switch (id) {
+    case fmt::S8_UINT: case fmt::D16_UNORM_S8_UINT: case fmt::D24_UNORM_S8_UINT:
+    case fmt::D32_SFLOAT_S8_UINT: return fmt::S8_UINT;
+    default: return fmt::UNDEFINED;
+  }
+}
+
+FormatCaps format_caps(FormatId id, bool linear_tiling) {
+  FormatCaps caps{};
+  const FormatInfo* f = format_info(id);
+  if (!f || f->multi_planar) return caps;
+  const bool ds = f->has_depth || f->has_stencil;
+  const bool compressed = f->compression != Compression::None;
+  // Linear tiling: colour formats only, as most drivers report.
+  if (linear_tiling && (ds || compressed)) return caps;
+  caps.transfer = true;
+  if (compressed) return caps;  // block copies only until there is a decoder
+  // 64-bit components do not fit TexelValue's 32-bit lanes without loss, so they
+  // get copies only (the spec requires no blits for them).
+  if (has_64bit_component(*f)) return caps;
+  caps.blit_src = caps.blit_dst = true;
+  caps.blit_linear = !ds && f->kind == ValueKind::Float;
+  return caps;
+}
+
+int format_count() { return kCount; }
+const FormatInfo& format_at(int index) { return kFormats[index]; }
+
+}  // namespace mosaic::raster

@@ -1,0 +1,98 @@
+// Copies, fills and resolves: whole rows of texel blocks are moved with memmove /
+// memcpy; only resolves decode texels, a row chunk at a time into a stack buffer.
+#include "raster/transfer.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace mosaic::raster {
+namespace {
+
+uint32_t div_up(uint32_t a, uint32_t b) { return (a + b - 1) / b; }
+
+uint8_t* block_address(const Surface& s, uint32_t bytes, uint32_t bx, uint32_t by, uint32_t z, uint32_t layer) {
+  return s.base + layer * s.layer_pitch + z * s.slice_pitch + by * s.row_pitch +
+         uint64_t(bx) * s.samples * bytes;
+}
+
+}  // namespace
+
+void copy_texels(const Surface& src, Offset3 src_offset, uint32_t src_layer,
+                 const Surface& dst, Offset3 dst_offset, uint32_t dst_layer,
+                 Extent3 extent, uint32_t layer_count) {
+  const FormatInfo* sf = format_info(src.format);
+  const FormatInfo* df = format_info(dst.format);
+  if (!sf || !df) return;
+  // The extent is in source texels (spec: copies between compressed and
+  // uncompressed formats); both sides move the same number of blocks.
+  const uint32_t bytes = sf->block_bytes;
+  const uint32_t nbx = div_up(extent.width, sf->block_width);
+  const uint32_t nby = div_up(extent.height, sf->block_height);
+  const uint32_t nbz = div_up(extent.depth, sf->block_depth);
+  const uint32_t sbx = uint32_t(src_offset.x) / sf->block_width, sby = uint32_t(src_offset.y) / sf->block_height;
+  const uint32_t dbx = uint32_t(dst_offset.x) / df->block_width, dby = uint32_t(dst_offset.y) / df->block_height;
+  const uint32_t sz = uint32_t(src_offset.z) / sf->block_depth, dz = uint32_t(dst_offset.z) / df->block_depth;
+  const uint64_t row_bytes = uint64_t(nbx) * src.samples * bytes;
+  for (uint32_t l = 0; l < layer_count; ++l)
+    for (uint32_t z = 0; z < nbz; ++z)
+      for (uint32_t y = 0; y < nby; ++y)
+        // memmove: a copy within one image may share memory pages between regions.
+        std::memmove(block_address(dst, bytes, dbx, dby + y, dz + z, dst_layer + l),
+                     block_address(src, bytes, sbx, sby + y, sz + z, src_layer + l), row_bytes);
+}
+
+void fill_texels(const Surface& dst, Offset3 offset, Extent3 extent,
+                 uint32_t base_layer, uint32_t layer_count, const void* block) {
+  const FormatInfo* f = format_info(dst.format);
+  if (!f || extent.width == 0 || extent.height == 0 || extent.depth == 0) return;
+  const uint32_t bytes = f->block_bytes;
+  const uint32_t bx = uint32_t(offset.x) / f->block_width, by = uint32_t(offset.y) / f->block_height;
+  const uint32_t nbx = div_up(extent.width, f->block_width), nby = div_up(extent.height, f->block_height);
+  const uint64_t row_blocks = uint64_t(nbx) * dst.samples;
+  const uint64_t row_bytes = row_blocks * bytes;
+  // Build the first row block by block, then copy it to every other row.
+  uint8_t* first = block_address(dst, bytes, bx, by, uint32_t(offset.z), base_layer);
+  for (uint64_t i = 0; i < row_blocks; ++i) std::memcpy(first + i * bytes, block, bytes);
+  for (uint32_t l = 0; l < layer_count; ++l)
+    for (uint32_t z = 0; z < extent.depth; ++z)
+      for (uint32_t y = 0; y < nby; ++y) {
+        uint8_t* row = block_address(dst, bytes, bx, by + y, uint32_t(offset.z) + z, base_layer + l);
+        if (row != first) std::memcpy(row, first, row_bytes);
+      }
+}
+
+void resolve(const Surface& src, Offset3 src_offset, uint32_t src_layer,
+             const Surface& dst, Offset3 dst_offset, uint32_t dst_layer,
+             Extent3 extent, uint32_t layer_count) {
+  const FormatInfo* sf = format_info(src.format);
+  const FormatInfo* df = format_info(dst.format);
+  if (!sf || !df || sf->compression != Compression::None) return;
+  const uint32_t sb = sf->block_bytes, db = df->block_bytes, n = src.samples;
+  const bool average = sf->kind == ValueKind::Float && n > 1;
+  const float inv_n = 1.0f / float(n);
+  for (uint32_t l = 0; l < layer_count; ++l)
+    for (uint32_t z = 0; z < extent.depth; ++z)
+      for (uint32_t y = 0; y < extent.height; ++y) {
+        const uint8_t* s = texel_address(src, sb, 1, 1, uint32_t(src_offset.x), uint32_t(src_offset.y) + y,
+                                         uint32_t(src_offset.z) + z, src_layer + l);
+        uint8_t* d = texel_address(dst, db, 1, 1, uint32_t(dst_offset.x), uint32_t(dst_offset.y) + y,
+                                   uint32_t(dst_offset.z) + z, dst_layer + l);
+        for (uint32_t x = 0; x < extent.width; ++x, s += uint64_t(sb) * n, d += uint64_t(db) * dst.samples) {
+          if (!average) {
+            // Integer formats take sample 0 (spec); so does a single-sample source.
+            std::memcpy(d, s, std::min(sb, db));
+            continue;
+          }
+          TexelValue sum{}, t;
+          sum.f[0] = sum.f[1] = sum.f[2] = sum.f[3] = 0.0f;
+          for (uint32_t i = 0; i < n; ++i) {
+            decode_texel(*sf, s + uint64_t(i) * sb, &t);
+            for (int c = 0; c < 4; ++c) sum.f[c] += t.f[c];
+          }
+          for (int c = 0; c < 4; ++c) sum.f[c] *= inv_n;
+          encode_texel(*df, sum, d);
+        }
+      }
+}
+
+}  // namespace mosaic::raster
