@@ -1,5 +1,7 @@
 # The Vulkan API layer: loader interface, objects, command recording, queues.
 set(GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+file(STRINGS ${Vulkan_INCLUDE_DIR}/vulkan/vulkan_core.h MOSAIC_VK_HEADER_LINE REGEX "^#define VK_HEADER_VERSION ")
+string(REGEX REPLACE ".* ([0-9]+)$" "\\1" MOSAIC_VK_HEADER_VERSION "${MOSAIC_VK_HEADER_LINE}")
 add_custom_command(
   OUTPUT ${GEN_DIR}/entrypoints.h ${GEN_DIR}/entrypoints.cpp ${GEN_DIR}/vk_names.h ${GEN_DIR}/vk_names.cpp
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gen/gen_entrypoints.py ${MOSAIC_VK_XML} ${GEN_DIR}
@@ -53,7 +55,7 @@ file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/mosaic_icd.x86_64.json CONTENT
     \"file_format_version\": \"1.0.0\",
     \"ICD\": {
         \"library_path\": \"$<TARGET_FILE:mosaic_icd>\",
-        \"api_version\": \"1.3.${Vulkan_VERSION_PATCH}\"
+        \"api_version\": \"1.3.${MOSAIC_VK_HEADER_VERSION}\"
     }
 }
 ")
@@ -64,7 +66,7 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/install/mosaic_icd.x86_64.json 
     \"file_format_version\": \"1.0.0\",
     \"ICD\": {
         \"library_path\": \"${CMAKE_INSTALL_FULL_LIBDIR}/$<TARGET_FILE_NAME:mosaic_icd>\",
-        \"api_version\": \"1.3.${Vulkan_VERSION_PATCH}\"
+        \"api_version\": \"1.3.${MOSAIC_VK_HEADER_VERSION}\"
     }
 }
 ")

@@ -38,7 +38,7 @@ static PFN_vkVoidFunction instance_proc_addr(VkInstance instance, const char* na
 
 extern "C" {
 
-VKAPI_ATTR VkResult VKAPI_CALL vk_icdNegotiateLoaderICDInterfaceVersion(uint32_t* pVersion) {
+__attribute__((visibility("default"))) VKAPI_ATTR VkResult VKAPI_CALL vk_icdNegotiateLoaderICDInterfaceVersion(uint32_t* pVersion) {
   // Version 5 and later: the loader owns physical-device handles' dispatch and
   // the ICD must support apps asking for 1.0 instances with newer device APIs.
   if (*pVersion < 5) return VK_ERROR_INCOMPATIBLE_DRIVER;
@@ -46,11 +46,11 @@ VKAPI_ATTR VkResult VKAPI_CALL vk_icdNegotiateLoaderICDInterfaceVersion(uint32_t
   return VK_SUCCESS;
 }
 
-VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL vk_icdGetInstanceProcAddr(VkInstance instance, const char* pName) {
+__attribute__((visibility("default"))) VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL vk_icdGetInstanceProcAddr(VkInstance instance, const char* pName) {
   return instance_proc_addr(instance, pName);
 }
 
-VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL vk_icdGetPhysicalDeviceProcAddr(VkInstance instance, const char* pName) {
+__attribute__((visibility("default"))) VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL vk_icdGetPhysicalDeviceProcAddr(VkInstance instance, const char* pName) {
   if (!pName) return nullptr;
   const EntryPoint* e = find_entry_point(pName);
   if (!e || e->level != EntryLevel::PhysicalDevice) return nullptr;
