@@ -21,7 +21,8 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
-add_compile_options(-Wall -Wextra -fno-strict-aliasing)
+# Vulkan structures are initialised as {sType} by idiom, so missing initialisers are not warned about.
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -fno-strict-aliasing)
 # Floating point is never contracted, so every target gives the same bits (DESIGN §2).
 add_compile_options(-ffp-contract=off)
 if(MOSAIC_WERROR)

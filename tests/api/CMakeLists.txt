@@ -1,1 +1,16 @@
-# Tests of this layer; see tests/CMakeLists.txt for mosaic_add_test.
+# API tests: through the real Vulkan loader (VK_ICD_FILENAMES = the build tree's
+# manifest), with the Khronos validation layer on.
+add_library(mosaic_vk_fixture STATIC vk_fixture.cpp)
+target_include_directories(mosaic_vk_fixture PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(mosaic_vk_fixture PUBLIC Vulkan::Vulkan GTest::gtest)
+
+mosaic_add_test(NAME api_instance_test SOURCES instance_test.cpp LIBS mosaic_vk_fixture)
+mosaic_add_test(NAME api_sync_test SOURCES sync_test.cpp LIBS mosaic_vk_fixture)
+mosaic_add_test(NAME api_alloc_failure_test SOURCES alloc_failure_test.cpp LIBS mosaic_vk_fixture)
+add_dependencies(api_instance_test mosaic_icd)
+
+# vulkaninfo (Debian's vulkan-tools) on Mosaic must print no error. It is not
+# built with the sanitizers, so it cannot load a sanitized ICD.
+add_test(NAME vulkaninfo_clean
+  COMMAND ${CMAKE_COMMAND} -DICD=${MOSAIC_ICD_JSON} -P ${CMAKE_CURRENT_SOURCE_DIR}/vulkaninfo_clean.cmake)
+set_tests_properties(vulkaninfo_clean PROPERTIES LABELS no-sanitize)
