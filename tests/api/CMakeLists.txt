@@ -14,3 +14,4 @@ add_dependencies(api_instance_test mosaic_icd)
 add_test(NAME vulkaninfo_clean
   COMMAND ${CMAKE_COMMAND} -DICD=${MOSAIC_ICD_JSON} -P ${CMAKE_CURRENT_SOURCE_DIR}/vulkaninfo_clean.cmake)
 set_tests_properties(vulkaninfo_clean PROPERTIES LABELS no-sanitize)
+mosaic_add_test(NAME api_transfer_test SOURCES transfer_test.cpp LIBS mosaic_vk_fixture)
