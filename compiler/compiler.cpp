@@ -1,0 +1,126 @@
+// Compiler driver: SPIR-V -> validate -> specialise/simplify -> lower -> IR passes.
+#include "compiler/compiler.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <spirv/unified1/spirv.hpp11>
+
+#include "compiler/interp.h"
+#include "compiler/lower.h"
+#include "compiler/passes.h"
+#include "compiler/spirv_reader.h"
+
+namespace mosaic {
+
+Status Module::create(std::span<const uint32_t> words, std::unique_ptr<Module>& out) {
+  out.reset();
+  Status st = spirv::validate(words);
+  if (!st) return st;
+  spirv::SpirvModule m;
+  st = spirv::parse(std::vector<uint32_t>(words.begin(), words.end()), m);
+  if (!st) return st;
+  auto mod = std::make_unique<Module>();
+  for (const spirv::Instruction& in : m.insts) {
+    if (in.opcode != static_cast<uint16_t>(spv::Op::OpEntryPoint)) continue;
+    EntryPointInfo e;
+    e.stage = static_cast<abi::Stage>(m.operand(in, 0));
+    e.name = m.string_at(in, 2);
+    e.supported = e.stage == abi::Stage::kCompute;
+    mod->entry_points_.push_back(e);
+  }
+  mod->words_ = std::move(m.words);
+  out = std::move(mod);
+  return Status::ok();
+}
+
+namespace {
+
+int run_workgroup_entry(const abi::CompiledStage* stage, const abi::Resources* res, const abi::ComputeWorkgroup* wg) {
+  Status st = dispatch_workgroup(*stage->shader, *res, *wg);
+  return static_cast<int>(st.code);
+}
+
+void reflect(const ir::Program& p, Reflection& r) {
+  r.entry_point = p.entry_name;
+  r.stage = p.stage;
+  for (int i = 0; i < 3; ++i) r.local_size[i] = p.local_size[i];
+  r.push_constant_size = p.push_constant_bytes;
+  r.shared_memory_size = p.shared_bytes;
+  r.uses_barrier = p.uses_barrier;
+  for (const ir::Binding& b : p.bindings) {
+    abi::DescriptorUse u;
+    u.set = b.set;
+    u.binding = b.binding;
+    u.array_size = b.array_size;
+    u.kind = b.space == ir::Space::kUniform ? abi::DescriptorKind::kUniformBuffer : abi::DescriptorKind::kStorageBuffer;
+    u.written = b.written;
+    r.descriptors.push_back(u);
+  }
+}
+
+}  // namespace
+
+abi::StageEntry Shader::entry() const {
+  abi::StageEntry e;
+  e.stage = &stage_;
+  e.simd_width = options_.simd_width;
+  e.run_workgroup = program_.stage == abi::Stage::kCompute ? &run_workgroup_entry : nullptr;
+  return e;
+}
+
+Status compile(const Module& module, const CompileOptions& options, std::unique_ptr<Shader>& out) {
+  out.reset();
+  if (options.simd_width == 0 || options.simd_width > abi::kMaxSimdWidth)
+    return Status::error(StatusCode::kInvalidArgument, "SIMD width must be 1..16");
+  std::vector<uint32_t> prepared;
+  Status st = spirv::prepare(module.words(), options.spec_constants, options.optimize, prepared);
+  if (!st) return st;
+  spirv::SpirvModule m;
+  st = spirv::parse(std::move(prepared), m);
+  if (!st) return st;
+  auto sh = std::unique_ptr<Shader>(new Shader());
+  sh->options_ = options;
+  st = lower::lower_entry_point(m, options.entry_point, options.stage, sh->program_);
+  if (!st) return st;
+  std::string err = ir::verify(sh->program_);
+  if (err.empty() && options.optimize) {
+    ir::fold_constants(sh->program_);
+    ir::eliminate_dead_code(sh->program_);
+    err = ir::verify(sh->program_);
+  }
+  if (!err.empty()) return Status::error(StatusCode::kUnsupported, "internal: IR verification failed: " + err);
+  ir::analyze_uniformity(sh->program_);
+  const char* dump_env = std::getenv("MOSAIC_DUMP_IR");
+  if (dump_env && dump_env[0] == '1') std::fputs(ir::dump(sh->program_).c_str(), stderr);
+  reflect(sh->program_, sh->reflection_);
+  out = std::move(sh);
+  return Status::ok();
+}
+
+Status dispatch_workgroup(const Shader& shader, const abi::Resources& res, const abi::ComputeWorkgroup& wg) {
+  if (shader.program().stage != abi::Stage::kCompute)
+    return Status::error(StatusCode::kInvalidArgument, "not a compute shader");
+  interp::Limits lim;
+  lim.max_steps = shader.options().max_steps;
+  return interp::run_workgroup(shader.program(), shader.options().simd_width, res, wg, lim);
+}
+
+Status dispatch(const Shader& shader, const abi::Resources& res, const uint32_t group_count[3]) {
+  std::vector<uint8_t> shared(shader.reflection().shared_memory_size + 4, 0);
+  abi::ComputeWorkgroup wg;
+  for (int i = 0; i < 3; ++i) wg.num_workgroups[i] = group_count[i];
+  wg.shared_memory = shared.data();
+  wg.shared_memory_size = static_cast<uint32_t>(shared.size());
+  for (uint32_t z = 0; z < group_count[2]; ++z)
+    for (uint32_t y = 0; y < group_count[1]; ++y)
+      for (uint32_t x = 0; x < group_count[0]; ++x) {
+        wg.workgroup_id[0] = x;
+        wg.workgroup_id[1] = y;
+        wg.workgroup_id[2] = z;
+        Status st = dispatch_workgroup(shader, res, wg);
+        if (!st) return st;
+      }
+  return Status::ok();
+}
+
+}  // namespace mosaic

@@ -1,0 +1,99 @@
+// Public API of the shader compiler (used by icd/ and tests).
+//
+//   std::unique_ptr<mosaic::Module> mod;
+//   Status st = mosaic::Module::create(words, mod);          // vkCreateShaderModule
+//   mosaic::CompileOptions opt;  opt.entry_point = "main";   // + spec constants
+//   std::unique_ptr<mosaic::Shader> sh;
+//   st = mosaic::compile(*mod, opt, sh);                      // vkCreateComputePipelines
+//   const mosaic::Reflection& r = sh->reflection();           // layout checks, shared size
+//   abi::StageEntry e = sh->entry();                          // what raster/icd call
+//   e.run_workgroup(e.stage, &resources, &workgroup);         // per workgroup (vkCmdDispatch)
+#pragma once
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "compiler/ir.h"
+#include "compiler/shader_abi.h"
+#include "compiler/status.h"
+
+namespace mosaic {
+
+struct EntryPointInfo {
+  std::string name;
+  abi::Stage stage = abi::Stage::kCompute;
+  bool supported = false;  // false: the stage is not lowered yet
+};
+
+// A validated SPIR-V module.
+class Module {
+ public:
+  static Status create(std::span<const uint32_t> words, std::unique_ptr<Module>& out);
+  const std::vector<uint32_t>& words() const { return words_; }
+  const std::vector<EntryPointInfo>& entry_points() const { return entry_points_; }
+
+ private:
+  std::vector<uint32_t> words_;
+  std::vector<EntryPointInfo> entry_points_;
+};
+
+struct CompileOptions {
+  std::string entry_point = "main";
+  abi::Stage stage = abi::Stage::kCompute;
+  uint32_t simd_width = 8;  // W: 8 or 16 (1..16 accepted)
+  bool optimize = true;     // spirv-opt simplification + IR folding/DCE
+  std::map<uint32_t, std::vector<uint32_t>> spec_constants;  // SpecId -> value bits
+  uint64_t max_steps = uint64_t(1) << 34;                     // interpreter budget per workgroup
+};
+
+struct Reflection {
+  std::string entry_point;
+  abi::Stage stage = abi::Stage::kCompute;
+  uint32_t local_size[3] = {1, 1, 1};  // after LocalSizeId / spec constants
+  std::vector<abi::DescriptorUse> descriptors;
+  uint32_t push_constant_size = 0;
+  uint32_t shared_memory_size = 0;
+  bool uses_barrier = false;
+};
+
+class Shader;
+}  // namespace mosaic
+
+namespace mosaic::abi {
+struct CompiledStage {
+  const mosaic::Shader* shader;
+};
+}  // namespace mosaic::abi
+
+namespace mosaic {
+
+class Shader {
+ public:
+  const Reflection& reflection() const { return reflection_; }
+  const ir::Program& program() const { return program_; }
+  const CompileOptions& options() const { return options_; }
+  abi::StageEntry entry() const;
+
+ private:
+  friend Status compile(const Module&, const CompileOptions&, std::unique_ptr<Shader>&);
+  Reflection reflection_;
+  ir::Program program_;
+  CompileOptions options_;
+  abi::CompiledStage stage_{this};
+};
+
+// Specialises, simplifies and lowers one entry point. Never crashes on bad
+// input; errors say what was rejected.
+Status compile(const Module& module, const CompileOptions& options, std::unique_ptr<Shader>& out);
+
+// Runs one compute workgroup with the interpreter (the ABI entry's body).
+Status dispatch_workgroup(const Shader& shader, const abi::Resources& res, const abi::ComputeWorkgroup& wg);
+
+// Convenience for tests and simple callers: every workgroup of a dispatch,
+// in order, with shared memory allocated here.
+Status dispatch(const Shader& shader, const abi::Resources& res, const uint32_t group_count[3]);
+
+}  // namespace mosaic

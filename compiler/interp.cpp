@@ -1,0 +1,197 @@
+// Reference interpreter: construct tree execution with lane masks, and the
+// pure per-lane operations. See interp.h for the lockstep workgroup model.
+#include <cstring>
+
+#include "compiler/interp_state.h"
+#include "compiler/ir_eval.h"
+
+namespace mosaic::interp {
+using namespace ir;
+
+namespace {
+
+bool any(const uint8_t* m, uint32_t n) {
+  for (uint32_t l = 0; l < n; ++l)
+    if (m[l]) return true;
+  return false;
+}
+
+void exec_pure(State& s, const Inst& in, const uint8_t* m) {
+  const uint32_t L = s.lanes;
+  uint32_t* d = s.reg(in.dst);
+  const uint32_t* a = s.reg(in.src[0]);
+  const uint32_t* b = s.reg(in.src[1]);
+  const uint32_t* c = s.reg(in.src[2]);
+  const uint32_t* e = s.reg(in.src[3]);
+  // Switch outside, lanes inside: one dispatch per instruction, no calls per lane.
+  switch (in.op) {
+#define MOSAIC_X(n, ar)                                           \
+  case Op::k##n:                                                  \
+    for (uint32_t l = 0; l < L; ++l)                              \
+      if (m[l]) d[l] = eval::ev_##n(a[l], b[l], c[l], e[l]);      \
+    break;
+    MOSAIC_IR_PURE_OPS(MOSAIC_X)
+#undef MOSAIC_X
+    default: break;
+  }
+}
+
+struct Runner {
+  State& s;
+
+  void region(const Region& r, uint8_t* mask) {
+    const uint32_t L = s.lanes;
+    for (Stmt st : r) {
+      if (s.over_budget || !any(mask, L)) return;
+      if (!st.is_node) {
+        const Inst& in = s.p.insts[st.index];
+        s.steps += L / s.width;
+        if (s.steps > s.max_steps) { s.over_budget = true; return; }
+        if (is_pure(in.op)) exec_pure(s, in, mask);
+        else exec_memory(s, in, mask);
+        continue;
+      }
+      node(st.index, mask);
+    }
+  }
+
+  // Masks per node: 0/1 scratch (then/else, case entry), 2 parked by Break,
+  // 3 parked by Continue (loops) or FallThrough (switches).
+  void node(uint32_t idx, uint8_t* mask) {
+    const Node& n = s.p.nodes[idx];
+    const uint32_t L = s.lanes;
+    switch (n.kind) {
+      case NodeKind::kIf: {
+        uint8_t* t = s.mask(idx, 0);
+        uint8_t* f = s.mask(idx, 1);
+        uint8_t* brk = s.mask(idx, 2);
+        const uint32_t* c = s.reg(n.cond);
+        for (uint32_t l = 0; l < L; ++l) {
+          t[l] = mask[l] && c[l];
+          f[l] = mask[l] && !c[l];
+          brk[l] = 0;
+        }
+        region(n.regions[0], t);
+        region(n.regions[1], f);
+        for (uint32_t l = 0; l < L; ++l) mask[l] = t[l] | f[l] | brk[l];
+        return;
+      }
+      case NodeKind::kLoop: {
+        uint8_t* brk = s.mask(idx, 2);
+        uint8_t* cont = s.mask(idx, 3);
+        std::memset(brk, 0, L);
+        while (any(mask, L) && !s.over_budget) {
+          std::memset(cont, 0, L);
+          region(n.regions[0], mask);
+          for (uint32_t l = 0; l < L; ++l) mask[l] |= cont[l];
+          region(n.regions[1], mask);
+          s.steps += L / s.width;
+          if (s.steps > s.max_steps) s.over_budget = true;
+        }
+        std::memcpy(mask, brk, L);
+        return;
+      }
+      case NodeKind::kSwitch: {
+        uint8_t* entry = s.mask(idx, 0);
+        uint8_t* matched = s.mask(idx, 1);
+        uint8_t* brk = s.mask(idx, 2);
+        uint8_t* fall = s.mask(idx, 3);
+        const uint32_t* sel = s.reg(n.cond);
+        std::memset(brk, 0, L);
+        std::memset(fall, 0, L);
+        // Lanes whose selector matches no literal take the default case.
+        for (uint32_t l = 0; l < L; ++l) {
+          matched[l] = 0;
+          for (const SwitchCase& c : n.cases)
+            for (uint32_t v : c.values) matched[l] |= sel[l] == v;
+        }
+        for (size_t i = 0; i < n.regions.size(); ++i) {
+          const SwitchCase& c = n.cases[i];
+          for (uint32_t l = 0; l < L; ++l) {
+            bool hit = false;
+            for (uint32_t v : c.values) hit |= sel[l] == v;
+            if (c.is_default && !matched[l]) hit = true;
+            entry[l] = (mask[l] && hit) | fall[l];
+            fall[l] = 0;
+          }
+          region(n.regions[i], entry);
+          for (uint32_t l = 0; l < L; ++l) brk[l] |= entry[l];  // leftovers leave the switch
+        }
+        std::memcpy(mask, brk, L);
+        return;
+      }
+      case NodeKind::kBreak:
+      case NodeKind::kContinue:
+      case NodeKind::kFallThrough: {
+        uint8_t* park = s.mask(n.target, n.kind == NodeKind::kBreak ? 2 : 3);
+        for (uint32_t l = 0; l < L; ++l) {
+          park[l] |= mask[l];
+          mask[l] = 0;
+        }
+        return;
+      }
+      case NodeKind::kKill:
+        for (uint32_t l = 0; l < L; ++l) s.killed[l] |= mask[l];
+        std::memset(mask, 0, L);
+        return;
+      case NodeKind::kDemote:
+        for (uint32_t l = 0; l < L; ++l) s.helper[l] |= mask[l];
+        return;
+      case NodeKind::kReturn:
+      case NodeKind::kUnreachable: std::memset(mask, 0, L); return;
+    }
+  }
+};
+
+}  // namespace
+
+Status run_workgroup(const Program& p, uint32_t simd_width, const abi::Resources& res, const abi::ComputeWorkgroup& wg,
+                     const Limits& limits) {
+  if (simd_width == 0 || simd_width > abi::kMaxSimdWidth)
+    return Status::error(StatusCode::kInvalidArgument, "SIMD width must be 1..16");
+  uint32_t n = p.local_size[0] * p.local_size[1] * p.local_size[2];
+  if (wg.shared_memory_size < p.shared_bytes || (p.shared_bytes && !wg.shared_memory))
+    return Status::error(StatusCode::kInvalidArgument, "workgroup shared memory is smaller than the shader needs");
+  State s(p, res);
+  s.width = simd_width;
+  s.lanes = (n + simd_width - 1) / simd_width * simd_width;
+  const uint32_t L = s.lanes;
+  s.regs.assign(p.regs.size() * L, 0);
+  for (size_t r = 0; r < p.regs.size(); ++r)
+    if (p.regs[r].is_const)
+      for (uint32_t l = 0; l < L; ++l) s.regs[r * L + l] = p.regs[r].value;
+  s.priv.assign(size_t(p.private_bytes / 4 + 1) * L, 0);
+  s.node_mask.assign(p.nodes.size() * 4 * L, 0);
+  s.helper.assign(L, 0);
+  s.killed.assign(L, 0);
+  s.zero.assign(L, 0);
+  s.shared = wg.shared_memory;
+  s.shared_size = wg.shared_memory_size;
+  s.max_steps = limits.max_steps;
+  s.builtin.assign(size_t(Builtin::kCount_) * 3 * L, 0);
+  auto set = [&](Builtin b, uint32_t comp, uint32_t lane, uint32_t v) {
+    s.builtin[(size_t(b) * 3 + comp) * L + lane] = v;
+  };
+  const uint32_t* ls = p.local_size;
+  for (uint32_t l = 0; l < L; ++l) {
+    uint32_t lid[3] = {l % ls[0], (l / ls[0]) % ls[1], l / (ls[0] * ls[1])};
+    for (uint32_t k = 0; k < 3; ++k) {
+      uint32_t group = wg.workgroup_id[k] + wg.base_workgroup[k];
+      set(Builtin::kLocalInvocationId, k, l, lid[k]);
+      set(Builtin::kWorkgroupId, k, l, group);
+      set(Builtin::kNumWorkgroups, k, l, wg.num_workgroups[k]);
+      set(Builtin::kWorkgroupSize, k, l, ls[k]);
+      set(Builtin::kGlobalInvocationId, k, l, group * ls[k] + lid[k]);
+    }
+    set(Builtin::kLocalInvocationIndex, 0, l, l);
+    set(Builtin::kSubgroupSize, 0, l, simd_width);
+    set(Builtin::kSubgroupLocalInvocationId, 0, l, l % simd_width);
+  }
+  std::vector<uint8_t> mask(L, 0);
+  for (uint32_t l = 0; l < n; ++l) mask[l] = 1;
+  Runner{s}.region(p.body, mask.data());
+  if (s.over_budget) return Status::error(StatusCode::kRuntimeLimit, "instruction budget exhausted (endless loop?)");
+  return Status::ok();
+}
+
+}  // namespace mosaic::interp

@@ -1,0 +1,111 @@
+// Interpreter: memory instructions, atomics and built-ins. Every access is
+// bounds-checked: out-of-range loads give 0 and stores are dropped (the
+// robustBufferAccess behaviour), so no shader can touch memory it was not given.
+#include <cstring>
+
+#include "compiler/interp_state.h"
+
+namespace mosaic::interp {
+using namespace ir;
+
+namespace {
+
+struct Span {
+  uint8_t* data = nullptr;
+  uint64_t size = 0;
+};
+
+Span buffer(State& s, uint32_t slot, uint32_t desc_index) {
+  const Binding& b = s.p.bindings[slot];
+  if (b.set >= s.res.set_count || !s.res.sets) return {};
+  const abi::DescriptorSet& set = s.res.sets[b.set];
+  if (b.binding >= set.binding_count || !set.bindings) return {};
+  const abi::DescriptorBinding& db = set.bindings[b.binding];
+  if (desc_index >= db.count || !db.elements) return {};
+  return {db.elements[desc_index].buffer.data, db.elements[desc_index].buffer.size};
+}
+
+uint32_t atomic_apply(Op op, uint32_t old, uint32_t v, uint32_t cmp) {
+  switch (op) {
+    case Op::kAtomicAdd: return old + v;
+    case Op::kAtomicSub: return old - v;
+    case Op::kAtomicSMin: return static_cast<int32_t>(v) < static_cast<int32_t>(old) ? v : old;
+    case Op::kAtomicSMax: return static_cast<int32_t>(v) > static_cast<int32_t>(old) ? v : old;
+    case Op::kAtomicUMin: return v < old ? v : old;
+    case Op::kAtomicUMax: return v > old ? v : old;
+    case Op::kAtomicAnd: return old & v;
+    case Op::kAtomicOr: return old | v;
+    case Op::kAtomicXor: return old ^ v;
+    case Op::kAtomicExchange: return v;
+    case Op::kAtomicCompareExchange: return old == cmp ? v : old;
+    default: return old;
+  }
+}
+
+}  // namespace
+
+void exec_memory(State& s, const Inst& in, const uint8_t* m) {
+  const uint32_t L = s.lanes;
+  uint32_t* d = s.reg(in.dst);
+  if (in.op == Op::kBuiltin) {
+    const uint32_t* src = &s.builtin[(size_t(in.imm) * 3 + (in.imm2 < 3 ? in.imm2 : 0)) * L];
+    for (uint32_t l = 0; l < L; ++l)
+      if (m[l]) d[l] = src[l];
+    return;
+  }
+  if (in.op == Op::kBarrier) return;  // lockstep: see interp.h
+  const uint32_t* off = s.reg(in.src[0]);
+  const uint32_t* desc = s.reg(in.src[1]);
+  const uint32_t* val = s.reg(in.src[2]);
+  const uint32_t* cmp = s.reg(in.src[3]);
+  if (in.op == Op::kArrayLength) {
+    uint32_t stride = s.p.regs[in.src[2]].value;
+    for (uint32_t l = 0; l < L; ++l) {
+      if (!m[l]) continue;
+      Span b = buffer(s, in.imm, desc[l]);
+      d[l] = b.size > in.imm2 && stride ? static_cast<uint32_t>((b.size - in.imm2) / stride) : 0;
+    }
+    return;
+  }
+  if (in.space == Space::kPrivate) {
+    const uint64_t words = s.p.private_bytes / 4;
+    for (uint32_t l = 0; l < L; ++l) {
+      if (!m[l]) continue;
+      uint64_t w = (uint64_t(off[l]) + in.imm2) / 4;
+      if (w >= words) { if (in.op == Op::kLoad) d[l] = 0; continue; }
+      uint32_t& cell = s.priv[w * L + l];
+      if (in.op == Op::kLoad) d[l] = cell;
+      else if (in.op == Op::kStore) cell = val[l];
+      else { d[l] = cell; cell = atomic_apply(in.op, cell, val[l], cmp[l]); }
+    }
+    return;
+  }
+  const bool writes = in.op != Op::kLoad;
+  // Lane order is the serialisation order of atomics: deterministic.
+  for (uint32_t l = 0; l < L; ++l) {
+    if (!m[l]) continue;
+    Span b;
+    switch (in.space) {
+      case Space::kStorageBuffer:
+      case Space::kUniform: b = buffer(s, in.imm, desc[l]); break;
+      case Space::kPushConstant: b = {const_cast<uint8_t*>(s.res.push_constants), s.res.push_constant_size}; break;
+      case Space::kWorkgroup: b = {s.shared, s.shared_size}; break;
+      default: break;
+    }
+    uint64_t a = uint64_t(off[l]) + in.imm2;
+    bool ok = b.data && a + 4 <= b.size;
+    if (writes && (s.helper[l] || in.space == Space::kPushConstant || in.space == Space::kUniform)) ok = false;
+    if (!ok) {
+      if (in.op != Op::kStore) d[l] = 0;
+      continue;
+    }
+    uint32_t cur;
+    std::memcpy(&cur, b.data + a, 4);
+    if (in.op == Op::kLoad) { d[l] = cur; continue; }
+    uint32_t nv = in.op == Op::kStore ? val[l] : atomic_apply(in.op, cur, val[l], cmp[l]);
+    std::memcpy(b.data + a, &nv, 4);
+    if (in.op != Op::kStore) d[l] = cur;
+  }
+}
+
+}  // namespace mosaic::interp

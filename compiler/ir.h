@@ -1,0 +1,188 @@
+// Mosaic IR (DESIGN §4).
+//
+// A Program is the lowered entry point of one stage. Values live in virtual
+// registers; every register holds one 32-bit scalar *for each lane* of the
+// group being executed (structure of arrays), with a uniformity flag (same
+// value in all lanes). SPIR-V vectors, matrices and aggregates are flattened
+// into their scalar components at lowering, so the IR is scalar per lane and
+// vector across lanes — the shape a JIT maps onto <W x i32> / <W x float>.
+//
+// Registers are written under the current execution mask only, which is what
+// makes SSA values defined inside divergent control flow (and OpPhi copies on
+// edges) correct; phi registers are the only registers with several writers.
+//
+// Control flow is a tree of structured constructs (If, Loop, Switch) built
+// from SPIR-V's merge/continue annotations. Divergence is explicit: a
+// construct runs its regions under masks, Break/Continue/Return/Kill park
+// lanes until the construct that they target is left.
+//
+// Memory is addressed as (space, binding slot, descriptor index, byte offset);
+// offsets come from SPIR-V layout decorations (Offset, ArrayStride,
+// MatrixStride) for buffers, so std140/std430/scalar layouts all work.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "compiler/shader_abi.h"
+
+namespace mosaic::ir {
+
+using Reg = uint32_t;
+constexpr Reg kNoReg = ~0u;
+
+enum class Type : uint8_t { kBool, kI32, kF32 };
+
+// Pure per-lane operations: X(name, arity). Semantics live in ir_eval.h,
+// shared by the interpreter and constant folding so they agree bit for bit.
+#define MOSAIC_IR_PURE_OPS(X)                                                                        \
+  X(Copy, 1) X(Select, 3)                                                                            \
+  X(IAdd, 2) X(ISub, 2) X(IMul, 2) X(SDiv, 2) X(UDiv, 2) X(SRem, 2) X(SMod, 2) X(UMod, 2)            \
+  X(SNegate, 1) X(Not, 1) X(BitAnd, 2) X(BitOr, 2) X(BitXor, 2) X(Shl, 2) X(ShrL, 2) X(ShrA, 2)      \
+  X(UMulHi, 2) X(SMulHi, 2) X(UAddCarry, 2) X(USubBorrow, 2)                                         \
+  X(BitReverse, 1) X(BitCount, 1) X(BfInsert, 4) X(BfSExtract, 3) X(BfUExtract, 3)                   \
+  X(FindILsb, 1) X(FindSMsb, 1) X(FindUMsb, 1)                                                       \
+  X(IEq, 2) X(INe, 2) X(SLt, 2) X(SLe, 2) X(SGt, 2) X(SGe, 2) X(ULt, 2) X(ULe, 2) X(UGt, 2) X(UGe, 2) \
+  X(SAbs, 1) X(SSign, 1) X(SMin, 2) X(SMax, 2) X(UMin, 2) X(UMax, 2) X(SClamp, 3) X(UClamp, 3)       \
+  X(FAdd, 2) X(FSub, 2) X(FMul, 2) X(FDiv, 2) X(FRem, 2) X(FMod, 2) X(FNegate, 1)                    \
+  X(FOrdEq, 2) X(FOrdNe, 2) X(FOrdLt, 2) X(FOrdLe, 2) X(FOrdGt, 2) X(FOrdGe, 2)                      \
+  X(FUnordEq, 2) X(FUnordNe, 2) X(FUnordLt, 2) X(FUnordLe, 2) X(FUnordGt, 2) X(FUnordGe, 2)          \
+  X(IsNan, 1) X(IsInf, 1)                                                                            \
+  X(FToS, 1) X(FToU, 1) X(SToF, 1) X(UToF, 1) X(QuantizeF16, 1)                                      \
+  X(LNot, 1) X(LAnd, 2) X(LOr, 2) X(LEq, 2) X(LNe, 2)                                                \
+  X(FAbs, 1) X(FSign, 1) X(Floor, 1) X(Ceil, 1) X(Trunc, 1) X(Round, 1) X(RoundEven, 1) X(Fract, 1)  \
+  X(FMin, 2) X(FMax, 2) X(FClamp, 3) X(FMix, 3) X(Step, 2) X(SmoothStep, 3) X(Fma, 3)                \
+  X(Sqrt, 1) X(InverseSqrt, 1) X(Exp, 1) X(Exp2, 1) X(Log, 1) X(Log2, 1) X(Pow, 2)                   \
+  X(Sin, 1) X(Cos, 1) X(Tan, 1) X(Asin, 1) X(Acos, 1) X(Atan, 1) X(Atan2, 2)                         \
+  X(Sinh, 1) X(Cosh, 1) X(Tanh, 1) X(Asinh, 1) X(Acosh, 1) X(Atanh, 1)                               \
+  X(Ldexp, 2) X(FrexpMant, 1) X(FrexpExp, 1)                                                         \
+  X(PackHalf2x16, 2) X(UnpackHalf2x16, 2) X(PackSnorm2x16, 2) X(PackUnorm2x16, 2)                    \
+  X(UnpackSnorm2x16, 2) X(UnpackUnorm2x16, 2) X(PackSnorm4x8, 4) X(PackUnorm4x8, 4)                  \
+  X(UnpackSnorm4x8, 2) X(UnpackUnorm4x8, 2)
+
+// Operations with effects or inputs beyond their operands: X(name).
+//  Load      dst = mem[space, slot, src0 (byte offset) + imm]          src1: descriptor index
+//  Store     mem[...] = src2                                           src1: descriptor index
+//  Atomic*   dst = old value; src2 value, src3 comparator (CompareExchange)
+//  Builtin   dst = built-in `imm` (abi-level BuiltIn), component `imm2`
+//  ArrayLength dst = (buffer size - imm) / imm2 for slot, src1 descriptor index
+//  Barrier   workgroup control barrier (memory barriers are no-ops: lockstep)
+#define MOSAIC_IR_SPECIAL_OPS(X)                                                                   \
+  X(Load) X(Store) X(AtomicAdd) X(AtomicSub) X(AtomicSMin) X(AtomicSMax) X(AtomicUMin) X(AtomicUMax) \
+  X(AtomicAnd) X(AtomicOr) X(AtomicXor) X(AtomicExchange) X(AtomicCompareExchange)                 \
+  X(Builtin) X(ArrayLength) X(Barrier)
+
+enum class Op : uint16_t {
+#define MOSAIC_X(n, ...) k##n,
+  MOSAIC_IR_PURE_OPS(MOSAIC_X) kFirstSpecial_,
+  MOSAIC_IR_SPECIAL_OPS(MOSAIC_X)
+#undef MOSAIC_X
+  kCount_
+};
+
+const char* op_name(Op op);
+int op_arity(Op op);  // pure ops: operand count; special ops: -1
+inline bool is_pure(Op op) { return op < Op::kFirstSpecial_; }
+inline bool is_atomic(Op op) { return op >= Op::kAtomicAdd && op <= Op::kAtomicCompareExchange; }
+
+enum class Space : uint8_t {
+  kNone,
+  kStorageBuffer,  // SSBO (incl. Uniform+BufferBlock)
+  kUniform,        // UBO
+  kPushConstant,
+  kWorkgroup,      // shared by the workgroup
+  kPrivate,        // per lane: Private and Function variables
+};
+
+// Built-ins the IR knows, independent of SPIR-V's numbering.
+enum class Builtin : uint8_t {
+  kGlobalInvocationId, kLocalInvocationId, kLocalInvocationIndex, kWorkgroupId,
+  kNumWorkgroups, kWorkgroupSize, kSubgroupSize, kSubgroupLocalInvocationId, kCount_
+};
+const char* builtin_name(Builtin b);
+
+struct Inst {
+  Op op = Op::kCopy;
+  Type type = Type::kI32;  // result type (Store: stored type)
+  Space space = Space::kNone;
+  Reg dst = kNoReg;
+  Reg src[4] = {kNoReg, kNoReg, kNoReg, kNoReg};
+  uint32_t imm = 0;   // see MOSAIC_IR_SPECIAL_OPS
+  uint32_t imm2 = 0;
+};
+
+struct RegInfo {
+  Type type = Type::kI32;
+  bool uniform = false;
+  bool is_const = false;  // value known at compile time; never written by an Inst
+  uint32_t value = 0;     // the constant's bits
+};
+
+// A region is a sequence of statements: instructions or construct nodes.
+struct Stmt {
+  uint32_t index : 31;
+  uint32_t is_node : 1;
+};
+using Region = std::vector<Stmt>;
+
+enum class NodeKind : uint8_t {
+  kIf,           // cond; regions[0] then, regions[1] else
+  kLoop,         // regions[0] body (from the header), regions[1] continue construct
+  kSwitch,       // cond = selector; regions[i] per case in order; case_values
+  kBreak,        // lanes leave construct `target` (If, Loop or Switch) and resume after it
+  kContinue,     // lanes go to the continue construct of loop `target`
+  kFallThrough,  // switch case falls into the next case
+  kReturn,       // lanes leave the entry point
+  kKill,         // OpKill / OpTerminateInvocation: lanes stop and are reported killed
+  kDemote,       // OpDemoteToHelperInvocation: lanes become helpers (stores dropped)
+  kUnreachable,  // lanes stop (behaviour is undefined in SPIR-V; Mosaic stops the lane)
+};
+
+struct SwitchCase {
+  std::vector<uint32_t> values;  // literals selecting this case
+  bool is_default = false;
+};
+
+struct Node {
+  NodeKind kind = NodeKind::kIf;
+  Reg cond = kNoReg;
+  uint32_t target = 0;  // Break/Continue/FallThrough: index of the construct node
+  std::vector<Region> regions;
+  std::vector<SwitchCase> cases;  // Switch: parallel to regions
+};
+
+// A resource the program accesses; Load/Store `imm`... name it by `slot`.
+struct Binding {
+  Space space = Space::kNone;
+  uint32_t set = 0;
+  uint32_t binding = 0;
+  uint32_t array_size = 1;  // 0 = runtime array
+  bool written = false;
+};
+
+struct Program {
+  abi::Stage stage = abi::Stage::kCompute;
+  std::string entry_name;
+  uint32_t local_size[3] = {1, 1, 1};
+  std::vector<RegInfo> regs;
+  std::vector<Inst> insts;
+  std::vector<Node> nodes;
+  Region body;
+  std::vector<Binding> bindings;   // slot -> resource
+  uint32_t private_bytes = 0;      // per lane
+  uint32_t shared_bytes = 0;       // per workgroup
+  uint32_t push_constant_bytes = 0;
+  bool uses_barrier = false;
+
+  Reg new_reg(Type t) {
+    regs.push_back(RegInfo{t, false, false, 0});
+    return static_cast<Reg>(regs.size() - 1);
+  }
+};
+
+std::string dump(const Program& p);
+// Structural checks: register indices, arities, types of constants, construct
+// targets. Returns an empty string when the program is well formed.
+std::string verify(const Program& p);
+
+}  // namespace mosaic::ir

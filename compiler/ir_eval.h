@@ -1,0 +1,247 @@
+// Semantics of the pure IR operations on one lane's 32-bit words. Shared by
+// the interpreter (inside its lane loops) and by constant folding, so a folded
+// constant has exactly the bits the interpreter would compute. SPIR-V leaves
+// some results undefined (division by zero, out-of-range conversions, shifts
+// >= 32); Mosaic defines them here so that no input can trap.
+#pragma once
+#include <cstdint>
+
+#include "compiler/glsl_math.h"
+#include "compiler/ir.h"
+
+namespace mosaic::ir::eval {
+
+using u32 = uint32_t;
+inline float F(u32 a) { return math::as_float(a); }
+inline u32 U(float f) { return math::as_bits(f); }
+inline int32_t S(u32 a) { return static_cast<int32_t>(a); }
+inline u32 B(bool b) { return b ? 1u : 0u; }
+
+inline u32 sdiv(u32 a, u32 b) {
+  if (b == 0) return 0;
+  if (a == 0x80000000u && b == 0xffffffffu) return a;
+  return static_cast<u32>(S(a) / S(b));
+}
+inline u32 srem(u32 a, u32 b) {
+  if (b == 0 || (a == 0x80000000u && b == 0xffffffffu)) return 0;
+  return static_cast<u32>(S(a) % S(b));
+}
+inline u32 smod(u32 a, u32 b) {  // sign of b
+  u32 r = srem(a, b);
+  if (r != 0 && ((r ^ b) & 0x80000000u)) r += b;
+  return r;
+}
+inline u32 ftos(u32 a) {
+  float f = F(a);
+  if (math::is_nan(f)) return 0;
+  if (f >= 2147483647.0f) return 0x7fffffffu;
+  if (f <= -2147483648.0f) return 0x80000000u;
+  return static_cast<u32>(static_cast<int32_t>(f));
+}
+inline u32 ftou(u32 a) {
+  float f = F(a);
+  if (!(f > 0.0f)) return 0;
+  if (f >= 4294967295.0f) return 0xffffffffu;
+  return static_cast<u32>(f);
+}
+inline u32 bitreverse(u32 v) {
+  u32 r = 0;
+  for (int i = 0; i < 32; ++i) r |= ((v >> i) & 1u) << (31 - i);
+  return r;
+}
+inline u32 bfmask(u32 count) { return count >= 32 ? 0xffffffffu : ((1u << count) - 1u); }
+inline u32 bfinsert(u32 base, u32 ins, u32 off, u32 cnt) {
+  if (off >= 32 || cnt == 0) return base;
+  u32 m = bfmask(cnt) << off;
+  return (base & ~m) | ((ins << off) & m);
+}
+inline u32 bfuextract(u32 v, u32 off, u32 cnt) {
+  if (off >= 32 || cnt == 0) return 0;
+  return (v >> off) & bfmask(cnt);
+}
+inline u32 bfsextract(u32 v, u32 off, u32 cnt) {
+  if (off >= 32 || cnt == 0) return 0;
+  if (cnt > 32 - off) cnt = 32 - off;
+  u32 x = (v >> off) & bfmask(cnt);
+  u32 sign = 1u << (cnt - 1);
+  return (x ^ sign) - sign;
+}
+inline u32 find_lsb(u32 v) { return v ? static_cast<u32>(__builtin_ctz(v)) : 0xffffffffu; }
+inline u32 find_umsb(u32 v) { return v ? 31u - static_cast<u32>(__builtin_clz(v)) : 0xffffffffu; }
+inline u32 find_smsb(u32 v) { return find_umsb(S(v) < 0 ? ~v : v); }
+inline float fmin(float x, float y) { return y < x ? y : x; }
+inline float fmax(float x, float y) { return x < y ? y : x; }
+inline float fsign(float x) { return x > 0.0f ? 1.0f : (x < 0.0f ? -1.0f : x); }
+inline float smoothstep(float e0, float e1, float x) {
+  float t = fmin(fmax((x - e0) / (e1 - e0), 0.0f), 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
+inline u32 pack_half(u32 lo, u32 hi) { return u32(math::float_to_half(F(lo))) | (u32(math::float_to_half(F(hi))) << 16); }
+inline u32 unpack_half(u32 v, u32 comp) { return U(math::half_to_float(static_cast<uint16_t>(v >> (16 * (comp & 1))))); }
+inline u32 quantize_f16(u32 v) {
+  float f = math::half_to_float(math::float_to_half(F(v)));
+  if ((math::as_bits(f) & 0x7f800000u) == 0) f = math::as_float(math::as_bits(f) & 0x80000000u);  // denorm -> 0
+  return U(f);
+}
+inline u32 pack_norm(float v, bool snorm, int bits) {
+  float scale = static_cast<float>((1 << (snorm ? bits - 1 : bits)) - 1);
+  float c = snorm ? fmin(fmax(v, -1.0f), 1.0f) : fmin(fmax(v, 0.0f), 1.0f);
+  int32_t q = static_cast<int32_t>(math::round_even(c * scale));
+  return static_cast<u32>(q) & ((1u << bits) - 1u);
+}
+inline u32 unpack_norm(u32 v, u32 comp, bool snorm, int bits) {
+  u32 x = (v >> (comp * bits)) & ((1u << bits) - 1u);
+  if (!snorm) return U(static_cast<float>(x) / static_cast<float>((1u << bits) - 1u));
+  int32_t s = static_cast<int32_t>(x << (32 - bits)) >> (32 - bits);
+  float scale = static_cast<float>((1 << (bits - 1)) - 1);
+  return U(fmax(static_cast<float>(s) / scale, -1.0f));
+}
+inline bool unord(float a, float b) { return math::is_nan(a) || math::is_nan(b); }
+
+// One function per pure op, all with the same signature; arity says how many
+// operands are meaningful.
+#define E(name) inline u32 ev_##name([[maybe_unused]] u32 a, [[maybe_unused]] u32 b, [[maybe_unused]] u32 c, [[maybe_unused]] u32 d)
+E(Copy) { return a; }
+E(Select) { return a ? b : c; }
+E(IAdd) { return a + b; }
+E(ISub) { return a - b; }
+E(IMul) { return a * b; }
+E(SDiv) { return sdiv(a, b); }
+E(UDiv) { return b ? a / b : 0; }
+E(SRem) { return srem(a, b); }
+E(SMod) { return smod(a, b); }
+E(UMod) { return b ? a % b : 0; }
+E(SNegate) { return 0u - a; }
+E(Not) { return ~a; }
+E(BitAnd) { return a & b; }
+E(BitOr) { return a | b; }
+E(BitXor) { return a ^ b; }
+E(Shl) { return b < 32 ? a << b : 0; }
+E(ShrL) { return b < 32 ? a >> b : 0; }
+E(ShrA) { return static_cast<u32>(S(a) >> (b < 32 ? b : 31)); }
+E(UMulHi) { return static_cast<u32>((uint64_t(a) * uint64_t(b)) >> 32); }
+E(SMulHi) { return static_cast<u32>(static_cast<uint64_t>(int64_t(S(a)) * int64_t(S(b))) >> 32); }
+E(UAddCarry) { return B(a + b < a); }
+E(USubBorrow) { return B(a < b); }
+E(BitReverse) { return bitreverse(a); }
+E(BitCount) { return static_cast<u32>(__builtin_popcount(a)); }
+E(BfInsert) { return bfinsert(a, b, c, d); }
+E(BfSExtract) { return bfsextract(a, b, c); }
+E(BfUExtract) { return bfuextract(a, b, c); }
+E(FindILsb) { return find_lsb(a); }
+E(FindSMsb) { return find_smsb(a); }
+E(FindUMsb) { return find_umsb(a); }
+E(IEq) { return B(a == b); }
+E(INe) { return B(a != b); }
+E(SLt) { return B(S(a) < S(b)); }
+E(SLe) { return B(S(a) <= S(b)); }
+E(SGt) { return B(S(a) > S(b)); }
+E(SGe) { return B(S(a) >= S(b)); }
+E(ULt) { return B(a < b); }
+E(ULe) { return B(a <= b); }
+E(UGt) { return B(a > b); }
+E(UGe) { return B(a >= b); }
+E(SAbs) { return S(a) < 0 ? 0u - a : a; }
+E(SSign) { return S(a) > 0 ? 1u : (S(a) < 0 ? 0xffffffffu : 0u); }
+E(SMin) { return S(b) < S(a) ? b : a; }
+E(SMax) { return S(a) < S(b) ? b : a; }
+E(UMin) { return b < a ? b : a; }
+E(UMax) { return a < b ? b : a; }
+E(SClamp) { return ev_SMin(ev_SMax(a, b, 0, 0), c, 0, 0); }
+E(UClamp) { return ev_UMin(ev_UMax(a, b, 0, 0), c, 0, 0); }
+E(FAdd) { return U(F(a) + F(b)); }
+E(FSub) { return U(F(a) - F(b)); }
+E(FMul) { return U(F(a) * F(b)); }
+E(FDiv) { return U(F(a) / F(b)); }
+E(FRem) { return U(math::frem(F(a), F(b))); }
+E(FMod) { return U(math::fmod_glsl(F(a), F(b))); }
+E(FNegate) { return a ^ 0x80000000u; }
+E(FOrdEq) { return B(F(a) == F(b)); }
+E(FOrdNe) { return B(!unord(F(a), F(b)) && F(a) != F(b)); }
+E(FOrdLt) { return B(F(a) < F(b)); }
+E(FOrdLe) { return B(F(a) <= F(b)); }
+E(FOrdGt) { return B(F(a) > F(b)); }
+E(FOrdGe) { return B(F(a) >= F(b)); }
+E(FUnordEq) { return B(unord(F(a), F(b)) || F(a) == F(b)); }
+E(FUnordNe) { return B(F(a) != F(b)); }
+E(FUnordLt) { return B(unord(F(a), F(b)) || F(a) < F(b)); }
+E(FUnordLe) { return B(unord(F(a), F(b)) || F(a) <= F(b)); }
+E(FUnordGt) { return B(unord(F(a), F(b)) || F(a) > F(b)); }
+E(FUnordGe) { return B(unord(F(a), F(b)) || F(a) >= F(b)); }
+E(IsNan) { return B(math::is_nan(F(a))); }
+E(IsInf) { return B(math::is_inf(F(a))); }
+E(FToS) { return ftos(a); }
+E(FToU) { return ftou(a); }
+E(SToF) { return U(static_cast<float>(S(a))); }
+E(UToF) { return U(static_cast<float>(a)); }
+E(QuantizeF16) { return quantize_f16(a); }
+E(LNot) { return B(!a); }
+E(LAnd) { return B(a && b); }
+E(LOr) { return B(a || b); }
+E(LEq) { return B((a != 0) == (b != 0)); }
+E(LNe) { return B((a != 0) != (b != 0)); }
+E(FAbs) { return a & 0x7fffffffu; }
+E(FSign) { return U(fsign(F(a))); }
+E(Floor) { return U(math::floor(F(a))); }
+E(Ceil) { return U(math::ceil(F(a))); }
+E(Trunc) { return U(math::trunc(F(a))); }
+E(Round) { return U(math::round_away(F(a))); }
+E(RoundEven) { return U(math::round_even(F(a))); }
+E(Fract) { return U(math::fract(F(a))); }
+E(FMin) { return U(fmin(F(a), F(b))); }
+E(FMax) { return U(fmax(F(a), F(b))); }
+E(FClamp) { return U(fmin(fmax(F(a), F(b)), F(c))); }
+E(FMix) { return U(F(a) * (1.0f - F(c)) + F(b) * F(c)); }
+E(Step) { return U(F(b) < F(a) ? 0.0f : 1.0f); }  // step(edge=a, x=b)
+E(SmoothStep) { return U(smoothstep(F(a), F(b), F(c))); }
+E(Fma) { return U(F(a) * F(b) + F(c)); }  // never fused: same bits with or without FMA hardware
+E(Sqrt) { return U(math::sqrt(F(a))); }
+E(InverseSqrt) { return U(math::inverse_sqrt(F(a))); }
+E(Exp) { return U(math::exp(F(a))); }
+E(Exp2) { return U(math::exp2(F(a))); }
+E(Log) { return U(math::log(F(a))); }
+E(Log2) { return U(math::log2(F(a))); }
+E(Pow) { return U(math::pow(F(a), F(b))); }
+E(Sin) { return U(math::sin(F(a))); }
+E(Cos) { return U(math::cos(F(a))); }
+E(Tan) { return U(math::tan(F(a))); }
+E(Asin) { return U(math::asin(F(a))); }
+E(Acos) { return U(math::acos(F(a))); }
+E(Atan) { return U(math::atan(F(a))); }
+E(Atan2) { return U(math::atan2(F(a), F(b))); }
+E(Sinh) { return U(math::sinh(F(a))); }
+E(Cosh) { return U(math::cosh(F(a))); }
+E(Tanh) { return U(math::tanh(F(a))); }
+E(Asinh) { return U(math::asinh(F(a))); }
+E(Acosh) { return U(math::acosh(F(a))); }
+E(Atanh) { return U(math::atanh(F(a))); }
+E(Ldexp) { return U(math::ldexp(F(a), S(b))); }
+E(FrexpMant) { return U(math::frexp_mantissa(F(a))); }
+E(FrexpExp) { return static_cast<u32>(math::frexp_exponent(F(a))); }
+E(PackHalf2x16) { return pack_half(a, b); }
+E(UnpackHalf2x16) { return unpack_half(a, b); }
+E(PackSnorm2x16) { return pack_norm(F(a), true, 16) | (pack_norm(F(b), true, 16) << 16); }
+E(PackUnorm2x16) { return pack_norm(F(a), false, 16) | (pack_norm(F(b), false, 16) << 16); }
+E(UnpackSnorm2x16) { return unpack_norm(a, b & 1, true, 16); }
+E(UnpackUnorm2x16) { return unpack_norm(a, b & 1, false, 16); }
+E(PackSnorm4x8) {
+  return pack_norm(F(a), true, 8) | (pack_norm(F(b), true, 8) << 8) | (pack_norm(F(c), true, 8) << 16) | (pack_norm(F(d), true, 8) << 24);
+}
+E(PackUnorm4x8) {
+  return pack_norm(F(a), false, 8) | (pack_norm(F(b), false, 8) << 8) | (pack_norm(F(c), false, 8) << 16) | (pack_norm(F(d), false, 8) << 24);
+}
+E(UnpackSnorm4x8) { return unpack_norm(a, b & 3, true, 8); }
+E(UnpackUnorm4x8) { return unpack_norm(a, b & 3, false, 8); }
+#undef E
+
+// Scalar evaluation for folding.
+inline u32 pure(Op op, u32 a, u32 b, u32 c, u32 d) {
+  switch (op) {
+#define MOSAIC_X(n, ar) case Op::k##n: return ev_##n(a, b, c, d);
+    MOSAIC_IR_PURE_OPS(MOSAIC_X)
+#undef MOSAIC_X
+    default: return 0;
+  }
+}
+
+}  // namespace mosaic::ir::eval

@@ -1,0 +1,91 @@
+// IR verifier: catches lowering and pass bugs before a backend runs the IR.
+#include <vector>
+
+#include "compiler/ir.h"
+
+namespace mosaic::ir {
+
+namespace {
+struct Verifier {
+  const Program& p;
+  std::string err;
+  std::vector<uint8_t> seen_inst, seen_node;
+  std::vector<uint32_t> stack;  // enclosing construct nodes
+
+  void fail(const std::string& m) {
+    if (err.empty()) err = m;
+  }
+  bool reg_ok(Reg r) const { return r == kNoReg || r < p.regs.size(); }
+
+  void inst(uint32_t i) {
+    if (i >= p.insts.size()) return fail("statement refers to a missing instruction");
+    if (seen_inst[i]++) return fail("instruction " + std::to_string(i) + " appears twice");
+    const Inst& in = p.insts[i];
+    for (Reg s : in.src)
+      if (!reg_ok(s)) return fail("instruction " + std::to_string(i) + " reads a bad register");
+    if (!reg_ok(in.dst)) return fail("bad destination");
+    if (in.dst != kNoReg && p.regs[in.dst].is_const) return fail("instruction writes a constant register");
+    if (is_pure(in.op)) {
+      for (int k = 0; k < op_arity(in.op); ++k)
+        if (in.src[k] == kNoReg) return fail(std::string(op_name(in.op)) + " is missing an operand");
+      if (in.dst == kNoReg) return fail("pure instruction without a result");
+    } else if (in.op == Op::kLoad || in.op == Op::kStore || is_atomic(in.op) || in.op == Op::kArrayLength) {
+      if (in.space == Space::kNone) return fail("memory access without a space");
+      if ((in.space == Space::kStorageBuffer || in.space == Space::kUniform) && in.imm >= p.bindings.size())
+        return fail("memory access to a missing binding");
+      if (in.op == Op::kStore && in.src[2] == kNoReg) return fail("store without a value");
+    } else if (in.op == Op::kBuiltin && in.imm >= static_cast<uint32_t>(Builtin::kCount_)) {
+      return fail("unknown built-in");
+    }
+  }
+
+  bool encloses(uint32_t target, NodeKind want_any_of_loop_only) const {
+    for (uint32_t n : stack)
+      if (n == target) return want_any_of_loop_only != NodeKind::kLoop || p.nodes[n].kind == NodeKind::kLoop;
+    return false;
+  }
+
+  void region(const Region& r) {
+    for (Stmt s : r) {
+      if (!err.empty()) return;
+      if (!s.is_node) { inst(s.index); continue; }
+      if (s.index >= p.nodes.size()) return fail("statement refers to a missing node");
+      if (seen_node[s.index]++) return fail("node appears twice");
+      const Node& n = p.nodes[s.index];
+      switch (n.kind) {
+        case NodeKind::kIf:
+          if (n.regions.size() != 2 || !reg_ok(n.cond) || n.cond == kNoReg) return fail("malformed if");
+          break;
+        case NodeKind::kLoop:
+          if (n.regions.size() != 2) return fail("malformed loop");
+          break;
+        case NodeKind::kSwitch:
+          if (n.cases.size() != n.regions.size() || n.cond == kNoReg) return fail("malformed switch");
+          break;
+        case NodeKind::kBreak:
+          if (!encloses(n.target, NodeKind::kBreak)) return fail("break to a construct that does not enclose it");
+          break;
+        case NodeKind::kContinue:
+          if (!encloses(n.target, NodeKind::kLoop)) return fail("continue outside its loop");
+          break;
+        case NodeKind::kFallThrough:
+          if (!encloses(n.target, NodeKind::kBreak) || p.nodes[n.target].kind != NodeKind::kSwitch)
+            return fail("fall-through outside a switch");
+          break;
+        default: break;
+      }
+      stack.push_back(s.index);
+      for (const Region& sub : n.regions) region(sub);
+      stack.pop_back();
+    }
+  }
+};
+}  // namespace
+
+std::string verify(const Program& p) {
+  Verifier v{p, {}, std::vector<uint8_t>(p.insts.size(), 0), std::vector<uint8_t>(p.nodes.size(), 0), {}};
+  v.region(p.body);
+  return v.err;
+}
+
+}  // namespace mosaic::ir

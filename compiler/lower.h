@@ -1,0 +1,144 @@
+// Internal: lowering of one SPIR-V entry point to Mosaic IR. The work is
+// split by instruction class over lower_*.cpp; this header is their shared
+// context. Not part of the compiler's public API.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "compiler/ir.h"
+#include "compiler/spirv_reader.h"
+#include "compiler/status.h"
+
+namespace mosaic::lower {
+
+using ir::Reg;
+
+// What lowering knows about a SPIR-V type (indexed by its result id).
+struct TypeInfo {
+  uint16_t op = 0;  // spv::Op of the OpType* instruction; 0 if not a type
+  uint32_t width = 32;
+  bool is_signed = false;
+  uint32_t elem = 0;        // vector/matrix/array/pointer: element (pointee) type
+  uint32_t count = 0;       // vector components, matrix columns, array length (0: runtime)
+  uint32_t storage = 0;     // pointer: storage class
+  uint32_t components = 0;  // flattened scalar count; 0 for runtime arrays and opaque types
+  ir::Type scalar = ir::Type::kI32;
+  std::vector<uint32_t> members;
+  // Layout decorations (explicitly laid out storage classes).
+  uint32_t array_stride = 0;
+  std::vector<uint32_t> member_offset;
+  std::vector<uint32_t> member_matrix_stride;
+  std::vector<uint8_t> member_row_major;
+  std::vector<int32_t> member_builtin;  // -1 when none
+  bool block = false;
+  bool buffer_block = false;
+};
+
+// A pointer value. Pointers never become registers: in Vulkan's logical
+// addressing every pointer has a statically known root variable, so only the
+// byte offset (and a descriptor-array index) are dynamic.
+struct Ptr {
+  ir::Space space = ir::Space::kNone;
+  uint32_t slot = 0;        // binding slot for buffers
+  Reg desc = ir::kNoReg;    // descriptor array index (buffers), kNoReg: 0
+  Reg offset = ir::kNoReg;  // dynamic byte offset, kNoReg: 0
+  uint32_t imm = 0;         // static byte offset
+  uint32_t type = 0;        // pointee type id
+  bool explicit_layout = false;
+  bool desc_array = false;      // the next index selects the descriptor
+  uint32_t matrix_stride = 0;   // pointee is (an array of) a matrix: its layout
+  bool row_major = false;
+  uint32_t vec_stride = 4;      // pointee is a vector: stride between components
+  int32_t builtin = -1;         // ir::Builtin when pointing at a built-in input
+  uint32_t builtin_members = 0; // builtin block: struct whose members are built-ins
+};
+
+struct Block {
+  uint32_t label = 0;
+  uint32_t first = 0;       // index of the first instruction after OpLabel
+  uint32_t terminator = 0;  // index of the terminator
+  uint32_t merge_inst = ~0u;  // OpSelectionMerge / OpLoopMerge, ~0u when none
+  uint32_t order = 0;       // position in the function
+  bool visited = false;
+};
+
+struct Construct {
+  ir::NodeKind kind = ir::NodeKind::kIf;
+  uint32_t node = 0;
+  uint32_t merge = 0;
+  uint32_t cont = 0;    // loops
+  uint32_t header = 0;  // loops
+  std::vector<uint32_t> case_labels;  // switches
+};
+
+struct Ctx {
+  const spirv::SpirvModule& m;
+  ir::Program& p;
+  Status status;
+
+  std::vector<TypeInfo> types;               // by id
+  std::vector<std::vector<Reg>> vals;        // by id: flattened components
+  std::unordered_map<uint32_t, Ptr> ptrs;    // by id
+  std::unordered_map<uint32_t, int32_t> builtin_of;  // variable id -> SPIR-V BuiltIn
+  std::unordered_map<uint32_t, uint32_t> set_of, binding_of, spec_id_of;
+  std::unordered_map<uint64_t, Reg> const_cache;
+  uint32_t glsl_set = 0;  // id of the GLSL.std.450 import
+
+  // Function being lowered.
+  std::unordered_map<uint32_t, Block> blocks;
+  std::vector<Construct> stack;
+  int32_t cur_node = -1;   // -1: program body
+  uint32_t cur_region = 0;
+
+  Ctx(const spirv::SpirvModule& mod, ir::Program& prog) : m(mod), p(prog) {}
+
+  bool failed() const { return !status.is_ok(); }
+  void fail(StatusCode c, const std::string& msg) {
+    if (status.is_ok()) status = Status::error(c, msg);
+  }
+  void unsupported(const std::string& what) { fail(StatusCode::kUnsupported, "unsupported: " + what); }
+
+  ir::Region& region() { return cur_node < 0 ? p.body : p.nodes[static_cast<size_t>(cur_node)].regions[cur_region]; }
+  const TypeInfo& type(uint32_t id) const {
+    static const TypeInfo none;
+    return id < types.size() ? types[id] : none;
+  }
+  Reg konst(ir::Type t, uint32_t bits);
+  Reg emit(ir::Op op, ir::Type t, Reg a = ir::kNoReg, Reg b = ir::kNoReg, Reg c = ir::kNoReg, Reg d = ir::kNoReg);
+  void emit_inst(const ir::Inst& in);
+  uint32_t new_node(ir::NodeKind k, size_t regions);  // appended to the current region
+  const std::vector<Reg>& val(uint32_t id);  // fails (and returns zeros) when undefined
+  Reg scalar(uint32_t id) { const auto& v = val(id); return v.empty() ? konst(ir::Type::kI32, 0) : v[0]; }
+  bool const_u32(uint32_t id, uint32_t& out) const;  // value of a scalar OpConstant
+};
+
+// lower_types.cpp: types, decorations, constants, layouts.
+void collect_decorations(Ctx& c);
+void lower_type(Ctx& c, const spirv::Instruction& in);
+void lower_constant(Ctx& c, const spirv::Instruction& in);
+uint32_t natural_size(const Ctx& c, uint32_t type);   // bytes, private/shared layout
+uint32_t explicit_size(const Ctx& c, uint32_t type, uint32_t matrix_stride, bool row_major);
+ir::Type scalar_type(const Ctx& c, uint32_t type);      // of a scalar or a vector's components
+std::vector<ir::Type> flat_types(const Ctx& c, uint32_t type);
+
+// lower_memory.cpp: variables, access chains, loads, stores, atomics.
+void lower_global_variable(Ctx& c, const spirv::Instruction& in);
+bool lower_memory_inst(Ctx& c, const spirv::Instruction& in);
+void store_ptr(Ctx& c, const Ptr& p, const std::vector<Reg>& v);
+
+// lower_arith.cpp: arithmetic, logic, conversions, composites.
+bool lower_arith_inst(Ctx& c, const spirv::Instruction& in);
+
+// lower_glsl.cpp: GLSL.std.450 and vector/matrix products.
+bool lower_glsl_inst(Ctx& c, const spirv::Instruction& in);
+bool lower_matrix_inst(Ctx& c, const spirv::Instruction& in);
+
+// lower_cfg.cpp: the entry function's structured control flow.
+void lower_function(Ctx& c, uint32_t function_id);
+
+// lower_module.cpp: the driver.
+Status lower_entry_point(const spirv::SpirvModule& m, const std::string& name, abi::Stage stage, ir::Program& out);
+
+}  // namespace mosaic::lower

@@ -1,0 +1,413 @@
+// Lowering of variables and memory access: access chains become byte-offset
+// arithmetic from the layout decorations, composite loads/stores are split
+// into scalar Load/Store instructions.
+#include <spirv/unified1/spirv.hpp11>
+
+#include "compiler/lower.h"
+
+namespace mosaic::lower {
+using spv::Op;
+using ir::Type;
+
+namespace {
+
+int32_t map_builtin(int32_t spv_builtin) {
+  switch (static_cast<spv::BuiltIn>(spv_builtin)) {
+    case spv::BuiltIn::GlobalInvocationId: return static_cast<int32_t>(ir::Builtin::kGlobalInvocationId);
+    case spv::BuiltIn::LocalInvocationId: return static_cast<int32_t>(ir::Builtin::kLocalInvocationId);
+    case spv::BuiltIn::LocalInvocationIndex: return static_cast<int32_t>(ir::Builtin::kLocalInvocationIndex);
+    case spv::BuiltIn::WorkgroupId: return static_cast<int32_t>(ir::Builtin::kWorkgroupId);
+    case spv::BuiltIn::NumWorkgroups: return static_cast<int32_t>(ir::Builtin::kNumWorkgroups);
+    case spv::BuiltIn::WorkgroupSize: return static_cast<int32_t>(ir::Builtin::kWorkgroupSize);
+    case spv::BuiltIn::SubgroupSize: return static_cast<int32_t>(ir::Builtin::kSubgroupSize);
+    case spv::BuiltIn::SubgroupLocalInvocationId: return static_cast<int32_t>(ir::Builtin::kSubgroupLocalInvocationId);
+    default: return -1;
+  }
+}
+
+uint32_t align4(uint32_t v) { return (v + 3u) & ~3u; }
+
+Ptr ptr_of(Ctx& c, uint32_t id) {
+  auto it = c.ptrs.find(id);
+  if (it == c.ptrs.end()) {
+    c.unsupported("pointer %" + std::to_string(id) + " without a known root (variable pointers?)");
+    return Ptr{};
+  }
+  return it->second;
+}
+
+// dynamic offset += idx * stride
+void add_dynamic(Ctx& c, Ptr& p, Reg idx, uint32_t stride) {
+  const ir::RegInfo& ri = c.p.regs[idx];
+  if (ri.is_const) {
+    p.imm += ri.value * stride;
+    return;
+  }
+  Reg scaled = stride == 1 ? idx : c.emit(ir::Op::kIMul, Type::kI32, idx, c.konst(Type::kI32, stride));
+  p.offset = p.offset == ir::kNoReg ? scaled : c.emit(ir::Op::kIAdd, Type::kI32, p.offset, scaled);
+}
+
+void access_chain(Ctx& c, const spirv::Instruction& in) {
+  Ptr p = ptr_of(c, c.m.operand(in, 2));
+  if (c.failed()) return;
+  for (uint32_t i = 3; i < c.m.operand_count(in); ++i) {
+    uint32_t index_id = c.m.operand(in, i);
+    const TypeInfo& t = c.type(p.type);
+    auto op = static_cast<Op>(t.op);
+    if (p.builtin_members) {  // gl_PerVertex-like block of built-ins
+      uint32_t k;
+      if (!c.const_u32(index_id, k) || k >= t.member_builtin.size()) { c.unsupported("built-in block index"); return; }
+      p.builtin = map_builtin(t.member_builtin[k]);
+      p.builtin_members = 0;
+      p.type = t.members[k];
+      continue;
+    }
+    if (p.builtin >= 0) {
+      uint32_t k;
+      if (!c.const_u32(index_id, k)) { c.unsupported("dynamic index into a built-in"); return; }
+      p.imm += 4 * k;
+      p.type = t.elem;
+      continue;
+    }
+    Reg idx = c.scalar(index_id);
+    if (c.failed()) return;
+    if (p.desc_array) {
+      p.desc = idx;
+      p.desc_array = false;
+      p.type = t.elem;
+      continue;
+    }
+    if (op == Op::OpTypeStruct) {
+      uint32_t k = c.p.regs[idx].value;
+      if (!c.p.regs[idx].is_const || k >= t.members.size()) { c.fail(StatusCode::kInvalidSpirv, "bad struct index"); return; }
+      if (p.explicit_layout) {
+        p.imm += t.member_offset[k];
+        p.matrix_stride = t.member_matrix_stride[k];
+        p.row_major = t.member_row_major[k] != 0;
+      } else {
+        for (uint32_t j = 0; j < k; ++j) p.imm += natural_size(c, t.members[j]);
+        p.matrix_stride = 0;
+      }
+      p.vec_stride = 4;
+      p.type = t.members[k];
+    } else if (op == Op::OpTypeArray || op == Op::OpTypeRuntimeArray) {
+      uint32_t stride = p.explicit_layout ? t.array_stride : natural_size(c, t.elem);
+      add_dynamic(c, p, idx, stride);
+      p.type = t.elem;
+    } else if (op == Op::OpTypeMatrix) {
+      uint32_t rows = c.type(t.elem).count;
+      uint32_t mstride = p.explicit_layout ? p.matrix_stride : 4 * rows;
+      if (p.explicit_layout && p.row_major) {
+        add_dynamic(c, p, idx, 4);
+        p.vec_stride = mstride;
+      } else {
+        add_dynamic(c, p, idx, mstride);
+        p.vec_stride = 4;
+      }
+      p.type = t.elem;
+    } else if (op == Op::OpTypeVector) {
+      add_dynamic(c, p, idx, p.vec_stride);
+      p.type = t.elem;
+    } else {
+      c.fail(StatusCode::kInvalidSpirv, "access chain through a non-composite");
+      return;
+    }
+  }
+  c.ptrs[in.result_id] = p;
+}
+
+// Visits every scalar of the pointee in flattened order with its pointer.
+template <class Fn>
+void for_each_scalar(Ctx& c, const Ptr& p, Fn&& fn) {
+  const TypeInfo& t = c.type(p.type);
+  auto op = static_cast<Op>(t.op);
+  switch (op) {
+    case Op::OpTypeBool:
+    case Op::OpTypeInt:
+    case Op::OpTypeFloat:
+      if (t.width != 32) { c.unsupported("memory access of a non-32-bit scalar"); return; }
+      fn(p, t.scalar);
+      return;
+    case Op::OpTypeVector:
+      for (uint32_t i = 0; i < t.count; ++i) {
+        Ptr e = p;
+        e.imm += i * (p.builtin >= 0 ? 4 : p.vec_stride);
+        e.type = t.elem;
+        for_each_scalar(c, e, fn);
+      }
+      return;
+    case Op::OpTypeMatrix: {
+      uint32_t rows = c.type(t.elem).count;
+      uint32_t ms = p.explicit_layout ? p.matrix_stride : 4 * rows;
+      for (uint32_t col = 0; col < t.count; ++col) {
+        Ptr e = p;
+        e.type = t.elem;
+        if (p.explicit_layout && p.row_major) { e.imm += 4 * col; e.vec_stride = ms; }
+        else { e.imm += ms * col; e.vec_stride = 4; }
+        for_each_scalar(c, e, fn);
+      }
+      return;
+    }
+    case Op::OpTypeArray: {
+      uint32_t stride = p.explicit_layout ? t.array_stride : natural_size(c, t.elem);
+      for (uint32_t i = 0; i < t.count && !c.failed(); ++i) {
+        Ptr e = p;
+        e.imm += i * stride;
+        e.type = t.elem;
+        for_each_scalar(c, e, fn);
+      }
+      return;
+    }
+    case Op::OpTypeStruct:
+      for (size_t k = 0; k < t.members.size() && !c.failed(); ++k) {
+        Ptr e = p;
+        e.type = t.members[k];
+        e.vec_stride = 4;
+        if (p.builtin_members) {
+          e.builtin_members = 0;
+          e.builtin = map_builtin(t.member_builtin[k]);
+        } else if (p.explicit_layout) {
+          e.imm += t.member_offset[k];
+          e.matrix_stride = t.member_matrix_stride[k];
+          e.row_major = t.member_row_major[k] != 0;
+        } else {
+          for (size_t j = 0; j < k; ++j) e.imm += natural_size(c, t.members[j]);
+        }
+        for_each_scalar(c, e, fn);
+      }
+      return;
+    default: c.unsupported("memory access of an opaque or runtime-sized type"); return;
+  }
+}
+
+ir::Inst mem_inst(ir::Op op, const Ptr& p, Type t) {
+  ir::Inst in;
+  in.op = op;
+  in.type = t;
+  in.space = p.space;
+  in.imm = p.slot;
+  in.imm2 = p.imm;
+  in.src[0] = p.offset;
+  in.src[1] = p.desc;
+  return in;
+}
+
+void load(Ctx& c, uint32_t result, const Ptr& p) {
+  std::vector<Reg> out;
+  for_each_scalar(c, p, [&](const Ptr& e, Type t) {
+    if (e.builtin >= 0) {
+      ir::Inst in;
+      in.op = ir::Op::kBuiltin;
+      in.type = t;
+      in.imm = static_cast<uint32_t>(e.builtin);
+      in.imm2 = e.imm / 4;
+      in.dst = c.p.new_reg(t);
+      c.emit_inst(in);
+      out.push_back(in.dst);
+      return;
+    }
+    if (e.builtin_members || e.space == ir::Space::kNone) { c.unsupported("load from this storage class"); return; }
+    ir::Inst in = mem_inst(ir::Op::kLoad, e, t);
+    in.dst = c.p.new_reg(t);
+    c.emit_inst(in);
+    out.push_back(in.dst);
+  });
+  c.vals[result] = std::move(out);
+}
+
+}  // namespace
+
+void store_ptr(Ctx& c, const Ptr& p, const std::vector<Reg>& v) {
+  size_t i = 0;
+  for_each_scalar(c, p, [&](const Ptr& e, Type t) {
+    if (e.space == ir::Space::kNone || e.builtin >= 0) { c.unsupported("store to this storage class"); return; }
+    if (i >= v.size()) { c.fail(StatusCode::kInvalidSpirv, "store of a mismatched value"); return; }
+    ir::Inst in = mem_inst(ir::Op::kStore, e, t);
+    in.src[2] = v[i++];
+    c.emit_inst(in);
+    if (e.space == ir::Space::kStorageBuffer || e.space == ir::Space::kUniform) c.p.bindings[e.slot].written = true;
+  });
+}
+
+namespace {
+
+ir::Op atomic_op(Op op) {
+  switch (op) {
+    case Op::OpAtomicIAdd: case Op::OpAtomicIIncrement: return ir::Op::kAtomicAdd;
+    case Op::OpAtomicISub: case Op::OpAtomicIDecrement: return ir::Op::kAtomicSub;
+    case Op::OpAtomicSMin: return ir::Op::kAtomicSMin;
+    case Op::OpAtomicSMax: return ir::Op::kAtomicSMax;
+    case Op::OpAtomicUMin: return ir::Op::kAtomicUMin;
+    case Op::OpAtomicUMax: return ir::Op::kAtomicUMax;
+    case Op::OpAtomicAnd: return ir::Op::kAtomicAnd;
+    case Op::OpAtomicOr: return ir::Op::kAtomicOr;
+    case Op::OpAtomicXor: return ir::Op::kAtomicXor;
+    case Op::OpAtomicExchange: return ir::Op::kAtomicExchange;
+    case Op::OpAtomicCompareExchange: return ir::Op::kAtomicCompareExchange;
+    default: return ir::Op::kCount_;
+  }
+}
+
+}  // namespace
+
+void lower_global_variable(Ctx& c, const spirv::Instruction& in) {
+  uint32_t id = in.result_id;
+  const TypeInfo& pt = c.type(in.result_type);
+  auto sc = static_cast<spv::StorageClass>(pt.storage);
+  Ptr p;
+  p.type = pt.elem;
+  const TypeInfo& t = c.type(p.type);
+  auto add_binding = [&](ir::Space space, uint32_t array_size) {
+    ir::Binding b;
+    b.space = space;
+    b.set = c.set_of.count(id) ? c.set_of[id] : 0;
+    b.binding = c.binding_of.count(id) ? c.binding_of[id] : 0;
+    b.array_size = array_size;
+    c.p.bindings.push_back(b);
+    return static_cast<uint32_t>(c.p.bindings.size() - 1);
+  };
+  switch (sc) {
+    case spv::StorageClass::StorageBuffer:
+    case spv::StorageClass::Uniform: {
+      bool array = t.op == static_cast<uint16_t>(Op::OpTypeArray) || t.op == static_cast<uint16_t>(Op::OpTypeRuntimeArray);
+      uint32_t block_type = array ? t.elem : p.type;
+      ir::Space space = sc == spv::StorageClass::StorageBuffer || c.type(block_type).buffer_block
+                            ? ir::Space::kStorageBuffer : ir::Space::kUniform;
+      if (!c.type(block_type).block && !c.type(block_type).buffer_block) {
+        c.unsupported("uniform/storage variable that is not a Block");
+        return;
+      }
+      p.space = space;
+      p.explicit_layout = true;
+      p.desc_array = array;
+      p.slot = add_binding(space, array ? t.count : 1);
+      break;
+    }
+    case spv::StorageClass::PushConstant:
+      p.space = ir::Space::kPushConstant;
+      p.explicit_layout = true;
+      c.p.push_constant_bytes = explicit_size(c, p.type, 0, false);
+      break;
+    case spv::StorageClass::Workgroup:
+      if (!t.components) { c.unsupported("workgroup variable of unsized type"); return; }
+      p.space = ir::Space::kWorkgroup;
+      p.imm = c.p.shared_bytes;
+      c.p.shared_bytes = align4(c.p.shared_bytes + natural_size(c, p.type));
+      break;
+    case spv::StorageClass::Private:
+      if (!t.components) { c.unsupported("private variable of unsized type"); return; }
+      p.space = ir::Space::kPrivate;
+      p.imm = c.p.private_bytes;
+      c.p.private_bytes += natural_size(c, p.type);
+      break;
+    case spv::StorageClass::Input: {
+      auto b = c.builtin_of.find(id);
+      if (b != c.builtin_of.end()) {
+        p.builtin = map_builtin(b->second);
+        if (p.builtin < 0) { c.unsupported("built-in " + std::to_string(b->second)); return; }
+      } else if (t.op == static_cast<uint16_t>(Op::OpTypeStruct) && !t.member_builtin.empty() && t.member_builtin[0] >= 0) {
+        p.builtin_members = 1;
+      } else {
+        p.space = ir::Space::kNone;  // location inputs: vertex/fragment, not lowered yet
+      }
+      break;
+    }
+    default:
+      p.space = ir::Space::kNone;  // Output, images, ...: rejected at first use
+      break;
+  }
+  c.ptrs[id] = p;
+}
+
+// Function-scope variable: per-lane private memory; initialiser stored here.
+static void function_variable(Ctx& c, const spirv::Instruction& in) {
+  Ptr p;
+  p.type = c.type(in.result_type).elem;
+  if (!c.type(p.type).components) { c.unsupported("function variable of unsized type"); return; }
+  p.space = ir::Space::kPrivate;
+  p.imm = c.p.private_bytes;
+  c.p.private_bytes += natural_size(c, p.type);
+  c.ptrs[in.result_id] = p;
+  if (c.m.operand_count(in) > 3) store_ptr(c, p, c.val(c.m.operand(in, 3)));
+}
+
+bool lower_memory_inst(Ctx& c, const spirv::Instruction& in) {
+  auto op = static_cast<Op>(in.opcode);
+  switch (op) {
+    case Op::OpVariable: function_variable(c, in); return true;
+    case Op::OpAccessChain:
+    case Op::OpInBoundsAccessChain: access_chain(c, in); return true;
+    case Op::OpLoad: {
+      Ptr p = ptr_of(c, c.m.operand(in, 2));
+      if (!c.failed()) load(c, in.result_id, p);
+      return true;
+    }
+    case Op::OpStore: {
+      Ptr p = ptr_of(c, c.m.operand(in, 0));
+      if (!c.failed()) store_ptr(c, p, c.val(c.m.operand(in, 1)));
+      return true;
+    }
+    case Op::OpCopyMemory: {
+      Ptr dst = ptr_of(c, c.m.operand(in, 0));
+      Ptr src = ptr_of(c, c.m.operand(in, 1));
+      if (c.failed()) return true;
+      load(c, in.result_id ? in.result_id : 0, src);
+      std::vector<Reg> v = std::move(c.vals[0]);
+      store_ptr(c, dst, v);
+      return true;
+    }
+    case Op::OpArrayLength: {
+      Ptr p = ptr_of(c, c.m.operand(in, 2));
+      if (c.failed()) return true;
+      const TypeInfo& st = c.type(p.type);
+      uint32_t k = c.m.operand(in, 3);
+      if (k >= st.members.size() || !p.explicit_layout) { c.fail(StatusCode::kInvalidSpirv, "OpArrayLength"); return true; }
+      ir::Inst li = mem_inst(ir::Op::kArrayLength, p, Type::kI32);
+      li.imm2 = p.imm + st.member_offset[k];
+      li.src[2] = c.konst(Type::kI32, c.type(st.members[k]).array_stride);
+      li.dst = c.p.new_reg(Type::kI32);
+      c.emit_inst(li);
+      c.vals[in.result_id] = {li.dst};
+      return true;
+    }
+    case Op::OpAtomicLoad: {
+      Ptr p = ptr_of(c, c.m.operand(in, 2));
+      if (!c.failed()) load(c, in.result_id, p);
+      return true;
+    }
+    case Op::OpAtomicStore: {
+      Ptr p = ptr_of(c, c.m.operand(in, 0));
+      if (!c.failed()) store_ptr(c, p, c.val(c.m.operand(in, 3)));
+      return true;
+    }
+    default: break;
+  }
+  ir::Op aop = atomic_op(op);
+  if (aop == ir::Op::kCount_) return false;
+  Ptr p = ptr_of(c, c.m.operand(in, 2));
+  if (c.failed()) return true;
+  if (c.type(p.type).width != 32 || c.type(p.type).op != static_cast<uint16_t>(Op::OpTypeInt)) {
+    c.unsupported("atomics on non-32-bit-integer types");
+    return true;
+  }
+  if (p.space != ir::Space::kStorageBuffer && p.space != ir::Space::kWorkgroup && p.space != ir::Space::kPrivate) {
+    c.unsupported("atomics in this storage class");
+    return true;
+  }
+  ir::Inst ai = mem_inst(aop, p, Type::kI32);
+  if (op == Op::OpAtomicIIncrement || op == Op::OpAtomicIDecrement) {
+    ai.src[2] = c.konst(Type::kI32, 1);
+  } else if (op == Op::OpAtomicCompareExchange) {
+    ai.src[2] = c.scalar(c.m.operand(in, 6));
+    ai.src[3] = c.scalar(c.m.operand(in, 7));
+  } else {
+    ai.src[2] = c.scalar(c.m.operand(in, 5));
+  }
+  ai.dst = c.p.new_reg(Type::kI32);
+  c.emit_inst(ai);
+  if (p.space == ir::Space::kStorageBuffer) c.p.bindings[p.slot].written = true;
+  c.vals[in.result_id] = {ai.dst};
+  return true;
+}
+
+}  // namespace mosaic::lower

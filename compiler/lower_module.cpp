@@ -1,0 +1,108 @@
+// Lowering driver: module-level declarations, then the entry function.
+#include <spirv/unified1/spirv.hpp11>
+
+#include "compiler/lower.h"
+
+namespace mosaic::lower {
+using spv::Op;
+
+namespace {
+
+bool capability_supported(spv::Capability cap) {
+  switch (cap) {
+    case spv::Capability::Int64: case spv::Capability::Float64: case spv::Capability::Int16:
+    case spv::Capability::Float16: case spv::Capability::Int8: case spv::Capability::Int64Atomics:
+    case spv::Capability::VariablePointers: case spv::Capability::VariablePointersStorageBuffer:
+    case spv::Capability::PhysicalStorageBufferAddresses: case spv::Capability::StorageBuffer16BitAccess:
+    case spv::Capability::StorageBuffer8BitAccess: case spv::Capability::UniformAndStorageBuffer8BitAccess:
+    case spv::Capability::UniformAndStorageBuffer16BitAccess: case spv::Capability::StoragePushConstant16:
+    case spv::Capability::StoragePushConstant8: case spv::Capability::GroupNonUniform:
+    case spv::Capability::GroupNonUniformArithmetic: case spv::Capability::GroupNonUniformBallot:
+    case spv::Capability::GroupNonUniformVote: case spv::Capability::GroupNonUniformShuffle:
+      return false;
+    default: return true;
+  }
+}
+
+}  // namespace
+
+Status lower_entry_point(const spirv::SpirvModule& m, const std::string& name, abi::Stage stage, ir::Program& out) {
+  out = ir::Program{};
+  Ctx c(m, out);
+  c.types.resize(m.bound);
+  c.vals.resize(m.bound);
+  uint32_t fn = 0;
+  for (const spirv::Instruction& in : m.insts) {
+    auto op = static_cast<Op>(in.opcode);
+    if (op == Op::OpCapability) {
+      auto cap = static_cast<spv::Capability>(m.operand(in, 0));
+      if (!capability_supported(cap))
+        return Status::error(StatusCode::kUnsupported, "unsupported capability " + std::to_string(static_cast<uint32_t>(cap)));
+    } else if (op == Op::OpExtInstImport) {
+      if (m.string_at(in, 1) == "GLSL.std.450") c.glsl_set = in.result_id;
+    } else if (op == Op::OpEntryPoint) {
+      if (m.operand(in, 0) == static_cast<uint32_t>(stage) && m.string_at(in, 2) == name) fn = m.operand(in, 1);
+    }
+  }
+  if (!fn) return Status::error(StatusCode::kInvalidArgument, "no entry point '" + name + "' for this stage");
+  if (stage != abi::Stage::kCompute)
+    return Status::error(StatusCode::kUnsupported, "only compute entry points are lowered so far");
+  out.stage = stage;
+  out.entry_name = name;
+  collect_decorations(c);
+  std::vector<uint32_t> local_size_ids;
+  bool in_functions = false;
+  for (const spirv::Instruction& in : m.insts) {
+    if (c.failed()) break;
+    auto op = static_cast<Op>(in.opcode);
+    if (op == Op::OpFunction) in_functions = true;
+    if (in_functions) continue;
+    switch (op) {
+      case Op::OpExecutionMode:
+        if (m.operand(in, 0) == fn && m.operand(in, 1) == static_cast<uint32_t>(spv::ExecutionMode::LocalSize))
+          for (int i = 0; i < 3; ++i) out.local_size[i] = m.operand(in, 2 + static_cast<uint32_t>(i));
+        break;
+      case Op::OpExecutionModeId:
+        if (m.operand(in, 0) == fn && m.operand(in, 1) == static_cast<uint32_t>(spv::ExecutionMode::LocalSizeId))
+          local_size_ids = {m.operand(in, 2), m.operand(in, 3), m.operand(in, 4)};
+        break;
+      case Op::OpVariable: lower_global_variable(c, in); break;
+      case Op::OpConstant: case Op::OpConstantTrue: case Op::OpConstantFalse: case Op::OpConstantComposite:
+      case Op::OpConstantNull: case Op::OpSpecConstant: case Op::OpSpecConstantTrue: case Op::OpSpecConstantFalse:
+      case Op::OpSpecConstantComposite: case Op::OpUndef:
+        lower_constant(c, in);
+        break;
+      case Op::OpSpecConstantOp: c.unsupported("OpSpecConstantOp that spirv-opt could not fold"); break;
+      default:
+        if (in.opcode >= static_cast<uint16_t>(Op::OpTypeVoid) && in.opcode <= static_cast<uint16_t>(Op::OpTypeForwardPointer))
+          lower_type(c, in);
+        else if (in.opcode == static_cast<uint16_t>(Op::OpTypeRayQueryKHR) || in.opcode == static_cast<uint16_t>(Op::OpTypeAccelerationStructureKHR))
+          lower_type(c, in);
+        break;
+    }
+  }
+  for (size_t i = 0; i < local_size_ids.size() && !c.failed(); ++i) {
+    uint32_t v;
+    if (!c.const_u32(local_size_ids[i], v)) { c.unsupported("LocalSizeId that is not a constant"); break; }
+    out.local_size[i] = v;
+  }
+  // WorkgroupSize built-in constants override the execution mode (lower_constant).
+  for (const auto& [id, b] : c.builtin_of)
+    if (b == static_cast<int32_t>(spv::BuiltIn::WorkgroupSize) && id < c.vals.size() && c.vals[id].size() == 3)
+      for (int i = 0; i < 3; ++i) out.local_size[i] = out.regs[c.vals[id][i]].value;
+  if (c.failed()) return c.status;
+  uint64_t invocations = uint64_t(out.local_size[0]) * out.local_size[1] * out.local_size[2];
+  if (invocations == 0 || invocations > abi::kMaxWorkgroupInvocations)
+    return Status::error(StatusCode::kUnsupported, "workgroup size must be 1..1024 invocations");
+  // Private variables with initialisers: stored before the entry function runs.
+  for (const spirv::Instruction& in : m.insts) {
+    if (in.opcode == static_cast<uint16_t>(Op::OpFunction)) break;
+    if (in.opcode == static_cast<uint16_t>(Op::OpVariable) && m.operand_count(in) > 3 && c.ptrs.count(in.result_id) &&
+        c.ptrs[in.result_id].space == ir::Space::kPrivate)
+      store_ptr(c, c.ptrs[in.result_id], c.val(m.operand(in, 3)));
+  }
+  lower_function(c, fn);
+  return c.status;
+}
+
+}  // namespace mosaic::lower

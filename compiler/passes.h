@@ -1,0 +1,30 @@
+// IR passes. Each keeps the program valid for ir::verify.
+#pragma once
+#include "compiler/ir.h"
+
+namespace mosaic::ir {
+
+// Pure instructions whose operands are all constants become constant
+// registers (evaluated with ir_eval.h, the interpreter's own semantics).
+// Returns the number of instructions folded.
+uint32_t fold_constants(Program& p);
+
+// Removes pure instructions whose results are never used, transitively.
+// Roots: stores, atomics, barriers and the conditions of constructs. (Output
+// stores of a graphics stage whose location the next stage does not read are
+// the roots a pipeline-aware caller will drop before this pass.)
+uint32_t eliminate_dead_code(Program& p);
+
+// Sets RegInfo::uniform: constants, workgroup-uniform built-ins, loads of
+// uniform addresses from uniform/push-constant memory, and pure results of
+// uniform operands computed in uniform control flow.
+void analyze_uniformity(Program& p);
+
+// Applies f(region) to every region, outermost first.
+template <class F> void for_each_region(Program& p, F&& f) {
+  f(p.body);
+  for (size_t i = 0; i < p.nodes.size(); ++i)
+    for (Region& r : p.nodes[i].regions) f(r);
+}
+
+}  // namespace mosaic::ir

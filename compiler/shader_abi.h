@@ -1,0 +1,131 @@
+// The shader ABI: how raster/ and icd/ call a compiled stage. Plain structs,
+// no Vulkan, no SPIR-V (DESIGN §1, §4). Everything a stage reads or writes
+// reaches it through these structs; backends (interpreter, JIT) implement the
+// entry points below and must agree bit for bit.
+#pragma once
+#include <cstdint>
+
+namespace mosaic::abi {
+
+// SIMD group width W. Values live as structure-of-arrays, one array of W
+// lanes per scalar component: x[lane].
+constexpr uint32_t kMaxSimdWidth = 16;
+constexpr uint32_t kMaxWorkgroupInvocations = 1024;
+constexpr uint32_t kMaxLocations = 32;
+
+enum class Stage : uint32_t { kVertex = 0, kFragment = 4, kCompute = 5 };  // SPIR-V ExecutionModel values
+
+// ---- Resources ---------------------------------------------------------------
+
+// A uniform/storage buffer range as bound by a descriptor (offset already applied).
+struct BufferDescriptor {
+  uint8_t* data = nullptr;
+  uint64_t size = 0;  // bytes; accesses outside [0, size) read 0 and drop writes
+};
+
+// Images and samplers are opaque to compiled code: raster/ defines what the
+// handles point to and provides the callbacks below (not used by compute v1).
+struct ImageDescriptor {
+  const void* image = nullptr;
+  const void* sampler = nullptr;
+};
+
+struct Descriptor {
+  BufferDescriptor buffer;
+  ImageDescriptor image;
+};
+
+// One binding number: `count` descriptors (descriptor arrays), indexed by the
+// shader's array index.
+struct DescriptorBinding {
+  const Descriptor* elements = nullptr;
+  uint32_t count = 0;
+};
+
+// Indexed by binding number; unused binding numbers have count 0.
+struct DescriptorSet {
+  const DescriptorBinding* bindings = nullptr;
+  uint32_t binding_count = 0;
+};
+
+// Texel access supplied by raster/ (reserved: the compiler does not lower
+// image instructions yet). Lanes are SoA; `mask` says which lanes to compute.
+struct ImageCallbacks {
+  void (*sample)(const ImageDescriptor* d, uint32_t lanes, uint32_t mask, const float* const* coords,
+                 float* const* rgba_out) = nullptr;
+  void (*fetch)(const ImageDescriptor* d, uint32_t lanes, uint32_t mask, const int32_t* const* coords,
+                uint32_t* const* rgba_out) = nullptr;
+  void (*write)(const ImageDescriptor* d, uint32_t lanes, uint32_t mask, const int32_t* const* coords,
+                const uint32_t* const* rgba) = nullptr;
+};
+
+struct Resources {
+  const DescriptorSet* sets = nullptr;  // indexed by set number
+  uint32_t set_count = 0;
+  const uint8_t* push_constants = nullptr;
+  uint32_t push_constant_size = 0;
+  const ImageCallbacks* images = nullptr;
+};
+
+// ---- Compute -------------------------------------------------------------------
+
+// One workgroup. A workgroup of N invocations runs as ceil(N/W) SIMD groups;
+// the backend owns how they interleave so that barrier() is correct (the
+// interpreter runs all groups in lockstep, see interp.h).
+struct ComputeWorkgroup {
+  uint32_t workgroup_id[3] = {0, 0, 0};
+  uint32_t num_workgroups[3] = {1, 1, 1};
+  uint32_t base_workgroup[3] = {0, 0, 0};  // vkCmdDispatchBase; added to workgroup_id for built-ins
+  uint8_t* shared_memory = nullptr;        // >= Reflection::shared_memory_size bytes, zeroing not required
+  uint32_t shared_memory_size = 0;
+};
+
+// ---- Graphics (vertex/fragment), one SIMD group per call -----------------------
+
+// Reserved for the vertex/fragment stages (not lowered yet): SoA per lane.
+struct SimdGroup {
+  uint32_t lane_count = 0;  // W
+  uint32_t exec_mask = 0;   // bit i set: lane i is a live invocation
+  uint32_t helper_mask = 0; // fragment: lanes that are helper invocations (2x2 quads)
+  // Built-in inputs, one entry per lane.
+  const uint32_t* vertex_index = nullptr;
+  const uint32_t* instance_index = nullptr;
+  const float* frag_coord[4] = {nullptr, nullptr, nullptr, nullptr};
+  const uint32_t* front_facing = nullptr;
+  // Location-based interface: [location * 4 + component][lane] as 32-bit words.
+  const uint32_t* const* inputs = nullptr;
+  uint32_t* const* outputs = nullptr;
+  float* position[4] = {nullptr, nullptr, nullptr, nullptr};  // vertex: gl_Position
+  float* frag_depth = nullptr;
+  uint32_t killed_mask = 0;  // fragment out: lanes that executed OpKill/OpTerminateInvocation
+};
+
+// ---- Entry points ----------------------------------------------------------------
+
+// Opaque compiled stage, owned by the compiler (mosaic::Shader).
+struct CompiledStage;
+
+// Return value: 0 on success, otherwise a mosaic::StatusCode (runtime limit).
+using ComputeWorkgroupFn = int (*)(const CompiledStage* stage, const Resources* res, const ComputeWorkgroup* wg);
+using SimdGroupFn = int (*)(const CompiledStage* stage, const Resources* res, SimdGroup* group);
+
+struct StageEntry {
+  const CompiledStage* stage = nullptr;
+  uint32_t simd_width = 8;
+  ComputeWorkgroupFn run_workgroup = nullptr;  // compute
+  SimdGroupFn run_simd_group = nullptr;        // vertex/fragment (reserved)
+};
+
+// ---- Reflection ------------------------------------------------------------------
+
+enum class DescriptorKind : uint32_t { kUniformBuffer, kStorageBuffer, kSampledImage, kStorageImage, kSampler, kCombinedImageSampler };
+
+struct DescriptorUse {
+  uint32_t set = 0;
+  uint32_t binding = 0;
+  uint32_t array_size = 1;  // 0: runtime-sized array
+  DescriptorKind kind = DescriptorKind::kStorageBuffer;
+  bool written = false;  // the stage stores or performs atomics through it
+};
+
+}  // namespace mosaic::abi

@@ -1,0 +1,123 @@
+// SPIR-V reader; see spirv_reader.h.
+#include "compiler/spirv_reader.h"
+
+#include <spirv-tools/libspirv.h>
+
+#include <spirv-tools/optimizer.hpp>
+#include <unordered_map>
+
+#include "compiler/spirv_tables.h"
+
+namespace mosaic::spirv {
+
+std::string SpirvModule::string_at(const Instruction& in, uint32_t i, uint32_t* next) const {
+  std::string s;
+  uint32_t n = operand_count(in);
+  for (; i < n; ++i) {
+    uint32_t w = operand(in, i);
+    bool end = false;
+    for (int b = 0; b < 4; ++b) {
+      char c = static_cast<char>((w >> (8 * b)) & 0xff);
+      if (!c) { end = true; break; }
+      s.push_back(c);
+    }
+    if (end) { ++i; break; }
+  }
+  if (next) *next = i;
+  return s;
+}
+
+Status validate(std::span<const uint32_t> words) {
+  if (words.size() < 5 || words[0] != 0x07230203u)
+    return Status::error(StatusCode::kInvalidSpirv, "not a SPIR-V module (bad magic or too short)");
+  spv_context ctx = spvContextCreate(SPV_ENV_VULKAN_1_3);
+  spv_const_binary_t bin{words.data(), words.size()};
+  spv_diagnostic diag = nullptr;
+  spv_result_t r = spvValidate(ctx, &bin, &diag);
+  Status st;
+  if (r != SPV_SUCCESS) {
+    st = Status::error(StatusCode::kInvalidSpirv,
+                       std::string("spirv-val: ") + (diag && diag->error ? diag->error : "validation failed"));
+  }
+  spvDiagnosticDestroy(diag);
+  spvContextDestroy(ctx);
+  return st;
+}
+
+Status prepare(std::span<const uint32_t> words, const std::map<uint32_t, std::vector<uint32_t>>& spec_constants,
+               bool optimize, std::vector<uint32_t>& out) {
+  spvtools::Optimizer opt(SPV_ENV_VULKAN_1_3);
+  std::string messages;
+  opt.SetMessageConsumer([&](spv_message_level_t level, const char*, const spv_position_t&, const char* m) {
+    if (level <= SPV_MSG_ERROR) { messages += m; messages += "; "; }
+  });
+  std::unordered_map<uint32_t, std::vector<uint32_t>> spec(spec_constants.begin(), spec_constants.end());
+  opt.RegisterPass(spvtools::CreateSetSpecConstantDefaultValuePass(spec))
+      .RegisterPass(spvtools::CreateFreezeSpecConstantValuePass())
+      .RegisterPass(spvtools::CreateFoldSpecConstantOpAndCompositePass())
+      .RegisterPass(spvtools::CreateMergeReturnPass())
+      .RegisterPass(spvtools::CreateInlineExhaustivePass())
+      .RegisterPass(spvtools::CreateEliminateDeadFunctionsPass());
+  if (optimize) {
+    opt.RegisterPass(spvtools::CreateLocalSingleStoreElimPass())
+        .RegisterPass(spvtools::CreateScalarReplacementPass())
+        .RegisterPass(spvtools::CreateSSARewritePass())
+        .RegisterPass(spvtools::CreateCCPPass())
+        .RegisterPass(spvtools::CreateSimplificationPass())
+        .RegisterPass(spvtools::CreateDeadBranchElimPass())
+        .RegisterPass(spvtools::CreateAggressiveDCEPass())
+        .RegisterPass(spvtools::CreateCFGCleanupPass());
+  }
+  spvtools::ValidatorOptions vopt;
+  spvtools::OptimizerOptions oopt;
+  oopt.set_run_validator(false);  // validated already, by validate()
+  out.clear();
+  if (!opt.Run(words.data(), words.size(), &out, oopt))
+    return Status::error(StatusCode::kUnsupported, "spirv-opt failed: " + messages);
+  return Status::ok();
+}
+
+Status parse(std::vector<uint32_t> words, SpirvModule& m) {
+  m = SpirvModule{};
+  if (words.size() < 5 || words[0] != 0x07230203u)
+    return Status::error(StatusCode::kInvalidSpirv, "bad SPIR-V header");
+  m.bound = words[3];
+  if (m.bound > (1u << 22)) return Status::error(StatusCode::kUnsupported, "id bound too large");
+  m.words = std::move(words);
+  m.def.assign(m.bound, -1);
+  size_t pos = 5;
+  while (pos < m.words.size()) {
+    uint32_t w = m.words[pos];
+    uint32_t count = w >> 16;
+    uint32_t opcode = w & 0xffffu;
+    if (count == 0 || pos + count > m.words.size())
+      return Status::error(StatusCode::kInvalidSpirv, "truncated instruction");
+    const spirv_tables::OpcodeInfo* info = opcode_info(opcode);
+    if (!info) return Status::error(StatusCode::kInvalidSpirv, "unknown opcode " + std::to_string(opcode));
+    Instruction in;
+    in.offset = static_cast<uint32_t>(pos);
+    in.opcode = static_cast<uint16_t>(opcode);
+    in.word_count = static_cast<uint16_t>(count);
+    uint32_t next = 1;
+    if (info->has_type) {
+      if (next >= count) return Status::error(StatusCode::kInvalidSpirv, "missing result type");
+      in.result_type = m.words[pos + next++];
+    }
+    if (info->has_result) {
+      if (next >= count) return Status::error(StatusCode::kInvalidSpirv, "missing result id");
+      in.result_id = m.words[pos + next];
+      if (in.result_id >= m.bound) return Status::error(StatusCode::kInvalidSpirv, "result id out of bound");
+      m.def[in.result_id] = static_cast<int32_t>(m.insts.size());
+    }
+    bool ids_ok = true;
+    for_each_id(std::span<const uint32_t>(m.words.data() + pos, count), [&](uint32_t i) {
+      if (m.words[pos + i] >= m.bound) ids_ok = false;
+    });
+    if (!ids_ok) return Status::error(StatusCode::kInvalidSpirv, std::string("id out of bound in ") + info->name);
+    m.insts.push_back(in);
+    pos += count;
+  }
+  return Status::ok();
+}
+
+}  // namespace mosaic::spirv
