@@ -15,6 +15,8 @@ add_library(mosaic_raster STATIC
   srgb.cpp
   transfer.cpp
   blit.cpp
+  compute.cpp
+  thread_pool.cpp
   ${MOSAIC_RASTER_GEN}/format_table.inc
   ${MOSAIC_RASTER_GEN}/raster/format_ids.h
 )

@@ -1,0 +1,335 @@
+// Descriptor set layouts, pools, sets and their updates (writes, copies and
+// update templates).
+#include <algorithm>
+#include <cstring>
+
+#include "icd/descriptor.h"
+#include "icd/resource.h"
+#include "icd/sampler.h"
+
+using namespace mosaic;
+
+namespace {
+
+bool type_supported(VkDescriptorType t) {
+  switch (t) {
+    case VK_DESCRIPTOR_TYPE_SAMPLER:
+    case VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER:
+    case VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE:
+    case VK_DESCRIPTOR_TYPE_STORAGE_IMAGE:
+    case VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER:
+    case VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER:
+    case VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER:
+    case VK_DESCRIPTOR_TYPE_STORAGE_BUFFER:
+    case VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC:
+    case VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC:
+    case VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT:
+      return true;
+    default:
+      return false;  // inline uniform blocks, acceleration structures, ...
+  }
+}
+
+// Builds the binding table of a layout; false for a type Mosaic lacks.
+bool build_layout(DescriptorSetLayout* l, const VkDescriptorSetLayoutCreateInfo* ci) {
+  uint32_t max_binding = 0;
+  size_t immutable = 0;
+  for (uint32_t i = 0; i < ci->bindingCount; ++i) {
+    const VkDescriptorSetLayoutBinding& b = ci->pBindings[i];
+    if (!type_supported(b.descriptorType)) return false;
+    max_binding = std::max(max_binding, b.binding + 1);
+    if (b.pImmutableSamplers) immutable += b.descriptorCount;
+  }
+  l->bindings.assign(max_binding, DescriptorBindingInfo{});
+  l->immutable_samplers.reserve(immutable);  // pointers into it stay valid
+  for (uint32_t i = 0; i < ci->bindingCount; ++i) {
+    const VkDescriptorSetLayoutBinding& b = ci->pBindings[i];
+    DescriptorBindingInfo& info = l->bindings[b.binding];
+    info.type = b.descriptorType;
+    info.count = b.descriptorCount;
+    if (b.pImmutableSamplers && (b.descriptorType == VK_DESCRIPTOR_TYPE_SAMPLER ||
+                                 b.descriptorType == VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER)) {
+      info.immutable_samplers = l->immutable_samplers.data() + l->immutable_samplers.size();
+      for (uint32_t k = 0; k < b.descriptorCount; ++k)
+        l->immutable_samplers.push_back(from_handle<Sampler>(b.pImmutableSamplers[k]));
+    }
+  }
+  // Elements and dynamic offsets are numbered in binding order (the spec's order
+  // for pDynamicOffsets).
+  for (DescriptorBindingInfo& info : l->bindings) {
+    info.first_element = l->element_count;
+    l->element_count += info.count;
+    if (is_dynamic_buffer(info.type)) {
+      info.first_dynamic = l->dynamic_count;
+      l->dynamic_count += info.count;
+    }
+  }
+  return true;
+}
+
+DescriptorSet* allocate_set(DescriptorPool* pool, const DescriptorSetLayout* l) {
+  size_t nb = l->bindings.size(), ne = l->element_count;
+  size_t bytes = sizeof(DescriptorSet) + nb * sizeof(DescriptorBindingInfo) + nb * sizeof(abi::DescriptorBinding) +
+                 ne * sizeof(abi::Descriptor);
+  void* mem = host_alloc(pool->allocator, bytes, alignof(std::max_align_t), VK_SYSTEM_ALLOCATION_SCOPE_OBJECT);
+  if (!mem) return nullptr;
+  auto* set = new (mem) DescriptorSet();
+  uint8_t* p = reinterpret_cast<uint8_t*>(set + 1);
+  set->pool = pool;
+  set->allocator = pool->allocator;
+  set->binding_count = uint32_t(nb);
+  set->element_count = uint32_t(ne);
+  set->dynamic_count = l->dynamic_count;
+  set->info = reinterpret_cast<DescriptorBindingInfo*>(p);
+  p += nb * sizeof(DescriptorBindingInfo);
+  set->bindings = reinterpret_cast<abi::DescriptorBinding*>(p);
+  p += nb * sizeof(abi::DescriptorBinding);
+  set->elements = reinterpret_cast<abi::Descriptor*>(p);
+  for (size_t i = 0; i < ne; ++i) new (&set->elements[i]) abi::Descriptor();
+  for (size_t b = 0; b < nb; ++b) {
+    set->info[b] = l->bindings[b];
+    set->bindings[b] = {set->elements + l->bindings[b].first_element, l->bindings[b].count};
+    if (const Sampler* const* imm = l->bindings[b].immutable_samplers)
+      for (uint32_t k = 0; k < l->bindings[b].count; ++k)
+        set->elements[l->bindings[b].first_element + k].image.sampler = imm[k];
+  }
+  return set;
+}
+
+void free_set(DescriptorSet* set) {
+  const VkAllocationCallbacks* a = set->allocator;
+  set->~DescriptorSet();
+  host_free(a, set);
+}
+
+// Writes one descriptor element from the application's structures.
+void write_element(DescriptorSet* set, uint32_t binding, uint32_t element, VkDescriptorType type,
+                   const VkDescriptorImageInfo* image, const VkDescriptorBufferInfo* buffer,
+                   const VkBufferView* texel) {
+  const DescriptorBindingInfo& info = set->info[binding];
+  abi::Descriptor& d = set->elements[info.first_element + element];
+  switch (type) {
+    case VK_DESCRIPTOR_TYPE_SAMPLER:
+      if (!info.immutable_samplers) d.image.sampler = from_handle<Sampler>(image->sampler);
+      break;
+    case VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER:
+      d.image.image = from_handle<ImageView>(image->imageView);
+      if (!info.immutable_samplers) d.image.sampler = from_handle<Sampler>(image->sampler);
+      break;
+    case VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE:
+    case VK_DESCRIPTOR_TYPE_STORAGE_IMAGE:
+    case VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT:
+      d.image.image = from_handle<ImageView>(image->imageView);
+      break;
+    case VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER:
+    case VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER:
+      d.image.image = from_handle<BufferView>(*texel);
+      break;
+    default: {  // uniform and storage buffers, dynamic or not
+      const Buffer* b = from_handle<Buffer>(buffer->buffer);
+      if (!b) {
+        d.buffer = {};
+        break;
+      }
+      VkDeviceSize range = buffer->range == VK_WHOLE_SIZE ? b->size - buffer->offset : buffer->range;
+      d.buffer = {b->data + buffer->offset, range};
+      break;
+    }
+  }
+}
+
+// Walks `count` consecutive descriptors starting at (binding, element), rolling
+// over into the following bindings as the spec's consecutive-binding rule says.
+template <class F>
+void for_each_element(const DescriptorSet* set, uint32_t binding, uint32_t element, uint32_t count, F f) {
+  for (uint32_t i = 0; i < count;) {
+    while (binding < set->binding_count && element >= set->info[binding].count) {
+      element -= set->info[binding].count;
+      ++binding;
+    }
+    if (binding >= set->binding_count) return;
+    f(binding, element, i);
+    ++element;
+    ++i;
+  }
+}
+
+}  // namespace
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateDescriptorSetLayout(VkDevice device,
+                                                                const VkDescriptorSetLayoutCreateInfo* pCreateInfo,
+                                                                const VkAllocationCallbacks* pAllocator,
+                                                                VkDescriptorSetLayout* pLayout) {
+  DescriptorSetLayout* l;
+  if (VkResult r = create_object(device, pAllocator, &l)) return r;
+  try {
+    if (!build_layout(l, pCreateInfo)) {
+      destroy_object(l, pAllocator);
+      MOSAIC_FAIL(VK_ERROR_INITIALIZATION_FAILED, "vkCreateDescriptorSetLayout: descriptor type not supported");
+    }
+  } catch (const std::bad_alloc&) {
+    destroy_object(l, pAllocator);
+    return VK_ERROR_OUT_OF_HOST_MEMORY;
+  }
+  *pLayout = to_handle<VkDescriptorSetLayout>(l);
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_DestroyDescriptorSetLayout(VkDevice, VkDescriptorSetLayout layout,
+                                                             const VkAllocationCallbacks* pAllocator) {
+  destroy_object(from_handle<DescriptorSetLayout>(layout), pAllocator);
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_GetDescriptorSetLayoutSupport(VkDevice, const VkDescriptorSetLayoutCreateInfo* ci,
+                                                                VkDescriptorSetLayoutSupport* pSupport) {
+  bool ok = true;
+  for (uint32_t i = 0; i < ci->bindingCount; ++i) ok = ok && type_supported(ci->pBindings[i].descriptorType);
+  pSupport->supported = ok;
+}
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateDescriptorPool(VkDevice device, const VkDescriptorPoolCreateInfo* pCreateInfo,
+                                                           const VkAllocationCallbacks* pAllocator,
+                                                           VkDescriptorPool* pPool) {
+  DescriptorPool* pool;
+  if (VkResult r = create_object(device, pAllocator, &pool)) return r;
+  pool->max_sets = pCreateInfo->maxSets;
+  *pPool = to_handle<VkDescriptorPool>(pool);
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_ResetDescriptorPool(VkDevice, VkDescriptorPool descriptorPool,
+                                                          VkDescriptorPoolResetFlags) {
+  DescriptorPool* pool = from_handle<DescriptorPool>(descriptorPool);
+  for (DescriptorSet* s : pool->sets) free_set(s);
+  pool->sets.clear();
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_DestroyDescriptorPool(VkDevice device, VkDescriptorPool descriptorPool,
+                                                        const VkAllocationCallbacks* pAllocator) {
+  DescriptorPool* pool = from_handle<DescriptorPool>(descriptorPool);
+  if (!pool) return;
+  mosaic_ResetDescriptorPool(device, descriptorPool, 0);
+  destroy_object(pool, pAllocator);
+}
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_FreeDescriptorSets(VkDevice, VkDescriptorPool descriptorPool, uint32_t count,
+                                                         const VkDescriptorSet* pSets) {
+  DescriptorPool* pool = from_handle<DescriptorPool>(descriptorPool);
+  for (uint32_t i = 0; i < count; ++i) {
+    DescriptorSet* s = from_handle<DescriptorSet>(pSets[i]);
+    if (!s) continue;
+    auto it = std::find(pool->sets.begin(), pool->sets.end(), s);
+    if (it != pool->sets.end()) pool->sets.erase(it);
+    free_set(s);
+  }
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_AllocateDescriptorSets(VkDevice device, const VkDescriptorSetAllocateInfo* pInfo,
+                                                             VkDescriptorSet* pSets) {
+  DescriptorPool* pool = from_handle<DescriptorPool>(pInfo->descriptorPool);
+  VkResult result = VK_SUCCESS;
+  uint32_t made = 0;
+  if (pool->sets.size() + pInfo->descriptorSetCount > pool->max_sets) {
+    result = VK_ERROR_OUT_OF_POOL_MEMORY;
+  } else {
+    try {
+      pool->sets.reserve(pool->sets.size() + pInfo->descriptorSetCount);
+    } catch (const std::bad_alloc&) {
+      result = VK_ERROR_OUT_OF_HOST_MEMORY;
+    }
+  }
+  for (; result == VK_SUCCESS && made < pInfo->descriptorSetCount; ++made) {
+    DescriptorSet* s = allocate_set(pool, from_handle<DescriptorSetLayout>(pInfo->pSetLayouts[made]));
+    if (!s) {
+      result = VK_ERROR_OUT_OF_HOST_MEMORY;
+      break;
+    }
+    pool->sets.push_back(s);  // capacity reserved above
+    pSets[made] = to_handle<VkDescriptorSet>(s);
+  }
+  if (result != VK_SUCCESS) {
+    mosaic_FreeDescriptorSets(device, pInfo->descriptorPool, made, pSets);
+    for (uint32_t i = 0; i < pInfo->descriptorSetCount; ++i) pSets[i] = VK_NULL_HANDLE;
+    MOSAIC_FAIL(result, "vkAllocateDescriptorSets: %s",
+                result == VK_ERROR_OUT_OF_POOL_MEMORY ? "pool has no sets left" : "out of host memory");
+  }
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_UpdateDescriptorSets(VkDevice, uint32_t writeCount,
+                                                       const VkWriteDescriptorSet* pWrites, uint32_t copyCount,
+                                                       const VkCopyDescriptorSet* pCopies) {
+  for (uint32_t i = 0; i < writeCount; ++i) {
+    const VkWriteDescriptorSet& w = pWrites[i];
+    DescriptorSet* set = from_handle<DescriptorSet>(w.dstSet);
+    for_each_element(set, w.dstBinding, w.dstArrayElement, w.descriptorCount,
+                     [&](uint32_t binding, uint32_t element, uint32_t k) {
+                       write_element(set, binding, element, w.descriptorType,
+                                     w.pImageInfo ? &w.pImageInfo[k] : nullptr,
+                                     w.pBufferInfo ? &w.pBufferInfo[k] : nullptr,
+                                     w.pTexelBufferView ? &w.pTexelBufferView[k] : nullptr);
+                     });
+  }
+  for (uint32_t i = 0; i < copyCount; ++i) {
+    const VkCopyDescriptorSet& c = pCopies[i];
+    const DescriptorSet* src = from_handle<DescriptorSet>(c.srcSet);
+    DescriptorSet* dst = from_handle<DescriptorSet>(c.dstSet);
+    // Gather first: source and destination ranges may overlap within one set.
+    std::vector<abi::Descriptor> tmp;
+    tmp.reserve(c.descriptorCount);
+    for_each_element(src, c.srcBinding, c.srcArrayElement, c.descriptorCount, [&](uint32_t b, uint32_t e, uint32_t) {
+      tmp.push_back(src->elements[src->info[b].first_element + e]);
+    });
+    for_each_element(dst, c.dstBinding, c.dstArrayElement, uint32_t(tmp.size()),
+                     [&](uint32_t b, uint32_t e, uint32_t k) { dst->elements[dst->info[b].first_element + e] = tmp[k]; });
+  }
+}
+
+// ---- Update templates: a template replays writes whose data come from a raw
+// application buffer at the given offsets and strides.
+
+struct DescriptorUpdateTemplate : Object {
+  DescriptorUpdateTemplate() : Object(VK_OBJECT_TYPE_DESCRIPTOR_UPDATE_TEMPLATE) {}
+  std::vector<VkDescriptorUpdateTemplateEntry> entries;
+};
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateDescriptorUpdateTemplate(
+    VkDevice device, const VkDescriptorUpdateTemplateCreateInfo* pCreateInfo, const VkAllocationCallbacks* pAllocator,
+    VkDescriptorUpdateTemplate* pTemplate) {
+  if (pCreateInfo->templateType != VK_DESCRIPTOR_UPDATE_TEMPLATE_TYPE_DESCRIPTOR_SET)
+    MOSAIC_FAIL(VK_ERROR_INITIALIZATION_FAILED, "vkCreateDescriptorUpdateTemplate: push descriptors not supported");
+  DescriptorUpdateTemplate* t;
+  if (VkResult r = create_object(device, pAllocator, &t)) return r;
+  try {
+    t->entries.assign(pCreateInfo->pDescriptorUpdateEntries,
+                      pCreateInfo->pDescriptorUpdateEntries + pCreateInfo->descriptorUpdateEntryCount);
+  } catch (const std::bad_alloc&) {
+    destroy_object(t, pAllocator);
+    return VK_ERROR_OUT_OF_HOST_MEMORY;
+  }
+  *pTemplate = to_handle<VkDescriptorUpdateTemplate>(t);
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_DestroyDescriptorUpdateTemplate(VkDevice, VkDescriptorUpdateTemplate tmpl,
+                                                                  const VkAllocationCallbacks* pAllocator) {
+  destroy_object(from_handle<DescriptorUpdateTemplate>(tmpl), pAllocator);
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_UpdateDescriptorSetWithTemplate(VkDevice, VkDescriptorSet descriptorSet,
+                                                                  VkDescriptorUpdateTemplate tmpl, const void* pData) {
+  DescriptorSet* set = from_handle<DescriptorSet>(descriptorSet);
+  const auto* bytes = static_cast<const uint8_t*>(pData);
+  for (const VkDescriptorUpdateTemplateEntry& e : from_handle<DescriptorUpdateTemplate>(tmpl)->entries) {
+    for_each_element(set, e.dstBinding, e.dstArrayElement, e.descriptorCount,
+                     [&](uint32_t binding, uint32_t element, uint32_t k) {
+                       const void* item = bytes + e.offset + size_t(k) * e.stride;
+                       write_element(set, binding, element, e.descriptorType,
+                                     static_cast<const VkDescriptorImageInfo*>(item),
+                                     static_cast<const VkDescriptorBufferInfo*>(item),
+                                     static_cast<const VkBufferView*>(item));
+                     });
+  }
+}

@@ -1,0 +1,180 @@
+// Shader modules, pipeline layouts, pipeline caches and compute pipelines.
+#include "icd/pipeline.h"
+
+#include <cstring>
+
+#include "icd/physical_device.h"
+
+using namespace mosaic;
+
+namespace {
+
+VkResult status_to_result(const Status& s, const char* where) {
+  if (s.is_ok()) return VK_SUCCESS;
+  if (debug_enabled()) debug_message("%s: %s: %s", where, status_code_name(s.code), s.message.c_str());
+  return VK_ERROR_UNKNOWN;
+}
+
+// VkSpecializationInfo -> the compiler's SpecId -> value words.
+void apply_specialization(const VkSpecializationInfo* info, CompileOptions& opt) {
+  if (!info) return;
+  const auto* data = static_cast<const uint8_t*>(info->pData);
+  for (uint32_t i = 0; i < info->mapEntryCount; ++i) {
+    const VkSpecializationMapEntry& e = info->pMapEntries[i];
+    uint64_t v = 0;
+    std::memcpy(&v, data + e.offset, e.size < 8 ? e.size : 8);
+    std::vector<uint32_t> words{uint32_t(v)};
+    if (e.size > 4) words.push_back(uint32_t(v >> 32));
+    opt.spec_constants[e.constantID] = words;
+  }
+}
+
+}  // namespace
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateShaderModule(VkDevice device, const VkShaderModuleCreateInfo* pCreateInfo,
+                                                         const VkAllocationCallbacks* pAllocator,
+                                                         VkShaderModule* pModule) {
+  ShaderModule* m;
+  if (VkResult r = create_object(device, pAllocator, &m)) return r;
+  try {
+    Status s = Module::create({pCreateInfo->pCode, pCreateInfo->codeSize / 4}, m->module);
+    if (VkResult r = status_to_result(s, "vkCreateShaderModule")) {
+      destroy_object(m, pAllocator);
+      return r;
+    }
+  } catch (const std::bad_alloc&) {
+    destroy_object(m, pAllocator);
+    return VK_ERROR_OUT_OF_HOST_MEMORY;
+  }
+  *pModule = to_handle<VkShaderModule>(m);
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_DestroyShaderModule(VkDevice, VkShaderModule module,
+                                                      const VkAllocationCallbacks* pAllocator) {
+  destroy_object(from_handle<ShaderModule>(module), pAllocator);
+}
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreatePipelineLayout(VkDevice device, const VkPipelineLayoutCreateInfo* pCreateInfo,
+                                                           const VkAllocationCallbacks* pAllocator,
+                                                           VkPipelineLayout* pLayout) {
+  if (pCreateInfo->setLayoutCount > PipelineLayout::kMaxSets)
+    MOSAIC_FAIL(VK_ERROR_INITIALIZATION_FAILED, "vkCreatePipelineLayout: too many set layouts");
+  PipelineLayout* l;
+  if (VkResult r = create_object(device, pAllocator, &l)) return r;
+  l->set_count = pCreateInfo->setLayoutCount;
+  uint32_t dyn = 0;
+  for (uint32_t i = 0; i < l->set_count; ++i) {
+    const auto* sl = from_handle<DescriptorSetLayout>(pCreateInfo->pSetLayouts[i]);
+    l->dynamic_offset_start[i] = dyn;
+    l->dynamic_count[i] = sl ? sl->dynamic_count : 0;
+    dyn += l->dynamic_count[i];
+  }
+  for (uint32_t i = 0; i < pCreateInfo->pushConstantRangeCount; ++i) {
+    const VkPushConstantRange& r = pCreateInfo->pPushConstantRanges[i];
+    l->push_constant_size = std::max(l->push_constant_size, r.offset + r.size);
+  }
+  *pLayout = to_handle<VkPipelineLayout>(l);
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_DestroyPipelineLayout(VkDevice, VkPipelineLayout layout,
+                                                        const VkAllocationCallbacks* pAllocator) {
+  destroy_object(from_handle<PipelineLayout>(layout), pAllocator);
+}
+
+// Pipeline caches are accepted; Mosaic keeps nothing in them yet, so their data
+// is the header the spec requires, which identifies the device.
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreatePipelineCache(VkDevice device, const VkPipelineCacheCreateInfo*,
+                                                          const VkAllocationCallbacks* pAllocator,
+                                                          VkPipelineCache* pCache) {
+  PipelineCache* c;
+  if (VkResult r = create_object(device, pAllocator, &c)) return r;
+  *pCache = to_handle<VkPipelineCache>(c);
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_DestroyPipelineCache(VkDevice, VkPipelineCache cache,
+                                                       const VkAllocationCallbacks* pAllocator) {
+  destroy_object(from_handle<PipelineCache>(cache), pAllocator);
+}
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_GetPipelineCacheData(VkDevice device, VkPipelineCache, size_t* pDataSize,
+                                                           void* pData) {
+  VkPipelineCacheHeaderVersionOne header{};
+  const VkPhysicalDeviceProperties& p = device_caps(from_handle<Device>(device)->physical).properties;
+  header.headerSize = sizeof(header);
+  header.headerVersion = VK_PIPELINE_CACHE_HEADER_VERSION_ONE;
+  header.vendorID = p.vendorID;
+  header.deviceID = p.deviceID;
+  std::memcpy(header.pipelineCacheUUID, p.pipelineCacheUUID, VK_UUID_SIZE);
+  if (!pData) {
+    *pDataSize = sizeof(header);
+    return VK_SUCCESS;
+  }
+  if (*pDataSize < sizeof(header)) {
+    *pDataSize = 0;
+    return VK_INCOMPLETE;
+  }
+  std::memcpy(pData, &header, sizeof(header));
+  *pDataSize = sizeof(header);
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_MergePipelineCaches(VkDevice, VkPipelineCache, uint32_t, const VkPipelineCache*) {
+  return VK_SUCCESS;
+}
+
+static VkResult create_compute_pipeline(VkDevice device, const VkComputePipelineCreateInfo& ci,
+                                        const VkAllocationCallbacks* pAllocator, VkPipeline* out) {
+  const ShaderModule* sm = from_handle<ShaderModule>(ci.stage.module);
+  std::unique_ptr<Module> inline_module;
+  if (!sm) {
+    // maintenance5-style inline SPIR-V is not exposed; a module is required.
+    MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateComputePipelines: no shader module");
+  }
+  Pipeline* p;
+  if (VkResult r = create_object(device, pAllocator, &p)) return r;
+  p->bind_point = VK_PIPELINE_BIND_POINT_COMPUTE;
+  try {
+    CompileOptions opt;
+    opt.entry_point = ci.stage.pName;
+    opt.stage = abi::Stage::kCompute;
+    apply_specialization(ci.stage.pSpecializationInfo, opt);
+    Status s = compile(*sm->module, opt, p->compute);
+    if (VkResult r = status_to_result(s, "vkCreateComputePipelines")) {
+      destroy_object(p, pAllocator);
+      return r;
+    }
+  } catch (const std::bad_alloc&) {
+    destroy_object(p, pAllocator);
+    return VK_ERROR_OUT_OF_HOST_MEMORY;
+  }
+  const Reflection& refl = p->compute->reflection();
+  const VkPhysicalDeviceLimits& lim = device_caps(from_handle<Device>(device)->physical).properties.limits;
+  if (refl.shared_memory_size > lim.maxComputeSharedMemorySize ||
+      uint64_t(refl.local_size[0]) * refl.local_size[1] * refl.local_size[2] > lim.maxComputeWorkGroupInvocations) {
+    destroy_object(p, pAllocator);
+    MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateComputePipelines: workgroup size or shared memory beyond the limits");
+  }
+  p->shared_memory_size = refl.shared_memory_size;
+  *out = to_handle<VkPipeline>(p);
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateComputePipelines(VkDevice device, VkPipelineCache, uint32_t count,
+                                                             const VkComputePipelineCreateInfo* pCreateInfos,
+                                                             const VkAllocationCallbacks* pAllocator,
+                                                             VkPipeline* pPipelines) {
+  VkResult result = VK_SUCCESS;
+  for (uint32_t i = 0; i < count; ++i) {
+    pPipelines[i] = VK_NULL_HANDLE;
+    VkResult r = create_compute_pipeline(device, pCreateInfos[i], pAllocator, &pPipelines[i]);
+    if (r != VK_SUCCESS && result == VK_SUCCESS) result = r;
+  }
+  return result;
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_DestroyPipeline(VkDevice, VkPipeline pipeline, const VkAllocationCallbacks* pAllocator) {
+  destroy_object(from_handle<Pipeline>(pipeline), pAllocator);
+}

@@ -1,0 +1,13 @@
+// VkSampler: the sampling state, kept as the application gave it. The sampler
+// itself (filtering, addressing) is raster's, driven by this state.
+#pragma once
+#include "icd/device.h"
+
+namespace mosaic {
+
+struct Sampler : Object {
+  Sampler() : Object(VK_OBJECT_TYPE_SAMPLER) {}
+  VkSamplerCreateInfo info{};  // pNext cleared
+};
+
+}  // namespace mosaic

@@ -1,0 +1,1 @@
+#include "api/vk_fixture.h"
