@@ -60,11 +60,20 @@ struct TexelValue {
   };
 };
 
-// Uncompressed colour formats only. Decoding gives floats for UNORM/SNORM/SRGB
-// (sRGB decoded to linear)/SCALED/FLOAT formats, int32 for SINT and uint32 for UINT.
+// Uncompressed colour formats, and the depth/stencil plane formats (D16_UNORM,
+// X8_D24_UNORM_PACK32, D32_SFLOAT read depth into lane 0 as float; S8_UINT reads
+// stencil into lane 0 as uint); not compressed or multi-planar formats. Decoding
+// gives floats for UNORM/SNORM/SRGB (sRGB decoded to linear; alpha stays linear)/
+// SCALED/FLOAT formats, int32 for SINT and uint32 for UINT. 64-bit integer
+// components clamp into the 32-bit lanes, 64-bit floats round to float.
+// Constants for the ids are generated into "raster/format_ids.h" (fmt::R8_UNORM, ...).
 void decode_texel(const FormatInfo& f, const void* src, TexelValue* out);
-// Encoding rounds to nearest, clamps to the format's range, and for sRGB encodes
-// linear to sRGB. Floats to 16/11/10-bit floats round to nearest even.
+// Encoding rounds to nearest (ties away from zero for UNORM/SNORM/SCALED), clamps
+// to the format's range (integers too: a uint32 of 300 writes 255 to R8_UINT), and
+// for sRGB encodes linear to sRGB, correctly rounded. Floats to 16/11/10-bit
+// floats round to nearest even; 11/10-bit floats follow the spec (negative -> 0,
+// finite overflow -> largest finite, NaN -> NaN), E5B9G9R9 the spec's shared
+// exponent algorithm. A clear colour's block for fill_texels is encode_texel's output.
 void encode_texel(const FormatInfo& f, const TexelValue& v, void* dst);
 
 // Depth planes (D16_UNORM, X8_D24_UNORM_PACK32, D32_SFLOAT).
@@ -72,7 +81,12 @@ float decode_depth(FormatId plane, const void* src);
 void encode_depth(FormatId plane, float depth, void* dst);
 
 // What raster/ implements for a format; the ICD derives the Vulkan format
-// properties from this and nothing else. Grows as the engine does.
+// properties from this and nothing else. Grows as the engine does. Now: transfer
+// for every non-multi-planar format (compressed: block copies); blit src/dst for
+// uncompressed colour and depth/stencil formats except those with 64-bit
+// components (they would lose bits in TexelValue; the spec requires no blits for
+// them); blit_linear for float-kind colour formats. Linear tiling: colour
+// formats only (no depth/stencil, no compressed).
 struct FormatCaps {
   bool transfer;          // copies, clears
   bool blit_src, blit_dst;

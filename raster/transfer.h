@@ -23,8 +23,11 @@ enum class Filter : uint8_t { Nearest, Linear };
 
 // vkCmdBlitImage for one region and one layer pair: src box [s0, s1) to dst box
 // [d0, d1), either box may be flipped (s1 < s0). Converts formats through
-// TexelValue (float for float-kind formats; integer formats copy integers).
-// Depth planes blit with Nearest only. Single-sample surfaces.
+// TexelValue (float for float-kind formats; integer formats copy integers,
+// clamped to the destination's range). Nearest between identical formats moves
+// the bits unchanged. Linear on an integer source falls back to Nearest.
+// Depth/stencil planes blit with Nearest only. Single-sample, uncompressed surfaces.
+// For 3D images use the z of the boxes; for arrays call once per layer pair.
 void blit(const Surface& src, const Offset3 src_box[2], uint32_t src_layer,
           const Surface& dst, const Offset3 dst_box[2], uint32_t dst_layer, Filter filter);
 
