@@ -252,3 +252,18 @@ TEST(Blit, DepthAndStencilPlanesNearest) {
   std::memcpy(o, d16d.at(0, 0), 8);
   EXPECT_EQ(o[0], 7); EXPECT_EQ(o[1], 7); EXPECT_EQ(o[2], 65535); EXPECT_EQ(o[3], 65535);
 }
+
+TEST(Blit, SrgbSourceFiltersInLinear) {
+  std::mt19937 rng(17);
+  TestImage src(fmt::R8G8B8A8_SRGB, 4, 4);
+  src.randomize(rng);
+  auto fetch = [&](int32_t i, int32_t j, int32_t k, int c) {
+    const double s = src.at(i, j, k)[c] / 255.0;
+    if (c == 3) return s;
+    return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
+  };
+  const Offset3 sb[2] = {{0, 0, 0}, {4, 4, 1}}, db[2] = {{0, 0, 0}, {7, 5, 1}};
+  TestImage dst(fmt::R32G32B32A32_SFLOAT, 7, 5);
+  blit(src.s, sb, 0, dst.s, db, 0, Filter::Linear);
+  check_blit(dst, sb, db, src, fetch, rd_f32, 4, true, 1e-5);
+}

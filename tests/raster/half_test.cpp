@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <cstring>
+#include <algorithm>
 #include <limits>
+#include <random>
 
 #include "raster/half.h"
 
@@ -116,4 +118,73 @@ TEST(Rgb9e5, HandComputed) {
   EXPECT_EQ(out[0], 65408.0f);
   decode_rgb9e5(1u, out);
   EXPECT_EQ(out[0], std::ldexp(1.0f, -24));
+}
+
+namespace {
+
+// Value of a small-float code by the spec's formula (exponent ebits, mantissa mbits, bias 15).
+double small_value(uint32_t code, int mbits) {
+  const uint32_t e = code >> mbits, m = code & ((1u << mbits) - 1);
+  return e == 0 ? std::ldexp(double(m), 1 - 15 - mbits) : std::ldexp(1.0 + double(m) / (1 << mbits), int(e) - 15);
+}
+
+// Nearest finite code by brute force, ties to the even code.
+uint32_t nearest_code(double x, int mbits, uint32_t finite_codes) {
+  uint32_t best = 0;
+  double best_d = INFINITY;
+  for (uint32_t c = 0; c < finite_codes; ++c) {
+    const double d = std::fabs(small_value(c, mbits) - x);
+    if (d < best_d || (d == best_d && (c & 1) == 0)) { best = c; best_d = d; }
+  }
+  return best;
+}
+
+float random_magnitude(std::mt19937& rng, int emin, int emax) {
+  std::uniform_real_distribution<float> m(1.0f, 2.0f);
+  std::uniform_int_distribution<int> e(emin, emax);
+  return std::ldexp(m(rng), e(rng));
+}
+
+}  // namespace
+
+TEST(Half, MatchesBruteForceNearest) {
+  std::mt19937 rng(7);
+  for (int i = 0; i < 300; ++i) {
+    const float x = random_magnitude(rng, -26, 15);
+    uint32_t expect = nearest_code(x, 10, 0x7C00);
+    // Past the largest finite value by half an ulp or more, IEEE rounds to infinity.
+    if (double(x) >= 65520.0) expect = 0x7C00;
+    ASSERT_EQ(float_to_half(x), expect) << x;
+    ASSERT_EQ(float_to_half(-x), expect | 0x8000) << x;
+  }
+}
+
+TEST(UFloat, MatchesBruteForceNearest) {
+  std::mt19937 rng(8);
+  for (int i = 0; i < 2000; ++i) {
+    const float x = random_magnitude(rng, -22, 16);
+    ASSERT_EQ(float_to_ufloat(x, 6), nearest_code(x, 6, 0x7C0)) << x;
+    ASSERT_EQ(float_to_ufloat(x, 5), nearest_code(x, 5, 0x3E0)) << x;
+  }
+}
+
+TEST(Rgb9e5, MatchesSpecFormulaInDouble) {
+  // The spec's algorithm written directly with log2 / pow in double.
+  auto reference = [](float r, float g, float b) {
+    const double smax = 511.0 / 512.0 * 65536.0;
+    auto cl = [&](float x) { return std::isnan(x) ? 0.0 : std::max(0.0, std::min(smax, double(x))); };
+    const double rc = cl(r), gc = cl(g), bc = cl(b);
+    const double mc = std::max(rc, std::max(gc, bc));
+    const int expp = (mc > std::pow(2.0, -16) ? int(std::floor(std::log2(mc))) : -16) + 1 + 15;
+    int es = expp;
+    if (std::floor(mc / std::pow(2.0, expp - 24) + 0.5) == 512.0) es = expp + 1;
+    auto s = [&](double c) { return uint32_t(std::floor(c / std::pow(2.0, es - 24) + 0.5)); };
+    return (uint32_t(es) << 27) | (s(bc) << 18) | (s(gc) << 9) | s(rc);
+  };
+  std::mt19937 rng(9);
+  for (int i = 0; i < 5000; ++i) {
+    const float r = random_magnitude(rng, -20, 16), g = random_magnitude(rng, -20, 16) * (i % 3 ? 1.0f : -1.0f);
+    const float b = random_magnitude(rng, -20, 3);
+    ASSERT_EQ(encode_rgb9e5(r, g, b), reference(r, g, b)) << r << " " << g << " " << b;
+  }
 }
