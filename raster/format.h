@@ -38,6 +38,8 @@ struct FormatInfo {
   bool has_depth, has_stencil;
   bool srgb;
   bool multi_planar;        // YCbCr formats: listed but not supported
+  const char* compat_class; // vk.xml's format class ("32-bit", "BC1_RGB", "D24S8"):
+                            // formats of one class are view- and copy-compatible
 };
 
 // nullptr for VK_FORMAT_UNDEFINED and for formats not in the table.

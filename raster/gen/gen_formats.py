@@ -118,11 +118,11 @@ def build_entry(fmt, value):
     comp_init = ', '.join('{Channel::%s, %d, %d, NumericType::%s}' % (ch, b, o, NUMERIC[num])
                           for ch, b, o, num in comps)
     return value, short, (
-        '  {%d, "%s", %d, %d, %d, %d, %d, %d, {%s}, Compression::%s, ValueKind::%s, %s, %s, %s, %s},'
+        '  {%d, "%s", %d, %d, %d, %d, %d, %d, {%s}, Compression::%s, ValueKind::%s, %s, %s, %s, %s, "%s"},'
         % (value, name, block_bytes, extent[0], extent[1], extent[2], packed, len(comps), comp_init,
            COMPRESSION[compressed] if compressed else 'None', kind,
            'true' if has_depth else 'false', 'true' if has_stencil else 'false',
-           'true' if srgb else 'false', 'true' if multi_planar else 'false'))
+           'true' if srgb else 'false', 'true' if multi_planar else 'false', fmt.get('class')))
 
 
 def main():

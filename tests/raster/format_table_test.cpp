@@ -3,6 +3,7 @@
 
 #include <cstring>
 #include <set>
+#include <vector>
 
 #include "raster/format.h"
 #include "raster/format_ids.h"
@@ -177,5 +178,39 @@ TEST(FormatCaps, WhatIsImplemented) {
   for (int i = 0; i < format_count(); ++i) {
     const FormatInfo& f = format_at(i);
     EXPECT_EQ(format_caps(f.id, false).transfer, !f.multi_planar) << f.name;
+  }
+}
+
+TEST(FormatTable, CompatibilityClasses) {
+  EXPECT_STREQ(info(fmt::R8G8B8A8_UNORM).compat_class, "32-bit");
+  EXPECT_STREQ(info(fmt::B8G8R8A8_SRGB).compat_class, "32-bit");
+  EXPECT_STREQ(info(fmt::R16G16_SFLOAT).compat_class, "32-bit");
+  EXPECT_STREQ(info(fmt::BC1_RGB_UNORM_BLOCK).compat_class, "BC1_RGB");
+  EXPECT_STREQ(info(fmt::BC1_RGB_SRGB_BLOCK).compat_class, "BC1_RGB");
+  EXPECT_STREQ(info(fmt::BC1_RGBA_UNORM_BLOCK).compat_class, "BC1_RGBA");
+  EXPECT_STREQ(info(fmt::D24_UNORM_S8_UINT).compat_class, "D24S8");
+}
+
+// Components of every uncompressed single-plane format lie inside the block and do
+// not overlap, and padding (X8_D24, E5B9G9R9) is the only uncovered space.
+TEST(FormatTable, ComponentsTileTheBlock) {
+  for (int i = 0; i < format_count(); ++i) {
+    const FormatInfo& f = format_at(i);
+    if (f.compression != Compression::None || f.multi_planar) continue;
+    const int total = f.packed_bits ? f.packed_bits : f.block_bytes * 8;
+    EXPECT_EQ(total, f.block_bytes * 8) << f.name;
+    std::vector<int> owner(total, -1);
+    int covered = 0;
+    for (int c = 0; c < f.component_count; ++c) {
+      const FormatComponent& k = f.components[c];
+      ASSERT_LE(k.bit_offset + k.bits, total) << f.name;
+      for (int b = k.bit_offset; b < k.bit_offset + k.bits; ++b) {
+        EXPECT_EQ(owner[b], -1) << f.name << " bit " << b;
+        owner[b] = c;
+      }
+      covered += k.bits;
+    }
+    const bool padded = f.id == fmt::X8_D24_UNORM_PACK32 || f.id == fmt::E5B9G9R9_UFLOAT_PACK32;
+    EXPECT_EQ(covered == total, !padded) << f.name;
   }
 }
