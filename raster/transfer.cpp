@@ -44,7 +44,7 @@ void copy_texels(const Surface& src, Offset3 src_offset, uint32_t src_layer,
 void fill_texels(const Surface& dst, Offset3 offset, Extent3 extent,
                  uint32_t base_layer, uint32_t layer_count, const void* block) {
   const FormatInfo* f = format_info(dst.format);
-  if (!f || extent.width == 0 || extent.height == 0 || extent.depth == 0) return;
+  if (!f || extent.width == 0 || extent.height == 0 || extent.depth == 0 || layer_count == 0) return;
   const uint32_t bytes = f->block_bytes;
   const uint32_t bx = uint32_t(offset.x) / f->block_width, by = uint32_t(offset.y) / f->block_height;
   const uint32_t nbx = div_up(extent.width, f->block_width), nby = div_up(extent.height, f->block_height);

@@ -94,7 +94,15 @@ TEST(Fill, BoxOfEverySample) {
         }
 }
 
-TEST(Fill, ThreeDAndFiveByteBlocks) {
+TEST(Fill, EmptyWritesNothing) {
+  TestImage img(fmt::R8_UINT, 4, 4);
+  const uint8_t v = 1;
+  fill_texels(img.s, {0, 0, 0}, {4, 4, 1}, 0, 0, &v);
+  fill_texels(img.s, {0, 0, 0}, {0, 4, 1}, 0, 1, &v);
+  for (uint8_t b : img.mem) ASSERT_EQ(b, 0xCD);
+}
+
+TEST(Fill, ThreeDAndThreeByteBlocks) {
   TestImage img(fmt::R8G8B8_UNORM, 3, 3, 4);
   const uint8_t v[3] = {9, 8, 7};
   fill_texels(img.s, {0, 1, 1}, {3, 2, 2}, 0, 1, v);
