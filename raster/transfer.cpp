@@ -33,12 +33,20 @@ void copy_texels(const Surface& src, Offset3 src_offset, uint32_t src_layer,
   const uint32_t dbx = uint32_t(dst_offset.x) / df->block_width, dby = uint32_t(dst_offset.y) / df->block_height;
   const uint32_t sz = uint32_t(src_offset.z) / sf->block_depth, dz = uint32_t(dst_offset.z) / df->block_depth;
   const uint64_t row_bytes = uint64_t(nbx) * src.samples * bytes;
+  // Whole rows on both sides with tight pitches: one move per slice.
+  const bool slices = src.row_pitch == row_bytes && dst.row_pitch == row_bytes;
   for (uint32_t l = 0; l < layer_count; ++l)
-    for (uint32_t z = 0; z < nbz; ++z)
+    for (uint32_t z = 0; z < nbz; ++z) {
+      if (slices) {
+        std::memmove(block_address(dst, bytes, dbx, dby, dz + z, dst_layer + l),
+                     block_address(src, bytes, sbx, sby, sz + z, src_layer + l), row_bytes * nby);
+        continue;
+      }
       for (uint32_t y = 0; y < nby; ++y)
         // memmove: a copy within one image may share memory pages between regions.
         std::memmove(block_address(dst, bytes, dbx, dby + y, dz + z, dst_layer + l),
                      block_address(src, bytes, sbx, sby + y, sz + z, src_layer + l), row_bytes);
+    }
 }
 
 void fill_texels(const Surface& dst, Offset3 offset, Extent3 extent,

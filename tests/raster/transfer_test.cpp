@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 #include "raster/format_ids.h"
 #include "raster/transfer.h"
@@ -39,6 +40,35 @@ TEST(Copy, SubBoxLayersAndSamples) {
     const uint8_t* pad = dst.at(0, y) + 11 * 4 * 4;
     for (int i = 0; i < 24; ++i) ASSERT_EQ(pad[i], 0xCD);
   }
+}
+
+TEST(Copy, TightBufferLikeRows) {
+  // A buffer-shaped surface (row pitch = row bytes) to and from an image.
+  std::mt19937 rng(5);
+  TestImage img(fmt::R16G16B16A16_UINT, 5, 4, 1, 2);
+  img.randomize(rng);
+  std::vector<uint8_t> buf(5 * 4 * 8 * 2, 0xEE);
+  Surface b;
+  b.base = buf.data();
+  b.format = fmt::R16G16B16A16_UINT;
+  b.width = 5; b.height = 4; b.layers = 2;
+  b.row_pitch = 5 * 8;
+  b.slice_pitch = b.layer_pitch = 5 * 4 * 8;
+  copy_texels(img.s, {0, 0, 0}, 0, b, {0, 0, 0}, 0, {5, 4, 1}, 2);
+  for (uint32_t l = 0; l < 2; ++l)
+    for (uint32_t y = 0; y < 4; ++y)
+      for (uint32_t x = 0; x < 5; ++x)
+        ASSERT_EQ(std::memcmp(&buf[l * 160 + y * 40 + x * 8], img.at(x, y, 0, l), 8), 0);
+  std::vector<uint8_t> buf2(buf.size() + 16, 0x11);  // tight on both sides: slice-sized moves
+  Surface b2 = b;
+  b2.base = buf2.data();
+  copy_texels(b, {0, 0, 0}, 0, b2, {0, 0, 0}, 0, {5, 4, 1}, 2);
+  EXPECT_EQ(std::memcmp(buf.data(), buf2.data(), buf.size()), 0);
+  EXPECT_EQ(buf2[buf.size()], 0x11);
+  TestImage back(fmt::R16G16B16A16_UINT, 5, 4, 1, 2);
+  copy_texels(b, {0, 0, 0}, 0, back.s, {0, 0, 0}, 0, {5, 4, 1}, 2);
+  for (uint32_t l = 0; l < 2; ++l)
+    for (uint32_t y = 0; y < 4; ++y) ASSERT_EQ(std::memcmp(back.at(0, y, 0, l), img.at(0, y, 0, l), 40), 0);
 }
 
 TEST(Copy, ThreeDimensionalZRange) {
