@@ -89,14 +89,13 @@ def build_entry(fmt, value):
             pos += bits
             if ch in 'XE':
                 continue
+            # Only the numeric format is taken from vk.xml; bits come from the name
+            # (vk.xml 1.3.239 gives B10G11R11's R 10 bits). Some components are
+            # misnamed there (R64G64_UINT lists R, B): fall back to the same position.
             if ch in xml_by_channel:
-                xb, num = xml_by_channel[ch]
+                num = xml_by_channel[ch][1]
             else:
-                # vk.xml 1.3.239 misnames some components (R64G64_UINT lists R, B);
-                # fall back to the component at the same position.
-                xb, num = int(xml_comps[len(comps)][1]), xml_comps[len(comps)][2]
-            # vk.xml 1.3.239 gives B10G11R11's R 10 bits; the name wins, so xb is unused.
-            del xb
+                num = xml_comps[len(comps)][2]
             comps.append((ch, bits, offset, num))
         assert len(comps) == len(xml_comps), name
 
