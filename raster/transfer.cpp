@@ -33,18 +33,26 @@ void copy_texels(const Surface& src, Offset3 src_offset, uint32_t src_layer,
   const uint32_t dbx = uint32_t(dst_offset.x) / df->block_width, dby = uint32_t(dst_offset.y) / df->block_height;
   const uint32_t sz = uint32_t(src_offset.z) / sf->block_depth, dz = uint32_t(dst_offset.z) / df->block_depth;
   const uint64_t row_bytes = uint64_t(nbx) * src.samples * bytes;
+  // Whole rows on both sides with tight pitches: one move per slice.
+  const bool slices = src.row_pitch == row_bytes && dst.row_pitch == row_bytes;
   for (uint32_t l = 0; l < layer_count; ++l)
-    for (uint32_t z = 0; z < nbz; ++z)
+    for (uint32_t z = 0; z < nbz; ++z) {
+      if (slices) {
+        std::memmove(block_address(dst, bytes, dbx, dby, dz + z, dst_layer + l),
+                     block_address(src, bytes, sbx, sby, sz + z, src_layer + l), row_bytes * nby);
+        continue;
+      }
       for (uint32_t y = 0; y < nby; ++y)
         // memmove: a copy within one image may share memory pages between regions.
         std::memmove(block_address(dst, bytes, dbx, dby + y, dz + z, dst_layer + l),
                      block_address(src, bytes, sbx, sby + y, sz + z, src_layer + l), row_bytes);
+    }
 }
 
 void fill_texels(const Surface& dst, Offset3 offset, Extent3 extent,
                  uint32_t base_layer, uint32_t layer_count, const void* block) {
   const FormatInfo* f = format_info(dst.format);
-  if (!f || extent.width == 0 || extent.height == 0 || extent.depth == 0) return;
+  if (!f || extent.width == 0 || extent.height == 0 || extent.depth == 0 || layer_count == 0) return;
   const uint32_t bytes = f->block_bytes;
   const uint32_t bx = uint32_t(offset.x) / f->block_width, by = uint32_t(offset.y) / f->block_height;
   const uint32_t nbx = div_up(extent.width, f->block_width), nby = div_up(extent.height, f->block_height);
