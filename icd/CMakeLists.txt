@@ -21,11 +21,13 @@ add_library(mosaic_icd SHARED
   alloc.cpp
   arena.cpp
   buffer.cpp
+  cmd_compute.cpp
   cmd_image.cpp
   cmd_sync.cpp
   cmd_transfer.cpp
   command_buffer.cpp
   debug.cpp
+  descriptor_set.cpp
   device.cpp
   format_properties.cpp
   image.cpp
@@ -33,7 +35,9 @@ add_library(mosaic_icd SHARED
   loader_interface.cpp
   memory.cpp
   physical_device.cpp
+  pipeline.cpp
   queue.cpp
+  sampler.cpp
   sync.cpp
 )
 target_include_directories(mosaic_icd PUBLIC ${PROJECT_SOURCE_DIR} ${GEN_DIR})

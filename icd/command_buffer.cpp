@@ -20,7 +20,7 @@ void execute_commands(const CommandBuffer* cb, ExecContext& ctx) {
 }
 
 void execute_command_buffer(Queue* q, CommandBuffer* cb) {
-  ExecContext ctx{q, q->device};
+  ExecContext ctx{q, q->device};  // every primary command buffer starts with no state bound
   execute_commands(cb, ctx);
 }
 

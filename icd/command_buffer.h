@@ -13,10 +13,23 @@ namespace mosaic {
 
 struct CommandBuffer;
 
+struct DescriptorSet;
+struct Pipeline;
+
+// Descriptor sets and dynamic offsets bound at one bind point.
+struct BoundDescriptors {
+  static constexpr uint32_t kMaxSets = 8, kMaxDynamic = 32;
+  const DescriptorSet* sets[kMaxSets] = {};
+  uint32_t dynamic_offsets[kMaxSets][kMaxDynamic] = {};
+};
+
 // State the queue worker carries while it executes command buffers.
 struct ExecContext {
   Queue* queue;
   Device* device;
+  const Pipeline* compute_pipeline = nullptr;
+  BoundDescriptors compute_descriptors;
+  uint8_t push_constants[256] = {};
 };
 
 // A recorded command: a node in the buffer's list with the function that runs it.

@@ -50,6 +50,7 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateDevice(VkPhysicalDevice physicalDevi
     }
   }
   try {
+    dev->workers = std::make_unique<raster::ThreadPool>(pd->thread_count);
     for (uint32_t i = 0; i < dev->queue_count; ++i) dev->queues[i].start();
   } catch (const std::exception&) {
     for (uint32_t i = 0; i < dev->queue_count; ++i) dev->queues[i].shut_down();

@@ -6,11 +6,13 @@
 #include <condition_variable>
 #include <deque>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
 
 #include "icd/instance.h"
+#include "raster/thread_pool.h"
 
 namespace mosaic {
 
@@ -74,7 +76,10 @@ struct Device : DispatchableObject {
   std::mutex sync_mutex;
   std::condition_variable sync_cv;
 
-  std::atomic<uint64_t> allocated_bytes{0};  // device memory in use, against the heap size
+  std::atomic<uint64_t> allocated_bytes{0};
+
+  // The engine's workers (MOSAIC_THREADS), shared by the device's queues.
+  std::unique_ptr<raster::ThreadPool> workers;  // device memory in use, against the heap size
 
   // VK_EXT_private_data / Vulkan 1.3 private data: (slot, object handle) -> value.
   std::mutex private_mutex;
