@@ -1,1 +1,2 @@
 # Benchmarks and tools (mosaic-bench, image diff) live here.
+add_subdirectory(imagediff)

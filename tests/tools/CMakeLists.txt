@@ -1,0 +1,10 @@
+# Tests of tools/: the image diff library and its command.
+# (Registered from tests/cts/CMakeLists.txt until tests/CMakeLists.txt adds it.)
+find_package(ZLIB REQUIRED)  # the PNG tests build their files with zlib directly
+
+mosaic_add_test(NAME imagediff_tests
+  SOURCES compare_test.cpp png_test.cpp cli_test.cpp
+  LIBS mosaic_imagediff ZLIB::ZLIB
+  LABELS tools)
+target_compile_definitions(imagediff_tests PRIVATE MOSAIC_IMAGEDIFF_CLI="$<TARGET_FILE:mosaic-imagediff>")
+add_dependencies(imagediff_tests mosaic-imagediff)
