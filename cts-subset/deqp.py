@@ -36,6 +36,13 @@ class DeqpConfig:
     extra_args: list = field(default_factory=list)
 
 
+def _kill_group(proc):
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass  # it ended on its own meanwhile
+
+
 def _tail(path, limit=2000):
     try:
         with open(path, encoding="utf-8", errors="replace") as f:
@@ -83,8 +90,20 @@ class Runner:
                 rc = proc.wait(timeout=self.config.timeout)
             except subprocess.TimeoutExpired:
                 timed_out = True
-                os.killpg(proc.pid, signal.SIGKILL)
+                _kill_group(proc)
                 rc = proc.wait()
+            except BaseException:
+                # Ctrl-C: deqp is in its own session and did not get the
+                # signal; do not leave it running. Keep the cases it finished,
+                # not the one it was in (that one did not crash).
+                _kill_group(proc)
+                proc.wait()
+                if log.exists():
+                    finished = qpa.parse_file(log)
+                    if finished and finished[-1].detail == qpa.CRASH_DETAIL:
+                        finished.pop()
+                    self.results.update((r.case, r) for r in finished if r.case in cases)
+                raise
         records = qpa.parse_file(log) if log.exists() else []
         if timed_out and records and records[-1].status == qpa.CRASH \
                 and records[-1].detail == qpa.CRASH_DETAIL:

@@ -4,7 +4,7 @@ list, writes mosaic-open-results.csv, and reports per group, against lavapipe
 and against the committed baseline. See README.md.
 
 Exit status: 0 done (or skipped: no deqp-vk), 1 regressions against the
-baseline, 2 error.
+baseline, 2 error, 130 interrupted.
 """
 
 import argparse
@@ -29,7 +29,8 @@ def parse_args(argv):
     p.add_argument("--deqp-cwd", help="folder deqp-vk runs in, for its data files (default: its own)")
     p.add_argument("--deqp-arg", action="append", default=[], metavar="ARG",
                    help="extra argument for deqp-vk, e.g. --deqp-arg=--deqp-watchdog=enable (repeatable)")
-    p.add_argument("--build", default="build", help="Mosaic build folder holding mosaic_icd.x86_64.json (default: build)")
+    p.add_argument("--build", default=str(caselist.REPO_ROOT / "build"),
+                   help="Mosaic build folder holding mosaic_icd.x86_64.json (default: <repo>/build)")
     p.add_argument("--caselist", default=str(caselist.DEFAULT_CASELIST), help="case list (default: cts-subset/caselist.txt)")
     p.add_argument("--group", action="append", default=[], metavar="PREFIX",
                    help="run only cases under this group, e.g. dEQP-VK.api (repeatable)")
@@ -89,13 +90,14 @@ def collect(args, build):
     print(f"running {len(cases)} cases with {exe} on {icd}")
     try:
         return runner.run(cases)
-    except deqp.DeqpError as e:
-        print(f"cts-subset: error: {e}", file=sys.stderr)
+    except (deqp.DeqpError, KeyboardInterrupt) as e:
+        interrupted = isinstance(e, KeyboardInterrupt)
+        print("cts-subset: interrupted" if interrupted else f"cts-subset: error: {e}", file=sys.stderr)
         if runner.results:
-            partial = Path(args.out) if args.out else workdir / "mosaic-open-results.partial.csv"
+            partial = workdir / "mosaic-open-results.partial.csv"
             results.write_csv(partial, runner.results)
             print(f"cts-subset: the {len(runner.results)} results so far are in {partial}", file=sys.stderr)
-        return 2
+        return 130 if interrupted else 2
 
 
 def report(args, found):

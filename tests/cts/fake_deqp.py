@@ -7,7 +7,7 @@ as a .qpa record. What a case does is named by its last name component:
 pass*, fail*, notsupported*, crash* (the process dies with SIGSEGV mid-case),
 hang* (sleeps until killed), missing* (not in "this build": silently skipped).
 $FAKE_DEQP_CALLS, when set, gets one JSON line per invocation (arguments,
-cwd, VK_ICD_FILENAMES, cases). $FAKE_DEQP_BROKEN=1 makes it fail at startup.
+cwd, pid, VK_ICD_FILENAMES, cases). $FAKE_DEQP_BROKEN=1 makes it fail at startup.
 """
 
 import json
@@ -29,7 +29,7 @@ def main():
         cases = [line.strip() for line in f if line.strip()]
     if os.environ.get("FAKE_DEQP_CALLS"):
         with open(os.environ["FAKE_DEQP_CALLS"], "a", encoding="utf-8") as f:
-            f.write(json.dumps({"argv": sys.argv[1:], "cwd": os.getcwd(),
+            f.write(json.dumps({"argv": sys.argv[1:], "cwd": os.getcwd(), "pid": os.getpid(),
                                 "icd": os.environ.get("VK_ICD_FILENAMES"), "cases": cases}) + "\n")
     with open(args["--deqp-log-filename"], "a", encoding="utf-8") as log:
         log.write("#sessionInfo releaseName fake\n\n#beginSession\n")

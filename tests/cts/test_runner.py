@@ -4,9 +4,11 @@ a fake deqp-vk (fake_deqp.py) that crashes, hangs and skips cases."""
 
 import json
 import os
+import signal
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 from pathlib import Path
 
@@ -168,6 +170,29 @@ class RunPyTest(unittest.TestCase):
         self.assertEqual(proc.returncode, 2)
         self.assertIn("without running a case", proc.stderr)
         self.assertIn("no Vulkan device found", proc.stderr)
+
+    def test_interrupt_stops_deqp_and_keeps_results(self):
+        caselist = self.write("cases.txt", "dEQP-VK.g.fail1\ndEQP-VK.g.hang1\n")
+        env = {k: v for k, v in os.environ.items() if k != "DEQP_VK"}
+        env.update(PYTHONDONTWRITEBYTECODE="1", FAKE_DEQP_CALLS=str(self.calls), DEQP_VK=str(FAKE_DEQP))
+        work = self.tmp / "work"
+        proc = subprocess.Popen([sys.executable, str(RUN_PY), "--build", str(self.build), "--workdir", str(work),
+                                 "--caselist", str(caselist), "--timeout", "120"],
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+        deadline = time.monotonic() + 30
+        # Wait until the fake is inside the hanging case (its log has the record open).
+        while time.monotonic() < deadline and "hang1" not in "".join(
+                p.read_text() for p in work.glob("part*.qpa")):
+            time.sleep(0.05)
+        fake_pid = self.calls_made()[0]["pid"]
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=30)
+        self.assertEqual(proc.returncode, 130, err)
+        self.assertIn("interrupted", err)
+        with self.assertRaises(ProcessLookupError):
+            os.kill(fake_pid, 0)
+        partial = results.read_csv(work / "mosaic-open-results.partial.csv")
+        self.assertEqual(list(partial), ["dEQP-VK.g.fail1"])
 
     def test_missing_icd_manifest_is_an_error(self):
         (self.build / "mosaic_icd.x86_64.json").unlink()
