@@ -158,6 +158,20 @@ TEST(ImageDiffCompare, RowPitchPaddingIsNotCompared) {
   EXPECT_TRUE(padded.identical());
 }
 
+TEST(ImageDiffCompare, ImageFromViewPacksRowsAndSwapsBgra) {
+  // Two pixels per row, 4 bytes of padding: B,G,R,A order as a swapchain has.
+  const uint8_t bgra[2 * 12] = {1, 2, 3, 4, 5, 6, 7, 8, 99, 99, 99, 99, 9, 10, 11, 12, 13, 14, 15, 16, 99, 99, 99, 99};
+  const RgbaView view{bgra, 2, 2, 12};
+  const Image same = image_from_view(view);
+  EXPECT_EQ(same.rgba, (std::vector<uint8_t>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16}));
+  const Image swapped = image_from_view(view, true);
+  EXPECT_EQ(swapped.rgba, (std::vector<uint8_t>{3, 2, 1, 4, 7, 6, 5, 8, 11, 10, 9, 12, 15, 14, 13, 16}));
+  CompareResult r;
+  std::string error;
+  ASSERT_TRUE(compare_rgba8(view, same.view(), {}, r, error)) << error;
+  EXPECT_TRUE(r.identical());
+}
+
 TEST(ImageDiffCompare, SizeMismatchAndMalformedViewsAreErrors) {
   CompareResult r;
   std::string error;

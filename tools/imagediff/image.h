@@ -37,4 +37,22 @@ struct Image {
   RgbaView view() const { return RgbaView{rgba.data(), width, height, row_pitch()}; }
 };
 
+// A tightly packed copy of a view, e.g. to save a readback as PNG. With
+// swap_red_blue the source is read as B, G, R, A (VK_FORMAT_B8G8R8A8_*, the
+// usual swapchain order) and stored as R, G, B, A.
+inline Image image_from_view(const RgbaView& view, bool swap_red_blue = false) {
+  Image img(view.width, view.height);
+  for (uint32_t y = 0; y < view.height; ++y) {
+    const uint8_t* src = view.row(y);
+    uint8_t* dst = img.pixel(0, y);
+    for (uint32_t x = 0; x < view.width; ++x, src += 4, dst += 4) {
+      dst[0] = src[swap_red_blue ? 2 : 0];
+      dst[1] = src[1];
+      dst[2] = src[swap_red_blue ? 0 : 2];
+      dst[3] = src[3];
+    }
+  }
+  return img;
+}
+
 }  // namespace mosaic::imagediff
