@@ -43,6 +43,16 @@ def _kill_group(proc):
         pass  # it ended on its own meanwhile
 
 
+def _session_ended(log):
+    """Whether deqp closed its log normally: it writes #endSession when its
+    test log is destroyed at exit, never after a crash or a kill."""
+    try:
+        with open(log, encoding="utf-8", errors="replace") as f:
+            return any(line.rstrip("\r\n") == "#endSession" for line in f)
+    except OSError:
+        return False
+
+
 def _tail(path, limit=2000):
     try:
         with open(path, encoding="utf-8", errors="replace") as f:
@@ -65,14 +75,18 @@ class Runner:
         env["VK_DRIVER_FILES"] = str(self.config.icd_json)
         return env
 
+    def _log_path(self):
+        """The .qpa log of the latest process."""
+        return self.config.workdir / f"part{self.attempt:04d}.qpa"
+
     def _launch(self, cases):
         """Runs deqp-vk once on `cases`; returns (records, exit code, timed out, output path)."""
         self.attempt += 1
-        stem = self.config.workdir / f"part{self.attempt:04d}"
-        caselist, log, output = (stem.with_suffix(s) for s in (".txt", ".qpa", ".out"))
+        log = self._log_path()
+        caselist, output = log.with_suffix(".txt"), log.with_suffix(".out")
         caselist.write_text("".join(c + "\n" for c in cases), encoding="utf-8")
         if log.exists():
-            log.unlink()  # deqp appends to an existing log
+            log.unlink()  # a stale log must not pass for this process's
         cmd = [str(self.config.deqp),
                f"--deqp-caselist-file={caselist}",
                f"--deqp-log-filename={log}",
@@ -109,7 +123,7 @@ class Runner:
                 and records[-1].detail == qpa.CRASH_DETAIL:
             # The record left open is the case we killed: it hung, not crashed.
             records[-1] = qpa.CaseResult(records[-1].case, qpa.TIMEOUT, qpa.TERMINATED_DETAIL)
-        return records, rc, timed_out, output
+        return records, rc, timed_out and not _session_ended(log), output
 
     def run_batch(self, batch, results):
         """Runs one batch to completion (restarting as needed) into `results`."""
@@ -125,8 +139,10 @@ class Runner:
             pending = [c for c in pending if c not in results]
             if not pending:
                 return
-            if rc == 0 and not timed_out:
-                # deqp finished normally yet skipped these: it does not have them.
+            if _session_ended(self._log_path()):
+                # deqp went through its whole list yet skipped these: it does
+                # not have them. (Its exit status says nothing here: it is 1
+                # whenever a case failed.)
                 for c in pending:
                     results[c] = qpa.CaseResult(c, qpa.INTERNAL_ERROR,
                                                 "not run by this deqp-vk (unknown case name?)")

@@ -6,6 +6,7 @@ in sorted order (as deqp runs its tree order, not the file's) and logs each
 as a .qpa record. What a case does is named by its last name component:
 pass*, fail*, notsupported*, crash* (the process dies with SIGSEGV mid-case),
 hang* (sleeps until killed), missing* (not in "this build": silently skipped).
+Like deqp-vk it ends its log with #endSession and exits 1 if a case failed.
 $FAKE_DEQP_CALLS, when set, gets one JSON line per invocation (arguments,
 cwd, pid, VK_ICD_FILENAMES, cases). $FAKE_DEQP_BROKEN=1 makes it fail at startup.
 """
@@ -33,6 +34,7 @@ def main():
                                 "icd": os.environ.get("VK_ICD_FILENAMES"), "cases": cases}) + "\n")
     with open(args["--deqp-log-filename"], "a", encoding="utf-8") as log:
         log.write("#sessionInfo releaseName fake\n\n#beginSession\n")
+        failed = False
         for case in sorted(cases):
             kind = case.rsplit(".", 1)[-1]
             print(f"Test case '{case}'..", flush=True)
@@ -45,9 +47,11 @@ def main():
                     os.kill(os.getpid(), signal.SIGSEGV)
                 time.sleep(600)
             status = {"pass": "Pass", "fail": "Fail", "notsupported": "NotSupported"}[kind.rstrip("0123456789")]
+            failed = failed or status == "Fail"
             log.write(record(case, status, f"{status} from the fake, with a comma"))
         log.write("\n#endSession\n")
-    return 0
+    # As deqp-vk: status 1 when a case failed, even though the run completed.
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":

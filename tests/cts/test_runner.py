@@ -156,10 +156,12 @@ class RunPyTest(unittest.TestCase):
         self.assertEqual(list(results.read_csv(self.out)), ["dEQP-VK.h.pass2", "dEQP-VK.h.fail3"])
 
     def test_cases_deqp_does_not_have_are_reported_not_lost(self):
-        caselist = self.write("cases.txt", "dEQP-VK.g.pass1\ndEQP-VK.g.missing1\n")
+        # The fake exits 1 for the failure, as deqp-vk does: still a finished run.
+        caselist = self.write("cases.txt", "dEQP-VK.g.pass1\ndEQP-VK.g.missing1\ndEQP-VK.g.fail1\n")
         proc = self.run_py("--caselist", str(caselist), deqp=FAKE_DEQP)
         self.assertEqual(proc.returncode, 0, proc.stderr)
         got = results.read_csv(self.out)
+        self.assertEqual(got["dEQP-VK.g.fail1"].status, "Fail")
         self.assertEqual(got["dEQP-VK.g.missing1"].status, "InternalError")
         self.assertIn("not run by this deqp-vk", got["dEQP-VK.g.missing1"].detail)
         self.assertEqual(len(self.calls_made()), 1)
