@@ -55,6 +55,9 @@ class QpaParserTest(unittest.TestCase):
                + record("dEQP-VK.a.one", "Pass")
                + "Segmentation fault (core dumped)\n<Result StatusCode=\"Fail\">stray</Result>\n"
                + "#sessionInfo releaseName again\n#beginSession\n"
+               # Newer deqp logs per-case times in a block of their own.
+               + "#beginTestsCasesTime\n<TestsCasesTime>\n<Result StatusCode=\"Fail\">x</Result>\n"
+               + "</TestsCasesTime>\n#endTestsCasesTime\n"
                + record("dEQP-VK.a.two", "Fail", "bad")
                + "#endSession\n")
         self.assertEqual(statuses(log), [("dEQP-VK.a.one", "Pass", "Pass"), ("dEQP-VK.a.two", "Fail", "bad")])

@@ -158,6 +158,24 @@ TEST(ImageDiffCompare, RowPitchPaddingIsNotCompared) {
   EXPECT_TRUE(padded.identical());
 }
 
+TEST(ImageDiffCompare, ToleranceChecksOnlyTheLimitsGiven) {
+  CompareResult r;
+  r.rmse = 0.5;
+  r.differing_pixels = 3;
+  r.differing_percent = 1.5;
+  EXPECT_FALSE(within_tolerance(r, {}));  // no limits: nothing may differ
+  EXPECT_TRUE(within_tolerance(r, {0.5, std::nullopt}));
+  EXPECT_FALSE(within_tolerance(r, {0.49, std::nullopt}));
+  EXPECT_TRUE(within_tolerance(r, {std::nullopt, 1.5}));
+  EXPECT_FALSE(within_tolerance(r, {std::nullopt, 1.0}));
+  EXPECT_FALSE(within_tolerance(r, {1.0, 1.0}));  // both given: both must hold
+  EXPECT_TRUE(within_tolerance(r, {1.0, 2.0}));
+  // Differences within the threshold leave differing_pixels at 0: a match.
+  r.differing_pixels = 0;
+  r.differing_percent = 0;
+  EXPECT_TRUE(within_tolerance(r, {}));
+}
+
 TEST(ImageDiffCompare, ImageFromViewPacksRowsAndSwapsBgra) {
   // Two pixels per row, 4 bytes of padding: B,G,R,A order as a swapchain has.
   const uint8_t bgra[2 * 12] = {1, 2, 3, 4, 5, 6, 7, 8, 99, 99, 99, 99, 9, 10, 11, 12, 13, 14, 15, 16, 99, 99, 99, 99};

@@ -107,6 +107,13 @@ bool make_diff_image(const RgbaView& a, const RgbaView& b, const CompareOptions&
   return true;
 }
 
+bool within_tolerance(const CompareResult& result, const Tolerance& tolerance) {
+  if (!tolerance.max_rmse && !tolerance.max_differing_percent) return result.differing_pixels == 0;
+  if (tolerance.max_rmse && !(result.rmse <= *tolerance.max_rmse)) return false;
+  if (tolerance.max_differing_percent && !(result.differing_percent <= *tolerance.max_differing_percent)) return false;
+  return true;
+}
+
 std::string describe(const CompareResult& r) {
   char psnr[32];
   if (std::isinf(r.psnr_db))

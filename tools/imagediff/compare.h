@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "tools/imagediff/image.h"
@@ -40,6 +41,16 @@ struct CompareResult {
 
   bool identical() const { return rmse == 0.0; }
 };
+
+// When two images count as matching; shared by the CLI and the tests so that
+// "within tolerance" means one thing. A limit left unset is not checked; with
+// neither set, no pixel may differ by more than the comparison's threshold.
+struct Tolerance {
+  std::optional<double> max_rmse;
+  std::optional<double> max_differing_percent;
+};
+
+bool within_tolerance(const CompareResult& result, const Tolerance& tolerance);
 
 // Compares two views of the same size. Returns false with a message (and
 // leaves `out` zeroed) when the sizes differ or a view is malformed.

@@ -26,8 +26,7 @@ struct Args {
   int gain = 16;
   CompareOptions options;
   bool json = false;
-  bool has_max_rmse = false, has_max_percent = false;
-  double max_rmse = 0.0, max_percent = 0.0;
+  Tolerance tolerance;
 };
 
 void usage(FILE* to) {
@@ -87,12 +86,13 @@ std::string parse_args(int argc, char** argv, Args& args) {
           args.options.threshold > 255)
         return "--threshold needs an integer in 0..255";
     } else if (arg == "--max-rmse") {
-      if (!value(v) || !parse_number(v, args.max_rmse) || !(args.max_rmse >= 0)) return "--max-rmse needs a number >= 0";
-      args.has_max_rmse = true;
+      double limit = 0;
+      if (!value(v) || !parse_number(v, limit) || !(limit >= 0)) return "--max-rmse needs a number >= 0";
+      args.tolerance.max_rmse = limit;
     } else if (arg == "--max-differing-percent") {
-      if (!value(v) || !parse_number(v, args.max_percent) || !(args.max_percent >= 0))
-        return "--max-differing-percent needs a number >= 0";
-      args.has_max_percent = true;
+      double limit = 0;
+      if (!value(v) || !parse_number(v, limit) || !(limit >= 0)) return "--max-differing-percent needs a number >= 0";
+      args.tolerance.max_differing_percent = limit;
     } else if (arg.size() > 1 && arg[0] == '-') {
       return "unknown option '" + std::string(arg) + "'";
     } else {
@@ -190,10 +190,7 @@ int main(int argc, char** argv) {
       return kExitError;
     }
   }
-  bool pass = true;
-  if (!args.has_max_rmse && !args.has_max_percent) pass = result.differing_pixels == 0;
-  if (args.has_max_rmse) pass = pass && result.rmse <= args.max_rmse;
-  if (args.has_max_percent) pass = pass && result.differing_percent <= args.max_percent;
+  const bool pass = within_tolerance(result, args.tolerance);
   if (args.json)
     print_json(args, result, pass);
   else
