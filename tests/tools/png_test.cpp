@@ -175,6 +175,49 @@ TEST(ImageDiffPng, CorruptChunksAndAbsurdHeadersAreRejected) {
   EXPECT_FALSE(decode_png(bad_depth.data(), bad_depth.size(), img, error));
 }
 
+// Recomputes every chunk's CRC, so that a corrupted file gets past the CRC
+// checks and into the header, zlib and filter code.
+void fix_crcs(Bytes& file) {
+  size_t pos = 8;
+  while (pos + 12 <= file.size()) {
+    const uint32_t len = (uint32_t(file[pos]) << 24) | (uint32_t(file[pos + 1]) << 16) |
+                         (uint32_t(file[pos + 2]) << 8) | file[pos + 3];
+    if (len > file.size() - pos - 12) break;
+    const uint32_t crc = static_cast<uint32_t>(crc32(0, file.data() + pos + 4, len + 4));
+    for (int i = 0; i < 4; ++i) file[pos + 8 + len + i] = static_cast<uint8_t>(crc >> (24 - 8 * i));
+    pos += 12 + len;
+  }
+}
+
+TEST(ImageDiffPng, CorruptedFilesNeverCrash) {
+  std::vector<Bytes> rows;
+  const Image source = testing::random_image(9, 5, 21);
+  for (uint32_t y = 0; y < 5; ++y) rows.emplace_back(source.pixel(0, y), source.pixel(0, y) + 36);
+  const Bytes good = make_png(9, 5, 8, 6, rows);
+  uint32_t rng = 12345;
+  int decoded = 0, rejected = 0;
+  for (int iter = 0; iter < 3000; ++iter) {
+    Bytes file = good;
+    for (int k = 0; k < 1 + iter % 4; ++k) {
+      rng = rng * 1664525u + 1013904223u;
+      file[8 + (rng >> 8) % (file.size() - 8)] ^= static_cast<uint8_t>(1u << (rng % 8));
+    }
+    if (iter % 2 == 0) fix_crcs(file);
+    Image img;
+    std::string error;
+    if (decode_png(file.data(), file.size(), img, error)) {
+      ++decoded;  // a flip in a harmless place: the result must still be whole
+      EXPECT_EQ(img.rgba.size(), static_cast<size_t>(img.width) * img.height * 4);
+    } else {
+      ++rejected;
+      EXPECT_FALSE(error.empty());
+      EXPECT_TRUE(img.rgba.empty());
+    }
+  }
+  EXPECT_GT(rejected, 1000);  // the corruption really reached the decoder
+  EXPECT_EQ(decoded + rejected, 3000);
+}
+
 TEST(ImageDiffPng, FileErrorsNameTheFile) {
   const auto dir = testing::scratch_dir();
   Image img;
