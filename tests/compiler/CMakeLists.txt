@@ -1,1 +1,46 @@
-# Tests of this layer; see tests/CMakeLists.txt for mosaic_add_test.
+# Tests of the compiler layer: GLSL compute shaders (glslangValidator) and
+# SPIR-V assembly (spirv-as) compiled at build time, run in the interpreter.
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+find_program(SPIRV_AS spirv-as REQUIRED)
+
+set(SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/shaders)
+file(GLOB GLSL_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.comp)
+file(GLOB ASM_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.spvasm)
+set(SPV_FILES)
+foreach(src ${GLSL_SHADERS})
+  get_filename_component(name ${src} NAME_WE)
+  set(out ${SHADER_OUT}/${name}.spv)
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${SHADER_OUT}
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.3 -S comp -o ${out} ${src}
+    DEPENDS ${src} COMMENT "glslang ${name}.comp" VERBATIM)
+  list(APPEND SPV_FILES ${out})
+endforeach()
+foreach(src ${ASM_SHADERS})
+  get_filename_component(name ${src} NAME_WE)
+  set(out ${SHADER_OUT}/${name}.spv)
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${SHADER_OUT}
+    COMMAND ${SPIRV_AS} --target-env vulkan1.3 -o ${out} ${src}
+    DEPENDS ${src} COMMENT "spirv-as ${name}.spvasm" VERBATIM)
+  list(APPEND SPV_FILES ${out})
+endforeach()
+add_custom_target(mosaic_compiler_test_shaders DEPENDS ${SPV_FILES})
+
+set(COMPILER_TESTS
+  compiler_math_test math_test.cpp
+  compiler_arith_test arith_test.cpp
+  compiler_vector_test vector_test.cpp
+  compiler_control_test control_test.cpp
+  compiler_memory_test memory_test.cpp
+  compiler_glsl_test glsl_test.cpp
+  compiler_workgroup_test workgroup_test.cpp
+  compiler_asm_test asm_test.cpp
+  compiler_robust_test robust_test.cpp
+  compiler_reflect_test reflect_test.cpp)
+while(COMPILER_TESTS)
+  list(POP_FRONT COMPILER_TESTS tname tsrc)
+  mosaic_add_test(NAME ${tname} SOURCES ${tsrc} harness.cpp LIBS mosaic_compiler LABELS compiler)
+  add_dependencies(${tname} mosaic_compiler_test_shaders)
+  target_compile_definitions(${tname} PRIVATE MOSAIC_TEST_SHADER_DIR="${SHADER_OUT}")
+endwhile()
