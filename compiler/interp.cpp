@@ -39,9 +39,11 @@ void exec_pure(State& s, const Inst& in, const uint8_t* m) {
 struct Runner {
   State& s;
 
-  void region(const Region& r, uint8_t* mask) {
+  void region(const Region& r, uint8_t* mask, size_t begin = 0, size_t end = ~size_t(0)) {
     const uint32_t L = s.lanes;
-    for (Stmt st : r) {
+    if (end > r.size()) end = r.size();
+    for (size_t i = begin; i < end; ++i) {
+      Stmt st = r[i];
       if (s.over_budget || !any(mask, L)) return;
       if (!st.is_node) {
         const Inst& in = s.p.insts[st.index];
@@ -111,10 +113,14 @@ struct Runner {
             bool hit = false;
             for (uint32_t v : c.values) hit |= sel[l] == v;
             if (c.is_default && !matched[l]) hit = true;
-            entry[l] = (mask[l] && hit) | fall[l];
+            entry[l] = mask[l] && hit;
+          }
+          region(n.regions[i], entry, 0, c.prologue);  // edge copies: direct entries only
+          for (uint32_t l = 0; l < L; ++l) {
+            entry[l] |= fall[l];
             fall[l] = 0;
           }
-          region(n.regions[i], entry);
+          region(n.regions[i], entry, c.prologue);
           for (uint32_t l = 0; l < L; ++l) brk[l] |= entry[l];  // leftovers leave the switch
         }
         std::memcpy(mask, brk, L);

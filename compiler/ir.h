@@ -141,6 +141,10 @@ enum class NodeKind : uint8_t {
 struct SwitchCase {
   std::vector<uint32_t> values;  // literals selecting this case
   bool is_default = false;
+  // The region's first `prologue` statements are the OpPhi copies of the edge
+  // from the switch header: they run for the lanes selecting this case only,
+  // not for lanes falling through from the previous case.
+  uint32_t prologue = 0;
 };
 
 struct Node {

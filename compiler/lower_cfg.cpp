@@ -231,6 +231,7 @@ struct Walker {
       enter(node, static_cast<uint32_t>(r));
       uint32_t target = targets[order[r]];
       emit_edge(b.label, target);
+      c.p.nodes[node].cases[r].prologue = static_cast<uint32_t>(c.region().size());
       if (target == merge) {
         uint32_t br = c.new_node(ir::NodeKind::kBreak, 0);
         c.p.nodes[br].target = node;
