@@ -172,7 +172,25 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.p12.conformanceVersion = {0, 0, 0, 0};
   c.p12.denormBehaviorIndependence = VK_SHADER_FLOAT_CONTROLS_INDEPENDENCE_ALL;
   c.p12.roundingModeIndependence = VK_SHADER_FLOAT_CONTROLS_INDEPENDENCE_ALL;
-  c.p12.maxUpdateAfterBindDescriptorsInAllPools = 0;
+  // Update-after-bind is not offered (descriptorIndexing is off), but these
+  // capacities are checked against every pipeline layout, so they state the
+  // same capacities as the ordinary limits.
+  c.p12.maxUpdateAfterBindDescriptorsInAllPools = 1u << 20;
+  c.p12.maxPerStageDescriptorUpdateAfterBindSamplers = p.limits.maxPerStageDescriptorSamplers;
+  c.p12.maxPerStageDescriptorUpdateAfterBindUniformBuffers = p.limits.maxPerStageDescriptorUniformBuffers;
+  c.p12.maxPerStageDescriptorUpdateAfterBindStorageBuffers = p.limits.maxPerStageDescriptorStorageBuffers;
+  c.p12.maxPerStageDescriptorUpdateAfterBindSampledImages = p.limits.maxPerStageDescriptorSampledImages;
+  c.p12.maxPerStageDescriptorUpdateAfterBindStorageImages = p.limits.maxPerStageDescriptorStorageImages;
+  c.p12.maxPerStageDescriptorUpdateAfterBindInputAttachments = p.limits.maxPerStageDescriptorInputAttachments;
+  c.p12.maxPerStageUpdateAfterBindResources = p.limits.maxPerStageResources;
+  c.p12.maxDescriptorSetUpdateAfterBindSamplers = p.limits.maxDescriptorSetSamplers;
+  c.p12.maxDescriptorSetUpdateAfterBindUniformBuffers = p.limits.maxDescriptorSetUniformBuffers;
+  c.p12.maxDescriptorSetUpdateAfterBindUniformBuffersDynamic = p.limits.maxDescriptorSetUniformBuffersDynamic;
+  c.p12.maxDescriptorSetUpdateAfterBindStorageBuffers = p.limits.maxDescriptorSetStorageBuffers;
+  c.p12.maxDescriptorSetUpdateAfterBindStorageBuffersDynamic = p.limits.maxDescriptorSetStorageBuffersDynamic;
+  c.p12.maxDescriptorSetUpdateAfterBindSampledImages = p.limits.maxDescriptorSetSampledImages;
+  c.p12.maxDescriptorSetUpdateAfterBindStorageImages = p.limits.maxDescriptorSetStorageImages;
+  c.p12.maxDescriptorSetUpdateAfterBindInputAttachments = p.limits.maxDescriptorSetInputAttachments;
   c.p12.supportedDepthResolveModes = VK_RESOLVE_MODE_SAMPLE_ZERO_BIT;
   c.p12.supportedStencilResolveModes = VK_RESOLVE_MODE_SAMPLE_ZERO_BIT;
   c.p12.independentResolveNone = VK_FALSE;

@@ -322,7 +322,7 @@ TEST_F(TransferBufferImage, DepthStencilAspects) {
   const VkFormatFeatureFlags need = VK_FORMAT_FEATURE_TRANSFER_SRC_BIT | VK_FORMAT_FEATURE_TRANSFER_DST_BIT;
   for (VkFormat f : {VK_FORMAT_D32_SFLOAT, VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_S8_UINT}) {
     SCOPED_TRACE(f);
-    if ((optimal_features(f) & need) != need) continue;
+    ASSERT_EQ(optimal_features(f) & need, need);
     Img img = image2d(f, 7, 5, 2, 2);
     auto models = fill(img, 60);
     size_t ai = 0;
@@ -446,4 +446,28 @@ TEST_F(TransferCopyImage, Image3DAnd2DArray) {
   apply(mv2[0][0], ma[0][0], to_vol.srcOffset, to_vol.dstOffset, to_vol.extent, 0, 0, 3, false, true);
   EXPECT_TRUE(same_level(ma[0][0], read(arr, VK_IMAGE_ASPECT_COLOR_BIT, 0)));
   EXPECT_TRUE(same_level(mv2[0][0], read(vol2, VK_IMAGE_ASPECT_COLOR_BIT, 0)));
+}
+
+// Depth/stencil images copy one aspect at a time: a stencil-only region leaves
+// depth alone and the other way round.
+TEST_F(TransferCopyImage, DepthStencilAspects) {
+  const VkFormat f = VK_FORMAT_D24_UNORM_S8_UINT;
+  const VkFormatFeatureFlags need = VK_FORMAT_FEATURE_TRANSFER_SRC_BIT | VK_FORMAT_FEATURE_TRANSFER_DST_BIT;
+  ASSERT_EQ(optimal_features(f) & need, need);
+  Img src = image2d(f, 8, 8, 1, 2), dst = image2d(f, 8, 8, 1, 2);
+  auto ms = fill(src, 110), md = fill(dst, 111);
+  VkImageCopy r[2] = {
+      {{VK_IMAGE_ASPECT_STENCIL_BIT, 0, 0, 1}, {1, 2, 0}, {VK_IMAGE_ASPECT_STENCIL_BIT, 0, 1, 1}, {4, 0, 0}, {4, 5, 1}},
+      {{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 1}, {0, 0, 0}, {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1}, {2, 3, 0}, {6, 5, 1}}};
+  VkCommandBuffer cb = begin_commands();
+  transition(cb, src, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  transition(cb, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+  vkCmdCopyImage(cb, src.t.image, src.layout, dst.t.image, dst.layout, 2, r);
+  submit_and_wait(cb);
+  apply(md[1][0], ms[1][0], r[0].srcOffset, r[0].dstOffset, r[0].extent, 0, 1, 1, false, false);
+  apply(md[0][0], ms[0][0], r[1].srcOffset, r[1].dstOffset, r[1].extent, 1, 0, 1, false, false);
+  Level depth = read(dst, VK_IMAGE_ASPECT_DEPTH_BIT, 0);
+  for (size_t i = 3; i < depth.size(); i += 4) depth.bytes[i] = md[0][0].bytes[i] = 0;  // undefined top 8 bits
+  EXPECT_TRUE(same_level(md[0][0], depth));
+  EXPECT_TRUE(same_level(md[1][0], read(dst, VK_IMAGE_ASPECT_STENCIL_BIT, 0)));
 }

@@ -3,6 +3,7 @@
 // model of one mip level whose bytes the tests compute themselves. The texel
 // block sizes below come from the Vulkan spec's format tables, not from Mosaic.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -40,7 +41,7 @@ inline Block block_of(VkFormat f, VkImageAspectFlags aspect) {
       return {1, 1, 1};
     case VK_FORMAT_R16_UINT: case VK_FORMAT_R16_SINT: case VK_FORMAT_D16_UNORM:
       return {2, 1, 1};
-    case VK_FORMAT_R8G8B8A8_UNORM: case VK_FORMAT_R8G8B8A8_SRGB: case VK_FORMAT_B8G8R8A8_UNORM:
+    case VK_FORMAT_R8G8B8A8_UNORM: case VK_FORMAT_R8G8B8A8_SRGB: case VK_FORMAT_R8G8B8A8_UINT: case VK_FORMAT_B8G8R8A8_UNORM:
     case VK_FORMAT_R32_UINT: case VK_FORMAT_A2B10G10R10_UNORM_PACK32: case VK_FORMAT_D32_SFLOAT:
     case VK_FORMAT_D24_UNORM_S8_UINT:  // the depth aspect: 32-bit words, D24 in the low bits
       return {4, 1, 1};
