@@ -1,0 +1,229 @@
+// The draw interface of the engine (DESIGN §2, steps 3-5): plain structs that
+// the ICD fills from Vulkan state, and the Renderer that takes the draws of one
+// render pass (or subpass), bins them, and rasterizes them tile by tile.
+//
+//   Renderer r(pool);
+//   r.begin(target);                 // attachments, render area, load ops
+//   r.draw(state, call);             // any number of draws, in API order
+//   r.clear_attachments(...);        // vkCmdClearAttachments inside the pass
+//   r.end();                         // flush: back-end over tiles, store ops
+//
+// Shaders are called through the shader ABI (compiler/shader_abi.h), one SIMD
+// group of W lanes per call. Nothing here knows Vulkan or SPIR-V.
+#pragma once
+#include <cstdint>
+
+#include "compiler/shader_abi.h"
+#include "raster/format.h"
+#include "raster/surface.h"
+#include "raster/thread_pool.h"
+
+namespace mosaic::raster {
+
+inline constexpr uint32_t kMaxColorAttachments = 8;
+inline constexpr uint32_t kMaxVertexAttributes = 32;
+inline constexpr uint32_t kMaxVertexBindings = 32;
+inline constexpr uint32_t kMaxVaryingComponents = 128;  // 32 locations x 4
+
+// ---- Attachments of a pass
+
+enum class LoadOp : uint8_t { Load, Clear, DontCare };
+enum class StoreOp : uint8_t { Store, DontCare };
+
+struct Attachment {
+  Surface surface;           // mip level / base layer already applied; surface.samples = sample count
+  LoadOp load = LoadOp::Load;
+  StoreOp store = StoreOp::Store;
+  TexelValue clear{};        // colour clear (per the format's ValueKind)
+  Surface resolve;           // single-sampled resolve target, base == nullptr if none
+};
+
+struct RenderTarget {
+  uint32_t color_count = 0;
+  Attachment color[kMaxColorAttachments];  // surface.base == nullptr: unused slot
+  Attachment depth;                          // plane format D16/X8D24/D32F; base == nullptr: none
+  Attachment stencil;                        // S8_UINT plane; base == nullptr: none
+  float clear_depth = 1.0f;
+  uint32_t clear_stencil = 0;
+  int32_t area_x = 0, area_y = 0;            // render area
+  uint32_t area_width = 0, area_height = 0;
+  uint32_t samples = 1;                      // 1 or 4
+  uint32_t layer = 0;                        // framebuffer layer (multiview later)
+};
+
+// ---- Fixed-function state of a draw (pipeline state with dynamic state applied)
+
+enum class Topology : uint8_t {
+  PointList, LineList, LineStrip, TriangleList, TriangleStrip, TriangleFan,
+};
+enum class CullMode : uint8_t { None = 0, Front = 1, Back = 2, FrontAndBack = 3 };
+enum class PolygonMode : uint8_t { Fill, Line, Point };
+enum class CompareOp : uint8_t { Never, Less, Equal, LessOrEqual, Greater, NotEqual, GreaterOrEqual, Always };
+enum class StencilOp : uint8_t { Keep, Zero, Replace, IncrementClamp, DecrementClamp, Invert, IncrementWrap, DecrementWrap };
+// Numbered as VkBlendFactor / VkBlendOp / VkLogicOp so the ICD converts with a cast.
+enum class BlendFactor : uint8_t {
+  Zero, One, SrcColor, OneMinusSrcColor, DstColor, OneMinusDstColor, SrcAlpha, OneMinusSrcAlpha, DstAlpha,
+  OneMinusDstAlpha, ConstantColor, OneMinusConstantColor, ConstantAlpha, OneMinusConstantAlpha, SrcAlphaSaturate,
+  Src1Color, OneMinusSrc1Color, Src1Alpha, OneMinusSrc1Alpha,
+};
+enum class BlendOp : uint8_t { Add, Subtract, ReverseSubtract, Min, Max };
+enum class LogicOp : uint8_t {
+  Clear, And, AndReverse, Copy, AndInverted, NoOp, Xor, Or, Nor, Equivalent, Invert, OrReverse, CopyInverted,
+  OrInverted, Nand, Set,
+};
+enum class Interpolation : uint8_t { Smooth, Flat, NoPerspective };
+enum class InterpolationLocation : uint8_t { Center, Centroid, Sample };
+
+struct Viewport {
+  float x = 0, y = 0, width = 0, height = 0, min_depth = 0, max_depth = 1;
+};
+struct Rect {
+  int32_t x = 0, y = 0;
+  uint32_t width = 0, height = 0;
+};
+
+struct StencilFace {
+  StencilOp fail = StencilOp::Keep, pass = StencilOp::Keep, depth_fail = StencilOp::Keep;
+  CompareOp compare = CompareOp::Always;
+  uint32_t compare_mask = 0xff, write_mask = 0xff, reference = 0;
+};
+
+struct BlendAttachment {
+  bool enable = false;
+  BlendFactor src_color = BlendFactor::One, dst_color = BlendFactor::Zero;
+  BlendOp color_op = BlendOp::Add;
+  BlendFactor src_alpha = BlendFactor::One, dst_alpha = BlendFactor::Zero;
+  BlendOp alpha_op = BlendOp::Add;
+  uint8_t write_mask = 0xf;  // R=1 G=2 B=4 A=8
+};
+
+struct VertexBinding {
+  uint32_t stride = 0;
+  bool per_instance = false;
+  uint32_t divisor = 1;
+};
+struct VertexAttribute {
+  uint32_t location = 0, binding = 0;
+  FormatId format = 0;
+  uint32_t offset = 0;
+};
+
+// Shader interface as the engine needs it (from the compiler's reflection).
+struct Varying {
+  Interpolation interpolation = Interpolation::Smooth;
+  InterpolationLocation location = InterpolationLocation::Center;
+};
+struct ShaderInterface {
+  // Vertex outputs = fragment inputs, as 32-bit components [location * 4 + component].
+  uint32_t varying_count = 0;  // highest used component + 1
+  Varying varyings[kMaxVaryingComponents];
+  bool writes_point_size = false;
+  // Fragment shader properties that decide early tests and skipping.
+  bool fragment_discards = false;     // OpKill / demote
+  bool fragment_writes_depth = false;
+  bool fragment_has_side_effects = false;  // stores / atomics
+  bool early_fragment_tests = false;  // EarlyFragmentTests execution mode
+  bool sample_shading = false;        // reads SampleId / SamplePosition, or sample-rate shading requested
+  uint32_t color_outputs = 0;         // bit per output location written
+};
+
+struct DrawState {
+  // Shaders (vertex required; fragment may be absent: depth-only passes).
+  abi::StageEntry vertex;
+  abi::StageEntry fragment;
+  const abi::Resources* resources = nullptr;  // descriptors and push constants of the draw
+  ShaderInterface interface;
+
+  // Vertex input.
+  uint32_t binding_count = 0, attribute_count = 0;
+  VertexBinding bindings[kMaxVertexBindings];
+  VertexAttribute attributes[kMaxVertexAttributes];
+
+  // Input assembly.
+  Topology topology = Topology::TriangleList;
+  bool primitive_restart = false;
+
+  // Viewport and rasterization.
+  Viewport viewport;
+  Rect scissor;
+  bool rasterizer_discard = false;
+  bool depth_clamp = false;
+  PolygonMode polygon_mode = PolygonMode::Fill;
+  CullMode cull_mode = CullMode::None;
+  bool front_face_clockwise = false;  // VK_FRONT_FACE_CLOCKWISE
+  bool depth_bias_enable = false;
+  float depth_bias_constant = 0, depth_bias_clamp = 0, depth_bias_slope = 0;
+  float line_width = 1.0f;
+  bool provoking_vertex_last = false;
+
+  // Multisampling.
+  uint32_t sample_mask = 0xffffffffu;
+  bool alpha_to_coverage = false, alpha_to_one = false;
+  float min_sample_shading = 0;  // > 0 with sample_shading_enable: per-sample shading
+  bool sample_shading_enable = false;
+
+  // Depth and stencil.
+  bool depth_test = false, depth_write = false;
+  CompareOp depth_compare = CompareOp::Less;
+  bool depth_bounds_test = false;
+  float min_depth_bounds = 0, max_depth_bounds = 1;
+  bool stencil_test = false;
+  StencilFace front, back;
+
+  // Colour blending.
+  bool logic_op_enable = false;
+  LogicOp logic_op = LogicOp::Copy;
+  BlendAttachment blend[kMaxColorAttachments];
+  float blend_constants[4] = {0, 0, 0, 0};
+};
+
+// One draw call's data: vertex buffers (per binding, offset applied) and indices.
+struct DrawCall {
+  const uint8_t* vertex_buffers[kMaxVertexBindings] = {};
+  uint64_t vertex_buffer_sizes[kMaxVertexBindings] = {};  // bytes from the pointer; reads beyond give 0
+  const uint8_t* index_buffer = nullptr;  // offset applied; null: non-indexed draw
+  uint32_t index_size = 4;                // 1, 2 or 4 bytes
+  uint32_t count = 0;                     // vertices or indices
+  uint32_t instance_count = 1;
+  uint32_t first = 0;                     // first vertex or first index
+  int32_t vertex_offset = 0;              // indexed draws
+  uint32_t first_instance = 0;
+};
+
+// What the engine did and skipped (DESIGN §5), summed over a flush.
+struct RenderStats {
+  uint64_t primitives_in = 0, primitives_culled = 0, primitives_clipped = 0;
+  uint64_t tiles_touched = 0, tiles_skipped = 0;
+  uint64_t quads_rasterized = 0, quads_early_killed = 0, quads_shaded = 0;
+  uint64_t vertices_shaded = 0;
+  double front_end_ms = 0, back_end_ms = 0;
+  void add(const RenderStats& o);
+};
+
+class Renderer {
+ public:
+  explicit Renderer(ThreadPool& pool);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Starts a pass. `target` must stay valid until end().
+  void begin(const RenderTarget& target);
+  // Records a draw: the front end runs (vertex shading, clipping, setup,
+  // binning); `state` and `call` are copied as needed and need not outlive it.
+  void draw(const DrawState& state, const DrawCall& call);
+  // vkCmdClearAttachments: clears a rectangle of some attachments, in API order
+  // with the draws around it.
+  void clear_color(uint32_t attachment, const TexelValue& value, const Rect& rect);
+  void clear_depth_stencil(bool depth, float depth_value, bool stencil, uint32_t stencil_value, const Rect& rect);
+  // Flushes: the back end over all tiles, then the store ops and resolves.
+  void end();
+
+  const RenderStats& stats() const;
+
+ private:
+  struct Impl;
+  Impl* impl_;
+};
+
+}  // namespace mosaic::raster
