@@ -11,8 +11,11 @@ function(mosaic_add_test)
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main Threads::Threads)
   target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${T_NAME} PRIVATE MOSAIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               MOSAIC_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${T_NAME}
-    PROPERTIES ENVIRONMENT "VK_ICD_FILENAMES=${MOSAIC_ICD_JSON};MOSAIC_SOURCE_DIR=${PROJECT_SOURCE_DIR};MOSAIC_BINARY_DIR=${PROJECT_BINARY_DIR}"
+    # One variable only: gtest_discover_tests does not carry a list of them.
+    PROPERTIES ENVIRONMENT "VK_ICD_FILENAMES=${MOSAIC_ICD_JSON}"
                LABELS "${T_LABELS}"
     DISCOVERY_TIMEOUT 60)
 endfunction()
