@@ -197,20 +197,20 @@ class TransferBlit : public TransferTest {
 // Scaling up in x and down in y, from mip 1 and from a second layer.
 TEST_F(TransferBlit, NearestScaleUpAndDown) {
   if (!blit_supported(VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM)) GTEST_SKIP() << "no blit features";
-  Img src = image2d(VK_FORMAT_R8G8B8A8_UNORM, 8, 6, 2, 2), dst = image2d(VK_FORMAT_R8G8B8A8_UNORM, 13, 4, 1, 2);
+  Img src = image2d(VK_FORMAT_R8G8B8A8_UNORM, 8, 6, 2, 2), dst = image2d(VK_FORMAT_R8G8B8A8_UNORM, 13, 4, 1, 3);
   auto ms = fill(src, 400), md = fill(dst, 401);
-  // x: 6 -> 10 (u steps of 0.6), y: 4 -> 2; then mip 1 (4x3) to 12x4.
+  // x: 6 -> 10 (u steps of 0.6), y: 4 -> 2; then mip 1 (4x3), both layers, to 12x4.
   VkImageBlit r[2] = {{{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 1}, {{1, 1, 0}, {7, 5, 1}},
                        {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1}, {{2, 0, 0}, {12, 2, 1}}},
-                      {{VK_IMAGE_ASPECT_COLOR_BIT, 1, 0, 1}, {{0, 0, 0}, {4, 3, 1}},
-                       {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 1}, {{1, 0, 0}, {13, 4, 1}}}};
+                      {{VK_IMAGE_ASPECT_COLOR_BIT, 1, 0, 2}, {{0, 0, 0}, {4, 3, 1}},
+                       {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 2}, {{1, 0, 0}, {13, 4, 1}}}};
   VkCommandBuffer cb = begin_commands();
   transition(cb, src, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
   transition(cb, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
   vkCmdBlitImage(cb, src.t.image, src.layout, dst.t.image, dst.layout, 2, r, VK_FILTER_NEAREST);
   submit_and_wait(cb);
   expect_blit(md[0][0], 0, ms[0][0], 1, r[0].srcOffsets, r[0].dstOffsets, same);
-  expect_blit(md[0][0], 1, ms[0][1], 0, r[1].srcOffsets, r[1].dstOffsets, same);
+  for (uint32_t l = 0; l < 2; ++l) expect_blit(md[0][0], 1 + l, ms[0][1], l, r[1].srcOffsets, r[1].dstOffsets, same);
   EXPECT_TRUE(same_level(md[0][0], read(dst, VK_IMAGE_ASPECT_COLOR_BIT, 0)));
 }
 
@@ -236,6 +236,50 @@ TEST_F(TransferBlit, NearestFlips) {
   // Spot checks of the rule itself: the 180 degree turn puts src (0,0) at dst (7,5).
   EXPECT_EQ(0, std::memcmp(md[0][0].at(7, 5), ms[0][0].at(0, 0), 4));
   EXPECT_TRUE(same_level(md[0][0], read(dst, VK_IMAGE_ASPECT_COLOR_BIT, 0, true)));
+}
+
+// A 3D blit scales and flips in z too: 4 slices to 2, reversed, x 4 -> 6.
+TEST_F(TransferBlit, Nearest3D) {
+  if (!blit_supported(VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM)) GTEST_SKIP() << "no blit features";
+  Img src = image(VK_IMAGE_TYPE_3D, VK_FORMAT_R8G8B8A8_UNORM, {4, 4, 4});
+  Img dst = image(VK_IMAGE_TYPE_3D, VK_FORMAT_R8G8B8A8_UNORM, {6, 4, 3});
+  auto ms = fill(src, 430), md = fill(dst, 431);
+  const VkImageSubresourceLayers color{VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  VkImageBlit r{color, {{0, 0, 0}, {4, 4, 4}}, color, {{0, 0, 3}, {6, 4, 1}}};
+  VkCommandBuffer cb = begin_commands();
+  transition(cb, src, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  transition(cb, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+  vkCmdBlitImage(cb, src.t.image, src.layout, dst.t.image, dst.layout, 1, &r, VK_FILTER_NEAREST);
+  submit_and_wait(cb);
+  for (uint32_t z = 1; z < 3; ++z) {
+    // w = (z + 0.5 - 3) * 4 / -2 = 5 - 2z: slice 2 <- 1, slice 1 <- 3.
+    uint32_t sz = 5 - 2 * z;
+    for (uint32_t y = 0; y < 4; ++y)
+      for (uint32_t x = 0; x < 6; ++x) std::memcpy(md[0][0].at(x, y, z), ms[0][0].at((2 * x + 1) * 4 / 12, y, sz), 4);
+  }
+  EXPECT_TRUE(same_level(md[0][0], read(dst, VK_IMAGE_ASPECT_COLOR_BIT, 0)));
+}
+
+// Depth/stencil blits (same format, NEAREST) move both aspects' values unchanged.
+TEST_F(TransferBlit, NearestDepthStencil) {
+  const VkFormat f = VK_FORMAT_D24_UNORM_S8_UINT;
+  if (!blit_supported(f, f)) GTEST_SKIP() << "no blit features";
+  Img src = image2d(f, 6, 4), dst = image2d(f, 6, 4);
+  auto ms = fill(src, 440), md = fill(dst, 441);
+  const VkImageSubresourceLayers ds{VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT, 0, 0, 1};
+  VkImageBlit r{ds, {{0, 0, 0}, {6, 4, 1}}, ds, {{6, 0, 0}, {0, 4, 1}}};  // mirrored in x
+  VkCommandBuffer cb = begin_commands();
+  transition(cb, src, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+  transition(cb, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+  vkCmdBlitImage(cb, src.t.image, src.layout, dst.t.image, dst.layout, 1, &r, VK_FILTER_NEAREST);
+  submit_and_wait(cb);
+  for (size_t a = 0; a < 2; ++a)
+    for (uint32_t y = 0; y < 4; ++y)
+      for (uint32_t x = 0; x < 6; ++x) std::memcpy(md[a][0].at(x, y), ms[a][0].at(5 - x, y), md[a][0].b.bytes);
+  Level depth = read(dst, VK_IMAGE_ASPECT_DEPTH_BIT, 0);
+  for (size_t i = 3; i < depth.size(); i += 4) depth.bytes[i] = md[0][0].bytes[i] = 0;  // undefined top 8 bits
+  EXPECT_TRUE(same_level(md[0][0], depth));
+  EXPECT_TRUE(same_level(md[1][0], read(dst, VK_IMAGE_ASPECT_STENCIL_BIT, 0)));
 }
 
 // Format conversion: R8G8B8A8_UNORM to R32G32B32A32_SFLOAT (c / 255) and, scaled
