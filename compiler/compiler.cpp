@@ -25,7 +25,7 @@ Status Module::create(std::span<const uint32_t> words, std::unique_ptr<Module>& 
     EntryPointInfo e;
     e.stage = static_cast<abi::Stage>(m.operand(in, 0));
     e.name = m.string_at(in, 2);
-    e.supported = e.stage == abi::Stage::kCompute;
+    e.supported = e.stage == abi::Stage::kCompute || e.stage == abi::Stage::kVertex || e.stage == abi::Stage::kFragment;
     mod->entry_points_.push_back(e);
   }
   mod->words_ = std::move(m.words);
@@ -40,7 +40,19 @@ int run_workgroup_entry(const abi::CompiledStage* stage, const abi::Resources* r
   return static_cast<int>(st.code);
 }
 
+int run_simd_group_entry(const abi::CompiledStage* stage, const abi::Resources* res, abi::SimdGroup* g) {
+  interp::Limits lim;
+  lim.max_steps = stage->shader->options().max_steps;
+  return static_cast<int>(interp::run_simd_group(stage->shader->program(), *res, *g, lim).code);
+}
+
 void reflect(const ir::Program& p, Reflection& r) {
+  r.inputs = p.inputs;
+  r.outputs = p.outputs;
+  r.builtin_outputs = p.builtin_outputs;
+  r.discards = p.discards;
+  r.early_fragment_tests = p.early_fragment_tests;
+  r.has_side_effects = p.has_side_effects;
   r.entry_point = p.entry_name;
   r.stage = p.stage;
   for (int i = 0; i < 3; ++i) r.local_size[i] = p.local_size[i];
@@ -65,6 +77,7 @@ abi::StageEntry Shader::entry() const {
   e.stage = &stage_;
   e.simd_width = options_.simd_width;
   e.run_workgroup = program_.stage == abi::Stage::kCompute ? &run_workgroup_entry : nullptr;
+  e.run_simd_group = program_.stage == abi::Stage::kCompute ? nullptr : &run_simd_group_entry;
   return e;
 }
 

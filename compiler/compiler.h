@@ -8,6 +8,7 @@
 //   const mosaic::Reflection& r = sh->reflection();           // layout checks, shared size
 //   abi::StageEntry e = sh->entry();                          // what raster/icd call
 //   e.run_workgroup(e.stage, &resources, &workgroup);         // per workgroup (vkCmdDispatch)
+//   e.run_simd_group(e.stage, &resources, &group);            // vertex/fragment: per SIMD group
 #pragma once
 #include <cstdint>
 #include <map>
@@ -25,7 +26,7 @@ namespace mosaic {
 struct EntryPointInfo {
   std::string name;
   abi::Stage stage = abi::Stage::kCompute;
-  bool supported = false;  // false: the stage is not lowered yet
+  bool supported = false;  // false: Mosaic does not lower this stage
 };
 
 // A validated SPIR-V module.
@@ -57,6 +58,12 @@ struct Reflection {
   uint32_t push_constant_size = 0;
   uint32_t shared_memory_size = 0;
   bool uses_barrier = false;
+  // Graphics stages.
+  std::vector<ir::InterfaceVar> inputs, outputs;  // Location variables
+  uint32_t builtin_outputs = 0;  // ir::Program::builtin_outputs bits
+  bool discards = false;
+  bool early_fragment_tests = false;
+  bool has_side_effects = false;  // stores/atomics to buffers: blocks skipping invocations
 };
 
 class Shader;

@@ -151,52 +151,90 @@ struct Runner {
 
 }  // namespace
 
+void State::init(uint32_t lane_count, uint32_t simd_width, uint64_t budget) {
+  width = simd_width;
+  lanes = lane_count;
+  const uint32_t L = lanes;
+  regs.assign(p.regs.size() * L, 0);
+  for (size_t r = 0; r < p.regs.size(); ++r)
+    if (p.regs[r].is_const)
+      for (uint32_t l = 0; l < L; ++l) regs[r * L + l] = p.regs[r].value;
+  priv.assign(size_t(p.private_bytes / 4 + 1) * L, 0);
+  node_mask.assign(p.nodes.size() * 4 * L, 0);
+  helper.assign(L, 0);
+  killed.assign(L, 0);
+  zero.assign(L, 0);
+  builtin.assign(size_t(Builtin::kCount_) * 4 * L, 0);
+  max_steps = budget;
+}
+
+bool run_body(State& s, uint8_t* mask) {
+  Runner{s}.region(s.p.body, mask);
+  return !s.over_budget;
+}
+
 Status run_workgroup(const Program& p, uint32_t simd_width, const abi::Resources& res, const abi::ComputeWorkgroup& wg,
                      const Limits& limits) {
   if (simd_width == 0 || simd_width > abi::kMaxSimdWidth)
     return Status::error(StatusCode::kInvalidArgument, "SIMD width must be 1..16");
+  if (p.stage != abi::Stage::kCompute) return Status::error(StatusCode::kInvalidArgument, "not a compute program");
   uint32_t n = p.local_size[0] * p.local_size[1] * p.local_size[2];
   if (wg.shared_memory_size < p.shared_bytes || (p.shared_bytes && !wg.shared_memory))
     return Status::error(StatusCode::kInvalidArgument, "workgroup shared memory is smaller than the shader needs");
   State s(p, res);
-  s.width = simd_width;
-  s.lanes = (n + simd_width - 1) / simd_width * simd_width;
+  s.init((n + simd_width - 1) / simd_width * simd_width, simd_width, limits.max_steps);
   const uint32_t L = s.lanes;
-  s.regs.assign(p.regs.size() * L, 0);
-  for (size_t r = 0; r < p.regs.size(); ++r)
-    if (p.regs[r].is_const)
-      for (uint32_t l = 0; l < L; ++l) s.regs[r * L + l] = p.regs[r].value;
-  s.priv.assign(size_t(p.private_bytes / 4 + 1) * L, 0);
-  s.node_mask.assign(p.nodes.size() * 4 * L, 0);
-  s.helper.assign(L, 0);
-  s.killed.assign(L, 0);
-  s.zero.assign(L, 0);
   s.shared = wg.shared_memory;
   s.shared_size = wg.shared_memory_size;
-  s.max_steps = limits.max_steps;
-  s.builtin.assign(size_t(Builtin::kCount_) * 3 * L, 0);
-  auto set = [&](Builtin b, uint32_t comp, uint32_t lane, uint32_t v) {
-    s.builtin[(size_t(b) * 3 + comp) * L + lane] = v;
-  };
   const uint32_t* ls = p.local_size;
   for (uint32_t l = 0; l < L; ++l) {
     uint32_t lid[3] = {l % ls[0], (l / ls[0]) % ls[1], l / (ls[0] * ls[1])};
     for (uint32_t k = 0; k < 3; ++k) {
       uint32_t group = wg.workgroup_id[k] + wg.base_workgroup[k];
-      set(Builtin::kLocalInvocationId, k, l, lid[k]);
-      set(Builtin::kWorkgroupId, k, l, group);
-      set(Builtin::kNumWorkgroups, k, l, wg.num_workgroups[k]);
-      set(Builtin::kWorkgroupSize, k, l, ls[k]);
-      set(Builtin::kGlobalInvocationId, k, l, group * ls[k] + lid[k]);
+      s.set_builtin(Builtin::kLocalInvocationId, k, l, lid[k]);
+      s.set_builtin(Builtin::kWorkgroupId, k, l, group);
+      s.set_builtin(Builtin::kNumWorkgroups, k, l, wg.num_workgroups[k]);
+      s.set_builtin(Builtin::kWorkgroupSize, k, l, ls[k]);
+      s.set_builtin(Builtin::kGlobalInvocationId, k, l, group * ls[k] + lid[k]);
     }
-    set(Builtin::kLocalInvocationIndex, 0, l, l);
-    set(Builtin::kSubgroupSize, 0, l, simd_width);
-    set(Builtin::kSubgroupLocalInvocationId, 0, l, l % simd_width);
+    s.set_builtin(Builtin::kLocalInvocationIndex, 0, l, l);
+    s.set_builtin(Builtin::kSubgroupSize, 0, l, simd_width);
+    s.set_builtin(Builtin::kSubgroupLocalInvocationId, 0, l, l % simd_width);
   }
   std::vector<uint8_t> mask(L, 0);
   for (uint32_t l = 0; l < n; ++l) mask[l] = 1;
-  Runner{s}.region(p.body, mask.data());
-  if (s.over_budget) return Status::error(StatusCode::kRuntimeLimit, "instruction budget exhausted (endless loop?)");
+  if (!run_body(s, mask.data())) return Status::error(StatusCode::kRuntimeLimit, "instruction budget exhausted (endless loop?)");
+  return Status::ok();
+}
+
+Status run_simd_group(const Program& p, const abi::Resources& res, abi::SimdGroup& g, const Limits& limits) {
+  if (p.stage == abi::Stage::kCompute) return Status::error(StatusCode::kInvalidArgument, "compute programs run per workgroup");
+  const uint32_t W = g.lane_count;
+  if (W == 0 || W > abi::kMaxSimdWidth) return Status::error(StatusCode::kInvalidArgument, "lane count must be 1..16");
+  State s(p, res);
+  s.init(W, W, limits.max_steps);
+  s.inputs = g.inputs;
+  s.outputs = g.outputs;
+  std::vector<uint8_t> mask(W, 0);
+  for (uint32_t l = 0; l < W; ++l) {
+    bool live = (g.exec_mask >> l) & 1u, helper = (g.helper_mask >> l) & 1u;
+    mask[l] = live || helper;
+    s.helper[l] = helper && !live;
+    auto at = [&](const uint32_t* a) { return a ? a[l] : 0u; };
+    s.set_builtin(Builtin::kVertexIndex, 0, l, at(g.vertex_index));
+    s.set_builtin(Builtin::kInstanceIndex, 0, l, at(g.instance_index));
+    for (uint32_t k = 0; k < 4; ++k)
+      s.set_builtin(Builtin::kFragCoord, k, l, at(reinterpret_cast<const uint32_t*>(g.frag_coord[k])));
+    s.set_builtin(Builtin::kFrontFacing, 0, l, at(g.front_facing) ? 1u : 0u);
+    s.set_builtin(Builtin::kHelperInvocation, 0, l, s.helper[l]);
+    s.set_builtin(Builtin::kSubgroupSize, 0, l, W);
+    s.set_builtin(Builtin::kSubgroupLocalInvocationId, 0, l, l);
+  }
+  bool ok = run_body(s, mask.data());
+  g.killed_mask = 0;
+  for (uint32_t l = 0; l < W; ++l)
+    if (s.killed[l] || (s.helper[l] && ((g.exec_mask >> l) & 1u))) g.killed_mask |= 1u << l;  // demoted lanes write nothing
+  if (!ok) return Status::error(StatusCode::kRuntimeLimit, "instruction budget exhausted (endless loop?)");
   return Status::ok();
 }
 

@@ -32,4 +32,9 @@ struct Limits {
 Status run_workgroup(const ir::Program& p, uint32_t simd_width, const abi::Resources& res,
                      const abi::ComputeWorkgroup& wg, const Limits& limits = {});
 
+// Runs one SIMD group of a vertex or fragment program (lanes = g.lane_count).
+// Live and helper lanes execute; helpers write no outputs or memory. On
+// return g.killed_mask has the live lanes that were killed or demoted.
+Status run_simd_group(const ir::Program& p, const abi::Resources& res, abi::SimdGroup& g, const Limits& limits = {});
+
 }  // namespace mosaic::interp

@@ -48,12 +48,30 @@ void exec_memory(State& s, const Inst& in, const uint8_t* m) {
   const uint32_t L = s.lanes;
   uint32_t* d = s.reg(in.dst);
   if (in.op == Op::kBuiltin) {
-    const uint32_t* src = &s.builtin[(size_t(in.imm) * 3 + (in.imm2 < 3 ? in.imm2 : 0)) * L];
+    const uint32_t* src = &s.builtin[(size_t(in.imm) * 4 + (in.imm2 < 4 ? in.imm2 : 0)) * L];
     for (uint32_t l = 0; l < L; ++l)
       if (m[l]) d[l] = src[l];
     return;
   }
   if (in.op == Op::kBarrier) return;  // lockstep: see interp.h
+  if (in.op == Op::kDeriv) {
+    // Quads are lanes 4q..4q+3: (x,y) (x+1,y) (x,y+1) (x+1,y+1). Coarse uses the
+    // quad's first row/column for all four lanes; fine uses the lane's own.
+    const float* v = reinterpret_cast<const float*>(s.reg(in.src[0]));
+    for (uint32_t q = 0; q + 4 <= L; q += 4) {
+      float r[4];
+      for (uint32_t k = 0; k < 4; ++k) {
+        uint32_t row = in.imm2 ? (k >> 1) : 0, col = in.imm2 ? (k & 1) : 0;
+        float dv = 0.0f;
+        if (in.imm == 0) dv = v[q + row * 2 + 1] - v[q + row * 2];
+        else dv = v[q + 2 + col] - v[q + col];
+        r[k] = dv;
+      }
+      for (uint32_t k = 0; k < 4; ++k)
+        if (m[q + k]) std::memcpy(&d[q + k], &r[k], 4);
+    }
+    return;
+  }
   const uint32_t* off = s.reg(in.src[0]);
   const uint32_t* desc = s.reg(in.src[1]);
   const uint32_t* val = s.reg(in.src[2]);
@@ -64,6 +82,21 @@ void exec_memory(State& s, const Inst& in, const uint8_t* m) {
       if (!m[l]) continue;
       Span b = buffer(s, in.imm, desc[l]);
       d[l] = b.size > in.imm2 && stride ? static_cast<uint32_t>((b.size - in.imm2) / stride) : 0;
+    }
+    return;
+  }
+  if (in.space == Space::kInput || in.space == Space::kOutput) {
+    for (uint32_t l = 0; l < L; ++l) {
+      if (!m[l]) continue;
+      uint64_t slot = (uint64_t(off[l]) + in.imm2) / 4;
+      bool in_range = slot < abi::kSlotCount;
+      if (in.op == Op::kLoad) {
+        const uint32_t* src = !in_range ? nullptr : in.space == Space::kInput ? (s.inputs ? s.inputs[slot] : nullptr)
+                                                                              : (s.outputs ? s.outputs[slot] : nullptr);
+        d[l] = src ? src[l] : 0;
+      } else if (in.op == Op::kStore && in.space == Space::kOutput && in_range && s.outputs && s.outputs[slot] && !s.helper[l]) {
+        s.outputs[slot][l] = val[l];
+      }
     }
     return;
   }

@@ -17,7 +17,9 @@ struct State {
   std::vector<uint8_t> helper;     // demoted lanes (stores are dropped)
   std::vector<uint8_t> killed;
   std::vector<uint32_t> zero;      // L zero words, for absent operands
-  std::vector<uint32_t> builtin;   // [(builtin * 3 + component) * L + lane]
+  std::vector<uint32_t> builtin;   // [(builtin * 4 + component) * L + lane]
+  const uint32_t* const* inputs = nullptr;  // graphics stages: abi slot -> lanes
+  uint32_t* const* outputs = nullptr;
   uint8_t* shared = nullptr;
   uint32_t shared_size = 0;
   uint64_t steps = 0;
@@ -27,9 +29,16 @@ struct State {
   State(const ir::Program& prog, const abi::Resources& r) : p(prog), res(r) {}
   uint32_t* reg(ir::Reg r) { return r == ir::kNoReg ? zero.data() : &regs[size_t(r) * lanes]; }
   uint8_t* mask(uint32_t node, uint32_t which) { return &node_mask[(size_t(node) * 4 + which) * lanes]; }
+  void set_builtin(ir::Builtin b, uint32_t comp, uint32_t lane, uint32_t v) {
+    builtin[(size_t(b) * 4 + comp) * lanes + lane] = v;
+  }
+  // Allocates per-run storage for `lanes` lanes and fills constant registers.
+  void init(uint32_t lane_count, uint32_t simd_width, uint64_t budget);
 };
 
 // interp_memory.cpp
 void exec_memory(State& s, const ir::Inst& in, const uint8_t* mask);
+// interp.cpp: runs the program body under `mask` (L bytes); false when over budget.
+bool run_body(State& s, uint8_t* mask);
 
 }  // namespace mosaic::interp

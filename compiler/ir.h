@@ -67,10 +67,12 @@ enum class Type : uint8_t { kBool, kI32, kF32 };
 //  Builtin   dst = built-in `imm` (abi-level BuiltIn), component `imm2`
 //  ArrayLength dst = (buffer size - imm) / imm2 for slot, src1 descriptor index
 //  Barrier   workgroup control barrier (memory barriers are no-ops: lockstep)
+//  Deriv     dst = derivative of src0 over the 2x2 quad (lanes 4q..4q+3 are
+//            (x,y), (x+1,y), (x,y+1), (x+1,y+1)); imm 0: d/dx, 1: d/dy; imm2 1: fine
 #define MOSAIC_IR_SPECIAL_OPS(X)                                                                   \
   X(Load) X(Store) X(AtomicAdd) X(AtomicSub) X(AtomicSMin) X(AtomicSMax) X(AtomicUMin) X(AtomicUMax) \
   X(AtomicAnd) X(AtomicOr) X(AtomicXor) X(AtomicExchange) X(AtomicCompareExchange)                 \
-  X(Builtin) X(ArrayLength) X(Barrier)
+  X(Builtin) X(ArrayLength) X(Barrier) X(Deriv)
 
 enum class Op : uint16_t {
 #define MOSAIC_X(n, ...) k##n,
@@ -92,12 +94,15 @@ enum class Space : uint8_t {
   kPushConstant,
   kWorkgroup,      // shared by the workgroup
   kPrivate,        // per lane: Private and Function variables
+  kInput,          // per lane: stage inputs, byte offset = abi slot * 4
+  kOutput,         // per lane: stage outputs, byte offset = abi slot * 4
 };
 
 // Built-ins the IR knows, independent of SPIR-V's numbering.
 enum class Builtin : uint8_t {
   kGlobalInvocationId, kLocalInvocationId, kLocalInvocationIndex, kWorkgroupId,
-  kNumWorkgroups, kWorkgroupSize, kSubgroupSize, kSubgroupLocalInvocationId, kCount_
+  kNumWorkgroups, kWorkgroupSize, kSubgroupSize, kSubgroupLocalInvocationId,
+  kVertexIndex, kInstanceIndex, kFragCoord, kFrontFacing, kHelperInvocation, kCount_
 };
 const char* builtin_name(Builtin b);
 
@@ -164,8 +169,21 @@ struct Binding {
   bool written = false;
 };
 
+// A Location-decorated stage input or output (reflection and pipeline linking).
+struct InterfaceVar {
+  uint32_t location = 0;
+  uint32_t component = 0;
+  uint32_t slots = 0;  // 32-bit words used from slot location*4+component on (4 per location)
+  bool flat = false, no_perspective = false, centroid = false, sample = false;
+};
+
 struct Program {
   abi::Stage stage = abi::Stage::kCompute;
+  std::vector<InterfaceVar> inputs, outputs;
+  uint32_t builtin_outputs = 0;  // bit per abi output slot group: 1 Position, 2 PointSize, 4 FragDepth, 8 ClipDistance
+  bool discards = false;         // OpKill / OpTerminateInvocation / OpDemoteToHelperInvocation
+  bool early_fragment_tests = false;
+  bool has_side_effects = false; // buffer stores or atomics
   std::string entry_name;
   uint32_t local_size[3] = {1, 1, 1};
   std::vector<RegInfo> regs;

@@ -47,6 +47,7 @@ struct Ptr {
   uint32_t imm = 0;         // static byte offset
   uint32_t type = 0;        // pointee type id
   bool explicit_layout = false;
+  bool interface_layout = false;  // stage input/output: 16 bytes (4 slots) per location
   bool desc_array = false;      // the next index selects the descriptor
   uint32_t matrix_stride = 0;   // pointee is (an array of) a matrix: its layout
   bool row_major = false;
@@ -82,7 +83,8 @@ struct Ctx {
   std::vector<std::vector<Reg>> vals;        // by id: flattened components
   std::unordered_map<uint32_t, Ptr> ptrs;    // by id
   std::unordered_map<uint32_t, int32_t> builtin_of;  // variable id -> SPIR-V BuiltIn
-  std::unordered_map<uint32_t, uint32_t> set_of, binding_of, spec_id_of;
+  std::unordered_map<uint32_t, uint32_t> set_of, binding_of, spec_id_of, location_of, component_of;
+  std::unordered_map<uint32_t, uint8_t> interp_of;  // bit 0 Flat, 1 NoPerspective, 2 Centroid, 3 Sample
   std::unordered_map<uint64_t, Reg> const_cache;
   uint32_t glsl_set = 0;  // id of the GLSL.std.450 import
 
@@ -119,6 +121,7 @@ void collect_decorations(Ctx& c);
 void lower_type(Ctx& c, const spirv::Instruction& in);
 void lower_constant(Ctx& c, const spirv::Instruction& in);
 uint32_t natural_size(const Ctx& c, uint32_t type);   // bytes, private/shared layout
+uint32_t locations(const Ctx& c, uint32_t type);      // interface locations a type occupies
 uint32_t explicit_size(const Ctx& c, uint32_t type, uint32_t matrix_stride, bool row_major);
 ir::Type scalar_type(const Ctx& c, uint32_t type);      // of a scalar or a vector's components
 std::vector<ir::Type> flat_types(const Ctx& c, uint32_t type);

@@ -276,6 +276,33 @@ bool lower_arith_inst(Ctx& c, const spirv::Instruction& in) {
       c.p.uses_barrier = true;
       return true;
     }
+    case Op::OpDPdx: case Op::OpDPdy: case Op::OpFwidth: case Op::OpDPdxFine: case Op::OpDPdyFine:
+    case Op::OpFwidthFine: case Op::OpDPdxCoarse: case Op::OpDPdyCoarse: case Op::OpFwidthCoarse: {
+      if (c.p.stage != abi::Stage::kFragment) { c.fail(StatusCode::kInvalidSpirv, "derivative outside a fragment shader"); return true; }
+      bool fine = op == Op::OpDPdxFine || op == Op::OpDPdyFine || op == Op::OpFwidthFine;
+      bool fwidth = op == Op::OpFwidth || op == Op::OpFwidthFine || op == Op::OpFwidthCoarse;
+      bool dy = op == Op::OpDPdy || op == Op::OpDPdyFine || op == Op::OpDPdyCoarse;
+      auto deriv = [&](Reg v, uint32_t axis) {
+        ir::Inst d;
+        d.op = ir::Op::kDeriv;
+        d.type = Type::kF32;
+        d.src[0] = v;
+        d.imm = axis;
+        d.imm2 = fine ? 1 : 0;
+        d.dst = c.p.new_reg(Type::kF32);
+        c.emit_inst(d);
+        return d.dst;
+      };
+      std::vector<Reg> out;
+      for (Reg v : c.val(c.m.operand(in, 2))) {
+        if (!fwidth) { out.push_back(deriv(v, dy ? 1 : 0)); continue; }
+        Reg ax = c.emit(ir::Op::kFAbs, Type::kF32, deriv(v, 0));
+        Reg ay = c.emit(ir::Op::kFAbs, Type::kF32, deriv(v, 1));
+        out.push_back(c.emit(ir::Op::kFAdd, Type::kF32, ax, ay));
+      }
+      c.vals[in.result_id] = std::move(out);
+      return true;
+    }
     case Op::OpMemoryBarrier:
       // The interpreter runs a workgroup in lockstep and memory is coherent.
       return true;

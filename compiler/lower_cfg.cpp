@@ -119,6 +119,7 @@ struct Walker {
       if (op == Op::OpExtInst && c.m.operand(in, 2) != c.glsl_set) continue;  // NonSemantic.* debug info
       if (op == Op::OpDemoteToHelperInvocation) {
         c.new_node(ir::NodeKind::kDemote, 0);
+        c.p.discards = true;
         continue;
       }
       if (lower_memory_inst(c, in) || lower_arith_inst(c, in) || lower_glsl_inst(c, in) || lower_matrix_inst(c, in))
@@ -192,7 +193,10 @@ struct Walker {
       case Op::OpSwitch: return switch_(b, t, sel_merge);
       case Op::OpReturn: c.new_node(ir::NodeKind::kReturn, 0); return 0;
       case Op::OpKill:
-      case Op::OpTerminateInvocation: c.new_node(ir::NodeKind::kKill, 0); return 0;
+      case Op::OpTerminateInvocation:
+        c.new_node(ir::NodeKind::kKill, 0);
+        c.p.discards = true;
+        return 0;
       case Op::OpUnreachable: c.new_node(ir::NodeKind::kUnreachable, 0); return 0;
       default: c.unsupported(std::string("terminator ") + spirv::opcode_name(t.opcode)); return 0;
     }

@@ -21,11 +21,50 @@ int32_t map_builtin(int32_t spv_builtin) {
     case spv::BuiltIn::WorkgroupSize: return static_cast<int32_t>(ir::Builtin::kWorkgroupSize);
     case spv::BuiltIn::SubgroupSize: return static_cast<int32_t>(ir::Builtin::kSubgroupSize);
     case spv::BuiltIn::SubgroupLocalInvocationId: return static_cast<int32_t>(ir::Builtin::kSubgroupLocalInvocationId);
+    case spv::BuiltIn::VertexIndex: return static_cast<int32_t>(ir::Builtin::kVertexIndex);
+    case spv::BuiltIn::InstanceIndex: return static_cast<int32_t>(ir::Builtin::kInstanceIndex);
+    case spv::BuiltIn::FragCoord: return static_cast<int32_t>(ir::Builtin::kFragCoord);
+    case spv::BuiltIn::FrontFacing: return static_cast<int32_t>(ir::Builtin::kFrontFacing);
+    case spv::BuiltIn::HelperInvocation: return static_cast<int32_t>(ir::Builtin::kHelperInvocation);
     default: return -1;
   }
 }
 
 uint32_t align4(uint32_t v) { return (v + 3u) & ~3u; }
+
+// Built-in outputs live in abi output slots; -1 when Mosaic has no slot for it.
+int32_t output_slot(int32_t spv_builtin) {
+  switch (static_cast<spv::BuiltIn>(spv_builtin)) {
+    case spv::BuiltIn::Position: return abi::kSlotPosition;
+    case spv::BuiltIn::PointSize: return abi::kSlotPointSize;
+    case spv::BuiltIn::FragDepth: return abi::kSlotFragDepth;
+    case spv::BuiltIn::ClipDistance: return abi::kSlotClipDistance;
+    default: return -1;
+  }
+}
+uint32_t output_bit(int32_t slot) {
+  return slot == int32_t(abi::kSlotPosition) ? 1u : slot == int32_t(abi::kSlotPointSize) ? 2u
+       : slot == int32_t(abi::kSlotFragDepth) ? 4u : 8u;
+}
+
+// Byte size of `type` in the layout `p` uses when it is not explicit.
+uint32_t implicit_size(const Ctx& c, const Ptr& p, uint32_t type) {
+  return p.interface_layout ? 16u * locations(c, type) : natural_size(c, type);
+}
+
+// Selects member k of a built-in block (gl_PerVertex): an input built-in or an output slot.
+void builtin_member(Ctx& c, Ptr& p, const TypeInfo& t, uint32_t k) {
+  p.builtin_members = 0;
+  p.type = t.members[k];
+  if (p.space == ir::Space::kOutput) {
+    int32_t slot = output_slot(t.member_builtin[k]);
+    if (slot < 0) { p.space = ir::Space::kNone; return; }  // e.g. CullDistance: rejected if written
+    p.imm = static_cast<uint32_t>(slot) * 4u;
+    c.p.builtin_outputs |= output_bit(slot);
+  } else {
+    p.builtin = map_builtin(t.member_builtin[k]);
+  }
+}
 
 Ptr ptr_of(Ctx& c, uint32_t id) {
   auto it = c.ptrs.find(id);
@@ -57,9 +96,7 @@ void access_chain(Ctx& c, const spirv::Instruction& in) {
     if (p.builtin_members) {  // gl_PerVertex-like block of built-ins
       uint32_t k;
       if (!c.const_u32(index_id, k) || k >= t.member_builtin.size()) { c.unsupported("built-in block index"); return; }
-      p.builtin = map_builtin(t.member_builtin[k]);
-      p.builtin_members = 0;
-      p.type = t.members[k];
+      builtin_member(c, p, t, k);
       continue;
     }
     if (p.builtin >= 0) {
@@ -85,18 +122,18 @@ void access_chain(Ctx& c, const spirv::Instruction& in) {
         p.matrix_stride = t.member_matrix_stride[k];
         p.row_major = t.member_row_major[k] != 0;
       } else {
-        for (uint32_t j = 0; j < k; ++j) p.imm += natural_size(c, t.members[j]);
+        for (uint32_t j = 0; j < k; ++j) p.imm += implicit_size(c, p, t.members[j]);
         p.matrix_stride = 0;
       }
       p.vec_stride = 4;
       p.type = t.members[k];
     } else if (op == Op::OpTypeArray || op == Op::OpTypeRuntimeArray) {
-      uint32_t stride = p.explicit_layout ? t.array_stride : natural_size(c, t.elem);
+      uint32_t stride = p.explicit_layout ? t.array_stride : implicit_size(c, p, t.elem);
       add_dynamic(c, p, idx, stride);
       p.type = t.elem;
     } else if (op == Op::OpTypeMatrix) {
       uint32_t rows = c.type(t.elem).count;
-      uint32_t mstride = p.explicit_layout ? p.matrix_stride : 4 * rows;
+      uint32_t mstride = p.explicit_layout ? p.matrix_stride : p.interface_layout ? 16 : 4 * rows;
       if (p.explicit_layout && p.row_major) {
         add_dynamic(c, p, idx, 4);
         p.vec_stride = mstride;
@@ -138,7 +175,7 @@ void for_each_scalar(Ctx& c, const Ptr& p, Fn&& fn) {
       return;
     case Op::OpTypeMatrix: {
       uint32_t rows = c.type(t.elem).count;
-      uint32_t ms = p.explicit_layout ? p.matrix_stride : 4 * rows;
+      uint32_t ms = p.explicit_layout ? p.matrix_stride : p.interface_layout ? 16 : 4 * rows;
       for (uint32_t col = 0; col < t.count; ++col) {
         Ptr e = p;
         e.type = t.elem;
@@ -149,7 +186,7 @@ void for_each_scalar(Ctx& c, const Ptr& p, Fn&& fn) {
       return;
     }
     case Op::OpTypeArray: {
-      uint32_t stride = p.explicit_layout ? t.array_stride : natural_size(c, t.elem);
+      uint32_t stride = p.explicit_layout ? t.array_stride : implicit_size(c, p, t.elem);
       for (uint32_t i = 0; i < t.count && !c.failed(); ++i) {
         Ptr e = p;
         e.imm += i * stride;
@@ -164,14 +201,13 @@ void for_each_scalar(Ctx& c, const Ptr& p, Fn&& fn) {
         e.type = t.members[k];
         e.vec_stride = 4;
         if (p.builtin_members) {
-          e.builtin_members = 0;
-          e.builtin = map_builtin(t.member_builtin[k]);
+          builtin_member(c, e, t, static_cast<uint32_t>(k));
         } else if (p.explicit_layout) {
           e.imm += t.member_offset[k];
           e.matrix_stride = t.member_matrix_stride[k];
           e.row_major = t.member_row_major[k] != 0;
         } else {
-          for (size_t j = 0; j < k; ++j) e.imm += natural_size(c, t.members[j]);
+          for (size_t j = 0; j < k; ++j) e.imm += implicit_size(c, p, t.members[j]);
         }
         for_each_scalar(c, e, fn);
       }
@@ -225,7 +261,10 @@ void store_ptr(Ctx& c, const Ptr& p, const std::vector<Reg>& v) {
     ir::Inst in = mem_inst(ir::Op::kStore, e, t);
     in.src[2] = v[i++];
     c.emit_inst(in);
-    if (e.space == ir::Space::kStorageBuffer || e.space == ir::Space::kUniform) c.p.bindings[e.slot].written = true;
+    if (e.space == ir::Space::kStorageBuffer || e.space == ir::Space::kUniform) {
+      c.p.bindings[e.slot].written = true;
+      c.p.has_side_effects = true;
+    }
   });
 }
 
@@ -300,15 +339,43 @@ void lower_global_variable(Ctx& c, const spirv::Instruction& in) {
       p.imm = c.p.private_bytes;
       c.p.private_bytes += natural_size(c, p.type);
       break;
-    case spv::StorageClass::Input: {
+    case spv::StorageClass::Input:
+    case spv::StorageClass::Output: {
+      bool out = sc == spv::StorageClass::Output;
       auto b = c.builtin_of.find(id);
+      auto loc = c.location_of.find(id);
       if (b != c.builtin_of.end()) {
-        p.builtin = map_builtin(b->second);
-        if (p.builtin < 0) { c.unsupported("built-in " + std::to_string(b->second)); return; }
+        if (out) {
+          int32_t slot = output_slot(b->second);
+          if (slot < 0) { p.space = ir::Space::kNone; break; }
+          p.space = ir::Space::kOutput;
+          p.imm = static_cast<uint32_t>(slot) * 4u;
+          c.p.builtin_outputs |= output_bit(slot);
+        } else {
+          p.builtin = map_builtin(b->second);
+          if (p.builtin < 0) p.space = ir::Space::kNone;  // unknown built-in: rejected at first use
+        }
       } else if (t.op == static_cast<uint16_t>(Op::OpTypeStruct) && !t.member_builtin.empty() && t.member_builtin[0] >= 0) {
         p.builtin_members = 1;
+        p.space = out ? ir::Space::kOutput : ir::Space::kNone;
+      } else if (loc != c.location_of.end()) {
+        uint32_t comp = c.component_of.count(id) ? c.component_of[id] : 0;
+        if (loc->second + locations(c, p.type) > abi::kMaxLocations) { c.unsupported("location beyond 31"); return; }
+        p.space = out ? ir::Space::kOutput : ir::Space::kInput;
+        p.interface_layout = true;
+        p.imm = (loc->second * 4 + comp) * 4;
+        ir::InterfaceVar v;
+        v.location = loc->second;
+        v.component = comp;
+        v.slots = 4 * locations(c, p.type) - comp;
+        uint8_t f = c.interp_of.count(id) ? c.interp_of[id] : 0;
+        v.flat = f & 1;
+        v.no_perspective = f & 2;
+        v.centroid = f & 4;
+        v.sample = f & 8;
+        (out ? c.p.outputs : c.p.inputs).push_back(v);
       } else {
-        p.space = ir::Space::kNone;  // location inputs: vertex/fragment, not lowered yet
+        p.space = ir::Space::kNone;
       }
       break;
     }
@@ -406,6 +473,7 @@ bool lower_memory_inst(Ctx& c, const spirv::Instruction& in) {
   ai.dst = c.p.new_reg(Type::kI32);
   c.emit_inst(ai);
   if (p.space == ir::Space::kStorageBuffer) c.p.bindings[p.slot].written = true;
+  if (p.space != ir::Space::kPrivate) c.p.has_side_effects = true;
   c.vals[in.result_id] = {ai.dst};
   return true;
 }

@@ -45,8 +45,8 @@ Status lower_entry_point(const spirv::SpirvModule& m, const std::string& name, a
     }
   }
   if (!fn) return Status::error(StatusCode::kInvalidArgument, "no entry point '" + name + "' for this stage");
-  if (stage != abi::Stage::kCompute)
-    return Status::error(StatusCode::kUnsupported, "only compute entry points are lowered so far");
+  if (stage != abi::Stage::kCompute && stage != abi::Stage::kVertex && stage != abi::Stage::kFragment)
+    return Status::error(StatusCode::kUnsupported, "only vertex, fragment and compute entry points are lowered");
   out.stage = stage;
   out.entry_name = name;
   collect_decorations(c);
@@ -59,8 +59,10 @@ Status lower_entry_point(const spirv::SpirvModule& m, const std::string& name, a
     if (in_functions) continue;
     switch (op) {
       case Op::OpExecutionMode:
-        if (m.operand(in, 0) == fn && m.operand(in, 1) == static_cast<uint32_t>(spv::ExecutionMode::LocalSize))
+        if (m.operand(in, 0) != fn) break;
+        if (m.operand(in, 1) == static_cast<uint32_t>(spv::ExecutionMode::LocalSize))
           for (int i = 0; i < 3; ++i) out.local_size[i] = m.operand(in, 2 + static_cast<uint32_t>(i));
+        if (m.operand(in, 1) == static_cast<uint32_t>(spv::ExecutionMode::EarlyFragmentTests)) out.early_fragment_tests = true;
         break;
       case Op::OpExecutionModeId:
         if (m.operand(in, 0) == fn && m.operand(in, 1) == static_cast<uint32_t>(spv::ExecutionMode::LocalSizeId))
@@ -92,7 +94,7 @@ Status lower_entry_point(const spirv::SpirvModule& m, const std::string& name, a
       for (int i = 0; i < 3; ++i) out.local_size[i] = out.regs[c.vals[id][i]].value;
   if (c.failed()) return c.status;
   uint64_t invocations = uint64_t(out.local_size[0]) * out.local_size[1] * out.local_size[2];
-  if (invocations == 0 || invocations > abi::kMaxWorkgroupInvocations)
+  if (stage == abi::Stage::kCompute && (invocations == 0 || invocations > abi::kMaxWorkgroupInvocations))
     return Status::error(StatusCode::kUnsupported, "workgroup size must be 1..1024 invocations");
   // Private variables with initialisers: stored before the entry function runs.
   for (const spirv::Instruction& in : m.insts) {

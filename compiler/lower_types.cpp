@@ -75,6 +75,12 @@ void collect_decorations(Ctx& c) {
         case spv::Decoration::DescriptorSet: c.set_of[target] = arg; break;
         case spv::Decoration::Binding: c.binding_of[target] = arg; break;
         case spv::Decoration::SpecId: c.spec_id_of[target] = arg; break;
+        case spv::Decoration::Location: c.location_of[target] = arg; break;
+        case spv::Decoration::Component: c.component_of[target] = arg; break;
+        case spv::Decoration::Flat: c.interp_of[target] |= 1; break;
+        case spv::Decoration::NoPerspective: c.interp_of[target] |= 2; break;
+        case spv::Decoration::Centroid: c.interp_of[target] |= 4; break;
+        case spv::Decoration::Sample: c.interp_of[target] |= 8; break;
         case spv::Decoration::ArrayStride: c.types[target].array_stride = arg; break;
         case spv::Decoration::Block: c.types[target].block = true; break;
         case spv::Decoration::BufferBlock: c.types[target].buffer_block = true; break;
@@ -180,6 +186,20 @@ std::vector<ir::Type> flat_types(const Ctx& c, uint32_t type) {
 ir::Type scalar_type(const Ctx& c, uint32_t type) { return c.type(type).scalar; }
 
 uint32_t natural_size(const Ctx& c, uint32_t type) { return c.type(type).components * 4u; }
+
+uint32_t locations(const Ctx& c, uint32_t type) {
+  const TypeInfo& t = c.type(type);
+  switch (static_cast<Op>(t.op)) {
+    case Op::OpTypeMatrix: return t.count;
+    case Op::OpTypeArray: return t.count * locations(c, t.elem);
+    case Op::OpTypeStruct: {
+      uint32_t n = 0;
+      for (uint32_t m : t.members) n += locations(c, m);
+      return n;
+    }
+    default: return 1;
+  }
+}
 
 uint32_t explicit_size(const Ctx& c, uint32_t type, uint32_t matrix_stride, bool row_major) {
   const TypeInfo& t = c.type(type);

@@ -13,7 +13,9 @@ std::vector<uint32_t> count_defs(const Program& p) {
     if (in.dst != kNoReg) ++defs[in.dst];
   return defs;
 }
-bool has_effect(const Inst& in) { return !is_pure(in.op) && in.op != Op::kLoad && in.op != Op::kBuiltin && in.op != Op::kArrayLength; }
+bool has_effect(const Inst& in) {
+  return !is_pure(in.op) && in.op != Op::kLoad && in.op != Op::kBuiltin && in.op != Op::kArrayLength && in.op != Op::kDeriv;
+}
 
 void drop_insts(Program& p, const std::vector<uint8_t>& dead) {
   for_each_region(p, [&](Region& r) {

@@ -82,22 +82,31 @@ struct ComputeWorkgroup {
 
 // ---- Graphics (vertex/fragment), one SIMD group per call -----------------------
 
-// Reserved for the vertex/fragment stages (not lowered yet): SoA per lane.
+// Interface slots: a Location-decorated input/output component is slot
+// location * 4 + component; built-in outputs follow the user slots.
+constexpr uint32_t kSlotPosition = kMaxLocations * 4;    // 4 slots: gl_Position.xyzw
+constexpr uint32_t kSlotPointSize = kSlotPosition + 4;
+constexpr uint32_t kSlotFragDepth = kSlotPointSize + 1;
+constexpr uint32_t kSlotClipDistance = kSlotFragDepth + 1;  // 8 slots
+constexpr uint32_t kSlotCount = kSlotClipDistance + 8;
+
+// One SIMD group of a vertex or fragment stage: SoA, one array of
+// lane_count 32-bit words per slot. For fragments, lanes 4q..4q+3 form 2x2
+// quad q in the order (x,y), (x+1,y), (x,y+1), (x+1,y+1); derivatives use it.
 struct SimdGroup {
-  uint32_t lane_count = 0;  // W
-  uint32_t exec_mask = 0;   // bit i set: lane i is a live invocation
-  uint32_t helper_mask = 0; // fragment: lanes that are helper invocations (2x2 quads)
-  // Built-in inputs, one entry per lane.
+  uint32_t lane_count = 0;   // W
+  uint32_t exec_mask = 0;    // bit i set: lane i is a live invocation
+  uint32_t helper_mask = 0;  // fragment: lanes that only feed derivatives (no writes)
+  // Built-in inputs, one entry per lane (nullptr: zeros).
   const uint32_t* vertex_index = nullptr;
   const uint32_t* instance_index = nullptr;
   const float* frag_coord[4] = {nullptr, nullptr, nullptr, nullptr};
-  const uint32_t* front_facing = nullptr;
-  // Location-based interface: [location * 4 + component][lane] as 32-bit words.
+  const uint32_t* front_facing = nullptr;  // 0 or 1
+  // inputs[slot] / outputs[slot]: arrays of lane_count words; nullptr inputs
+  // read 0, nullptr outputs are not written. Arrays of kSlotCount pointers.
   const uint32_t* const* inputs = nullptr;
   uint32_t* const* outputs = nullptr;
-  float* position[4] = {nullptr, nullptr, nullptr, nullptr};  // vertex: gl_Position
-  float* frag_depth = nullptr;
-  uint32_t killed_mask = 0;  // fragment out: lanes that executed OpKill/OpTerminateInvocation
+  uint32_t killed_mask = 0;  // out: lanes that executed OpKill / OpTerminateInvocation
 };
 
 // ---- Entry points ----------------------------------------------------------------
@@ -113,7 +122,7 @@ struct StageEntry {
   const CompiledStage* stage = nullptr;
   uint32_t simd_width = 8;
   ComputeWorkgroupFn run_workgroup = nullptr;  // compute
-  SimdGroupFn run_simd_group = nullptr;        // vertex/fragment (reserved)
+  SimdGroupFn run_simd_group = nullptr;        // vertex/fragment
 };
 
 // ---- Reflection ------------------------------------------------------------------
