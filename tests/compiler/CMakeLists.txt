@@ -4,15 +4,21 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 find_program(SPIRV_AS spirv-as REQUIRED)
 
 set(SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/shaders)
-file(GLOB GLSL_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.comp)
+file(GLOB GLSL_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.comp
+     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag)
 file(GLOB ASM_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.spvasm)
 set(SPV_FILES)
 foreach(src ${GLSL_SHADERS})
   get_filename_component(name ${src} NAME_WE)
+  get_filename_component(ext ${src} LAST_EXT)
+  string(SUBSTRING ${ext} 1 -1 stage)
+  if(NOT stage STREQUAL "comp")
+    set(name ${name}_${stage})  # basic.vert -> basic_vert.spv
+  endif()
   set(out ${SHADER_OUT}/${name}.spv)
   add_custom_command(OUTPUT ${out}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${SHADER_OUT}
-    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.3 -S comp -o ${out} ${src}
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.3 -S ${stage} -o ${out} ${src}
     DEPENDS ${src} COMMENT "glslang ${name}.comp" VERBATIM)
   list(APPEND SPV_FILES ${out})
 endforeach()
@@ -37,7 +43,8 @@ set(COMPILER_TESTS
   compiler_workgroup_test workgroup_test.cpp
   compiler_asm_test asm_test.cpp
   compiler_robust_test robust_test.cpp
-  compiler_reflect_test reflect_test.cpp)
+  compiler_reflect_test reflect_test.cpp
+  compiler_graphics_test graphics_test.cpp)
 while(COMPILER_TESTS)
   list(POP_FRONT COMPILER_TESTS tname tsrc)
   mosaic_add_test(NAME ${tname} SOURCES ${tsrc} harness.cpp LIBS mosaic_compiler LABELS compiler)
