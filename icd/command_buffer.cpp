@@ -1,6 +1,8 @@
 // Command pools, command buffer allocation, begin/end/reset, and execution.
 #include "icd/command_buffer.h"
 
+#include "icd/bound_resources.h"
+
 #include <algorithm>
 
 using namespace mosaic;
@@ -13,6 +15,13 @@ void CommandBuffer::clear() {
   record_result = VK_SUCCESS;
   usage = 0;
   state = State::Initial;
+}
+
+ExecContext::~ExecContext() { delete renderer; }
+
+raster::Renderer& renderer_of(ExecContext& ctx) {
+  if (!ctx.renderer) ctx.renderer = new raster::Renderer(*ctx.device->workers);
+  return *ctx.renderer;
 }
 
 void execute_commands(const CommandBuffer* cb, ExecContext& ctx) {

@@ -3,24 +3,49 @@
 // worker executes the buffer.
 #pragma once
 #include <cstring>
+#include <memory>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "icd/arena.h"
 #include "icd/device.h"
+#include "raster/draw.h"
 
 namespace mosaic {
 
 struct CommandBuffer;
 
+struct Buffer;
+struct ResolvedResources;
 struct DescriptorSet;
+struct Framebuffer;
+struct ImageView;
 struct Pipeline;
+struct RenderPass;
 
 // Descriptor sets and dynamic offsets bound at one bind point.
 struct BoundDescriptors {
   static constexpr uint32_t kMaxSets = 8, kMaxDynamic = 32;
   const DescriptorSet* sets[kMaxSets] = {};
   uint32_t dynamic_offsets[kMaxSets][kMaxDynamic] = {};
+};
+
+struct BoundBuffer {
+  const Buffer* buffer = nullptr;
+  VkDeviceSize offset = 0, size = 0;  // size: VK_WHOLE_SIZE resolved
+};
+
+// The render pass instance being executed: which attachments, which subpass.
+struct PassInstance {
+  const RenderPass* pass = nullptr;  // null outside a pass
+  uint32_t subpass = 0;
+  const ImageView* views[16] = {};   // per attachment: framebuffer or imageless begin info
+  uint32_t attachment_count = 0;
+  VkRect2D area = {};
+  VkClearValue clears[16] = {};
+  uint32_t layers = 1;
+  bool dynamic_rendering = false;
 };
 
 // State the queue worker carries while it executes command buffers.
@@ -30,7 +55,23 @@ struct ExecContext {
   const Pipeline* compute_pipeline = nullptr;
   BoundDescriptors compute_descriptors;
   uint8_t push_constants[256] = {};
+
+  const Pipeline* graphics_pipeline = nullptr;
+  BoundDescriptors graphics_descriptors;
+  raster::DrawState draw_state;  // the bound pipeline's state with dynamic state applied
+  BoundBuffer vertex_buffers[raster::kMaxVertexBindings];
+  BoundBuffer index_buffer;
+  VkIndexType index_type = VK_INDEX_TYPE_UINT32;
+  PassInstance pass;
+  raster::RenderTarget target;  // of the current subpass; the renderer reads it until end()
+  raster::Renderer* renderer = nullptr;  // made on first use, see renderer_of()
+  // Descriptors of the draws of the current subpass: fragment shading reads them
+  // when the subpass is flushed, so they live until then.
+  std::vector<std::unique_ptr<ResolvedResources>> draw_resources;
+  ~ExecContext();
 };
+
+raster::Renderer& renderer_of(ExecContext& ctx);
 
 // A recorded command: a node in the buffer's list with the function that runs it.
 struct Cmd {
@@ -77,15 +118,15 @@ struct CommandBuffer : DispatchableObject {
 
 // Appends a command of type T (a Cmd with a `void run(ExecContext&) const`).
 // Returns nullptr when out of memory; recording then fails at vkEndCommandBuffer.
-template <class T>
-T* record(CommandBuffer* cb) {
+template <class T, class... Args>
+T* record(CommandBuffer* cb, Args&&... args) {
   static_assert(std::is_trivially_destructible_v<T>, "commands are freed with the arena");
   void* mem = cb->arena.alloc(sizeof(T), alignof(T));
   if (!mem) {
     cb->record_result = VK_ERROR_OUT_OF_HOST_MEMORY;
     return nullptr;
   }
-  T* c = new (mem) T();
+  T* c = new (mem) T(std::forward<Args>(args)...);
   c->execute = [](const Cmd* self, ExecContext& ctx) { static_cast<const T*>(self)->run(ctx); };
   c->next = nullptr;
   if (cb->last)

@@ -15,7 +15,10 @@ VkResult status_to_result(const Status& s, const char* where) {
   return VK_ERROR_UNKNOWN;
 }
 
-// VkSpecializationInfo -> the compiler's SpecId -> value words.
+}  // namespace
+
+namespace mosaic {
+
 void apply_specialization(const VkSpecializationInfo* info, CompileOptions& opt) {
   if (!info) return;
   const auto* data = static_cast<const uint8_t*>(info->pData);
@@ -29,7 +32,7 @@ void apply_specialization(const VkSpecializationInfo* info, CompileOptions& opt)
   }
 }
 
-}  // namespace
+}  // namespace mosaic
 
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateShaderModule(VkDevice device, const VkShaderModuleCreateInfo* pCreateInfo,
                                                          const VkAllocationCallbacks* pAllocator,

@@ -5,6 +5,7 @@
 
 #include "compiler/compiler.h"
 #include "icd/descriptor.h"
+#include "raster/draw.h"
 
 namespace mosaic {
 
@@ -18,10 +19,19 @@ struct Pipeline : Object {
   VkPipelineBindPoint bind_point = VK_PIPELINE_BIND_POINT_COMPUTE;
   std::unique_ptr<Shader> compute;
   uint32_t shared_memory_size = 0;
+
+  // Graphics: the stages and the fixed-function state, with the groups listed
+  // in dynamic_mask (icd/dynamic_state.h) taken from vkCmdSet* instead.
+  std::unique_ptr<Shader> vertex, fragment;
+  raster::DrawState state;
+  uint32_t dynamic_mask = 0;
 };
 
 struct PipelineCache : Object {
   PipelineCache() : Object(VK_OBJECT_TYPE_PIPELINE_CACHE) {}
 };
+
+// VkSpecializationInfo -> the compiler's SpecId -> value words.
+void apply_specialization(const VkSpecializationInfo* info, CompileOptions& opt);
 
 }  // namespace mosaic

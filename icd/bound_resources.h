@@ -1,0 +1,23 @@
+// Descriptor sets and push constants bound at a bind point, as the shader ABI
+// reads them.
+#pragma once
+#include <vector>
+
+#include "compiler/shader_abi.h"
+#include "icd/command_buffer.h"
+#include "icd/descriptor.h"
+
+namespace mosaic {
+
+// The ABI view of the bound sets, with dynamic offsets applied to copies of the
+// dynamic descriptors (the sets themselves stay untouched).
+struct ResolvedResources {
+  abi::DescriptorSet sets[BoundDescriptors::kMaxSets];
+  std::vector<abi::DescriptorBinding> bindings;
+  std::vector<abi::Descriptor> elements;
+  abi::Resources res;
+
+  void build(const uint8_t* push_constants, const BoundDescriptors& b);
+};
+
+}  // namespace mosaic

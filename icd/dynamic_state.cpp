@@ -1,0 +1,201 @@
+// vkCmdSet* for every dynamic state of Vulkan 1.3 core, and the mapping of
+// dynamic states to DrawState groups.
+#include "icd/dynamic_state.h"
+
+#include "icd/command_buffer.h"
+
+using namespace mosaic;
+
+namespace mosaic {
+
+uint32_t dynamic_bit(VkDynamicState s) {
+  switch (s) {
+    case VK_DYNAMIC_STATE_VIEWPORT: return kDynViewport;
+    case VK_DYNAMIC_STATE_VIEWPORT_WITH_COUNT: return kDynViewport;
+    case VK_DYNAMIC_STATE_SCISSOR: return kDynScissor;
+    case VK_DYNAMIC_STATE_SCISSOR_WITH_COUNT: return kDynScissor;
+    case VK_DYNAMIC_STATE_LINE_WIDTH: return kDynLineWidth;
+    case VK_DYNAMIC_STATE_DEPTH_BIAS: return kDynDepthBias;
+    case VK_DYNAMIC_STATE_BLEND_CONSTANTS: return kDynBlendConstants;
+    case VK_DYNAMIC_STATE_DEPTH_BOUNDS: return kDynDepthBounds;
+    case VK_DYNAMIC_STATE_STENCIL_COMPARE_MASK: return kDynStencilCompareMask;
+    case VK_DYNAMIC_STATE_STENCIL_WRITE_MASK: return kDynStencilWriteMask;
+    case VK_DYNAMIC_STATE_STENCIL_REFERENCE: return kDynStencilReference;
+    case VK_DYNAMIC_STATE_CULL_MODE: return kDynCullMode;
+    case VK_DYNAMIC_STATE_FRONT_FACE: return kDynFrontFace;
+    case VK_DYNAMIC_STATE_PRIMITIVE_TOPOLOGY: return kDynTopology;
+    case VK_DYNAMIC_STATE_VERTEX_INPUT_BINDING_STRIDE: return kDynVertexStride;
+    case VK_DYNAMIC_STATE_DEPTH_TEST_ENABLE: return kDynDepthTestEnable;
+    case VK_DYNAMIC_STATE_DEPTH_WRITE_ENABLE: return kDynDepthWriteEnable;
+    case VK_DYNAMIC_STATE_DEPTH_COMPARE_OP: return kDynDepthCompareOp;
+    case VK_DYNAMIC_STATE_DEPTH_BOUNDS_TEST_ENABLE: return kDynDepthBoundsTestEnable;
+    case VK_DYNAMIC_STATE_STENCIL_TEST_ENABLE: return kDynStencilTestEnable;
+    case VK_DYNAMIC_STATE_STENCIL_OP: return kDynStencilOp;
+    case VK_DYNAMIC_STATE_RASTERIZER_DISCARD_ENABLE: return kDynRasterizerDiscard;
+    case VK_DYNAMIC_STATE_DEPTH_BIAS_ENABLE: return kDynDepthBiasEnable;
+    case VK_DYNAMIC_STATE_PRIMITIVE_RESTART_ENABLE: return kDynPrimitiveRestart;
+    default: return 0;
+  }
+}
+
+void copy_dynamic(uint32_t m, const raster::DrawState& f, raster::DrawState& t) {
+  if (m & kDynViewport) t.viewport = f.viewport;
+  if (m & kDynScissor) t.scissor = f.scissor;
+  if (m & kDynLineWidth) t.line_width = f.line_width;
+  if (m & kDynDepthBias) {
+    t.depth_bias_constant = f.depth_bias_constant;
+    t.depth_bias_clamp = f.depth_bias_clamp;
+    t.depth_bias_slope = f.depth_bias_slope;
+  }
+  if (m & kDynBlendConstants)
+    for (int i = 0; i < 4; ++i) t.blend_constants[i] = f.blend_constants[i];
+  if (m & kDynDepthBounds) {
+    t.min_depth_bounds = f.min_depth_bounds;
+    t.max_depth_bounds = f.max_depth_bounds;
+  }
+  if (m & kDynStencilCompareMask) t.front.compare_mask = f.front.compare_mask, t.back.compare_mask = f.back.compare_mask;
+  if (m & kDynStencilWriteMask) t.front.write_mask = f.front.write_mask, t.back.write_mask = f.back.write_mask;
+  if (m & kDynStencilReference) t.front.reference = f.front.reference, t.back.reference = f.back.reference;
+  if (m & kDynCullMode) t.cull_mode = f.cull_mode;
+  if (m & kDynFrontFace) t.front_face_clockwise = f.front_face_clockwise;
+  if (m & kDynTopology) t.topology = f.topology;
+  if (m & kDynVertexStride)
+    for (uint32_t i = 0; i < raster::kMaxVertexBindings; ++i) t.bindings[i].stride = f.bindings[i].stride;
+  if (m & kDynDepthTestEnable) t.depth_test = f.depth_test;
+  if (m & kDynDepthWriteEnable) t.depth_write = f.depth_write;
+  if (m & kDynDepthCompareOp) t.depth_compare = f.depth_compare;
+  if (m & kDynDepthBoundsTestEnable) t.depth_bounds_test = f.depth_bounds_test;
+  if (m & kDynStencilTestEnable) t.stencil_test = f.stencil_test;
+  if (m & kDynStencilOp) {
+    auto ops = [](const raster::StencilFace& from, raster::StencilFace& to) {
+      to.fail = from.fail, to.pass = from.pass, to.depth_fail = from.depth_fail, to.compare = from.compare;
+    };
+    ops(f.front, t.front);
+    ops(f.back, t.back);
+  }
+  if (m & kDynRasterizerDiscard) t.rasterizer_discard = f.rasterizer_discard;
+  if (m & kDynDepthBiasEnable) t.depth_bias_enable = f.depth_bias_enable;
+  if (m & kDynPrimitiveRestart) t.primitive_restart = f.primitive_restart;
+}
+
+}  // namespace mosaic
+
+namespace {
+
+// Each vkCmdSet* records a small command that edits the current draw state.
+template <class F>
+struct CmdSetState : Cmd {
+  F edit;
+  explicit CmdSetState(F f) : edit(f) {}
+  void run(ExecContext& ctx) const { edit(ctx.draw_state); }
+};
+
+template <class F>
+void record_set(VkCommandBuffer commandBuffer, F edit) {
+  record<CmdSetState<F>>(cmd_buffer(commandBuffer), edit);
+}
+
+raster::StencilFace* faces(raster::DrawState& s, VkStencilFaceFlags f, int i) {
+  if (i == 0) return (f & VK_STENCIL_FACE_FRONT_BIT) ? &s.front : nullptr;
+  return (f & VK_STENCIL_FACE_BACK_BIT) ? &s.back : nullptr;
+}
+
+}  // namespace
+
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetViewport(VkCommandBuffer cb, uint32_t first, uint32_t count,
+                                                 const VkViewport* v) {
+  if (first != 0 || count == 0) return;  // one viewport (multiViewport is not reported)
+  raster::Viewport vp{v->x, v->y, v->width, v->height, v->minDepth, v->maxDepth};
+  record_set(cb, [vp](raster::DrawState& s) { s.viewport = vp; });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetViewportWithCount(VkCommandBuffer cb, uint32_t count, const VkViewport* v) {
+  mosaic_CmdSetViewport(cb, 0, count, v);
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetScissor(VkCommandBuffer cb, uint32_t first, uint32_t count, const VkRect2D* r) {
+  if (first != 0 || count == 0) return;
+  raster::Rect rect{r->offset.x, r->offset.y, r->extent.width, r->extent.height};
+  record_set(cb, [rect](raster::DrawState& s) { s.scissor = rect; });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetScissorWithCount(VkCommandBuffer cb, uint32_t count, const VkRect2D* r) {
+  mosaic_CmdSetScissor(cb, 0, count, r);
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetLineWidth(VkCommandBuffer cb, float w) {
+  record_set(cb, [w](raster::DrawState& s) { s.line_width = w; });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetDepthBias(VkCommandBuffer cb, float constant, float clamp, float slope) {
+  record_set(cb, [=](raster::DrawState& s) {
+    s.depth_bias_constant = constant, s.depth_bias_clamp = clamp, s.depth_bias_slope = slope;
+  });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetBlendConstants(VkCommandBuffer cb, const float c[4]) {
+  float k[4] = {c[0], c[1], c[2], c[3]};
+  record_set(cb, [k0 = k[0], k1 = k[1], k2 = k[2], k3 = k[3]](raster::DrawState& s) {
+    s.blend_constants[0] = k0, s.blend_constants[1] = k1, s.blend_constants[2] = k2, s.blend_constants[3] = k3;
+  });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetDepthBounds(VkCommandBuffer cb, float lo, float hi) {
+  record_set(cb, [=](raster::DrawState& s) { s.min_depth_bounds = lo, s.max_depth_bounds = hi; });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetStencilCompareMask(VkCommandBuffer cb, VkStencilFaceFlags f, uint32_t v) {
+  record_set(cb, [=](raster::DrawState& s) {
+    for (int i = 0; i < 2; ++i)
+      if (auto* face = faces(s, f, i)) face->compare_mask = v;
+  });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetStencilWriteMask(VkCommandBuffer cb, VkStencilFaceFlags f, uint32_t v) {
+  record_set(cb, [=](raster::DrawState& s) {
+    for (int i = 0; i < 2; ++i)
+      if (auto* face = faces(s, f, i)) face->write_mask = v;
+  });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetStencilReference(VkCommandBuffer cb, VkStencilFaceFlags f, uint32_t v) {
+  record_set(cb, [=](raster::DrawState& s) {
+    for (int i = 0; i < 2; ++i)
+      if (auto* face = faces(s, f, i)) face->reference = v;
+  });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetCullMode(VkCommandBuffer cb, VkCullModeFlags m) {
+  record_set(cb, [m](raster::DrawState& s) { s.cull_mode = raster::CullMode(m & 3); });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetFrontFace(VkCommandBuffer cb, VkFrontFace f) {
+  record_set(cb, [f](raster::DrawState& s) { s.front_face_clockwise = f == VK_FRONT_FACE_CLOCKWISE; });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetPrimitiveTopology(VkCommandBuffer cb, VkPrimitiveTopology t) {
+  record_set(cb, [t](raster::DrawState& s) { s.topology = raster::Topology(t); });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetDepthTestEnable(VkCommandBuffer cb, VkBool32 e) {
+  record_set(cb, [e](raster::DrawState& s) { s.depth_test = e; });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetDepthWriteEnable(VkCommandBuffer cb, VkBool32 e) {
+  record_set(cb, [e](raster::DrawState& s) { s.depth_write = e; });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetDepthCompareOp(VkCommandBuffer cb, VkCompareOp op) {
+  record_set(cb, [op](raster::DrawState& s) { s.depth_compare = raster::CompareOp(op); });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetDepthBoundsTestEnable(VkCommandBuffer cb, VkBool32 e) {
+  record_set(cb, [e](raster::DrawState& s) { s.depth_bounds_test = e; });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetStencilTestEnable(VkCommandBuffer cb, VkBool32 e) {
+  record_set(cb, [e](raster::DrawState& s) { s.stencil_test = e; });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetStencilOp(VkCommandBuffer cb, VkStencilFaceFlags f, VkStencilOp fail,
+                                                  VkStencilOp pass, VkStencilOp depth_fail, VkCompareOp op) {
+  record_set(cb, [=](raster::DrawState& s) {
+    for (int i = 0; i < 2; ++i)
+      if (auto* face = faces(s, f, i)) {
+        face->fail = raster::StencilOp(fail);
+        face->pass = raster::StencilOp(pass);
+        face->depth_fail = raster::StencilOp(depth_fail);
+        face->compare = raster::CompareOp(op);
+      }
+  });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetRasterizerDiscardEnable(VkCommandBuffer cb, VkBool32 e) {
+  record_set(cb, [e](raster::DrawState& s) { s.rasterizer_discard = e; });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetDepthBiasEnable(VkCommandBuffer cb, VkBool32 e) {
+  record_set(cb, [e](raster::DrawState& s) { s.depth_bias_enable = e; });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetPrimitiveRestartEnable(VkCommandBuffer cb, VkBool32 e) {
+  record_set(cb, [e](raster::DrawState& s) { s.primitive_restart = e; });
+}

@@ -1,0 +1,44 @@
+// Dynamic state (Vulkan 1.3 core, extended dynamic state 1 and 2 included).
+// A pipeline lists which groups of raster::DrawState are dynamic; binding it
+// overwrites only the static ones, and vkCmdSet* writes the dynamic ones.
+#pragma once
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+
+#include "raster/draw.h"
+
+namespace mosaic {
+
+enum DynamicBit : uint32_t {
+  kDynViewport = 1u << 0,
+  kDynScissor = 1u << 1,
+  kDynLineWidth = 1u << 2,
+  kDynDepthBias = 1u << 3,
+  kDynBlendConstants = 1u << 4,
+  kDynDepthBounds = 1u << 5,
+  kDynStencilCompareMask = 1u << 6,
+  kDynStencilWriteMask = 1u << 7,
+  kDynStencilReference = 1u << 8,
+  kDynCullMode = 1u << 9,
+  kDynFrontFace = 1u << 10,
+  kDynTopology = 1u << 11,
+  kDynVertexStride = 1u << 12,
+  kDynDepthTestEnable = 1u << 13,
+  kDynDepthWriteEnable = 1u << 14,
+  kDynDepthCompareOp = 1u << 15,
+  kDynDepthBoundsTestEnable = 1u << 16,
+  kDynStencilTestEnable = 1u << 17,
+  kDynStencilOp = 1u << 18,
+  kDynRasterizerDiscard = 1u << 19,
+  kDynDepthBiasEnable = 1u << 20,
+  kDynPrimitiveRestart = 1u << 21,
+};
+
+// The bit of a VkDynamicState, or 0 for one Mosaic does not support.
+uint32_t dynamic_bit(VkDynamicState s);
+
+// Copies the groups named in `mask` from `from` into `to`.
+void copy_dynamic(uint32_t mask, const raster::DrawState& from, raster::DrawState& to);
+
+}  // namespace mosaic
