@@ -22,3 +22,17 @@ add_library(mosaic_raster STATIC
 )
 target_include_directories(mosaic_raster PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${MOSAIC_RASTER_GEN})
 target_link_libraries(mosaic_raster PUBLIC mosaic_compiler Threads::Threads)
+
+# The tiled renderer (DESIGN §2 steps 3-5): front end, binning, back end.
+target_sources(mosaic_raster PRIVATE
+  arena.cpp
+  vertex_fetch.cpp
+  front_end.cpp
+  clip.cpp
+  setup.cpp
+  rasterize.cpp
+  fragment.cpp
+  blend.cpp
+  tile.cpp
+  renderer.cpp
+)

@@ -1,0 +1,134 @@
+#include "raster/blend.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace mosaic::raster::detail {
+namespace {
+
+float factor(BlendFactor f, int c, const float* s, const float* d, const float* k) {
+  switch (f) {
+    case BlendFactor::Zero: return 0;
+    case BlendFactor::One: return 1;
+    case BlendFactor::SrcColor: return s[c];
+    case BlendFactor::OneMinusSrcColor: return 1 - s[c];
+    case BlendFactor::DstColor: return d[c];
+    case BlendFactor::OneMinusDstColor: return 1 - d[c];
+    case BlendFactor::SrcAlpha: return s[3];
+    case BlendFactor::OneMinusSrcAlpha: return 1 - s[3];
+    case BlendFactor::DstAlpha: return d[3];
+    case BlendFactor::OneMinusDstAlpha: return 1 - d[3];
+    case BlendFactor::ConstantColor: return k[c];
+    case BlendFactor::OneMinusConstantColor: return 1 - k[c];
+    case BlendFactor::ConstantAlpha: return k[3];
+    case BlendFactor::OneMinusConstantAlpha: return 1 - k[3];
+    case BlendFactor::SrcAlphaSaturate: return c == 3 ? 1 : std::min(s[3], 1 - d[3]);
+    // Dual-source blending needs a second output per location, which the ABI lacks: Src1 reads as 0.
+    case BlendFactor::Src1Color: case BlendFactor::Src1Alpha: return 0;
+    case BlendFactor::OneMinusSrc1Color: case BlendFactor::OneMinusSrc1Alpha: return 1;
+  }
+  return 0;
+}
+
+float apply(BlendOp op, float s, float fs, float d, float fd) {
+  switch (op) {
+    case BlendOp::Add: return s * fs + d * fd;
+    case BlendOp::Subtract: return s * fs - d * fd;
+    case BlendOp::ReverseSubtract: return d * fd - s * fs;
+    case BlendOp::Min: return std::min(s, d);
+    case BlendOp::Max: return std::max(s, d);
+  }
+  return s;
+}
+
+uint8_t logic(LogicOp op, uint8_t s, uint8_t d) {
+  switch (op) {
+    case LogicOp::Clear: return 0;
+    case LogicOp::And: return s & d;
+    case LogicOp::AndReverse: return s & uint8_t(~d);
+    case LogicOp::Copy: return s;
+    case LogicOp::AndInverted: return uint8_t(~s) & d;
+    case LogicOp::NoOp: return d;
+    case LogicOp::Xor: return s ^ d;
+    case LogicOp::Or: return s | d;
+    case LogicOp::Nor: return uint8_t(~(s | d));
+    case LogicOp::Equivalent: return uint8_t(~(s ^ d));
+    case LogicOp::Invert: return uint8_t(~d);
+    case LogicOp::OrReverse: return s | uint8_t(~d);
+    case LogicOp::CopyInverted: return uint8_t(~s);
+    case LogicOp::OrInverted: return uint8_t(~s) | d;
+    case LogicOp::Nand: return uint8_t(~(s & d));
+    case LogicOp::Set: return 0xff;
+  }
+  return s;
+}
+
+}  // namespace
+
+void init_color_target(ColorTarget& t, const FormatInfo* f) {
+  t = ColorTarget{};
+  t.fmt = f;
+  if (!f) return;
+  t.bytes = std::min<uint32_t>(f->block_bytes, kMaxBlockBytes);
+  bool all_norm = f->component_count > 0, any_srgb = false;
+  for (uint32_t i = 0; i < f->component_count; ++i) {
+    const FormatComponent& c = f->components[i];
+    int ch = int(c.channel);
+    if (ch > 3) continue;
+    for (uint32_t b = c.bit_offset; b < uint32_t(c.bit_offset) + c.bits && b / 8 < kMaxBlockBytes; ++b)
+      t.channel_bits[ch][b / 8] |= uint8_t(1u << (b % 8));
+    if (c.type != NumericType::Unorm && c.type != NumericType::Snorm) all_norm = false;
+    if (c.type == NumericType::Snorm) t.snorm = true;
+    if (c.type == NumericType::Srgb) any_srgb = true;
+  }
+  t.normalized = all_norm;
+  t.logic_op_ok = !any_srgb && (all_norm || f->kind != ValueKind::Float);
+}
+
+void write_color(const ColorTarget& t, const DrawState& s, uint32_t att, const uint32_t src[4], uint8_t* dst) {
+  const BlendAttachment& b = s.blend[att];
+  uint8_t mask = b.write_mask & 0xf;
+  if (!mask || !t.fmt) return;
+  const FormatInfo& f = *t.fmt;
+  uint8_t out[kMaxBlockBytes];
+  TexelValue sv;
+  std::memcpy(sv.u, src, 16);
+  if (s.logic_op_enable && t.logic_op_ok) {
+    // Logic ops are bitwise, so applying them to the whole encoded block is
+    // applying them to each component's bits.
+    encode_texel(f, sv, out);
+    for (uint32_t i = 0; i < t.bytes; ++i) out[i] = logic(s.logic_op, out[i], dst[i]);
+  } else if (b.enable && f.kind == ValueKind::Float) {
+    TexelValue dv;
+    decode_texel(f, dst, &dv);
+    float sc[4], k[4];
+    for (int c = 0; c < 4; ++c) {
+      sc[c] = sv.f[c];
+      k[c] = s.blend_constants[c];
+      if (t.normalized) {  // the spec clamps source and constants of normalized formats
+        float lo = t.snorm ? -1.0f : 0.0f;
+        sc[c] = std::clamp(sc[c], lo, 1.0f);
+        k[c] = std::clamp(k[c], lo, 1.0f);
+      }
+    }
+    TexelValue r;
+    for (int c = 0; c < 3; ++c)
+      r.f[c] = apply(b.color_op, sc[c], factor(b.src_color, c, sc, dv.f, k), dv.f[c], factor(b.dst_color, c, sc, dv.f, k));
+    r.f[3] = apply(b.alpha_op, sc[3], factor(b.src_alpha, 3, sc, dv.f, k), dv.f[3], factor(b.dst_alpha, 3, sc, dv.f, k));
+    encode_texel(f, r, out);
+  } else {
+    encode_texel(f, sv, out);
+  }
+  if (mask == 0xf) {
+    std::memcpy(dst, out, t.bytes);
+    return;
+  }
+  for (uint32_t i = 0; i < t.bytes; ++i) {
+    uint8_t keep_new = 0;
+    for (int c = 0; c < 4; ++c)
+      if (mask & (1u << c)) keep_new |= t.channel_bits[c][i];
+    dst[i] = uint8_t((out[i] & keep_new) | (dst[i] & ~keep_new));
+  }
+}
+
+}  // namespace mosaic::raster::detail

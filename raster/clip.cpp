@@ -1,0 +1,267 @@
+// Clipping in homogeneous space (Vulkan clip volume: -w <= x, y <= w,
+// 0 <= z <= w). Near and far are clipped exactly (not when depth clamp is on);
+// x and y only against the guard band, which is as wide as the fixed-point
+// range allows, so most triangles are never clipped in x/y. A w > 0 plane
+// keeps w <= 0 from ever reaching setup. Then the viewport transform, and the
+// primitive goes to setup as triangles (lines as parallelograms, points as
+// squares, polygon modes as their edges or vertices).
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "raster/draw_internal.h"
+
+namespace mosaic::raster::detail {
+namespace {
+
+constexpr int kMaxPolygon = 16;
+constexpr double kMinW = 1e-30;
+
+struct Vert {
+  double p[4];
+  float v[kMaxVaryingComponents];
+};
+
+struct Plane { double a[4]; };  // inside: a . p >= 0
+
+struct ClipSetup {
+  Plane planes[7];
+  int count = 0;
+};
+
+// The planes a primitive with vertices `p` needs; false when it is trivially outside.
+bool choose_planes(const DrawContext& ctx, const double (*p)[4], int n, ClipSetup& cs) {
+  bool clamp = ctx.state.depth_clamp;
+  // Trivial reject against the view volume.
+  auto all_out = [&](auto f) {
+    for (int i = 0; i < n; ++i)
+      if (!f(p[i])) return false;
+    return true;
+  };
+  if (all_out([](const double* q) { return q[0] > q[3]; }) || all_out([](const double* q) { return q[0] < -q[3]; }) ||
+      all_out([](const double* q) { return q[1] > q[3]; }) || all_out([](const double* q) { return q[1] < -q[3]; }) ||
+      all_out([](const double* q) { return q[3] <= 0; }))
+    return false;
+  if (!clamp && (all_out([](const double* q) { return q[2] < 0; }) || all_out([](const double* q) { return q[2] > q[3]; })))
+    return false;
+  auto add = [&](double a, double b, double c, double d) {
+    for (int i = 0; i < n; ++i) {
+      if (a * p[i][0] + b * p[i][1] + c * p[i][2] + d * p[i][3] < 0) {
+        cs.planes[cs.count++] = Plane{{a, b, c, d}};
+        return;
+      }
+    }
+  };
+  if (!clamp) {
+    add(0, 0, 1, 0);   // near: z >= 0
+    add(0, 0, -1, 1);  // far: z <= w
+  }
+  // Guard band in NDC: the screen position must stay within +-2^kGuardBits pixels.
+  const Viewport& vp = ctx.state.viewport;
+  double g = double(1 << kGuardBits);
+  auto band = [&](double o, double half, int axis) {
+    if (half == 0) return;
+    double lo = (-g - o) / half, hi = (g - o) / half;
+    if (lo > hi) std::swap(lo, hi);
+    double a[4] = {0, 0, 0, 0};
+    a[axis] = -1;
+    a[3] = hi;  // hi * w - x >= 0
+    add(a[0], a[1], a[2], a[3]);
+    a[axis] = 1;
+    a[3] = -lo;  // x - lo * w >= 0
+    add(a[0], a[1], a[2], a[3]);
+  };
+  band(double(vp.x) + double(vp.width) * 0.5, double(vp.width) * 0.5, 0);
+  band(double(vp.y) + double(vp.height) * 0.5, double(vp.height) * 0.5, 1);
+  // w > 0 (only matters when near clipping is off or the guard band planes are degenerate).
+  for (int i = 0; i < n; ++i)
+    if (p[i][3] < kMinW) {
+      cs.planes[cs.count++] = Plane{{0, 0, 0, 1}};
+      break;
+    }
+  return true;
+}
+
+double dist(const Plane& pl, const double* p) {
+  double d = pl.a[0] * p[0] + pl.a[1] * p[1] + pl.a[2] * p[2] + pl.a[3] * p[3];
+  return pl.a[3] == 1 && pl.a[0] == 0 && pl.a[1] == 0 && pl.a[2] == 0 ? d - kMinW : d;
+}
+
+// Point between inside vertex `in` and outside vertex `out` (always computed
+// from the inside one, so a shared edge is clipped identically by both triangles).
+void intersect(const Vert& in, double din, const Vert& out, double dout, uint32_t vc, Vert& r) {
+  double t = din / (din - dout);
+  for (int k = 0; k < 4; ++k) r.p[k] = in.p[k] + t * (out.p[k] - in.p[k]);
+  float tf = float(t);
+  for (uint32_t c = 0; c < vc; ++c) r.v[c] = in.v[c] + tf * (out.v[c] - in.v[c]);
+}
+
+int clip_polygon(const ClipSetup& cs, Vert* a, Vert* b, int n, uint32_t vc, Vert*& result) {
+  Vert* src = a;
+  Vert* dst = b;
+  for (int pi = 0; pi < cs.count && n > 0; ++pi) {
+    const Plane& pl = cs.planes[pi];
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+      const Vert& p = src[i];
+      const Vert& q = src[(i + 1) % n];
+      double dp = dist(pl, p.p), dq = dist(pl, q.p);
+      if (dp >= 0) {
+        if (m < kMaxPolygon) dst[m++] = p;
+        if (dq < 0 && m < kMaxPolygon) intersect(p, dp, q, dq, vc, dst[m++]);
+      } else if (dq >= 0 && m < kMaxPolygon) {
+        intersect(q, dq, p, dp, vc, dst[m++]);
+      }
+    }
+    std::swap(src, dst);
+    n = m;
+  }
+  result = src;
+  return n;
+}
+
+ScreenVertex project(const DrawContext& ctx, const Vert& v) {
+  const Viewport& vp = ctx.state.viewport;
+  double iw = 1.0 / v.p[3];
+  ScreenVertex s;
+  s.x = double(vp.x) + double(vp.width) * 0.5 + double(vp.width) * 0.5 * (v.p[0] * iw);
+  s.y = double(vp.y) + double(vp.height) * 0.5 + double(vp.height) * 0.5 * (v.p[1] * iw);
+  s.z = double(vp.min_depth) + (double(vp.max_depth) - double(vp.min_depth)) * (v.p[2] * iw);
+  s.inv_w = iw;
+  s.var = reinterpret_cast<const uint32_t*>(v.v);
+  return s;
+}
+
+bool finite4(const float* p) {
+  for (int k = 0; k < 4; ++k)
+    if (!std::isfinite(p[k])) return false;
+  return true;
+}
+
+void load(Vert& v, const float* pos, const uint32_t* var, uint32_t vc) {
+  for (int k = 0; k < 4; ++k) v.p[k] = pos[k];
+  std::memcpy(v.v, var, vc * 4);
+}
+
+// Line segment a-b in screen space as a parallelogram (non-strict lines): the
+// end points offset by half the width along the minor axis.
+bool emit_line(const DrawContext& ctx, const ScreenVertex& a, const ScreenVertex& b, const uint32_t* flat, int facing,
+               BinSink& sink) {
+  double dx = b.x - a.x, dy = b.y - a.y;
+  double ox = 0, oy = 0;
+  if (std::fabs(dx) >= std::fabs(dy)) oy = 0.5; else ox = 0.5;
+  ScreenVertex q[4] = {a, a, b, b};
+  q[0].x -= ox; q[0].y -= oy;
+  q[1].x += ox; q[1].y += oy;
+  q[2].x -= ox; q[2].y -= oy;
+  q[3].x += ox; q[3].y += oy;
+  ScreenVertex t0[3] = {q[0], q[2], q[3]}, t1[3] = {q[0], q[3], q[1]};
+  int f = facing < 0 ? 1 : facing;
+  bool r0 = setup_triangle(ctx, t0, flat, f, false, sink);
+  bool r1 = setup_triangle(ctx, t1, flat, f, false, sink);
+  return r0 || r1;
+}
+
+bool emit_point(const DrawContext& ctx, const ScreenVertex& p, const uint32_t* flat, int facing, BinSink& sink) {
+  const double h = 0.5;  // PointSize 1 (the ABI has no PointSize output yet)
+  ScreenVertex q[4] = {p, p, p, p};
+  q[0].x -= h; q[0].y -= h;
+  q[1].x += h; q[1].y -= h;
+  q[2].x += h; q[2].y += h;
+  q[3].x -= h; q[3].y += h;
+  ScreenVertex t0[3] = {q[0], q[1], q[2]}, t1[3] = {q[0], q[2], q[3]};
+  int f = facing < 0 ? 1 : facing;
+  bool r0 = setup_triangle(ctx, t0, flat, f, false, sink);
+  bool r1 = setup_triangle(ctx, t1, flat, f, false, sink);
+  return r0 || r1;
+}
+
+}  // namespace
+
+void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink) {
+  RenderStats& st = *sink.stats;
+  st.primitives_in++;
+  uint32_t vc = ctx.varying_count;
+  for (int i = 0; i < 3; ++i)
+    if (!finite4(in.pos[i])) { st.primitives_culled++; return; }
+  Vert bufa[kMaxPolygon], bufb[kMaxPolygon];
+  double p[3][4];
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 4; ++k) p[i][k] = in.pos[i][k];
+  ClipSetup cs;
+  if (!choose_planes(ctx, p, 3, cs)) { st.primitives_culled++; return; }
+  const uint32_t* flat = in.var[in.provoking];
+  ScreenVertex sv[kMaxPolygon];
+  int n = 3;
+  Vert* poly = bufa;
+  for (int i = 0; i < 3; ++i) load(bufa[i], in.pos[i], in.var[i], vc);
+  if (cs.count) {
+    st.primitives_clipped++;
+    n = clip_polygon(cs, bufa, bufb, 3, vc, poly);
+  }
+  if (n < 3) { st.primitives_culled++; return; }
+  for (int i = 0; i < n; ++i) sv[i] = project(ctx, poly[i]);
+  bool any = false;
+  PolygonMode mode = ctx.state.polygon_mode;
+  if (mode == PolygonMode::Fill) {
+    for (int i = 1; i + 1 < n; ++i) {
+      ScreenVertex t[3] = {sv[0], sv[i], sv[i + 1]};
+      any |= setup_triangle(ctx, t, flat, -1, true, sink);
+    }
+  } else {
+    // Facing of the whole polygon from its signed area (shoelace).
+    double a2 = 0;
+    for (int i = 0; i < n; ++i) a2 += sv[i].x * sv[(i + 1) % n].y - sv[(i + 1) % n].x * sv[i].y;
+    if (a2 == 0) { st.primitives_culled++; return; }
+    bool ccw = a2 < 0;  // y down
+    bool front = ctx.state.front_face_clockwise ? !ccw : ccw;
+    uint8_t cm = uint8_t(ctx.state.cull_mode);
+    if ((front && (cm & 1)) || (!front && (cm & 2))) { st.primitives_culled++; return; }
+    for (int i = 0; i < n; ++i) {
+      if (mode == PolygonMode::Line) any |= emit_line(ctx, sv[i], sv[(i + 1) % n], flat, front ? 1 : 0, sink);
+      else any |= emit_point(ctx, sv[i], flat, front ? 1 : 0, sink);
+    }
+  }
+  if (!any) st.primitives_culled++;
+}
+
+void process_line(const DrawContext& ctx, const float* const pos[2], const uint32_t* const var[2], uint32_t provoking,
+                  BinSink& sink) {
+  RenderStats& st = *sink.stats;
+  st.primitives_in++;
+  uint32_t vc = ctx.varying_count;
+  if (!finite4(pos[0]) || !finite4(pos[1])) { st.primitives_culled++; return; }
+  double p[2][4];
+  for (int i = 0; i < 2; ++i)
+    for (int k = 0; k < 4; ++k) p[i][k] = pos[i][k];
+  ClipSetup cs;
+  if (!choose_planes(ctx, p, 2, cs)) { st.primitives_culled++; return; }
+  Vert v[2];
+  load(v[0], pos[0], var[0], vc);
+  load(v[1], pos[1], var[1], vc);
+  if (cs.count) st.primitives_clipped++;
+  for (int pi = 0; pi < cs.count; ++pi) {
+    double d0 = dist(cs.planes[pi], v[0].p), d1 = dist(cs.planes[pi], v[1].p);
+    if (d0 < 0 && d1 < 0) { st.primitives_culled++; return; }
+    if (d0 < 0) { Vert r; intersect(v[1], d1, v[0], d0, vc, r); v[0] = r; }
+    else if (d1 < 0) { Vert r; intersect(v[0], d0, v[1], d1, vc, r); v[1] = r; }
+  }
+  ScreenVertex a = project(ctx, v[0]), b = project(ctx, v[1]);
+  if (!emit_line(ctx, a, b, var[provoking], 1, sink)) st.primitives_culled++;
+}
+
+void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var, BinSink& sink) {
+  RenderStats& st = *sink.stats;
+  st.primitives_in++;
+  uint32_t vc = ctx.varying_count;
+  // A point whose vertex is outside the clip volume is discarded whole.
+  bool inside = finite4(pos) && pos[3] > 0 && pos[0] >= -pos[3] && pos[0] <= pos[3] && pos[1] >= -pos[3] &&
+                pos[1] <= pos[3] && (ctx.state.depth_clamp || (pos[2] >= 0 && pos[2] <= pos[3]));
+  if (!inside) { st.primitives_culled++; return; }
+  Vert v;
+  load(v, pos, var, vc);
+  ScreenVertex s = project(ctx, v);
+  if (!emit_point(ctx, s, var, 1, sink)) st.primitives_culled++;
+}
+
+}  // namespace mosaic::raster::detail

@@ -1,0 +1,173 @@
+// Internal structures of the tiled renderer, shared by the front end
+// (vertex_fetch, assembly, clip, setup, bin) and the back end (tile, rasterize,
+// fragment, depth_stencil, blend). Not part of the engine's interface.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "raster/draw.h"
+
+namespace mosaic::raster::detail {
+
+inline constexpr int kTileShift = 6;  // 64x64 pixel tiles
+inline constexpr int kTileSize = 1 << kTileShift;
+inline constexpr int kBlockSize = 8;  // hierarchical rasterization: tile -> 8x8 blocks -> 2x2 quads
+inline constexpr int kBlocksPerTile = kTileSize / kBlockSize;
+inline constexpr int kSubPixelBits = 8;
+inline constexpr int64_t kSubPixel = 1 << kSubPixelBits;
+// Guard band: snapped coordinates stay within +-2^kGuardBits pixels, so an edge
+// function A*x + B*y + C fits comfortably in 64 bits (|A|,|B| < 2^29, |x| < 2^28).
+inline constexpr int kGuardBits = 19;
+inline constexpr uint32_t kMaxSamples = 4;
+
+// Standard sample locations in 1/256 pixel (Vulkan "standard sample locations").
+struct SampleOffset { int32_t x, y; };
+inline constexpr SampleOffset kCenter = {128, 128};
+inline constexpr SampleOffset kSamples4[4] = {{96, 32}, {224, 96}, {32, 160}, {160, 224}};
+
+// Bump allocator over large blocks; reset between flushes. One per worker, so
+// allocation in the hot paths never locks.
+class Arena {
+ public:
+  Arena() = default;
+  ~Arena();
+  Arena(const Arena&) = delete;
+  Arena& operator=(const Arena&) = delete;
+  void* alloc(size_t bytes, size_t align = 16);
+  template <class T> T* alloc_array(size_t n) { return static_cast<T*>(alloc(sizeof(T) * (n ? n : 1), alignof(T) < 16 ? 16 : alignof(T))); }
+  void reset();  // keeps the first block
+  size_t bytes_used() const { return used_; }
+
+ private:
+  struct Block { Block* next; size_t size, top; };
+  Block* head_ = nullptr;
+  size_t used_ = 0;
+};
+
+// Per-draw derived state, immutable after draw() set it up; primitives point at it.
+struct DrawContext {
+  DrawState state;
+  uint32_t samples = 1;
+  // Pixels a fragment may be produced in: scissor ∩ viewport ∩ render area ∩ attachments (inclusive-exclusive).
+  int32_t clip_x0 = 0, clip_y0 = 0, clip_x1 = 0, clip_y1 = 0;
+  bool has_fragment_shader = false;
+  bool run_fragment_shader = false;  // something observable would come out of it
+  bool early_tests = false;          // depth/stencil before shading
+  bool hiz_reject_ok = false;        // occluded blocks may be rejected without any per-pixel work
+  bool depth_test = false, depth_write = false, stencil_test = false;
+  uint32_t varying_count = 0;
+  uint32_t color_write[kMaxColorAttachments] = {};  // effective write mask per attachment (0: untouched)
+  float depth_min = 0, depth_max = 1;  // clamp range of fragment depth
+  float depth_r = 0;                   // minimum resolvable difference of the depth format (fixed point)
+  bool depth_float = false;
+  float vp_min_x = 0, vp_min_y = 0, vp_max_x = 0, vp_max_y = 0;
+};
+
+enum class PrimKind : uint8_t { Triangle, ClearColor, ClearDepthStencil };
+
+// A set-up triangle as the back end needs it. Followed in memory by
+// varying_count * 3 words: per component v0 (bits), d1 = v1 - v0, d2 = v2 - v0
+// (floats; flat components keep the provoking vertex's bits in v0).
+struct TrianglePrim {
+  PrimKind kind;
+  bool front_facing;
+  uint8_t top_left;      // bit i: edge i is a top or left edge (owns samples on it)
+  uint8_t pad;
+  const DrawContext* ctx;
+  int32_t x[3], y[3];    // fixed point, 8 sub-pixel bits, oriented so that area2 > 0
+  int64_t area2;         // twice the area in fixed point units
+  int32_t min_px, min_py, max_px, max_py;  // inclusive pixel bounds, within ctx clip rect
+  float inv_area2;
+  float z0, dz1, dz2;    // depth plane from barycentrics (bias included in z0)
+  float zmin, zmax;      // range of the primitive's (clamped) depth, for hierarchical depth
+  float inv_w[3];
+  int32_t edge_a[3], edge_b[3];  // E_i(p) = A*px + B*py + C, exact
+  int64_t edge_c[3];
+  uint32_t* varyings() { return reinterpret_cast<uint32_t*>(this + 1); }
+  const uint32_t* varyings() const { return reinterpret_cast<const uint32_t*>(this + 1); }
+};
+
+// Clears inside a pass, binned like primitives so they keep API order.
+struct ClearPrim {
+  PrimKind kind;
+  bool depth, stencil;
+  uint8_t pad;
+  uint32_t attachment;
+  int32_t x0, y0, x1, y1;  // exclusive
+  TexelValue value;
+  float depth_value;
+  uint32_t stencil_value;
+};
+
+// Bin lists: per tile, per worker, a chain of blocks of entries. A worker runs
+// its tasks in increasing order, so each chain is sorted by task; the back end
+// merges the workers' chains of a tile by task index to recover API order.
+struct BinEntry {
+  uint32_t task;
+  const void* prim;
+};
+struct BinBlock {
+  static constexpr uint32_t kEntries = 31;
+  BinBlock* next;
+  uint32_t count;
+  BinEntry entries[kEntries];
+};
+struct BinList {
+  BinBlock* head = nullptr;
+  BinBlock* tail = nullptr;
+};
+
+struct WorkerState;
+
+// Tile grid of the pass.
+struct TileGrid {
+  int32_t x0 = 0, y0 = 0;  // pixel of tile (0,0) (aligned down from the render area)
+  uint32_t cols = 0, rows = 0;
+  int32_t area_x0 = 0, area_y0 = 0, area_x1 = 0, area_y1 = 0;
+};
+
+// The front end's output path: what a chunk task needs to bin primitives.
+struct BinSink {
+  const TileGrid* grid;
+  BinList* lists;  // [tile * workers + worker]
+  unsigned workers;
+  unsigned worker;
+  uint32_t task;
+  Arena* arena;
+  RenderStats* stats;
+  void append(uint32_t tile, const void* prim);
+};
+
+// ---- Front end pieces
+
+// Reads the attributes of `count` vertices into SoA words [location*4+c][i].
+void fetch_vertices(const DrawState& s, const DrawCall& c, const uint32_t* vertex_ids, uint32_t instance,
+                    uint32_t count, uint32_t* const* inputs, uint32_t input_components);
+
+// A primitive's vertices as the vertex stage left them: clip-space position
+// (x, y, z, w) and varying words, API order; `provoking` indexes them.
+struct PrimInput {
+  const float* pos[3];
+  const uint32_t* var[3];
+  uint32_t provoking;
+};
+// Clip, cull, project and set up (and bin) one primitive (clip.cpp).
+void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink);
+void process_line(const DrawContext& ctx, const float* const pos[2], const uint32_t* const var[2], uint32_t provoking,
+                  BinSink& sink);
+void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var, BinSink& sink);
+
+// A vertex in framebuffer space: x, y in pixels, z in depth units, 1/w.
+struct ScreenVertex {
+  double x, y, z, inv_w;
+  const uint32_t* var;  // varying words (floats for interpolated components)
+};
+// Snaps, culls (zero area; faces when cull_faces), sets up and bins a triangle.
+// facing: -1 from the winding, 0 back, 1 front. Flat components come from
+// flat_var (the provoking vertex). Returns false when nothing was binned.
+bool setup_triangle(const DrawContext& ctx, const ScreenVertex v[3], const uint32_t* flat_var, int facing,
+                    bool cull_faces, BinSink& sink);
+
+}  // namespace mosaic::raster::detail

@@ -1,0 +1,232 @@
+// Per-quad fragment work: depth at every covered sample, early depth/stencil
+// when the shader allows it, perspective-correct interpolation of the varyings
+// (barycentrics from the exact edge functions, weighted by 1/w), the fragment
+// shader over a SIMD group of quads with helper lanes, late tests, and the
+// colour output of every covered sample.
+#include <algorithm>
+#include <cstring>
+
+#include "raster/depth_stencil.h"
+#include "raster/tile.h"
+
+namespace mosaic::raster::detail {
+namespace {
+
+constexpr uint32_t kW = abi::kMaxSimdWidth;
+
+struct Bary {
+  float l0, l1, l2;     // screen-space barycentrics
+  float p1, p2;         // perspective-corrected barycentrics of vertices 1, 2
+  float inv_w;          // interpolated 1/w
+};
+
+inline Bary barycentrics(const TrianglePrim& t, int64_t fx, int64_t fy) {
+  Bary b;
+  float e[3];
+  for (int i = 0; i < 3; ++i) e[i] = float(int64_t(t.edge_a[i]) * fx + int64_t(t.edge_b[i]) * fy + t.edge_c[i]);
+  b.l0 = e[0] * t.inv_area2;
+  b.l1 = e[1] * t.inv_area2;
+  b.l2 = e[2] * t.inv_area2;
+  float q0 = b.l0 * t.inv_w[0], q1 = b.l1 * t.inv_w[1], q2 = b.l2 * t.inv_w[2];
+  float sum = q0 + q1 + q2;
+  b.inv_w = sum;
+  float r = sum != 0 ? 1.0f / sum : 0.0f;
+  b.p1 = q1 * r;
+  b.p2 = q2 * r;
+  return b;
+}
+
+inline float depth_at(const TrianglePrim& t, const DrawContext& ctx, float l1, float l2) {
+  float z = t.z0 + l1 * t.dz1 + l2 * t.dz2;
+  return std::clamp(z, ctx.depth_min, ctx.depth_max);
+}
+
+inline uint32_t pixel_bits(uint32_t S) { return (1u << S) - 1; }
+
+}  // namespace
+
+void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count) {
+  const DrawContext& ctx = *t.ctx;
+  const DrawState& s = ctx.state;
+  const uint32_t S = tc.samples;
+  const SampleOffset* so = sample_offsets(S);
+  RenderStats& st = tc.w->stats;
+  const bool has_depth = tc.depth_fmt != 0, has_stencil = !tc.tb->stencil.empty();
+  const bool tests = (has_depth && (ctx.depth_test || s.depth_bounds_test)) || (has_stencil && ctx.stencil_test);
+
+  // Depth of every sample of every quad.
+  float z[kW / 4][4 * kMaxSamples];
+  if (has_depth) {
+    for (uint32_t q = 0; q < count; ++q)
+      for (uint32_t p = 0; p < 4; ++p)
+        for (uint32_t smp = 0; smp < S; ++smp) {
+          if (!((quads[q].coverage >> (p * S + smp)) & 1)) continue;
+          int64_t fx = int64_t(quads[q].x + int32_t(p & 1)) * kSubPixel + so[smp].x;
+          int64_t fy = int64_t(quads[q].y + int32_t(p >> 1)) * kSubPixel + so[smp].y;
+          float l1 = float(int64_t(t.edge_a[1]) * fx + int64_t(t.edge_b[1]) * fy + t.edge_c[1]) * t.inv_area2;
+          float l2 = float(int64_t(t.edge_a[2]) * fx + int64_t(t.edge_b[2]) * fy + t.edge_c[2]) * t.inv_area2;
+          z[q][p * S + smp] = depth_at(t, ctx, l1, l2);
+        }
+  }
+
+  auto run_tests = [&](uint32_t q, uint32_t sample_set) {
+    Quad& qd = quads[q];
+    bool wrote_depth = false;
+    for (uint32_t p = 0; p < 4; ++p)
+      for (uint32_t smp = 0; smp < S; ++smp) {
+        uint32_t bit = p * S + smp;
+        if (!((qd.coverage >> bit) & 1) || !((sample_set >> smp) & 1)) continue;
+        int32_t x = qd.x + int32_t(p & 1), y = qd.y + int32_t(p >> 1);
+        uint8_t* d = has_depth ? tc.depth_at(x, y, smp) : nullptr;
+        uint8_t* sp = has_stencil ? tc.stencil_at(x, y, smp) : nullptr;
+        if (!depth_stencil_sample(s, tc.depth_fmt, t.front_facing, has_depth ? z[q][bit] : 0.0f, d, sp,
+                                  ctx.depth_test, ctx.depth_write, ctx.stencil_test))
+          qd.coverage &= ~(1u << bit);
+        wrote_depth = true;
+      }
+    if (wrote_depth && ctx.depth_write && has_depth) {
+      uint32_t block = uint32_t((qd.y - tc.oy) / kBlockSize) * kBlocksPerTile + uint32_t((qd.x - tc.ox) / kBlockSize);
+      tc.tb->block_dirty[block] = true;
+    }
+  };
+
+  if (ctx.early_tests && tests) {
+    for (uint32_t q = 0; q < count; ++q) {
+      run_tests(q, 0xf);
+      if (!quads[q].coverage) st.quads_early_killed++;
+    }
+  }
+
+  if (!ctx.run_fragment_shader) {
+    if (!ctx.early_tests && tests)
+      for (uint32_t q = 0; q < count; ++q) run_tests(q, 0xf);
+    return;
+  }
+
+  // Live quads go to the shader.
+  uint32_t live[kW / 4], nlive = 0;
+  for (uint32_t q = 0; q < count; ++q)
+    if (quads[q].coverage) live[nlive++] = q;
+  if (!nlive) return;
+
+  const uint32_t W = std::clamp<uint32_t>(s.fragment.simd_width, 4, kW);
+  const uint32_t vc = ctx.varying_count;
+  const bool per_sample = s.interface.sample_shading || (s.sample_shading_enable && s.min_sample_shading * float(S) > 1.0f);
+  const uint32_t rounds = per_sample ? S : 1;
+  bool any_centroid = false;
+  for (uint32_t c = 0; c < vc; ++c) any_centroid |= s.interface.varyings[c].location == InterpolationLocation::Centroid;
+
+  alignas(64) uint32_t in[kMaxVaryingComponents][kW];
+  alignas(64) uint32_t out[kMaxColorAttachments * 4 + 1][kW];
+  alignas(64) float fc[4][kW];
+  alignas(64) float fdepth[kW];
+  alignas(64) uint32_t facing[kW];
+  const uint32_t* in_ptr[kMaxVaryingComponents];
+  uint32_t* out_ptr[kMaxVaryingComponents];
+  for (uint32_t c = 0; c < kMaxVaryingComponents; ++c) {
+    in_ptr[c] = in[c < vc ? c : 0];
+    out_ptr[c] = out[c < kMaxColorAttachments * 4 ? c : kMaxColorAttachments * 4];
+  }
+  const uint32_t* var = t.varyings();
+
+  for (uint32_t r = 0; r < rounds; ++r) {
+    uint32_t sample_set = per_sample ? (1u << r) : pixel_bits(S);
+    uint32_t exec = 0, helper = 0;
+    std::memset(out, 0, sizeof(uint32_t) * (kMaxColorAttachments * 4) * kW);
+    for (uint32_t li = 0; li < nlive; ++li) {
+      const Quad& qd = quads[live[li]];
+      for (uint32_t p = 0; p < 4; ++p) {
+        uint32_t lane = li * 4 + p;
+        uint32_t pc = (qd.coverage >> (p * S)) & sample_set;
+        exec |= 1u << lane;
+        if (!pc) helper |= 1u << lane;
+        int32_t x = qd.x + int32_t(p & 1), y = qd.y + int32_t(p >> 1);
+        SampleOffset pos = per_sample ? so[r] : kCenter;
+        Bary b = barycentrics(t, int64_t(x) * kSubPixel + pos.x, int64_t(y) * kSubPixel + pos.y);
+        Bary bc = b;
+        if (any_centroid && !per_sample && pc && pc != pixel_bits(S)) {
+          uint32_t first = uint32_t(__builtin_ctz(pc));
+          bc = barycentrics(t, int64_t(x) * kSubPixel + so[first].x, int64_t(y) * kSubPixel + so[first].y);
+        }
+        for (uint32_t c = 0; c < vc; ++c) {
+          const Varying& v = s.interface.varyings[c];
+          const uint32_t* tv = var + c * 3;
+          if (v.interpolation == Interpolation::Flat) {
+            in[c][lane] = tv[0];
+            continue;
+          }
+          const Bary& bb = v.location == InterpolationLocation::Centroid ? bc : b;
+          float v0, d1, d2;
+          std::memcpy(&v0, &tv[0], 4);
+          std::memcpy(&d1, &tv[1], 4);
+          std::memcpy(&d2, &tv[2], 4);
+          float val = v.interpolation == Interpolation::NoPerspective ? v0 + bb.l1 * d1 + bb.l2 * d2
+                                                                        : v0 + bb.p1 * d1 + bb.p2 * d2;
+          std::memcpy(&in[c][lane], &val, 4);
+        }
+        fc[0][lane] = float(x) + float(pos.x) / 256.0f;
+        fc[1][lane] = float(y) + float(pos.y) / 256.0f;
+        fc[2][lane] = depth_at(t, ctx, b.l1, b.l2);
+        fc[3][lane] = b.inv_w;
+        fdepth[lane] = fc[2][lane];
+        facing[lane] = t.front_facing ? 1u : 0u;
+      }
+    }
+    abi::SimdGroup g;
+    g.lane_count = W;
+    g.exec_mask = exec;
+    g.helper_mask = helper;
+    for (int k = 0; k < 4; ++k) g.frag_coord[k] = fc[k];
+    g.front_facing = facing;
+    g.inputs = in_ptr;
+    g.outputs = out_ptr;
+    g.frag_depth = fdepth;
+    g.killed_mask = 0;
+    if (s.fragment.run_simd_group) {
+      int rc = s.fragment.run_simd_group(s.fragment.stage, s.resources, &g);
+      if (rc != 0 && tc.pass->status == 0) tc.pass->status = rc;
+    }
+    st.quads_shaded += nlive;
+
+    for (uint32_t li = 0; li < nlive; ++li) {
+      uint32_t q = live[li];
+      Quad& qd = quads[q];
+      uint32_t round_cov = 0;
+      for (uint32_t p = 0; p < 4; ++p) {
+        uint32_t lane = li * 4 + p;
+        uint32_t pm = ((sample_set & pixel_bits(S)) << (p * S));
+        if ((g.killed_mask >> lane) & 1) qd.coverage &= ~pm;
+        if (s.interface.fragment_writes_depth && has_depth) {
+          float fd = std::clamp(fdepth[lane], ctx.depth_min, ctx.depth_max);
+          for (uint32_t smp = 0; smp < S; ++smp) z[q][p * S + smp] = fd;
+        }
+        if (s.alpha_to_coverage) {
+          float a;
+          std::memcpy(&a, &out[3][lane], 4);
+          uint32_t n = S == 1 ? (a >= 0.5f ? 1 : 0) : uint32_t(std::clamp(a, 0.0f, 1.0f) * 4.0f + 0.5f);
+          qd.coverage &= ~(pm & ~(((1u << n) - 1) << (p * S)));
+        }
+        round_cov |= qd.coverage & pm;
+      }
+      if (!ctx.early_tests && tests) run_tests(q, sample_set);
+      round_cov &= qd.coverage;
+      if (!round_cov) continue;
+      for (uint32_t a = 0; a < kMaxColorAttachments; ++a) {
+        if (!ctx.color_write[a]) continue;
+        for (uint32_t p = 0; p < 4; ++p) {
+          uint32_t lane = li * 4 + p;
+          uint32_t src[4] = {out[a * 4][lane], out[a * 4 + 1][lane], out[a * 4 + 2][lane], out[a * 4 + 3][lane]};
+          if (s.alpha_to_one && tc.color[a].fmt && tc.color[a].fmt->kind == ValueKind::Float) {
+            float one = 1.0f;
+            std::memcpy(&src[3], &one, 4);
+          }
+          int32_t x = qd.x + int32_t(p & 1), y = qd.y + int32_t(p >> 1);
+          for (uint32_t smp = 0; smp < S; ++smp)
+            if ((round_cov >> (p * S + smp)) & 1) write_color(tc.color[a], s, a, src, tc.color_at(a, x, y, smp));
+        }
+      }
+    }
+  }
+}
+
+}  // namespace mosaic::raster::detail

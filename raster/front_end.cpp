@@ -1,0 +1,158 @@
+// The front end of one task (one instance x one chunk of ~1000 primitives):
+// primitive assembly, the post-transform cache (each unique vertex of the chunk
+// is fetched and shaded once), vertex shading in SIMD groups, then clip, setup
+// and binning of every primitive. Runs on any worker; writes only that
+// worker's bins and arenas.
+#include <algorithm>
+#include <cstring>
+
+#include "raster/assembly.h"
+#include "raster/pass.h"
+
+namespace mosaic::raster::detail {
+namespace {
+
+const uint32_t kZeroLanes[abi::kMaxSimdWidth] = {};
+
+// Open-addressing map from vertex id to cache slot, sized per chunk.
+struct VertexCache {
+  uint32_t* keys;
+  uint32_t* slots;
+  uint8_t* used;
+  uint32_t mask;
+  uint32_t lookup_or_add(uint32_t id, uint32_t& count, uint32_t* ids) {
+    uint32_t h = (id * 0x9E3779B1u) & mask;
+    for (;;) {
+      if (!used[h]) {
+        used[h] = 1;
+        keys[h] = id;
+        ids[count] = id;
+        return slots[h] = count++;
+      }
+      if (keys[h] == id) return slots[h];
+      h = (h + 1) & mask;
+    }
+  }
+};
+
+}  // namespace
+
+void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsigned worker) {
+  WorkerState& w = *pass.ws[worker];
+  const DrawContext& ctx = *job.ctx;
+  const DrawState& s = ctx.state;
+  const DrawCall& c = *job.call;
+  Arena& scratch = w.scratch;
+  scratch.reset();
+
+  uint32_t instance = task / job.chunks, chunk = task % job.chunks;
+  uint32_t p0 = chunk * job.chunk_positions, p1 = std::min(c.count, p0 + job.chunk_positions);
+  bool indexed = c.index_buffer != nullptr;
+  bool restart = indexed && s.primitive_restart;
+  uint32_t seg = job.segment_starts ? job.segment_starts[chunk] : 0;
+
+  // 1. Assembly and the post-transform cache.
+  uint32_t max_prims = p1 - p0;
+  uint32_t max_verts = (p1 - p0) + 3;
+  auto* prims = scratch.alloc_array<AssembledPrim>(max_prims);
+  auto* prim_slots = scratch.alloc_array<uint32_t>(size_t(max_prims) * 3);
+  uint32_t prim_count = 0;
+  uint32_t table = 16;
+  while (table < max_verts * 2) table <<= 1;
+  VertexCache cache{scratch.alloc_array<uint32_t>(table), scratch.alloc_array<uint32_t>(table),
+                    scratch.alloc_array<uint8_t>(table), table - 1};
+  std::memset(cache.used, 0, table);
+  uint32_t* ids = scratch.alloc_array<uint32_t>(max_verts + abi::kMaxSimdWidth);
+  uint32_t vcount = 0;
+  assemble(s.topology, s.provoking_vertex_last, c, restart, seg, p0, p1, [&](const AssembledPrim& p) {
+    prims[prim_count] = p;
+    for (uint32_t i = 0; i < p.count; ++i) {
+      uint32_t id = indexed ? read_index(c, p.pos[i]) : c.first + p.pos[i];
+      prim_slots[prim_count * 3 + i] = cache.lookup_or_add(id, vcount, ids);
+    }
+    ++prim_count;
+  });
+  if (prim_count == 0) return;
+
+  // 2. Vertex fetch and shading, SIMD group by SIMD group, into SoA arrays.
+  const uint32_t W = std::clamp<uint32_t>(s.vertex.simd_width, 1, abi::kMaxSimdWidth);
+  uint32_t cap = (vcount + W - 1) / W * W;
+  uint32_t in_comp = 0;
+  for (uint32_t a = 0; a < s.attribute_count; ++a) in_comp = std::max(in_comp, (s.attributes[a].location + 1) * 4);
+  in_comp = std::min<uint32_t>(in_comp, kMaxVaryingComponents);
+  uint32_t vc = ctx.varying_count;
+  uint32_t* in_soa = scratch.alloc_array<uint32_t>(size_t(in_comp) * cap);
+  uint32_t* out_soa = scratch.alloc_array<uint32_t>(size_t(vc) * cap);
+  float* pos_soa = scratch.alloc_array<float>(size_t(4) * cap);
+  uint32_t* vid = scratch.alloc_array<uint32_t>(cap);
+  uint32_t* iid = scratch.alloc_array<uint32_t>(cap);
+  uint32_t* sink_lanes = scratch.alloc_array<uint32_t>(abi::kMaxSimdWidth);
+  std::memset(out_soa, 0, size_t(vc) * cap * 4);
+  std::memset(pos_soa, 0, size_t(4) * cap * 4);
+  for (uint32_t i = 0; i < cap; ++i) {
+    uint32_t id = i < vcount ? ids[i] : ids[0];
+    ids[i] = id;
+    vid[i] = indexed ? uint32_t(int64_t(id) + c.vertex_offset) : id;
+    iid[i] = c.first_instance + instance;
+  }
+  uint32_t* in_ptr[kMaxVaryingComponents];
+  for (uint32_t k = 0; k < in_comp; ++k) in_ptr[k] = in_soa + size_t(k) * cap;
+  std::memset(in_soa, 0, size_t(in_comp) * cap * 4);
+  fetch_vertices(s, c, vid, instance, vcount, in_ptr, in_comp);
+
+  const uint32_t* group_in[kMaxVaryingComponents];
+  uint32_t* group_out[kMaxVaryingComponents];
+  for (uint32_t g = 0; g < cap; g += W) {
+    for (uint32_t k = 0; k < kMaxVaryingComponents; ++k) {
+      group_in[k] = k < in_comp ? in_ptr[k] + g : kZeroLanes;
+      group_out[k] = k < vc ? out_soa + size_t(k) * cap + g : sink_lanes;
+    }
+    abi::SimdGroup grp;
+    grp.lane_count = W;
+    uint32_t live = std::min(W, vcount - std::min(vcount, g));
+    grp.exec_mask = live >= 32 ? 0xffffffffu : (1u << live) - 1;
+    grp.vertex_index = vid + g;
+    grp.instance_index = iid + g;
+    grp.inputs = group_in;
+    grp.outputs = group_out;
+    for (int k = 0; k < 4; ++k) grp.position[k] = pos_soa + size_t(k) * cap + g;
+    if (s.vertex.run_simd_group) {
+      int r = s.vertex.run_simd_group(s.vertex.stage, s.resources, &grp);
+      if (r != 0 && pass.status == 0) pass.status = r;  // benign race: any error is reported
+    }
+  }
+  w.stats.vertices_shaded += vcount;
+  if (s.rasterizer_discard) return;
+
+  // Transpose to per-vertex records for clipping and setup.
+  float* pos = scratch.alloc_array<float>(size_t(vcount) * 4);
+  uint32_t* var = scratch.alloc_array<uint32_t>(size_t(vcount) * (vc ? vc : 1));
+  for (uint32_t i = 0; i < vcount; ++i) {
+    for (int k = 0; k < 4; ++k) pos[i * 4 + k] = pos_soa[size_t(k) * cap + i];
+    for (uint32_t k = 0; k < vc; ++k) var[size_t(i) * vc + k] = out_soa[size_t(k) * cap + i];
+  }
+
+  // 3. Clip, set up and bin, in API order.
+  BinSink sink{&pass.grid, pass.bins.data(), pass.workers, worker, job.first_task + task, &w.prims, &w.stats};
+  for (uint32_t p = 0; p < prim_count; ++p) {
+    const AssembledPrim& ap = prims[p];
+    const uint32_t* sl = prim_slots + p * 3;
+    if (ap.count == 3) {
+      PrimInput in;
+      for (int i = 0; i < 3; ++i) {
+        in.pos[i] = pos + sl[i] * 4;
+        in.var[i] = var + size_t(sl[i]) * vc;
+      }
+      in.provoking = ap.provoking;
+      process_triangle(ctx, in, sink);
+    } else if (ap.count == 2) {
+      const float* lp[2] = {pos + sl[0] * 4, pos + sl[1] * 4};
+      const uint32_t* lv[2] = {var + size_t(sl[0]) * vc, var + size_t(sl[1]) * vc};
+      process_line(ctx, lp, lv, ap.provoking, sink);
+    } else {
+      process_point(ctx, pos + sl[0] * 4, var + size_t(sl[0]) * vc, sink);
+    }
+  }
+}
+
+}  // namespace mosaic::raster::detail

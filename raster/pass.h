@@ -1,0 +1,71 @@
+// The state of one render pass inside the Renderer: the tile grid, the bins of
+// every worker, per-worker memory, and the draw contexts primitives point at.
+#pragma once
+#include <atomic>
+#include <deque>
+#include <memory>
+#include <vector>
+
+#include "raster/blend.h"
+#include "raster/draw_internal.h"
+
+namespace mosaic::raster::detail {
+
+// Per-worker tile buffers: the attachments' texels of one tile, in their own
+// formats ([y][x][sample] blocks), so load/store are copies and every write
+// rounds exactly as a write to memory would.
+struct TileBuffers {
+  std::vector<uint8_t> color[kMaxColorAttachments];
+  std::vector<uint8_t> depth, stencil;
+  uint32_t color_pitch[kMaxColorAttachments] = {};  // bytes per tile row
+  uint32_t depth_pitch = 0, stencil_pitch = 0;
+  // Hierarchical depth per 8x8 block: conservative min/max of the stored depth.
+  float block_zmin[kBlocksPerTile * kBlocksPerTile];
+  float block_zmax[kBlocksPerTile * kBlocksPerTile];
+  bool block_dirty[kBlocksPerTile * kBlocksPerTile];
+};
+
+struct WorkerState {
+  Arena prims;    // primitives and bin blocks: live until the flush
+  Arena scratch;  // per task / per tile scratch
+  RenderStats stats;
+  TileBuffers tile;
+};
+
+struct PassState {
+  const RenderTarget* target = nullptr;
+  TileGrid grid;
+  unsigned workers = 1;
+  std::vector<BinList> bins;  // [tile * workers + worker]
+  std::vector<std::unique_ptr<WorkerState>> ws;
+  std::deque<DrawContext> contexts;
+  uint32_t next_task = 0;
+  uint32_t flushes = 0;   // flushes done in this pass (later ones load what the earlier stored)
+  bool final_flush = false;
+  int status = 0;         // first shader error
+  // Attachment formats.
+  ColorTarget color_targets[kMaxColorAttachments];
+  FormatId depth_fmt = 0;
+  bool has_stencil = false;
+  size_t bin_bytes() const {
+    size_t s = 0;
+    for (auto& w : ws) s += w->prims.bytes_used();
+    return s;
+  }
+};
+
+// Front end of one task (instance x chunk of a draw), on `worker`.
+struct DrawJob {
+  const DrawContext* ctx;
+  const DrawCall* call;
+  uint32_t chunk_positions;
+  uint32_t chunks;
+  const uint32_t* segment_starts;  // per chunk (primitive restart), or null
+  uint32_t first_task;
+};
+void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsigned worker);
+
+// Back end of one tile.
+void run_tile(PassState& pass, uint32_t tile, unsigned worker);
+
+}  // namespace mosaic::raster::detail

@@ -1,0 +1,161 @@
+// Hierarchical rasterization of a triangle over one tile: 8x8 blocks are
+// classified against each edge function at their extreme sample positions
+// (rejected, fully inside, or partial), occluded blocks are rejected by the
+// tile's hierarchical depth, and partial blocks evaluate the exact integer
+// edge functions per sample (32-bit when the block's values fit, else 64-bit).
+// Coverage leaves in 2x2 quads, batched for shading.
+#include <algorithm>
+#include <cstdlib>
+
+#include "raster/depth_stencil.h"
+#include "raster/tile.h"
+
+namespace mosaic::raster::detail {
+namespace {
+
+// Coverage of the pixels of a partial block for the edges in `edges`, as
+// sample masks in cov[py][px]; T is the integer type the block's values fit in.
+template <class T>
+void block_coverage(const TrianglePrim& t, const int64_t base[3], uint32_t edges, int w, int h, uint32_t S,
+                    const SampleOffset* so, uint8_t cov[kBlockSize][kBlockSize]) {
+  T A[3], B[3], E[3];
+  int n = 0;
+  for (int i = 0; i < 3; ++i)
+    if (edges & (1u << i)) {
+      A[n] = T(t.edge_a[i]);
+      B[n] = T(t.edge_b[i]);
+      E[n] = T(base[i]);
+      ++n;
+    }
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      uint8_t m = 0;
+      for (uint32_t s = 0; s < S; ++s) {
+        T dx = T(x * kSubPixel + so[s].x), dy = T(y * kSubPixel + so[s].y);
+        bool in = true;
+        for (int i = 0; i < n; ++i) in &= E[i] + A[i] * dx + B[i] * dy >= 0;
+        m |= uint8_t(in) << s;
+      }
+      cov[y][x] &= m;
+    }
+  }
+}
+
+}  // namespace
+
+void refresh_block_depth(TileCtx& tc, uint32_t block) {
+  TileBuffers& tb = *tc.tb;
+  if (!tb.block_dirty[block]) return;
+  int32_t bx = tc.ox + int32_t(block % kBlocksPerTile) * kBlockSize, by = tc.oy + int32_t(block / kBlocksPerTile) * kBlockSize;
+  float lo = 3.4e38f, hi = -3.4e38f;
+  for (int32_t y = std::max(by, tc.y0); y < std::min(by + kBlockSize, tc.y1); ++y)
+    for (int32_t x = std::max(bx, tc.x0); x < std::min(bx + kBlockSize, tc.x1); ++x)
+      for (uint32_t s = 0; s < tc.samples; ++s) {
+        float k = load_depth_key(tc.depth_fmt, tc.depth_at(x, y, s));
+        lo = std::min(lo, k);
+        hi = std::max(hi, k);
+      }
+  tb.block_zmin[block] = lo;
+  tb.block_zmax[block] = hi;
+  tb.block_dirty[block] = false;
+}
+
+namespace {
+
+// True when no sample of the block can pass the depth test.
+bool block_occluded(TileCtx& tc, const TrianglePrim& t, uint32_t block) {
+  refresh_block_depth(tc, block);
+  const TileBuffers& tb = *tc.tb;
+  float kmin = depth_key_of_fragment(tc.depth_fmt, t.zmin), kmax = depth_key_of_fragment(tc.depth_fmt, t.zmax);
+  switch (t.ctx->state.depth_compare) {
+    case CompareOp::Never: return true;
+    case CompareOp::Less: return kmin >= tb.block_zmax[block];
+    case CompareOp::LessOrEqual: return kmin > tb.block_zmax[block];
+    case CompareOp::Greater: return kmax <= tb.block_zmin[block];
+    case CompareOp::GreaterOrEqual: return kmax < tb.block_zmin[block];
+    default: return false;
+  }
+}
+
+}  // namespace
+
+void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
+  const DrawContext& ctx = *t.ctx;
+  int32_t rx0 = std::max(t.min_px, tc.x0), rx1 = std::min(t.max_px, tc.x1 - 1);
+  int32_t ry0 = std::max(t.min_py, tc.y0), ry1 = std::min(t.max_py, tc.y1 - 1);
+  if (rx0 > rx1 || ry0 > ry1) return;
+  const uint32_t S = tc.samples;
+  const SampleOffset* so = sample_offsets(S);
+  const int32_t omin = S == 1 ? 128 : 32, omax = S == 1 ? 128 : 224;
+  const uint8_t all = uint8_t((1u << S) - 1);
+  const uint8_t smask = uint8_t(ctx.state.sample_mask & all);
+  int64_t bias[3];
+  for (int i = 0; i < 3; ++i) bias[i] = (t.top_left >> i) & 1 ? 0 : -1;
+  bool hiz = ctx.hiz_reject_ok && tc.depth_fmt != 0;
+
+  uint32_t W = ctx.has_fragment_shader ? std::clamp<uint32_t>(ctx.state.fragment.simd_width, 4, abi::kMaxSimdWidth) : 16;
+  uint32_t per_group = W / 4;
+  Quad batch[abi::kMaxSimdWidth / 4];
+  uint32_t nq = 0;
+  RenderStats& st = tc.w->stats;
+
+  for (int32_t by = (ry0 - tc.oy) / kBlockSize; by <= (ry1 - tc.oy) / kBlockSize; ++by) {
+    for (int32_t bx = (rx0 - tc.ox) / kBlockSize; bx <= (rx1 - tc.ox) / kBlockSize; ++bx) {
+      int32_t bx0 = std::max(rx0, tc.ox + bx * kBlockSize), bx1 = std::min(rx1, tc.ox + bx * kBlockSize + kBlockSize - 1);
+      int32_t by0 = std::max(ry0, tc.oy + by * kBlockSize), by1 = std::min(ry1, tc.oy + by * kBlockSize + kBlockSize - 1);
+      int64_t sxl = int64_t(bx0) * kSubPixel + omin, sxh = int64_t(bx1) * kSubPixel + omax;
+      int64_t syl = int64_t(by0) * kSubPixel + omin, syh = int64_t(by1) * kSubPixel + omax;
+      uint32_t partial = 0;
+      bool reject = false;
+      for (int i = 0; i < 3; ++i) {
+        int64_t A = t.edge_a[i], B = t.edge_b[i];
+        int64_t lo = A * (A > 0 ? sxl : sxh) + B * (B > 0 ? syl : syh) + t.edge_c[i] + bias[i];
+        int64_t hi = A * (A > 0 ? sxh : sxl) + B * (B > 0 ? syh : syl) + t.edge_c[i] + bias[i];
+        if (hi < 0) { reject = true; break; }
+        if (lo < 0) partial |= 1u << i;
+      }
+      if (reject) continue;
+      uint32_t block = uint32_t(by) * kBlocksPerTile + uint32_t(bx);
+      if (hiz && block_occluded(tc, t, block)) continue;
+
+      int w = bx1 - bx0 + 1, h = by1 - by0 + 1;
+      uint8_t cov[kBlockSize][kBlockSize];
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) cov[y][x] = smask;
+      if (partial) {
+        int64_t base[3];
+        bool fits32 = true;
+        for (int i = 0; i < 3; ++i) {
+          base[i] = int64_t(t.edge_a[i]) * (int64_t(bx0) * kSubPixel) + int64_t(t.edge_b[i]) * (int64_t(by0) * kSubPixel) +
+                    t.edge_c[i] + bias[i];
+          // A partial edge crosses the block, so |E| <= (|A| + |B|) * 2 * 8 * 256 there.
+          if ((partial >> i) & 1)
+            fits32 &= std::llabs(int64_t(t.edge_a[i])) + std::llabs(int64_t(t.edge_b[i])) < (int64_t(1) << 18);
+        }
+        if (fits32) block_coverage<int32_t>(t, base, partial, w, h, S, so, cov);
+        else block_coverage<int64_t>(t, base, partial, w, h, S, so, cov);
+      }
+      // Quads are aligned to even pixels (tile origins are multiples of 64).
+      for (int32_t qy = by0 & ~1; qy <= by1; qy += 2) {
+        for (int32_t qx = bx0 & ~1; qx <= bx1; qx += 2) {
+          uint32_t qc = 0;
+          for (int p = 0; p < 4; ++p) {
+            int32_t x = qx + (p & 1), y = qy + (p >> 1);
+            if (x < bx0 || x > bx1 || y < by0 || y > by1) continue;
+            qc |= uint32_t(cov[y - by0][x - bx0]) << (p * S);
+          }
+          if (!qc) continue;
+          st.quads_rasterized++;
+          batch[nq++] = Quad{qx, qy, qc};
+          if (nq == per_group) {
+            shade_quads(tc, t, batch, nq);
+            nq = 0;
+          }
+        }
+      }
+    }
+  }
+  if (nq) shade_quads(tc, t, batch, nq);
+}
+
+}  // namespace mosaic::raster::detail

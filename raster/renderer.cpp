@@ -1,0 +1,268 @@
+// The Renderer: one pass at a time. draw() runs the front end at once (tasks
+// of one instance x one chunk on the pool, binning into per-worker bins);
+// end() runs the back end over all tiles. When the bins outgrow their budget
+// the pass is flushed early and continues, later flushes loading what the
+// earlier ones stored.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+
+#include "raster/assembly.h"
+#include "raster/format_ids.h"
+#include "raster/pass.h"
+
+namespace mosaic::raster {
+
+using namespace detail;
+
+void RenderStats::add(const RenderStats& o) {
+  primitives_in += o.primitives_in;
+  primitives_culled += o.primitives_culled;
+  primitives_clipped += o.primitives_clipped;
+  tiles_touched += o.tiles_touched;
+  tiles_skipped += o.tiles_skipped;
+  quads_rasterized += o.quads_rasterized;
+  quads_early_killed += o.quads_early_killed;
+  quads_shaded += o.quads_shaded;
+  vertices_shaded += o.vertices_shaded;
+  front_end_ms += o.front_end_ms;
+  back_end_ms += o.back_end_ms;
+}
+
+struct Renderer::Impl {
+  ThreadPool& pool;
+  PassState pass;
+  RenderStats stats;
+  bool active = false;
+  size_t bin_budget = size_t(64) << 20;
+  uint32_t prims_per_chunk = 1024;
+  explicit Impl(ThreadPool& p) : pool(p) {
+    if (const char* e = std::getenv("MOSAIC_BIN_BUDGET_MB")) bin_budget = size_t(std::max(1, std::atoi(e))) << 20;
+  }
+  void flush(bool final_flush);
+  void setup_context(DrawContext& ctx, const DrawState& s);
+};
+
+namespace {
+double now_ms() {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+Renderer::Renderer(ThreadPool& pool) : impl_(new Impl(pool)) {}
+Renderer::~Renderer() { delete impl_; }
+const RenderStats& Renderer::stats() const { return impl_->stats; }
+
+void Renderer::begin(const RenderTarget& target) {
+  Impl& m = *impl_;
+  PassState& p = m.pass;
+  m.stats = RenderStats{};
+  m.active = true;
+  p.target = &target;
+  p.workers = m.pool.size();
+  while (p.ws.size() < p.workers) p.ws.push_back(std::make_unique<WorkerState>());
+  for (auto& w : p.ws) {
+    w->prims.reset();
+    w->stats = RenderStats{};
+  }
+  p.contexts.clear();
+  p.next_task = 0;
+  p.flushes = 0;
+  p.final_flush = false;
+  p.status = 0;
+  TileGrid& g = p.grid;
+  g.area_x0 = std::max(0, target.area_x);
+  g.area_y0 = std::max(0, target.area_y);
+  g.area_x1 = int32_t(std::min<int64_t>(int64_t(target.area_x) + target.area_width, 1 << 16));
+  g.area_y1 = int32_t(std::min<int64_t>(int64_t(target.area_y) + target.area_height, 1 << 16));
+  // Attachments bound the area too.
+  auto bound = [&](const Attachment& a) {
+    if (!a.surface.base) return;
+    g.area_x1 = std::min<int32_t>(g.area_x1, int32_t(a.surface.width));
+    g.area_y1 = std::min<int32_t>(g.area_y1, int32_t(a.surface.height));
+  };
+  for (uint32_t i = 0; i < target.color_count && i < kMaxColorAttachments; ++i) bound(target.color[i]);
+  bound(target.depth);
+  bound(target.stencil);
+  if (g.area_x1 < g.area_x0) g.area_x1 = g.area_x0;
+  if (g.area_y1 < g.area_y0) g.area_y1 = g.area_y0;
+  g.x0 = g.area_x0 & ~(kTileSize - 1);
+  g.y0 = g.area_y0 & ~(kTileSize - 1);
+  g.cols = uint32_t((g.area_x1 - g.x0 + kTileSize - 1) / kTileSize);
+  g.rows = uint32_t((g.area_y1 - g.y0 + kTileSize - 1) / kTileSize);
+  p.bins.assign(size_t(g.cols) * g.rows * p.workers, BinList{});
+
+  const uint32_t S = std::max(1u, target.samples);
+  for (uint32_t a = 0; a < kMaxColorAttachments; ++a) {
+    const FormatInfo* f = a < target.color_count && target.color[a].surface.base ? format_info(target.color[a].surface.format) : nullptr;
+    init_color_target(p.color_targets[a], f);
+  }
+  p.depth_fmt = target.depth.surface.base ? target.depth.surface.format : 0;
+  for (auto& w : p.ws) {
+    TileBuffers& tb = w->tile;
+    for (uint32_t a = 0; a < kMaxColorAttachments; ++a) {
+      tb.color_pitch[a] = kTileSize * S * p.color_targets[a].bytes;
+      tb.color[a].resize(size_t(tb.color_pitch[a]) * kTileSize);
+    }
+    tb.depth_pitch = p.depth_fmt ? kTileSize * S * (p.depth_fmt == fmt::D16_UNORM ? 2 : 4) : 0;
+    tb.depth.resize(size_t(tb.depth_pitch) * kTileSize);
+    tb.stencil_pitch = target.stencil.surface.base ? kTileSize * S : 0;
+    tb.stencil.resize(size_t(tb.stencil_pitch) * kTileSize);
+  }
+}
+
+void Renderer::Impl::setup_context(DrawContext& c, const DrawState& s) {
+  const RenderTarget& rt = *pass.target;
+  c.state = s;
+  c.samples = std::max(1u, rt.samples);
+  const TileGrid& g = pass.grid;
+  // Fragments only inside scissor, viewport, render area and attachments.
+  const Viewport& vp = s.viewport;
+  double vx0 = std::min(double(vp.x), double(vp.x) + vp.width), vx1 = std::max(double(vp.x), double(vp.x) + vp.width);
+  double vy0 = std::min(double(vp.y), double(vp.y) + vp.height), vy1 = std::max(double(vp.y), double(vp.y) + vp.height);
+  auto clampi = [](double v) { return int32_t(std::clamp(v, -1e9, 1e9)); };
+  c.clip_x0 = std::max({g.area_x0, s.scissor.x, clampi(std::floor(vx0))});
+  c.clip_y0 = std::max({g.area_y0, s.scissor.y, clampi(std::floor(vy0))});
+  c.clip_x1 = int32_t(std::min<int64_t>({g.area_x1, int64_t(s.scissor.x) + s.scissor.width, clampi(std::ceil(vx1))}));
+  c.clip_y1 = int32_t(std::min<int64_t>({g.area_y1, int64_t(s.scissor.y) + s.scissor.height, clampi(std::ceil(vy1))}));
+  const ShaderInterface& in = s.interface;
+  c.varying_count = std::min<uint32_t>(in.varying_count, kMaxVaryingComponents);
+  c.has_fragment_shader = s.fragment.run_simd_group != nullptr;
+  bool any_color = false;
+  for (uint32_t a = 0; a < kMaxColorAttachments; ++a) {
+    c.color_write[a] = c.has_fragment_shader && pass.color_targets[a].fmt && (in.color_outputs >> a & 1) ? s.blend[a].write_mask & 0xf : 0;
+    any_color |= c.color_write[a] != 0;
+  }
+  bool has_depth = pass.depth_fmt != 0, has_stencil = rt.stencil.surface.base != nullptr;
+  c.depth_test = s.depth_test && has_depth;
+  c.depth_write = c.depth_test && s.depth_write;
+  c.stencil_test = s.stencil_test && has_stencil;
+  bool kills = in.fragment_discards || in.fragment_writes_depth || s.alpha_to_coverage;
+  c.run_fragment_shader = c.has_fragment_shader &&
+                          (any_color || in.fragment_has_side_effects || (kills && (c.depth_write || c.stencil_test)));
+  c.early_tests = in.early_fragment_tests || !c.run_fragment_shader ||
+                  (!in.fragment_discards && !in.fragment_writes_depth && !in.fragment_has_side_effects && !s.alpha_to_coverage);
+  auto keeps = [](const StencilFace& f) { return f.fail == StencilOp::Keep && f.depth_fail == StencilOp::Keep; };
+  c.hiz_reject_ok = c.depth_test && c.early_tests && !(in.fragment_writes_depth && !in.early_fragment_tests) &&
+                    (!c.stencil_test || (keeps(s.front) && keeps(s.back)));
+  if (s.depth_clamp) {
+    c.depth_min = std::min(vp.min_depth, vp.max_depth);
+    c.depth_max = std::max(vp.min_depth, vp.max_depth);
+  } else {
+    c.depth_min = 0;
+    c.depth_max = 1;
+  }
+  c.depth_float = pass.depth_fmt == fmt::D32_SFLOAT;
+  c.depth_r = pass.depth_fmt == fmt::D16_UNORM ? 1.0f / 65536.0f : 1.0f / 16777216.0f;
+}
+
+void Renderer::draw(const DrawState& state, const DrawCall& call) {
+  Impl& m = *impl_;
+  PassState& p = m.pass;
+  if (!m.active || call.count == 0 || call.instance_count == 0) return;
+  double t0 = now_ms();
+  DrawContext& ctx = p.contexts.emplace_back();
+  m.setup_context(ctx, state);
+  bool empty_clip = ctx.clip_x0 >= ctx.clip_x1 || ctx.clip_y0 >= ctx.clip_y1;
+  if (empty_clip && !state.rasterizer_discard) ctx.state.rasterizer_discard = true;  // vertex side effects still run
+
+  DrawJob job;
+  job.ctx = &ctx;
+  job.call = &call;
+  job.chunk_positions = m.prims_per_chunk * positions_per_primitive(state.topology);
+  job.chunks = (call.count + job.chunk_positions - 1) / job.chunk_positions;
+  std::vector<uint32_t> seg;
+  if (call.index_buffer && state.primitive_restart) {
+    // Where the restart segment of each chunk's first position begins.
+    seg.resize(job.chunks);
+    uint32_t rv = restart_value(call.index_size), cur = 0;
+    for (uint32_t k = 0; k < call.count; ++k) {
+      if (k % job.chunk_positions == 0) seg[k / job.chunk_positions] = cur;
+      if (read_index(call, k) == rv) cur = k + 1;
+    }
+    job.segment_starts = seg.data();
+  } else {
+    job.segment_starts = nullptr;
+  }
+  uint64_t tasks = uint64_t(job.chunks) * call.instance_count;
+  job.first_task = p.next_task;
+  // Batches of tasks, so the bin budget is checked as the draw goes.
+  uint64_t batch = std::max<uint64_t>(16, uint64_t(p.workers) * 4);
+  for (uint64_t b0 = 0; b0 < tasks; b0 += batch) {
+    uint64_t n = std::min(batch, tasks - b0);
+    job.first_task = p.next_task - uint32_t(b0);
+    m.pool.parallel_for(n, [&](uint64_t i, unsigned worker) { run_front_end_task(p, job, uint32_t(b0 + i), worker); });
+    p.next_task += uint32_t(n);
+    if (p.bin_bytes() > m.bin_budget) {
+      m.stats.front_end_ms += now_ms() - t0;
+      m.flush(false);
+      t0 = now_ms();
+    }
+  }
+  m.stats.front_end_ms += now_ms() - t0;
+}
+
+namespace {
+// Bins a clear over every tile its rectangle (within the render area) touches.
+void bin_clear(PassState& p, const ClearPrim& proto, const Rect& rect) {
+  auto* c = p.ws[0]->prims.alloc_array<ClearPrim>(1);
+  *c = proto;
+  c->x0 = rect.x;
+  c->y0 = rect.y;
+  c->x1 = int32_t(std::min<int64_t>(int64_t(rect.x) + rect.width, INT32_MAX));
+  c->y1 = int32_t(std::min<int64_t>(int64_t(rect.y) + rect.height, INT32_MAX));
+  const TileGrid& g = p.grid;
+  BinSink sink{&g, p.bins.data(), p.workers, 0, p.next_task++, &p.ws[0]->prims, &p.ws[0]->stats};
+  int32_t x0 = std::max(c->x0, g.area_x0), x1 = std::min(c->x1, g.area_x1);
+  int32_t y0 = std::max(c->y0, g.area_y0), y1 = std::min(c->y1, g.area_y1);
+  if (x0 >= x1 || y0 >= y1) return;
+  for (int32_t ty = (y0 - g.y0) >> kTileShift; ty <= (y1 - 1 - g.y0) >> kTileShift; ++ty)
+    for (int32_t tx = (x0 - g.x0) >> kTileShift; tx <= (x1 - 1 - g.x0) >> kTileShift; ++tx)
+      sink.append(uint32_t(ty) * g.cols + uint32_t(tx), c);
+}
+}  // namespace
+
+void Renderer::clear_color(uint32_t attachment, const TexelValue& value, const Rect& rect) {
+  Impl& m = *impl_;
+  if (!m.active || attachment >= kMaxColorAttachments) return;
+  ClearPrim c{};
+  c.kind = PrimKind::ClearColor;
+  c.attachment = attachment;
+  c.value = value;
+  bin_clear(m.pass, c, rect);
+}
+
+void Renderer::clear_depth_stencil(bool depth, float depth_value, bool stencil, uint32_t stencil_value, const Rect& rect) {
+  Impl& m = *impl_;
+  if (!m.active || (!depth && !stencil)) return;
+  ClearPrim c{};
+  c.kind = PrimKind::ClearDepthStencil;
+  c.depth = depth;
+  c.stencil = stencil;
+  c.depth_value = depth_value;
+  c.stencil_value = stencil_value;
+  bin_clear(m.pass, c, rect);
+}
+
+void Renderer::Impl::flush(bool final_flush) {
+  double t0 = now_ms();
+  pass.final_flush = final_flush;
+  uint32_t tiles = pass.grid.cols * pass.grid.rows;
+  pool.parallel_for(tiles, [&](uint64_t i, unsigned worker) { run_tile(pass, uint32_t(i), worker); });
+  for (auto& w : pass.ws) w->prims.reset();
+  pass.bins.assign(pass.bins.size(), BinList{});
+  pass.flushes++;
+  stats.back_end_ms += now_ms() - t0;
+}
+
+void Renderer::end() {
+  Impl& m = *impl_;
+  if (!m.active) return;
+  m.flush(true);
+  for (auto& w : m.pass.ws) m.stats.add(w->stats);
+  m.pass.contexts.clear();
+  m.active = false;
+}
+
+}  // namespace mosaic::raster

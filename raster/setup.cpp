@@ -1,0 +1,181 @@
+// Triangle setup: snap to fixed point (8 sub-pixel bits), cull (zero area,
+// facing), exact integer edge functions with the top-left rule, the depth plane
+// with depth bias, the interpolation deltas of the varyings, and binning into
+// every tile the triangle touches.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "raster/draw_internal.h"
+
+namespace mosaic::raster::detail {
+namespace {
+
+inline int32_t snap(double v) {
+  constexpr double lim = double(int64_t(1) << (kGuardBits + kSubPixelBits));
+  double s = std::nearbyint(v * double(kSubPixel));  // round to nearest even (default mode)
+  if (!(s > -lim)) s = -lim;  // also catches NaN
+  if (s > lim) s = lim;
+  return int32_t(s);
+}
+
+inline int64_t floor_div256(int64_t a) { return a >> kSubPixelBits; }
+inline int64_t ceil_div256(int64_t a) { return -((-a) >> kSubPixelBits); }
+
+// Minimum resolvable difference of a float depth primitive: 2^(e - 23), e the
+// largest exponent of its depth values (Vulkan "Depth Bias").
+float float_depth_r(double zmax_abs) {
+  int e = 0;
+  if (zmax_abs > 0) std::frexp(zmax_abs, &e);  // zmax_abs = m * 2^e, m in [0.5, 1): exponent e - 1
+  return std::ldexp(1.0f, (e - 1) - 23);
+}
+
+}  // namespace
+
+void BinSink::append(uint32_t tile, const void* prim) {
+  BinList& l = lists[size_t(tile) * workers + worker];
+  BinBlock* b = l.tail;
+  if (!b || b->count == BinBlock::kEntries) {
+    BinBlock* nb = arena->alloc_array<BinBlock>(1);
+    nb->next = nullptr;
+    nb->count = 0;
+    if (b) b->next = nb; else l.head = nb;
+    l.tail = nb;
+    b = nb;
+  }
+  b->entries[b->count++] = BinEntry{task, prim};
+}
+
+bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uint32_t* flat_var, int facing,
+                    bool cull_faces, BinSink& sink) {
+  int32_t X[3], Y[3];
+  for (int i = 0; i < 3; ++i) {
+    X[i] = snap(vin[i].x);
+    Y[i] = snap(vin[i].y);
+  }
+  int64_t d = (int64_t(X[1]) - X[0]) * (int64_t(Y[2]) - Y[0]) - (int64_t(Y[1]) - Y[0]) * (int64_t(X[2]) - X[0]);
+  if (d == 0) return false;
+  // Vulkan: a = -1/2 sum(x_i y_i+1 - x_i+1 y_i) > 0 is counter-clockwise; d = -2a here.
+  bool ccw = d < 0;
+  bool front = facing >= 0 ? facing == 1 : (ctx.state.front_face_clockwise ? !ccw : ccw);
+  if (cull_faces) {
+    uint8_t cm = uint8_t(ctx.state.cull_mode);
+    if ((front && (cm & 1)) || (!front && (cm & 2))) return false;
+  }
+  // Orient so that area2 > 0: swap vertices 1 and 2.
+  int o[3] = {0, 1, 2};
+  if (d < 0) {
+    o[1] = 2;
+    o[2] = 1;
+    d = -d;
+  }
+  int32_t x[3] = {X[o[0]], X[o[1]], X[o[2]]}, y[3] = {Y[o[0]], Y[o[1]], Y[o[2]]};
+
+  // Pixel bounds: pixels with a sample position inside the bounding box.
+  int32_t omin = ctx.samples == 1 ? 128 : 32, omax = ctx.samples == 1 ? 128 : 224;
+  int64_t xmin = std::min({x[0], x[1], x[2]}), xmax = std::max({x[0], x[1], x[2]});
+  int64_t ymin = std::min({y[0], y[1], y[2]}), ymax = std::max({y[0], y[1], y[2]});
+  int64_t px0 = std::max<int64_t>(ceil_div256(xmin - omax), ctx.clip_x0);
+  int64_t px1 = std::min<int64_t>(floor_div256(xmax - omin), ctx.clip_x1 - 1);
+  int64_t py0 = std::max<int64_t>(ceil_div256(ymin - omax), ctx.clip_y0);
+  int64_t py1 = std::min<int64_t>(floor_div256(ymax - omin), ctx.clip_y1 - 1);
+  if (px0 > px1 || py0 > py1) return false;
+
+  uint32_t vc = ctx.varying_count;
+  auto* t = static_cast<TrianglePrim*>(sink.arena->alloc(sizeof(TrianglePrim) + size_t(vc) * 12, 16));
+  t->kind = PrimKind::Triangle;
+  t->front_facing = front;
+  t->ctx = &ctx;
+  t->top_left = 0;
+  t->pad = 0;
+  for (int i = 0; i < 3; ++i) {
+    t->x[i] = x[i];
+    t->y[i] = y[i];
+    // Edge i runs from vertex i+1 to vertex i+2; E_i(vertex i) = area2 > 0.
+    const int a = (i + 1) % 3, b = (i + 2) % 3;
+    int32_t A = -(y[b] - y[a]), B = x[b] - x[a];
+    t->edge_a[i] = A;
+    t->edge_b[i] = B;
+    t->edge_c[i] = -int64_t(A) * x[a] - int64_t(B) * y[a];
+    // Top-left rule (y down): a left edge has the interior at +x (A > 0), a top
+    // edge is horizontal with the interior at +y (A == 0, B > 0).
+    if (A > 0 || (A == 0 && B > 0)) t->top_left |= uint8_t(1u << i);
+  }
+  t->area2 = d;
+  t->inv_area2 = float(1.0 / double(d));
+  t->min_px = int32_t(px0);
+  t->max_px = int32_t(px1);
+  t->min_py = int32_t(py0);
+  t->max_py = int32_t(py1);
+
+  const ScreenVertex* v[3] = {&vin[o[0]], &vin[o[1]], &vin[o[2]]};
+  // Depth plane and bias (Vulkan "Depth Bias"): m = max(|dz/dx|, |dz/dy|).
+  double z0 = v[0]->z, z1 = v[1]->z, z2 = v[2]->z;
+  double bias = 0;
+  if (ctx.state.depth_bias_enable) {
+    double fx1 = (x[1] - x[0]) / 256.0, fy1 = (y[1] - y[0]) / 256.0;
+    double fx2 = (x[2] - x[0]) / 256.0, fy2 = (y[2] - y[0]) / 256.0;
+    double dp = fx1 * fy2 - fy1 * fx2;
+    double dzdx = ((z1 - z0) * fy2 - (z2 - z0) * fy1) / dp;
+    double dzdy = ((z2 - z0) * fx1 - (z1 - z0) * fx2) / dp;
+    double m = std::max(std::fabs(dzdx), std::fabs(dzdy));
+    double r = ctx.depth_float ? float_depth_r(std::max({std::fabs(z0), std::fabs(z1), std::fabs(z2)})) : ctx.depth_r;
+    bias = m * ctx.state.depth_bias_slope + r * ctx.state.depth_bias_constant;
+    float cl = ctx.state.depth_bias_clamp;
+    if (cl > 0) bias = std::min(bias, double(cl));
+    else if (cl < 0) bias = std::max(bias, double(cl));
+  }
+  t->z0 = float(z0 + bias);
+  t->dz1 = float(z1 - z0);
+  t->dz2 = float(z2 - z0);
+  float zlo = float(std::min({z0, z1, z2}) + bias), zhi = float(std::max({z0, z1, z2}) + bias);
+  t->zmin = std::clamp(zlo, ctx.depth_min, ctx.depth_max);
+  t->zmax = std::clamp(zhi, ctx.depth_min, ctx.depth_max);
+  for (int i = 0; i < 3; ++i) t->inv_w[i] = float(v[i]->inv_w);
+
+  uint32_t* out = t->varyings();
+  const Varying* vary = ctx.state.interface.varyings;
+  for (uint32_t c = 0; c < vc; ++c) {
+    if (vary[c].interpolation == Interpolation::Flat) {
+      out[c * 3] = flat_var[c];
+      out[c * 3 + 1] = 0;
+      out[c * 3 + 2] = 0;
+    } else {
+      float a, b1, b2;
+      std::memcpy(&a, &v[0]->var[c], 4);
+      std::memcpy(&b1, &v[1]->var[c], 4);
+      std::memcpy(&b2, &v[2]->var[c], 4);
+      float d1 = b1 - a, d2 = b2 - a;
+      std::memcpy(&out[c * 3], &a, 4);
+      std::memcpy(&out[c * 3 + 1], &d1, 4);
+      std::memcpy(&out[c * 3 + 2], &d2, 4);
+    }
+  }
+
+  // Binning: every tile of the bounding box, minus those an edge rejects whole.
+  const TileGrid& g = *sink.grid;
+  int32_t tx0 = (int32_t(px0) - g.x0) >> kTileShift, tx1 = (int32_t(px1) - g.x0) >> kTileShift;
+  int32_t ty0 = (int32_t(py0) - g.y0) >> kTileShift, ty1 = (int32_t(py1) - g.y0) >> kTileShift;
+  bool test_edges = tx1 > tx0 && ty1 > ty0;
+  for (int32_t ty = ty0; ty <= ty1; ++ty) {
+    for (int32_t tx = tx0; tx <= tx1; ++tx) {
+      if (test_edges) {
+        int64_t sx0 = int64_t(g.x0 + tx * kTileSize) * kSubPixel + omin;
+        int64_t sy0 = int64_t(g.y0 + ty * kTileSize) * kSubPixel + omin;
+        int64_t sx1 = sx0 + (kTileSize - 1) * kSubPixel + (omax - omin);
+        int64_t sy1 = sy0 + (kTileSize - 1) * kSubPixel + (omax - omin);
+        bool out_of_tile = false;
+        for (int i = 0; i < 3 && !out_of_tile; ++i) {
+          int64_t e = int64_t(t->edge_a[i]) * (t->edge_a[i] > 0 ? sx1 : sx0) +
+                      int64_t(t->edge_b[i]) * (t->edge_b[i] > 0 ? sy1 : sy0) + t->edge_c[i];
+          if (e < 0 || (e == 0 && !(t->top_left & (1u << i)))) out_of_tile = true;
+        }
+        if (out_of_tile) continue;
+      }
+      sink.append(uint32_t(ty) * g.cols + uint32_t(tx), t);
+    }
+  }
+  return true;
+}
+
+}  // namespace mosaic::raster::detail
