@@ -5,3 +5,6 @@ mosaic_add_test(NAME raster_format_tests
 mosaic_add_test(NAME raster_transfer_tests
   SOURCES transfer_test.cpp blit_test.cpp
   LIBS mosaic_raster)
+mosaic_add_test(NAME raster_draw_tests
+  SOURCES coverage_test.cpp
+  LIBS mosaic_raster)
