@@ -1,0 +1,171 @@
+// Determinism across thread counts, the skipping counters (hierarchical and
+// early depth, empty tiles, DontCare stores), and flushing when the bins
+// outgrow their budget.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <random>
+
+#include "draw_harness.h"
+
+namespace mosaic::raster::test {
+namespace {
+
+// A few thousand random triangles, order-dependent blending and depth testing.
+void random_scene(TestDraw& d, uint32_t n, uint32_t size, uint32_t seed) {
+  std::mt19937 rng(seed);
+  auto U = [&](float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); };
+  for (uint32_t i = 0; i < n; ++i) {
+    float cx = U(-10, float(size) + 10), cy = U(-10, float(size) + 10), r = U(1, 40);
+    float z = U(0, 1), w = U(0.5f, 4);
+    float col[4] = {U(0, 1), U(0, 1), U(0, 1), U(0.2f, 0.9f)};
+    for (int k = 0; k < 3; ++k)
+      d.add(cx + U(-r, r), cy + U(-r, r), std::min(1.0f, z + U(-0.1f, 0.1f)), w, col[0], col[1], col[2], col[3]);
+  }
+  d.state.depth_test = true;
+  d.state.depth_write = true;
+  d.state.depth_compare = CompareOp::LessOrEqual;
+  d.state.blend[0] = BlendAttachment{true, BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha, BlendOp::Add,
+                                     BlendFactor::One, BlendFactor::OneMinusSrcAlpha, BlendOp::Add, 0xf};
+}
+
+std::vector<uint8_t> render_scene(unsigned threads, uint32_t samples, double* ms = nullptr, RenderStats* st = nullptr) {
+  ThreadPool pool(threads);
+  const uint32_t N = 256;
+  TestTarget t(fmt::R8G8B8A8_UNORM, N, N, fmt::X8_D24_UNORM_PACK32, false, samples);
+  t.rt.color[0].load = LoadOp::Clear;
+  if (samples > 1) t.add_resolve();
+  TestDraw d(N, N);
+  random_scene(d, 3000, N, 42);
+  auto t0 = std::chrono::steady_clock::now();
+  RenderStats s = render(pool, t, {&d});
+  if (ms) *ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (st) *st = s;
+  std::vector<uint8_t> img(t.color->mem);
+  img.insert(img.end(), t.depth->mem.begin(), t.depth->mem.end());
+  if (t.resolve) img.insert(img.end(), t.resolve->mem.begin(), t.resolve->mem.end());
+  return img;
+}
+
+TEST(Determinism, BitIdenticalForAnyThreadCount) {
+  for (uint32_t samples : {1u, 4u}) {
+    double ms1 = 0, ms2 = 0;
+    RenderStats st;
+    auto a = render_scene(1, samples, &ms1, &st);
+    auto b = render_scene(2, samples, &ms2);
+    auto c = render_scene(7, samples);
+    EXPECT_EQ(a, b) << "samples " << samples;
+    EXPECT_EQ(a, c) << "samples " << samples;
+    std::printf("3000 triangles, 256x256, %ux: %.1f ms on 1 thread, %.1f ms on 2 (quads shaded %llu)\n", samples, ms1,
+                ms2, (unsigned long long)st.quads_shaded);
+  }
+}
+
+TEST(Skipping, OccludedMeshShadesNothing) {
+  ThreadPool pool(2);
+  auto run = [&](bool with_mesh) {
+    TestTarget t(fmt::R8G8B8A8_UNORM, 128, 128, fmt::D32_SFLOAT);
+    TestDraw quad(128, 128), mesh(128, 128);
+    quad.state.depth_test = quad.state.depth_write = true;
+    quad.state.topology = Topology::TriangleStrip;
+    quad.add(0, 0, 0.1f, 1); quad.add(128, 0, 0.1f, 1); quad.add(0, 128, 0.1f, 1); quad.add(128, 128, 0.1f, 1);
+    mesh.state.depth_test = mesh.state.depth_write = true;
+    std::mt19937 rng(2);
+    for (int i = 0; i < 600; ++i) {
+      float x = float(rng() % 120), y = float(rng() % 120);
+      mesh.add(x, y, 0.6f, 1); mesh.add(x + 20, y, 0.5f, 1); mesh.add(x, y + 20, 0.7f, 1);
+    }
+    std::vector<TestDraw*> draws = {&quad};
+    if (with_mesh) draws.push_back(&mesh);
+    return render(pool, t, draws);
+  };
+  RenderStats a = run(false), b = run(true);
+  EXPECT_EQ(b.quads_shaded, a.quads_shaded);
+  EXPECT_EQ(b.quads_rasterized, a.quads_rasterized);  // rejected by hierarchical depth before any quad
+  EXPECT_EQ(b.primitives_in, a.primitives_in + 600);
+  EXPECT_GT(a.quads_shaded, 0u);
+}
+
+TEST(Skipping, EarlyDepthKillsQuadsBeforeShading) {
+  ThreadPool pool(1);
+  TestTarget t(fmt::R8G8B8A8_UNORM, 64, 64, fmt::D16_UNORM);
+  TestDraw near_tri(64, 64), far_tri(64, 64);
+  for (TestDraw* d : {&near_tri, &far_tri}) d->state.depth_test = d->state.depth_write = true;
+  // Equal depth ranges overlap block bounds, so hierarchical depth cannot reject; early depth must.
+  near_tri.add(0, 0, 0.2f, 1); near_tri.add(64, 0, 0.2f, 1); near_tri.add(0, 64, 0.8f, 1);
+  far_tri.add(0, 0, 0.3f, 1); far_tri.add(64, 0, 0.3f, 1); far_tri.add(0, 64, 0.9f, 1);
+  RenderStats st = render(pool, t, {&near_tri, &far_tri});
+  EXPECT_GT(st.quads_early_killed, 100u);
+  EXPECT_EQ(st.quads_shaded + st.quads_early_killed, st.quads_rasterized);
+}
+
+TEST(Skipping, EmptyTilesAreSkipped) {
+  ThreadPool pool(2);
+  TestTarget t(fmt::R8G8B8A8_UNORM, 512, 512);
+  TestDraw d(512, 512);
+  d.add(70, 70, 0.5f, 1); d.add(80, 70, 0.5f, 1); d.add(70, 80, 0.5f, 1);
+  RenderStats st = render(pool, t, {&d});
+  EXPECT_EQ(st.tiles_touched, 1u);
+  EXPECT_EQ(st.tiles_skipped, 63u);
+}
+
+TEST(Skipping, DontCareStoresWriteNothing) {
+  ThreadPool pool(2);
+  TestTarget t(fmt::R8G8B8A8_UNORM, 100, 70, fmt::D16_UNORM, true);
+  std::fill(t.color->mem.begin(), t.color->mem.end(), 0xAB);
+  std::fill(t.depth->mem.begin(), t.depth->mem.end(), 0xCD);
+  std::fill(t.stencil->mem.begin(), t.stencil->mem.end(), 0xEF);
+  auto c0 = t.color->mem, d0 = t.depth->mem, s0 = t.stencil->mem;
+  t.rt.color[0].load = LoadOp::Clear;
+  t.rt.color[0].store = StoreOp::DontCare;
+  t.rt.depth.store = StoreOp::DontCare;
+  t.rt.stencil.store = StoreOp::DontCare;
+  TestDraw d(100, 70);
+  d.state.depth_test = d.state.depth_write = true;
+  d.add(0, 0, 0.5f, 1); d.add(200, 0, 0.5f, 1); d.add(0, 200, 0.5f, 1);
+  render(pool, t, {&d});
+  EXPECT_EQ(t.color->mem, c0);
+  EXPECT_EQ(t.depth->mem, d0);
+  EXPECT_EQ(t.stencil->mem, s0);
+  // And Store writes exactly the render area.
+  t.rt.color[0].store = StoreOp::Store;
+  t.rt.area_x = 10; t.rt.area_y = 20; t.rt.area_width = 30; t.rt.area_height = 40;
+  render(pool, t, {&d});
+  for (uint32_t y = 0; y < 70; ++y)
+    for (uint32_t x = 0; x < 100; ++x) {
+      bool inside = x >= 10 && x < 40 && y >= 20 && y < 60;
+      EXPECT_EQ(t.color->at(x, y)[0], inside ? 0 : 0xAB) << x << "," << y;
+    }
+  EXPECT_EQ(t.color->mem[t.color->s.row_pitch - 1], 0xAB);  // row padding untouched
+}
+
+TEST(Skipping, BinBudgetFlushesGiveTheSameImage) {
+  const uint32_t N = 128;
+  auto run = [&](const char* budget, LoadOp load, RenderStats* st) {
+    if (budget) setenv("MOSAIC_BIN_BUDGET_MB", budget, 1);
+    else unsetenv("MOSAIC_BIN_BUDGET_MB");
+    ThreadPool pool(2);
+    TestTarget t(fmt::R8G8B8A8_UNORM, N, N, fmt::D32_SFLOAT, false, 4);
+    t.rt.color[0].load = load;
+    t.rt.color[0].clear.f[1] = 0.5f;
+    t.add_resolve();
+    TestDraw d(N, N);
+    random_scene(d, 20000, N, 9);
+    *st = render(pool, t, {&d});
+    unsetenv("MOSAIC_BIN_BUDGET_MB");
+    std::vector<uint8_t> img(t.color->mem);
+    img.insert(img.end(), t.resolve->mem.begin(), t.resolve->mem.end());
+    return img;
+  };
+  RenderStats one, many;
+  for (LoadOp load : {LoadOp::Clear, LoadOp::Load}) {
+    auto a = run(nullptr, load, &one);
+    auto b = run("1", load, &many);
+    EXPECT_EQ(a, b);
+    EXPECT_GT(many.tiles_touched, one.tiles_touched);  // several flushes happened
+  }
+}
+
+}  // namespace
+}  // namespace mosaic::raster::test
