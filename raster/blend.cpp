@@ -1,7 +1,10 @@
 #include "raster/blend.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+
+#include "raster/format_ids.h"
 
 namespace mosaic::raster::detail {
 namespace {
@@ -63,6 +66,57 @@ uint8_t logic(LogicOp op, uint8_t s, uint8_t d) {
   return s;
 }
 
+float unorm8_table[256];
+bool init_tables() {
+  for (int i = 0; i < 256; ++i) unorm8_table[i] = float(i) / 255.0f;  // decode_texel's UNORM formula
+  return true;
+}
+const bool tables_ready = init_tables();
+
+inline uint8_t encode_unorm8(float x) {  // encode_texel's UNORM rounding
+  if (!(x > 0.0f)) return 0;
+  if (x >= 1.0f) return 255;
+  return uint8_t(std::floor(double(x) * 255.0 + 0.5));
+}
+
+inline void decode(const ColorTarget& t, const uint8_t* src, TexelValue* v) {
+  switch (t.fast) {
+    case ColorTarget::Fast::RGBA8Unorm:
+      for (int c = 0; c < 4; ++c) v->f[c] = unorm8_table[src[c]];
+      return;
+    case ColorTarget::Fast::BGRA8Unorm:
+      v->f[0] = unorm8_table[src[2]];
+      v->f[1] = unorm8_table[src[1]];
+      v->f[2] = unorm8_table[src[0]];
+      v->f[3] = unorm8_table[src[3]];
+      return;
+    case ColorTarget::Fast::RGBA32: std::memcpy(v->u, src, 16); return;
+    case ColorTarget::Fast::R32:
+      std::memcpy(v->u, src, 4);
+      v->u[1] = v->u[2] = 0;
+      if (t.fmt->kind == ValueKind::Float) v->f[3] = 1.0f; else v->u[3] = 1;
+      return;
+    case ColorTarget::Fast::None: decode_texel(*t.fmt, src, v); return;
+  }
+}
+
+inline void encode(const ColorTarget& t, const TexelValue& v, uint8_t* dst) {
+  switch (t.fast) {
+    case ColorTarget::Fast::RGBA8Unorm:
+      for (int c = 0; c < 4; ++c) dst[c] = encode_unorm8(v.f[c]);
+      return;
+    case ColorTarget::Fast::BGRA8Unorm:
+      dst[0] = encode_unorm8(v.f[2]);
+      dst[1] = encode_unorm8(v.f[1]);
+      dst[2] = encode_unorm8(v.f[0]);
+      dst[3] = encode_unorm8(v.f[3]);
+      return;
+    case ColorTarget::Fast::RGBA32: std::memcpy(dst, v.u, 16); return;
+    case ColorTarget::Fast::R32: std::memcpy(dst, v.u, 4); return;
+    case ColorTarget::Fast::None: encode_texel(*t.fmt, v, dst); return;
+  }
+}
+
 }  // namespace
 
 void init_color_target(ColorTarget& t, const FormatInfo* f) {
@@ -82,6 +136,16 @@ void init_color_target(ColorTarget& t, const FormatInfo* f) {
     if (c.type == NumericType::Srgb) any_srgb = true;
   }
   t.normalized = all_norm;
+  (void)tables_ready;
+  switch (f->id) {
+    case fmt::R8G8B8A8_UNORM: t.fast = ColorTarget::Fast::RGBA8Unorm; break;
+    case fmt::B8G8R8A8_UNORM: t.fast = ColorTarget::Fast::BGRA8Unorm; break;
+    case fmt::R32G32B32A32_SFLOAT: case fmt::R32G32B32A32_UINT: case fmt::R32G32B32A32_SINT:
+      t.fast = ColorTarget::Fast::RGBA32;
+      break;
+    case fmt::R32_SFLOAT: case fmt::R32_UINT: case fmt::R32_SINT: t.fast = ColorTarget::Fast::R32; break;
+    default: break;
+  }
   t.logic_op_ok = !any_srgb && (all_norm || f->kind != ValueKind::Float);
 }
 
@@ -96,11 +160,11 @@ void write_color(const ColorTarget& t, const DrawState& s, uint32_t att, const u
   if (s.logic_op_enable && t.logic_op_ok) {
     // Logic ops are bitwise, so applying them to the whole encoded block is
     // applying them to each component's bits.
-    encode_texel(f, sv, out);
+    encode(t, sv, out);
     for (uint32_t i = 0; i < t.bytes; ++i) out[i] = logic(s.logic_op, out[i], dst[i]);
   } else if (b.enable && f.kind == ValueKind::Float) {
-    TexelValue dv;
-    decode_texel(f, dst, &dv);
+    TexelValue dv{};
+    decode(t, dst, &dv);
     float sc[4], k[4];
     for (int c = 0; c < 4; ++c) {
       sc[c] = sv.f[c];
@@ -115,9 +179,9 @@ void write_color(const ColorTarget& t, const DrawState& s, uint32_t att, const u
     for (int c = 0; c < 3; ++c)
       r.f[c] = apply(b.color_op, sc[c], factor(b.src_color, c, sc, dv.f, k), dv.f[c], factor(b.dst_color, c, sc, dv.f, k));
     r.f[3] = apply(b.alpha_op, sc[3], factor(b.src_alpha, 3, sc, dv.f, k), dv.f[3], factor(b.dst_alpha, 3, sc, dv.f, k));
-    encode_texel(f, r, out);
+    encode(t, r, out);
   } else {
-    encode_texel(f, sv, out);
+    encode(t, sv, out);
   }
   if (mask == 0xf) {
     std::memcpy(dst, out, t.bytes);

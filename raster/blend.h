@@ -19,6 +19,8 @@ struct ColorTarget {
   bool normalized = false;                        // UNORM/SNORM (logic ops apply, blend clamps)
   bool snorm = false;
   bool logic_op_ok = false;                       // integer or normalized, not sRGB
+  // Formats with an inline conversion (bit-identical to decode_texel/encode_texel).
+  enum class Fast : uint8_t { None, RGBA8Unorm, BGRA8Unorm, RGBA32, R32 } fast = Fast::None;
 };
 void init_color_target(ColorTarget& t, const FormatInfo* f);
 

@@ -71,7 +71,7 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
 
   auto run_tests = [&](uint32_t q, uint32_t sample_set) {
     Quad& qd = quads[q];
-    bool wrote_depth = false;
+    float lo = 3.4e38f, hi = -3.4e38f;
     for (uint32_t p = 0; p < 4; ++p)
       for (uint32_t smp = 0; smp < S; ++smp) {
         uint32_t bit = p * S + smp;
@@ -80,13 +80,24 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
         uint8_t* d = has_depth ? tc.depth_at(x, y, smp) : nullptr;
         uint8_t* sp = has_stencil ? tc.stencil_at(x, y, smp) : nullptr;
         if (!depth_stencil_sample(s, tc.depth_fmt, t.front_facing, has_depth ? z[q][bit] : 0.0f, d, sp,
-                                  ctx.depth_test, ctx.depth_write, ctx.stencil_test))
+                                  ctx.depth_test, ctx.depth_write, ctx.stencil_test)) {
           qd.coverage &= ~(1u << bit);
-        wrote_depth = true;
+        } else if (ctx.depth_write) {
+          float k = load_depth_key(tc.depth_fmt, d);
+          lo = std::min(lo, k);
+          hi = std::max(hi, k);
+        }
       }
-    if (wrote_depth && ctx.depth_write && has_depth) {
+    if (lo <= hi) {
+      // Widen the block's depth bounds (still conservative); recompute them
+      // exactly once enough writes may have made them loose.
+      TileBuffers& tb = *tc.tb;
       uint32_t block = uint32_t((qd.y - tc.oy) / kBlockSize) * kBlocksPerTile + uint32_t((qd.x - tc.ox) / kBlockSize);
-      tc.tb->block_dirty[block] = true;
+      if (!tb.block_dirty[block]) {
+        tb.block_zmin[block] = std::min(tb.block_zmin[block], lo);
+        tb.block_zmax[block] = std::max(tb.block_zmax[block], hi);
+        if (++tb.block_writes[block] >= 16) tb.block_dirty[block] = true;
+      }
     }
   };
 

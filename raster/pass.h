@@ -22,7 +22,8 @@ struct TileBuffers {
   // Hierarchical depth per 8x8 block: conservative min/max of the stored depth.
   float block_zmin[kBlocksPerTile * kBlocksPerTile];
   float block_zmax[kBlocksPerTile * kBlocksPerTile];
-  bool block_dirty[kBlocksPerTile * kBlocksPerTile];
+  bool block_dirty[kBlocksPerTile * kBlocksPerTile];   // bounds must be recomputed before use
+  uint8_t block_writes[kBlocksPerTile * kBlocksPerTile];  // quads written since the bounds were exact
 };
 
 struct WorkerState {

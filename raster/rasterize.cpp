@@ -58,6 +58,7 @@ void refresh_block_depth(TileCtx& tc, uint32_t block) {
   tb.block_zmin[block] = lo;
   tb.block_zmax[block] = hi;
   tb.block_dirty[block] = false;
+  tb.block_writes[block] = 0;
 }
 
 namespace {
