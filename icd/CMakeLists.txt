@@ -20,16 +20,22 @@ add_library(mosaic_icd SHARED
   ${GEN_DIR}/features_gen.cpp
   alloc.cpp
   arena.cpp
+  bound_resources.cpp
   buffer.cpp
+  cmd_bind.cpp
   cmd_compute.cpp
+  cmd_draw.cpp
   cmd_image.cpp
+  cmd_render_pass.cpp
   cmd_sync.cpp
   cmd_transfer.cpp
   command_buffer.cpp
   debug.cpp
   descriptor_set.cpp
   device.cpp
+  dynamic_state.cpp
   format_properties.cpp
+  graphics_pipeline.cpp
   image.cpp
   instance.cpp
   loader_interface.cpp
@@ -37,6 +43,7 @@ add_library(mosaic_icd SHARED
   physical_device.cpp
   pipeline.cpp
   queue.cpp
+  render_pass.cpp
   sampler.cpp
   sync.cpp
 )

@@ -132,12 +132,15 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
   alignas(64) float fc[4][kW];
   alignas(64) float fdepth[kW];
   alignas(64) uint32_t facing[kW];
-  const uint32_t* in_ptr[kMaxVaryingComponents];
-  uint32_t* out_ptr[kMaxVaryingComponents];
-  for (uint32_t c = 0; c < kMaxVaryingComponents; ++c) {
+  // Interface slots of the ABI: colour locations, gl_FragDepth at kSlotFragDepth;
+  // other slots read the first varying and write a sink.
+  const uint32_t* in_ptr[abi::kSlotCount];
+  uint32_t* out_ptr[abi::kSlotCount];
+  for (uint32_t c = 0; c < abi::kSlotCount; ++c) {
     in_ptr[c] = in[c < vc ? c : 0];
     out_ptr[c] = out[c < kMaxColorAttachments * 4 ? c : kMaxColorAttachments * 4];
   }
+  out_ptr[abi::kSlotFragDepth] = reinterpret_cast<uint32_t*>(fdepth);
   const uint32_t* var = t.varyings();
 
   for (uint32_t r = 0; r < rounds; ++r) {
@@ -191,7 +194,6 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
     g.front_facing = facing;
     g.inputs = in_ptr;
     g.outputs = out_ptr;
-    g.frag_depth = fdepth;
     g.killed_mask = 0;
     if (s.fragment.run_simd_group) {
       int rc = s.fragment.run_simd_group(s.fragment.stage, s.resources, &g);

@@ -100,13 +100,17 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
   std::memset(in_soa, 0, size_t(in_comp) * cap * 4);
   fetch_vertices(s, c, vid, instance, vcount, in_ptr, in_comp);
 
-  const uint32_t* group_in[kMaxVaryingComponents];
-  uint32_t* group_out[kMaxVaryingComponents];
+  // The ABI's interface slots: user locations, then gl_Position and the other
+  // built-in outputs (compiler/shader_abi.h).
+  const uint32_t* group_in[abi::kSlotCount];
+  uint32_t* group_out[abi::kSlotCount];
   for (uint32_t g = 0; g < cap; g += W) {
-    for (uint32_t k = 0; k < kMaxVaryingComponents; ++k) {
+    for (uint32_t k = 0; k < abi::kSlotCount; ++k) {
       group_in[k] = k < in_comp ? in_ptr[k] + g : kZeroLanes;
       group_out[k] = k < vc ? out_soa + size_t(k) * cap + g : sink_lanes;
     }
+    for (uint32_t k = 0; k < 4; ++k)
+      group_out[abi::kSlotPosition + k] = reinterpret_cast<uint32_t*>(pos_soa + size_t(k) * cap + g);
     abi::SimdGroup grp;
     grp.lane_count = W;
     uint32_t live = std::min(W, vcount - std::min(vcount, g));
@@ -115,7 +119,6 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
     grp.instance_index = iid + g;
     grp.inputs = group_in;
     grp.outputs = group_out;
-    for (int k = 0; k < 4; ++k) grp.position[k] = pos_soa + size_t(k) * cap + g;
     if (s.vertex.run_simd_group) {
       int r = s.vertex.run_simd_group(s.vertex.stage, s.resources, &grp);
       if (r != 0 && pass.status == 0) pass.status = r;  // benign race: any error is reported

@@ -34,7 +34,7 @@ inline int test_vertex(const abi::CompiledStage* st, const abi::Resources*, abi:
   const TestStage& t = *ts(st);
   for (uint32_t l = 0; l < g->lane_count; ++l) {
     if (!((g->exec_mask >> l) & 1)) continue;
-    for (int k = 0; k < 4; ++k) std::memcpy(&g->position[k][l], &g->inputs[k][l], 4);
+    for (int k = 0; k < 4; ++k) g->outputs[abi::kSlotPosition + k][l] = g->inputs[k][l];
     for (uint32_t c = 0; c < t.varyings; ++c) g->outputs[c][l] = g->inputs[4 + c][l];
   }
   return 0;
@@ -55,7 +55,7 @@ inline int test_fragment(const abi::CompiledStage* st, const abi::Resources*, ab
         g->outputs[o * 4 + c][l] = v;
       }
     if (t.kind == TestStage::kDiscardLeft && g->frag_coord[0][l] < t.discard_x) g->killed_mask |= 1u << l;
-    if (t.kind == TestStage::kFragDepth) std::memcpy(&g->frag_depth[l], &g->inputs[0][l], 4);
+    if (t.kind == TestStage::kFragDepth) g->outputs[abi::kSlotFragDepth][l] = g->inputs[0][l];
   }
   return 0;
 }
