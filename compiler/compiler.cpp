@@ -110,6 +110,20 @@ Status compile(const Module& module, const CompileOptions& options, std::unique_
   return Status::ok();
 }
 
+Status eliminate_unread_outputs(Shader& producer, const Shader& consumer) {
+  std::vector<uint8_t> live(abi::kSlotCount, 0);
+  for (const ir::InterfaceVar& v : consumer.program_.inputs)
+    for (uint32_t k = 0; k < v.slots; ++k)
+      if (v.location * 4 + v.component + k < live.size()) live[v.location * 4 + v.component + k] = 1;
+  ir::eliminate_unread_outputs(producer.program_, live);
+  std::string err = ir::verify(producer.program_);
+  if (!err.empty()) return Status::error(StatusCode::kUnsupported, "internal: IR verification failed: " + err);
+  ir::analyze_uniformity(producer.program_);
+  producer.reflection_ = Reflection{};
+  reflect(producer.program_, producer.reflection_);
+  return Status::ok();
+}
+
 Status dispatch_workgroup(const Shader& shader, const abi::Resources& res, const abi::ComputeWorkgroup& wg) {
   if (shader.program().stage != abi::Stage::kCompute)
     return Status::error(StatusCode::kInvalidArgument, "not a compute shader");

@@ -86,6 +86,7 @@ class Shader {
 
  private:
   friend Status compile(const Module&, const CompileOptions&, std::unique_ptr<Shader>&);
+  friend Status eliminate_unread_outputs(Shader&, const Shader&);
   Reflection reflection_;
   ir::Program program_;
   CompileOptions options_;
@@ -95,6 +96,10 @@ class Shader {
 // Specialises, simplifies and lowers one entry point. Never crashes on bad
 // input; errors say what was rejected.
 Status compile(const Module& module, const CompileOptions& options, std::unique_ptr<Shader>& out);
+
+// Pipeline linking: removes the producer's (vertex) outputs that the consumer
+// (fragment) does not read, with the code that only computed them.
+Status eliminate_unread_outputs(Shader& producer, const Shader& consumer);
 
 // Runs one compute workgroup with the interpreter (the ABI entry's body).
 Status dispatch_workgroup(const Shader& shader, const abi::Resources& res, const abi::ComputeWorkgroup& wg);

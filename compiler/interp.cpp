@@ -181,8 +181,11 @@ Status run_workgroup(const Program& p, uint32_t simd_width, const abi::Resources
   uint32_t n = p.local_size[0] * p.local_size[1] * p.local_size[2];
   if (wg.shared_memory_size < p.shared_bytes || (p.shared_bytes && !wg.shared_memory))
     return Status::error(StatusCode::kInvalidArgument, "workgroup shared memory is smaller than the shader needs");
+  const uint32_t lanes = (n + simd_width - 1) / simd_width * simd_width;
+  if (uint64_t(p.regs.size()) * lanes > (uint64_t(1) << 27))
+    return Status::error(StatusCode::kRuntimeLimit, "program too large for the interpreter (registers x lanes)");
   State s(p, res);
-  s.init((n + simd_width - 1) / simd_width * simd_width, simd_width, limits.max_steps);
+  s.init(lanes, simd_width, limits.max_steps);
   const uint32_t L = s.lanes;
   s.shared = wg.shared_memory;
   s.shared_size = wg.shared_memory_size;

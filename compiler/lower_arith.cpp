@@ -173,8 +173,11 @@ bool lower_arith_inst(Ctx& c, const spirv::Instruction& in) {
     case Op::OpUConvert:
     case Op::OpSConvert:
     case Op::OpFConvert:
-      if (c.type(scalar_type(c, in.result_type) == Type::kF32 ? in.result_type : in.result_type).width != 32)
-        c.unsupported("width conversion");
+    {
+      const TypeInfo& rt = c.type(in.result_type);
+      uint32_t width = rt.op == static_cast<uint16_t>(Op::OpTypeVector) ? c.type(rt.elem).width : rt.width;
+      if (width != 32) c.unsupported("conversion to a non-32-bit type");
+    }
       c.vals[in.result_id] = c.val(c.m.operand(in, 2));
       return true;
     case Op::OpUndef:

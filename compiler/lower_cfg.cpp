@@ -134,6 +134,8 @@ struct Walker {
   void enter(uint32_t node, uint32_t region) { c.cur_node = static_cast<int32_t>(node); c.cur_region = region; }
 
   uint32_t block(const Block& b) {
+    // Constructs nest through recursion here; bound it so no module can exhaust the stack.
+    if (c.stack.size() > 200) { c.unsupported("control flow nested deeper than 200 constructs"); return 0; }
     const spirv::Instruction* merge = b.merge_inst != ~0u ? &inst(b.merge_inst) : nullptr;
     if (merge && merge->opcode == static_cast<uint16_t>(Op::OpLoopMerge)) {
       uint32_t m = c.m.operand(*merge, 0), cont = c.m.operand(*merge, 1);

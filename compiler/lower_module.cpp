@@ -104,6 +104,9 @@ Status lower_entry_point(const spirv::SpirvModule& m, const std::string& name, a
       store_ptr(c, c.ptrs[in.result_id], c.val(m.operand(in, 3)));
   }
   lower_function(c, fn);
+  // Per-lane private memory is replicated for up to 1024 lanes: keep it bounded.
+  if (c.status.is_ok() && out.private_bytes > 64 * 1024)
+    return Status::error(StatusCode::kUnsupported, "more than 64 KiB of private/function memory per invocation");
   return c.status;
 }
 

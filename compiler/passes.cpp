@@ -91,6 +91,34 @@ uint32_t eliminate_dead_code(Program& p) {
   return removed;
 }
 
+uint32_t eliminate_unread_outputs(Program& p, const std::vector<uint8_t>& live_slots) {
+  std::vector<uint8_t> dead(p.insts.size(), 0);
+  uint32_t removed = 0;
+  for (size_t i = 0; i < p.insts.size(); ++i) {
+    const Inst& in = p.insts[i];
+    if (in.op != Op::kStore || in.space != Space::kOutput) continue;
+    if (in.src[0] != kNoReg && !p.regs[in.src[0]].is_const) continue;  // dynamic index: keep
+    uint32_t slot = (in.imm2 + (in.src[0] == kNoReg ? 0 : p.regs[in.src[0]].value)) / 4;
+    if (slot >= abi::kSlotPosition) continue;
+    if (slot < live_slots.size() && live_slots[slot]) continue;
+    dead[i] = 1;
+    ++removed;
+  }
+  drop_insts(p, dead);
+  std::vector<InterfaceVar> kept;
+  for (const InterfaceVar& v : p.outputs) {
+    bool any = false;
+    for (uint32_t k = 0; k < v.slots; ++k) {
+      uint32_t slot = v.location * 4 + v.component + k;
+      any = any || (slot < live_slots.size() && live_slots[slot]);
+    }
+    if (any) kept.push_back(v);
+  }
+  p.outputs = std::move(kept);
+  eliminate_dead_code(p);
+  return removed;
+}
+
 void analyze_uniformity(Program& p) {
   std::vector<uint32_t> defs = count_defs(p);
   for (RegInfo& r : p.regs) r.uniform = r.is_const;

@@ -15,6 +15,12 @@ uint32_t fold_constants(Program& p);
 // the roots a pipeline-aware caller will drop before this pass.)
 uint32_t eliminate_dead_code(Program& p);
 
+// Pipeline linking (DESIGN §4, §5): stores to output slots the next stage
+// does not read (live_slots[slot] == 0, abi slot numbering) are removed,
+// then dead-code elimination drops everything that only computed them.
+// Built-in output slots are kept. Returns the number of stores removed.
+uint32_t eliminate_unread_outputs(Program& p, const std::vector<uint8_t>& live_slots);
+
 // Sets RegInfo::uniform: constants, workgroup-uniform built-ins, loads of
 // uniform addresses from uniform/push-constant memory, and pure results of
 // uniform operands computed in uniform control flow.

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "compiler/interp.h"
+#include "compiler/passes.h"
 #include "harness.h"
 
 namespace mosaic::test {
@@ -160,6 +161,37 @@ TEST_P(Graphics, HelperLanesFeedDerivativesButWriteNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, Graphics, testing::ValuesIn(kConfigs), config_name);
+
+}  // namespace
+}  // namespace mosaic::test
+
+namespace mosaic::test {
+namespace {
+
+TEST(GraphicsLink, UnreadVaryingsAreRemoved) {
+  std::unique_ptr<Module> vm, fm;
+  ASSERT_OK(Module::create(load_spv("transform_vert"), vm));
+  ASSERT_OK(Module::create(load_spv("shade_frag"), fm));
+  CompileOptions vo, fo;
+  vo.stage = abi::Stage::kVertex;
+  fo.stage = abi::Stage::kFragment;
+  std::unique_ptr<Shader> vs, fs;
+  ASSERT_OK(compile(*vm, vo, vs));
+  ASSERT_OK(compile(*fm, fo, fs));
+  auto count_op = [](const ir::Program& p, ir::Op op) {
+    size_t n = 0;
+    ir::Program copy = p;
+    ir::for_each_region(copy, [&](ir::Region& r) {
+      for (ir::Stmt s : r) n += !s.is_node && p.insts[s.index].op == op;
+    });
+    return n;
+  };
+  EXPECT_EQ(count_op(vs->program(), ir::Op::kFDiv), 1u);  // out_depth = z / w
+  ASSERT_OK(eliminate_unread_outputs(*vs, *fs));
+  EXPECT_EQ(vs->reflection().outputs.size(), 2u);  // location 2 is not read by the fragment shader
+  EXPECT_EQ(count_op(vs->program(), ir::Op::kFDiv), 0u);
+  EXPECT_EQ(vs->reflection().builtin_outputs & 1u, 1u);  // gl_Position stays
+}
 
 }  // namespace
 }  // namespace mosaic::test
