@@ -79,6 +79,9 @@ namespace mosaic {
 
 class Shader {
  public:
+  Shader() = default;
+  Shader(const Shader&) = delete;  // entry() hands out a pointer to this object
+  Shader& operator=(const Shader&) = delete;
   const Reflection& reflection() const { return reflection_; }
   const ir::Program& program() const { return program_; }
   const CompileOptions& options() const { return options_; }

@@ -3,6 +3,8 @@
 // Instructions): sweeps of thousands of points, a few milliseconds each.
 #include <cmath>
 
+#include <gtest/gtest-spi.h>
+
 #include "compiler/glsl_math.h"
 #include "harness.h"
 
@@ -88,6 +90,18 @@ TEST(Math, HyperbolicAndPow) {
     return ulps(got, ref) / (3.0 + 2.0 * std::fabs(t) + 8.0);
   };
   sweep(0.01f, 1000.0f, 20000, [](float x) { return math::pow(x, 2.5f); }, [](double x) { return std::pow(x, 2.5); }, pow_rel, "pow");
+}
+
+TEST(Math, SweepsDetectInaccurateFunctions) {
+  // The checks above can fail: an error of 1e-3 breaks sin's bound, 8 ULP breaks log's.
+  auto abs_bound = [](float, float got, double ref) { return std::fabs(double(got) - ref) / std::ldexp(1.0, -11); };
+  EXPECT_NONFATAL_FAILURE(sweep(-3.0f, 3.0f, 1000, [](float x) { return math::sin(x) + 1e-3f; },
+                                [](double x) { return std::sin(x); }, abs_bound, "bad sin"),
+                          "bad sin");
+  auto log_bound = [](float, float got, double ref) { return ulps(got, ref) / 3.0; };
+  EXPECT_NONFATAL_FAILURE(sweep(3.0f, 100.0f, 1000, [](float x) { return math::log(x) * (1.0f + 1e-6f); },
+                                [](double x) { return std::log(x); }, log_bound, "bad log"),
+                          "bad log");
 }
 
 TEST(Math, RoundingAndHalf) {
