@@ -44,7 +44,8 @@ set(COMPILER_TESTS
   compiler_asm_test asm_test.cpp
   compiler_robust_test robust_test.cpp
   compiler_reflect_test reflect_test.cpp
-  compiler_graphics_test graphics_test.cpp)
+  compiler_graphics_test graphics_test.cpp
+  compiler_composite_test composite_test.cpp)
 while(COMPILER_TESTS)
   list(POP_FRONT COMPILER_TESTS tname tsrc)
   mosaic_add_test(NAME ${tname} SOURCES ${tsrc} harness.cpp LIBS mosaic_compiler LABELS compiler)
