@@ -66,11 +66,21 @@ FormatCaps format_caps(FormatId id, bool linear_tiling) {
   if (linear_tiling && (ds || compressed)) return caps;
   caps.transfer = true;
   if (compressed) return caps;  // block copies only until there is a decoder
+  // The renderer's tile buffers load and store depth/stencil planes directly.
+  caps.depth_stencil_attachment = ds;
   // 64-bit components do not fit TexelValue's 32-bit lanes without loss, so they
   // get copies only (the spec requires no blits for them).
   if (has_64bit_component(*f)) return caps;
   caps.blit_src = caps.blit_dst = true;
   caps.blit_linear = !ds && f->kind == ValueKind::Float;
+  if (ds) return caps;
+  // Colour attachments go through encode_texel/decode_texel, so every colour
+  // format the conversions cover renders; shared-exponent is not renderable in
+  // Vulkan. Blending works in float, so it needs a float-kind format.
+  caps.color_attachment = id != fmt::E5B9G9R9_UFLOAT_PACK32;
+  caps.color_blend = caps.color_attachment && f->kind == ValueKind::Float;
+  // Vertex fetch decodes attributes with the same conversions.
+  caps.vertex_buffer = true;
   return caps;
 }
 

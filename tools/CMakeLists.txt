@@ -1,9 +1,14 @@
 # Benchmarks and tools: image diff, the compute runner and its benchmark.
 add_subdirectory(imagediff)
 
+add_library(mosaic_vkutil STATIC vkutil/driver.cpp render/scene_runner.cpp)
+target_include_directories(mosaic_vkutil PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mosaic_vkutil PUBLIC Vulkan::Vulkan)
+target_compile_definitions(mosaic_vkutil PRIVATE MOSAIC_DEFAULT_MANIFEST="${PROJECT_BINARY_DIR}/mosaic_icd.x86_64.json")
+
 add_library(mosaic_compute_runner STATIC compute/compute_runner.cpp)
 target_include_directories(mosaic_compute_runner PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mosaic_compute_runner PUBLIC Vulkan::Vulkan)
+target_link_libraries(mosaic_compute_runner PUBLIC mosaic_vkutil)
 
 # mosaic-compute-bench: compute kernels on Mosaic and lavapipe, side by side.
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)

@@ -46,9 +46,9 @@ class VkTestNoLayers : public VkTest {
 };
 
 TEST_F(VkTestNoLayers, UnimplementedCommandsAreNull) {
-  // Draws and pipelines do not exist yet: the queries must say so, not hand out stubs.
-  EXPECT_EQ(vkGetDeviceProcAddr(device_, "vkCmdDraw"), nullptr);
-  EXPECT_EQ(vkGetDeviceProcAddr(device_, "vkCreateGraphicsPipelines"), nullptr);
+  // What does not exist must come back NULL, not as a do-nothing stub.
+  EXPECT_EQ(vkGetDeviceProcAddr(device_, "vkQueueBindSparse"), nullptr);  // no sparse binding
+  EXPECT_EQ(vkGetDeviceProcAddr(device_, "vkCmdBeginQuery"), nullptr);  // queries are not implemented yet
   EXPECT_EQ(vkGetDeviceProcAddr(device_, "vkNoSuchFunction"), nullptr);
   // Implemented ones are there.
   EXPECT_NE(vkGetDeviceProcAddr(device_, "vkCmdCopyBuffer"), nullptr);

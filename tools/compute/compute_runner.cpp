@@ -24,99 +24,20 @@ std::vector<uint32_t> load_spirv_file(const std::string& path) {
   return words;
 }
 
-std::string mosaic_manifest() {
-  // Tests run with VK_ICD_FILENAMES naming the build tree's manifest.
-  if (const char* v = std::getenv("VK_ICD_FILENAMES"))
-    if (std::strstr(v, "mosaic")) return v;
-  if (const char* b = std::getenv("MOSAIC_BINARY_DIR")) return std::string(b) + "/mosaic_icd.x86_64.json";
-  return "build/mosaic_icd.x86_64.json";
-}
-
-std::string lavapipe_manifest() { return "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"; }
-
-ComputeRunner::ComputeRunner(const std::string& icd_manifest) {
-  // Select the driver for this instance only, then put the environment back.
-  const char* old = std::getenv("VK_ICD_FILENAMES");
-  std::string saved = old ? old : "";
-  setenv("VK_ICD_FILENAMES", icd_manifest.c_str(), 1);
-  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
-  app.apiVersion = VK_API_VERSION_1_3;
-  VkInstanceCreateInfo ici{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
-  ici.pApplicationInfo = &app;
-  VkResult r = vkCreateInstance(&ici, nullptr, &instance_);
-  if (old)
-    setenv("VK_ICD_FILENAMES", saved.c_str(), 1);
-  else
-    unsetenv("VK_ICD_FILENAMES");
-  if (r != VK_SUCCESS) {
-    error_ = "vkCreateInstance failed for " + icd_manifest;
-    instance_ = VK_NULL_HANDLE;
-    return;
-  }
-  uint32_t n = 1;
-  r = vkEnumeratePhysicalDevices(instance_, &n, &physical_);
-  if ((r != VK_SUCCESS && r != VK_INCOMPLETE) || n == 0) {
-    error_ = "no physical device for " + icd_manifest;
-    return;
-  }
-  VkPhysicalDeviceProperties p;
-  vkGetPhysicalDeviceProperties(physical_, &p);
-  device_name_ = p.deviceName;
-  float prio = 1.0f;
-  VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO, nullptr, 0, 0, 1, &prio};
-  VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
-  dci.queueCreateInfoCount = 1;
-  dci.pQueueCreateInfos = &qci;
-  if (vkCreateDevice(physical_, &dci, nullptr, &device_) != VK_SUCCESS) {
-    error_ = "vkCreateDevice failed";
-    device_ = VK_NULL_HANDLE;
-    return;
-  }
-  vkGetDeviceQueue(device_, 0, 0, &queue_);
-}
-
-ComputeRunner::~ComputeRunner() {
-  if (device_) vkDestroyDevice(device_, nullptr);
-  if (instance_) vkDestroyInstance(instance_, nullptr);
-}
-
-namespace {
-
-uint32_t host_visible_type(VkPhysicalDevice pd, uint32_t bits) {
-  VkPhysicalDeviceMemoryProperties mp;
-  vkGetPhysicalDeviceMemoryProperties(pd, &mp);
-  const VkMemoryPropertyFlags want = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-  for (uint32_t i = 0; i < mp.memoryTypeCount; ++i)
-    if ((bits & (1u << i)) && (mp.memoryTypes[i].propertyFlags & want) == want) return i;
-  return 0;
-}
-
-}  // namespace
-
 ComputeResult ComputeRunner::run(const ComputeJob& job) {
   ComputeResult res;
   if (!ok()) {
-    res.error = error_;
+    res.error = driver_.error;
     return res;
   }
+  VkDevice device_ = driver_.device;
+  VkQueue queue_ = driver_.queue;
   std::vector<std::vector<uint8_t>>& data = *job.buffers;
   uint32_t nb = uint32_t(data.size());
-  std::vector<VkBuffer> bufs(nb);
-  std::vector<VkDeviceMemory> mems(nb);
-  std::vector<void*> maps(nb);
+  std::vector<Driver::Buffer> bufs(nb);
   for (uint32_t i = 0; i < nb; ++i) {
-    VkBufferCreateInfo bci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-    bci.size = std::max<size_t>(data[i].size(), 4);
-    bci.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-    vkCreateBuffer(device_, &bci, nullptr, &bufs[i]);
-    VkMemoryRequirements req;
-    vkGetBufferMemoryRequirements(device_, bufs[i], &req);
-    VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, nullptr, req.size,
-                             host_visible_type(physical_, req.memoryTypeBits)};
-    vkAllocateMemory(device_, &mai, nullptr, &mems[i]);
-    vkBindBufferMemory(device_, bufs[i], mems[i], 0);
-    vkMapMemory(device_, mems[i], 0, VK_WHOLE_SIZE, 0, &maps[i]);
-    std::memcpy(maps[i], data[i].data(), data[i].size());
+    bufs[i] = driver_.make_buffer(data[i].size(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    std::memcpy(bufs[i].map, data[i].data(), data[i].size());
   }
   std::vector<VkDescriptorSetLayoutBinding> binds(nb);
   for (uint32_t i = 0; i < nb; ++i)
@@ -153,7 +74,7 @@ ComputeResult ComputeRunner::run(const ComputeJob& job) {
     std::vector<VkDescriptorBufferInfo> infos(nb);
     std::vector<VkWriteDescriptorSet> writes(nb);
     for (uint32_t i = 0; i < nb; ++i) {
-      infos[i] = {bufs[i], 0, VK_WHOLE_SIZE};
+      infos[i] = {bufs[i].buffer, 0, VK_WHOLE_SIZE};
       writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, set, i, 0, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                    nullptr, &infos[i], nullptr};
     }
@@ -177,13 +98,13 @@ ComputeResult ComputeRunner::run(const ComputeJob& job) {
     VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO, nullptr, 0, nullptr, nullptr, 1, &cb, 0, nullptr};
     for (uint32_t k = 0; k < std::max(job.repeats, 1u); ++k) {
       // Inputs are restored before every repeat so each computes the same thing.
-      for (uint32_t i = 0; i < nb; ++i) std::memcpy(maps[i], data[i].data(), data[i].size());
+      for (uint32_t i = 0; i < nb; ++i) std::memcpy(bufs[i].map, data[i].data(), data[i].size());
       auto t0 = std::chrono::steady_clock::now();
       vkQueueSubmit(queue_, 1, &si, VK_NULL_HANDLE);
       vkQueueWaitIdle(queue_);
       res.dispatch_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
-    for (uint32_t i = 0; i < nb; ++i) std::memcpy(data[i].data(), maps[i], data[i].size());
+    for (uint32_t i = 0; i < nb; ++i) std::memcpy(data[i].data(), bufs[i].map, data[i].size());
     vkDestroyCommandPool(device_, cpool, nullptr);
     res.ok = true;
   } else {
@@ -194,10 +115,7 @@ ComputeResult ComputeRunner::run(const ComputeJob& job) {
   vkDestroyShaderModule(device_, module, nullptr);
   vkDestroyPipelineLayout(device_, layout, nullptr);
   vkDestroyDescriptorSetLayout(device_, dsl, nullptr);
-  for (uint32_t i = 0; i < nb; ++i) {
-    vkDestroyBuffer(device_, bufs[i], nullptr);
-    vkFreeMemory(device_, mems[i], nullptr);
-  }
+  for (Driver::Buffer& b : bufs) driver_.destroy(b);
   return res;
 }
 

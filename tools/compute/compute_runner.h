@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "tools/vkutil/driver.h"
+
 namespace mosaic_tools {
 
 struct ComputeJob {
@@ -28,28 +30,20 @@ struct ComputeResult {
 
 class ComputeRunner {
  public:
-  explicit ComputeRunner(const std::string& icd_manifest);
-  ~ComputeRunner();
+  explicit ComputeRunner(const std::string& icd_manifest) : driver_(icd_manifest) {}
   ComputeRunner(const ComputeRunner&) = delete;
   ComputeRunner& operator=(const ComputeRunner&) = delete;
 
-  bool ok() const { return device_ != VK_NULL_HANDLE; }
-  const std::string& device_name() const { return device_name_; }
-  const std::string& error() const { return error_; }
+  bool ok() const { return driver_.ok(); }
+  const std::string& device_name() const { return driver_.name; }
+  const std::string& error() const { return driver_.error; }
   // The buffers' contents after the last repeat are written back into job.buffers.
   ComputeResult run(const ComputeJob& job);
 
  private:
-  VkInstance instance_ = VK_NULL_HANDLE;
-  VkPhysicalDevice physical_ = VK_NULL_HANDLE;
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkQueue queue_ = VK_NULL_HANDLE;
-  std::string device_name_, error_;
+  Driver driver_;
 };
 
 std::vector<uint32_t> load_spirv_file(const std::string& path);
-// Manifests: Mosaic's from the build tree, lavapipe's from the system.
-std::string mosaic_manifest();
-std::string lavapipe_manifest();
 
 }  // namespace mosaic_tools

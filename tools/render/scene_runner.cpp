@@ -1,0 +1,371 @@
+#include "tools/render/scene_runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+
+#include "tools/vkutil/driver.h"
+
+namespace mosaic_tools {
+
+double SceneResult::median_ms() const {
+  if (frame_ms.empty()) return 0;
+  std::vector<double> v = frame_ms;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+struct SceneRunner::Impl {
+  Driver driver;
+  explicit Impl(const std::string& m) : driver(m) {}
+};
+
+SceneRunner::SceneRunner(const std::string& icd_manifest) : impl_(new Impl(icd_manifest)) {}
+SceneRunner::~SceneRunner() { delete impl_; }
+bool SceneRunner::ok() const { return impl_->driver.ok(); }
+const std::string& SceneRunner::device_name() const { return impl_->driver.name; }
+const std::string& SceneRunner::error() const { return impl_->driver.error; }
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Image {
+  VkImage image = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkImageView view = VK_NULL_HANDLE;
+};
+
+Image make_image(const Driver& d, VkFormat format, uint32_t w, uint32_t h, VkSampleCountFlagBits samples,
+                 VkImageUsageFlags usage, VkImageAspectFlags aspect) {
+  Image img;
+  VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  ici.imageType = VK_IMAGE_TYPE_2D;
+  ici.format = format;
+  ici.extent = {w, h, 1};
+  ici.mipLevels = 1;
+  ici.arrayLayers = 1;
+  ici.samples = samples;
+  ici.tiling = VK_IMAGE_TILING_OPTIMAL;
+  ici.usage = usage;
+  vkCreateImage(d.device, &ici, nullptr, &img.image);
+  VkMemoryRequirements req;
+  vkGetImageMemoryRequirements(d.device, img.image, &req);
+  VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, nullptr, req.size,
+                           d.memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)};
+  vkAllocateMemory(d.device, &mai, nullptr, &img.memory);
+  vkBindImageMemory(d.device, img.image, img.memory, 0);
+  VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  vci.image = img.image;
+  vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  vci.format = format;
+  vci.subresourceRange = {aspect, 0, 1, 0, 1};
+  vkCreateImageView(d.device, &vci, nullptr, &img.view);
+  return img;
+}
+
+void destroy(const Driver& d, Image& i) {
+  vkDestroyImageView(d.device, i.view, nullptr);
+  vkDestroyImage(d.device, i.image, nullptr);
+  vkFreeMemory(d.device, i.memory, nullptr);
+}
+
+VkShaderModule make_module(const Driver& d, const std::vector<uint32_t>& code) {
+  VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, code.size() * 4, code.data()};
+  VkShaderModule m = VK_NULL_HANDLE;
+  vkCreateShaderModule(d.device, &ci, nullptr, &m);
+  return m;
+}
+
+void image_barrier(VkCommandBuffer cb, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
+                   VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
+                   VkAccessFlags2 dst_access) {
+  VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+  b.srcStageMask = src_stage;
+  b.srcAccessMask = src_access;
+  b.dstStageMask = dst_stage;
+  b.dstAccessMask = dst_access;
+  b.oldLayout = from;
+  b.newLayout = to;
+  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.image = image;
+  b.subresourceRange = {aspect, 0, 1, 0, 1};
+  VkDependencyInfo di{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  di.imageMemoryBarrierCount = 1;
+  di.pImageMemoryBarriers = &b;
+  vkCmdPipelineBarrier2(cb, &di);
+}
+
+}  // namespace
+
+SceneResult SceneRunner::render(const Scene& sc) {
+  SceneResult res;
+  const Driver& d = impl_->driver;
+  if (!d.ok()) {
+    res.error = d.error;
+    return res;
+  }
+  const VkFormat color_format = VK_FORMAT_R8G8B8A8_UNORM, depth_format = VK_FORMAT_D32_SFLOAT;
+  const bool msaa = sc.samples != VK_SAMPLE_COUNT_1_BIT;
+  Image color = make_image(d, color_format, sc.width, sc.height, sc.samples,
+                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                           VK_IMAGE_ASPECT_COLOR_BIT);
+  Image resolve, depth;
+  if (msaa)
+    resolve = make_image(d, color_format, sc.width, sc.height, VK_SAMPLE_COUNT_1_BIT,
+                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                         VK_IMAGE_ASPECT_COLOR_BIT);
+  if (sc.depth)
+    depth = make_image(d, depth_format, sc.width, sc.height, sc.samples, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                       VK_IMAGE_ASPECT_DEPTH_BIT);
+  VkImage final_image = msaa ? resolve.image : color.image;
+
+  // Render pass and framebuffer (unless dynamic rendering).
+  VkRenderPass pass = VK_NULL_HANDLE;
+  VkFramebuffer fb = VK_NULL_HANDLE;
+  if (!sc.dynamic_rendering) {
+    std::vector<VkAttachmentDescription> atts;
+    atts.push_back({0, color_format, sc.samples, VK_ATTACHMENT_LOAD_OP_CLEAR,
+                    msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE,
+                    VK_ATTACHMENT_LOAD_OP_DONT_CARE, VK_ATTACHMENT_STORE_OP_DONT_CARE, VK_IMAGE_LAYOUT_UNDEFINED,
+                    msaa ? VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL : VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL});
+    VkAttachmentReference color_ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    VkAttachmentReference depth_ref{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+    VkAttachmentReference resolve_ref{sc.depth ? 2u : 1u, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    if (sc.depth)
+      atts.push_back({0, depth_format, sc.samples, VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_DONT_CARE,
+                      VK_ATTACHMENT_LOAD_OP_DONT_CARE, VK_ATTACHMENT_STORE_OP_DONT_CARE, VK_IMAGE_LAYOUT_UNDEFINED,
+                      VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL});
+    if (msaa)
+      atts.push_back({0, color_format, VK_SAMPLE_COUNT_1_BIT, VK_ATTACHMENT_LOAD_OP_DONT_CARE,
+                      VK_ATTACHMENT_STORE_OP_STORE, VK_ATTACHMENT_LOAD_OP_DONT_CARE, VK_ATTACHMENT_STORE_OP_DONT_CARE,
+                      VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL});
+    VkSubpassDescription sub{0, VK_PIPELINE_BIND_POINT_GRAPHICS, 0, nullptr, 1, &color_ref,
+                             msaa ? &resolve_ref : nullptr, sc.depth ? &depth_ref : nullptr, 0, nullptr};
+    // The copy after the pass reads what the pass wrote.
+    VkSubpassDependency dep{0, VK_SUBPASS_EXTERNAL, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                            VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+                            VK_ACCESS_TRANSFER_READ_BIT, 0};
+    VkRenderPassCreateInfo rpci{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO, nullptr, 0, uint32_t(atts.size()),
+                                atts.data(), 1, &sub, 1, &dep};
+    vkCreateRenderPass(d.device, &rpci, nullptr, &pass);
+    std::vector<VkImageView> views{color.view};
+    if (sc.depth) views.push_back(depth.view);
+    if (msaa) views.push_back(resolve.view);
+    VkFramebufferCreateInfo fci{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO, nullptr, 0, pass, uint32_t(views.size()),
+                                views.data(), sc.width, sc.height, 1};
+    vkCreateFramebuffer(d.device, &fci, nullptr, &fb);
+  }
+
+  // Descriptors: an optional uniform buffer at set 0 binding 0.
+  Driver::Buffer ubo{};
+  VkDescriptorSetLayout dsl = VK_NULL_HANDLE;
+  VkDescriptorPool dpool = VK_NULL_HANDLE;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  VkDescriptorSetLayoutBinding ub{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
+                                  VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  VkDescriptorSetLayoutCreateInfo dslci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO, nullptr, 0,
+                                        sc.uniforms.empty() ? 0u : 1u, &ub};
+  vkCreateDescriptorSetLayout(d.device, &dslci, nullptr, &dsl);
+  if (!sc.uniforms.empty()) {
+    ubo = d.make_buffer(sc.uniforms.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+    std::memcpy(ubo.map, sc.uniforms.data(), sc.uniforms.size());
+    VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1};
+    VkDescriptorPoolCreateInfo dpci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO, nullptr, 0, 1, 1, &ps};
+    vkCreateDescriptorPool(d.device, &dpci, nullptr, &dpool);
+    VkDescriptorSetAllocateInfo dsai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO, nullptr, dpool, 1, &dsl};
+    vkAllocateDescriptorSets(d.device, &dsai, &set);
+    VkDescriptorBufferInfo bi{ubo.buffer, 0, VK_WHOLE_SIZE};
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, set, 0, 0, 1,
+                           VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &bi, nullptr};
+    vkUpdateDescriptorSets(d.device, 1, &w, 0, nullptr);
+  }
+  VkPipelineLayoutCreateInfo plci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO, nullptr, 0, 1, &dsl, 0, nullptr};
+  VkPipelineLayout layout;
+  vkCreatePipelineLayout(d.device, &plci, nullptr, &layout);
+
+  // The pipeline.
+  VkShaderModule vs = make_module(d, sc.vertex_spirv), fs = make_module(d, sc.fragment_spirv);
+  VkPipelineShaderStageCreateInfo stages[2] = {
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main", nullptr},
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main",
+       nullptr}};
+  VkVertexInputBindingDescription vb{0, sc.stride, VK_VERTEX_INPUT_RATE_VERTEX};
+  VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO, nullptr, 0,
+                                          sc.stride ? 1u : 0u, &vb, uint32_t(sc.attributes.size()),
+                                          sc.attributes.data()};
+  VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO, nullptr, 0,
+                                            sc.topology, VK_FALSE};
+  VkViewport viewport{0, 0, float(sc.width), float(sc.height), 0, 1};
+  VkRect2D scissor{{0, 0}, {sc.width, sc.height}};
+  VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, nullptr, 0, 1, &viewport,
+                                       1, &scissor};
+  VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  rs.polygonMode = sc.polygon_mode;
+  rs.cullMode = sc.cull;
+  rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  rs.lineWidth = 1.0f;
+  VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  ms.rasterizationSamples = sc.samples;
+  VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  ds.depthTestEnable = sc.depth;
+  ds.depthWriteEnable = sc.depth;
+  ds.depthCompareOp = sc.depth_compare;
+  VkPipelineColorBlendAttachmentState cba{};
+  cba.colorWriteMask = 0xf;
+  if (sc.blend) {
+    cba.blendEnable = VK_TRUE;
+    cba.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+    cba.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    cba.colorBlendOp = VK_BLEND_OP_ADD;
+    cba.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    cba.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    cba.alphaBlendOp = VK_BLEND_OP_ADD;
+  }
+  VkPipelineColorBlendStateCreateInfo cb_state{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  cb_state.attachmentCount = 1;
+  cb_state.pAttachments = &cba;
+  VkPipelineRenderingCreateInfo prci{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+  prci.colorAttachmentCount = 1;
+  prci.pColorAttachmentFormats = &color_format;
+  prci.depthAttachmentFormat = sc.depth ? depth_format : VK_FORMAT_UNDEFINED;
+  VkGraphicsPipelineCreateInfo gpci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+  gpci.pNext = sc.dynamic_rendering ? &prci : nullptr;
+  gpci.stageCount = 2;
+  gpci.pStages = stages;
+  gpci.pVertexInputState = &vi;
+  gpci.pInputAssemblyState = &ia;
+  gpci.pViewportState = &vp;
+  gpci.pRasterizationState = &rs;
+  gpci.pMultisampleState = &ms;
+  gpci.pDepthStencilState = &ds;
+  gpci.pColorBlendState = &cb_state;
+  gpci.layout = layout;
+  gpci.renderPass = pass;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  auto t0 = Clock::now();
+  VkResult pr = vkCreateGraphicsPipelines(d.device, VK_NULL_HANDLE, 1, &gpci, nullptr, &pipeline);
+  res.pipeline_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+
+  // Geometry and readback.
+  Driver::Buffer vbuf = d.make_buffer(sc.vertices.size(), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  std::memcpy(vbuf.map, sc.vertices.data(), sc.vertices.size());
+  Driver::Buffer ibuf{};
+  if (!sc.indices.empty()) {
+    ibuf = d.make_buffer(sc.indices.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    std::memcpy(ibuf.map, sc.indices.data(), sc.indices.size() * 4);
+  }
+  Driver::Buffer readback = d.make_buffer(VkDeviceSize(sc.width) * sc.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+
+  VkCommandPoolCreateInfo cpci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  VkCommandPool cpool;
+  vkCreateCommandPool(d.device, &cpci, nullptr, &cpool);
+  VkCommandBufferAllocateInfo cai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, cpool,
+                                  VK_COMMAND_BUFFER_LEVEL_PRIMARY, 1};
+  VkCommandBuffer cb;
+  vkAllocateCommandBuffers(d.device, &cai, &cb);
+  if (pr == VK_SUCCESS && pipeline) {
+    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    vkBeginCommandBuffer(cb, &bi);
+    VkClearValue clears[3];
+    std::memcpy(clears[0].color.float32, sc.clear, sizeof(sc.clear));
+    clears[1].depthStencil = {1.0f, 0};
+    clears[2] = clears[0];
+    if (!sc.dynamic_rendering) {
+      VkRenderPassBeginInfo rpbi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO, nullptr, pass, fb, scissor,
+                                 sc.depth ? 2u : 1u, clears};
+      if (msaa) rpbi.clearValueCount = sc.depth ? 3 : 2;
+      vkCmdBeginRenderPass(cb, &rpbi, VK_SUBPASS_CONTENTS_INLINE);
+    } else {
+      const VkPipelineStageFlags2 out = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+      image_barrier(cb, color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0, out,
+                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+      if (msaa)
+        image_barrier(cb, resolve.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0, out,
+                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+      if (sc.depth)
+        image_barrier(cb, depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+      VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+      ca.imageView = color.view;
+      ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+      ca.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+      ca.storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
+      ca.clearValue = clears[0];
+      if (msaa) {
+        ca.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+        ca.resolveImageView = resolve.view;
+        ca.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+      }
+      VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+      da.imageView = depth.view;
+      da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+      da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+      da.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+      da.clearValue = clears[1];
+      VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+      ri.renderArea = scissor;
+      ri.layerCount = 1;
+      ri.colorAttachmentCount = 1;
+      ri.pColorAttachments = &ca;
+      ri.pDepthAttachment = sc.depth ? &da : nullptr;
+      vkCmdBeginRendering(cb, &ri);
+    }
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    if (set) vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
+    VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cb, 0, 1, &vbuf.buffer, &zero);
+    if (!sc.indices.empty()) {
+      vkCmdBindIndexBuffer(cb, ibuf.buffer, 0, VK_INDEX_TYPE_UINT32);
+      vkCmdDrawIndexed(cb, uint32_t(sc.indices.size()), sc.instances, 0, 0, 0);
+    } else {
+      vkCmdDraw(cb, sc.stride ? uint32_t(sc.vertices.size() / sc.stride) : 3, sc.instances, 0, 0);
+    }
+    if (!sc.dynamic_rendering) {
+      vkCmdEndRenderPass(cb);
+    } else {
+      vkCmdEndRendering(cb);
+      image_barrier(cb, final_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                    VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+                    VK_ACCESS_2_TRANSFER_READ_BIT);
+    }
+    VkBufferImageCopy region{0, 0, 0, {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1}, {0, 0, 0}, {sc.width, sc.height, 1}};
+    vkCmdCopyImageToBuffer(cb, final_image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.buffer, 1, &region);
+    vkEndCommandBuffer(cb);
+    VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO, nullptr, 0, nullptr, nullptr, 1, &cb, 0, nullptr};
+    for (uint32_t f = 0; f < std::max(sc.frames, 1u); ++f) {
+      auto t = Clock::now();
+      vkQueueSubmit(d.queue, 1, &si, VK_NULL_HANDLE);
+      vkQueueWaitIdle(d.queue);
+      res.frame_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t).count());
+    }
+    res.rgba.resize(size_t(sc.width) * sc.height * 4);
+    std::memcpy(res.rgba.data(), readback.map, res.rgba.size());
+    res.ok = true;
+  } else {
+    res.error = "vkCreateGraphicsPipelines failed";
+  }
+  vkDestroyCommandPool(d.device, cpool, nullptr);
+  d.destroy(readback);
+  d.destroy(vbuf);
+  if (ibuf.buffer) d.destroy(ibuf);
+  if (ubo.buffer) d.destroy(ubo);
+  vkDestroyPipeline(d.device, pipeline, nullptr);
+  vkDestroyShaderModule(d.device, vs, nullptr);
+  vkDestroyShaderModule(d.device, fs, nullptr);
+  vkDestroyPipelineLayout(d.device, layout, nullptr);
+  vkDestroyDescriptorPool(d.device, dpool, nullptr);
+  vkDestroyDescriptorSetLayout(d.device, dsl, nullptr);
+  vkDestroyFramebuffer(d.device, fb, nullptr);
+  vkDestroyRenderPass(d.device, pass, nullptr);
+  destroy(d, color);
+  if (msaa) destroy(d, resolve);
+  if (sc.depth) destroy(d, depth);
+  return res;
+}
+
+}  // namespace mosaic_tools

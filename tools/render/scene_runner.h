@@ -1,0 +1,59 @@
+// Renders a small scene offscreen on one Vulkan driver, chosen by its ICD
+// manifest, in this process, and reads the image back as RGBA8. Tests compare
+// Mosaic's image with lavapipe's through it; mosaic-bench times it.
+#pragma once
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace mosaic_tools {
+
+struct Scene {
+  uint32_t width = 64, height = 64;
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  bool depth = false;                 // a D32_SFLOAT depth attachment, cleared to 1
+  VkCompareOp depth_compare = VK_COMPARE_OP_LESS;
+  bool dynamic_rendering = false;     // vkCmdBeginRendering instead of a render pass
+  std::vector<uint32_t> vertex_spirv, fragment_spirv;
+  std::vector<uint8_t> vertices;      // binding 0
+  uint32_t stride = 0;
+  std::vector<VkVertexInputAttributeDescription> attributes;
+  std::vector<uint32_t> indices;      // empty: non-indexed draw of all vertices
+  uint32_t instances = 1;
+  VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkCullModeFlags cull = VK_CULL_MODE_NONE;
+  VkPolygonMode polygon_mode = VK_POLYGON_MODE_FILL;
+  bool blend = false;                 // src alpha / one minus src alpha
+  std::vector<uint8_t> uniforms;      // set 0 binding 0 uniform buffer, vertex and fragment; empty: none
+  float clear[4] = {0, 0, 0, 1};
+  uint32_t frames = 1;                // rendered this many times (for timing); the image is the last
+};
+
+struct SceneResult {
+  bool ok = false;
+  std::string error;
+  std::vector<uint8_t> rgba;          // width * height * 4, rows top to bottom
+  std::vector<double> frame_ms;       // submission to completion, per frame
+  double pipeline_ms = 0;             // vkCreateGraphicsPipelines
+  double median_ms() const;
+};
+
+class SceneRunner {
+ public:
+  explicit SceneRunner(const std::string& icd_manifest);
+  ~SceneRunner();
+  SceneRunner(const SceneRunner&) = delete;
+  SceneRunner& operator=(const SceneRunner&) = delete;
+  bool ok() const;
+  const std::string& device_name() const;
+  const std::string& error() const;
+  SceneResult render(const Scene& scene);
+
+ private:
+  struct Impl;
+  Impl* impl_;
+};
+
+}  // namespace mosaic_tools

@@ -1,0 +1,99 @@
+#include "tools/vkutil/driver.h"
+
+#include <cstdlib>
+#include <cstring>
+
+namespace mosaic_tools {
+
+std::string mosaic_manifest() {
+  if (const char* v = std::getenv("VK_ICD_FILENAMES"))
+    if (std::strstr(v, "mosaic")) return v;
+  if (const char* b = std::getenv("MOSAIC_BINARY_DIR")) return std::string(b) + "/mosaic_icd.x86_64.json";
+  return MOSAIC_DEFAULT_MANIFEST;  // the build tree this was built in
+}
+
+std::string lavapipe_manifest() { return "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"; }
+
+Driver::Driver(const std::string& icd_manifest) {
+  // Select the driver for this instance only, then put the environment back.
+  const char* old = std::getenv("VK_ICD_FILENAMES");
+  std::string saved = old ? old : "";
+  setenv("VK_ICD_FILENAMES", icd_manifest.c_str(), 1);
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.apiVersion = VK_API_VERSION_1_3;
+  VkInstanceCreateInfo ici{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  ici.pApplicationInfo = &app;
+  VkResult r = vkCreateInstance(&ici, nullptr, &instance);
+  if (old)
+    setenv("VK_ICD_FILENAMES", saved.c_str(), 1);
+  else
+    unsetenv("VK_ICD_FILENAMES");
+  if (r != VK_SUCCESS) {
+    error = "vkCreateInstance failed for " + icd_manifest;
+    instance = VK_NULL_HANDLE;
+    return;
+  }
+  uint32_t n = 1;
+  r = vkEnumeratePhysicalDevices(instance, &n, &physical);
+  if ((r != VK_SUCCESS && r != VK_INCOMPLETE) || n == 0) {
+    error = "no physical device for " + icd_manifest;
+    return;
+  }
+  VkPhysicalDeviceProperties p;
+  vkGetPhysicalDeviceProperties(physical, &p);
+  name = p.deviceName;
+  float prio = 1.0f;
+  VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO, nullptr, 0, 0, 1, &prio};
+  VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceFeatures2 have{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
+  vkGetPhysicalDeviceFeatures2(physical, &have);
+  VkPhysicalDeviceVulkan13Features want{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  want.dynamicRendering = f13.dynamicRendering;  // used by scenes that ask for it
+  VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &want};
+  dci.queueCreateInfoCount = 1;
+  dci.pQueueCreateInfos = &qci;
+  if (vkCreateDevice(physical, &dci, nullptr, &device) != VK_SUCCESS) {
+    error = "vkCreateDevice failed";
+    device = VK_NULL_HANDLE;
+    return;
+  }
+  vkGetDeviceQueue(device, 0, 0, &queue);
+}
+
+Driver::~Driver() {
+  if (device) vkDestroyDevice(device, nullptr);
+  if (instance) vkDestroyInstance(instance, nullptr);
+}
+
+uint32_t Driver::memory_type(uint32_t bits, VkMemoryPropertyFlags want) const {
+  VkPhysicalDeviceMemoryProperties mp;
+  vkGetPhysicalDeviceMemoryProperties(physical, &mp);
+  for (uint32_t i = 0; i < mp.memoryTypeCount; ++i)
+    if ((bits & (1u << i)) && (mp.memoryTypes[i].propertyFlags & want) == want) return i;
+  return 0;
+}
+
+Driver::Buffer Driver::make_buffer(VkDeviceSize size, VkBufferUsageFlags usage) const {
+  Buffer b;
+  VkBufferCreateInfo bci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  bci.size = size ? size : 4;
+  bci.usage = usage;
+  vkCreateBuffer(device, &bci, nullptr, &b.buffer);
+  VkMemoryRequirements req;
+  vkGetBufferMemoryRequirements(device, b.buffer, &req);
+  VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, nullptr, req.size,
+                           memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
+                                                               VK_MEMORY_PROPERTY_HOST_COHERENT_BIT)};
+  vkAllocateMemory(device, &mai, nullptr, &b.memory);
+  vkBindBufferMemory(device, b.buffer, b.memory, 0);
+  vkMapMemory(device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.map);
+  return b;
+}
+
+void Driver::destroy(Buffer& b) const {
+  vkDestroyBuffer(device, b.buffer, nullptr);
+  vkFreeMemory(device, b.memory, nullptr);
+  b = Buffer{};
+}
+
+}  // namespace mosaic_tools
