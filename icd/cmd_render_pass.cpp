@@ -106,8 +106,7 @@ struct CmdBeginRenderPass : Cmd {
 struct CmdNextSubpass : Cmd {
   void run(ExecContext& ctx) const {
     if (!ctx.pass.pass) return;
-    renderer_of(ctx).end();
-    ctx.draw_resources.clear();
+    end_render_pass(ctx);
     ++ctx.pass.subpass;
     subpass_target(ctx.pass, ctx.target);
     renderer_of(ctx).begin(ctx.target);
@@ -117,8 +116,7 @@ struct CmdNextSubpass : Cmd {
 struct CmdEndRenderPass : Cmd {
   void run(ExecContext& ctx) const {
     if (!ctx.pass.pass && !ctx.pass.dynamic_rendering) return;
-    renderer_of(ctx).end();
-    ctx.draw_resources.clear();
+    end_render_pass(ctx);
     ctx.pass = PassInstance{};
   }
 };

@@ -28,8 +28,16 @@ void execute_commands(const CommandBuffer* cb, ExecContext& ctx) {
   for (const Cmd* c = cb->first; c; c = c->next) c->execute(c, ctx);
 }
 
-void execute_command_buffer(Queue* q, CommandBuffer* cb) {
+void end_render_pass(ExecContext& ctx) {
+  raster::Renderer& r = renderer_of(ctx);
+  r.end();
+  if (ctx.stats) ctx.stats->add(r.stats());
+  ctx.draw_resources.clear();
+}
+
+void execute_command_buffer(Queue* q, CommandBuffer* cb, raster::RenderStats* stats) {
   ExecContext ctx{q, q->device};  // every primary command buffer starts with no state bound
+  ctx.stats = stats;
   execute_commands(cb, ctx);
 }
 

@@ -68,6 +68,7 @@ struct ExecContext {
   // Descriptors of the draws of the current subpass: fragment shading reads them
   // when the subpass is flushed, so they live until then.
   std::vector<std::unique_ptr<ResolvedResources>> draw_resources;
+  raster::RenderStats* stats = nullptr;  // the submission's counters (MOSAIC_STATS)
   ~ExecContext();
 };
 
@@ -139,8 +140,11 @@ T* record(CommandBuffer* cb, Args&&... args) {
 
 inline CommandBuffer* cmd_buffer(VkCommandBuffer h) { return from_handle<CommandBuffer>(h); }
 
+// Ends the current Renderer pass and adds its counters to the submission's.
+void end_render_pass(ExecContext& ctx);
+
 // Run by the queue worker.
-void execute_command_buffer(Queue* q, CommandBuffer* cb);
+void execute_command_buffer(Queue* q, CommandBuffer* cb, raster::RenderStats* stats);
 void execute_commands(const CommandBuffer* cb, ExecContext& ctx);
 // Called at submission (one-time-submit buffers become invalid once submitted).
 void command_buffer_submitted(CommandBuffer* cb);

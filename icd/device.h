@@ -50,6 +50,7 @@ struct Queue : DispatchableObject {
   std::deque<QueueJob> jobs;
   bool busy = false;
   bool stop = false;
+  uint64_t submissions = 0;  // executed jobs, for MOSAIC_STATS
   std::thread worker;
 
   void start();

@@ -139,6 +139,7 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.v13.synchronization2 = VK_TRUE;
   c.v13.privateData = VK_TRUE;
   c.v13.maintenance4 = VK_TRUE;
+  c.v13.dynamicRendering = VK_TRUE;  // tests/render: scenes drawn with vkCmdBeginRendering
 
   VkPhysicalDeviceProperties& p = c.properties;
   p.apiVersion = kApiVersion;

@@ -1,5 +1,8 @@
 // Queue workers and vkQueueSubmit(2). A submission becomes a QueueJob that the
 // queue's own thread executes in order; the call returns at once.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <exception>
 
 #include "icd/command_buffer.h"
@@ -49,12 +52,36 @@ void Queue::run() {
   }
 }
 
+static bool stats_enabled() {
+  static const bool on = [] {
+    const char* v = std::getenv("MOSAIC_STATS");
+    return v && std::strcmp(v, "0") != 0;
+  }();
+  return on;
+}
+
+// MOSAIC_STATS=1: what the engine did and skipped for one submission (DESIGN §5).
+static void print_stats(const Queue* q, uint64_t n, const raster::RenderStats& s) {
+  std::fprintf(stderr,
+               "mosaic-stats queue %u submission %llu: primitives in %llu culled %llu clipped %llu | "
+               "tiles touched %llu skipped %llu | quads rasterized %llu early-killed %llu shaded %llu | "
+               "vertices shaded %llu | front end %.3f ms back end %.3f ms\n",
+               q->index, (unsigned long long)n, (unsigned long long)s.primitives_in,
+               (unsigned long long)s.primitives_culled, (unsigned long long)s.primitives_clipped,
+               (unsigned long long)s.tiles_touched, (unsigned long long)s.tiles_skipped,
+               (unsigned long long)s.quads_rasterized, (unsigned long long)s.quads_early_killed,
+               (unsigned long long)s.quads_shaded, (unsigned long long)s.vertices_shaded, s.front_end_ms,
+               s.back_end_ms);
+}
+
 void Queue::execute(QueueJob& job) {
+  raster::RenderStats stats;
   for (SubmitBatch& b : job.batches) {
     for (const SemaphoreOp& w : b.waits) wait_semaphore(device, w);
-    for (CommandBuffer* cb : b.command_buffers) execute_command_buffer(this, cb);
+    for (CommandBuffer* cb : b.command_buffers) execute_command_buffer(this, cb, &stats);
     for (const SemaphoreOp& s : b.signals) signal_semaphore(device, s);
   }
+  if (stats_enabled()) print_stats(this, ++submissions, stats);
   if (job.fence) signal_fence(device, job.fence);
 }
 

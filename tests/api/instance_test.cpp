@@ -99,7 +99,8 @@ TEST_F(VkTest, ReportedFeaturesMatchImplementation) {
   EXPECT_TRUE(f13.privateData);
   // Not implemented yet, so not reported.
   EXPECT_FALSE(f2.features.geometryShader);
-  EXPECT_FALSE(f13.dynamicRendering);
+  EXPECT_TRUE(f13.dynamicRendering);
+  EXPECT_FALSE(f13.inlineUniformBlock);
 }
 
 TEST(DeviceCreation, UnsupportedFeatureIsRejected) {
@@ -123,7 +124,7 @@ TEST(DeviceCreation, UnsupportedFeatureIsRejected) {
   VkDevice dev = VK_NULL_HANDLE;
   EXPECT_EQ(VK_ERROR_FEATURE_NOT_PRESENT, vkCreateDevice(pd, &dci, nullptr, &dev));
   VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  f13.dynamicRendering = VK_TRUE;
+  f13.inlineUniformBlock = VK_TRUE;
   dci.pEnabledFeatures = nullptr;
   dci.pNext = &f13;
   EXPECT_EQ(VK_ERROR_FEATURE_NOT_PRESENT, vkCreateDevice(pd, &dci, nullptr, &dev));

@@ -44,7 +44,9 @@ Scene color_scene(const std::vector<Vertex>& verts) {
 class Render : public ::testing::Test {
  protected:
   void SetUp() override {
-    mosaic_ = std::make_unique<SceneRunner>(mosaic_manifest());
+    // Mosaic runs with the validation layer on: the scenes are valid Vulkan, and
+    // the driver must not make the layer see otherwise.
+    mosaic_ = std::make_unique<SceneRunner>(mosaic_manifest(), true);
     ASSERT_TRUE(mosaic_->ok()) << mosaic_->error();
     ASSERT_EQ(mosaic_->device_name().rfind("Mosaic", 0), 0u);
     lavapipe_ = std::make_unique<SceneRunner>(lavapipe_manifest());
@@ -54,6 +56,7 @@ class Render : public ::testing::Test {
   // Renders on both; checks the images agree within `tol`; returns Mosaic's.
   diff::CompareResult compare(const char* name, const Scene& s, diff::Tolerance tol, int threshold = 0) {
     SceneResult m = mosaic_->render(s), l = lavapipe_->render(s);
+    for (const std::string& e : mosaic_->take_validation_errors()) ADD_FAILURE() << name << ": validation: " << e;
     EXPECT_TRUE(m.ok) << name << " on Mosaic: " << m.error;
     EXPECT_TRUE(l.ok) << name << " on lavapipe: " << l.error;
     diff::CompareResult r;

@@ -17,10 +17,16 @@ double SceneResult::median_ms() const {
 
 struct SceneRunner::Impl {
   Driver driver;
-  explicit Impl(const std::string& m) : driver(m) {}
+  Impl(const std::string& m, bool validation) : driver(m, validation) {}
 };
 
-SceneRunner::SceneRunner(const std::string& icd_manifest) : impl_(new Impl(icd_manifest)) {}
+SceneRunner::SceneRunner(const std::string& icd_manifest, bool validation)
+    : impl_(new Impl(icd_manifest, validation)) {}
+std::vector<std::string> SceneRunner::take_validation_errors() {
+  std::vector<std::string> e;
+  e.swap(impl_->driver.validation_errors);
+  return e;
+}
 SceneRunner::~SceneRunner() { delete impl_; }
 bool SceneRunner::ok() const { return impl_->driver.ok(); }
 const std::string& SceneRunner::device_name() const { return impl_->driver.name; }

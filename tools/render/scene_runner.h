@@ -42,7 +42,9 @@ struct SceneResult {
 
 class SceneRunner {
  public:
-  explicit SceneRunner(const std::string& icd_manifest);
+  explicit SceneRunner(const std::string& icd_manifest, bool validation = false);
+  // Validation errors so far (with validation on), cleared by the call.
+  std::vector<std::string> take_validation_errors();
   ~SceneRunner();
   SceneRunner(const SceneRunner&) = delete;
   SceneRunner& operator=(const SceneRunner&) = delete;

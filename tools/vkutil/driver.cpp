@@ -14,7 +14,15 @@ std::string mosaic_manifest() {
 
 std::string lavapipe_manifest() { return "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"; }
 
-Driver::Driver(const std::string& icd_manifest) {
+static VKAPI_ATTR VkBool32 VKAPI_CALL on_validation(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                    VkDebugUtilsMessageTypeFlagsEXT,
+                                                    const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+  if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT)
+    static_cast<Driver*>(user)->validation_errors.push_back(data->pMessage ? data->pMessage : "?");
+  return VK_FALSE;
+}
+
+Driver::Driver(const std::string& icd_manifest, bool validation) {
   // Select the driver for this instance only, then put the environment back.
   const char* old = std::getenv("VK_ICD_FILENAMES");
   std::string saved = old ? old : "";
@@ -23,6 +31,20 @@ Driver::Driver(const std::string& icd_manifest) {
   app.apiVersion = VK_API_VERSION_1_3;
   VkInstanceCreateInfo ici{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
   ici.pApplicationInfo = &app;
+  const char* layer = "VK_LAYER_KHRONOS_validation";
+  const char* ext = VK_EXT_DEBUG_UTILS_EXTENSION_NAME;
+  VkDebugUtilsMessengerCreateInfoEXT dbg{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  dbg.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  dbg.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT;
+  dbg.pfnUserCallback = on_validation;
+  dbg.pUserData = this;
+  if (validation) {
+    ici.pNext = &dbg;
+    ici.enabledLayerCount = 1;
+    ici.ppEnabledLayerNames = &layer;
+    ici.enabledExtensionCount = 1;
+    ici.ppEnabledExtensionNames = &ext;
+  }
   VkResult r = vkCreateInstance(&ici, nullptr, &instance);
   if (old)
     setenv("VK_ICD_FILENAMES", saved.c_str(), 1);
@@ -32,6 +54,11 @@ Driver::Driver(const std::string& icd_manifest) {
     error = "vkCreateInstance failed for " + icd_manifest;
     instance = VK_NULL_HANDLE;
     return;
+  }
+  if (validation) {
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+    if (create) create(instance, &dbg, nullptr, &messenger);
   }
   uint32_t n = 1;
   r = vkEnumeratePhysicalDevices(instance, &n, &physical);
@@ -49,6 +76,7 @@ Driver::Driver(const std::string& icd_manifest) {
   vkGetPhysicalDeviceFeatures2(physical, &have);
   VkPhysicalDeviceVulkan13Features want{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   want.dynamicRendering = f13.dynamicRendering;  // used by scenes that ask for it
+  want.synchronization2 = f13.synchronization2;
   VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &want};
   dci.queueCreateInfoCount = 1;
   dci.pQueueCreateInfos = &qci;
@@ -62,6 +90,11 @@ Driver::Driver(const std::string& icd_manifest) {
 
 Driver::~Driver() {
   if (device) vkDestroyDevice(device, nullptr);
+  if (messenger) {
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
+    destroy(instance, messenger, nullptr);
+  }
   if (instance) vkDestroyInstance(instance, nullptr);
 }
 

@@ -5,12 +5,15 @@
 #include <vulkan/vulkan.h>
 
 #include <string>
+#include <vector>
 
 namespace mosaic_tools {
 
 class Driver {
  public:
-  explicit Driver(const std::string& icd_manifest);
+  // With `validation`, the Khronos validation layer is on and its error
+  // messages are collected in validation_errors.
+  explicit Driver(const std::string& icd_manifest, bool validation = false);
   ~Driver();
   Driver(const Driver&) = delete;
   Driver& operator=(const Driver&) = delete;
@@ -21,6 +24,8 @@ class Driver {
   VkDevice device = VK_NULL_HANDLE;
   VkQueue queue = VK_NULL_HANDLE;
   std::string name, error;
+  std::vector<std::string> validation_errors;
+  VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
 
   // A host-visible, coherent, persistently mapped buffer.
   struct Buffer {
