@@ -251,3 +251,25 @@ TEST_F(Render, LinesAndPoints) {
   points.topology = VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
   compare("points", points, {0.0, 0.0});
 }
+
+// DESIGN §2: tiles have one owner and primitives are applied in API order, so
+// the image is bit-identical for any number of worker threads.
+TEST(RenderDeterminism, SameImageForOneTwoAndSevenThreads) {
+  Scene s = lit_sphere_scene(VK_SAMPLE_COUNT_4_BIT);
+  s.width = 200;  // several tiles in each direction
+  s.height = 150;
+  std::vector<uint8_t> first;
+  for (const char* threads : {"1", "2", "7"}) {
+    setenv("MOSAIC_THREADS", threads, 1);  // read when the instance is created
+    SceneRunner r(mosaic_manifest());
+    ASSERT_TRUE(r.ok()) << r.error();
+    ASSERT_NE(r.device_name().find(std::string(threads) + " thread"), std::string::npos) << r.device_name();
+    SceneResult res = r.render(s);
+    ASSERT_TRUE(res.ok) << res.error;
+    if (first.empty())
+      first = res.rgba;
+    else
+      EXPECT_TRUE(first == res.rgba) << "image differs with MOSAIC_THREADS=" << threads;
+  }
+  unsetenv("MOSAIC_THREADS");
+}
