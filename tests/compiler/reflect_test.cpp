@@ -105,3 +105,35 @@ TEST(Reflect, FoldingUsesInterpreterSemantics) {
 
 }  // namespace
 }  // namespace mosaic::test
+
+namespace mosaic::test {
+namespace {
+
+TEST(Reflect, SpecializationConstants) {
+  for (bool opt : {true, false}) {
+    std::vector<Buffer> bufs = {Buffer::zeros(5 * 4)};
+    RunSpec rs;
+    rs.shader = "spec";
+    rs.config = Config{opt, 8};
+    rs.buffers = &bufs;
+    ASSERT_OK(run(rs));
+    std::vector<int32_t> o = bufs[0].as<int32_t>();
+    EXPECT_EQ(o[0], 0);
+    EXPECT_EQ(o[1], 5);
+    EXPECT_EQ(f32(uint32_t(o[2])), 1.5f);
+    EXPECT_EQ(o[3], 11);
+    EXPECT_EQ(o[4], 3);
+    rs.spec = {{3, {1}}, {4, {uint32_t(-7)}}, {5, {bits(-2.25f)}}, {6, {6}}};
+    bufs = {Buffer::zeros(5 * 4)};
+    ASSERT_OK(run(rs));
+    o = bufs[0].as<int32_t>();
+    EXPECT_EQ(o[0], 1);
+    EXPECT_EQ(o[1], -7);
+    EXPECT_EQ(f32(uint32_t(o[2])), -2.25f);
+    EXPECT_EQ(o[3], -13);
+    EXPECT_EQ(o[4], 7);  // the array length followed kLen
+  }
+}
+
+}  // namespace
+}  // namespace mosaic::test
