@@ -1,0 +1,148 @@
+// Command pools and command buffers. vkCmd* calls append compact commands to the
+// command buffer's arena (DESIGN §2, recording); nothing runs until the queue
+// worker executes the buffer.
+#pragma once
+#include <cstring>
+#include <memory>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "icd/arena.h"
+#include "icd/device.h"
+#include "raster/draw.h"
+
+namespace mosaic {
+
+struct CommandBuffer;
+
+struct Buffer;
+struct ResolvedResources;
+struct DescriptorSet;
+struct Framebuffer;
+struct ImageView;
+struct Pipeline;
+struct RenderPass;
+
+// Descriptor sets and dynamic offsets bound at one bind point.
+struct BoundDescriptors {
+  static constexpr uint32_t kMaxSets = 8, kMaxDynamic = 32;
+  const DescriptorSet* sets[kMaxSets] = {};
+  uint32_t dynamic_offsets[kMaxSets][kMaxDynamic] = {};
+};
+
+struct BoundBuffer {
+  const Buffer* buffer = nullptr;
+  VkDeviceSize offset = 0, size = 0;  // size: VK_WHOLE_SIZE resolved
+};
+
+// The render pass instance being executed: which attachments, which subpass.
+struct PassInstance {
+  const RenderPass* pass = nullptr;  // null outside a pass
+  uint32_t subpass = 0;
+  const ImageView* views[16] = {};   // per attachment: framebuffer or imageless begin info
+  uint32_t attachment_count = 0;
+  VkRect2D area = {};
+  VkClearValue clears[16] = {};
+  uint32_t layers = 1;
+  bool dynamic_rendering = false;
+};
+
+// State the queue worker carries while it executes command buffers.
+struct ExecContext {
+  Queue* queue;
+  Device* device;
+  const Pipeline* compute_pipeline = nullptr;
+  BoundDescriptors compute_descriptors;
+  uint8_t push_constants[256] = {};
+
+  const Pipeline* graphics_pipeline = nullptr;
+  BoundDescriptors graphics_descriptors;
+  raster::DrawState draw_state;  // the bound pipeline's state with dynamic state applied
+  BoundBuffer vertex_buffers[raster::kMaxVertexBindings];
+  BoundBuffer index_buffer;
+  VkIndexType index_type = VK_INDEX_TYPE_UINT32;
+  PassInstance pass;
+  raster::RenderTarget target;  // of the current subpass; the renderer reads it until end()
+  raster::Renderer* renderer = nullptr;  // made on first use, see renderer_of()
+  // Descriptors of the draws of the current subpass: fragment shading reads them
+  // when the subpass is flushed, so they live until then.
+  std::vector<std::unique_ptr<ResolvedResources>> draw_resources;
+  ~ExecContext();
+};
+
+raster::Renderer& renderer_of(ExecContext& ctx);
+
+// A recorded command: a node in the buffer's list with the function that runs it.
+struct Cmd {
+  void (*execute)(const Cmd*, ExecContext&);
+  Cmd* next;
+};
+
+struct CommandPool : Object {
+  CommandPool() : Object(VK_OBJECT_TYPE_COMMAND_POOL) {}
+  Device* device = nullptr;
+  VkCommandPoolCreateFlags flags = 0;
+  std::vector<CommandBuffer*> buffers;  // allocated from this pool, for reset and destroy
+};
+
+struct CommandBuffer : DispatchableObject {
+  CommandBuffer() : DispatchableObject(VK_OBJECT_TYPE_COMMAND_BUFFER) {}
+  enum class State { Initial, Recording, Executable, Invalid };
+  Device* device = nullptr;
+  CommandPool* pool = nullptr;
+  VkCommandBufferLevel level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  VkCommandBufferUsageFlags usage = 0;
+  State state = State::Initial;
+  VkResult record_result = VK_SUCCESS;  // first failure while recording, reported by vkEndCommandBuffer
+  Arena arena;
+  Cmd* first = nullptr;
+  Cmd* last = nullptr;
+
+  void clear();  // back to the initial state, keeping one arena chunk
+
+  // Copies n items into the arena; nullptr (and record_result set) when out of memory.
+  template <class T>
+  T* copy_array(const T* src, uint32_t n) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    if (n == 0) return nullptr;
+    void* mem = arena.alloc(sizeof(T) * n, alignof(T));
+    if (!mem) {
+      record_result = VK_ERROR_OUT_OF_HOST_MEMORY;
+      return nullptr;
+    }
+    std::memcpy(mem, src, sizeof(T) * n);
+    return static_cast<T*>(mem);
+  }
+};
+
+// Appends a command of type T (a Cmd with a `void run(ExecContext&) const`).
+// Returns nullptr when out of memory; recording then fails at vkEndCommandBuffer.
+template <class T, class... Args>
+T* record(CommandBuffer* cb, Args&&... args) {
+  static_assert(std::is_trivially_destructible_v<T>, "commands are freed with the arena");
+  void* mem = cb->arena.alloc(sizeof(T), alignof(T));
+  if (!mem) {
+    cb->record_result = VK_ERROR_OUT_OF_HOST_MEMORY;
+    return nullptr;
+  }
+  T* c = new (mem) T(std::forward<Args>(args)...);
+  c->execute = [](const Cmd* self, ExecContext& ctx) { static_cast<const T*>(self)->run(ctx); };
+  c->next = nullptr;
+  if (cb->last)
+    cb->last->next = c;
+  else
+    cb->first = c;
+  cb->last = c;
+  return c;
+}
+
+inline CommandBuffer* cmd_buffer(VkCommandBuffer h) { return from_handle<CommandBuffer>(h); }
+
+// Run by the queue worker.
+void execute_command_buffer(Queue* q, CommandBuffer* cb);
+void execute_commands(const CommandBuffer* cb, ExecContext& ctx);
+// Called at submission (one-time-submit buffers become invalid once submitted).
+void command_buffer_submitted(CommandBuffer* cb);
+
+}  // namespace mosaic
