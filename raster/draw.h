@@ -220,6 +220,9 @@ class Renderer {
   void end();
 
   const RenderStats& stats() const;
+  // 0, or the first non-zero value a shader entry point returned during the
+  // pass (a mosaic::StatusCode); valid after end().
+  int status() const;
 
  private:
   struct Impl;

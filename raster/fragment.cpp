@@ -195,7 +195,10 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
     g.killed_mask = 0;
     if (s.fragment.run_simd_group) {
       int rc = s.fragment.run_simd_group(s.fragment.stage, s.resources, &g);
-      if (rc != 0 && tc.pass->status == 0) tc.pass->status = rc;
+      if (rc != 0) {
+        int expected = 0;
+        tc.pass->status.compare_exchange_strong(expected, rc);
+      }
     }
     st.quads_shaded += nlive;
 

@@ -118,7 +118,10 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
     for (int k = 0; k < 4; ++k) grp.position[k] = pos_soa + size_t(k) * cap + g;
     if (s.vertex.run_simd_group) {
       int r = s.vertex.run_simd_group(s.vertex.stage, s.resources, &grp);
-      if (r != 0 && pass.status == 0) pass.status = r;  // benign race: any error is reported
+      if (r != 0) {
+        int expected = 0;
+        pass.status.compare_exchange_strong(expected, r);
+      }
     }
   }
   w.stats.vertices_shaded += vcount;

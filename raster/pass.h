@@ -43,7 +43,7 @@ struct PassState {
   uint32_t next_task = 0;
   uint32_t flushes = 0;   // flushes done in this pass (later ones load what the earlier stored)
   bool final_flush = false;
-  int status = 0;         // first shader error
+  std::atomic<int> status{0};  // first shader error
   // Attachment formats.
   ColorTarget color_targets[kMaxColorAttachments];
   FormatId depth_fmt = 0;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "raster/assembly.h"
@@ -37,8 +38,10 @@ struct Renderer::Impl {
   bool active = false;
   size_t bin_budget = size_t(64) << 20;
   uint32_t prims_per_chunk = 1024;
+  bool print_stats = false;  // MOSAIC_STATS=1: counters to stderr at the end of each pass
   explicit Impl(ThreadPool& p) : pool(p) {
     if (const char* e = std::getenv("MOSAIC_BIN_BUDGET_MB")) bin_budget = size_t(std::max(1, std::atoi(e))) << 20;
+    if (const char* e = std::getenv("MOSAIC_STATS")) print_stats = e[0] == '1';
   }
   void flush(bool final_flush);
   void setup_context(DrawContext& ctx, const DrawState& s);
@@ -53,6 +56,7 @@ double now_ms() {
 Renderer::Renderer(ThreadPool& pool) : impl_(new Impl(pool)) {}
 Renderer::~Renderer() { delete impl_; }
 const RenderStats& Renderer::stats() const { return impl_->stats; }
+int Renderer::status() const { return impl_->pass.status.load(); }
 
 void Renderer::begin(const RenderTarget& target) {
   Impl& m = *impl_;
@@ -70,7 +74,7 @@ void Renderer::begin(const RenderTarget& target) {
   p.next_task = 0;
   p.flushes = 0;
   p.final_flush = false;
-  p.status = 0;
+  p.status.store(0);
   TileGrid& g = p.grid;
   g.area_x0 = std::max(0, target.area_x);
   g.area_y0 = std::max(0, target.area_y);
@@ -261,6 +265,17 @@ void Renderer::end() {
   if (!m.active) return;
   m.flush(true);
   for (auto& w : m.pass.ws) m.stats.add(w->stats);
+  if (m.print_stats) {
+    const RenderStats& s = m.stats;
+    std::fprintf(stderr,
+                 "mosaic: pass: primitives in %llu culled %llu clipped %llu | vertices shaded %llu | tiles touched %llu "
+                 "skipped %llu | quads rasterized %llu early-killed %llu shaded %llu | front end %.3f ms back end %.3f ms\n",
+                 (unsigned long long)s.primitives_in, (unsigned long long)s.primitives_culled,
+                 (unsigned long long)s.primitives_clipped, (unsigned long long)s.vertices_shaded,
+                 (unsigned long long)s.tiles_touched, (unsigned long long)s.tiles_skipped,
+                 (unsigned long long)s.quads_rasterized, (unsigned long long)s.quads_early_killed,
+                 (unsigned long long)s.quads_shaded, s.front_end_ms, s.back_end_ms);
+  }
   m.pass.contexts.clear();
   m.active = false;
 }

@@ -159,3 +159,49 @@ TEST(Interpolation, FragCoordIsThePixelCentre) {
 
 }  // namespace
 }  // namespace mosaic::raster::test
+
+namespace mosaic::raster::test {
+namespace {
+
+TEST(Interpolation, CentroidUsesACoveredSample) {
+  ThreadPool pool(1);
+  for (InterpolationLocation loc : {InterpolationLocation::Center, InterpolationLocation::Centroid}) {
+    TestTarget t(fmt::R32G32B32A32_SFLOAT, 16, 16, 0, false, 4);
+    TestDraw d(16, 16);
+    for (int c = 0; c < 4; ++c) {
+      d.state.interface.varyings[c].interpolation = Interpolation::NoPerspective;
+      d.state.interface.varyings[c].location = loc;
+    }
+    // Varying 0 = x, varying 1 = y; the right edge x = 8.5 covers samples 0 and 2 of pixel 8.
+    d.add(0, 0, 0.5f, 1, 0, 0); d.add(8.5, 0, 0.5f, 1, 8.5f, 0); d.add(8.5, 16, 0.5f, 1, 8.5f, 16);
+    d.add(0, 0, 0.5f, 1, 0, 0); d.add(8.5, 16, 0.5f, 1, 8.5f, 16); d.add(0, 16, 0.5f, 1, 0, 16);
+    render(pool, t, {&d});
+    TexelValue partial = t.texel(8, 4, 0), full = t.texel(3, 4, 0);
+    EXPECT_NEAR(full.f[0], 3.5f, 1e-5);
+    EXPECT_NEAR(partial.f[0], loc == InterpolationLocation::Centroid ? 8.375f : 8.5f, 1e-5);
+    EXPECT_NEAR(partial.f[1], loc == InterpolationLocation::Centroid ? 4.125f : 4.5f, 1e-5);
+  }
+}
+
+TEST(Interpolation, SampleShadingRunsPerSample) {
+  ThreadPool pool(1);
+  for (bool per_sample : {false, true}) {
+    TestTarget t(fmt::R32G32B32A32_SFLOAT, 8, 8, 0, false, 4);
+    TestDraw d(8, 8);
+    d.fs.kind = TestStage::kFragCoord;
+    d.state.sample_shading_enable = per_sample;
+    d.state.min_sample_shading = 1.0f;
+    d.add(0, 0, 0.5f, 1); d.add(16, 0, 0.5f, 1); d.add(0, 16, 0.5f, 1);
+    RenderStats st = render(pool, t, {&d});
+    const float sx[4] = {0.375f, 0.875f, 0.125f, 0.625f}, sy[4] = {0.125f, 0.375f, 0.625f, 0.875f};
+    for (uint32_t s = 0; s < 4; ++s) {
+      TexelValue v = t.texel(2, 3, s);
+      EXPECT_EQ(v.f[0], per_sample ? 2 + sx[s] : 2.5f);
+      EXPECT_EQ(v.f[1], per_sample ? 3 + sy[s] : 3.5f);
+    }
+    EXPECT_EQ(st.quads_shaded, per_sample ? 16u * 4 : 16u);
+  }
+}
+
+}  // namespace
+}  // namespace mosaic::raster::test

@@ -422,3 +422,28 @@ TEST(Pipeline, MultisampleResolveAlphaToCoverageAndSampleMask) {
 
 }  // namespace
 }  // namespace mosaic::raster::test
+
+namespace mosaic::raster::test {
+namespace {
+
+int failing_fragment(const abi::CompiledStage*, const abi::Resources*, abi::SimdGroup*) { return 7; }
+
+TEST(Pipeline, ShaderErrorsAreReported) {
+  ThreadPool pool(2);
+  TestTarget t(fmt::R8G8B8A8_UNORM, 16, 16);
+  TestDraw d(16, 16);
+  d.add(0, 0, 0.5f, 1); d.add(32, 0, 0.5f, 1); d.add(0, 32, 0.5f, 1);
+  Renderer r(pool);
+  r.begin(t.rt);
+  r.draw(d.state, d.finish());
+  r.end();
+  EXPECT_EQ(r.status(), 0);
+  d.state.fragment.run_simd_group = failing_fragment;
+  r.begin(t.rt);
+  r.draw(d.state, d.finish());
+  r.end();
+  EXPECT_EQ(r.status(), 7);
+}
+
+}  // namespace
+}  // namespace mosaic::raster::test
