@@ -127,23 +127,20 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
   bool any_centroid = false;
   for (uint32_t c = 0; c < vc; ++c) any_centroid |= s.interface.varyings[c].location == InterpolationLocation::Centroid;
 
-  alignas(64) uint32_t in[kMaxVaryingComponents][kW];
-  alignas(64) uint32_t out[kMaxColorAttachments * 4 + 1][kW];
-  alignas(64) float fc[4][kW];
-  alignas(64) float fdepth[kW];
-  alignas(64) uint32_t facing[kW];
-  const uint32_t* in_ptr[kMaxVaryingComponents];
-  uint32_t* out_ptr[kMaxVaryingComponents];
-  for (uint32_t c = 0; c < kMaxVaryingComponents; ++c) {
-    in_ptr[c] = in[c < vc ? c : 0];
-    out_ptr[c] = out[c < kMaxColorAttachments * 4 ? c : kMaxColorAttachments * 4];
-  }
+  FragmentScratch& fs = tc.w->frag;
+  auto& in = fs.in;
+  auto& out = fs.out;
+  auto& fc = fs.fc;
+  auto& fdepth = fs.fdepth;
+  auto& facing = fs.facing;
   const uint32_t* var = t.varyings();
 
   for (uint32_t r = 0; r < rounds; ++r) {
     uint32_t sample_set = per_sample ? (1u << r) : pixel_bits(S);
     uint32_t exec = 0, helper = 0;
-    std::memset(out, 0, sizeof(uint32_t) * (kMaxColorAttachments * 4) * kW);
+    // Outputs a shader leaves unwritten read as 0, whatever ran before (determinism).
+    for (uint32_t a = 0; a < kMaxColorAttachments; ++a)
+      if (ctx.color_write[a]) std::memset(out[a * 4], 0, sizeof(uint32_t) * 4 * kW);
     for (uint32_t li = 0; li < nlive; ++li) {
       const Quad& qd = quads[live[li]];
       for (uint32_t p = 0; p < 4; ++p) {
@@ -189,8 +186,8 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
     g.helper_mask = helper;
     for (int k = 0; k < 4; ++k) g.frag_coord[k] = fc[k];
     g.front_facing = facing;
-    g.inputs = in_ptr;
-    g.outputs = out_ptr;
+    g.inputs = fs.in_ptr;
+    g.outputs = fs.out_ptr;
     g.frag_depth = fdepth;
     g.killed_mask = 0;
     if (s.fragment.run_simd_group) {

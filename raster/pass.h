@@ -26,7 +26,28 @@ struct TileBuffers {
   uint8_t block_writes[kBlocksPerTile * kBlocksPerTile];  // quads written since the bounds were exact
 };
 
+// The fragment stage's SIMD-group arrays, with the pointer tables the ABI
+// wants set up once.
+struct FragmentScratch {
+  static constexpr uint32_t kW = abi::kMaxSimdWidth;
+  static constexpr uint32_t kOut = kMaxColorAttachments * 4;
+  alignas(64) uint32_t in[kMaxVaryingComponents][kW];
+  alignas(64) uint32_t out[kOut + 1][kW];  // the last row takes writes to locations past the attachments
+  alignas(64) float fc[4][kW];
+  alignas(64) float fdepth[kW];
+  alignas(64) uint32_t facing[kW];
+  const uint32_t* in_ptr[kMaxVaryingComponents];
+  uint32_t* out_ptr[kMaxVaryingComponents];
+  FragmentScratch() {
+    for (uint32_t c = 0; c < kMaxVaryingComponents; ++c) {
+      in_ptr[c] = in[c];
+      out_ptr[c] = out[c < kOut ? c : kOut];
+    }
+  }
+};
+
 struct WorkerState {
+  FragmentScratch frag;
   Arena prims;    // primitives and bin blocks: live until the flush
   Arena scratch;  // per task / per tile scratch
   RenderStats stats;

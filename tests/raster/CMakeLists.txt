@@ -8,3 +8,7 @@ mosaic_add_test(NAME raster_transfer_tests
 mosaic_add_test(NAME raster_draw_tests
   SOURCES coverage_test.cpp interpolation_test.cpp fragment_ops_test.cpp pipeline_test.cpp skipping_test.cpp
   LIBS mosaic_raster)
+# Timings by hand (not a ctest): raster_bench [triangles] [width] [height] | raster_bench huge
+add_executable(raster_bench raster_bench.cpp)
+target_link_libraries(raster_bench PRIVATE mosaic_raster Threads::Threads)
+target_include_directories(raster_bench PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
