@@ -11,7 +11,11 @@
 
 namespace mosaic::raster::detail {
 
-inline constexpr int kTileShift = 6;  // 64x64 pixel tiles
+// 64x64 pixel tiles; -DMOSAIC_TILE_SHIFT=5/7 builds 32/128 for measurements.
+#ifndef MOSAIC_TILE_SHIFT
+#define MOSAIC_TILE_SHIFT 6
+#endif
+inline constexpr int kTileShift = MOSAIC_TILE_SHIFT;
 inline constexpr int kTileSize = 1 << kTileShift;
 inline constexpr int kBlockSize = 8;  // hierarchical rasterization: tile -> 8x8 blocks -> 2x2 quads
 inline constexpr int kBlocksPerTile = kTileSize / kBlockSize;
