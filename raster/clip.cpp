@@ -146,7 +146,7 @@ void load(Vert& v, const float* pos, const uint32_t* var, uint32_t vc) {
 // Line segment a-b in screen space as a parallelogram (non-strict lines): the
 // end points offset by half the width along the minor axis.
 bool emit_line(const DrawContext& ctx, const ScreenVertex& a, const ScreenVertex& b, const uint32_t* flat, int facing,
-               BinSink& sink) {
+               bool polygon, BinSink& sink) {
   double dx = b.x - a.x, dy = b.y - a.y;
   double ox = 0, oy = 0;
   if (std::fabs(dx) >= std::fabs(dy)) oy = 0.5; else ox = 0.5;
@@ -157,12 +157,13 @@ bool emit_line(const DrawContext& ctx, const ScreenVertex& a, const ScreenVertex
   q[3].x += ox; q[3].y += oy;
   ScreenVertex t0[3] = {q[0], q[2], q[3]}, t1[3] = {q[0], q[3], q[1]};
   int f = facing < 0 ? 1 : facing;
-  bool r0 = setup_triangle(ctx, t0, flat, f, false, sink);
-  bool r1 = setup_triangle(ctx, t1, flat, f, false, sink);
+  bool r0 = setup_triangle(ctx, t0, flat, f, false, polygon, sink);
+  bool r1 = setup_triangle(ctx, t1, flat, f, false, polygon, sink);
   return r0 || r1;
 }
 
-bool emit_point(const DrawContext& ctx, const ScreenVertex& p, const uint32_t* flat, int facing, BinSink& sink) {
+bool emit_point(const DrawContext& ctx, const ScreenVertex& p, const uint32_t* flat, int facing, bool polygon,
+                BinSink& sink) {
   const double h = 0.5;  // PointSize 1 (the ABI has no PointSize output yet)
   ScreenVertex q[4] = {p, p, p, p};
   q[0].x -= h; q[0].y -= h;
@@ -171,8 +172,8 @@ bool emit_point(const DrawContext& ctx, const ScreenVertex& p, const uint32_t* f
   q[3].x -= h; q[3].y += h;
   ScreenVertex t0[3] = {q[0], q[1], q[2]}, t1[3] = {q[0], q[2], q[3]};
   int f = facing < 0 ? 1 : facing;
-  bool r0 = setup_triangle(ctx, t0, flat, f, false, sink);
-  bool r1 = setup_triangle(ctx, t1, flat, f, false, sink);
+  bool r0 = setup_triangle(ctx, t0, flat, f, false, polygon, sink);
+  bool r1 = setup_triangle(ctx, t1, flat, f, false, polygon, sink);
   return r0 || r1;
 }
 
@@ -206,7 +207,7 @@ void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink
   if (mode == PolygonMode::Fill) {
     for (int i = 1; i + 1 < n; ++i) {
       ScreenVertex t[3] = {sv[0], sv[i], sv[i + 1]};
-      any |= setup_triangle(ctx, t, flat, -1, true, sink);
+      any |= setup_triangle(ctx, t, flat, -1, true, true, sink);
     }
   } else {
     // Facing of the whole polygon from its signed area (shoelace).
@@ -218,8 +219,8 @@ void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink
     uint8_t cm = uint8_t(ctx.state.cull_mode);
     if ((front && (cm & 1)) || (!front && (cm & 2))) { st.primitives_culled++; return; }
     for (int i = 0; i < n; ++i) {
-      if (mode == PolygonMode::Line) any |= emit_line(ctx, sv[i], sv[(i + 1) % n], flat, front ? 1 : 0, sink);
-      else any |= emit_point(ctx, sv[i], flat, front ? 1 : 0, sink);
+      if (mode == PolygonMode::Line) any |= emit_line(ctx, sv[i], sv[(i + 1) % n], flat, front ? 1 : 0, true, sink);
+      else any |= emit_point(ctx, sv[i], flat, front ? 1 : 0, true, sink);
     }
   }
   if (!any) st.primitives_culled++;
@@ -247,7 +248,7 @@ void process_line(const DrawContext& ctx, const float* const pos[2], const uint3
     else if (d1 < 0) { Vert r; intersect(v[0], d0, v[1], d1, vc, r); v[1] = r; }
   }
   ScreenVertex a = project(ctx, v[0]), b = project(ctx, v[1]);
-  if (!emit_line(ctx, a, b, var[provoking], 1, sink)) st.primitives_culled++;
+  if (!emit_line(ctx, a, b, var[provoking], 1, false, sink)) st.primitives_culled++;
 }
 
 void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var, BinSink& sink) {
@@ -261,7 +262,7 @@ void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var
   Vert v;
   load(v, pos, var, vc);
   ScreenVertex s = project(ctx, v);
-  if (!emit_point(ctx, s, var, 1, sink)) st.primitives_culled++;
+  if (!emit_point(ctx, s, var, 1, false, sink)) st.primitives_culled++;
 }
 
 }  // namespace mosaic::raster::detail

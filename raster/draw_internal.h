@@ -171,7 +171,9 @@ struct ScreenVertex {
 // Snaps, culls (zero area; faces when cull_faces), sets up and bins a triangle.
 // facing: -1 from the winding, 0 back, 1 front. Flat components come from
 // flat_var (the provoking vertex). Returns false when nothing was binned.
+// Depth bias applies to polygons only (also in polygon modes Line/Point), not
+// to line and point primitives: `polygon` says which.
 bool setup_triangle(const DrawContext& ctx, const ScreenVertex v[3], const uint32_t* flat_var, int facing,
-                    bool cull_faces, BinSink& sink);
+                    bool cull_faces, bool polygon, BinSink& sink);
 
 }  // namespace mosaic::raster::detail

@@ -47,7 +47,7 @@ void BinSink::append(uint32_t tile, const void* prim) {
 }
 
 bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uint32_t* flat_var, int facing,
-                    bool cull_faces, BinSink& sink) {
+                    bool cull_faces, bool polygon, BinSink& sink) {
   int32_t X[3], Y[3];
   for (int i = 0; i < 3; ++i) {
     X[i] = snap(vin[i].x);
@@ -112,7 +112,7 @@ bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uin
   // Depth plane and bias (Vulkan "Depth Bias"): m = max(|dz/dx|, |dz/dy|).
   double z0 = v[0]->z, z1 = v[1]->z, z2 = v[2]->z;
   double bias = 0;
-  if (ctx.state.depth_bias_enable) {
+  if (ctx.state.depth_bias_enable && polygon) {
     double fx1 = (x[1] - x[0]) / 256.0, fy1 = (y[1] - y[0]) / 256.0;
     double fx2 = (x[2] - x[0]) / 256.0, fy2 = (y[2] - y[0]) / 256.0;
     double dp = fx1 * fy2 - fy1 * fx2;
