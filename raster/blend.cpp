@@ -149,6 +149,12 @@ void init_color_target(ColorTarget& t, const FormatInfo* f) {
   t.logic_op_ok = !any_srgb && (all_norm || f->kind != ValueKind::Float);
 }
 
+void encode_color(const ColorTarget& t, const uint32_t src[4], uint8_t* block) {
+  TexelValue v;
+  std::memcpy(v.u, src, 16);
+  encode(t, v, block);
+}
+
 void write_color(const ColorTarget& t, const DrawState& s, uint32_t att, const uint32_t src[4], uint8_t* dst) {
   const BlendAttachment& b = s.blend[att];
   uint8_t mask = b.write_mask & 0xf;

@@ -27,5 +27,7 @@ void init_color_target(ColorTarget& t, const FormatInfo* f);
 // Writes `src` (the shader's four output words for this attachment) into the
 // sample's block `dst` with blending/logic op and the write mask of `att`.
 void write_color(const ColorTarget& t, const DrawState& s, uint32_t att, const uint32_t src[4], uint8_t* dst);
+// The block `src` encodes to (no blending, logic op or mask).
+void encode_color(const ColorTarget& t, const uint32_t src[4], uint8_t* block);
 
 }  // namespace mosaic::raster::detail

@@ -69,6 +69,7 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
         }
   }
 
+  const bool depth_only = has_depth && ctx.depth_test && !ctx.stencil_test && !s.depth_bounds_test;
   auto run_tests = [&](uint32_t q, uint32_t sample_set) {
     Quad& qd = quads[q];
     float lo = 3.4e38f, hi = -3.4e38f;
@@ -78,6 +79,17 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
         if (!((qd.coverage >> bit) & 1) || !((sample_set >> smp) & 1)) continue;
         int32_t x = qd.x + int32_t(p & 1), y = qd.y + int32_t(p >> 1);
         uint8_t* d = has_depth ? tc.depth_at(x, y, smp) : nullptr;
+        if (depth_only) {  // the common case, without the general function's branches
+          float key = depth_key_of_fragment(tc.depth_fmt, z[q][bit]);
+          if (!compare(s.depth_compare, key, load_depth_key(tc.depth_fmt, d))) {
+            qd.coverage &= ~(1u << bit);
+          } else if (ctx.depth_write) {
+            store_depth_key(tc.depth_fmt, key, d);
+            lo = std::min(lo, key);
+            hi = std::max(hi, key);
+          }
+          continue;
+        }
         uint8_t* sp = has_stencil ? tc.stencil_at(x, y, smp) : nullptr;
         if (!depth_stencil_sample(s, tc.depth_fmt, t.front_facing, has_depth ? z[q][bit] : 0.0f, d, sp,
                                   ctx.depth_test, ctx.depth_write, ctx.stencil_test)) {
@@ -135,6 +147,9 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
   auto& facing = fs.facing;
   const uint32_t* var = t.varyings();
 
+  bool plain[kMaxColorAttachments];
+  for (uint32_t a = 0; a < kMaxColorAttachments; ++a)
+    plain[a] = ctx.color_write[a] == 0xf && !s.blend[a].enable && !(s.logic_op_enable && tc.color[a].logic_op_ok);
   for (uint32_t r = 0; r < rounds; ++r) {
     uint32_t sample_set = per_sample ? (1u << r) : pixel_bits(S);
     uint32_t exec = 0, helper = 0;
@@ -232,8 +247,17 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
             std::memcpy(&src[3], &one, 4);
           }
           int32_t x = qd.x + int32_t(p & 1), y = qd.y + int32_t(p >> 1);
+          uint8_t encoded[kMaxBlockBytes];
+          if (plain[a]) {  // no blend, logic op or mask: encode once for all samples
+            if (!((round_cov >> (p * S)) & pixel_bits(S))) continue;
+            encode_color(tc.color[a], src, encoded);
+          }
           for (uint32_t smp = 0; smp < S; ++smp)
-            if ((round_cov >> (p * S + smp)) & 1) write_color(tc.color[a], s, a, src, tc.color_at(a, x, y, smp));
+            if ((round_cov >> (p * S + smp)) & 1) {
+              uint8_t* dst = tc.color_at(a, x, y, smp);
+              if (plain[a]) std::memcpy(dst, encoded, tc.color[a].bytes);
+              else write_color(tc.color[a], s, a, src, dst);
+            }
         }
       }
     }
