@@ -1,5 +1,6 @@
 // Per-worker bump allocation for primitives, bins and scratch (no locks, no
 // per-primitive malloc). Blocks are kept across flushes.
+#include <algorithm>
 #include <cstdlib>
 #include <new>
 
@@ -26,7 +27,9 @@ void* Arena::alloc(size_t bytes, size_t align) {
         return reinterpret_cast<void*>(p);
       }
     }
-    size_t size = bytes + align > (1u << 20) ? bytes + align : (1u << 20);
+    // Blocks grow from 64 KiB to 1 MiB: small passes stay small.
+    size_t want = head_ ? std::min<size_t>(head_->size * 2, size_t(1) << 20) : size_t(64) << 10;
+    size_t size = bytes + align > want ? bytes + align : want;
     Block* b = static_cast<Block*>(std::malloc(sizeof(Block) + size));
     if (!b) throw std::bad_alloc();
     b->next = head_;

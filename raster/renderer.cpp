@@ -39,9 +39,12 @@ struct Renderer::Impl {
   size_t bin_budget = size_t(64) << 20;
   uint32_t prims_per_chunk = 1024;
   bool print_stats = false;  // MOSAIC_STATS=1: counters to stderr at the end of each pass
-  explicit Impl(ThreadPool& p) : pool(p) {
-    if (const char* e = std::getenv("MOSAIC_BIN_BUDGET_MB")) bin_budget = size_t(std::max(1, std::atoi(e))) << 20;
-    if (const char* e = std::getenv("MOSAIC_STATS")) print_stats = e[0] == '1';
+  explicit Impl(ThreadPool& p) : pool(p) {}
+  void read_settings() {  // per pass, so a long-lived Renderer follows the environment
+    const char* e = std::getenv("MOSAIC_BIN_BUDGET_MB");
+    bin_budget = e ? size_t(std::max(1, std::atoi(e))) << 20 : size_t(64) << 20;
+    e = std::getenv("MOSAIC_STATS");
+    print_stats = e && e[0] == '1';
   }
   void flush(bool final_flush);
   void setup_context(DrawContext& ctx, const DrawState& s);
@@ -62,6 +65,7 @@ void Renderer::begin(const RenderTarget& target) {
   Impl& m = *impl_;
   PassState& p = m.pass;
   m.stats = RenderStats{};
+  m.read_settings();
   m.active = true;
   p.target = &target;
   p.workers = m.pool.size();

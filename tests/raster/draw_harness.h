@@ -166,13 +166,20 @@ struct TestTarget {
   }
 };
 
-// Renders draws into a target in one pass.
+// Renders draws into a target in one pass (with a Renderer kept per pool:
+// passes reuse its memory, as the ICD's would).
 inline RenderStats render(ThreadPool& pool, TestTarget& t, std::vector<TestDraw*> draws) {
-  Renderer r(pool);
-  r.begin(t.rt);
-  for (TestDraw* d : draws) r.draw(d->state, d->finish());
-  r.end();
-  return r.stats();
+  static thread_local ThreadPool* last_pool = nullptr;
+  static thread_local std::unique_ptr<Renderer> r;
+  if (!r || last_pool != &pool) {
+    r.reset();
+    r = std::make_unique<Renderer>(pool);
+    last_pool = &pool;
+  }
+  r->begin(t.rt);
+  for (TestDraw* d : draws) r->draw(d->state, d->finish());
+  r->end();
+  return r->stats();
 }
 
 }  // namespace mosaic::raster::test
