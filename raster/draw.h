@@ -210,7 +210,10 @@ class Renderer {
   // Starts a pass. `target` must stay valid until end().
   void begin(const RenderTarget& target);
   // Records a draw: the front end runs (vertex shading, clipping, setup,
-  // binning); `state` and `call` are copied as needed and need not outlive it.
+  // binning); `state` and `call` are copied as needed and need not outlive it,
+  // but what they point to for fragment shading does: `state.resources`, the
+  // fragment stage's CompiledStage (and, for vertex shading, the buffers only
+  // during this call) must stay valid until end(), which runs the fragment shaders.
   void draw(const DrawState& state, const DrawCall& call);
   // vkCmdClearAttachments: clears a rectangle of some attachments, in API order
   // with the draws around it.

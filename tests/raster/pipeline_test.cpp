@@ -447,3 +447,27 @@ TEST(Pipeline, ShaderErrorsAreReported) {
 
 }  // namespace
 }  // namespace mosaic::raster::test
+
+namespace mosaic::raster::test {
+namespace {
+
+TEST(Pipeline, DepthOnlyPassWithoutFragmentShader) {
+  ThreadPool pool(2);
+  TestTarget t(fmt::R8G8B8A8_UNORM, 32, 32, fmt::X8_D24_UNORM_PACK32);
+  std::fill(t.color->mem.begin(), t.color->mem.end(), 0x11);
+  auto before = t.color->mem;
+  TestDraw d(32, 32);
+  d.state.fragment = abi::StageEntry{};
+  d.state.depth_test = d.state.depth_write = true;
+  d.add(0, 0, 0.375f, 1); d.add(64, 0, 0.375f, 1); d.add(0, 64, 0.375f, 1);
+  RenderStats st = render(pool, t, {&d});
+  EXPECT_EQ(t.color->mem, before);
+  uint8_t want[4];
+  encode_depth(fmt::X8_D24_UNORM_PACK32, 0.375f, want);
+  EXPECT_EQ(std::memcmp(t.depth->at(7, 9), want, 4), 0);
+  EXPECT_EQ(st.quads_shaded, 0u);
+  EXPECT_GT(st.quads_rasterized, 0u);
+}
+
+}  // namespace
+}  // namespace mosaic::raster::test
