@@ -169,3 +169,57 @@ TEST(Skipping, BinBudgetFlushesGiveTheSameImage) {
 
 }  // namespace
 }  // namespace mosaic::raster::test
+
+namespace mosaic::raster::test {
+namespace {
+
+// Everything at once: stencil, lines, points, clears, discard, 4x with resolve.
+std::vector<uint8_t> render_mixed(unsigned threads) {
+  ThreadPool pool(threads);
+  const uint32_t N = 160;
+  TestTarget t(fmt::B8G8R8A8_UNORM, N, N, fmt::D16_UNORM, true, 4);
+  t.rt.color[0].load = LoadOp::Clear;
+  t.add_resolve();
+  TestDraw tris(N, N), lines(N, N), points(N, N), discard(N, N);
+  random_scene(tris, 1500, N, 3);
+  tris.state.stencil_test = true;
+  tris.state.front.pass = StencilOp::IncrementWrap;
+  tris.state.back.pass = StencilOp::Invert;
+  tris.state.front.depth_fail = StencilOp::DecrementClamp;
+  lines.state.topology = Topology::LineStrip;
+  points.state.topology = Topology::PointList;
+  std::mt19937 rng(4);
+  for (int i = 0; i < 700; ++i) {
+    float x = float(rng() % (N * 256)) / 256, y = float(rng() % (N * 256)) / 256;
+    lines.add(x, y, 0.3f, 1, 1, 0, 0, 1);
+    points.add(y, x, 0.2f, 1, 0, 1, 0, 1);
+  }
+  random_scene(discard, 500, N, 5);
+  discard.fs.kind = TestStage::kDiscardLeft;
+  discard.fs.discard_x = float(N) / 2;
+  discard.state.interface.fragment_discards = true;
+  Renderer r(pool);
+  r.begin(t.rt);
+  r.draw(tris.state, tris.finish());
+  TexelValue c{};
+  c.f[2] = 1;
+  c.f[3] = 1;
+  r.clear_color(0, c, Rect{30, 40, 50, 60});
+  r.draw(lines.state, lines.finish());
+  r.clear_depth_stencil(true, 0.4f, true, 9, Rect{70, 10, 80, 90});
+  r.draw(points.state, points.finish());
+  r.draw(discard.state, discard.finish());
+  r.end();
+  std::vector<uint8_t> img(t.color->mem);
+  for (auto* m : {&t.depth->mem, &t.stencil->mem, &t.resolve->mem}) img.insert(img.end(), m->begin(), m->end());
+  return img;
+}
+
+TEST(Determinism, MixedSceneBitIdenticalForAnyThreadCount) {
+  auto a = render_mixed(1);
+  EXPECT_EQ(a, render_mixed(2));
+  EXPECT_EQ(a, render_mixed(7));
+}
+
+}  // namespace
+}  // namespace mosaic::raster::test
