@@ -11,7 +11,11 @@
 
 namespace mosaic::raster::detail {
 
-inline constexpr int kTileShift = 6;  // 64x64 pixel tiles
+// 64x64 pixel tiles; -DMOSAIC_TILE_SHIFT=5/7 builds 32/128 for measurements.
+#ifndef MOSAIC_TILE_SHIFT
+#define MOSAIC_TILE_SHIFT 6
+#endif
+inline constexpr int kTileShift = MOSAIC_TILE_SHIFT;
 inline constexpr int kTileSize = 1 << kTileShift;
 inline constexpr int kBlockSize = 8;  // hierarchical rasterization: tile -> 8x8 blocks -> 2x2 quads
 inline constexpr int kBlocksPerTile = kTileSize / kBlockSize;
@@ -167,7 +171,9 @@ struct ScreenVertex {
 // Snaps, culls (zero area; faces when cull_faces), sets up and bins a triangle.
 // facing: -1 from the winding, 0 back, 1 front. Flat components come from
 // flat_var (the provoking vertex). Returns false when nothing was binned.
+// Depth bias applies to polygons only (also in polygon modes Line/Point), not
+// to line and point primitives: `polygon` says which.
 bool setup_triangle(const DrawContext& ctx, const ScreenVertex v[3], const uint32_t* flat_var, int facing,
-                    bool cull_faces, BinSink& sink);
+                    bool cull_faces, bool polygon, BinSink& sink);
 
 }  // namespace mosaic::raster::detail

@@ -26,7 +26,31 @@ struct TileBuffers {
   uint8_t block_writes[kBlocksPerTile * kBlocksPerTile];  // quads written since the bounds were exact
 };
 
+// The fragment stage's SIMD-group arrays, with the pointer tables the ABI
+// wants set up once.
+struct FragmentScratch {
+  static constexpr uint32_t kW = abi::kMaxSimdWidth;
+  static constexpr uint32_t kOut = kMaxColorAttachments * 4;
+  alignas(64) uint32_t in[kMaxVaryingComponents][kW];
+  alignas(64) uint32_t out[kOut + 1][kW];  // the last row takes writes to locations past the attachments
+  alignas(64) float fc[4][kW];
+  alignas(64) float fdepth[kW];
+  alignas(64) uint32_t facing[kW];
+  // Indexed by the ABI's interface slots: user locations, then built-ins
+  // (gl_FragDepth writes fdepth; other built-in inputs read varying 0).
+  const uint32_t* in_ptr[abi::kSlotCount];
+  uint32_t* out_ptr[abi::kSlotCount];
+  FragmentScratch() {
+    for (uint32_t c = 0; c < abi::kSlotCount; ++c) {
+      in_ptr[c] = in[c < kMaxVaryingComponents ? c : 0];
+      out_ptr[c] = out[c < kOut ? c : kOut];
+    }
+    out_ptr[abi::kSlotFragDepth] = reinterpret_cast<uint32_t*>(fdepth);
+  }
+};
+
 struct WorkerState {
+  FragmentScratch frag;
   Arena prims;    // primitives and bin blocks: live until the flush
   Arena scratch;  // per task / per tile scratch
   RenderStats stats;
@@ -43,7 +67,7 @@ struct PassState {
   uint32_t next_task = 0;
   uint32_t flushes = 0;   // flushes done in this pass (later ones load what the earlier stored)
   bool final_flush = false;
-  int status = 0;         // first shader error
+  std::atomic<int> status{0};  // first shader error
   // Attachment formats.
   ColorTarget color_targets[kMaxColorAttachments];
   FormatId depth_fmt = 0;
