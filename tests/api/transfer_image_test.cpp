@@ -330,9 +330,15 @@ TEST_F(TransferBlit, NearestFormatConversion) {
 
 // vkCmdResolveImage needs a multisampled source, and Mosaic offers none for a
 // transfer-only colour image: the query must say so.
-TEST_F(TransferTest, ResolveSourceNotOffered) {
+// Multisampled images exist where rendering to them does: 4 samples for a colour
+// attachment format, 1 for a format without attachment support (a BC block format).
+TEST_F(TransferTest, SampleCountsFollowAttachmentSupport) {
   VkImageFormatProperties p{};
   VK_CHECK(vkGetPhysicalDeviceImageFormatProperties(physical_, VK_FORMAT_R8G8B8A8_UNORM, VK_IMAGE_TYPE_2D,
+                                                    VK_IMAGE_TILING_OPTIMAL,
+                                                    kSrcDst | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, 0, &p));
+  EXPECT_EQ(p.sampleCounts, VkSampleCountFlags(VK_SAMPLE_COUNT_1_BIT | VK_SAMPLE_COUNT_4_BIT));
+  VK_CHECK(vkGetPhysicalDeviceImageFormatProperties(physical_, VK_FORMAT_BC1_RGBA_UNORM_BLOCK, VK_IMAGE_TYPE_2D,
                                                     VK_IMAGE_TILING_OPTIMAL, kSrcDst, 0, &p));
   EXPECT_EQ(p.sampleCounts, VkSampleCountFlags(VK_SAMPLE_COUNT_1_BIT));
 }

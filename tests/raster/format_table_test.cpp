@@ -156,7 +156,14 @@ TEST(FormatTable, PlaneFormats) {
 TEST(FormatCaps, WhatIsImplemented) {
   FormatCaps c = format_caps(fmt::R8G8B8A8_UNORM, false);
   EXPECT_TRUE(c.transfer && c.blit_src && c.blit_dst && c.blit_linear);
-  EXPECT_FALSE(c.sampled || c.color_attachment || c.storage || c.vertex_buffer);
+  EXPECT_TRUE(c.color_attachment && c.color_blend && c.vertex_buffer);  // the renderer and vertex fetch
+  EXPECT_FALSE(c.sampled || c.storage || c.depth_stencil_attachment);   // no sampler yet
+  c = format_caps(fmt::R32_SINT, false);
+  EXPECT_TRUE(c.color_attachment);
+  EXPECT_FALSE(c.color_blend);  // integer formats do not blend
+  EXPECT_FALSE(format_caps(fmt::E5B9G9R9_UFLOAT_PACK32, false).color_attachment);
+  EXPECT_TRUE(format_caps(fmt::D32_SFLOAT_S8_UINT, false).depth_stencil_attachment);
+  EXPECT_FALSE(format_caps(fmt::D32_SFLOAT_S8_UINT, false).color_attachment);
   c = format_caps(fmt::R8G8B8A8_UNORM, true);
   EXPECT_TRUE(c.transfer && c.blit_src && c.blit_dst && c.blit_linear);
   c = format_caps(fmt::R32_SINT, false);
