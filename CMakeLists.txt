@@ -39,6 +39,30 @@ find_package(Vulkan REQUIRED)
 set(MOSAIC_VK_XML /usr/share/vulkan/registry/vk.xml CACHE FILEPATH "Vulkan registry")
 set(MOSAIC_SPIRV_GRAMMAR /usr/include/spirv/unified1/spirv.core.grammar.json CACHE FILEPATH "SPIR-V grammar")
 
+# mosaic_glsl_shaders(TARGET name OUTPUT_DIR dir SOURCES files...): compiles GLSL
+# to SPIR-V at build time (glslangValidator, Vulkan 1.3), one <file>.spv each, named
+# <stem>.spv for .comp files and <file>.spv (stage kept) for the others.
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+function(mosaic_glsl_shaders)
+  cmake_parse_arguments(S "" "TARGET;OUTPUT_DIR" "SOURCES" ${ARGN})
+  set(outputs)
+  foreach(src ${S_SOURCES})
+    get_filename_component(ext ${src} LAST_EXT)
+    if(ext STREQUAL ".comp")
+      get_filename_component(name ${src} NAME_WE)
+    else()
+      get_filename_component(name ${src} NAME)
+    endif()
+    set(out ${S_OUTPUT_DIR}/${name}.spv)
+    add_custom_command(OUTPUT ${out}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${S_OUTPUT_DIR}
+      COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.3 -o ${out} ${src}
+      DEPENDS ${src} VERBATIM)
+    list(APPEND outputs ${out})
+  endforeach()
+  add_custom_target(${S_TARGET} ALL DEPENDS ${outputs})
+endfunction()
+
 add_subdirectory(compiler)
 add_subdirectory(raster)
 add_subdirectory(icd)

@@ -184,11 +184,7 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateGraphicsPipelines(VkDevice device, V
                                                               const VkGraphicsPipelineCreateInfo* pCreateInfos,
                                                               const VkAllocationCallbacks* pAllocator,
                                                               VkPipeline* pPipelines) {
-  VkResult result = VK_SUCCESS;
-  for (uint32_t i = 0; i < count; ++i) {
-    pPipelines[i] = VK_NULL_HANDLE;
-    VkResult r = create_graphics_pipeline(device, pCreateInfos[i], pAllocator, &pPipelines[i]);
-    if (r != VK_SUCCESS && result == VK_SUCCESS) result = r;
-  }
-  return result;
+  return create_pipelines(count, pCreateInfos, pPipelines, [&](const auto& ci, VkPipeline* out) {
+    return create_graphics_pipeline(device, ci, pAllocator, out);
+  });
 }

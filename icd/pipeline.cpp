@@ -169,13 +169,9 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateComputePipelines(VkDevice device, Vk
                                                              const VkComputePipelineCreateInfo* pCreateInfos,
                                                              const VkAllocationCallbacks* pAllocator,
                                                              VkPipeline* pPipelines) {
-  VkResult result = VK_SUCCESS;
-  for (uint32_t i = 0; i < count; ++i) {
-    pPipelines[i] = VK_NULL_HANDLE;
-    VkResult r = create_compute_pipeline(device, pCreateInfos[i], pAllocator, &pPipelines[i]);
-    if (r != VK_SUCCESS && result == VK_SUCCESS) result = r;
-  }
-  return result;
+  return create_pipelines(count, pCreateInfos, pPipelines, [&](const auto& ci, VkPipeline* out) {
+    return create_compute_pipeline(device, ci, pAllocator, out);
+  });
 }
 
 VKAPI_ATTR void VKAPI_CALL mosaic_DestroyPipeline(VkDevice, VkPipeline pipeline, const VkAllocationCallbacks* pAllocator) {

@@ -31,6 +31,18 @@ struct PipelineCache : Object {
   PipelineCache() : Object(VK_OBJECT_TYPE_PIPELINE_CACHE) {}
 };
 
+// vkCreate*Pipelines: creates each, nulls the failed ones, returns the first error.
+template <class Info, class Create>
+VkResult create_pipelines(uint32_t count, const Info* infos, VkPipeline* out, Create create) {
+  VkResult result = VK_SUCCESS;
+  for (uint32_t i = 0; i < count; ++i) {
+    out[i] = VK_NULL_HANDLE;
+    VkResult r = create(infos[i], &out[i]);
+    if (r != VK_SUCCESS && result == VK_SUCCESS) result = r;
+  }
+  return result;
+}
+
 // VkSpecializationInfo -> the compiler's SpecId -> value words.
 void apply_specialization(const VkSpecializationInfo* info, CompileOptions& opt);
 

@@ -93,24 +93,14 @@ static uint64_t timeline_value(const VkTimelineSemaphoreSubmitInfo* t, bool wait
   return i < t->signalSemaphoreValueCount ? t->pSignalSemaphoreValues[i] : 0;
 }
 
-VKAPI_ATTR VkResult VKAPI_CALL mosaic_QueueSubmit(VkQueue queue, uint32_t count, const VkSubmitInfo* pSubmits,
-                                                  VkFence fence) {
+// Both submit forms fill a QueueJob batch by batch, then hand it to the worker.
+template <class Fill>
+static VkResult submit(VkQueue queue, uint32_t count, VkFence fence, Fill fill) {
   Queue* q = from_handle<Queue>(queue);
   QueueJob job;
   try {
     job.batches.resize(count);
-    for (uint32_t i = 0; i < count; ++i) {
-      const VkSubmitInfo& s = pSubmits[i];
-      auto* tl = find_in_chain<VkTimelineSemaphoreSubmitInfo>(s.pNext,
-                                                              VK_STRUCTURE_TYPE_TIMELINE_SEMAPHORE_SUBMIT_INFO);
-      SubmitBatch& b = job.batches[i];
-      for (uint32_t k = 0; k < s.waitSemaphoreCount; ++k)
-        b.waits.push_back({from_handle<Semaphore>(s.pWaitSemaphores[k]), timeline_value(tl, true, k)});
-      for (uint32_t k = 0; k < s.commandBufferCount; ++k)
-        b.command_buffers.push_back(from_handle<CommandBuffer>(s.pCommandBuffers[k]));
-      for (uint32_t k = 0; k < s.signalSemaphoreCount; ++k)
-        b.signals.push_back({from_handle<Semaphore>(s.pSignalSemaphores[k]), timeline_value(tl, false, k)});
-    }
+    for (uint32_t i = 0; i < count; ++i) fill(i, job.batches[i]);
     job.fence = from_handle<Fence>(fence);
     for (auto& b : job.batches)
       for (CommandBuffer* cb : b.command_buffers) command_buffer_submitted(cb);
@@ -121,32 +111,32 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_QueueSubmit(VkQueue queue, uint32_t count,
   return VK_SUCCESS;
 }
 
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_QueueSubmit(VkQueue queue, uint32_t count, const VkSubmitInfo* pSubmits,
+                                                  VkFence fence) {
+  return submit(queue, count, fence, [&](uint32_t i, SubmitBatch& b) {
+    const VkSubmitInfo& s = pSubmits[i];
+    auto* tl = find_in_chain<VkTimelineSemaphoreSubmitInfo>(s.pNext, VK_STRUCTURE_TYPE_TIMELINE_SEMAPHORE_SUBMIT_INFO);
+    for (uint32_t k = 0; k < s.waitSemaphoreCount; ++k)
+      b.waits.push_back({from_handle<Semaphore>(s.pWaitSemaphores[k]), timeline_value(tl, true, k)});
+    for (uint32_t k = 0; k < s.commandBufferCount; ++k)
+      b.command_buffers.push_back(from_handle<CommandBuffer>(s.pCommandBuffers[k]));
+    for (uint32_t k = 0; k < s.signalSemaphoreCount; ++k)
+      b.signals.push_back({from_handle<Semaphore>(s.pSignalSemaphores[k]), timeline_value(tl, false, k)});
+  });
+}
+
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_QueueSubmit2(VkQueue queue, uint32_t count, const VkSubmitInfo2* pSubmits,
                                                    VkFence fence) {
-  Queue* q = from_handle<Queue>(queue);
-  QueueJob job;
-  try {
-    job.batches.resize(count);
-    for (uint32_t i = 0; i < count; ++i) {
-      const VkSubmitInfo2& s = pSubmits[i];
-      SubmitBatch& b = job.batches[i];
-      for (uint32_t k = 0; k < s.waitSemaphoreInfoCount; ++k)
-        b.waits.push_back({from_handle<Semaphore>(s.pWaitSemaphoreInfos[k].semaphore),
-                           s.pWaitSemaphoreInfos[k].value});
-      for (uint32_t k = 0; k < s.commandBufferInfoCount; ++k)
-        b.command_buffers.push_back(from_handle<CommandBuffer>(s.pCommandBufferInfos[k].commandBuffer));
-      for (uint32_t k = 0; k < s.signalSemaphoreInfoCount; ++k)
-        b.signals.push_back({from_handle<Semaphore>(s.pSignalSemaphoreInfos[k].semaphore),
-                             s.pSignalSemaphoreInfos[k].value});
-    }
-    job.fence = from_handle<Fence>(fence);
-    for (auto& b : job.batches)
-      for (CommandBuffer* cb : b.command_buffers) command_buffer_submitted(cb);
-    q->push(std::move(job));
-  } catch (const std::bad_alloc&) {
-    return VK_ERROR_OUT_OF_HOST_MEMORY;
-  }
-  return VK_SUCCESS;
+  return submit(queue, count, fence, [&](uint32_t i, SubmitBatch& b) {
+    const VkSubmitInfo2& s = pSubmits[i];
+    for (uint32_t k = 0; k < s.waitSemaphoreInfoCount; ++k)
+      b.waits.push_back({from_handle<Semaphore>(s.pWaitSemaphoreInfos[k].semaphore), s.pWaitSemaphoreInfos[k].value});
+    for (uint32_t k = 0; k < s.commandBufferInfoCount; ++k)
+      b.command_buffers.push_back(from_handle<CommandBuffer>(s.pCommandBufferInfos[k].commandBuffer));
+    for (uint32_t k = 0; k < s.signalSemaphoreInfoCount; ++k)
+      b.signals.push_back(
+          {from_handle<Semaphore>(s.pSignalSemaphoreInfos[k].semaphore), s.pSignalSemaphoreInfos[k].value});
+  });
 }
 
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_QueueWaitIdle(VkQueue queue) {

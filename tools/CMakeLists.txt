@@ -11,19 +11,8 @@ target_include_directories(mosaic_compute_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mosaic_compute_runner PUBLIC mosaic_vkutil)
 
 # mosaic-compute-bench: compute kernels on Mosaic and lavapipe, side by side.
-find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 file(GLOB BENCH_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/compute/shaders/*.comp)
-set(BENCH_SPV)
-foreach(src ${BENCH_SHADERS})
-  get_filename_component(name ${src} NAME_WE)
-  set(out ${CMAKE_CURRENT_BINARY_DIR}/compute/shaders/${name}.spv)
-  add_custom_command(OUTPUT ${out}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/compute/shaders
-    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.3 -o ${out} ${src}
-    DEPENDS ${src} VERBATIM)
-  list(APPEND BENCH_SPV ${out})
-endforeach()
-add_custom_target(mosaic_bench_shaders ALL DEPENDS ${BENCH_SPV})
+mosaic_glsl_shaders(TARGET mosaic_bench_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/compute/shaders SOURCES ${BENCH_SHADERS})
 add_executable(mosaic-compute-bench compute/bench_main.cpp)
 target_link_libraries(mosaic-compute-bench PRIVATE mosaic_compute_runner)
 target_compile_definitions(mosaic-compute-bench PRIVATE

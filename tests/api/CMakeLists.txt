@@ -18,19 +18,8 @@ mosaic_add_test(NAME api_transfer_test SOURCES transfer_test.cpp LIBS mosaic_vk_
 mosaic_add_test(NAME api_transfer_image_test SOURCES transfer_image_test.cpp LIBS mosaic_vk_fixture)
 
 # Compute shaders of the API tests, compiled at build time.
-find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 file(GLOB API_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.comp)
-set(API_SPV)
-foreach(src ${API_SHADERS})
-  get_filename_component(name ${src} NAME_WE)
-  set(out ${CMAKE_CURRENT_BINARY_DIR}/shaders/${name}.spv)
-  add_custom_command(OUTPUT ${out}
-    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/shaders
-    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.3 -o ${out} ${src}
-    DEPENDS ${src} VERBATIM)
-  list(APPEND API_SPV ${out})
-endforeach()
-add_custom_target(mosaic_api_test_shaders DEPENDS ${API_SPV})
+mosaic_glsl_shaders(TARGET mosaic_api_test_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders SOURCES ${API_SHADERS})
 mosaic_add_test(NAME api_compute_test SOURCES compute_test.cpp LIBS mosaic_vk_fixture)
 add_dependencies(api_compute_test mosaic_api_test_shaders mosaic_icd)
 target_compile_definitions(api_compute_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
