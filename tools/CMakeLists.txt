@@ -6,6 +6,16 @@ target_include_directories(mosaic_vkutil PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mosaic_vkutil PUBLIC Vulkan::Vulkan)
 target_compile_definitions(mosaic_vkutil PRIVATE MOSAIC_DEFAULT_MANIFEST="${PROJECT_BINARY_DIR}/mosaic_icd.x86_64.json")
 
+# The scene set of the rendering tests and the benchmark, with its shaders.
+file(GLOB SCENE_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/shaders/*.vert
+     ${CMAKE_CURRENT_SOURCE_DIR}/render/shaders/*.frag)
+mosaic_glsl_shaders(TARGET mosaic_scene_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/render/shaders
+                    SOURCES ${SCENE_SHADERS})
+add_library(mosaic_scenes STATIC render/scenes.cpp)
+target_link_libraries(mosaic_scenes PUBLIC mosaic_vkutil mosaic_compute_runner)
+target_compile_definitions(mosaic_scenes PRIVATE MOSAIC_SCENE_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/render/shaders")
+add_dependencies(mosaic_scenes mosaic_scene_shaders)
+
 add_library(mosaic_compute_runner STATIC compute/compute_runner.cpp)
 target_include_directories(mosaic_compute_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mosaic_compute_runner PUBLIC mosaic_vkutil)

@@ -1,0 +1,100 @@
+// The scenes of the rendering tests and of the benchmark.
+#include "tools/render/scenes.h"
+
+#include <array>
+#include <cmath>
+#include <cstring>
+
+#include "tools/compute/compute_runner.h"
+
+namespace mosaic_tools {
+
+std::vector<uint32_t> spirv(const char* name) {
+  return load_spirv_file(std::string(MOSAIC_SCENE_SHADER_DIR) + "/" + name + ".spv");
+}
+
+Scene color_scene(const std::vector<Vertex>& verts) {
+  Scene s;
+  s.vertex_spirv = spirv("color.vert");
+  s.fragment_spirv = spirv("color.frag");
+  s.vertices.resize(verts.size() * sizeof(Vertex));
+  std::memcpy(s.vertices.data(), verts.data(), s.vertices.size());
+  s.stride = sizeof(Vertex);
+  s.attributes = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0}, {1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 16}};
+  return s;
+}
+
+namespace {
+
+// A UV sphere of `rings` x `segments`, positions and normals, indexed.
+void sphere(uint32_t rings, uint32_t segments, std::vector<float>& verts, std::vector<uint32_t>& idx) {
+  const double pi = 3.14159265358979323846;
+  for (uint32_t r = 0; r <= rings; ++r)
+    for (uint32_t s = 0; s <= segments; ++s) {
+      double th = pi * r / rings, ph = 2 * pi * s / segments;
+      float n[3] = {float(std::sin(th) * std::cos(ph)), float(std::cos(th)), float(std::sin(th) * std::sin(ph))};
+      for (float c : n) verts.push_back(c);
+      for (float c : n) verts.push_back(c);
+    }
+  for (uint32_t r = 0; r < rings; ++r)
+    for (uint32_t s = 0; s < segments; ++s) {
+      uint32_t a = r * (segments + 1) + s, b = a + segments + 1;
+      idx.insert(idx.end(), {a, b, a + 1, a + 1, b, b + 1});
+    }
+}
+
+// Column-major 4x4 helpers for the uniform block (no GL conventions: Vulkan clip space).
+using Mat = std::array<float, 16>;
+Mat mul(const Mat& a, const Mat& b) {
+  Mat r{};
+  for (int c = 0; c < 4; ++c)
+    for (int rr = 0; rr < 4; ++rr)
+      for (int k = 0; k < 4; ++k) r[c * 4 + rr] += a[k * 4 + rr] * b[c * 4 + k];
+  return r;
+}
+Mat perspective(float fovy, float aspect, float n, float f) {
+  float t = 1.0f / std::tan(fovy / 2);
+  Mat m{};
+  m[0] = t / aspect;
+  m[5] = -t;  // Vulkan's y points down
+  m[10] = f / (n - f);
+  m[11] = -1;
+  m[14] = n * f / (n - f);
+  return m;
+}
+Mat rotate_translate(float angle, float tz) {
+  Mat m{};
+  float c = std::cos(angle), s = std::sin(angle);
+  m[0] = c, m[2] = -s, m[5] = 1, m[8] = s, m[10] = c, m[14] = tz, m[15] = 1;
+  return m;
+}
+
+}  // namespace
+
+Scene lit_sphere_scene(VkSampleCountFlagBits samples) {
+  Scene s;
+  s.width = 128;
+  s.height = 96;
+  s.samples = samples;
+  s.depth = true;
+  s.vertex_spirv = spirv("lit.vert");
+  s.fragment_spirv = spirv("lit.frag");
+  std::vector<float> v;
+  sphere(24, 32, v, s.indices);
+  s.vertices.resize(v.size() * 4);
+  std::memcpy(s.vertices.data(), v.data(), s.vertices.size());
+  s.stride = 24;
+  s.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}, {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12}};
+  s.cull = VK_CULL_MODE_BACK_BIT;
+  Mat model = rotate_translate(0.6f, -3.0f), proj = perspective(0.9f, 128.0f / 96.0f, 0.5f, 10.0f);
+  Mat mvp = mul(proj, model);
+  float light[4] = {0.5f, -0.7f, 0.6f, 0};
+  s.uniforms.resize(16 * 4 * 2 + 16);
+  std::memcpy(s.uniforms.data(), mvp.data(), 64);
+  std::memcpy(s.uniforms.data() + 64, model.data(), 64);
+  std::memcpy(s.uniforms.data() + 128, light, 16);
+  s.clear[0] = 0.1f, s.clear[1] = 0.1f, s.clear[2] = 0.15f;
+  return s;
+}
+
+}  // namespace mosaic_tools
