@@ -28,3 +28,8 @@ target_link_libraries(mosaic-compute-bench PRIVATE mosaic_compute_runner)
 target_compile_definitions(mosaic-compute-bench PRIVATE
   MOSAIC_BENCH_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/compute/shaders")
 add_dependencies(mosaic-compute-bench mosaic_bench_shaders mosaic_icd)
+
+# mosaic-render-bench: the rendering scenes on Mosaic and lavapipe, side by side.
+add_executable(mosaic-render-bench render/bench_main.cpp)
+target_link_libraries(mosaic-render-bench PRIVATE mosaic_scenes mosaic_imagediff)
+add_dependencies(mosaic-render-bench mosaic_icd)

@@ -46,9 +46,14 @@ set(COMPILER_TESTS
   compiler_reflect_test reflect_test.cpp
   compiler_graphics_test graphics_test.cpp
   compiler_composite_test composite_test.cpp)
+# The harness is built once and shared by every test program.
+add_library(mosaic_compiler_harness STATIC harness.cpp)
+target_link_libraries(mosaic_compiler_harness PUBLIC mosaic_compiler GTest::gtest)
+target_include_directories(mosaic_compiler_harness PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(mosaic_compiler_harness PUBLIC MOSAIC_TEST_SHADER_DIR="${SHADER_OUT}")
 while(COMPILER_TESTS)
   list(POP_FRONT COMPILER_TESTS tname tsrc)
-  mosaic_add_test(NAME ${tname} SOURCES ${tsrc} harness.cpp LIBS mosaic_compiler LABELS compiler)
+  mosaic_add_test(NAME ${tname} SOURCES ${tsrc} LIBS mosaic_compiler_harness mosaic_compiler LABELS compiler)
   add_dependencies(${tname} mosaic_compiler_test_shaders)
   target_compile_definitions(${tname} PRIVATE MOSAIC_TEST_SHADER_DIR="${SHADER_OUT}")
 endwhile()
