@@ -6,11 +6,11 @@ cd "$(dirname "$0")/.."
 tools/setup.sh
 tools/build.sh
 icd=$PWD/build/mosaic_icd.x86_64.json
-if [ -x build/tools/mosaic-bench ]; then
-  exec build/tools/mosaic-bench "$@"
-fi
-echo "demo: Mosaic has no rasterizer yet, so there are no scenes to render."
-echo "demo: running vulkaninfo on Mosaic instead (VK_ICD_FILENAMES=$icd):"
-echo
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
-VK_ICD_FILENAMES=$icd vulkaninfo --summary
+VK_ICD_FILENAMES=$icd vulkaninfo --summary | sed -n '/Devices:/,$p'
+echo
+echo "== the demo scenes on Mosaic and lavapipe (time per frame, image error) =="
+build/tools/mosaic-render-bench "$@"
+echo
+echo "== compute kernels on Mosaic and lavapipe =="
+build/tools/mosaic-compute-bench --quick
