@@ -118,6 +118,17 @@ TEST_F(Render, LitMeshSingleSample) {
   compare("lit-sphere", s, {1.0, 5.0}, 2);
 }
 
+TEST_F(Render, IndirectDraws) {
+  Scene s = lit_sphere_scene(VK_SAMPLE_COUNT_1_BIT);
+  s.indirect = true;  // vkCmdDrawIndexedIndirect
+  compare("indirect-indexed", s, {1.0, 5.0}, 2);
+  Scene t = color_scene({{{-0.8f, -0.7f, 0.5f, 1}, {0, 1, 0, 1}},
+                         {{0.7f, -0.9f, 0.5f, 1}, {0, 1, 0, 1}},
+                         {{0.1f, 0.8f, 0.5f, 1}, {0, 1, 0, 1}}});
+  t.indirect = true;  // vkCmdDrawIndirect
+  compare("indirect", t, {0.0, 0.0});
+}
+
 TEST_F(Render, DepthTestOrdersInterpenetratingTriangles) {
   // Two triangles crossing in depth, drawn far-first then near-first halves.
   Scene s = color_scene({{{-0.9f, -0.8f, 0.2f, 1}, {1, 0, 0, 1}},

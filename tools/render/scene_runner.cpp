@@ -261,6 +261,7 @@ SceneResult SceneRunner::render(const Scene& sc) {
     ibuf = d.make_buffer(sc.indices.size() * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     std::memcpy(ibuf.map, sc.indices.data(), sc.indices.size() * 4);
   }
+  Driver::Buffer indirect = d.make_buffer(64, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
   Driver::Buffer readback = d.make_buffer(VkDeviceSize(sc.width) * sc.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
 
   VkCommandPoolCreateInfo cpci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
@@ -324,11 +325,22 @@ SceneResult SceneRunner::render(const Scene& sc) {
     if (set) vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
     VkDeviceSize zero = 0;
     vkCmdBindVertexBuffers(cb, 0, 1, &vbuf.buffer, &zero);
+    uint32_t vertex_count = sc.stride ? uint32_t(sc.vertices.size() / sc.stride) : 3;
     if (!sc.indices.empty()) {
       vkCmdBindIndexBuffer(cb, ibuf.buffer, 0, VK_INDEX_TYPE_UINT32);
-      vkCmdDrawIndexed(cb, uint32_t(sc.indices.size()), sc.instances, 0, 0, 0);
+      if (sc.indirect) {
+        VkDrawIndexedIndirectCommand c{uint32_t(sc.indices.size()), sc.instances, 0, 0, 0};
+        std::memcpy(static_cast<uint8_t*>(indirect.map) + 16, &c, sizeof(c));
+        vkCmdDrawIndexedIndirect(cb, indirect.buffer, 16, 1, sizeof(c));
+      } else {
+        vkCmdDrawIndexed(cb, uint32_t(sc.indices.size()), sc.instances, 0, 0, 0);
+      }
+    } else if (sc.indirect) {
+      VkDrawIndirectCommand c{vertex_count, sc.instances, 0, 0};
+      std::memcpy(static_cast<uint8_t*>(indirect.map) + 16, &c, sizeof(c));
+      vkCmdDrawIndirect(cb, indirect.buffer, 16, 1, sizeof(c));
     } else {
-      vkCmdDraw(cb, sc.stride ? uint32_t(sc.vertices.size() / sc.stride) : 3, sc.instances, 0, 0);
+      vkCmdDraw(cb, vertex_count, sc.instances, 0, 0);
     }
     if (!sc.dynamic_rendering) {
       vkCmdEndRenderPass(cb);
@@ -357,6 +369,7 @@ SceneResult SceneRunner::render(const Scene& sc) {
   }
   vkDestroyCommandPool(d.device, cpool, nullptr);
   d.destroy(readback);
+  d.destroy(indirect);
   d.destroy(vbuf);
   if (ibuf.buffer) d.destroy(ibuf);
   if (ubo.buffer) d.destroy(ubo);

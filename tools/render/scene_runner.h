@@ -22,6 +22,7 @@ struct Scene {
   std::vector<VkVertexInputAttributeDescription> attributes;
   std::vector<uint32_t> indices;      // empty: non-indexed draw of all vertices
   uint32_t instances = 1;
+  bool indirect = false;              // vkCmdDraw(Indexed)Indirect with the same parameters
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   VkCullModeFlags cull = VK_CULL_MODE_NONE;
   VkPolygonMode polygon_mode = VK_POLYGON_MODE_FILL;
