@@ -150,7 +150,7 @@ struct TestTarget {
     }
   }
   void add_resolve() {
-    resolve = std::make_unique<TestImage>(rt.color[0].surface.format, rt.area_width, rt.area_height, 1, 1, 1, 0);
+    resolve = std::make_unique<TestImage>(rt.color[0].surface.format, color->s.width, color->s.height, 1, 1, 1, 0);
     rt.color[0].resolve = resolve->s;
   }
   uint32_t u32(uint32_t x, uint32_t y, uint32_t s = 0) {
