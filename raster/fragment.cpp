@@ -20,10 +20,9 @@ struct Bary {
   float inv_w;          // interpolated 1/w
 };
 
-inline Bary barycentrics(const TrianglePrim& t, int64_t fx, int64_t fy) {
+inline Bary barycentrics_from_edges(const TrianglePrim& t, const int64_t ev[3]) {
   Bary b;
-  float e[3];
-  for (int i = 0; i < 3; ++i) e[i] = float(int64_t(t.edge_a[i]) * fx + int64_t(t.edge_b[i]) * fy + t.edge_c[i]);
+  float e[3] = {float(ev[0]), float(ev[1]), float(ev[2])};
   b.l0 = e[0] * t.inv_area2;
   b.l1 = e[1] * t.inv_area2;
   b.l2 = e[2] * t.inv_area2;
@@ -34,6 +33,12 @@ inline Bary barycentrics(const TrianglePrim& t, int64_t fx, int64_t fy) {
   b.p1 = q1 * r;
   b.p2 = q2 * r;
   return b;
+}
+
+inline Bary barycentrics(const TrianglePrim& t, int64_t fx, int64_t fy) {
+  int64_t e[3];
+  for (int i = 0; i < 3; ++i) e[i] = int64_t(t.edge_a[i]) * fx + int64_t(t.edge_b[i]) * fy + t.edge_c[i];
+  return barycentrics_from_edges(t, e);
 }
 
 inline float depth_at(const TrianglePrim& t, const DrawContext& ctx, float l1, float l2) {
@@ -158,6 +163,12 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
       if (ctx.color_write[a]) std::memset(out[a * 4], 0, sizeof(uint32_t) * 4 * kW);
     for (uint32_t li = 0; li < nlive; ++li) {
       const Quad& qd = quads[live[li]];
+      // Edge values at the quad's first shading position; the others step by a pixel.
+      SampleOffset qpos = per_sample ? so[r] : kCenter;
+      int64_t e00[3];
+      for (int i = 0; i < 3; ++i)
+        e00[i] = int64_t(t.edge_a[i]) * (int64_t(qd.x) * kSubPixel + qpos.x) +
+                 int64_t(t.edge_b[i]) * (int64_t(qd.y) * kSubPixel + qpos.y) + t.edge_c[i];
       for (uint32_t p = 0; p < 4; ++p) {
         uint32_t lane = li * 4 + p;
         uint32_t pc = (qd.coverage >> (p * S)) & sample_set;
@@ -165,7 +176,10 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
         if (!pc) helper |= 1u << lane;
         int32_t x = qd.x + int32_t(p & 1), y = qd.y + int32_t(p >> 1);
         SampleOffset pos = per_sample ? so[r] : kCenter;
-        Bary b = barycentrics(t, int64_t(x) * kSubPixel + pos.x, int64_t(y) * kSubPixel + pos.y);
+        int64_t ep[3];
+        for (int i = 0; i < 3; ++i)
+          ep[i] = e00[i] + (p & 1 ? int64_t(t.edge_a[i]) * kSubPixel : 0) + (p >> 1 ? int64_t(t.edge_b[i]) * kSubPixel : 0);
+        Bary b = barycentrics_from_edges(t, ep);
         Bary bc = b;
         if (any_centroid && !per_sample && pc && pc != pixel_bits(S)) {
           uint32_t first = uint32_t(__builtin_ctz(pc));
