@@ -471,3 +471,38 @@ TEST(Pipeline, DepthOnlyPassWithoutFragmentShader) {
 
 }  // namespace
 }  // namespace mosaic::raster::test
+
+namespace mosaic::raster::test {
+namespace {
+
+struct GroupLog {
+  uint32_t calls = 0, exec = 0, helper = 0;
+};
+GroupLog g_log;
+int logging_fragment(const abi::CompiledStage* st, const abi::Resources* r, abi::SimdGroup* g) {
+  g_log.calls++;
+  g_log.exec |= g->exec_mask;
+  g_log.helper |= g->helper_mask;
+  return test_fragment(st, r, g);
+}
+
+TEST(Pipeline, QuadsCarryHelperLanes) {
+  ThreadPool pool(1);
+  TestTarget t(fmt::R8G8B8A8_UNORM, 8, 8);
+  t.rt.color[0].load = LoadOp::Clear;
+  TestDraw d(8, 8);
+  d.state.fragment.run_simd_group = logging_fragment;
+  // A small triangle covering only pixel (3, 3): the lower right of quad (2, 2).
+  d.add(3.2, 3.2, 0.5f, 1, 1, 1, 1, 1); d.add(3.9, 3.2, 0.5f, 1, 1, 1, 1, 1); d.add(3.2, 3.9, 0.5f, 1, 1, 1, 1, 1);
+  g_log = GroupLog{};
+  render(pool, t, {&d});
+  EXPECT_EQ(g_log.calls, 1u);
+  EXPECT_EQ(g_log.exec, 0xfu);    // the whole quad runs
+  EXPECT_EQ(g_log.helper, 0x7u);  // lanes 0..2 are helpers, lane 3 = pixel (3, 3) is live
+  EXPECT_EQ(t.color->at(3, 3)[0], 255);
+  EXPECT_EQ(t.color->at(2, 2)[0], 0);  // helpers write nothing
+  EXPECT_EQ(t.color->at(2, 3)[0], 0);
+}
+
+}  // namespace
+}  // namespace mosaic::raster::test

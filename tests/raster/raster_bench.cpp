@@ -22,8 +22,12 @@ static double run(unsigned threads, TestDraw& d, uint32_t w, uint32_t h, uint32_
   double best = 1e30;
   for (int rep = 0; rep < reps; ++rep) {
     auto t0 = std::chrono::steady_clock::now();
-    *st = render(pool, t, {&d});
-    best = std::min(best, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    RenderStats s = render(pool, t, {&d});
+    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (ms < best) {
+      best = ms;
+      *st = s;
+    }
   }
   return best;
 }
