@@ -109,6 +109,12 @@ void run_tile(PassState& pass, uint32_t tile, unsigned worker) {
     Surface ts = tile_surface(buf, at.surface.format, rt.samples, pitch);
     if (op == LoadOp::Load) copy_texels(at.surface, fb_off, layer, ts, tile_off, 0, ext, 1);
     else if (op == LoadOp::Clear) clear(ts);
+    else {
+      // DontCare: undefined for the application, but zeros rather than the worker's
+      // previous tile, so the image does not depend on the thread count.
+      uint8_t zero[32] = {};
+      fill_texels(ts, tile_off, ext, 0, 1, zero);
+    }
   };
   for (uint32_t a = 0; a < rt.color_count; ++a) {
     const Attachment& at = rt.color[a];

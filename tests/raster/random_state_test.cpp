@@ -103,7 +103,8 @@ std::vector<uint8_t> render_random(unsigned threads, uint32_t seed) {
   t.rt.area_y = int32_t(rng() % 20);
   t.rt.area_width = N - t.rt.area_x - rng() % 20;
   t.rt.area_height = N - t.rt.area_y - rng() % 20;
-  t.rt.color[0].load = LoadOp(rng() % 2);
+  t.rt.color[0].load = LoadOp(rng() % 3);
+  if (t.depth) t.rt.depth.load = LoadOp(rng() % 3);
   if (samples > 1) t.add_resolve();
   std::vector<std::unique_ptr<TestDraw>> draws;
   int nd = 1 + int(rng() % 4);
