@@ -117,7 +117,10 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
       }
       if (reject) continue;
       uint32_t block = uint32_t(by) * kBlocksPerTile + uint32_t(bx);
-      if (hiz && block_occluded(tc, t, block)) continue;
+      if (hiz && block_occluded(tc, t, block)) {
+        st.blocks_depth_rejected++;
+        continue;
+      }
 
       int w = bx1 - bx0 + 1, h = by1 - by0 + 1;
       uint8_t cov[kBlockSize][kBlockSize];

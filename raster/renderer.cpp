@@ -26,6 +26,7 @@ void RenderStats::add(const RenderStats& o) {
   quads_rasterized += o.quads_rasterized;
   quads_early_killed += o.quads_early_killed;
   quads_shaded += o.quads_shaded;
+  blocks_depth_rejected += o.blocks_depth_rejected;
   vertices_shaded += o.vertices_shaded;
   front_end_ms += o.front_end_ms;
   back_end_ms += o.back_end_ms;
@@ -273,12 +274,12 @@ void Renderer::end() {
     const RenderStats& s = m.stats;
     std::fprintf(stderr,
                  "mosaic: pass: primitives in %llu culled %llu clipped %llu | vertices shaded %llu | tiles touched %llu "
-                 "skipped %llu | quads rasterized %llu early-killed %llu shaded %llu | front end %.3f ms back end %.3f ms\n",
+                 "skipped %llu | quads rasterized %llu early-killed %llu shaded %llu | blocks depth-rejected %llu | front end %.3f ms back end %.3f ms\n",
                  (unsigned long long)s.primitives_in, (unsigned long long)s.primitives_culled,
                  (unsigned long long)s.primitives_clipped, (unsigned long long)s.vertices_shaded,
                  (unsigned long long)s.tiles_touched, (unsigned long long)s.tiles_skipped,
                  (unsigned long long)s.quads_rasterized, (unsigned long long)s.quads_early_killed,
-                 (unsigned long long)s.quads_shaded, s.front_end_ms, s.back_end_ms);
+                 (unsigned long long)s.quads_shaded, (unsigned long long)s.blocks_depth_rejected, s.front_end_ms, s.back_end_ms);
   }
   m.pass.contexts.clear();
   m.active = false;

@@ -83,6 +83,8 @@ TEST(Skipping, OccludedMeshShadesNothing) {
   RenderStats a = run(false), b = run(true);
   EXPECT_EQ(b.quads_shaded, a.quads_shaded);
   EXPECT_EQ(b.quads_rasterized, a.quads_rasterized);  // rejected by hierarchical depth before any quad
+  EXPECT_GT(b.blocks_depth_rejected, 600u);
+  EXPECT_EQ(a.blocks_depth_rejected, 0u);
   EXPECT_EQ(b.primitives_in, a.primitives_in + 600);
   EXPECT_GT(a.quads_shaded, 0u);
 }
