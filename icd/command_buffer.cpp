@@ -31,6 +31,8 @@ void execute_commands(const CommandBuffer* cb, ExecContext& ctx) {
 void end_render_pass(ExecContext& ctx) {
   raster::Renderer& r = renderer_of(ctx);
   r.end();
+  if (r.status() != 0 && debug_enabled())
+    debug_message("render pass: a shader stopped with status %d (e.g. its instruction budget ran out)", r.status());
   if (ctx.stats) ctx.stats->add(r.stats());
   ctx.draw_resources.clear();
 }

@@ -39,13 +39,10 @@ struct Renderer::Impl {
   bool active = false;
   size_t bin_budget = size_t(64) << 20;
   uint32_t prims_per_chunk = 1024;
-  bool print_stats = false;  // MOSAIC_STATS=1: counters to stderr at the end of each pass
   explicit Impl(ThreadPool& p) : pool(p) {}
   void read_settings() {  // per pass, so a long-lived Renderer follows the environment
     const char* e = std::getenv("MOSAIC_BIN_BUDGET_MB");
     bin_budget = e ? size_t(std::max(1, std::atoi(e))) << 20 : size_t(64) << 20;
-    e = std::getenv("MOSAIC_STATS");
-    print_stats = e && e[0] == '1';
   }
   void flush(bool final_flush);
   void setup_context(DrawContext& ctx, const DrawState& s);
@@ -270,17 +267,7 @@ void Renderer::end() {
   if (!m.active) return;
   m.flush(true);
   for (auto& w : m.pass.ws) m.stats.add(w->stats);
-  if (m.print_stats) {
-    const RenderStats& s = m.stats;
-    std::fprintf(stderr,
-                 "mosaic: pass: primitives in %llu culled %llu clipped %llu | vertices shaded %llu | tiles touched %llu "
-                 "skipped %llu | quads rasterized %llu early-killed %llu shaded %llu | blocks depth-rejected %llu | front end %.3f ms back end %.3f ms\n",
-                 (unsigned long long)s.primitives_in, (unsigned long long)s.primitives_culled,
-                 (unsigned long long)s.primitives_clipped, (unsigned long long)s.vertices_shaded,
-                 (unsigned long long)s.tiles_touched, (unsigned long long)s.tiles_skipped,
-                 (unsigned long long)s.quads_rasterized, (unsigned long long)s.quads_early_killed,
-                 (unsigned long long)s.quads_shaded, (unsigned long long)s.blocks_depth_rejected, s.front_end_ms, s.back_end_ms);
-  }
+  // MOSAIC_STATS printing is the ICD's, once per queue submission.
   m.pass.contexts.clear();
   m.active = false;
 }
