@@ -72,14 +72,18 @@ file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/mosaic_icd.x86_64.json CONTENT
 ")
 include(GNUInstallDirs)
 install(TARGETS mosaic_icd LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/install/mosaic_icd.x86_64.json CONTENT
-"{
-    \"file_format_version\": \"1.0.0\",
-    \"ICD\": {
-        \"library_path\": \"${CMAKE_INSTALL_FULL_LIBDIR}/$<TARGET_FILE_NAME:mosaic_icd>\",
-        \"api_version\": \"1.3.${MOSAIC_VK_HEADER_VERSION}\"
+# The installed manifest names the installed library; it is written at install
+# time so that `cmake --install build --prefix P` points at P.
+install(CODE "
+  set(prefix \"\${CMAKE_INSTALL_PREFIX}\")
+  file(WRITE \"\$ENV{DESTDIR}\${prefix}/${CMAKE_INSTALL_DATAROOTDIR}/vulkan/icd.d/mosaic_icd.x86_64.json\"
+\"{
+    \\\"file_format_version\\\": \\\"1.0.0\\\",
+    \\\"ICD\\\": {
+        \\\"library_path\\\": \\\"\${prefix}/${CMAKE_INSTALL_LIBDIR}/$<TARGET_FILE_NAME:mosaic_icd>\\\",
+        \\\"api_version\\\": \\\"1.3.${MOSAIC_VK_HEADER_VERSION}\\\"
     }
 }
+\")
+  message(STATUS \"Installing: \$ENV{DESTDIR}\${prefix}/${CMAKE_INSTALL_DATAROOTDIR}/vulkan/icd.d/mosaic_icd.x86_64.json\")
 ")
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/install/mosaic_icd.x86_64.json
-        DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/vulkan/icd.d)

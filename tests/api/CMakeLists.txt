@@ -26,3 +26,7 @@ target_compile_definitions(api_compute_test PRIVATE MOSAIC_API_SHADER_DIR="${CMA
 mosaic_add_test(NAME api_diff_compute_test SOURCES diff_compute_test.cpp LIBS mosaic_compute_runner)
 add_dependencies(api_diff_compute_test mosaic_api_test_shaders mosaic_icd)
 target_compile_definitions(api_diff_compute_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+
+add_test(NAME install_manifest
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)
+set_tests_properties(install_manifest PROPERTIES LABELS no-sanitize)
