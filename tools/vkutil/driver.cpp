@@ -1,6 +1,10 @@
 #include "tools/vkutil/driver.h"
 
+#include <dlfcn.h>
+
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <cstring>
 
 namespace mosaic_tools {
@@ -22,7 +26,23 @@ static VKAPI_ATTR VkBool32 VKAPI_CALL on_validation(VkDebugUtilsMessageSeverityF
   return VK_FALSE;
 }
 
+// The reference driver is kept loaded for the life of the process: lavapipe
+// keeps allocations reachable only from its own static data, which the loader's
+// dlclose at vkDestroyInstance would unmap, so LeakSanitizer would report them
+// as leaks of an unknown module. Mosaic itself is not pinned: its leaks count.
+static void pin_reference_driver(const std::string& manifest) {
+  if (manifest.find("mosaic") != std::string::npos) return;
+  std::ifstream f(manifest);
+  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  size_t k = text.find("\"library_path\"");
+  if (k == std::string::npos) return;
+  size_t a = text.find('"', text.find(':', k) + 1), b = text.find('"', a + 1);
+  if (a == std::string::npos || b == std::string::npos) return;
+  dlopen(text.substr(a + 1, b - a - 1).c_str(), RTLD_NOW | RTLD_NODELETE);
+}
+
 Driver::Driver(const std::string& icd_manifest, bool validation) {
+  pin_reference_driver(icd_manifest);
   // Select the driver for this instance only, then put the environment back.
   const char* old = std::getenv("VK_ICD_FILENAMES");
   std::string saved = old ? old : "";
