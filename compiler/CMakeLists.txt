@@ -18,6 +18,7 @@ add_library(mosaic_compiler STATIC
   spirv_reader.cpp
   lower_types.cpp
   lower_memory.cpp
+  lower_image.cpp
   lower_arith.cpp
   lower_glsl.cpp
   lower_cfg.cpp
@@ -28,6 +29,7 @@ add_library(mosaic_compiler STATIC
   glsl_math.cpp
   interp.cpp
   interp_memory.cpp
+  interp_image.cpp
   compiler.cpp)
 target_include_directories(mosaic_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(mosaic_compiler PRIVATE ${GEN_DIR})

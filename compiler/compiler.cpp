@@ -64,7 +64,9 @@ void reflect(const ir::Program& p, Reflection& r) {
     u.set = b.set;
     u.binding = b.binding;
     u.array_size = b.array_size;
-    u.kind = b.space == ir::Space::kUniform ? abi::DescriptorKind::kUniformBuffer : abi::DescriptorKind::kStorageBuffer;
+    u.kind = b.space == ir::Space::kImage     ? b.image_kind
+             : b.space == ir::Space::kUniform ? abi::DescriptorKind::kUniformBuffer
+                                              : abi::DescriptorKind::kStorageBuffer;
     u.written = b.written;
     r.descriptors.push_back(u);
   }

@@ -69,10 +69,13 @@ enum class Type : uint8_t { kBool, kI32, kF32 };
 //  Barrier   workgroup control barrier (memory barriers are no-ops: lockstep)
 //  Deriv     dst = derivative of src0 over the 2x2 quad (lanes 4q..4q+3 are
 //            (x,y), (x+1,y), (x,y+1), (x+1,y+1)); imm 0: d/dx, 1: d/dy; imm2 1: fine
+//  Image     sample / fetch / query through abi::ImageCallbacks; imm indexes
+//            Program::images, which holds its operands and its 4 result registers
+//            (too many for src[]/dst). Kept by DCE; never uniform.
 #define MOSAIC_IR_SPECIAL_OPS(X)                                                                   \
   X(Load) X(Store) X(AtomicAdd) X(AtomicSub) X(AtomicSMin) X(AtomicSMax) X(AtomicUMin) X(AtomicUMax) \
   X(AtomicAnd) X(AtomicOr) X(AtomicXor) X(AtomicExchange) X(AtomicCompareExchange)                 \
-  X(Builtin) X(ArrayLength) X(Barrier) X(Deriv)
+  X(Builtin) X(ArrayLength) X(Barrier) X(Deriv) X(Image)
 
 enum class Op : uint16_t {
 #define MOSAIC_X(n, ...) k##n,
@@ -96,6 +99,7 @@ enum class Space : uint8_t {
   kPrivate,        // per lane: Private and Function variables
   kInput,          // per lane: stage inputs, byte offset = abi slot * 4
   kOutput,         // per lane: stage outputs, byte offset = abi slot * 4
+  kImage,          // image / sampler / combined descriptors (UniformConstant)
 };
 
 // Built-ins the IR knows, independent of SPIR-V's numbering.
@@ -167,6 +171,30 @@ struct Binding {
   uint32_t binding = 0;
   uint32_t array_size = 1;  // 0 = runtime array
   bool written = false;
+  abi::DescriptorKind image_kind = abi::DescriptorKind::kSampledImage;  // space kImage
+};
+
+// Operands of an Image instruction. Descriptor indices select elements of the
+// image's and the sampler's bindings (sampler_slot == image_slot for combined
+// image samplers; ~0u when the op needs no sampler).
+enum class ImageOpKind : uint8_t { kSample, kFetch, kQuerySize, kQueryLevels, kQuerySamples };
+struct ImageInst {
+  ImageOpKind kind = ImageOpKind::kSample;
+  uint32_t flags = 0;  // abi::ImageOpFlags
+  uint32_t image_slot = 0, sampler_slot = ~0u;
+  Reg image_index = kNoReg, sampler_index = kNoReg;
+  Reg coord[4] = {kNoReg, kNoReg, kNoReg, kNoReg};
+  Reg lod = kNoReg;
+  Reg grad_x[3] = {kNoReg, kNoReg, kNoReg}, grad_y[3] = {kNoReg, kNoReg, kNoReg};
+  Reg offset[3] = {kNoReg, kNoReg, kNoReg};
+  Reg dref = kNoReg;
+  Reg result[4] = {kNoReg, kNoReg, kNoReg, kNoReg};
+  // Every register operand, for passes that walk uses.
+  template <class F> void for_each_src(F f) const {
+    f(image_index); f(sampler_index); f(lod); f(dref);
+    for (int k = 0; k < 4; ++k) f(coord[k]);
+    for (int k = 0; k < 3; ++k) { f(grad_x[k]); f(grad_y[k]); f(offset[k]); }
+  }
 };
 
 // A Location-decorated stage input or output (reflection and pipeline linking).
@@ -191,6 +219,7 @@ struct Program {
   std::vector<Node> nodes;
   Region body;
   std::vector<Binding> bindings;   // slot -> resource
+  std::vector<ImageInst> images;   // operands of Image instructions
   uint32_t private_bytes = 0;      // per lane
   uint32_t shared_bytes = 0;       // per workgroup
   uint32_t push_constant_bytes = 0;

@@ -34,6 +34,13 @@ struct Verifier {
       if ((in.space == Space::kStorageBuffer || in.space == Space::kUniform) && in.imm >= p.bindings.size())
         return fail("memory access to a missing binding");
       if (in.op == Op::kStore && in.src[2] == kNoReg) return fail("store without a value");
+    } else if (in.op == Op::kImage) {
+      if (in.imm >= p.images.size()) return fail("image instruction without operands");
+      const ImageInst& ii = p.images[in.imm];
+      bool ok = ii.image_slot < p.bindings.size() && (ii.sampler_slot == ~0u || ii.sampler_slot < p.bindings.size());
+      ii.for_each_src([&](Reg r) { ok = ok && reg_ok(r); });
+      for (Reg r : ii.result) ok = ok && r != kNoReg && r < p.regs.size() && !p.regs[r].is_const;
+      if (!ok) return fail("image instruction " + std::to_string(i) + " has bad operands");
     } else if (in.op == Op::kBuiltin && in.imm >= static_cast<uint32_t>(Builtin::kCount_)) {
       return fail("unknown built-in");
     }

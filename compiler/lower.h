@@ -34,6 +34,17 @@ struct TypeInfo {
   std::vector<int32_t> member_builtin;  // -1 when none
   bool block = false;
   bool buffer_block = false;
+  // OpTypeImage (OpTypeSampledImage: elem is the image type).
+  uint32_t image_dim = 0;  // spv::Dim
+  bool image_depth = false, image_arrayed = false, image_ms = false;
+  uint32_t image_sampled = 0;  // 1 sampled, 2 storage
+};
+
+// An image, sampler or combined value: which descriptors it names.
+struct ImageHandle {
+  uint32_t image_slot = ~0u, sampler_slot = ~0u;
+  Reg image_index = ir::kNoReg, sampler_index = ir::kNoReg;
+  uint32_t image_type = 0;  // OpTypeImage id
 };
 
 // A pointer value. Pointers never become registers: in Vulkan's logical
@@ -82,6 +93,7 @@ struct Ctx {
   std::vector<TypeInfo> types;               // by id
   std::vector<std::vector<Reg>> vals;        // by id: flattened components
   std::unordered_map<uint32_t, Ptr> ptrs;    // by id
+  std::unordered_map<uint32_t, ImageHandle> images;  // by id: loaded images/samplers
   std::unordered_map<uint32_t, int32_t> builtin_of;  // variable id -> SPIR-V BuiltIn
   std::unordered_map<uint32_t, uint32_t> set_of, binding_of, spec_id_of, location_of, component_of;
   std::unordered_map<uint32_t, uint8_t> interp_of;  // bit 0 Flat, 1 NoPerspective, 2 Centroid, 3 Sample
@@ -130,6 +142,9 @@ std::vector<ir::Type> flat_types(const Ctx& c, uint32_t type);
 void lower_global_variable(Ctx& c, const spirv::Instruction& in);
 bool lower_memory_inst(Ctx& c, const spirv::Instruction& in);
 void store_ptr(Ctx& c, const Ptr& p, const std::vector<Reg>& v);
+
+// lower_image.cpp: OpSampledImage, OpImage, sampling, fetches and queries.
+bool lower_image_inst(Ctx& c, const spirv::Instruction& in);
 
 // lower_arith.cpp: arithmetic, logic, conversions, composites.
 bool lower_arith_inst(Ctx& c, const spirv::Instruction& in);

@@ -379,6 +379,22 @@ void lower_global_variable(Ctx& c, const spirv::Instruction& in) {
       }
       break;
     }
+    case spv::StorageClass::UniformConstant: {
+      // Images, samplers and combined image samplers (or arrays of them): a
+      // binding whose elements the image instructions name (lower_image.cpp).
+      bool array = t.op == static_cast<uint16_t>(Op::OpTypeArray) || t.op == static_cast<uint16_t>(Op::OpTypeRuntimeArray);
+      const TypeInfo& e = c.type(array ? t.elem : p.type);
+      abi::DescriptorKind kind = abi::DescriptorKind::kSampledImage;
+      if (e.op == static_cast<uint16_t>(Op::OpTypeSampler)) kind = abi::DescriptorKind::kSampler;
+      else if (e.op == static_cast<uint16_t>(Op::OpTypeSampledImage)) kind = abi::DescriptorKind::kCombinedImageSampler;
+      else if (e.op != static_cast<uint16_t>(Op::OpTypeImage)) { p.space = ir::Space::kNone; break; }
+      else if (e.image_sampled == 2) kind = abi::DescriptorKind::kStorageImage;
+      p.space = ir::Space::kImage;
+      p.desc_array = array;
+      p.slot = add_binding(ir::Space::kImage, array ? t.count : 1);
+      c.p.bindings.back().image_kind = kind;
+      break;
+    }
     default:
       p.space = ir::Space::kNone;  // Output, images, ...: rejected at first use
       break;

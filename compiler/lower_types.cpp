@@ -161,6 +161,15 @@ void lower_type(Ctx& c, const spirv::Instruction& in) {
       break;
     }
     case Op::OpTypePointer: t.storage = operand(1); t.elem = operand(2); break;
+    case Op::OpTypeImage:
+      t.elem = operand(1);
+      t.image_dim = operand(2);
+      t.image_depth = operand(3) == 1;
+      t.image_arrayed = operand(4) != 0;
+      t.image_ms = operand(5) != 0;
+      t.image_sampled = operand(6);
+      break;
+    case Op::OpTypeSampledImage: t.elem = operand(1); break;
     default: break;  // function, image, sampler...: opaque
   }
 }

@@ -14,6 +14,8 @@ std::vector<uint32_t> count_defs(const Program& p) {
   return defs;
 }
 bool has_effect(const Inst& in) {
+  // Image ops are kept although they only read: their results live in the
+  // side table (Program::images), which DCE does not track.
   return !is_pure(in.op) && in.op != Op::kLoad && in.op != Op::kBuiltin && in.op != Op::kArrayLength && in.op != Op::kDeriv;
 }
 
@@ -80,6 +82,8 @@ uint32_t eliminate_dead_code(Program& p) {
         changed = true;
         for (Reg s : in.src)
           if (s != kNoReg) live_reg[s] = 1;
+        if (in.op == Op::kImage)
+          p.images[in.imm].for_each_src([&](Reg s) { if (s != kNoReg) live_reg[s] = 1; });
       }
     }
   }

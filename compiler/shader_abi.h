@@ -24,7 +24,9 @@ struct BufferDescriptor {
 };
 
 // Images and samplers are opaque to compiled code: raster/ defines what the
-// handles point to and provides the callbacks below (not used by compute v1).
+// handles point to (raster::SampledImage, raster::SamplerState) and provides
+// the callbacks below. A combined image sampler fills both; the compiler pairs
+// separate image and sampler descriptors into one of these per instruction.
 struct ImageDescriptor {
   const void* image = nullptr;
   const void* sampler = nullptr;
@@ -48,15 +50,37 @@ struct DescriptorSet {
   uint32_t binding_count = 0;
 };
 
-// Texel access supplied by raster/ (reserved: the compiler does not lower
-// image instructions yet). Lanes are SoA; `mask` says which lanes to compute.
+// Texel access supplied by raster/ (raster/sampler.h), called once per SIMD
+// group and image instruction. Lanes are SoA arrays of lane_count words; only
+// lanes whose bit is set in `mask` are written. Every operand pointer is
+// non-null (absent operands point at zeros), so callers need no branches.
+enum ImageOpFlags : uint32_t {
+  kImageImplicitLod = 1u << 0,  // fragment: lambda from the quad's coordinate differences
+                                // (lanes 4q..4q+3, read whatever `mask` says)
+  kImageLod = 1u << 1,          // `lod` is an explicit LOD (float; fetch/query: int level)
+  kImageBias = 1u << 2,         // `lod` is a bias added to the implicit LOD (float)
+  kImageGrad = 1u << 3,         // grad_x / grad_y give the derivatives (float)
+  kImageOffset = 1u << 4,       // `offset` is an integer texel offset
+  kImageDref = 1u << 5,         // depth compare against `dref`; one result component
+};
+struct ImageOperands {
+  uint32_t lane_count = 0;
+  uint32_t mask = 0;
+  uint32_t flags = 0;
+  const uint32_t* coord[4] = {};  // sample: float s,t,r,layer; fetch: int x,y,z/layer,layer
+  const uint32_t* lod = nullptr;
+  const uint32_t* grad_x[3] = {};
+  const uint32_t* grad_y[3] = {};
+  const uint32_t* offset[3] = {};
+  const uint32_t* dref = nullptr;
+  uint32_t* result[4] = {};  // 4 words per lane: float bits, or int bits for integer formats
+};
+enum class ImageQuery : uint32_t { kSize, kLevels, kSamples };  // kSize: at level `lod` (int)
+
 struct ImageCallbacks {
-  void (*sample)(const ImageDescriptor* d, uint32_t lanes, uint32_t mask, const float* const* coords,
-                 float* const* rgba_out) = nullptr;
-  void (*fetch)(const ImageDescriptor* d, uint32_t lanes, uint32_t mask, const int32_t* const* coords,
-                uint32_t* const* rgba_out) = nullptr;
-  void (*write)(const ImageDescriptor* d, uint32_t lanes, uint32_t mask, const int32_t* const* coords,
-                const uint32_t* const* rgba) = nullptr;
+  void (*sample)(const ImageDescriptor* d, const ImageOperands* op) = nullptr;
+  void (*fetch)(const ImageDescriptor* d, const ImageOperands* op) = nullptr;  // out of range: 0
+  void (*query)(const ImageDescriptor* d, ImageQuery q, const ImageOperands* op) = nullptr;
 };
 
 struct Resources {

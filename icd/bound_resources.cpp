@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "raster/sampler.h"
+
 namespace mosaic {
 
 void ResolvedResources::build(const uint8_t* push_constants, const BoundDescriptors& b) {
@@ -44,6 +46,7 @@ void ResolvedResources::build(const uint8_t* push_constants, const BoundDescript
     res.set_count = BoundDescriptors::kMaxSets;
     res.push_constants = push_constants;
     res.push_constant_size = 256;
+    res.images = &raster::image_callbacks();
 }
 
 }  // namespace mosaic

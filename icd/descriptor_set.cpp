@@ -91,7 +91,7 @@ DescriptorSet* allocate_set(DescriptorPool* pool, const DescriptorSetLayout* l) 
     set->bindings[b] = {set->elements + l->bindings[b].first_element, l->bindings[b].count};
     if (const Sampler* const* imm = l->bindings[b].immutable_samplers)
       for (uint32_t k = 0; k < l->bindings[b].count; ++k)
-        set->elements[l->bindings[b].first_element + k].image.sampler = imm[k];
+        set->elements[l->bindings[b].first_element + k].image.sampler = &imm[k]->state;
   }
   return set;
 }
@@ -102,6 +102,15 @@ void free_set(DescriptorSet* set) {
   host_free(a, set);
 }
 
+static const void* sampled_image(VkImageView v) {
+  const ImageView* view = from_handle<ImageView>(v);
+  return view ? &view->sampled : nullptr;
+}
+static const void* sampler_state(VkSampler s) {
+  const Sampler* smp = from_handle<Sampler>(s);
+  return smp ? &smp->state : nullptr;
+}
+
 // Writes one descriptor element from the application's structures.
 void write_element(DescriptorSet* set, uint32_t binding, uint32_t element, VkDescriptorType type,
                    const VkDescriptorImageInfo* image, const VkDescriptorBufferInfo* buffer,
@@ -109,14 +118,18 @@ void write_element(DescriptorSet* set, uint32_t binding, uint32_t element, VkDes
   const DescriptorBindingInfo& info = set->info[binding];
   abi::Descriptor& d = set->elements[info.first_element + element];
   switch (type) {
+    // Sampled images and samplers point at raster's structs inside the view and
+    // the sampler (built at creation), which is what raster's callbacks read.
     case VK_DESCRIPTOR_TYPE_SAMPLER:
-      if (!info.immutable_samplers) d.image.sampler = from_handle<Sampler>(image->sampler);
+      if (!info.immutable_samplers) d.image.sampler = sampler_state(image->sampler);
       break;
     case VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER:
-      d.image.image = from_handle<ImageView>(image->imageView);
-      if (!info.immutable_samplers) d.image.sampler = from_handle<Sampler>(image->sampler);
+      d.image.image = sampled_image(image->imageView);
+      if (!info.immutable_samplers) d.image.sampler = sampler_state(image->sampler);
       break;
     case VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE:
+      d.image.image = sampled_image(image->imageView);
+      break;
     case VK_DESCRIPTOR_TYPE_STORAGE_IMAGE:
     case VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT:
       d.image.image = from_handle<ImageView>(image->imageView);

@@ -20,6 +20,8 @@ VkFormatFeatureFlags2 features_of(VkFormat format, bool linear) {
   if (c.sampled) f |= VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_BIT;
   // Linear filtering (in blits too) is reported only together with sampling.
   if (c.sampled && c.sampled_linear) f |= VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+  // Depth formats that are sampled also compare (raster/sampler.cpp applies compareOp).
+  if (c.sampled && info->has_depth) f |= VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_DEPTH_COMPARISON_BIT;
   if (c.storage) f |= VK_FORMAT_FEATURE_2_STORAGE_IMAGE_BIT;
   if (c.storage_atomic) f |= VK_FORMAT_FEATURE_2_STORAGE_IMAGE_ATOMIC_BIT;
   if (c.color_attachment) f |= VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BIT;

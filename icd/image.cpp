@@ -185,6 +185,33 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetImageSubresourceLayout(VkDevice, VkImage im
   pLayout->depthPitch = p->slice_pitch[m];
 }
 
+namespace {
+// raster's view of the image for sampling: one Surface per mip level of the
+// view, each starting at the view's base layer, in the view's format (or the
+// depth / stencil plane's format for those aspects).
+void build_sampled_image(ImageView* v) {
+  const Image* img = v->image;
+  raster::SampledImage& si = v->sampled;
+  const VkImageAspectFlags aspect = (v->range.aspectMask & VK_IMAGE_ASPECT_DEPTH_BIT)     ? VK_IMAGE_ASPECT_DEPTH_BIT
+                                    : (v->range.aspectMask & VK_IMAGE_ASPECT_STENCIL_BIT) ? VK_IMAGE_ASPECT_STENCIL_BIT
+                                                                                          : VK_IMAGE_ASPECT_COLOR_BIT;
+  const ImagePlane* plane = img->plane(aspect);
+  if (!plane || !img->data) return;  // si.format stays null: sampling reads zeros
+  raster::FormatId f = aspect == VK_IMAGE_ASPECT_COLOR_BIT ? raster::FormatId(v->format) : plane->format;
+  si.format = raster::format_info(f);
+  si.depth = aspect == VK_IMAGE_ASPECT_DEPTH_BIT;
+  si.view_type = static_cast<raster::ViewType>(v->view_type);
+  si.levels = std::min(v->range.levelCount, raster::kMaxSampledLevels);
+  si.layers = v->range.layerCount;
+  const VkComponentSwizzle sw[4] = {v->components.r, v->components.g, v->components.b, v->components.a};
+  for (int k = 0; k < 4; ++k) si.swizzle[k] = static_cast<raster::Swizzle>(sw[k]);
+  for (uint32_t l = 0; l < si.levels; ++l) {
+    si.level[l] = img->surface(aspect, v->range.baseMipLevel + l, v->range.baseArrayLayer);
+    si.level[l].format = f;
+  }
+}
+}  // namespace
+
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateImageView(VkDevice device, const VkImageViewCreateInfo* pCreateInfo,
                                                       const VkAllocationCallbacks* pAllocator, VkImageView* pView) {
   Image* img = from_handle<Image>(pCreateInfo->image);
@@ -200,6 +227,7 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateImageView(VkDevice device, const VkI
   v->format = pCreateInfo->format;
   v->components = pCreateInfo->components;
   v->range = r;
+  build_sampled_image(v);
   *pView = to_handle<VkImageView>(v);
   return VK_SUCCESS;
 }

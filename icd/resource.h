@@ -2,6 +2,7 @@
 #pragma once
 #include "icd/memory.h"
 #include "raster/format.h"
+#include "raster/sampler.h"
 #include "raster/surface.h"
 
 namespace mosaic {
@@ -66,6 +67,9 @@ struct ImageView : Object {
   VkFormat format = VK_FORMAT_UNDEFINED;
   VkComponentMapping components = {};
   VkImageSubresourceRange range = {};
+  // What the sampler reads, built once at view creation (the image's memory is
+  // bound by then); sampled-image descriptors point at it (descriptor_set.cpp).
+  raster::SampledImage sampled;
 };
 
 // Fills planes, pitches and size of an image from its create info; false when

@@ -13,6 +13,22 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateSampler(VkDevice device, const VkSam
   if (VkResult r = create_object(device, pAllocator, &s)) return r;
   s->info = *pCreateInfo;
   s->info.pNext = nullptr;
+  // The raster enums are numerically the Vulkan ones.
+  raster::SamplerState& st = s->state;
+  st.mag_filter = static_cast<raster::FilterMode>(pCreateInfo->magFilter);
+  st.min_filter = static_cast<raster::FilterMode>(pCreateInfo->minFilter);
+  st.mipmap_mode = static_cast<raster::MipmapMode>(pCreateInfo->mipmapMode);
+  st.address[0] = static_cast<raster::AddressMode>(pCreateInfo->addressModeU);
+  st.address[1] = static_cast<raster::AddressMode>(pCreateInfo->addressModeV);
+  st.address[2] = static_cast<raster::AddressMode>(pCreateInfo->addressModeW);
+  st.lod_bias = pCreateInfo->mipLodBias;
+  st.min_lod = pCreateInfo->minLod;
+  st.max_lod = pCreateInfo->maxLod;
+  st.unnormalized = pCreateInfo->unnormalizedCoordinates != VK_FALSE;
+  st.compare_enable = pCreateInfo->compareEnable != VK_FALSE;
+  st.compare_op = static_cast<raster::DepthCompareOp>(pCreateInfo->compareOp);
+  // Custom border colours are not exposed; the six standard ones map directly.
+  st.border = static_cast<raster::BorderColor>(pCreateInfo->borderColor);
   *pSampler = to_handle<VkSampler>(s);
   return VK_SUCCESS;
 }

@@ -2,12 +2,14 @@
 // itself (filtering, addressing) is raster's, driven by this state.
 #pragma once
 #include "icd/device.h"
+#include "raster/sampler.h"
 
 namespace mosaic {
 
 struct Sampler : Object {
   Sampler() : Object(VK_OBJECT_TYPE_SAMPLER) {}
   VkSamplerCreateInfo info{};  // pNext cleared
+  raster::SamplerState state;  // what raster's sampler reads; descriptors point here
 };
 
 }  // namespace mosaic

@@ -15,6 +15,7 @@ add_library(mosaic_raster STATIC
   srgb.cpp
   transfer.cpp
   blit.cpp
+  sampler.cpp
   compute.cpp
   thread_pool.cpp
   ${MOSAIC_RASTER_GEN}/format_table.inc

@@ -73,6 +73,13 @@ FormatCaps format_caps(FormatId id, bool linear_tiling) {
   if (has_64bit_component(*f)) return caps;
   caps.blit_src = caps.blit_dst = true;
   caps.blit_linear = !ds && f->kind == ValueKind::Float;
+  // The sampler (raster/sampler.cpp) reads every format decode_texel covers,
+  // with optimal tiling (linear-tiled sampling is untested). Depth is sampled
+  // nearest only (with or without compare); stencil-only images are not sampled.
+  if (!linear_tiling) {
+    caps.sampled = !ds || f->has_depth;
+    caps.sampled_linear = !ds && f->kind == ValueKind::Float;
+  }
   if (ds) return caps;
   // Colour attachments go through encode_texel/decode_texel, so every colour
   // format the conversions cover renders; shared-exponent is not renderable in

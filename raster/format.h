@@ -88,7 +88,9 @@ void encode_depth(FormatId plane, float depth, void* dst);
 // uncompressed colour and depth/stencil formats except those with 64-bit
 // components (they would lose bits in TexelValue; the spec requires no blits for
 // them); blit_linear for float-kind colour formats. Linear tiling: colour
-// formats only (no depth/stencil, no compressed).
+// formats only (no depth/stencil, no compressed). sampled: optimal tiling, the
+// uncompressed formats blits take plus depth formats; sampled_linear: float-kind
+// colour formats.
 struct FormatCaps {
   bool transfer;          // copies, clears
   bool blit_src, blit_dst;

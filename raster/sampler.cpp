@@ -1,0 +1,460 @@
+// Texel filtering per the Vulkan spec's "Texel Filtering", "Texel Coordinate
+// Systems" and "Image Level(s) Selection" sections. See sampler.h for what is
+// exact and what is not implemented yet.
+#include "raster/sampler.h"
+
+#include <cmath>
+#include <cstring>
+
+namespace mosaic::raster {
+
+namespace {
+
+float as_float(uint32_t u) {
+  float f;
+  std::memcpy(&f, &u, 4);
+  return f;
+}
+uint32_t as_bits(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, 4);
+  return u;
+}
+
+// floor() is exact in IEEE arithmetic, so it is the same everywhere; the int
+// conversion is clamped so huge or NaN coordinates stay defined.
+int32_t floor_int(float x) {
+  if (!(x > -1073741824.0f)) return -1073741824;
+  if (x > 1073741824.0f) return 1073741824;
+  return static_cast<int32_t>(std::floor(x));
+}
+
+// Round to nearest even (the spec's RNE for array layers), exact.
+int32_t round_even_int(float x) {
+  int32_t f = floor_int(x);
+  float diff = x - static_cast<float>(f);
+  if (diff > 0.5f || (diff == 0.5f && (f & 1))) ++f;
+  return f;
+}
+
+// Weights are quantised to 1/256 (subTexelPrecisionBits / mipmapPrecisionBits = 8).
+float quantise8(float w) { return std::floor(w * 256.0f + 0.5f) * (1.0f / 256.0f); }
+
+bool is_array(ViewType v) { return v == ViewType::k1DArray || v == ViewType::k2DArray || v == ViewType::kCubeArray; }
+bool is_cube(ViewType v) { return v == ViewType::kCube || v == ViewType::kCubeArray; }
+// Coordinates that address texels within a level (cube: the face's s, t).
+uint32_t spatial_dims(ViewType v) {
+  switch (v) {
+    case ViewType::k1D: case ViewType::k1DArray: return 1;
+    case ViewType::k3D: return 3;
+    default: return 2;
+  }
+}
+// Index of the layer coordinate in the shader's coordinate vector.
+uint32_t layer_coord(ViewType v) { return v == ViewType::k1DArray ? 1 : v == ViewType::k2DArray ? 2 : 3; }
+
+// Major axis and face coordinates (spec table "Cube map face selection").
+struct Face {
+  uint32_t face;
+  float sc, tc, ma;
+  int axis_sc, axis_tc, axis_ma;  // which direction component gives sc, tc, ma
+  float sign_sc, sign_tc;
+};
+Face select_face(const float r[3]) {
+  float ax = std::fabs(r[0]), ay = std::fabs(r[1]), az = std::fabs(r[2]);
+  Face f{};
+  if (ax >= ay && ax >= az) {
+    bool pos = r[0] >= 0.0f;
+    f = {pos ? 0u : 1u, 0, 0, 0, 2, 1, 0, pos ? -1.0f : 1.0f, -1.0f};
+  } else if (ay >= az) {
+    bool pos = r[1] >= 0.0f;
+    f = {pos ? 2u : 3u, 0, 0, 0, 0, 2, 1, 1.0f, pos ? 1.0f : -1.0f};
+  } else {
+    bool pos = r[2] >= 0.0f;
+    f = {pos ? 4u : 5u, 0, 0, 0, 0, 1, 2, pos ? 1.0f : -1.0f, -1.0f};
+  }
+  f.sc = f.sign_sc * r[f.axis_sc];
+  f.tc = f.sign_tc * r[f.axis_tc];
+  f.ma = r[f.axis_ma];
+  return f;
+}
+// s = 0.5 * sc / |ma| + 0.5 and its derivative by the quotient rule.
+float face_coord(float c, float ma) { return 0.5f * (c / std::fabs(ma)) + 0.5f; }
+float face_deriv(float c, float dc, float ma, float dma) {
+  float am = std::fabs(ma), dam = ma < 0.0f ? -dma : dma;
+  return 0.5f * (dc * am - c * dam) / (am * am);
+}
+void project_gradient(const Face& f, const float d[3], float out[3]) {
+  out[0] = face_deriv(f.sc, f.sign_sc * d[f.axis_sc], f.ma, d[f.axis_ma]);
+  out[1] = face_deriv(f.tc, f.sign_tc * d[f.axis_tc], f.ma, d[f.axis_ma]);
+  out[2] = 0.0f;
+}
+
+// Wrap an integer texel coordinate; -1 means "border texel".
+int32_t wrap(int32_t i, int32_t size, AddressMode m) {
+  switch (m) {
+    case AddressMode::kRepeat: {
+      int32_t r = i % size;
+      return r < 0 ? r + size : r;
+    }
+    case AddressMode::kMirroredRepeat: {
+      int32_t r = i % (2 * size);
+      if (r < 0) r += 2 * size;
+      return r >= size ? 2 * size - 1 - r : r;
+    }
+    case AddressMode::kClampToEdge: return i < 0 ? 0 : i >= size ? size - 1 : i;
+    case AddressMode::kClampToBorder: return i < 0 || i >= size ? -1 : i;
+    case AddressMode::kMirrorClampToEdge: {
+      int32_t m2 = i >= 0 ? i : -(1 + i);
+      return m2 >= size ? size - 1 : m2;
+    }
+  }
+  return 0;
+}
+
+TexelValue border_value(const SampledImage& img, BorderColor b) {
+  TexelValue v;
+  bool opaque = b != BorderColor::kFloatTransparentBlack && b != BorderColor::kIntTransparentBlack;
+  bool white = b == BorderColor::kFloatOpaqueWhite || b == BorderColor::kIntOpaqueWhite;
+  if (img.format->kind == ValueKind::Float) {
+    float c = white ? 1.0f : 0.0f;
+    v.f[0] = v.f[1] = v.f[2] = c;
+    v.f[3] = opaque ? 1.0f : 0.0f;
+  } else {
+    uint32_t c = white ? 1u : 0u;
+    v.u[0] = v.u[1] = v.u[2] = c;
+    v.u[3] = opaque ? 1u : 0u;
+  }
+  return v;
+}
+
+bool compare(DepthCompareOp op, float ref, float d) {
+  switch (op) {
+    case DepthCompareOp::kNever: return false;
+    case DepthCompareOp::kLess: return ref < d;
+    case DepthCompareOp::kEqual: return ref == d;
+    case DepthCompareOp::kLessOrEqual: return ref <= d;
+    case DepthCompareOp::kGreater: return ref > d;
+    case DepthCompareOp::kNotEqual: return ref != d;
+    case DepthCompareOp::kGreaterOrEqual: return ref >= d;
+    case DepthCompareOp::kAlways: return true;
+  }
+  return false;
+}
+
+// One texel of a level, after wrapping (coordinates < 0: border), with the
+// depth comparison applied per texel as the spec orders it.
+TexelValue texel(const SampledImage& img, const SamplerState& s, const SampleRequest& r, uint32_t level, int32_t x,
+                 int32_t y, int32_t z, uint32_t layer) {
+  TexelValue v;
+  if (x < 0 || y < 0 || z < 0) {
+    v = border_value(img, s.border);
+  } else {
+    const Surface& surf = img.level[level];
+    const FormatInfo& f = *img.format;
+    const uint8_t* p = texel_address(surf, f.block_bytes, f.block_width, f.block_height, uint32_t(x), uint32_t(y),
+                                     uint32_t(z), layer);
+    decode_texel(f, p, &v);
+    if (img.depth) {
+      v.f[1] = v.f[2] = 0.0f;
+      v.f[3] = 1.0f;
+    }
+  }
+  if (r.compare) {
+    float ref = r.dref;
+    if (img.format->components[0].type == NumericType::Unorm) ref = ref < 0.0f ? 0.0f : ref > 1.0f ? 1.0f : ref;
+    v.f[0] = compare(s.compare_op, ref, v.f[0]) ? 1.0f : 0.0f;
+    v.f[1] = v.f[2] = 0.0f;
+    v.f[3] = 1.0f;
+  }
+  return v;
+}
+
+// Filters one level: nearest or (bi/tri)linear within the level.
+TexelValue sample_level(const SampledImage& img, const SamplerState& s, const SampleRequest& r, const float* st,
+                        uint32_t layer, uint32_t level, FilterMode filter) {
+  const Surface& surf = img.level[level];
+  const uint32_t dims = spatial_dims(img.view_type);
+  const int32_t size[3] = {int32_t(surf.width), int32_t(surf.height), int32_t(surf.depth)};
+  AddressMode mode[3] = {s.address[0], s.address[1], s.address[2]};
+  if (is_cube(img.view_type)) mode[0] = mode[1] = AddressMode::kClampToEdge;  // no seamless filtering yet
+  const bool linear = filter == FilterMode::kLinear && img.format->kind == ValueKind::Float;
+  int32_t i0[3] = {0, 0, 0}, i1[3] = {0, 0, 0};
+  float w[3] = {0, 0, 0};
+  for (uint32_t k = 0; k < dims; ++k) {
+    float u = s.unnormalized ? st[k] : st[k] * static_cast<float>(size[k]);
+    u += static_cast<float>(r.offset[k]);
+    if (linear) {
+      float b = u - 0.5f;
+      int32_t i = floor_int(b);
+      w[k] = quantise8(b - std::floor(b));
+      i0[k] = wrap(i, size[k], mode[k]);
+      i1[k] = wrap(i + 1, size[k], mode[k]);
+    } else {
+      i0[k] = wrap(floor_int(u), size[k], mode[k]);
+    }
+  }
+  if (!linear) return texel(img, s, r, level, i0[0], i0[1], i0[2], layer);
+  // Weighted sum in a fixed order: corner c has bit k set when it uses i1[k].
+  TexelValue out;
+  out.f[0] = out.f[1] = out.f[2] = out.f[3] = 0.0f;
+  for (uint32_t c = 0; c < (1u << dims); ++c) {
+    float weight = 1.0f;
+    int32_t xyz[3] = {0, 0, 0};
+    for (uint32_t k = 0; k < dims; ++k) {
+      bool hi = (c >> k) & 1u;
+      weight *= hi ? w[k] : 1.0f - w[k];
+      xyz[k] = hi ? i1[k] : i0[k];
+    }
+    TexelValue t = texel(img, s, r, level, xyz[0], xyz[1], xyz[2], layer);
+    for (int j = 0; j < 4; ++j) out.f[j] += weight * t.f[j];
+  }
+  return out;
+}
+
+uint32_t swizzled(const SampledImage& img, const TexelValue& v, uint32_t k) {
+  Swizzle sw = img.swizzle[k];
+  if (sw == Swizzle::kIdentity) return v.u[k];
+  if (sw == Swizzle::kZero) return 0;
+  if (sw == Swizzle::kOne) return img.format->kind == ValueKind::Float ? as_bits(1.0f) : 1u;
+  return v.u[static_cast<uint32_t>(sw) - static_cast<uint32_t>(Swizzle::kR)];
+}
+
+void write_result(const SampledImage& img, const TexelValue& v, uint32_t out[4]) {
+  for (uint32_t k = 0; k < 4; ++k) out[k] = swizzled(img, v, k);
+}
+
+}  // namespace
+
+float lod_log2(float x) {
+  if (!(x > 0.0f)) return -1000.0f;
+  if (x > 3.0e38f) return 1000.0f;
+  uint32_t b = as_bits(x);
+  int32_t e = static_cast<int32_t>((b >> 23) & 0xffu);
+  if (e == 0) {  // denormal: scale into the normal range first
+    b = as_bits(x * 8388608.0f);
+    e = static_cast<int32_t>((b >> 23) & 0xffu) - 23;
+  }
+  e -= 127;
+  float m = as_float((b & 0x7fffffu) | 0x3f800000u);  // [1, 2)
+  if (m > 1.41421356f) {
+    m *= 0.5f;
+    e += 1;
+  }
+  // ln(m) = 2 atanh(z), z = (m-1)/(m+1), |z| < 0.172: four odd terms are enough.
+  float z = (m - 1.0f) / (m + 1.0f), z2 = z * z;
+  float ln = z * (2.0f + z2 * (2.0f / 3.0f + z2 * (2.0f / 5.0f + z2 * (2.0f / 7.0f))));
+  return static_cast<float>(e) + ln * 1.44269504f;
+}
+
+float compute_lambda(const SamplerState& s, float lambda_base, float shader_bias) {
+  float bias = s.lod_bias + shader_bias;
+  bias = bias < -16.0f ? -16.0f : bias > 16.0f ? 16.0f : bias;  // maxSamplerLodBias
+  float l = lambda_base + bias;
+  if (!(l >= s.min_lod)) l = s.min_lod;
+  if (l > s.max_lod) l = s.max_lod;
+  return l;
+}
+
+float lambda_from_gradients(const SampledImage& img, const float dx[3], const float dy[3]) {
+  const uint32_t dims = spatial_dims(img.view_type);
+  const float size[3] = {float(img.level[0].width), float(img.level[0].height), float(img.level[0].depth)};
+  float rx = 0.0f, ry = 0.0f;
+  for (uint32_t k = 0; k < dims; ++k) {
+    float a = dx[k] * size[k], b = dy[k] * size[k];
+    rx += a * a;
+    ry += b * b;
+  }
+  // log2(max(sqrt(rx), sqrt(ry))) = 0.5 * log2(max(rx, ry)): no square root needed.
+  return 0.5f * lod_log2(rx > ry ? rx : ry);
+}
+
+void sample_lane(const SampledImage& img, const SamplerState& s, const SampleRequest& r, uint32_t out[4]) {
+  // Coordinates within a level, and the layer (cube: face + 6 * cube).
+  float st[3] = {r.coord[0], r.coord[1], r.coord[2]};
+  uint32_t layer = 0;
+  const ViewType vt = img.view_type;
+  if (is_cube(vt)) {
+    Face f = select_face(r.coord);
+    st[0] = face_coord(f.sc, f.ma);
+    st[1] = face_coord(f.tc, f.ma);
+    layer = f.face;
+  }
+  if (is_array(vt)) {
+    int32_t a = round_even_int(r.coord[layer_coord(vt)]);
+    int32_t count = int32_t(is_cube(vt) ? img.layers / 6 : img.layers);
+    a = a < 0 ? 0 : a >= count ? count - 1 : a;
+    layer += uint32_t(a) * (is_cube(vt) ? 6u : 1u);
+  }
+  // Level selection ("Image Level(s) Selection"); level[0] is the view's base.
+  float lambda = s.unnormalized ? 0.0f : r.lod;
+  FilterMode filter = lambda > 0.0f ? s.min_filter : s.mag_filter;
+  const float q = static_cast<float>(img.levels - 1);
+  float d = lambda < 0.0f ? 0.0f : lambda > q ? q : lambda;
+  if (s.mipmap_mode == MipmapMode::kNearest || s.unnormalized) {
+    float level = std::ceil(d + 0.5f) - 1.0f;
+    uint32_t li = level < 0.0f ? 0u : static_cast<uint32_t>(level);
+    if (li > img.levels - 1) li = img.levels - 1;
+    write_result(img, sample_level(img, s, r, st, layer, li, filter), out);
+    return;
+  }
+  uint32_t hi = static_cast<uint32_t>(std::floor(d));
+  uint32_t lo = hi + 1 < img.levels ? hi + 1 : img.levels - 1;
+  float delta = quantise8(d - std::floor(d));
+  TexelValue a = sample_level(img, s, r, st, layer, hi, filter);
+  if (delta == 0.0f || lo == hi || img.format->kind != ValueKind::Float) {
+    write_result(img, a, out);
+    return;
+  }
+  TexelValue b = sample_level(img, s, r, st, layer, lo, filter);
+  TexelValue m;
+  for (int j = 0; j < 4; ++j) m.f[j] = (1.0f - delta) * a.f[j] + delta * b.f[j];
+  write_result(img, m, out);
+}
+
+// ---- SIMD group callbacks ---------------------------------------------------------
+
+namespace {
+
+struct Pair {
+  const SampledImage* img;
+  const SamplerState* smp;
+};
+Pair unpack(const abi::ImageDescriptor* d) {
+  return {static_cast<const SampledImage*>(d->image), static_cast<const SamplerState*>(d->sampler)};
+}
+
+float lane_f(const uint32_t* a, uint32_t l) { return as_float(a[l]); }
+
+void zero_lanes(const abi::ImageOperands* op) {
+  for (uint32_t l = 0; l < op->lane_count; ++l)
+    if ((op->mask >> l) & 1u)
+      for (uint32_t k = 0; k < 4; ++k) op->result[k][l] = 0;
+}
+
+// lambda_base for lane l: from explicit gradients or from the quad's lanes.
+float lambda_base(const SampledImage& img, const abi::ImageOperands* op, uint32_t l) {
+  float dx[3] = {0, 0, 0}, dy[3] = {0, 0, 0}, c[3] = {0, 0, 0};
+  uint32_t at = l;
+  if (op->flags & abi::kImageGrad) {
+    for (uint32_t k = 0; k < 3; ++k) {
+      dx[k] = lane_f(op->grad_x[k], l);
+      dy[k] = lane_f(op->grad_y[k], l);
+    }
+  } else {
+    // Coarse derivatives, once per quad: lanes 4q+1 - 4q (x) and 4q+2 - 4q (y).
+    at = l & ~3u;
+    if (at + 2 >= op->lane_count) return 0.0f;
+    for (uint32_t k = 0; k < 3; ++k) {
+      dx[k] = lane_f(op->coord[k], at + 1) - lane_f(op->coord[k], at);
+      dy[k] = lane_f(op->coord[k], at + 2) - lane_f(op->coord[k], at);
+    }
+  }
+  if (is_cube(img.view_type)) {
+    for (uint32_t k = 0; k < 3; ++k) c[k] = lane_f(op->coord[k], at);
+    Face f = select_face(c);
+    float px[3], py[3];
+    project_gradient(f, dx, px);
+    project_gradient(f, dy, py);
+    return lambda_from_gradients(img, px, py);
+  }
+  return lambda_from_gradients(img, dx, dy);
+}
+
+void cb_sample(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
+  Pair p = unpack(d);
+  if (!p.img || !p.smp || !p.img->format) return zero_lanes(op);
+  const bool implicit = (op->flags & (abi::kImageImplicitLod | abi::kImageGrad)) != 0;
+  for (uint32_t l = 0; l < op->lane_count; ++l) {
+    if (!((op->mask >> l) & 1u)) continue;
+    SampleRequest r;
+    for (uint32_t k = 0; k < 4; ++k) r.coord[k] = lane_f(op->coord[k], l);
+    if (op->flags & abi::kImageOffset)
+      for (uint32_t k = 0; k < 3; ++k) r.offset[k] = static_cast<int32_t>(op->offset[k][l]);
+    r.compare = (op->flags & abi::kImageDref) != 0;
+    r.dref = lane_f(op->dref, l);
+    float base = 0.0f, bias = 0.0f;
+    if (op->flags & abi::kImageLod) base = lane_f(op->lod, l);
+    else if (implicit && !p.smp->unnormalized) base = lambda_base(*p.img, op, l);
+    if (op->flags & abi::kImageBias) bias = lane_f(op->lod, l);
+    r.lod = compute_lambda(*p.smp, base, bias);
+    uint32_t out[4];
+    sample_lane(*p.img, *p.smp, r, out);
+    for (uint32_t k = 0; k < 4; ++k) op->result[k][l] = out[k];
+  }
+}
+
+void cb_fetch(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
+  const SampledImage* img = static_cast<const SampledImage*>(d->image);
+  if (!img || !img->format) return zero_lanes(op);
+  const uint32_t dims = img->view_type == ViewType::kCube || img->view_type == ViewType::kCubeArray
+                            ? 2 : spatial_dims(img->view_type);
+  const bool arrayed = is_array(img->view_type) || is_cube(img->view_type);
+  for (uint32_t l = 0; l < op->lane_count; ++l) {
+    if (!((op->mask >> l) & 1u)) continue;
+    int32_t c[3] = {0, 0, 0};
+    int32_t level = (op->flags & abi::kImageLod) ? static_cast<int32_t>(op->lod[l]) : 0;
+    bool ok = level >= 0 && uint32_t(level) < img->levels;
+    for (uint32_t k = 0; k < dims; ++k) {
+      c[k] = static_cast<int32_t>(op->coord[k][l]);
+      if (op->flags & abi::kImageOffset) c[k] += static_cast<int32_t>(op->offset[k][l]);
+    }
+    int32_t layer = arrayed ? static_cast<int32_t>(op->coord[dims][l]) : 0;
+    TexelValue v;
+    v.u[0] = v.u[1] = v.u[2] = v.u[3] = 0;
+    if (ok) {
+      const Surface& s = img->level[level];
+      const int32_t size[3] = {int32_t(s.width), int32_t(s.height), int32_t(s.depth)};
+      for (uint32_t k = 0; k < dims; ++k) ok = ok && c[k] >= 0 && c[k] < size[k];
+      ok = ok && layer >= 0 && uint32_t(layer) < img->layers;
+      if (ok) {
+        const FormatInfo& f = *img->format;
+        decode_texel(f, texel_address(s, f.block_bytes, f.block_width, f.block_height, uint32_t(c[0]), uint32_t(c[1]),
+                                      uint32_t(c[2]), uint32_t(layer)), &v);
+        if (img->depth) {
+          v.f[1] = v.f[2] = 0.0f;
+          v.f[3] = 1.0f;
+        }
+      }
+    }
+    uint32_t out[4] = {0, 0, 0, 0};
+    if (ok) write_result(*img, v, out);
+    for (uint32_t k = 0; k < 4; ++k) op->result[k][l] = out[k];
+  }
+}
+
+void cb_query(const abi::ImageDescriptor* d, abi::ImageQuery q, const abi::ImageOperands* op) {
+  const SampledImage* img = static_cast<const SampledImage*>(d->image);
+  if (!img || !img->format) return zero_lanes(op);
+  for (uint32_t l = 0; l < op->lane_count; ++l) {
+    if (!((op->mask >> l) & 1u)) continue;
+    uint32_t out[4] = {0, 0, 0, 0};
+    if (q == abi::ImageQuery::kLevels) {
+      out[0] = img->levels;
+    } else if (q == abi::ImageQuery::kSamples) {
+      out[0] = img->level[0].samples;
+    } else {
+      uint32_t level = (op->flags & abi::kImageLod) ? op->lod[l] : 0;
+      if (level < img->levels) {
+        const Surface& s = img->level[level];
+        const uint32_t layers = is_cube(img->view_type) ? img->layers / 6 : img->layers;
+        switch (img->view_type) {
+          case ViewType::k1D: out[0] = s.width; break;
+          case ViewType::k1DArray: out[0] = s.width; out[1] = layers; break;
+          case ViewType::k2D: case ViewType::kCube: out[0] = s.width; out[1] = s.height; break;
+          case ViewType::k2DArray: case ViewType::kCubeArray: out[0] = s.width; out[1] = s.height; out[2] = layers; break;
+          case ViewType::k3D: out[0] = s.width; out[1] = s.height; out[2] = s.depth; break;
+        }
+      }
+    }
+    for (uint32_t k = 0; k < 4; ++k) op->result[k][l] = out[k];
+  }
+}
+
+const abi::ImageCallbacks kCallbacks = {cb_sample, cb_fetch, cb_query};
+
+}  // namespace
+
+const abi::ImageCallbacks& image_callbacks() { return kCallbacks; }
+
+}  // namespace mosaic::raster

@@ -1,0 +1,87 @@
+// The one texture sampler (DESIGN §1: sampling is raster's). Plain structs,
+// no Vulkan: the ICD fills a SampledImage per image view and a SamplerState per
+// sampler, and compiled shaders reach the functions below through
+// abi::ImageCallbacks, one call per SIMD group (never per texel).
+//
+// Exactness (DESIGN §2): only IEEE + - * / sqrt and bit manipulation are used,
+// so the interpreter and any JIT get the same bits. LOD uses Mosaic's own log2
+// (frexp-style exponent + odd series), linear weights are quantised to 1/256
+// (subTexelPrecisionBits = 8), the mip fraction to 1/256 (mipmapPrecisionBits = 8).
+//
+// Not yet: seamless cube filtering (cube maps filter within the selected face,
+// clamping at its edges), anisotropy, min/max reduction, gather, storage images,
+// mirror-clamp-to-edge is implemented but not reported.
+#pragma once
+#include <cstdint>
+
+#include "compiler/shader_abi.h"
+#include "raster/format.h"
+#include "raster/surface.h"
+
+namespace mosaic::raster {
+
+// Numerically equal to VkImageViewType.
+enum class ViewType : uint8_t { k1D, k2D, k3D, kCube, k1DArray, k2DArray, kCubeArray };
+// Numerically equal to VkComponentSwizzle.
+enum class Swizzle : uint8_t { kIdentity, kZero, kOne, kR, kG, kB, kA };
+
+constexpr uint32_t kMaxSampledLevels = 15;
+
+// One image view as the sampler sees it: level[0] is the view's base mip level,
+// each Surface already starts at the view's base array layer.
+struct SampledImage {
+  const FormatInfo* format = nullptr;  // the plane format (depth plane for depth views)
+  ViewType view_type = ViewType::k2D;
+  uint32_t levels = 1;  // view's level count
+  uint32_t layers = 1;  // view's layer count (cube: 6 per cube)
+  Swizzle swizzle[4] = {Swizzle::kIdentity, Swizzle::kIdentity, Swizzle::kIdentity, Swizzle::kIdentity};
+  bool depth = false;  // decode as depth (D, 0, 0, 1)
+  Surface level[kMaxSampledLevels];
+};
+
+// Numerically equal to the Vulkan enums of the same names.
+enum class FilterMode : uint8_t { kNearest, kLinear };
+enum class MipmapMode : uint8_t { kNearest, kLinear };
+enum class AddressMode : uint8_t { kRepeat, kMirroredRepeat, kClampToEdge, kClampToBorder, kMirrorClampToEdge };
+enum class BorderColor : uint8_t {
+  kFloatTransparentBlack, kIntTransparentBlack, kFloatOpaqueBlack, kIntOpaqueBlack, kFloatOpaqueWhite, kIntOpaqueWhite
+};
+enum class DepthCompareOp : uint8_t { kNever, kLess, kEqual, kLessOrEqual, kGreater, kNotEqual, kGreaterOrEqual, kAlways };
+
+struct SamplerState {
+  FilterMode mag_filter = FilterMode::kNearest, min_filter = FilterMode::kNearest;
+  MipmapMode mipmap_mode = MipmapMode::kNearest;
+  AddressMode address[3] = {AddressMode::kRepeat, AddressMode::kRepeat, AddressMode::kRepeat};
+  float lod_bias = 0.0f, min_lod = 0.0f, max_lod = 1000.0f;
+  bool unnormalized = false;
+  bool compare_enable = false;
+  DepthCompareOp compare_op = DepthCompareOp::kNever;
+  BorderColor border = BorderColor::kFloatTransparentBlack;
+};
+
+// Mosaic's log2 for LOD: exact for powers of two, |error| < 1e-5 elsewhere.
+// x <= 0 gives -inf-like -1000 (so LOD clamps to min_lod), inf gives +1000.
+float lod_log2(float x);
+
+// Coordinates after the scale-factor step for one lane.
+// Single-lane entry points, used by the callbacks and by tests.
+struct SampleRequest {
+  float coord[4] = {0, 0, 0, 0};  // s, t, r, array layer (as the view type uses them)
+  float lod = 0.0f;               // the final lambda before clamping to the levels (see sample_lane)
+  int32_t offset[3] = {0, 0, 0};
+  float dref = 0.0f;
+  bool compare = false;
+};
+// Samples at a given lambda (sampler bias/min/max already applied by the caller
+// through compute_lambda). Writes 4 words (float bits, or int bits for integer formats).
+void sample_lane(const SampledImage& img, const SamplerState& s, const SampleRequest& r, uint32_t out[4]);
+// lambda' = lambda_base + clamp(sampler bias + shader bias), clamped to [min_lod, max_lod].
+float compute_lambda(const SamplerState& s, float lambda_base, float shader_bias);
+// lambda_base from the derivatives of the (unnormalized by size) coordinates:
+// log2(max(|d/dx|, |d/dy|)) with the vectors scaled by level 0's size.
+float lambda_from_gradients(const SampledImage& img, const float dx[3], const float dy[3]);
+
+// The callbacks compiled shaders call (see abi::ImageCallbacks).
+const abi::ImageCallbacks& image_callbacks();
+
+}  // namespace mosaic::raster
