@@ -157,7 +157,17 @@ TEST(FormatCaps, WhatIsImplemented) {
   FormatCaps c = format_caps(fmt::R8G8B8A8_UNORM, false);
   EXPECT_TRUE(c.transfer && c.blit_src && c.blit_dst && c.blit_linear);
   EXPECT_TRUE(c.color_attachment && c.color_blend && c.vertex_buffer);  // the renderer and vertex fetch
-  EXPECT_FALSE(c.sampled || c.storage || c.depth_stencil_attachment);   // no sampler yet
+  EXPECT_TRUE(c.sampled && c.sampled_linear);                           // raster/sampler.cpp
+  EXPECT_FALSE(c.storage || c.depth_stencil_attachment);                // no storage images yet
+  EXPECT_FALSE(format_caps(fmt::R8G8B8A8_UNORM, true).sampled);         // linear tiling: untested
+  EXPECT_TRUE(format_caps(fmt::R32_SINT, false).sampled);
+  EXPECT_FALSE(format_caps(fmt::R32_SINT, false).sampled_linear);       // integers filter nearest
+  EXPECT_TRUE(format_caps(fmt::D32_SFLOAT, false).sampled);
+  EXPECT_TRUE(format_caps(fmt::D24_UNORM_S8_UINT, false).sampled);
+  EXPECT_FALSE(format_caps(fmt::D16_UNORM, false).sampled_linear);      // depth: nearest (and compare)
+  EXPECT_FALSE(format_caps(fmt::S8_UINT, false).sampled);
+  EXPECT_FALSE(format_caps(fmt::BC1_RGBA_SRGB_BLOCK, false).sampled);
+  EXPECT_FALSE(format_caps(fmt::R64_SFLOAT, false).sampled);
   c = format_caps(fmt::R32_SINT, false);
   EXPECT_TRUE(c.color_attachment);
   EXPECT_FALSE(c.color_blend);  // integer formats do not blend

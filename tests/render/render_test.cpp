@@ -160,6 +160,22 @@ TEST_F(Render, LinesAndPoints) {
   compare("points", points, {0.0, 0.0});
 }
 
+// Texturing (raster/sampler.cpp) against lavapipe. Measured (Debian 12's
+// lavapipe): nearest identical; linear RMSE 0.36, max 1 step per channel;
+// trilinear ground plane RMSE 0.43, max 4 steps. Tolerances leave a little room:
+// nearest may flip a texel where a boundary is within an ulp of a pixel centre;
+// linear weights are quantised to 1/256 on both but rounded differently; the
+// LOD agrees only within the spec's precision (lavapipe approximates log2).
+TEST_F(Render, TexturedQuadNearest) {
+  compare("textured_nearest", textured_quad_scene(VK_FILTER_NEAREST), {std::nullopt, 0.5});
+}
+TEST_F(Render, TexturedQuadLinear) {
+  compare("textured_linear", textured_quad_scene(VK_FILTER_LINEAR), {1.0, 0.0}, 1);
+}
+TEST_F(Render, TrilinearGroundPlane) {
+  compare("ground_plane", ground_plane_scene(), {1.0, 1.0}, 4);
+}
+
 // DESIGN §2: tiles have one owner and primitives are applied in API order, so
 // the image is bit-identical for any number of worker threads.
 TEST(RenderDeterminism, SameImageForOneTwoAndSevenThreads) {

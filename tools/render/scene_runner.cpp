@@ -85,7 +85,7 @@ VkShaderModule make_module(const Driver& d, const std::vector<uint32_t>& code) {
 
 void image_barrier(VkCommandBuffer cb, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
                    VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
-                   VkAccessFlags2 dst_access) {
+                   VkAccessFlags2 dst_access, uint32_t levels = 1) {
   VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
   b.srcStageMask = src_stage;
   b.srcAccessMask = src_access;
@@ -95,7 +95,7 @@ void image_barrier(VkCommandBuffer cb, VkImage image, VkImageAspectFlags aspect,
   b.newLayout = to;
   b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   b.image = image;
-  b.subresourceRange = {aspect, 0, 1, 0, 1};
+  b.subresourceRange = {aspect, 0, levels, 0, 1};
   VkDependencyInfo di{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
   di.imageMemoryBarrierCount = 1;
   di.pImageMemoryBarriers = &b;
@@ -163,27 +163,84 @@ SceneResult SceneRunner::render(const Scene& sc) {
     vkCreateFramebuffer(d.device, &fci, nullptr, &fb);
   }
 
-  // Descriptors: an optional uniform buffer at set 0 binding 0.
-  Driver::Buffer ubo{};
+  // Descriptors: an optional uniform buffer at set 0 binding 0 and an optional
+  // texture at set 0 binding 1.
+  Driver::Buffer ubo{}, staging{};
   VkDescriptorSetLayout dsl = VK_NULL_HANDLE;
   VkDescriptorPool dpool = VK_NULL_HANDLE;
   VkDescriptorSet set = VK_NULL_HANDLE;
-  VkDescriptorSetLayoutBinding ub{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
-                                  VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  const SceneTexture& tx = sc.texture;
+  const bool textured = tx.width != 0;
+  VkImage tex_image = VK_NULL_HANDLE;
+  VkDeviceMemory tex_memory = VK_NULL_HANDLE;
+  VkImageView tex_view = VK_NULL_HANDLE;
+  VkSampler sampler = VK_NULL_HANDLE;
+  std::vector<VkBufferImageCopy> tex_copies;
+  if (textured) {
+    VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+    ici.imageType = VK_IMAGE_TYPE_2D;
+    ici.format = VK_FORMAT_R8G8B8A8_UNORM;
+    ici.extent = {tx.width, tx.height, 1};
+    ici.mipLevels = tx.levels;
+    ici.arrayLayers = 1;
+    ici.samples = VK_SAMPLE_COUNT_1_BIT;
+    ici.tiling = VK_IMAGE_TILING_OPTIMAL;
+    ici.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    vkCreateImage(d.device, &ici, nullptr, &tex_image);
+    VkMemoryRequirements req;
+    vkGetImageMemoryRequirements(d.device, tex_image, &req);
+    VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, nullptr, req.size,
+                             d.memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)};
+    vkAllocateMemory(d.device, &mai, nullptr, &tex_memory);
+    vkBindImageMemory(d.device, tex_image, tex_memory, 0);
+    VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    vci.image = tex_image;
+    vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    vci.format = ici.format;
+    vci.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, tx.levels, 0, 1};
+    vkCreateImageView(d.device, &vci, nullptr, &tex_view);
+    VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    sci.magFilter = tx.mag;
+    sci.minFilter = tx.min;
+    sci.mipmapMode = tx.mipmap;
+    sci.addressModeU = sci.addressModeV = sci.addressModeW = tx.address;
+    sci.maxLod = tx.max_lod;
+    vkCreateSampler(d.device, &sci, nullptr, &sampler);
+    staging = d.make_buffer(tx.rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+    std::memcpy(staging.map, tx.rgba.data(), tx.rgba.size());
+    VkDeviceSize offset = 0;
+    for (uint32_t l = 0; l < tx.levels; ++l) {
+      uint32_t w = std::max(tx.width >> l, 1u), h = std::max(tx.height >> l, 1u);
+      tex_copies.push_back({offset, 0, 0, {VK_IMAGE_ASPECT_COLOR_BIT, l, 0, 1}, {0, 0, 0}, {w, h, 1}});
+      offset += VkDeviceSize(w) * h * 4;
+    }
+  }
+  VkDescriptorSetLayoutBinding dsb[2] = {
+      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+  const bool with_ubo = !sc.uniforms.empty();
   VkDescriptorSetLayoutCreateInfo dslci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO, nullptr, 0,
-                                        sc.uniforms.empty() ? 0u : 1u, &ub};
+                                        (with_ubo ? 1u : 0u) + (textured ? 1u : 0u), with_ubo ? &dsb[0] : &dsb[1]};
   vkCreateDescriptorSetLayout(d.device, &dslci, nullptr, &dsl);
-  if (!sc.uniforms.empty()) {
-    ubo = d.make_buffer(sc.uniforms.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
-    std::memcpy(ubo.map, sc.uniforms.data(), sc.uniforms.size());
-    VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1};
-    VkDescriptorPoolCreateInfo dpci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO, nullptr, 0, 1, 1, &ps};
+  if (with_ubo || textured) {
+    VkDescriptorPoolSize ps[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}};
+    VkDescriptorPoolCreateInfo dpci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO, nullptr, 0, 1, 2, ps};
     vkCreateDescriptorPool(d.device, &dpci, nullptr, &dpool);
     VkDescriptorSetAllocateInfo dsai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO, nullptr, dpool, 1, &dsl};
     vkAllocateDescriptorSets(d.device, &dsai, &set);
+  }
+  if (with_ubo) {
+    ubo = d.make_buffer(sc.uniforms.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+    std::memcpy(ubo.map, sc.uniforms.data(), sc.uniforms.size());
     VkDescriptorBufferInfo bi{ubo.buffer, 0, VK_WHOLE_SIZE};
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, set, 0, 0, 1,
                            VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &bi, nullptr};
+    vkUpdateDescriptorSets(d.device, 1, &w, 0, nullptr);
+  }
+  if (textured) {
+    VkDescriptorImageInfo ii{sampler, tex_view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, set, 1, 0, 1,
+                           VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &ii, nullptr, nullptr};
     vkUpdateDescriptorSets(d.device, 1, &w, 0, nullptr);
   }
   VkPipelineLayoutCreateInfo plci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO, nullptr, 0, 1, &dsl, 0, nullptr};
@@ -273,6 +330,17 @@ SceneResult SceneRunner::render(const Scene& sc) {
   if (pr == VK_SUCCESS && pipeline) {
     VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     vkBeginCommandBuffer(cb, &bi);
+    if (textured) {  // upload every level, then make the texture readable by fragment shaders
+      image_barrier(cb, tex_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+                    VK_ACCESS_2_TRANSFER_WRITE_BIT, tx.levels);
+      vkCmdCopyBufferToImage(cb, staging.buffer, tex_image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                             uint32_t(tex_copies.size()), tex_copies.data());
+      image_barrier(cb, tex_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+                    VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, tx.levels);
+    }
     VkClearValue clears[3];
     std::memcpy(clears[0].color.float32, sc.clear, sizeof(sc.clear));
     clears[1].depthStencil = {1.0f, 0};
@@ -360,6 +428,11 @@ SceneResult SceneRunner::render(const Scene& sc) {
   d.destroy(vbuf);
   if (ibuf.buffer) d.destroy(ibuf);
   if (ubo.buffer) d.destroy(ubo);
+  if (staging.buffer) d.destroy(staging);
+  vkDestroySampler(d.device, sampler, nullptr);
+  vkDestroyImageView(d.device, tex_view, nullptr);
+  vkDestroyImage(d.device, tex_image, nullptr);
+  vkFreeMemory(d.device, tex_memory, nullptr);
   vkDestroyPipeline(d.device, pipeline, nullptr);
   vkDestroyShaderModule(d.device, vs, nullptr);
   vkDestroyShaderModule(d.device, fs, nullptr);

@@ -10,6 +10,17 @@
 
 namespace mosaic_tools {
 
+// An optional texture: RGBA8_UNORM with mips, uploaded by buffer-to-image copies
+// and bound at set 0 binding 1 as a combined image sampler (fragment stage).
+struct SceneTexture {
+  uint32_t width = 0, height = 0, levels = 1;  // width 0: no texture
+  std::vector<uint8_t> rgba;                    // every level, level 0 first, tightly packed
+  VkFilter mag = VK_FILTER_NEAREST, min = VK_FILTER_NEAREST;
+  VkSamplerMipmapMode mipmap = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  VkSamplerAddressMode address = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+  float max_lod = VK_LOD_CLAMP_NONE;
+};
+
 struct Scene {
   uint32_t width = 64, height = 64;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
@@ -27,6 +38,7 @@ struct Scene {
   VkPolygonMode polygon_mode = VK_POLYGON_MODE_FILL;
   bool blend = false;                 // src alpha / one minus src alpha
   std::vector<uint8_t> uniforms;      // set 0 binding 0 uniform buffer, vertex and fragment; empty: none
+  SceneTexture texture;
   float clear[4] = {0, 0, 0, 1};
   uint32_t frames = 1;                // rendered this many times (for timing); the image is the last
 };

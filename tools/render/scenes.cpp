@@ -97,4 +97,71 @@ Scene lit_sphere_scene(VkSampleCountFlagBits samples) {
   return s;
 }
 
+SceneTexture checker_texture(uint32_t size, uint32_t cell, bool mips) {
+  SceneTexture t;
+  t.width = t.height = size;
+  t.levels = 1;
+  std::vector<uint8_t> level(size_t(size) * size * 4);
+  for (uint32_t y = 0; y < size; ++y)
+    for (uint32_t x = 0; x < size; ++x) {
+      uint32_t cx = x / cell, cy = y / cell;
+      bool on = ((cx + cy) & 1) != 0;
+      uint8_t* p = &level[(size_t(y) * size + x) * 4];
+      p[0] = uint8_t(on ? 230 : 20 + (cx * 37) % 80);
+      p[1] = uint8_t(on ? 40 + (cy * 53) % 200 : 30);
+      p[2] = uint8_t(on ? 60 : 200 - (cx * cy * 11) % 120);
+      p[3] = 255;
+    }
+  t.rgba = level;
+  uint32_t w = size;
+  while (mips && w > 1) {  // 2x2 box filter, rounded
+    uint32_t n = w / 2;
+    std::vector<uint8_t> next(size_t(n) * n * 4);
+    for (uint32_t y = 0; y < n; ++y)
+      for (uint32_t x = 0; x < n; ++x)
+        for (uint32_t c = 0; c < 4; ++c) {
+          uint32_t sum = 0;
+          for (uint32_t k = 0; k < 4; ++k) sum += level[((size_t(2 * y + k / 2)) * w + 2 * x + k % 2) * 4 + c];
+          next[(size_t(y) * n + x) * 4 + c] = uint8_t((sum + 2) / 4);
+        }
+    t.rgba.insert(t.rgba.end(), next.begin(), next.end());
+    level = std::move(next);
+    w = n;
+    ++t.levels;
+  }
+  return t;
+}
+
+Scene textured_quad_scene(VkFilter filter) {
+  // Texture coordinates ride in the colour attribute: (u, v, 0, 1).
+  const float u = 1.3f;
+  Scene s = color_scene({{{-0.9f, -0.9f, 0.5f, 1}, {0, 0, 0, 1}},
+                         {{0.9f, -0.9f, 0.5f, 1}, {u, 0, 0, 1}},
+                         {{-0.9f, 0.9f, 0.5f, 1}, {0, u, 0, 1}},
+                         {{0.9f, -0.9f, 0.5f, 1}, {u, 0, 0, 1}},
+                         {{0.9f, 0.9f, 0.5f, 1}, {u, u, 0, 1}},
+                         {{-0.9f, 0.9f, 0.5f, 1}, {0, u, 0, 1}}});
+  s.fragment_spirv = spirv("textured.frag");
+  s.texture = checker_texture(16, 1, false);
+  s.texture.mag = s.texture.min = filter;
+  return s;
+}
+
+Scene ground_plane_scene() {
+  // Near edge at the bottom (w = 1), far edge (w = 12) near the horizon; z/w = 0.5.
+  const float nw = 1.0f, fw = 12.0f;
+  Vertex a{{-1.2f * nw, -1.0f * nw, 0.5f * nw, nw}, {0, 0, 0, 1}};
+  Vertex b{{1.2f * nw, -1.0f * nw, 0.5f * nw, nw}, {4, 0, 0, 1}};
+  Vertex c{{-1.2f * fw, 0.6f * fw, 0.5f * fw, fw}, {0, 48, 0, 1}};
+  Vertex d{{1.2f * fw, 0.6f * fw, 0.5f * fw, fw}, {4, 48, 0, 1}};
+  Scene s = color_scene({a, b, c, b, d, c});
+  s.width = 96;
+  s.height = 64;
+  s.fragment_spirv = spirv("textured.frag");
+  s.texture = checker_texture(64, 4, true);
+  s.texture.mag = s.texture.min = VK_FILTER_LINEAR;
+  s.texture.mipmap = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+  return s;
+}
+
 }  // namespace mosaic_tools

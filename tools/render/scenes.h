@@ -22,4 +22,16 @@ Scene color_scene(const std::vector<Vertex>& verts);
 // A lit UV sphere (24 x 32 quads) under perspective, depth-tested, 128x96.
 Scene lit_sphere_scene(VkSampleCountFlagBits samples);
 
+// RGBA8 texture of `size` x `size` (a power of two) with all mips down to 1x1,
+// box-filtered: a checkerboard of `cell`-texel squares in varied colours.
+SceneTexture checker_texture(uint32_t size, uint32_t cell, bool mips);
+
+// A screen-aligned quad textured with checker_texture(16, 1) (uv 0..1.3, repeat),
+// filtered with `filter` (textured.frag), 64x64.
+Scene textured_quad_scene(VkFilter filter);
+
+// A ground plane receding to a grazing angle under perspective, textured with
+// a mip-mapped checker_texture(64, 4), trilinear filtering, 96x64.
+Scene ground_plane_scene();
+
 }  // namespace mosaic_tools
