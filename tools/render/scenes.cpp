@@ -150,10 +150,11 @@ Scene textured_quad_scene(VkFilter filter) {
 Scene ground_plane_scene() {
   // Near edge at the bottom (w = 1), far edge (w = 12) near the horizon; z/w = 0.5.
   const float nw = 1.0f, fw = 12.0f;
-  Vertex a{{-1.2f * nw, -1.0f * nw, 0.5f * nw, nw}, {0, 0, 0, 1}};
-  Vertex b{{1.2f * nw, -1.0f * nw, 0.5f * nw, nw}, {4, 0, 0, 1}};
-  Vertex c{{-1.2f * fw, 0.6f * fw, 0.5f * fw, fw}, {0, 48, 0, 1}};
-  Vertex d{{1.2f * fw, 0.6f * fw, 0.5f * fw, fw}, {4, 48, 0, 1}};
+  // Vulkan's +y is down: the near edge is the bottom row.
+  Vertex a{{-1.2f * nw, 1.0f * nw, 0.5f * nw, nw}, {0, 0, 0, 1}};
+  Vertex b{{1.2f * nw, 1.0f * nw, 0.5f * nw, nw}, {1.5f, 0, 0, 1}};
+  Vertex c{{-1.2f * fw, -0.6f * fw, 0.5f * fw, fw}, {0, 18, 0, 1}};
+  Vertex d{{1.2f * fw, -0.6f * fw, 0.5f * fw, fw}, {1.5f, 18, 0, 1}};
   Scene s = color_scene({a, b, c, b, d, c});
   s.width = 96;
   s.height = 64;
