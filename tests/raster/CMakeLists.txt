@@ -5,6 +5,9 @@ mosaic_add_test(NAME raster_format_tests
 mosaic_add_test(NAME raster_transfer_tests
   SOURCES transfer_test.cpp blit_test.cpp
   LIBS mosaic_raster)
+mosaic_add_test(NAME raster_sampler_tests
+  SOURCES sampler_test.cpp
+  LIBS mosaic_raster)
 mosaic_add_test(NAME raster_draw_tests
   SOURCES coverage_test.cpp interpolation_test.cpp fragment_ops_test.cpp pipeline_test.cpp skipping_test.cpp
   LIBS mosaic_raster)
