@@ -57,3 +57,7 @@ while(COMPILER_TESTS)
   add_dependencies(${tname} mosaic_compiler_test_shaders)
   target_compile_definitions(${tname} PRIVATE MOSAIC_TEST_SHADER_DIR="${SHADER_OUT}")
 endwhile()
+# Image instructions with raster's real sampler behind the callbacks.
+mosaic_add_test(NAME compiler_texture_test SOURCES texture_test.cpp
+  LIBS mosaic_compiler_harness mosaic_compiler mosaic_raster LABELS compiler)
+add_dependencies(compiler_texture_test mosaic_compiler_test_shaders)
