@@ -241,6 +241,25 @@ TEST(Sampler, LambdaBiasAndClamp) {
   EXPECT_NEAR(lambda_from_gradients(t.img, gx, gy), std::log2(std::sqrt(34.0)), 1e-5);
 }
 
+// Texel offsets are added in the sampled level's texel units (spec: u = s * width + offset).
+TEST(Sampler, Offsets) {
+  Texture t(ViewType::k2D, 8, 8, 1, 2, 21);
+  for (FilterMode f : {FilterMode::kNearest, FilterMode::kLinear}) {
+    SamplerState s;
+    s.mag_filter = s.min_filter = f;
+    for (float lambda : {0.0f, 1.0f}) {
+      const float w = lambda == 0.0f ? 8.0f : 4.0f;
+      SampleRequest r = req(0.33f, 0.61f, lambda);
+      r.offset[0] = 3;
+      r.offset[1] = -2;
+      uint32_t a[4], b[4];
+      sample_lane(t.img, s, r, a);
+      sample_lane(t.img, s, req(0.33f + 3.0f / w, 0.61f - 2.0f / w, lambda), b);
+      for (int k = 0; k < 4; ++k) EXPECT_NEAR(f32(a[k]), f32(b[k]), 2e-3) << "lambda " << lambda;
+    }
+  }
+}
+
 // Cube maps: face selection per the spec's table and the face's s/t orientation.
 TEST(Sampler, CubeFaces) {
   Texture t(ViewType::kCube, 4, 4, 6, 1, 13);

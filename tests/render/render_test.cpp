@@ -175,6 +175,15 @@ TEST_F(Render, TexturedQuadLinear) {
 TEST_F(Render, TrilinearGroundPlane) {
   compare("ground_plane", ground_plane_scene(), {1.0, 1.0}, 4);
 }
+// Bias and gradients match like the trilinear plane (max 4 steps). Explicit
+// LOD 2.25 and the offset quarter differ by up to 7 steps on ~2% of the pixels
+// at checker edges of the small mips (measured: RMSE 0.78, 1.5% of pixels over
+// 4 steps): lavapipe appears to carry sub-texel bits from level 0's scale, so
+// small levels get fewer than 8; Mosaic stays within 8 bits of the double
+// reference (raster_sampler_tests).
+TEST_F(Render, TextureBiasGradLodOffset) {
+  compare("texture_ops", texture_ops_scene(), {1.5, 3.0}, 4);
+}
 
 // DESIGN §2: tiles have one owner and primitives are applied in API order, so
 // the image is bit-identical for any number of worker threads.

@@ -165,4 +165,10 @@ Scene ground_plane_scene() {
   return s;
 }
 
+Scene texture_ops_scene() {
+  Scene s = ground_plane_scene();
+  s.fragment_spirv = spirv("textured_ops.frag");
+  return s;
+}
+
 }  // namespace mosaic_tools

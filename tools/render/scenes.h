@@ -34,4 +34,8 @@ Scene textured_quad_scene(VkFilter filter);
 // a mip-mapped checker_texture(64, 4), trilinear filtering, 96x64.
 Scene ground_plane_scene();
 
+// The ground plane drawn with textured_ops.frag: bias, gradients, explicit LOD
+// and a texel offset, one per screen quarter.
+Scene texture_ops_scene();
+
 }  // namespace mosaic_tools
