@@ -55,6 +55,11 @@ std::vector<Named> scene_set() {
   fill.height = 512;
   fill.blend = true;
   v.push_back({"8 blended layers 512x512", fill});
+  // Texturing: the trilinear ground plane, large (sampler cost per pixel).
+  Scene plane = ground_plane_scene();
+  plane.width = 480;
+  plane.height = 320;
+  v.push_back({"trilinear plane 480x320", plane});
   return v;
 }
 
