@@ -34,14 +34,19 @@ TEST_P(Texture, FetchLodSizeLevels) {
   raster::SamplerState smp;  // nearest, repeat
   std::unique_ptr<Shader> sh;
   ASSERT_OK(compile_named("texture", GetParam(), sh));
-  std::vector<float> out(96 * 4, -1.0f);
-  abi::Descriptor d[4];
+  std::vector<float> out(112 * 4, -1.0f);
+  abi::Descriptor d[4], arr[3];
+  raster::SampledImage one_level = img;  // the middle array element: level 0 only
+  one_level.levels = 1;
+  arr[0].image = {&img, &smp};
+  arr[1].image = {&one_level, &smp};
+  arr[2].image = {&img, &smp};
   d[0].buffer = {reinterpret_cast<uint8_t*>(out.data()), out.size() * 4};
   d[1].image = {&img, &smp};
   d[2].image = {&img, nullptr};
   d[3].image = {nullptr, &smp};
-  abi::DescriptorBinding b[4] = {{&d[0], 1}, {&d[1], 1}, {&d[2], 1}, {&d[3], 1}};
-  abi::DescriptorSet set{b, 4};
+  abi::DescriptorBinding b[5] = {{&d[0], 1}, {&d[1], 1}, {&d[2], 1}, {&d[3], 1}, {arr, 3}};
+  abi::DescriptorSet set{b, 5};
   abi::Resources res;
   res.sets = &set;
   res.set_count = 1;
@@ -67,6 +72,8 @@ TEST_P(Texture, FetchLodSizeLevels) {
     EXPECT_EQ(v(64 + i, 0), 3.0f);
     EXPECT_EQ(v(80 + i, 0), 1.0f);  // texel (0, 0) + offset (1, 2)
     EXPECT_EQ(v(80 + i, 1), 2.0f);
+    // The level the lane's LOD picked in the lane's own descriptor.
+    EXPECT_EQ(v(96 + i, 2), i % 3 == 2 ? 2.0f : 0.0f) << i;
   }
 }
 
