@@ -185,6 +185,12 @@ TEST_F(Render, TextureBiasGradLodOffset) {
   compare("texture_ops", texture_ops_scene(), {1.5, 3.0}, 4);
 }
 
+// Cube maps, nearest: face selection and face orientation per the spec's table.
+// Up to 1% of pixels may pick a neighbouring texel (boundaries within an ulp).
+TEST_F(Render, CubeMapFaces) {
+  compare("cube_map", cube_map_scene(), {std::nullopt, 1.0});
+}
+
 // DESIGN §2: tiles have one owner and primitives are applied in API order, so
 // the image is bit-identical for any number of worker threads.
 TEST(RenderDeterminism, SameImageForOneTwoAndSevenThreads) {

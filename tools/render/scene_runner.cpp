@@ -85,7 +85,7 @@ VkShaderModule make_module(const Driver& d, const std::vector<uint32_t>& code) {
 
 void image_barrier(VkCommandBuffer cb, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
                    VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
-                   VkAccessFlags2 dst_access, uint32_t levels = 1) {
+                   VkAccessFlags2 dst_access, uint32_t levels = 1, uint32_t layers = 1) {
   VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
   b.srcStageMask = src_stage;
   b.srcAccessMask = src_access;
@@ -95,7 +95,7 @@ void image_barrier(VkCommandBuffer cb, VkImage image, VkImageAspectFlags aspect,
   b.newLayout = to;
   b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   b.image = image;
-  b.subresourceRange = {aspect, 0, levels, 0, 1};
+  b.subresourceRange = {aspect, 0, levels, 0, layers};
   VkDependencyInfo di{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
   di.imageMemoryBarrierCount = 1;
   di.pImageMemoryBarriers = &b;
@@ -182,7 +182,8 @@ SceneResult SceneRunner::render(const Scene& sc) {
     ici.format = VK_FORMAT_R8G8B8A8_UNORM;
     ici.extent = {tx.width, tx.height, 1};
     ici.mipLevels = tx.levels;
-    ici.arrayLayers = 1;
+    ici.arrayLayers = tx.cube ? 6 : 1;
+    ici.flags = tx.cube ? VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT : 0;
     ici.samples = VK_SAMPLE_COUNT_1_BIT;
     ici.tiling = VK_IMAGE_TILING_OPTIMAL;
     ici.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
@@ -195,9 +196,9 @@ SceneResult SceneRunner::render(const Scene& sc) {
     vkBindImageMemory(d.device, tex_image, tex_memory, 0);
     VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     vci.image = tex_image;
-    vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    vci.viewType = tx.cube ? VK_IMAGE_VIEW_TYPE_CUBE : VK_IMAGE_VIEW_TYPE_2D;
     vci.format = ici.format;
-    vci.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, tx.levels, 0, 1};
+    vci.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, tx.levels, 0, ici.arrayLayers};
     vkCreateImageView(d.device, &vci, nullptr, &tex_view);
     VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     sci.magFilter = tx.mag;
@@ -211,8 +212,9 @@ SceneResult SceneRunner::render(const Scene& sc) {
     VkDeviceSize offset = 0;
     for (uint32_t l = 0; l < tx.levels; ++l) {
       uint32_t w = std::max(tx.width >> l, 1u), h = std::max(tx.height >> l, 1u);
-      tex_copies.push_back({offset, 0, 0, {VK_IMAGE_ASPECT_COLOR_BIT, l, 0, 1}, {0, 0, 0}, {w, h, 1}});
-      offset += VkDeviceSize(w) * h * 4;
+      const uint32_t layers = tx.cube ? 6 : 1;
+      tex_copies.push_back({offset, 0, 0, {VK_IMAGE_ASPECT_COLOR_BIT, l, 0, layers}, {0, 0, 0}, {w, h, 1}});
+      offset += VkDeviceSize(w) * h * 4 * layers;
     }
   }
   VkDescriptorSetLayoutBinding dsb[2] = {
@@ -333,13 +335,13 @@ SceneResult SceneRunner::render(const Scene& sc) {
     if (textured) {  // upload every level, then make the texture readable by fragment shaders
       image_barrier(cb, tex_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
-                    VK_ACCESS_2_TRANSFER_WRITE_BIT, tx.levels);
+                    VK_ACCESS_2_TRANSFER_WRITE_BIT, tx.levels, tx.cube ? 6 : 1);
       vkCmdCopyBufferToImage(cb, staging.buffer, tex_image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                              uint32_t(tex_copies.size()), tex_copies.data());
       image_barrier(cb, tex_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
                     VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, tx.levels);
+                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, tx.levels, tx.cube ? 6 : 1);
     }
     VkClearValue clears[3];
     std::memcpy(clears[0].color.float32, sc.clear, sizeof(sc.clear));

@@ -14,7 +14,8 @@ namespace mosaic_tools {
 // and bound at set 0 binding 1 as a combined image sampler (fragment stage).
 struct SceneTexture {
   uint32_t width = 0, height = 0, levels = 1;  // width 0: no texture
-  std::vector<uint8_t> rgba;                    // every level, level 0 first, tightly packed
+  bool cube = false;                            // 6 layers (faces), viewed as a cube
+  std::vector<uint8_t> rgba;                    // per level (level 0 first), per layer, tightly packed
   VkFilter mag = VK_FILTER_NEAREST, min = VK_FILTER_NEAREST;
   VkSamplerMipmapMode mipmap = VK_SAMPLER_MIPMAP_MODE_NEAREST;
   VkSamplerAddressMode address = VK_SAMPLER_ADDRESS_MODE_REPEAT;

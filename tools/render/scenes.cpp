@@ -171,4 +171,26 @@ Scene texture_ops_scene() {
   return s;
 }
 
+Scene cube_map_scene() {
+  Scene s = color_scene({{{-0.9f, -0.9f, 0.5f, 1}, {-2.1f, -1.9f, 1, 1}},
+                         {{0.9f, -0.9f, 0.5f, 1}, {2.1f, -1.9f, 1, 1}},
+                         {{-0.9f, 0.9f, 0.5f, 1}, {-2.1f, 1.9f, 1, 1}},
+                         {{0.9f, -0.9f, 0.5f, 1}, {2.1f, -1.9f, 1, 1}},
+                         {{0.9f, 0.9f, 0.5f, 1}, {2.1f, 1.9f, 1, 1}},
+                         {{-0.9f, 0.9f, 0.5f, 1}, {-2.1f, 1.9f, 1, 1}}});
+  s.fragment_spirv = spirv("cube.frag");
+  SceneTexture& t = s.texture;
+  t.width = t.height = 8;
+  t.cube = true;
+  for (uint32_t face = 0; face < 6; ++face)
+    for (uint32_t y = 0; y < 8; ++y)
+      for (uint32_t x = 0; x < 8; ++x) {
+        bool on = ((x + y) & 1) != 0;
+        const uint8_t texel[4] = {uint8_t(40 * face + (on ? 30 : 0)), uint8_t(on ? 200 : 60 + 8 * x),
+                                  uint8_t(250 - 40 * face + 2 * y), 255};
+        t.rgba.insert(t.rgba.end(), texel, texel + 4);
+      }
+  return s;
+}
+
 }  // namespace mosaic_tools

@@ -38,4 +38,8 @@ Scene ground_plane_scene();
 // and a texel offset, one per screen quarter.
 Scene texture_ops_scene();
 
+// A quad whose interpolated directions sweep five faces of a cube map (8x8 per
+// face, a checker tinted per face), nearest filtering, 64x64 (cube.frag).
+Scene cube_map_scene();
+
 }  // namespace mosaic_tools
