@@ -364,7 +364,9 @@ float lambda_base(const SampledImage& img, const abi::ImageOperands* op, uint32_
 void cb_sample(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
   Pair p = unpack(d);
   if (!p.img || !p.smp || !p.img->format) return zero_lanes(op);
-  const bool implicit = (op->flags & (abi::kImageImplicitLod | abi::kImageGrad)) != 0;
+  const bool implicit = (op->flags & abi::kImageImplicitLod) != 0;
+  uint32_t quad = ~0u;
+  float quad_base = 0.0f;
   for (uint32_t l = 0; l < op->lane_count; ++l) {
     if (!((op->mask >> l) & 1u)) continue;
     SampleRequest r;
@@ -374,8 +376,17 @@ void cb_sample(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
     r.compare = (op->flags & abi::kImageDref) != 0;
     r.dref = lane_f(op->dref, l);
     float base = 0.0f, bias = 0.0f;
-    if (op->flags & abi::kImageLod) base = lane_f(op->lod, l);
-    else if (implicit && !p.smp->unnormalized) base = lambda_base(*p.img, op, l);
+    if (op->flags & abi::kImageLod) {
+      base = lane_f(op->lod, l);
+    } else if ((op->flags & abi::kImageGrad) && !p.smp->unnormalized) {
+      base = lambda_base(*p.img, op, l);
+    } else if (implicit && !p.smp->unnormalized) {
+      if ((l >> 2) != quad) {  // once per quad: the same value for its four lanes
+        quad = l >> 2;
+        quad_base = lambda_base(*p.img, op, l);
+      }
+      base = quad_base;
+    }
     if (op->flags & abi::kImageBias) bias = lane_f(op->lod, l);
     r.lod = compute_lambda(*p.smp, base, bias);
     uint32_t out[4];
