@@ -260,6 +260,53 @@ TEST(Sampler, Offsets) {
   }
 }
 
+// Every format format_caps reports as sampled reads back through the sampler
+// exactly as decode_texel decodes it (addressing, block size, depth planes).
+TEST(Sampler, EveryReportedFormat) {
+  std::mt19937 rng(22);
+  int formats = 0;
+  for (int i = 0; i < format_count(); ++i) {
+    const FormatInfo& f = format_at(i);
+    if (!format_caps(f.id, false).sampled) continue;
+    const FormatId plane = f.has_depth ? depth_plane_format(f.id) : f.id;
+    TestImage t(plane, 3, 2);
+    t.randomize(rng);
+    SampledImage img;
+    img.format = format_info(plane);
+    img.depth = f.has_depth;
+    img.level[0] = t.s;
+    SamplerState s;
+    uint32_t out[4];
+    sample_lane(img, s, req(0.5f, 0.75f), out);  // texel (1, 1)
+    TexelValue v;
+    decode_texel(*img.format, t.at(1, 1), &v);
+    if (f.has_depth) {
+      EXPECT_EQ(out[0], v.u[0]) << f.name;
+      EXPECT_EQ(f32(out[3]), 1.0f) << f.name;
+    } else {
+      for (int k = 0; k < 4; ++k) EXPECT_EQ(out[k], v.u[k]) << f.name << " component " << k;
+    }
+    ++formats;
+  }
+  EXPECT_GT(formats, 100);
+  std::printf("%d sampled formats checked\n", formats);
+}
+
+// Integer border colours on an integer format are integers.
+TEST(Sampler, IntegerBorder) {
+  Texture t(ViewType::k2D, 2, 2, 1, 1, 23, fmt::R32G32B32A32_UINT);
+  SamplerState s;
+  s.address[0] = s.address[1] = AddressMode::kClampToBorder;
+  for (auto [b, e] : {std::pair{BorderColor::kIntOpaqueWhite, 1u}, {BorderColor::kIntOpaqueBlack, 0u},
+                      {BorderColor::kIntTransparentBlack, 0u}}) {
+    s.border = b;
+    uint32_t out[4];
+    sample_lane(t.img, s, req(-0.5f, 0.5f), out);
+    EXPECT_EQ(out[0], e);
+    EXPECT_EQ(out[3], b == BorderColor::kIntTransparentBlack ? 0u : 1u);
+  }
+}
+
 // Cube maps: face selection per the spec's table and the face's s/t orientation.
 TEST(Sampler, CubeFaces) {
   Texture t(ViewType::kCube, 4, 4, 6, 1, 13);
