@@ -79,6 +79,18 @@ struct Dumper {
     s += op_name(in.op);
     if (in.op == Op::kBuiltin) {
       s += std::string(" ") + builtin_name(static_cast<Builtin>(in.imm)) + "[" + std::to_string(in.imm2) + "]";
+    } else if (in.op == Op::kImage && in.imm < p.images.size()) {
+      // (r0, r1, r2, r3) = image kind binding#slot[index] sampler#slot[index] flags coord(...) lod dref
+      const ImageInst& ii = p.images[in.imm];
+      static const char* const kinds[] = {"sample", "fetch", "size", "levels", "samples"};
+      std::string res = "(";
+      for (int k = 0; k < 4; ++k) res += (k ? ", " : "") + reg(ii.result[k]);
+      s = res + ") = " + s + " " + kinds[static_cast<size_t>(ii.kind)] + " #" + std::to_string(ii.image_slot) + "[" +
+          reg(ii.image_index) + "]";
+      if (ii.sampler_slot != ~0u) s += " sampler #" + std::to_string(ii.sampler_slot) + "[" + reg(ii.sampler_index) + "]";
+      s += " flags " + std::to_string(ii.flags) + " coord(";
+      for (int k = 0; k < 4; ++k) s += (k ? ", " : "") + reg(ii.coord[k]);
+      s += ") lod " + reg(ii.lod) + " dref " + reg(ii.dref);
     } else if (!is_pure(in.op) && in.op != Op::kBarrier) {
       s += std::string(" ") + space_name(in.space) + "#" + std::to_string(in.imm) + "[" + reg(in.src[1]) + "] +" +
            reg(in.src[0]) + " +" + std::to_string(in.imm2);
