@@ -63,22 +63,21 @@ struct SamplerState {
 // x <= 0 gives -inf-like -1000 (so LOD clamps to min_lod), inf gives +1000.
 float lod_log2(float x);
 
-// Coordinates after the scale-factor step for one lane.
-// Single-lane entry points, used by the callbacks and by tests.
+// One lane's sample, for the single-lane entry point the callbacks and the tests use.
 struct SampleRequest {
   float coord[4] = {0, 0, 0, 0};  // s, t, r, array layer (as the view type uses them)
-  float lod = 0.0f;               // the final lambda before clamping to the levels (see sample_lane)
+  float lod = 0.0f;               // lambda from compute_lambda (bias and min/max LOD applied)
   int32_t offset[3] = {0, 0, 0};
   float dref = 0.0f;
   bool compare = false;
 };
-// Samples at a given lambda (sampler bias/min/max already applied by the caller
-// through compute_lambda). Writes 4 words (float bits, or int bits for integer formats).
+// Samples at r.lod: level selection, filtering, swizzle. Writes 4 words (float
+// bits, or int bits for integer formats).
 void sample_lane(const SampledImage& img, const SamplerState& s, const SampleRequest& r, uint32_t out[4]);
 // lambda' = lambda_base + clamp(sampler bias + shader bias), clamped to [min_lod, max_lod].
 float compute_lambda(const SamplerState& s, float lambda_base, float shader_bias);
-// lambda_base from the derivatives of the (unnormalized by size) coordinates:
-// log2(max(|d/dx|, |d/dy|)) with the vectors scaled by level 0's size.
+// lambda_base from the derivatives of the normalized coordinates (cube: of the
+// face's s, t): log2(max(|d/dx|, |d/dy|)) with the vectors scaled by level 0's size.
 float lambda_from_gradients(const SampledImage& img, const float dx[3], const float dy[3]);
 
 // The callbacks compiled shaders call (see abi::ImageCallbacks).
