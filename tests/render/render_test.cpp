@@ -171,6 +171,37 @@ TEST_F(Render, LinesAndPoints) {
   compare("points", points, {0.0, 0.0});
 }
 
+// Texturing (raster/sampler.cpp) against lavapipe. Measured (Debian 12's
+// lavapipe): nearest identical; linear RMSE 0.36, max 1 step per channel;
+// trilinear ground plane RMSE 0.43, max 4 steps. Tolerances leave a little room:
+// nearest may flip a texel where a boundary is within an ulp of a pixel centre;
+// linear weights are quantised to 1/256 on both but rounded differently; the
+// LOD agrees only within the spec's precision (lavapipe approximates log2).
+TEST_F(Render, TexturedQuadNearest) {
+  compare("textured_nearest", textured_quad_scene(VK_FILTER_NEAREST), {std::nullopt, 0.5});
+}
+TEST_F(Render, TexturedQuadLinear) {
+  compare("textured_linear", textured_quad_scene(VK_FILTER_LINEAR), {1.0, 0.0}, 1);
+}
+TEST_F(Render, TrilinearGroundPlane) {
+  compare("ground_plane", ground_plane_scene(), {1.0, 1.0}, 4);
+}
+// Bias and gradients match like the trilinear plane (max 4 steps). Explicit
+// LOD 2.25 and the offset quarter differ by up to 7 steps on ~2% of the pixels
+// at checker edges of the small mips (measured: RMSE 0.78, 1.5% of pixels over
+// 4 steps): lavapipe appears to carry sub-texel bits from level 0's scale, so
+// small levels get fewer than 8; Mosaic stays within 8 bits of the double
+// reference (raster_sampler_tests).
+TEST_F(Render, TextureBiasGradLodOffset) {
+  compare("texture_ops", texture_ops_scene(), {1.5, 3.0}, 4);
+}
+
+// Cube maps, nearest: face selection and face orientation per the spec's table.
+// Up to 1% of pixels may pick a neighbouring texel (boundaries within an ulp).
+TEST_F(Render, CubeMapFaces) {
+  compare("cube_map", cube_map_scene(), {std::nullopt, 1.0});
+}
+
 // DESIGN §2: tiles have one owner and primitives are applied in API order, so
 // the image is bit-identical for any number of worker threads.
 TEST(RenderDeterminism, SameImageForOneTwoAndSevenThreads) {
