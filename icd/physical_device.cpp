@@ -134,6 +134,7 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.p12.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_PROPERTIES;
   c.p13.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_PROPERTIES;
   // Features: implemented and tested ones only.
+  c.features.fillModeNonSolid = VK_TRUE;  // tests/render: polygon mode LINE and POINT against lavapipe
   c.v12.timelineSemaphore = VK_TRUE;
   c.v12.separateDepthStencilLayouts = VK_TRUE;  // layouts are bookkeeping only on a CPU device
   c.v13.synchronization2 = VK_TRUE;

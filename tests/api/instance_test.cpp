@@ -99,6 +99,7 @@ TEST_F(VkTest, ReportedFeaturesMatchImplementation) {
   EXPECT_TRUE(f13.privateData);
   // Not implemented yet, so not reported.
   EXPECT_FALSE(f2.features.geometryShader);
+  EXPECT_TRUE(f2.features.fillModeNonSolid);
   EXPECT_TRUE(f13.dynamicRendering);
   EXPECT_FALSE(f13.inlineUniformBlock);
 }

@@ -153,6 +153,16 @@ TEST_F(Render, AlphaBlending) {
   compare("alpha-blend", s, {0.5, 2.0}, 1);
 }
 
+TEST_F(Render, PolygonModesLineAndPoint) {
+  Scene s = lit_sphere_scene(VK_SAMPLE_COUNT_1_BIT);
+  s.polygon_mode = VK_POLYGON_MODE_LINE;
+  // Edges shared by two triangles are drawn by both; the non-strict line rule
+  // leaves room at line ends, as for line lists.
+  compare("polygon-line", s, {std::nullopt, 3.0}, 2);
+  s.polygon_mode = VK_POLYGON_MODE_POINT;
+  compare("polygon-point", s, {std::nullopt, 1.0}, 2);
+}
+
 TEST_F(Render, LinesAndPoints) {
   std::vector<Vertex> v;
   for (int i = 0; i < 16; ++i) {

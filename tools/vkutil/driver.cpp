@@ -97,7 +97,10 @@ Driver::Driver(const std::string& icd_manifest, bool validation) {
   VkPhysicalDeviceVulkan13Features want{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   want.dynamicRendering = f13.dynamicRendering;  // used by scenes that ask for it
   want.synchronization2 = f13.synchronization2;
+  VkPhysicalDeviceFeatures core{};
+  core.fillModeNonSolid = have.features.fillModeNonSolid;  // polygon-mode scenes
   VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &want};
+  dci.pEnabledFeatures = &core;
   dci.queueCreateInfoCount = 1;
   dci.pQueueCreateInfos = &qci;
   if (vkCreateDevice(physical, &dci, nullptr, &device) != VK_SUCCESS) {
