@@ -27,9 +27,5 @@ struct Instance : DispatchableObject {
 // Mosaic's version of the API it implements.
 inline constexpr uint32_t kApiVersion = VK_MAKE_API_VERSION(0, 1, 3, VK_HEADER_VERSION);
 
-// Whether an entry point may be returned to the caller of the proc-address
-// queries for this instance (core up to the instance's version, or an extension
-// Mosaic exposes).
-bool entry_point_available(const Instance* instance, const EntryPoint& e);
 
 }  // namespace mosaic

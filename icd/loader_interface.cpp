@@ -9,23 +9,6 @@
 
 using namespace mosaic;
 
-namespace mosaic {
-
-bool entry_point_available(const Instance* instance, const EntryPoint& e) {
-  if (!e.function) return false;
-  if (e.core_version) {
-    // Commands of a newer core version than the app asked for are still
-    // returned: the loader relies on that for physical-device queries.
-    return true;
-  }
-  if (e.extension < 0) return false;
-  if (e.level == EntryLevel::Device) return true;  // checked per device in GetDeviceProcAddr
-  (void)instance;
-  return true;
-}
-
-}  // namespace mosaic
-
 static PFN_vkVoidFunction instance_proc_addr(VkInstance instance, const char* name) {
   if (!name) return nullptr;
   const EntryPoint* e = find_entry_point(name);
@@ -33,7 +16,10 @@ static PFN_vkVoidFunction instance_proc_addr(VkInstance instance, const char* na
   // Global commands are available with a null instance; the rest need one.
   if (e->level == EntryLevel::Global) return e->function;
   if (!instance) return nullptr;
-  return entry_point_available(from_handle<Instance>(instance), *e) ? e->function : nullptr;
+  // Core commands of any version are returned (the loader relies on that for
+  // physical-device queries), and so are those of the extensions Mosaic exposes;
+  // device extensions are checked per device in vkGetDeviceProcAddr.
+  return (e->core_version || e->extension >= 0) ? e->function : nullptr;
 }
 
 extern "C" {
