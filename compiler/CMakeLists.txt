@@ -29,6 +29,7 @@ add_library(mosaic_compiler STATIC
   glsl_math.cpp
   interp.cpp
   interp_memory.cpp
+  image_call.cpp
   interp_image.cpp
   compiler.cpp)
 target_include_directories(mosaic_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

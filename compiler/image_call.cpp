@@ -1,0 +1,67 @@
+#include "compiler/image_call.h"
+
+namespace mosaic {
+using namespace ir;
+
+const abi::Descriptor* descriptor_element(const Program& p, const abi::Resources& res, uint32_t slot,
+                                          uint32_t index) {
+  if (slot >= p.bindings.size() || !res.sets) return nullptr;
+  const Binding& b = p.bindings[slot];
+  if (b.set >= res.set_count) return nullptr;
+  const abi::DescriptorSet& set = res.sets[b.set];
+  if (b.binding >= set.binding_count || !set.bindings) return nullptr;
+  const abi::DescriptorBinding& db = set.bindings[b.binding];
+  if (index >= db.count || !db.elements) return nullptr;
+  return &db.elements[index];
+}
+
+void call_image(const Program& p, const ImageInst& ii, const abi::Resources& res, uint32_t n, uint32_t mask,
+                const RegLanes& regs) {
+  auto at = [&](Reg r) { return regs.at(regs.ctx, r); };
+  const uint32_t* img_idx = at(ii.image_index);
+  const uint32_t* smp_idx = at(ii.sampler_index);
+  abi::ImageOperands op;
+  op.lane_count = n;
+  op.flags = ii.flags;
+  for (int k = 0; k < 4; ++k) {
+    op.coord[k] = at(ii.coord[k]);
+    op.result[k] = at(ii.result[k]);
+  }
+  for (int k = 0; k < 3; ++k) {
+    op.grad_x[k] = at(ii.grad_x[k]);
+    op.grad_y[k] = at(ii.grad_y[k]);
+    op.offset[k] = at(ii.offset[k]);
+  }
+  op.lod = at(ii.lod);
+  op.dref = at(ii.dref);
+  uint32_t pending = mask & (n >= 32 ? ~0u : (1u << n) - 1);
+  while (pending) {
+    const uint32_t first = static_cast<uint32_t>(__builtin_ctz(pending));
+    const uint32_t ia = img_idx[first], sa = smp_idx[first];
+    uint32_t same = 0;
+    for (uint32_t l = first; l < n; ++l)
+      if (((pending >> l) & 1u) && img_idx[l] == ia && smp_idx[l] == sa) same |= 1u << l;
+    pending &= ~same;
+    op.mask = same;
+    abi::ImageDescriptor d;
+    const abi::Descriptor* e = descriptor_element(p, res, ii.image_slot, ia);
+    if (e) d.image = e->image.image;
+    if (ii.sampler_slot != ~0u) {
+      const abi::Descriptor* se = descriptor_element(p, res, ii.sampler_slot, sa);
+      d.sampler = se ? se->image.sampler : nullptr;
+    }
+    const abi::ImageCallbacks* cb = res.images;
+    bool ok = cb && e && d.image && (ii.kind != ImageOpKind::kSample || d.sampler);
+    if (ok && ii.kind == ImageOpKind::kSample) cb->sample(&d, &op);
+    else if (ok && ii.kind == ImageOpKind::kFetch) cb->fetch(&d, &op);
+    else if (ok && ii.kind == ImageOpKind::kQuerySize) cb->query(&d, abi::ImageQuery::kSize, &op);
+    else if (ok && ii.kind == ImageOpKind::kQueryLevels) cb->query(&d, abi::ImageQuery::kLevels, &op);
+    else if (ok && ii.kind == ImageOpKind::kQuerySamples) cb->query(&d, abi::ImageQuery::kSamples, &op);
+    else
+      for (uint32_t l = 0; l < n; ++l)  // no descriptor or no sampler: zeros, never a crash
+        if ((same >> l) & 1u)
+          for (int k = 0; k < 4; ++k) op.result[k][l] = 0;
+  }
+}
+
+}  // namespace mosaic
