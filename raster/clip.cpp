@@ -87,13 +87,19 @@ double dist(const Plane& pl, const double* p) {
   return pl.a[3] == 1 && pl.a[0] == 0 && pl.a[1] == 0 && pl.a[2] == 0 ? d - kMinW : d;
 }
 
-// Point between inside vertex `in` and outside vertex `out` (always computed
-// from the inside one, so a shared edge is clipped identically by both triangles).
+// Point between inside vertex `in` and outside vertex `out`. It depends only
+// on (in, out), so a shared edge is clipped identically by both triangles. It
+// starts from the nearer end: with t close to 1, in + t·(out - in) would lose
+// the small offset from `out` (w of 1e-7 against 1e5 misplaces the point by
+// pixels), while out + (1 - t)·(in - out) with 1 - t computed directly keeps it.
 void intersect(const Vert& in, double din, const Vert& out, double dout, uint32_t vc, Vert& r) {
-  double t = din / (din - dout);
-  for (int k = 0; k < 4; ++k) r.p[k] = in.p[k] + t * (out.p[k] - in.p[k]);
-  float tf = float(t);
-  for (uint32_t c = 0; c < vc; ++c) r.v[c] = in.v[c] + tf * (out.v[c] - in.v[c]);
+  const double t = din / (din - dout), s = -dout / (din - dout);  // s = 1 - t
+  const Vert& a = t <= 0.5 ? in : out;
+  const Vert& b = t <= 0.5 ? out : in;
+  const double f = t <= 0.5 ? t : s;
+  for (int k = 0; k < 4; ++k) r.p[k] = a.p[k] + f * (b.p[k] - a.p[k]);
+  const float ff = float(f);
+  for (uint32_t c = 0; c < vc; ++c) r.v[c] = a.v[c] + ff * (b.v[c] - a.v[c]);
 }
 
 int clip_polygon(const ClipSetup& cs, Vert* a, Vert* b, int n, uint32_t vc, Vert*& result) {
