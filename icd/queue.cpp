@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <mutex>
 
 #include "icd/command_buffer.h"
 #include "icd/sync.h"
@@ -52,17 +53,29 @@ void Queue::run() {
   }
 }
 
-static bool stats_enabled() {
-  static const bool on = [] {
-    const char* v = std::getenv("MOSAIC_STATS");
-    return v && std::strcmp(v, "0") != 0;
+// MOSAIC_STATS=1 prints to stderr; any other value but 0 names a file that
+// each submission's line is appended to (tests read it back).
+static const char* stats_setting() {
+  static const char* v = [] {
+    const char* e = std::getenv("MOSAIC_STATS");
+    return e && std::strcmp(e, "0") != 0 && *e ? e : nullptr;
   }();
-  return on;
+  return v;
 }
 
-// MOSAIC_STATS=1: what the engine did and skipped for one submission (DESIGN §5).
+// What the engine did and skipped for one submission (DESIGN §5).
 static void print_stats(const Queue* q, uint64_t n, const raster::RenderStats& s) {
-  std::fprintf(stderr,
+  static std::mutex file_mutex;
+  const char* where = stats_setting();
+  const bool to_stderr = std::strcmp(where, "1") == 0;
+  std::unique_lock<std::mutex> lock(file_mutex, std::defer_lock);
+  FILE* f = stderr;
+  if (!to_stderr) {
+    lock.lock();
+    f = std::fopen(where, "a");
+    if (!f) return;
+  }
+  std::fprintf(f,
                "mosaic-stats queue %u submission %llu: primitives in %llu culled %llu clipped %llu | "
                "tiles touched %llu skipped %llu | quads rasterized %llu early-killed %llu shaded %llu | "
                "blocks depth-rejected %llu | vertices shaded %llu | front end %.3f ms back end %.3f ms\n",
@@ -73,6 +86,7 @@ static void print_stats(const Queue* q, uint64_t n, const raster::RenderStats& s
                (unsigned long long)s.quads_shaded, (unsigned long long)s.blocks_depth_rejected,
                (unsigned long long)s.vertices_shaded, s.front_end_ms,
                s.back_end_ms);
+  if (!to_stderr) std::fclose(f);
 }
 
 void Queue::execute(QueueJob& job) {
@@ -82,7 +96,7 @@ void Queue::execute(QueueJob& job) {
     for (CommandBuffer* cb : b.command_buffers) execute_command_buffer(this, cb, &stats);
     for (const SemaphoreOp& s : b.signals) signal_semaphore(device, s);
   }
-  if (stats_enabled()) print_stats(this, ++submissions, stats);
+  if (stats_setting()) print_stats(this, ++submissions, stats);
   if (job.fence) signal_fence(device, job.fence);
 }
 
