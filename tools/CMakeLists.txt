@@ -16,7 +16,7 @@ target_link_libraries(mosaic_scenes PUBLIC mosaic_vkutil mosaic_compute_runner)
 target_compile_definitions(mosaic_scenes PRIVATE MOSAIC_SCENE_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/render/shaders")
 add_dependencies(mosaic_scenes mosaic_scene_shaders)
 
-add_library(mosaic_compute_runner STATIC compute/compute_runner.cpp)
+add_library(mosaic_compute_runner STATIC compute/compute_runner.cpp compute/kernels.cpp)
 target_include_directories(mosaic_compute_runner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mosaic_compute_runner PUBLIC mosaic_vkutil)
 
@@ -29,7 +29,10 @@ target_compile_definitions(mosaic-compute-bench PRIVATE
   MOSAIC_BENCH_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/compute/shaders")
 add_dependencies(mosaic-compute-bench mosaic_bench_shaders mosaic_icd)
 
-# mosaic-render-bench: the rendering scenes on Mosaic and lavapipe, side by side.
-add_executable(mosaic-render-bench render/bench_main.cpp)
-target_link_libraries(mosaic-render-bench PRIVATE mosaic_scenes mosaic_imagediff)
-add_dependencies(mosaic-render-bench mosaic_icd)
+
+# mosaic-bench: the benchmark scene set, each driver in its own process, with
+# errors, thread scaling, CSV/JSON and PNG charts.
+add_executable(mosaic-bench bench/bench_main.cpp bench/bench_child.cpp bench/bench_scenes.cpp bench/chart.cpp)
+target_link_libraries(mosaic-bench PRIVATE mosaic_scenes mosaic_imagediff)
+target_compile_definitions(mosaic-bench PRIVATE MOSAIC_BENCH_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/compute/shaders")
+add_dependencies(mosaic-bench mosaic_icd mosaic_bench_shaders)

@@ -9,8 +9,8 @@ icd=$PWD/build/mosaic_icd.x86_64.json
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-$(mktemp -d)}
 VK_ICD_FILENAMES=$icd vulkaninfo --summary | sed -n '/Devices:/,$p'
 echo
-echo "== the demo scenes on Mosaic and lavapipe (time per frame, image error) =="
-build/tools/mosaic-render-bench "$@"
+echo "== mosaic-bench --quick: the bench scenes on Mosaic and lavapipe (time per frame, image error, scaling) =="
+build/tools/mosaic-bench --quick "$@"
 echo
 echo "== compute kernels on Mosaic and lavapipe =="
 build/tools/mosaic-compute-bench --quick
