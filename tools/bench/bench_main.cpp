@@ -7,7 +7,7 @@
 // charts (time ratio against error; scaling).
 //
 //   mosaic-bench [--quick] [--frames N] [--backends a,b] [--threads 1,2,..]
-//                [--csv FILE] [--json FILE] [--charts DIR]
+//                [--csv FILE] [--json FILE] [--charts DIR] [--only NAME]
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -41,6 +41,7 @@ struct Options {
   std::vector<std::string> backends = {""};  // "" = Mosaic's default
   std::vector<unsigned> threads;
   std::string csv, json, charts;
+  std::string only;  // run only the scenes whose name contains this
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -131,10 +132,11 @@ int main(int argc, char** argv) {
     else if (a == "--csv" && i + 1 < argc) o.csv = argv[++i];
     else if (a == "--json" && i + 1 < argc) o.json = argv[++i];
     else if (a == "--charts" && i + 1 < argc) o.charts = argv[++i];
+    else if (a == "--only" && i + 1 < argc) o.only = argv[++i];
     else {
       std::fprintf(stderr,
                    "usage: %s [--quick] [--frames N] [--backends interp,jit] [--threads 1,2,...] [--csv FILE] "
-                   "[--json FILE] [--charts DIR]\n",
+                   "[--json FILE] [--charts DIR] [--only NAME]\n",
                    argv[0]);
       return 2;
     }
@@ -151,7 +153,9 @@ int main(int argc, char** argv) {
   std::printf("%-36s %-16s %9s %8s %13s %7s %7s %4s %6s %9s %8s\n", "scene", "driver", "ms", "±%", "ratio M/L", "RMSE",
               "PSNR", "max", "%diff", "ref RMSE", "pipe ms");
   std::vector<Row> rows;
+  auto skipped = [&](size_t i) { return !o.only.empty() && scenes[i].name.find(o.only) == std::string::npos; };
   for (size_t i = 0; i < scenes.size(); ++i) {
+    if (skipped(i)) continue;
     const BenchScene& s = scenes[i];
     Row lvp{s.name, "lavapipe", run_child(o, i, lavapipe, {})};
     std::vector<uint8_t> reference = s.reference ? s.reference() : std::vector<uint8_t>{};
@@ -206,6 +210,7 @@ int main(int argc, char** argv) {
   for (unsigned t : o.threads) std::printf(" %8u", t);
   std::printf("  speed-up at %u\n", o.threads.back());
   for (size_t i = 0; i < scenes.size(); ++i) {
+    if (skipped(i)) continue;
     Scaling sc{scenes[i].name, {}};
     std::printf("%-36s", scenes[i].name.c_str());
     for (unsigned t : o.threads) {
