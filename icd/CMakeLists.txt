@@ -24,8 +24,10 @@ add_library(mosaic_icd SHARED
   buffer.cpp
   cmd_bind.cpp
   cmd_compute.cpp
+  cmd_conditional.cpp
   cmd_draw.cpp
   cmd_image.cpp
+  cmd_query.cpp
   cmd_render_pass.cpp
   cmd_sync.cpp
   cmd_transfer.cpp
@@ -42,6 +44,7 @@ add_library(mosaic_icd SHARED
   memory.cpp
   physical_device.cpp
   pipeline.cpp
+  query_pool.cpp
   queue.cpp
   render_pass.cpp
   sampler.cpp

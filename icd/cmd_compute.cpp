@@ -14,7 +14,7 @@ namespace {
 
 void run_dispatch(ExecContext& ctx, const uint32_t base[3], const uint32_t groups[3]) {
   const Pipeline* p = ctx.compute_pipeline;
-  if (!p || !p->compute) return;
+  if (!p || !p->compute || ctx.discarding) return;
   ResolvedResources r;
   r.build(ctx.push_constants, ctx.compute_descriptors);
   raster::ComputeDispatch d;
@@ -25,6 +25,8 @@ void run_dispatch(ExecContext& ctx, const uint32_t base[3], const uint32_t group
     d.base_group[k] = base[k];
     d.group_count[k] = groups[k];
   }
+  const uint32_t* ls = p->compute->reflection().local_size;
+  count_compute_invocations(ctx, uint64_t(groups[0]) * groups[1] * groups[2] * ls[0] * ls[1] * ls[2]);
   int status = raster::dispatch_compute(*ctx.device->workers, d);
   if (status != 0 && debug_enabled()) debug_message("vkCmdDispatch: a workgroup stopped with status %d", status);
 }

@@ -19,11 +19,12 @@ struct DrawArgs {
 };
 
 void run_draw(ExecContext& ctx, const DrawArgs& a, bool indexed) {
-  if (!ctx.renderer || !ctx.graphics_pipeline || a.count == 0 || a.instance_count == 0) return;
+  if (!ctx.renderer || !ctx.graphics_pipeline || ctx.discarding || a.count == 0 || a.instance_count == 0) return;
   auto res = std::make_unique<ResolvedResources>();
   res->build(ctx.push_constants, ctx.graphics_descriptors);
   raster::DrawState& s = ctx.draw_state;
   s.resources = &res->res;
+  s.query_slot = draw_query_slot(ctx);
   raster::DrawCall call;
   for (uint32_t b = 0; b < s.binding_count; ++b) {
     const BoundBuffer& vb = ctx.vertex_buffers[b];

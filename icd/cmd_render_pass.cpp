@@ -152,7 +152,7 @@ struct CmdClearAttachments : Cmd {
   const VkClearRect* rects;
   uint32_t rect_count;
   void run(ExecContext& ctx) const {
-    if (!ctx.renderer) return;
+    if (!ctx.renderer || ctx.discarding) return;
     for (uint32_t r = 0; r < rect_count; ++r) {
       const VkRect2D& rc = rects[r].rect;
       raster::Rect rect{rc.offset.x, rc.offset.y, rc.extent.width, rc.extent.height};

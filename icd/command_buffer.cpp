@@ -34,6 +34,7 @@ void end_render_pass(ExecContext& ctx) {
   if (r.status() != 0 && debug_enabled())
     debug_message("render pass: a shader stopped with status %d (e.g. its instruction budget ran out)", r.status());
   if (ctx.stats) ctx.stats->add(r.stats());
+  finish_pass_queries(ctx, r);
   ctx.draw_resources.clear();
 }
 

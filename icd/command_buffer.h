@@ -22,6 +22,7 @@ struct DescriptorSet;
 struct Framebuffer;
 struct ImageView;
 struct Pipeline;
+struct QueryPool;
 struct RenderPass;
 
 // Descriptor sets and dynamic offsets bound at one bind point.
@@ -48,6 +49,25 @@ struct PassInstance {
   bool dynamic_rendering = false;
 };
 
+struct ActiveQuery {
+  QueryPool* pool = nullptr;  // null: none
+  uint32_t query = 0;
+  bool operator==(const ActiveQuery& o) const { return pool == o.pool && query == o.query; }
+};
+
+// Queries while command buffers execute (icd/cmd_query.cpp): the active
+// occlusion and statistics queries, and for the current Renderer pass which
+// queries each query slot's counters go to; what waits for the pass's flush.
+struct QueryState {
+  ActiveQuery occlusion, statistics;
+  struct Slot {
+    ActiveQuery occlusion, statistics;
+  };
+  std::vector<Slot> slots;
+  std::vector<ActiveQuery> ended;       // ended inside the pass: available once it flushed
+  std::vector<ActiveQuery> timestamps;  // written inside the pass: when it flushed
+};
+
 // State the queue worker carries while it executes command buffers.
 struct ExecContext {
   Queue* queue;
@@ -69,6 +89,8 @@ struct ExecContext {
   // when the subpass is flushed, so they live until then.
   std::vector<std::unique_ptr<ResolvedResources>> draw_resources;
   raster::RenderStats* stats = nullptr;  // the submission's counters (MOSAIC_STATS)
+  QueryState queries;
+  bool discarding = false;  // inside conditional rendering whose predicate discards
   ~ExecContext();
 };
 
@@ -142,6 +164,13 @@ inline CommandBuffer* cmd_buffer(VkCommandBuffer h) { return from_handle<Command
 
 // Ends the current Renderer pass and adds its counters to the submission's.
 void end_render_pass(ExecContext& ctx);
+
+// icd/cmd_query.cpp: the query slot a draw counts into now (raster::kNoQuerySlot
+// when no occlusion or statistics query is active); after a pass's flush, its
+// counters into the queries, and what ended inside it made available.
+uint32_t draw_query_slot(ExecContext& ctx);
+void finish_pass_queries(ExecContext& ctx, const raster::Renderer& r);
+void count_compute_invocations(ExecContext& ctx, uint64_t invocations);
 
 // Run by the queue worker.
 void execute_command_buffer(Queue* q, CommandBuffer* cb, raster::RenderStats* stats);

@@ -135,6 +135,15 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.p13.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_PROPERTIES;
   // Features: implemented and tested ones only.
   c.features.fillModeNonSolid = VK_TRUE;  // tests/render: polygon mode LINE and POINT against lavapipe
+  // tests/api/query_test.cpp: exact sample counts, every statistic, draws in secondaries.
+  c.features.occlusionQueryPrecise = VK_TRUE;
+  c.features.pipelineStatisticsQuery = VK_TRUE;
+  c.features.inheritedQueries = VK_TRUE;
+  c.v12.hostQueryReset = VK_TRUE;
+  // tests/api/indirect_draw_test.cpp: counts from buffers, several draws, first instance.
+  c.features.multiDrawIndirect = VK_TRUE;
+  c.features.drawIndirectFirstInstance = VK_TRUE;
+  c.v12.drawIndirectCount = VK_TRUE;
   c.v12.timelineSemaphore = VK_TRUE;
   c.v12.separateDepthStencilLayouts = VK_TRUE;  // layouts are bookkeeping only on a CPU device
   c.v13.synchronization2 = VK_TRUE;
@@ -245,6 +254,12 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceFeatures2(VkPhysicalDevice ph
   const DeviceCaps& c = device_caps(pdev(physicalDevice));
   pFeatures->features = c.features;
   fill_features_chain(pFeatures->pNext, c.v11, c.v12, c.v13);
+  // VK_EXT_conditional_rendering (tests/api/conditional_rendering_test.cpp, secondaries too).
+  if (auto* cr = find_in_chain_mut<VkPhysicalDeviceConditionalRenderingFeaturesEXT>(
+          pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_CONDITIONAL_RENDERING_FEATURES_EXT)) {
+    cr->conditionalRendering = VK_TRUE;
+    cr->inheritedConditionalRendering = VK_TRUE;
+  }
 }
 
 VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceProperties(VkPhysicalDevice physicalDevice,

@@ -201,6 +201,7 @@ void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink
     n = clip_polygon(cs, bufa, bufb, 3, vc, poly);
   }
   if (n < 3) { st.primitives_culled++; return; }
+  if (sink.query) sink.query->clip_primitives++;
   for (int i = 0; i < n; ++i) sv[i] = project(ctx, poly[i]);
   bool any = false;
   PolygonMode mode = ctx.state.polygon_mode;
@@ -247,6 +248,7 @@ void process_line(const DrawContext& ctx, const float* const pos[2], const uint3
     if (d0 < 0) { Vert r; intersect(v[1], d1, v[0], d0, vc, r); v[0] = r; }
     else if (d1 < 0) { Vert r; intersect(v[0], d0, v[1], d1, vc, r); v[1] = r; }
   }
+  if (sink.query) sink.query->clip_primitives++;
   ScreenVertex a = project(ctx, v[0]), b = project(ctx, v[1]);
   if (!emit_line(ctx, a, b, var[provoking], 1, false, sink)) st.primitives_culled++;
 }
@@ -259,6 +261,7 @@ void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var
   bool inside = finite4(pos) && pos[3] > 0 && pos[0] >= -pos[3] && pos[0] <= pos[3] && pos[1] >= -pos[3] &&
                 pos[1] <= pos[3] && (ctx.state.depth_clamp || (pos[2] >= 0 && pos[2] <= pos[3]));
   if (!inside) { st.primitives_culled++; return; }
+  if (sink.query) sink.query->clip_primitives++;
   Vert v;
   load(v, pos, var, vc);
   ScreenVertex s = project(ctx, v);

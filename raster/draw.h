@@ -127,7 +127,23 @@ struct ShaderInterface {
   uint32_t color_outputs = 0;         // bit per output location written
 };
 
+// Counters of the draws that share a query slot (DrawState::query_slot), for
+// the ICD's occlusion and pipeline-statistics queries. Each worker keeps its
+// own per slot; end() sums them.
+inline constexpr uint32_t kNoQuerySlot = ~0u;
+struct QueryCounters {
+  uint64_t samples_passed = 0;                 // samples that passed every per-fragment test
+  uint64_t ia_vertices = 0, ia_primitives = 0;  // input assembly (restart indices not counted)
+  uint64_t vs_invocations = 0;                 // vertices shaded (the post-transform cache shades each once per chunk)
+  uint64_t clip_invocations = 0;               // primitives reaching clipping (none under rasterizer discard)
+  uint64_t clip_primitives = 0;                // primitives left after clipping, one per input primitive
+  uint64_t fs_invocations = 0;                 // fragment shader lanes run that are not helpers
+  void add(const QueryCounters& o);
+};
+
 struct DrawState {
+  // Query slot whose counters this draw adds to, or kNoQuerySlot.
+  uint32_t query_slot = kNoQuerySlot;
   // Shaders (vertex required; fragment may be absent: depth-only passes).
   abi::StageEntry vertex;
   abi::StageEntry fragment;
@@ -224,6 +240,9 @@ class Renderer {
   void end();
 
   const RenderStats& stats() const;
+  // The counters of a query slot summed over the pass (zeros for a slot no
+  // draw used); valid after end().
+  QueryCounters query_counters(uint32_t slot) const;
   // 0, or the first non-zero value a shader entry point returned during the
   // pass (a mosaic::StatusCode); valid after end().
   int status() const;

@@ -141,6 +141,7 @@ struct BinSink {
   uint32_t task;
   Arena* arena;
   RenderStats* stats;
+  QueryCounters* query;  // the draw's query slot on this worker, or null
   void append(uint32_t tile, const void* prim);
 };
 

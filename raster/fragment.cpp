@@ -58,6 +58,8 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
   RenderStats& st = tc.w->stats;
   const bool has_depth = tc.depth_fmt != 0, has_stencil = !tc.tb->stencil.empty();
   const bool tests = (has_depth && (ctx.depth_test || s.depth_bounds_test)) || (has_stencil && ctx.stencil_test);
+  // Occlusion and statistics queries: this worker's counters of the draw's slot.
+  QueryCounters* qc = s.query_slot != kNoQuerySlot ? &tc.w->queries[s.query_slot] : nullptr;
 
   // Depth of every sample of every quad.
   float z[kW / 4][4 * kMaxSamples];
@@ -128,6 +130,8 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
   if (!ctx.run_fragment_shader) {
     if (!ctx.early_tests && tests)
       for (uint32_t q = 0; q < count; ++q) run_tests(q, 0xf);
+    if (qc)
+      for (uint32_t q = 0; q < count; ++q) qc->samples_passed += uint32_t(__builtin_popcount(quads[q].coverage));
     return;
   }
 
@@ -226,6 +230,7 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
       }
     }
     st.quads_shaded += nlive;
+    if (qc) qc->fs_invocations += uint32_t(__builtin_popcount(exec & ~helper));
 
     for (uint32_t li = 0; li < nlive; ++li) {
       uint32_t q = live[li];
@@ -249,6 +254,7 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
       }
       if (!ctx.early_tests && tests) run_tests(q, sample_set);
       round_cov &= qd.coverage;
+      if (qc) qc->samples_passed += uint32_t(__builtin_popcount(round_cov));
       if (!round_cov) continue;
       for (uint32_t a = 0; a < kMaxColorAttachments; ++a) {
         if (!ctx.color_write[a]) continue;

@@ -128,6 +128,18 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
     }
   }
   w.stats.vertices_shaded += vcount;
+  QueryCounters* qc = s.query_slot != kNoQuerySlot ? &w.queries[s.query_slot] : nullptr;
+  if (qc) {
+    uint32_t positions = p1 - p0;
+    if (restart) {
+      uint32_t rv = restart_value(c.index_size);
+      for (uint32_t k = p0; k < p1; ++k) positions -= read_index(c, k) == rv;
+    }
+    qc->ia_vertices += positions;
+    qc->ia_primitives += prim_count;
+    qc->vs_invocations += vcount;
+    if (!s.rasterizer_discard) qc->clip_invocations += prim_count;
+  }
   if (s.rasterizer_discard) return;
 
   // Transpose to per-vertex records for clipping and setup.
@@ -139,7 +151,7 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
   }
 
   // 3. Clip, set up and bin, in API order.
-  BinSink sink{&pass.grid, pass.bins.data(), pass.workers, worker, job.first_task + task, &w.prims, &w.stats};
+  BinSink sink{&pass.grid, pass.bins.data(), pass.workers, worker, job.first_task + task, &w.prims, &w.stats, qc};
   for (uint32_t p = 0; p < prim_count; ++p) {
     const AssembledPrim& ap = prims[p];
     const uint32_t* sl = prim_slots + p * 3;

@@ -54,6 +54,7 @@ struct WorkerState {
   Arena prims;    // primitives and bin blocks: live until the flush
   Arena scratch;  // per task / per tile scratch
   RenderStats stats;
+  std::vector<QueryCounters> queries;  // per query slot of the pass
   TileBuffers tile;
 };
 

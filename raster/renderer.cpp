@@ -32,10 +32,21 @@ void RenderStats::add(const RenderStats& o) {
   back_end_ms += o.back_end_ms;
 }
 
+void QueryCounters::add(const QueryCounters& o) {
+  samples_passed += o.samples_passed;
+  ia_vertices += o.ia_vertices;
+  ia_primitives += o.ia_primitives;
+  vs_invocations += o.vs_invocations;
+  clip_invocations += o.clip_invocations;
+  clip_primitives += o.clip_primitives;
+  fs_invocations += o.fs_invocations;
+}
+
 struct Renderer::Impl {
   ThreadPool& pool;
   PassState pass;
   RenderStats stats;
+  std::vector<QueryCounters> queries;  // per slot, summed over the workers at end()
   bool active = false;
   size_t bin_budget = size_t(64) << 20;
   uint32_t prims_per_chunk = 1024;
@@ -58,6 +69,9 @@ Renderer::Renderer(ThreadPool& pool) : impl_(new Impl(pool)) {}
 Renderer::~Renderer() { delete impl_; }
 const RenderStats& Renderer::stats() const { return impl_->stats; }
 int Renderer::status() const { return impl_->pass.status.load(); }
+QueryCounters Renderer::query_counters(uint32_t slot) const {
+  return slot < impl_->queries.size() ? impl_->queries[slot] : QueryCounters{};
+}
 
 void Renderer::begin(const RenderTarget& target) {
   Impl& m = *impl_;
@@ -71,7 +85,9 @@ void Renderer::begin(const RenderTarget& target) {
   for (auto& w : p.ws) {
     w->prims.reset();
     w->stats = RenderStats{};
+    w->queries.clear();
   }
+  m.queries.clear();
   p.contexts.clear();
   p.next_task = 0;
   p.flushes = 0;
@@ -168,6 +184,9 @@ void Renderer::draw(const DrawState& state, const DrawCall& call) {
   PassState& p = m.pass;
   if (!m.active || call.count == 0 || call.instance_count == 0) return;
   double t0 = now_ms();
+  if (state.query_slot != kNoQuerySlot)  // workers index their counters without checks
+    for (auto& w : p.ws)
+      if (w->queries.size() <= state.query_slot) w->queries.resize(size_t(state.query_slot) + 1);
   DrawContext& ctx = p.contexts.emplace_back();
   m.setup_context(ctx, state);
   bool empty_clip = ctx.clip_x0 >= ctx.clip_x1 || ctx.clip_y0 >= ctx.clip_y1;
@@ -219,7 +238,7 @@ void bin_clear(PassState& p, const ClearPrim& proto, const Rect& rect) {
   c->x1 = int32_t(std::min<int64_t>(int64_t(rect.x) + rect.width, INT32_MAX));
   c->y1 = int32_t(std::min<int64_t>(int64_t(rect.y) + rect.height, INT32_MAX));
   const TileGrid& g = p.grid;
-  BinSink sink{&g, p.bins.data(), p.workers, 0, p.next_task++, &p.ws[0]->prims, &p.ws[0]->stats};
+  BinSink sink{&g, p.bins.data(), p.workers, 0, p.next_task++, &p.ws[0]->prims, &p.ws[0]->stats, nullptr};
   int32_t x0 = std::max(c->x0, g.area_x0), x1 = std::min(c->x1, g.area_x1);
   int32_t y0 = std::max(c->y0, g.area_y0), y1 = std::min(c->y1, g.area_y1);
   if (x0 >= x1 || y0 >= y1) return;
@@ -266,7 +285,11 @@ void Renderer::end() {
   Impl& m = *impl_;
   if (!m.active) return;
   m.flush(true);
-  for (auto& w : m.pass.ws) m.stats.add(w->stats);
+  for (auto& w : m.pass.ws) {
+    m.stats.add(w->stats);
+    if (m.queries.size() < w->queries.size()) m.queries.resize(w->queries.size());
+    for (size_t i = 0; i < w->queries.size(); ++i) m.queries[i].add(w->queries[i]);
+  }
   // MOSAIC_STATS printing is the ICD's, once per queue submission.
   m.pass.contexts.clear();
   m.active = false;

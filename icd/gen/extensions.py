@@ -6,6 +6,7 @@ INSTANCE = [
 ]
 
 DEVICE = [
+    "VK_EXT_conditional_rendering",
     "VK_KHR_bind_memory2",
     "VK_KHR_copy_commands2",
     "VK_KHR_dedicated_allocation",

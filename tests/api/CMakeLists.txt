@@ -30,3 +30,13 @@ target_compile_definitions(api_diff_compute_test PRIVATE MOSAIC_API_SHADER_DIR="
 add_test(NAME install_manifest
   COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)
 set_tests_properties(install_manifest PROPERTIES LABELS no-sanitize)
+
+# Queries, conditional rendering and indirect-count draws: graphics shaders too.
+file(GLOB QUERY_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag)
+mosaic_glsl_shaders(TARGET mosaic_api_graphics_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders SOURCES ${QUERY_SHADERS})
+foreach(t api_query_test api_indirect_draw_test api_conditional_rendering_test)
+  string(REPLACE "api_" "" src ${t})
+  mosaic_add_test(NAME ${t} SOURCES ${src}.cpp graphics_util.cpp LIBS mosaic_vk_fixture)
+  add_dependencies(${t} mosaic_api_graphics_shaders mosaic_api_test_shaders mosaic_icd)
+  target_compile_definitions(${t} PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+endforeach()

@@ -1,0 +1,73 @@
+// Drawing through the loader for the API tests: a 64x64 RGBA8 target with a
+// D32 depth attachment (1 or 4 samples), dynamic rendering, one pipeline with
+// dynamic depth state, and axis-aligned rectangles on the pixel grid, whose
+// covered samples a test can count exactly (every sample of the pixels inside,
+// none outside: the edges lie on pixel boundaries).
+#pragma once
+#include <vector>
+
+#include "api/vk_fixture.h"
+
+namespace mosaic_test {
+
+std::vector<uint32_t> load_spirv(const char* name);  // MOSAIC_API_SHADER_DIR/<name>.spv
+
+struct PixelRect {
+  int x0, y0, x1, y1;  // exclusive ends
+  int area() const { return x1 > x0 && y1 > y0 ? (x1 - x0) * (y1 - y0) : 0; }
+};
+int overlap_area(const PixelRect& a, const PixelRect& b);
+
+class GraphicsTest : public VkTest {
+ protected:
+  static constexpr uint32_t kSize = 64;
+  GraphicsTest();
+  void SetUp() override;
+  void TearDown() override;
+
+  struct Target {
+    TestImage color, depth;
+    VkImageView color_view = VK_NULL_HANDLE, depth_view = VK_NULL_HANDLE;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+  };
+  Target& make_target(VkSampleCountFlagBits samples);
+  // Transitions the target's images to attachment layouts (once per command buffer that first uses them).
+  void prepare(VkCommandBuffer cb, Target& t);
+  // Begins rendering (clear colour 0, depth 1 unless load) and binds the pipeline, viewport and scissor.
+  void begin_rendering(VkCommandBuffer cb, Target& t, bool load = false);
+  void set_depth(VkCommandBuffer cb, bool test, bool write, VkCompareOp op = VK_COMPARE_OP_LESS);
+  // Two triangles covering the rectangle at depth z (vertices appended to a shared buffer).
+  void draw_rect(VkCommandBuffer cb, const PixelRect& r, float z, uint32_t instances = 1);
+  // The six vertices of the rectangle at `first` in the shared vertex buffer (bound at offset 0).
+  uint32_t add_rect_vertices(const PixelRect& r, float z);
+  void bind_vertices(VkCommandBuffer cb);
+  // Reads a single-sampled target's colour back: R of each pixel, rows top to bottom.
+  std::vector<uint8_t> read_red(Target& t);
+
+  // invocations.comp (4 x 2 invocations per workgroup, each adding 1 to
+  // counter_), its pipeline and descriptor set; bind_counter binds them.
+  void make_counter_pipeline();
+  void bind_counter(VkCommandBuffer cb);
+  uint32_t counter_value() const;
+
+  // Features the tests enable (set in the constructor; a test may add to them).
+  VkPhysicalDeviceFeatures2 features2_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+  VkPhysicalDeviceVulkan12Features features12_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  VkPhysicalDeviceVulkan13Features features13_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+
+  VkShaderModule vs_ = VK_NULL_HANDLE, fs_ = VK_NULL_HANDLE;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  TestBuffer vertices_;
+  uint32_t vertex_count_ = 0;
+  std::vector<Target*> targets_;
+  VkShaderModule cs_ = VK_NULL_HANDLE;
+  VkDescriptorSetLayout cdsl_ = VK_NULL_HANDLE;
+  VkPipelineLayout cpl_ = VK_NULL_HANDLE;
+  VkPipeline cpipe_ = VK_NULL_HANDLE;
+  VkDescriptorPool cdp_ = VK_NULL_HANDLE;
+  VkDescriptorSet cset_ = VK_NULL_HANDLE;
+  TestBuffer counter_;
+};
+
+}  // namespace mosaic_test
