@@ -46,9 +46,13 @@ add_library(mosaic_icd SHARED
   render_pass.cpp
   sampler.cpp
   sync.cpp
+  wsi_surface.cpp
+  wsi_swapchain.cpp
+  wsi_x11.cpp
 )
 target_include_directories(mosaic_icd PUBLIC ${PROJECT_SOURCE_DIR} ${GEN_DIR})
-target_link_libraries(mosaic_icd PRIVATE mosaic_raster mosaic_compiler Threads::Threads)
+# X client libraries are opened with dlopen (wsi_x11.cpp): headers only, no link.
+target_link_libraries(mosaic_icd PRIVATE mosaic_raster mosaic_compiler Threads::Threads ${CMAKE_DL_LIBS})
 # Only the loader interface is exported; everything else is reached through it.
 set_target_properties(mosaic_icd PROPERTIES
   OUTPUT_NAME mosaic_icd

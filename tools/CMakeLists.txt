@@ -1,5 +1,6 @@
 # Benchmarks and tools: image diff, the compute runner and its benchmark.
 add_subdirectory(imagediff)
+add_subdirectory(capture_layer)
 
 add_library(mosaic_vkutil STATIC vkutil/driver.cpp render/scene_runner.cpp)
 target_include_directories(mosaic_vkutil PUBLIC ${PROJECT_SOURCE_DIR})

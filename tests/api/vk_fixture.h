@@ -32,6 +32,7 @@ class VkTest : public ::testing::Test {
   bool use_validation_ = true;
   uint32_t api_version_ = VK_API_VERSION_1_3;
   uint32_t queue_count_ = 1;
+  std::vector<const char*> instance_extensions_;
   std::vector<const char*> device_extensions_;
   const void* device_features_chain_ = nullptr;
 

@@ -1,0 +1,33 @@
+# Window-system integration: swapchains on headless surfaces (no window system).
+mosaic_add_test(NAME wsi_headless_test SOURCES headless_swapchain_test.cpp LIBS mosaic_vk_fixture)
+add_dependencies(wsi_headless_test mosaic_icd)
+
+# Presenting to X11 windows on a private Xvfb that the test starts (it skips
+# itself where there is no Xvfb). The test links the X libraries; Mosaic does not.
+find_library(MOSAIC_XCB_LIB xcb)
+find_library(MOSAIC_X11_LIB X11)
+find_library(MOSAIC_X11_XCB_LIB X11-xcb)
+if(MOSAIC_XCB_LIB AND MOSAIC_X11_LIB AND MOSAIC_X11_XCB_LIB)
+  mosaic_add_test(NAME wsi_x11_test SOURCES x11_present_test.cpp
+                  LIBS mosaic_vk_fixture ${MOSAIC_XCB_LIB} ${MOSAIC_X11_LIB} ${MOSAIC_X11_XCB_LIB})
+  add_dependencies(wsi_x11_test mosaic_icd)
+endif()
+
+# Real samples from Debian's vulkan-tools, Mosaic vs lavapipe, frame 20 of 30
+# (the cube turns by a fixed angle per frame, so frame 20 is the same picture on
+# both). RMSE tolerance 2.0 of 255: rasterization and filtering rounding differ
+# slightly at edges; a wrong texture, depth test or transform is far above it.
+# Needs xvfb-run and the sample; not under the sanitizers (the samples are not
+# built with them, so they cannot load a sanitized ICD).
+find_program(MOSAIC_XVFB_RUN xvfb-run)
+foreach(sample vkcube vkcubepp)
+  find_program(MOSAIC_${sample} ${sample})
+  if(MOSAIC_XVFB_RUN AND MOSAIC_${sample})
+    add_test(NAME wsi_${sample}_compare
+      COMMAND ${CMAKE_COMMAND} -DCOMPARE=${PROJECT_SOURCE_DIR}/tools/mosaic-compare -DBUILD=${PROJECT_BINARY_DIR}
+              -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${sample}_compare -DFRAME=20 -DMAX_RMSE=2.0
+              "-DPROGRAM=${MOSAIC_${sample}}\;--c\;30\;--present_mode\;0"
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/sample_compare.cmake)
+    set_tests_properties(wsi_${sample}_compare PROPERTIES LABELS "no-sanitize;x11" TIMEOUT 300)
+  endif()
+endforeach()
