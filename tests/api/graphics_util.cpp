@@ -50,6 +50,7 @@ void GraphicsTest::TearDown() {
     vkDeviceWaitIdle(device_);
     for (Target* t : targets_) {
       vkDestroyPipeline(device_, t->pipeline, nullptr);
+      vkDestroyPipeline(device_, t->depth_only, nullptr);
       vkDestroyImageView(device_, t->color_view, nullptr);
       vkDestroyImageView(device_, t->depth_view, nullptr);
       delete t;
@@ -140,6 +141,8 @@ GraphicsTest::Target& GraphicsTest::make_target(VkSampleCountFlagBits samples) {
   gp.pDynamicState = &dy;
   gp.layout = layout_;
   EXPECT_EQ(VK_SUCCESS, vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &t->pipeline));
+  cba.colorWriteMask = 0;
+  EXPECT_EQ(VK_SUCCESS, vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &t->depth_only));
   return *t;
 }
 

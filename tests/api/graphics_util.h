@@ -30,6 +30,7 @@ class GraphicsTest : public VkTest {
     VkImageView color_view = VK_NULL_HANDLE, depth_view = VK_NULL_HANDLE;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     VkPipeline pipeline = VK_NULL_HANDLE;
+    VkPipeline depth_only = VK_NULL_HANDLE;  // the same with colour writes masked off
   };
   Target& make_target(VkSampleCountFlagBits samples);
   // Transitions the target's images to attachment layouts (once per command buffer that first uses them).

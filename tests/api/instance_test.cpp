@@ -48,11 +48,13 @@ class VkTestNoLayers : public VkTest {
 TEST_F(VkTestNoLayers, UnimplementedCommandsAreNull) {
   // What does not exist must come back NULL, not as a do-nothing stub.
   EXPECT_EQ(vkGetDeviceProcAddr(device_, "vkQueueBindSparse"), nullptr);  // no sparse binding
-  EXPECT_EQ(vkGetDeviceProcAddr(device_, "vkCmdBeginQuery"), nullptr);  // queries are not implemented yet
+  EXPECT_EQ(vkGetDeviceProcAddr(device_, "vkCmdBeginQueryIndexedEXT"), nullptr);  // no transform feedback
   EXPECT_EQ(vkGetDeviceProcAddr(device_, "vkNoSuchFunction"), nullptr);
   // Implemented ones are there.
   EXPECT_NE(vkGetDeviceProcAddr(device_, "vkCmdCopyBuffer"), nullptr);
   EXPECT_NE(vkGetDeviceProcAddr(device_, "vkQueueSubmit2"), nullptr);
+  EXPECT_NE(vkGetDeviceProcAddr(device_, "vkCmdBeginQuery"), nullptr);
+  EXPECT_NE(vkGetDeviceProcAddr(device_, "vkResetQueryPool"), nullptr);
 }
 
 TEST_F(VkTestNoLayers, DeviceExtensionCommandsNeedTheExtension) {

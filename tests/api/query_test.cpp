@@ -57,9 +57,10 @@ TEST_F(Query, OcclusionCountsEverySampleThatPasses) {
     SCOPED_TRACE(samples);
     const int S = int(samples);
     Target& t = make_target(samples);
-    VkQueryPool pool = make_pool(VK_QUERY_TYPE_OCCLUSION, 6);
+    VkQueryPool pool = make_pool(VK_QUERY_TYPE_OCCLUSION, 7);
     const PixelRect A{8, 8, 40, 40}, O{0, 0, 32, 64}, B{16, 4, 56, 60}, C{4, 4, 28, 60};
     const PixelRect D1{40, 0, 64, 16}, D2{0, 40, 20, 64}, E{50, 50, 60, 57}, F{1, 2, 30, 9}, G{20, 30, 63, 47};
+    const PixelRect H{24, 20, 44, 50};
     VkCommandBuffer cb = begin_commands();
     prepare(cb, t);
     begin_rendering(cb, t);
@@ -81,6 +82,12 @@ TEST_F(Query, OcclusionCountsEverySampleThatPasses) {
     vkCmdBeginQuery(cb, pool, 4, 0);  // imprecise
     draw_rect(cb, E, 0.1f);
     vkCmdEndQuery(cb, pool, 4);
+    // No colour written, so no fragment shader runs: the depth test alone
+    // decides; H passes only where it is in front of O (0.5) and B (0.7).
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, t.depth_only);
+    vkCmdBeginQuery(cb, pool, 6, VK_QUERY_CONTROL_PRECISE_BIT);
+    draw_rect(cb, H, 0.6f);
+    vkCmdEndQuery(cb, pool, 6);
     vkCmdEndRendering(cb);
     // A query over two render pass instances.
     vkCmdBeginQuery(cb, pool, 5, VK_QUERY_CONTROL_PRECISE_BIT);
@@ -91,13 +98,17 @@ TEST_F(Query, OcclusionCountsEverySampleThatPasses) {
     }
     vkCmdEndQuery(cb, pool, 5);
     submit_and_wait(cb);
-    std::vector<uint64_t> r = results64(pool, 0, 6);
+    std::vector<uint64_t> r = results64(pool, 0, 7);
     EXPECT_EQ(uint64_t(A.area() * S), r[0]);
     EXPECT_EQ(uint64_t((B.area() - overlap_area(B, O)) * S), r[1]);
     EXPECT_EQ(0u, r[2]);
     EXPECT_EQ(uint64_t((D1.area() + D2.area()) * S), r[3]);
     EXPECT_GT(r[4], 0u);
     EXPECT_EQ(uint64_t((F.area() + G.area()) * S), r[5]);
+    // Where H is not behind O: B (0.7) or cleared depth (1), except the parts
+    // of D1/D2 (0.2/0.3) and E (0.1) in front; none of those overlap H.
+    EXPECT_EQ(0, overlap_area(H, D1) + overlap_area(H, D2) + overlap_area(H, E));
+    EXPECT_EQ(uint64_t((H.area() - overlap_area(H, O)) * S), r[6]);
   }
 }
 
