@@ -96,6 +96,13 @@ GraphicsTest::Target& GraphicsTest::make_target(VkSampleCountFlagBits samples) {
   view(t->color.image, VK_FORMAT_R8G8B8A8_UNORM, VK_IMAGE_ASPECT_COLOR_BIT, &t->color_view);
   view(t->depth.image, VK_FORMAT_D32_SFLOAT, VK_IMAGE_ASPECT_DEPTH_BIT, &t->depth_view);
 
+  t->pipeline = make_pipeline(samples, 0xf);
+  t->depth_only = make_pipeline(samples, 0);
+  return *t;
+}
+
+VkPipeline GraphicsTest::make_pipeline(VkSampleCountFlagBits samples, uint32_t color_mask, VkRenderPass pass,
+                                       uint32_t subpass) {
   VkPipelineShaderStageCreateInfo stages[2] = {
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs_, "main"},
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs_, "main"}};
@@ -116,7 +123,7 @@ GraphicsTest::Target& GraphicsTest::make_target(VkSampleCountFlagBits samples) {
   ms.rasterizationSamples = samples;
   VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   VkPipelineColorBlendAttachmentState cba{};
-  cba.colorWriteMask = 0xf;
+  cba.colorWriteMask = color_mask;
   VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   cb.attachmentCount = 1;
   cb.pAttachments = &cba;
@@ -140,10 +147,14 @@ GraphicsTest::Target& GraphicsTest::make_target(VkSampleCountFlagBits samples) {
   gp.pColorBlendState = &cb;
   gp.pDynamicState = &dy;
   gp.layout = layout_;
-  EXPECT_EQ(VK_SUCCESS, vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &t->pipeline));
-  cba.colorWriteMask = 0;
-  EXPECT_EQ(VK_SUCCESS, vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &t->depth_only));
-  return *t;
+  if (pass) {
+    gp.pNext = nullptr;
+    gp.renderPass = pass;
+    gp.subpass = subpass;
+  }
+  VkPipeline p = VK_NULL_HANDLE;
+  EXPECT_EQ(VK_SUCCESS, vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &p));
+  return p;
 }
 
 void GraphicsTest::prepare(VkCommandBuffer cb, Target& t) {

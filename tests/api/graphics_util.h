@@ -33,6 +33,10 @@ class GraphicsTest : public VkTest {
     VkPipeline depth_only = VK_NULL_HANDLE;  // the same with colour writes masked off
   };
   Target& make_target(VkSampleCountFlagBits samples);
+  // The pipeline of the targets (query.vert/frag, dynamic viewport, scissor and
+  // depth state): for dynamic rendering when `pass` is null, else for its `subpass`.
+  VkPipeline make_pipeline(VkSampleCountFlagBits samples, uint32_t color_mask, VkRenderPass pass = VK_NULL_HANDLE,
+                           uint32_t subpass = 0);
   // Transitions the target's images to attachment layouts (once per command buffer that first uses them).
   void prepare(VkCommandBuffer cb, Target& t);
   // Begins rendering (clear colour 0, depth 1 unless load) and binds the pipeline, viewport and scissor.

@@ -112,6 +112,53 @@ TEST_F(Query, OcclusionCountsEverySampleThatPasses) {
   }
 }
 
+TEST_F(Query, OcclusionAcrossSubpasses) {
+  Target& t = make_target(VK_SAMPLE_COUNT_1_BIT);
+  VkAttachmentDescription att{0, VK_FORMAT_R8G8B8A8_UNORM, VK_SAMPLE_COUNT_1_BIT, VK_ATTACHMENT_LOAD_OP_CLEAR,
+                              VK_ATTACHMENT_STORE_OP_STORE, VK_ATTACHMENT_LOAD_OP_DONT_CARE,
+                              VK_ATTACHMENT_STORE_OP_DONT_CARE, VK_IMAGE_LAYOUT_UNDEFINED,
+                              VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  VkAttachmentReference ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  VkSubpassDescription sub{0, VK_PIPELINE_BIND_POINT_GRAPHICS, 0, nullptr, 1, &ref};
+  VkSubpassDescription subs[2] = {sub, sub};
+  VkSubpassDependency dep{0, 1, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                          VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+                          VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, 0};
+  VkRenderPassCreateInfo rpci{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO, nullptr, 0, 1, &att, 2, subs, 1, &dep};
+  VkRenderPass rp;
+  VK_CHECK(vkCreateRenderPass(device_, &rpci, nullptr, &rp));
+  VkFramebufferCreateInfo fci{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO, nullptr, 0, rp, 1, &t.color_view, kSize, kSize, 1};
+  VkFramebuffer fb;
+  VK_CHECK(vkCreateFramebuffer(device_, &fci, nullptr, &fb));
+  VkPipeline p0 = make_pipeline(VK_SAMPLE_COUNT_1_BIT, 0xf, rp, 0), p1 = make_pipeline(VK_SAMPLE_COUNT_1_BIT, 0xf, rp, 1);
+  VkQueryPool pool = make_pool(VK_QUERY_TYPE_OCCLUSION, 1);
+  const PixelRect A{0, 0, 30, 20}, B{10, 10, 60, 50};
+  VkCommandBuffer cb = begin_commands();
+  vkCmdBeginQuery(cb, pool, 0, VK_QUERY_CONTROL_PRECISE_BIT);  // over both subpasses
+  VkClearValue clear{};
+  VkRenderPassBeginInfo rbi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO, nullptr, rp, fb, {{0, 0}, {kSize, kSize}}, 1, &clear};
+  vkCmdBeginRenderPass(cb, &rbi, VK_SUBPASS_CONTENTS_INLINE);
+  VkViewport v{0, 0, float(kSize), float(kSize), 0, 1};
+  VkRect2D sc{{0, 0}, {kSize, kSize}};
+  for (int i = 0; i < 2; ++i) {
+    if (i) vkCmdNextSubpass(cb, VK_SUBPASS_CONTENTS_INLINE);
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, i ? p1 : p0);
+    vkCmdSetViewport(cb, 0, 1, &v);
+    vkCmdSetScissor(cb, 0, 1, &sc);
+    set_depth(cb, false, false);
+    bind_vertices(cb);
+    draw_rect(cb, i ? B : A, 0.5f);
+  }
+  vkCmdEndRenderPass(cb);
+  vkCmdEndQuery(cb, pool, 0);
+  submit_and_wait(cb);
+  EXPECT_EQ(uint64_t(A.area() + B.area()), results64(pool, 0, 1)[0]);
+  vkDestroyPipeline(device_, p0, nullptr);
+  vkDestroyPipeline(device_, p1, nullptr);
+  vkDestroyFramebuffer(device_, fb, nullptr);
+  vkDestroyRenderPass(device_, rp, nullptr);
+}
+
 TEST_F(Query, OcclusionThroughSecondaryCommandBuffers) {
   Target& t = make_target(VK_SAMPLE_COUNT_4_BIT);
   VkQueryPool pool = make_pool(VK_QUERY_TYPE_OCCLUSION, 1);
