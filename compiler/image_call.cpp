@@ -15,8 +15,16 @@ const abi::Descriptor* descriptor_element(const Program& p, const abi::Resources
   return &db.elements[index];
 }
 
+namespace {
+void zero_results(const abi::ImageOperands& op, uint32_t n, uint32_t lanes) {
+  for (uint32_t l = 0; l < n; ++l)
+    if ((lanes >> l) & 1u)
+      for (int k = 0; k < 4; ++k) op.result[k][l] = 0;
+}
+}  // namespace
+
 void call_image(const Program& p, const ImageInst& ii, const abi::Resources& res, uint32_t n, uint32_t mask,
-                const RegLanes& regs) {
+                const RegLanes& regs, uint32_t helpers) {
   auto at = [&](Reg r) { return regs.at(regs.ctx, r); };
   const uint32_t* img_idx = at(ii.image_index);
   const uint32_t* smp_idx = at(ii.sampler_index);
@@ -34,7 +42,13 @@ void call_image(const Program& p, const ImageInst& ii, const abi::Resources& res
   }
   op.lod = at(ii.lod);
   op.dref = at(ii.dref);
+  for (int k = 0; k < 4; ++k) op.texel[k] = at(ii.texel[k]);
+  op.atomic = static_cast<uint32_t>(ii.atomic);
   uint32_t pending = mask & (n >= 32 ? ~0u : (1u << n) - 1);
+  if (image_op_writes(ii.kind) && (pending & helpers)) {
+    zero_results(op, n, pending & helpers);
+    pending &= ~helpers;
+  }
   while (pending) {
     const uint32_t first = static_cast<uint32_t>(__builtin_ctz(pending));
     const uint32_t ia = img_idx[first], sa = smp_idx[first];
@@ -57,10 +71,10 @@ void call_image(const Program& p, const ImageInst& ii, const abi::Resources& res
     else if (ok && ii.kind == ImageOpKind::kQuerySize) cb->query(&d, abi::ImageQuery::kSize, &op);
     else if (ok && ii.kind == ImageOpKind::kQueryLevels) cb->query(&d, abi::ImageQuery::kLevels, &op);
     else if (ok && ii.kind == ImageOpKind::kQuerySamples) cb->query(&d, abi::ImageQuery::kSamples, &op);
-    else
-      for (uint32_t l = 0; l < n; ++l)  // no descriptor or no sampler: zeros, never a crash
-        if ((same >> l) & 1u)
-          for (int k = 0; k < 4; ++k) op.result[k][l] = 0;
+    else if (ok && ii.kind == ImageOpKind::kRead) cb->read(&d, &op);
+    else if (ok && ii.kind == ImageOpKind::kWrite) cb->write(&d, &op);
+    else if (ok && ii.kind == ImageOpKind::kAtomic) cb->atomic(&d, &op);
+    else zero_results(op, n, same);  // no descriptor or no sampler: zeros, never a crash
   }
 }
 

@@ -21,9 +21,11 @@ struct RegLanes {
 };
 
 // lane_count <= abi::kMaxSimdWidth; lanes whose bit is clear in `mask` are
-// neither read nor written.
+// neither read nor written. Lanes set in `helpers` (fragment helper
+// invocations) take part in reads but not in image writes and atomics, whose
+// results for them are 0.
 void call_image(const ir::Program& p, const ir::ImageInst& ii, const abi::Resources& res,
-                uint32_t lane_count, uint32_t mask, const RegLanes& regs);
+                uint32_t lane_count, uint32_t mask, const RegLanes& regs, uint32_t helpers = 0);
 
 // The descriptor of `slot`'s element `index`, or nullptr when unbound/out of range.
 const abi::Descriptor* descriptor_element(const ir::Program& p, const abi::Resources& res, uint32_t slot,

@@ -22,12 +22,14 @@ void exec_image(State& s, const Inst& in, const uint8_t* m) {
   const uint32_t L = s.lanes, W = s.width;
   for (uint32_t base = 0; base < L; base += W) {
     const uint32_t n = L - base < W ? L - base : W;
-    uint32_t mask = 0;
-    for (uint32_t l = 0; l < n; ++l)
+    uint32_t mask = 0, helpers = 0;
+    for (uint32_t l = 0; l < n; ++l) {
       if (m[base + l]) mask |= 1u << l;
+      if (s.helper[base + l]) helpers |= 1u << l;
+    }
     if (!mask) continue;
     GroupRegs g{&s, base};
-    call_image(s.p, ii, s.res, n, mask, RegLanes{group_reg, &g});
+    call_image(s.p, ii, s.res, n, mask, RegLanes{group_reg, &g}, helpers);
   }
 }
 

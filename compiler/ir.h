@@ -69,9 +69,10 @@ enum class Type : uint8_t { kBool, kI32, kF32 };
 //  Barrier   workgroup control barrier (memory barriers are no-ops: lockstep)
 //  Deriv     dst = derivative of src0 over the 2x2 quad (lanes 4q..4q+3 are
 //            (x,y), (x+1,y), (x,y+1), (x+1,y+1)); imm 0: d/dx, 1: d/dy; imm2 1: fine
-//  Image     sample / fetch / query through abi::ImageCallbacks; imm indexes
-//            Program::images, which holds its operands and its 4 result registers
-//            (too many for src[]/dst). Kept by DCE; never uniform.
+//  Image     sample / fetch / query / read / write / atomic through
+//            abi::ImageCallbacks; imm indexes Program::images, which holds its
+//            operands and its 4 result registers (too many for src[]/dst).
+//            Kept by DCE; never uniform.
 #define MOSAIC_IR_SPECIAL_OPS(X)                                                                   \
   X(Load) X(Store) X(AtomicAdd) X(AtomicSub) X(AtomicSMin) X(AtomicSMax) X(AtomicUMin) X(AtomicUMax) \
   X(AtomicAnd) X(AtomicOr) X(AtomicXor) X(AtomicExchange) X(AtomicCompareExchange)                 \
@@ -177,10 +178,14 @@ struct Binding {
 // Operands of an Image instruction. Descriptor indices select elements of the
 // image's and the sampler's bindings (sampler_slot == image_slot for combined
 // image samplers; ~0u when the op needs no sampler).
-enum class ImageOpKind : uint8_t { kSample, kFetch, kQuerySize, kQueryLevels, kQuerySamples };
+// kRead / kWrite / kAtomic are storage image and texel buffer accesses; the
+// last two are side effects, dropped for fragment helper lanes.
+enum class ImageOpKind : uint8_t { kSample, kFetch, kQuerySize, kQueryLevels, kQuerySamples, kRead, kWrite, kAtomic };
+inline bool image_op_writes(ImageOpKind k) { return k == ImageOpKind::kWrite || k == ImageOpKind::kAtomic; }
 struct ImageInst {
   ImageOpKind kind = ImageOpKind::kSample;
   uint32_t flags = 0;  // abi::ImageOpFlags
+  abi::ImageAtomicOp atomic = abi::ImageAtomicOp::kAdd;  // kAtomic
   uint32_t image_slot = 0, sampler_slot = ~0u;
   Reg image_index = kNoReg, sampler_index = kNoReg;
   Reg coord[4] = {kNoReg, kNoReg, kNoReg, kNoReg};
@@ -188,11 +193,12 @@ struct ImageInst {
   Reg grad_x[3] = {kNoReg, kNoReg, kNoReg}, grad_y[3] = {kNoReg, kNoReg, kNoReg};
   Reg offset[3] = {kNoReg, kNoReg, kNoReg};
   Reg dref = kNoReg;
+  Reg texel[4] = {kNoReg, kNoReg, kNoReg, kNoReg};  // write: the texel; atomic: value, comparator
   Reg result[4] = {kNoReg, kNoReg, kNoReg, kNoReg};
   // Every register operand, for passes that walk uses.
   template <class F> void for_each_src(F f) const {
     f(image_index); f(sampler_index); f(lod); f(dref);
-    for (int k = 0; k < 4; ++k) f(coord[k]);
+    for (int k = 0; k < 4; ++k) { f(coord[k]); f(texel[k]); }
     for (int k = 0; k < 3; ++k) { f(grad_x[k]); f(grad_y[k]); f(offset[k]); }
   }
 };
@@ -211,7 +217,7 @@ struct Program {
   uint32_t builtin_outputs = 0;  // bit per abi output slot group: 1 Position, 2 PointSize, 4 FragDepth, 8 ClipDistance
   bool discards = false;         // OpKill / OpTerminateInvocation / OpDemoteToHelperInvocation
   bool early_fragment_tests = false;
-  bool has_side_effects = false; // buffer stores or atomics
+  bool has_side_effects = false; // buffer or image stores, atomics
   std::string entry_name;
   uint32_t local_size[3] = {1, 1, 1};
   std::vector<RegInfo> regs;

@@ -82,7 +82,7 @@ struct Dumper {
     } else if (in.op == Op::kImage && in.imm < p.images.size()) {
       // (r0, r1, r2, r3) = image kind binding#slot[index] sampler#slot[index] flags coord(...) lod dref
       const ImageInst& ii = p.images[in.imm];
-      static const char* const kinds[] = {"sample", "fetch", "size", "levels", "samples"};
+      static const char* const kinds[] = {"sample", "fetch", "size", "levels", "samples", "read", "write", "atomic"};
       std::string res = "(";
       for (int k = 0; k < 4; ++k) res += (k ? ", " : "") + reg(ii.result[k]);
       s = res + ") = " + s + " " + kinds[static_cast<size_t>(ii.kind)] + " #" + std::to_string(ii.image_slot) + "[" +
@@ -91,6 +91,12 @@ struct Dumper {
       s += " flags " + std::to_string(ii.flags) + " coord(";
       for (int k = 0; k < 4; ++k) s += (k ? ", " : "") + reg(ii.coord[k]);
       s += ") lod " + reg(ii.lod) + " dref " + reg(ii.dref);
+      if (ii.kind == ImageOpKind::kWrite || ii.kind == ImageOpKind::kAtomic) {
+        s += " texel(";
+        for (int k = 0; k < 4; ++k) s += (k ? ", " : "") + reg(ii.texel[k]);
+        s += ")";
+        if (ii.kind == ImageOpKind::kAtomic) s += " op " + std::to_string(static_cast<uint32_t>(ii.atomic));
+      }
     } else if (!is_pure(in.op) && in.op != Op::kBarrier) {
       s += std::string(" ") + space_name(in.space) + "#" + std::to_string(in.imm) + "[" + reg(in.src[1]) + "] +" +
            reg(in.src[0]) + " +" + std::to_string(in.imm2);

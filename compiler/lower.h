@@ -47,6 +47,13 @@ struct ImageHandle {
   uint32_t image_type = 0;  // OpTypeImage id
 };
 
+// OpImageTexelPointer: one texel of a storage image or texel buffer, only
+// used by atomics (lower_image.cpp).
+struct TexelPointer {
+  ImageHandle image;
+  std::vector<Reg> coord;
+};
+
 // A pointer value. Pointers never become registers: in Vulkan's logical
 // addressing every pointer has a statically known root variable, so only the
 // byte offset (and a descriptor-array index) are dynamic.
@@ -94,6 +101,7 @@ struct Ctx {
   std::vector<std::vector<Reg>> vals;        // by id: flattened components
   std::unordered_map<uint32_t, Ptr> ptrs;    // by id
   std::unordered_map<uint32_t, ImageHandle> images;  // by id: loaded images/samplers
+  std::unordered_map<uint32_t, TexelPointer> texel_ptrs;  // by id: OpImageTexelPointer results
   std::unordered_map<uint32_t, int32_t> builtin_of;  // variable id -> SPIR-V BuiltIn
   std::unordered_map<uint32_t, uint32_t> set_of, binding_of, spec_id_of, location_of, component_of;
   std::unordered_map<uint32_t, uint8_t> interp_of;  // bit 0 Flat, 1 NoPerspective, 2 Centroid, 3 Sample
@@ -143,7 +151,8 @@ void lower_global_variable(Ctx& c, const spirv::Instruction& in);
 bool lower_memory_inst(Ctx& c, const spirv::Instruction& in);
 void store_ptr(Ctx& c, const Ptr& p, const std::vector<Reg>& v);
 
-// lower_image.cpp: OpSampledImage, OpImage, sampling, fetches and queries.
+// lower_image.cpp: OpSampledImage, OpImage, sampling, fetches, queries, storage
+// image reads/writes and image atomics.
 bool lower_image_inst(Ctx& c, const spirv::Instruction& in);
 
 // lower_arith.cpp: arithmetic, logic, conversions, composites.

@@ -1,7 +1,10 @@
 // Lowering of image instructions to ir::Op::kImage (operands in
 // Program::images). Images and samplers are never registers: like pointers,
 // each value statically names its descriptor binding, and only the array
-// index is dynamic (ImageHandle).
+// index is dynamic (ImageHandle). Storage images and texel buffers use the
+// same instruction (kRead / kWrite / kAtomic); OpImageTexelPointer is only
+// ever the pointer operand of an atomic, so it is kept as a TexelPointer and
+// folded into that atomic.
 #include <spirv/unified1/spirv.hpp11>
 
 #include "compiler/lower.h"
@@ -32,6 +35,20 @@ uint32_t coord_dims(const TypeInfo& t) {
     case spv::Dim::Dim1D: return 1;
     case spv::Dim::Dim2D: return 2;
     case spv::Dim::Dim3D: case spv::Dim::Cube: return 3;
+    default: return 0;
+  }
+}
+
+bool is_buffer(const TypeInfo& t) { return static_cast<spv::Dim>(t.image_dim) == spv::Dim::Buffer; }
+
+// Integer coordinate count of a storage image / texel buffer access: the
+// spatial ones plus the layer (cube and cube arrays: x, y, layer-face).
+uint32_t texel_coords(const TypeInfo& t) {
+  switch (static_cast<spv::Dim>(t.image_dim)) {
+    case spv::Dim::Dim1D: return t.image_arrayed ? 2 : 1;
+    case spv::Dim::Dim2D: return t.image_arrayed ? 3 : 2;
+    case spv::Dim::Dim3D: case spv::Dim::Cube: return 3;
+    case spv::Dim::Buffer: return 1;
     default: return 0;
   }
 }
@@ -130,7 +147,7 @@ void fetch(Ctx& c, const spirv::Instruction& in) {
   const ImageHandle* h = handle(c, c.m.operand(in, 2));
   if (!h) return;
   const TypeInfo& it = c.type(h->image_type);
-  const uint32_t dims = coord_dims(it);
+  const uint32_t dims = is_buffer(it) ? 1 : coord_dims(it);  // texel buffers: 1D
   if (!dims || it.image_ms || static_cast<spv::Dim>(it.image_dim) == spv::Dim::Cube || it.image_sampled != 1) {
     c.unsupported("fetch from this image type");
     return;
@@ -151,7 +168,7 @@ void query(Ctx& c, const spirv::Instruction& in, ir::ImageOpKind kind, bool with
   const ImageHandle* h = handle(c, c.m.operand(in, 2));
   if (!h) return;
   const TypeInfo& it = c.type(h->image_type);
-  if (!coord_dims(it)) { c.unsupported("query of this image dimensionality"); return; }
+  if (!coord_dims(it) && !is_buffer(it)) { c.unsupported("query of this image dimensionality"); return; }
   ImageHandle copy = *h;
   copy.sampler_slot = ~0u;
   copy.sampler_index = ir::kNoReg;
@@ -161,6 +178,129 @@ void query(Ctx& c, const spirv::Instruction& in, ir::ImageOpKind kind, bool with
     ii.flags |= abi::kImageLod;
     ii.lod = lod;
   }
+}
+
+// ---- Storage images and texel buffers -------------------------------------------
+
+// Storage accesses take no sampling operands; Sample needs multisampled storage
+// images, which Mosaic does not report (shaderStorageImageMultisample).
+bool storage_image_type(Ctx& c, const ImageHandle& h, uint32_t mask_operand, const spirv::Instruction& in) {
+  const TypeInfo& it = c.type(h.image_type);
+  if (!texel_coords(it) || it.image_ms) {
+    c.unsupported("storage access to this image dimensionality (multisampled or subpass)");
+    return false;
+  }
+  if (mask_operand < c.m.operand_count(in) &&
+      (c.m.operand(in, mask_operand) & (kBias | kLod | kGrad | kConstOffset | kOffset | kConstOffsets | kSample | kMinLod))) {
+    c.unsupported("image operands on a storage image access");
+    return false;
+  }
+  return true;
+}
+
+void mark_written(Ctx& c, uint32_t slot) {
+  c.p.bindings[slot].written = true;
+  c.p.has_side_effects = true;
+}
+
+void set_coords(ir::ImageInst& ii, const std::vector<Reg>& coord, uint32_t n) {
+  for (uint32_t k = 0; k < n && k < coord.size() && k < 4; ++k) ii.coord[k] = coord[k];
+}
+
+void storage_read(Ctx& c, const spirv::Instruction& in) {
+  const ImageHandle* h = handle(c, c.m.operand(in, 2));
+  if (!h || !storage_image_type(c, *h, 4, in)) return;
+  ImageHandle copy = *h;
+  copy.sampler_slot = ~0u;
+  copy.sampler_index = ir::kNoReg;
+  const uint32_t n = texel_coords(c.type(copy.image_type));
+  std::vector<Reg> coord = c.val(c.m.operand(in, 3));
+  ir::ImageInst& ii = new_image_inst(c, in.result_id, in.result_type, ir::ImageOpKind::kRead, copy);
+  set_coords(ii, coord, n);
+}
+
+void storage_write(Ctx& c, const spirv::Instruction& in) {
+  const ImageHandle* h = handle(c, c.m.operand(in, 0));
+  if (!h || !storage_image_type(c, *h, 3, in)) return;
+  ImageHandle copy = *h;
+  copy.sampler_slot = ~0u;
+  copy.sampler_index = ir::kNoReg;
+  const uint32_t n = texel_coords(c.type(copy.image_type));
+  std::vector<Reg> coord = c.val(c.m.operand(in, 1));
+  std::vector<Reg> texel = c.val(c.m.operand(in, 2));
+  ir::ImageInst& ii = new_image_inst(c, 0, 0, ir::ImageOpKind::kWrite, copy);
+  set_coords(ii, coord, n);
+  for (uint32_t k = 0; k < 4 && k < texel.size(); ++k) ii.texel[k] = texel[k];  // missing components: 0
+  mark_written(c, copy.image_slot);
+}
+
+void texel_pointer(Ctx& c, const spirv::Instruction& in) {
+  auto it = c.ptrs.find(c.m.operand(in, 2));
+  if (it == c.ptrs.end() || it->second.space != ir::Space::kImage || it->second.desc_array) {
+    c.unsupported("OpImageTexelPointer on something other than an image variable");
+    return;
+  }
+  TexelPointer tp;
+  tp.image.image_slot = it->second.slot;
+  tp.image.image_index = it->second.desc;
+  tp.image.image_type = it->second.type;
+  if (!storage_image_type(c, tp.image, ~0u, in)) return;
+  uint32_t sample = 0;
+  if (!c.const_u32(c.m.operand(in, 4), sample) || sample != 0) {
+    c.unsupported("OpImageTexelPointer with a sample index");
+    return;
+  }
+  tp.coord = c.val(c.m.operand(in, 3));
+  c.texel_ptrs[in.result_id] = std::move(tp);
+}
+
+// Atomics whose pointer is an OpImageTexelPointer; false for other pointers
+// (lower_memory.cpp handles those).
+bool image_atomic(Ctx& c, const spirv::Instruction& in) {
+  using A = abi::ImageAtomicOp;
+  const auto op = static_cast<Op>(in.opcode);
+  A aop = A::kAdd;
+  uint32_t ptr_operand = 2, value_operand = 5;
+  switch (op) {
+    case Op::OpAtomicLoad: aop = A::kLoad; value_operand = ~0u; break;
+    case Op::OpAtomicStore: aop = A::kStore; ptr_operand = 0; value_operand = 3; break;
+    case Op::OpAtomicExchange: aop = A::kExchange; break;
+    case Op::OpAtomicCompareExchange: aop = A::kCompareExchange; value_operand = 6; break;
+    case Op::OpAtomicIIncrement: aop = A::kAdd; value_operand = ~0u; break;
+    case Op::OpAtomicIDecrement: aop = A::kSub; value_operand = ~0u; break;
+    case Op::OpAtomicIAdd: aop = A::kAdd; break;
+    case Op::OpAtomicISub: aop = A::kSub; break;
+    case Op::OpAtomicSMin: aop = A::kSMin; break;
+    case Op::OpAtomicUMin: aop = A::kUMin; break;
+    case Op::OpAtomicSMax: aop = A::kSMax; break;
+    case Op::OpAtomicUMax: aop = A::kUMax; break;
+    case Op::OpAtomicAnd: aop = A::kAnd; break;
+    case Op::OpAtomicOr: aop = A::kOr; break;
+    case Op::OpAtomicXor: aop = A::kXor; break;
+    default: return false;
+  }
+  if (ptr_operand >= c.m.operand_count(in)) return false;
+  auto it = c.texel_ptrs.find(c.m.operand(in, ptr_operand));
+  if (it == c.texel_ptrs.end()) return false;
+  const TexelPointer tp = it->second;
+  const uint32_t type = op == Op::OpAtomicStore ? c.type(c.m.operand(in, 3)).op : in.result_type;
+  if (op != Op::OpAtomicStore && (c.type(type).op != static_cast<uint16_t>(Op::OpTypeInt) || c.type(type).width != 32)) {
+    c.unsupported("image atomics on non-32-bit-integer texels");
+    return true;
+  }
+  Reg value = ir::kNoReg, comparator = ir::kNoReg;
+  if (op == Op::OpAtomicIIncrement || op == Op::OpAtomicIDecrement) value = c.konst(Type::kI32, 1);
+  else if (value_operand != ~0u) value = c.scalar(c.m.operand(in, value_operand));
+  if (op == Op::OpAtomicCompareExchange) comparator = c.scalar(c.m.operand(in, 7));
+  const uint32_t n = texel_coords(c.type(tp.image.image_type));
+  ir::ImageInst& ii = new_image_inst(c, in.result_id, op == Op::OpAtomicStore ? 0 : in.result_type,
+                                     ir::ImageOpKind::kAtomic, tp.image);
+  ii.atomic = aop;
+  set_coords(ii, tp.coord, n);
+  ii.texel[0] = value;
+  ii.texel[1] = comparator;
+  if (aop != A::kLoad) mark_written(c, tp.image.image_slot);
+  return true;
 }
 
 }  // namespace
@@ -222,7 +362,10 @@ bool lower_image_inst(Ctx& c, const spirv::Instruction& in) {
     case Op::OpImageQuerySize: query(c, in, ir::ImageOpKind::kQuerySize, false); return true;
     case Op::OpImageQueryLevels: query(c, in, ir::ImageOpKind::kQueryLevels, false); return true;
     case Op::OpImageQuerySamples: query(c, in, ir::ImageOpKind::kQuerySamples, false); return true;
-    default: return false;
+    case Op::OpImageRead: storage_read(c, in); return true;
+    case Op::OpImageWrite: storage_write(c, in); return true;
+    case Op::OpImageTexelPointer: texel_pointer(c, in); return true;
+    default: return image_atomic(c, in);
   }
 }
 

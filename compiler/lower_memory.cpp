@@ -388,6 +388,8 @@ void lower_global_variable(Ctx& c, const spirv::Instruction& in) {
       if (e.op == static_cast<uint16_t>(Op::OpTypeSampler)) kind = abi::DescriptorKind::kSampler;
       else if (e.op == static_cast<uint16_t>(Op::OpTypeSampledImage)) kind = abi::DescriptorKind::kCombinedImageSampler;
       else if (e.op != static_cast<uint16_t>(Op::OpTypeImage)) { p.space = ir::Space::kNone; break; }
+      else if (static_cast<spv::Dim>(e.image_dim) == spv::Dim::Buffer)
+        kind = e.image_sampled == 2 ? abi::DescriptorKind::kStorageTexelBuffer : abi::DescriptorKind::kUniformTexelBuffer;
       else if (e.image_sampled == 2) kind = abi::DescriptorKind::kStorageImage;
       p.space = ir::Space::kImage;
       p.desc_array = array;

@@ -50,7 +50,7 @@ struct DescriptorSet {
   uint32_t binding_count = 0;
 };
 
-// Texel access supplied by raster/ (raster/sampler.h), called once per SIMD
+// Texel access supplied by raster/ (raster/sampler.h, raster/storage_image.h), called once per SIMD
 // group and image instruction. Lanes are SoA arrays of lane_count words; only
 // lanes whose bit is set in `mask` are written. Every operand pointer is
 // non-null (absent operands point at zeros), so callers need no branches.
@@ -73,14 +73,30 @@ struct ImageOperands {
   const uint32_t* grad_y[3] = {};
   const uint32_t* offset[3] = {};
   const uint32_t* dref = nullptr;
+  // write: the texel's 4 words (float bits, or int bits for integer formats);
+  // atomic: texel[0] is the value, texel[1] the comparator (compare-exchange).
+  const uint32_t* texel[4] = {};
+  uint32_t atomic = 0;       // atomic: an ImageAtomicOp
   uint32_t* result[4] = {};  // 4 words per lane: float bits, or int bits for integer formats
 };
 enum class ImageQuery : uint32_t { kSize, kLevels, kSamples };  // kSize: at level `lod` (int)
+// Read-modify-write operations on one 32-bit integer texel; result[0] gets the
+// old value (kStore: nothing).
+enum class ImageAtomicOp : uint32_t {
+  kAdd, kSub, kSMin, kSMax, kUMin, kUMax, kAnd, kOr, kXor, kExchange, kCompareExchange, kLoad, kStore
+};
 
+// Storage images and texel buffers use integer coordinates in coord[] (cube
+// and cube arrays: x, y, layer-face); out-of-range reads give 0 and
+// out-of-range writes and atomics do nothing (robustness). Texel buffers are
+// 1D images with one level, so fetch / read / write / query serve them too.
 struct ImageCallbacks {
   void (*sample)(const ImageDescriptor* d, const ImageOperands* op) = nullptr;
   void (*fetch)(const ImageDescriptor* d, const ImageOperands* op) = nullptr;  // out of range: 0
   void (*query)(const ImageDescriptor* d, ImageQuery q, const ImageOperands* op) = nullptr;
+  void (*read)(const ImageDescriptor* d, const ImageOperands* op) = nullptr;
+  void (*write)(const ImageDescriptor* d, const ImageOperands* op) = nullptr;
+  void (*atomic)(const ImageDescriptor* d, const ImageOperands* op) = nullptr;  // real atomics: threads share images
 };
 
 struct Resources {
@@ -151,7 +167,10 @@ struct StageEntry {
 
 // ---- Reflection ------------------------------------------------------------------
 
-enum class DescriptorKind : uint32_t { kUniformBuffer, kStorageBuffer, kSampledImage, kStorageImage, kSampler, kCombinedImageSampler };
+enum class DescriptorKind : uint32_t {
+  kUniformBuffer, kStorageBuffer, kSampledImage, kStorageImage, kSampler, kCombinedImageSampler,
+  kUniformTexelBuffer, kStorageTexelBuffer
+};
 
 struct DescriptorUse {
   uint32_t set = 0;

@@ -1,4 +1,6 @@
 // vkCreateBuffer, buffer views and buffer memory binding.
+#include <algorithm>
+
 #include "icd/physical_device.h"
 #include "icd/resource.h"
 
@@ -59,6 +61,22 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_BindBufferMemory2(VkDevice device, uint32_
   return VK_SUCCESS;
 }
 
+// raster's view of a texel buffer: a 1D image, one level, one layer. With
+// VK_WHOLE_SIZE the element count rounds down (the spec's floor rule).
+static void build_texels(BufferView* v) {
+  const raster::FormatInfo* f = raster::format_info(v->format);
+  if (!f || !f->block_bytes || !v->buffer->data || v->offset > v->buffer->size) return;  // reads zeros
+  raster::SampledImage& t = v->texels;
+  const uint64_t elements = std::min<uint64_t>(std::min(v->range, v->buffer->size - v->offset) / f->block_bytes, kMaxTexelBufferElements);
+  t.format = f;
+  t.view_type = raster::ViewType::k1D;
+  raster::Surface& s = t.level[0];
+  s.base = v->buffer->data + v->offset;
+  s.format = v->format;
+  s.width = uint32_t(elements);
+  s.row_pitch = s.slice_pitch = s.layer_pitch = elements * f->block_bytes;
+}
+
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateBufferView(VkDevice device, const VkBufferViewCreateInfo* pCreateInfo,
                                                        const VkAllocationCallbacks* pAllocator, VkBufferView* pView) {
   BufferView* v;
@@ -67,6 +85,7 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateBufferView(VkDevice device, const Vk
   v->format = pCreateInfo->format;
   v->offset = pCreateInfo->offset;
   v->range = pCreateInfo->range == VK_WHOLE_SIZE ? v->buffer->size - v->offset : pCreateInfo->range;
+  build_texels(v);
   *pView = to_handle<VkBufferView>(v);
   return VK_SUCCESS;
 }

@@ -131,13 +131,17 @@ void write_element(DescriptorSet* set, uint32_t binding, uint32_t element, VkDes
       d.image.image = sampled_image(image->imageView);
       break;
     case VK_DESCRIPTOR_TYPE_STORAGE_IMAGE:
+      d.image.image = sampled_image(image->imageView);  // storage access reads level[0]
+      break;
     case VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT:
       d.image.image = from_handle<ImageView>(image->imageView);
       break;
     case VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER:
-    case VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER:
-      d.image.image = from_handle<BufferView>(*texel);
+    case VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER: {
+      const BufferView* bv = texel ? from_handle<BufferView>(*texel) : nullptr;
+      d.image.image = bv ? &bv->texels : nullptr;
       break;
+    }
     default: {  // uniform and storage buffers, dynamic or not
       const Buffer* b = from_handle<Buffer>(buffer->buffer);
       if (!b) {

@@ -4,6 +4,7 @@
 
 #include "icd/physical_device.h"
 #include "raster/format.h"
+#include "raster/storage_image.h"
 
 using namespace mosaic;
 
@@ -22,7 +23,11 @@ VkFormatFeatureFlags2 features_of(VkFormat format, bool linear) {
   if (c.sampled && c.sampled_linear) f |= VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
   // Depth formats that are sampled also compare (raster/sampler.cpp applies compareOp).
   if (c.sampled && info->has_depth) f |= VK_FORMAT_FEATURE_2_SAMPLED_IMAGE_DEPTH_COMPARISON_BIT;
-  if (c.storage) f |= VK_FORMAT_FEATURE_2_STORAGE_IMAGE_BIT;
+  // Storage access always converts in the view's format, so shaders without a
+  // declared format read and write every storage format (raster/storage_image.h).
+  if (c.storage)
+    f |= VK_FORMAT_FEATURE_2_STORAGE_IMAGE_BIT | VK_FORMAT_FEATURE_2_STORAGE_READ_WITHOUT_FORMAT_BIT |
+         VK_FORMAT_FEATURE_2_STORAGE_WRITE_WITHOUT_FORMAT_BIT;
   if (c.storage_atomic) f |= VK_FORMAT_FEATURE_2_STORAGE_IMAGE_ATOMIC_BIT;
   if (c.color_attachment) f |= VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BIT;
   if (c.color_blend) f |= VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BLEND_BIT;
@@ -37,7 +42,11 @@ VkFormatFeatureFlags2 buffer_features_of(VkFormat format) {
   VkFormatFeatureFlags2 f = 0;
   if (c.vertex_buffer) f |= VK_FORMAT_FEATURE_2_VERTEX_BUFFER_BIT;
   if (c.uniform_texel_buffer) f |= VK_FORMAT_FEATURE_2_UNIFORM_TEXEL_BUFFER_BIT;
-  if (c.storage_texel_buffer) f |= VK_FORMAT_FEATURE_2_STORAGE_TEXEL_BUFFER_BIT;
+  if (c.storage_texel_buffer)
+    f |= VK_FORMAT_FEATURE_2_STORAGE_TEXEL_BUFFER_BIT | VK_FORMAT_FEATURE_2_STORAGE_READ_WITHOUT_FORMAT_BIT |
+         VK_FORMAT_FEATURE_2_STORAGE_WRITE_WITHOUT_FORMAT_BIT;
+  if (c.storage_texel_buffer && raster::storage_atomic_format(format))
+    f |= VK_FORMAT_FEATURE_2_STORAGE_TEXEL_BUFFER_ATOMIC_BIT;
   return f;
 }
 

@@ -18,7 +18,7 @@ void fill_limits(VkPhysicalDeviceLimits& l) {
   l.maxImageDimension3D = 2048;
   l.maxImageDimensionCube = 16384;
   l.maxImageArrayLayers = 2048;
-  l.maxTexelBufferElements = 128 * 1024 * 1024;
+  l.maxTexelBufferElements = kMaxTexelBufferElements;
   l.maxUniformBufferRange = 65536;
   l.maxStorageBufferRange = 1u << 30;
   l.maxPushConstantsSize = 256;
@@ -135,6 +135,11 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.p13.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_PROPERTIES;
   // Features: implemented and tested ones only.
   c.features.fillModeNonSolid = VK_TRUE;  // tests/render: polygon mode LINE and POINT against lavapipe
+  // tests/api/storage_image_test.cpp: every extended storage format round-trips;
+  // shaders without a declared format read and write (raster/storage_image.h).
+  c.features.shaderStorageImageExtendedFormats = VK_TRUE;
+  c.features.shaderStorageImageReadWithoutFormat = VK_TRUE;
+  c.features.shaderStorageImageWriteWithoutFormat = VK_TRUE;
   c.v12.timelineSemaphore = VK_TRUE;
   c.v12.separateDepthStencilLayouts = VK_TRUE;  // layouts are bookkeeping only on a CPU device
   c.v13.synchronization2 = VK_TRUE;

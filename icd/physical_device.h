@@ -34,4 +34,7 @@ const char* unsupported_feature(const VkPhysicalDeviceFeatures& requested, const
 inline constexpr uint32_t kMemoryTypeCount = 1;
 inline constexpr VkDeviceSize kMinMemoryAlignment = 64;
 
+// Texel buffer views address at most this many texels (the limit of that name).
+inline constexpr uint32_t kMaxTexelBufferElements = 128u * 1024 * 1024;
+
 }  // namespace mosaic

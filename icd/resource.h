@@ -20,6 +20,10 @@ struct BufferView : Object {
   Buffer* buffer = nullptr;
   VkFormat format = VK_FORMAT_UNDEFINED;
   VkDeviceSize offset = 0, range = 0;
+  // The view as a 1D image of `elements` texels with one level, built at
+  // creation (the buffer's memory is bound by then); texel buffer descriptors
+  // point at it, and raster's fetch / storage callbacks read it.
+  raster::SampledImage texels;
 };
 
 inline constexpr uint32_t kMaxMipLevels = 15;  // log2(16384) + 1
@@ -68,7 +72,8 @@ struct ImageView : Object {
   VkComponentMapping components = {};
   VkImageSubresourceRange range = {};
   // What the sampler reads, built once at view creation (the image's memory is
-  // bound by then); sampled-image descriptors point at it (descriptor_set.cpp).
+  // bound by then); sampled- and storage-image descriptors point at it
+  // (descriptor_set.cpp; storage images use level[0], the view's one level).
   raster::SampledImage sampled;
 };
 

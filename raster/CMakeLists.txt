@@ -16,6 +16,7 @@ add_library(mosaic_raster STATIC
   transfer.cpp
   blit.cpp
   sampler.cpp
+  storage_image.cpp
   compute.cpp
   thread_pool.cpp
   ${MOSAIC_RASTER_GEN}/format_table.inc

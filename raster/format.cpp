@@ -6,6 +6,7 @@
 #include <iterator>
 
 #include "raster/format_ids.h"
+#include "raster/storage_image.h"
 
 namespace mosaic::raster {
 namespace {
@@ -28,6 +29,30 @@ bool has_64bit_component(const FormatInfo& f) {
   for (int i = 0; i < f.component_count; ++i)
     if (f.components[i].bits == 64) return true;
   return false;
+}
+
+// Storage image formats: the spec's required formats (Required Format Support,
+// STORAGE_IMAGE_BIT) plus the shaderStorageImageExtendedFormats list; each is
+// round-tripped through imageLoad/imageStore in tests/api/storage_image_test.cpp.
+bool storage_format(FormatId id) {
+  switch (id) {
+    case fmt::R8G8B8A8_UNORM: case fmt::R8G8B8A8_SNORM: case fmt::R8G8B8A8_UINT: case fmt::R8G8B8A8_SINT:
+    case fmt::R16G16B16A16_UINT: case fmt::R16G16B16A16_SINT: case fmt::R16G16B16A16_SFLOAT:
+    case fmt::R32_UINT: case fmt::R32_SINT: case fmt::R32_SFLOAT:
+    case fmt::R32G32_UINT: case fmt::R32G32_SINT: case fmt::R32G32_SFLOAT:
+    case fmt::R32G32B32A32_UINT: case fmt::R32G32B32A32_SINT: case fmt::R32G32B32A32_SFLOAT:
+    // shaderStorageImageExtendedFormats
+    case fmt::R16G16_SFLOAT: case fmt::B10G11R11_UFLOAT_PACK32: case fmt::R16_SFLOAT:
+    case fmt::R16G16B16A16_UNORM: case fmt::A2B10G10R10_UNORM_PACK32: case fmt::R16G16_UNORM:
+    case fmt::R8G8_UNORM: case fmt::R16_UNORM: case fmt::R8_UNORM:
+    case fmt::R16G16B16A16_SNORM: case fmt::R16G16_SNORM: case fmt::R8G8_SNORM: case fmt::R16_SNORM:
+    case fmt::R8_SNORM: case fmt::R16G16_SINT: case fmt::R8G8_SINT: case fmt::R16_SINT: case fmt::R8_SINT:
+    case fmt::A2B10G10R10_UINT_PACK32: case fmt::R16G16_UINT: case fmt::R8G8_UINT: case fmt::R16_UINT:
+    case fmt::R8_UINT:
+      return true;
+    default:
+      return false;
+  }
 }
 
 }  // namespace
@@ -88,6 +113,15 @@ FormatCaps format_caps(FormatId id, bool linear_tiling) {
   caps.color_blend = caps.color_attachment && f->kind == ValueKind::Float;
   // Vertex fetch decodes attributes with the same conversions.
   caps.vertex_buffer = true;
+  // Storage images and texel buffers (raster/storage_image.cpp) convert with
+  // decode_texel / encode_texel; uniform texel buffers are fetched by the
+  // sampler's fetch (the sampled formats' decoding); atomics need a 32-bit
+  // integer texel.
+  // Images: optimal tiling only (linear-tiled storage is untested).
+  caps.storage = !linear_tiling && storage_format(id);
+  caps.storage_atomic = caps.storage && storage_atomic_format(id);
+  caps.storage_texel_buffer = storage_format(id);
+  caps.uniform_texel_buffer = true;
   return caps;
 }
 

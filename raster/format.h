@@ -90,7 +90,9 @@ void encode_depth(FormatId plane, float depth, void* dst);
 // them); blit_linear for float-kind colour formats. Linear tiling: colour
 // formats only (no depth/stencil, no compressed). sampled: optimal tiling, the
 // uncompressed formats blits take plus depth formats; sampled_linear: float-kind
-// colour formats.
+// colour formats. storage (optimal tiling) and storage_texel_buffer: the spec's
+// required storage formats plus the extended ones; storage_atomic: R32_UINT /
+// R32_SINT; uniform_texel_buffer: every colour format blits take.
 struct FormatCaps {
   bool transfer;          // copies, clears
   bool blit_src, blit_dst;

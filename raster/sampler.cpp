@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "raster/storage_image.h"
+
 namespace mosaic::raster {
 
 namespace {
@@ -462,7 +464,7 @@ void cb_query(const abi::ImageDescriptor* d, abi::ImageQuery q, const abi::Image
   }
 }
 
-const abi::ImageCallbacks kCallbacks = {cb_sample, cb_fetch, cb_query};
+const abi::ImageCallbacks kCallbacks = {cb_sample, cb_fetch, cb_query, storage_read, storage_write, storage_atomic};
 
 }  // namespace
 

@@ -9,7 +9,7 @@
 // (subTexelPrecisionBits = 8), the mip fraction to 1/256 (mipmapPrecisionBits = 8).
 //
 // Not yet: seamless cube filtering (cube maps filter within the selected face,
-// clamping at its edges), anisotropy, min/max reduction, gather, storage images,
+// clamping at its edges), anisotropy, min/max reduction, gather,
 // mirror-clamp-to-edge is implemented but not reported.
 #pragma once
 #include <cstdint>
@@ -80,7 +80,8 @@ float compute_lambda(const SamplerState& s, float lambda_base, float shader_bias
 // face's s, t): log2(max(|d/dx|, |d/dy|)) with the vectors scaled by level 0's size.
 float lambda_from_gradients(const SampledImage& img, const float dx[3], const float dy[3]);
 
-// The callbacks compiled shaders call (see abi::ImageCallbacks).
+// The callbacks compiled shaders call (see abi::ImageCallbacks); read / write /
+// atomic are raster/storage_image.h's.
 const abi::ImageCallbacks& image_callbacks();
 
 }  // namespace mosaic::raster

@@ -61,3 +61,6 @@ endwhile()
 mosaic_add_test(NAME compiler_texture_test SOURCES texture_test.cpp
   LIBS mosaic_compiler_harness mosaic_compiler mosaic_raster LABELS compiler)
 add_dependencies(compiler_texture_test mosaic_compiler_test_shaders)
+mosaic_add_test(NAME compiler_storage_test SOURCES storage_test.cpp
+  LIBS mosaic_compiler_harness mosaic_compiler mosaic_raster LABELS compiler)
+add_dependencies(compiler_storage_test mosaic_compiler_test_shaders)

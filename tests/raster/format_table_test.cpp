@@ -158,7 +158,15 @@ TEST(FormatCaps, WhatIsImplemented) {
   EXPECT_TRUE(c.transfer && c.blit_src && c.blit_dst && c.blit_linear);
   EXPECT_TRUE(c.color_attachment && c.color_blend && c.vertex_buffer);  // the renderer and vertex fetch
   EXPECT_TRUE(c.sampled && c.sampled_linear);                           // raster/sampler.cpp
-  EXPECT_FALSE(c.storage || c.depth_stencil_attachment);                // no storage images yet
+  EXPECT_TRUE(c.storage && c.storage_texel_buffer && c.uniform_texel_buffer);  // raster/storage_image.cpp
+  EXPECT_FALSE(c.storage_atomic || c.depth_stencil_attachment);
+  EXPECT_TRUE(format_caps(fmt::R32_UINT, false).storage_atomic);
+  EXPECT_TRUE(format_caps(fmt::R32_SINT, false).storage_atomic);
+  EXPECT_FALSE(format_caps(fmt::R32_SFLOAT, false).storage_atomic);   // no float atomics
+  EXPECT_FALSE(format_caps(fmt::R8G8B8A8_UNORM, true).storage);       // linear-tiled storage: untested
+  EXPECT_TRUE(format_caps(fmt::R8G8B8A8_UNORM, true).storage_texel_buffer);  // buffers ask with linear
+  EXPECT_FALSE(format_caps(fmt::R8G8B8A8_SRGB, false).storage);       // sRGB is no storage format
+  EXPECT_FALSE(format_caps(fmt::D32_SFLOAT, false).storage || format_caps(fmt::D32_SFLOAT, false).uniform_texel_buffer);
   EXPECT_FALSE(format_caps(fmt::R8G8B8A8_UNORM, true).sampled);         // linear tiling: untested
   EXPECT_TRUE(format_caps(fmt::R32_SINT, false).sampled);
   EXPECT_FALSE(format_caps(fmt::R32_SINT, false).sampled_linear);       // integers filter nearest
