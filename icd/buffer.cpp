@@ -74,6 +74,7 @@ static void build_texels(BufferView* v) {
   s.base = v->buffer->data + v->offset;
   s.format = v->format;
   s.width = uint32_t(elements);
+  s.height = s.depth = s.layers = 1;
   s.row_pitch = s.slice_pitch = s.layer_pitch = elements * f->block_bytes;
 }
 

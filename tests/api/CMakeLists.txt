@@ -30,3 +30,6 @@ target_compile_definitions(api_diff_compute_test PRIVATE MOSAIC_API_SHADER_DIR="
 add_test(NAME install_manifest
   COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_check.cmake)
 set_tests_properties(install_manifest PROPERTIES LABELS no-sanitize)
+mosaic_add_test(NAME api_storage_image_test SOURCES storage_image_test.cpp LIBS mosaic_vk_fixture)
+add_dependencies(api_storage_image_test mosaic_api_test_shaders mosaic_icd)
+target_compile_definitions(api_storage_image_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
