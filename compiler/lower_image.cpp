@@ -283,8 +283,8 @@ bool image_atomic(Ctx& c, const spirv::Instruction& in) {
   auto it = c.texel_ptrs.find(c.m.operand(in, ptr_operand));
   if (it == c.texel_ptrs.end()) return false;
   const TexelPointer tp = it->second;
-  const uint32_t type = op == Op::OpAtomicStore ? c.type(c.m.operand(in, 3)).op : in.result_type;
-  if (op != Op::OpAtomicStore && (c.type(type).op != static_cast<uint16_t>(Op::OpTypeInt) || c.type(type).width != 32)) {
+  const TypeInfo& rt = c.type(in.result_type);
+  if (op != Op::OpAtomicStore && (rt.op != static_cast<uint16_t>(Op::OpTypeInt) || rt.width != 32)) {
     c.unsupported("image atomics on non-32-bit-integer texels");
     return true;
   }

@@ -115,13 +115,14 @@ FormatCaps format_caps(FormatId id, bool linear_tiling) {
   caps.vertex_buffer = true;
   // Storage images and texel buffers (raster/storage_image.cpp) convert with
   // decode_texel / encode_texel; uniform texel buffers are fetched by the
-  // sampler's fetch (the sampled formats' decoding); atomics need a 32-bit
+  // sampler's fetch (the sampled formats' decoding, tested for every format in
+  // tests/raster/sampler_test.cpp); atomics need a 32-bit
   // integer texel.
   // Images: optimal tiling only (linear-tiled storage is untested).
   caps.storage = !linear_tiling && storage_format(id);
   caps.storage_atomic = caps.storage && storage_atomic_format(id);
   caps.storage_texel_buffer = storage_format(id);
-  caps.uniform_texel_buffer = true;
+  caps.uniform_texel_buffer = !f->srgb;  // texel buffers do no sRGB decoding
   return caps;
 }
 

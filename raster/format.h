@@ -92,7 +92,7 @@ void encode_depth(FormatId plane, float depth, void* dst);
 // uncompressed formats blits take plus depth formats; sampled_linear: float-kind
 // colour formats. storage (optimal tiling) and storage_texel_buffer: the spec's
 // required storage formats plus the extended ones; storage_atomic: R32_UINT /
-// R32_SINT; uniform_texel_buffer: every colour format blits take.
+// R32_SINT; uniform_texel_buffer: the colour formats blits take, except sRGB.
 struct FormatCaps {
   bool transfer;          // copies, clears
   bool blit_src, blit_dst;

@@ -499,3 +499,130 @@ TEST_F(StorageImage, TexelBuffersWithOffsetsSizesAndBounds) {
   EXPECT_EQ(sizes[1], 5u);
   EXPECT_EQ(sizes[2], 120u);
 }
+
+TEST_F(StorageImage, EveryDimensionalityStoresWhereTheCoordinatesSay) {
+  const VkDescriptorType si = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+  Pipe& p = pipeline("storage_dims", {si, si, si, si, si, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, 0, 1);
+  auto image = [&](VkImageType type, VkExtent3D e, uint32_t layers, VkImageCreateFlags flags) {
+    VkImageCreateInfo ci{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+    ci.flags = flags;
+    ci.imageType = type;
+    ci.format = VK_FORMAT_R32_UINT;
+    ci.extent = e;
+    ci.mipLevels = 1;
+    ci.arrayLayers = layers;
+    ci.samples = VK_SAMPLE_COUNT_1_BIT;
+    ci.tiling = VK_IMAGE_TILING_OPTIMAL;
+    ci.usage = kUsage;
+    return make_image(ci);
+  };
+  TestImage imgs[5] = {image(VK_IMAGE_TYPE_1D, {4, 1, 1}, 1, 0), image(VK_IMAGE_TYPE_1D, {4, 1, 1}, 3, 0),
+                       image(VK_IMAGE_TYPE_2D, {4, 4, 1}, 3, 0), image(VK_IMAGE_TYPE_3D, {4, 4, 6}, 1, 0),
+                       image(VK_IMAGE_TYPE_2D, {4, 4, 1}, 6, VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT)};
+  const VkImageViewType types[5] = {VK_IMAGE_VIEW_TYPE_1D, VK_IMAGE_VIEW_TYPE_1D_ARRAY, VK_IMAGE_VIEW_TYPE_2D_ARRAY,
+                                    VK_IMAGE_VIEW_TYPE_3D, VK_IMAGE_VIEW_TYPE_CUBE};
+  TestBuffer out = make_buffer(4 * (16 + 96), kBufUsage);
+  std::vector<TestBuffer> down;
+  VkDescriptorSet set = allocate(p);
+  for (int k = 0; k < 5; ++k) {
+    write_image(set, uint32_t(k), view(imgs[k], types[k], imgs[k].info.arrayLayers));
+    down.push_back(make_buffer(4 * 96, kBufUsage));
+  }
+  write_buffer(set, 5, out);
+  VkCommandBuffer cb = begin_commands();
+  for (int k = 0; k < 5; ++k) {
+    to_general(cb, imgs[k].image, imgs[k].info.arrayLayers);
+    vkCmdFillBuffer(cb, down[k].buffer, 0, VK_WHOLE_SIZE, 0);
+  }
+  barrier(cb);
+  for (int k = 0; k < 5; ++k) {  // start from zeros
+    copy(cb, down[k], imgs[k], true);
+  }
+  barrier(cb);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &set, 0, nullptr);
+  vkCmdDispatch(cb, 1, 1, 1);
+  barrier(cb);
+  for (int k = 0; k < 5; ++k) copy(cb, down[k], imgs[k], false);
+  barrier(cb);
+  submit_and_wait(cb);
+  auto texel = [&](int k, uint32_t i) {
+    uint32_t v;
+    std::memcpy(&v, down[k].data + 4 * i, 4);
+    return v;
+  };
+  auto value = [](uint32_t x, uint32_t y, uint32_t z) { return x + 10 * y + 100 * z + 1; };
+  // Buffer layout of the copies: layer-major, then z, y, x.
+  for (uint32_t x = 0; x < 4; ++x) {
+    EXPECT_EQ(texel(0, x), value(x, 0, 0));
+    for (uint32_t l = 0; l < 3; ++l) EXPECT_EQ(texel(1, l * 4 + x), value(x, 0, l));
+    for (uint32_t y = 0; y < 4; ++y) {
+      for (uint32_t l = 0; l < 3; ++l) EXPECT_EQ(texel(2, l * 16 + y * 4 + x), value(x, y, l));
+      for (uint32_t z = 0; z < 6; ++z) {
+        EXPECT_EQ(texel(3, z * 16 + y * 4 + x), value(x, y, z));
+        EXPECT_EQ(texel(4, z * 16 + y * 4 + x), value(x, y, z));  // face z
+      }
+    }
+  }
+  uint32_t o[16 + 96];
+  std::memcpy(o, out.data, sizeof(o));
+  const uint32_t sizes[11] = {4, 4, 3, 4, 4, 3, 4, 4, 6, 4, 4};
+  for (int k = 0; k < 11; ++k) EXPECT_EQ(o[k], sizes[k]) << k;
+  // The load ran before or after the other invocation's store (no barrier): either is fine.
+  for (uint32_t lane = 0; lane < 96; ++lane) {
+    const uint32_t x = lane % 4, y = (lane / 4) % 4, z = lane / 16;
+    EXPECT_TRUE(o[16 + lane] == 0 || o[16 + lane] == value(x, y, 5 - z)) << lane;
+  }
+}
+
+TEST_F(StorageImage, UniformTexelBuffersFetchEveryStorageFormat) {
+  const VkDescriptorType types[2] = {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
+  Pipe* pipes[3] = {&pipeline("texel_fetch_f", {types[0], types[1]}, 0, 64),
+                    &pipeline("texel_fetch_i", {types[0], types[1]}, 0, 64),
+                    &pipeline("texel_fetch_u", {types[0], types[1]}, 0, 64)};
+  VkPhysicalDeviceProperties props;
+  vkGetPhysicalDeviceProperties(physical_, &props);
+  const VkDeviceSize align = props.limits.minTexelBufferOffsetAlignment;
+  for (const Fmt& f : storage_formats()) {
+    SCOPED_TRACE(int(f.format));
+    VkFormatProperties fp;
+    vkGetPhysicalDeviceFormatProperties(physical_, f.format, &fp);
+    ASSERT_TRUE(fp.bufferFeatures & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT);
+    const Value v = value_for(f.num);
+    const std::vector<uint8_t> texel = pack(f, v);
+    TestBuffer tb = make_buffer(align + 8 * f.bytes, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
+    TestBuffer out = make_buffer(8 * 16, kBufUsage);
+    std::memset(tb.data, 0x5a, align + 8 * f.bytes);  // past the view: not zeros
+    for (uint32_t t = 0; t < 6; ++t) std::memcpy(tb.data + align + t * f.bytes, texel.data(), f.bytes);
+    const int kind = f.num == Num::Sint ? 1 : f.num == Num::Uint ? 2 : 0;
+    Pipe& p = *pipes[kind];
+    VkDescriptorSet set = allocate(p);
+    write_texel(set, 0, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, buffer_view(tb, f.format, align, 6 * f.bytes));
+    write_buffer(set, 1, out);
+    VkCommandBuffer cb = begin_commands();
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline);
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &set, 0, nullptr);
+    vkCmdDispatch(cb, 1, 1, 1);
+    barrier(cb);
+    submit_and_wait(cb);
+    for (uint32_t t = 0; t < 8; ++t) {
+      Value got;
+      std::memcpy(&got, out.data + t * 16, 16);
+      for (int k = 0; k < 4; ++k) {
+        const Comp* c = nullptr;
+        for (const Comp& fc : f.comps)
+          if (fc.channel == k) c = &fc;
+        if (t >= 6) {  // robust buffer access: zeros (Mosaic gives all-zero texels)
+          ASSERT_EQ(got.u[k], 0u) << "texel " << t << " component " << k;
+        } else if (kind) {
+          ASSERT_EQ(got.i[k], c ? v.i[k] : k == 3 ? 1 : 0) << "texel " << t << " component " << k;
+        } else {
+          double tol = 0.0;
+          if (c && f.num == Num::Unorm) tol = 0.5 / double((1ull << c->bits) - 1);
+          if (c && f.num == Num::Snorm) tol = 0.5 / double((1ull << (c->bits - 1)) - 1);
+          ASSERT_NEAR(got.f[k], c ? v.f[k] : k == 3 ? 1.0f : 0.0f, tol + 1e-7) << "texel " << t << " component " << k;
+        }
+      }
+    }
+  }
+}
