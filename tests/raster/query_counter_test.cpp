@@ -87,5 +87,28 @@ TEST(QueryCounters, SamplesPassingMatchADepthModel) {
     }
 }
 
+TEST(QueryCounters, InputAssemblyWithPrimitiveRestart) {
+  // A strip of 4 vertices (2 triangles), a restart, a strip of 3 (1 triangle):
+  // 7 vertices assembled (the restart index is none), 3 primitives, vertex 0
+  // used twice but shaded once per chunk by the post-transform cache.
+  ThreadPool pool(2);
+  TestTarget t(fmt::R8G8B8A8_UNORM, 64, 64);
+  TestDraw d(64, 64);
+  for (int i = 0; i < 7; ++i) d.add(8.0 * (i % 4), 8.0 * (i / 4) + 4.0 * (i % 2), 0.5f, 1);
+  d.indices = {0, 1, 2, 3, 0xffffffffu, 4, 5, 0};
+  d.state.topology = Topology::TriangleStrip;
+  d.state.primitive_restart = true;
+  d.state.query_slot = 0;
+  Renderer r(pool);
+  r.begin(t.rt);
+  r.draw(d.state, d.finish());
+  r.end();
+  QueryCounters c = r.query_counters(0);
+  EXPECT_EQ(7u, c.ia_vertices);
+  EXPECT_EQ(3u, c.ia_primitives);
+  EXPECT_EQ(6u, c.vs_invocations);
+  EXPECT_EQ(3u, c.clip_invocations);
+}
+
 }  // namespace
 }  // namespace mosaic::raster::test
