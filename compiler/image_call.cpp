@@ -66,6 +66,10 @@ void call_image(const Program& p, const ImageInst& ii, const abi::Resources& res
     }
     const abi::ImageCallbacks* cb = res.images;
     bool ok = cb && e && d.image && (ii.kind != ImageOpKind::kSample || d.sampler);
+    // Callback tables from before storage images may lack these: zeros, no writes.
+    if (ii.kind == ImageOpKind::kRead) ok = ok && cb->read;
+    if (ii.kind == ImageOpKind::kWrite) ok = ok && cb->write;
+    if (ii.kind == ImageOpKind::kAtomic) ok = ok && cb->atomic;
     if (ok && ii.kind == ImageOpKind::kSample) cb->sample(&d, &op);
     else if (ok && ii.kind == ImageOpKind::kFetch) cb->fetch(&d, &op);
     else if (ok && ii.kind == ImageOpKind::kQuerySize) cb->query(&d, abi::ImageQuery::kSize, &op);
