@@ -422,7 +422,7 @@ TEST_F(StorageImage, AtomicsFromManyWorkgroupsOnOneTexel) {
   EXPECT_EQ(got[3], 0u);
   EXPECT_EQ(got[4], 0x40000000u | 0x1fffffffu);
   EXPECT_EQ(got[5], x);
-  EXPECT_EQ(sgot[0], -300);
+  EXPECT_EQ(sgot[0], -100);
   EXPECT_EQ(sgot[1], 155);
   // Exchange: the olds and the final value are the initial value and every
   // invocation's value, each once. Compare-exchange: exactly one invocation

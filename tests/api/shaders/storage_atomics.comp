@@ -15,6 +15,6 @@ void main() {
   imageAtomicXor(u, ivec2(5, 0), i * 2654435761u);
   exchanged[i] = imageAtomicExchange(u, ivec2(6, 0), i + 1000u);
   swapped[i] = imageAtomicCompSwap(u, ivec2(7, 0), 77u, i + 5000u);
-  imageAtomicMin(s, ivec2(0, 0), int(i) - 300);
+  imageAtomicMin(s, ivec2(0, 0), int(i) - 100);  // both signs: signed, not unsigned, order
   imageAtomicMax(s, ivec2(1, 0), int(i * 7u % 256u) - 100);
 }
