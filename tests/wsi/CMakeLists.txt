@@ -26,8 +26,15 @@ foreach(sample vkcube vkcubepp)
     add_test(NAME wsi_${sample}_compare
       COMMAND ${CMAKE_COMMAND} -DCOMPARE=${PROJECT_SOURCE_DIR}/tools/mosaic-compare -DBUILD=${PROJECT_BINARY_DIR}
               -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${sample}_compare -DFRAME=20 -DMAX_RMSE=2.0
-              "-DPROGRAM=${MOSAIC_${sample}}\;--c\;30\;--present_mode\;0"
+              "-DPROGRAM=${MOSAIC_${sample}} --c 30 --present_mode 0"
               -P ${CMAKE_CURRENT_SOURCE_DIR}/sample_compare.cmake)
     set_tests_properties(wsi_${sample}_compare PROPERTIES LABELS "no-sanitize;x11" TIMEOUT 300)
   endif()
 endforeach()
+
+# vulkaninfo's surface section, under Xvfb.
+if(MOSAIC_XVFB_RUN)
+  add_test(NAME wsi_vulkaninfo_x11
+    COMMAND ${CMAKE_COMMAND} -DICD=${MOSAIC_ICD_JSON} -P ${CMAKE_CURRENT_SOURCE_DIR}/vulkaninfo_x11.cmake)
+  set_tests_properties(wsi_vulkaninfo_x11 PROPERTIES LABELS "no-sanitize;x11")
+endif()

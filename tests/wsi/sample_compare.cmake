@@ -2,11 +2,12 @@
 # lavapipe under its own Xvfb, with the validation layer on, and fails when a run
 # fails, frame FRAME differs by more than RMSE MAX_RMSE (0..255 scale, RGB), or
 # either run prints a validation error.
-# -DCOMPARE=tools/mosaic-compare -DBUILD=<build> -DOUT=<dir> -DFRAME=N -DMAX_RMSE=X -DPROGRAM="prog;args"
+# -DCOMPARE=tools/mosaic-compare -DBUILD=<build> -DOUT=<dir> -DFRAME=N -DMAX_RMSE=X -DPROGRAM="prog args"
+separate_arguments(program UNIX_COMMAND "${PROGRAM}")
 execute_process(
   COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
           MOSAIC_BUILD_DIR=${BUILD} VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation
-          ${COMPARE} --frame ${FRAME} --out ${OUT} --max-rmse ${MAX_RMSE} -- ${PROGRAM}
+          ${COMPARE} --frame ${FRAME} --out ${OUT} --max-rmse ${MAX_RMSE} -- ${program}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "${out}")
 if(NOT rc EQUAL 0)

@@ -362,13 +362,14 @@ PFN_vkVoidFunction device_function(const char* name) {
   return it == functions.end() ? nullptr : it->second;
 }
 
-}  // namespace
+// The layer's own proc-address functions are internal: taking the address of
+// the exported names would give libvulkan's (the same names, found first).
 
-LAYER_EXPORT VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL vkGetDeviceProcAddr(VkDevice device, const char* pName);
+VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL GetDeviceProcAddr(VkDevice device, const char* pName);
 
-LAYER_EXPORT VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL vkGetInstanceProcAddr(VkInstance instance, const char* pName) {
-  if (!std::strcmp(pName, "vkGetInstanceProcAddr")) return reinterpret_cast<PFN_vkVoidFunction>(&vkGetInstanceProcAddr);
-  if (!std::strcmp(pName, "vkGetDeviceProcAddr")) return reinterpret_cast<PFN_vkVoidFunction>(&vkGetDeviceProcAddr);
+VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL GetInstanceProcAddr(VkInstance instance, const char* pName) {
+  if (!std::strcmp(pName, "vkGetInstanceProcAddr")) return reinterpret_cast<PFN_vkVoidFunction>(&GetInstanceProcAddr);
+  if (!std::strcmp(pName, "vkGetDeviceProcAddr")) return reinterpret_cast<PFN_vkVoidFunction>(&GetDeviceProcAddr);
   if (!std::strcmp(pName, "vkCreateInstance")) return reinterpret_cast<PFN_vkVoidFunction>(&CreateInstance);
   if (!std::strcmp(pName, "vkDestroyInstance")) return reinterpret_cast<PFN_vkVoidFunction>(&DestroyInstance);
   if (!std::strcmp(pName, "vkCreateDevice")) return reinterpret_cast<PFN_vkVoidFunction>(&CreateDevice);
@@ -384,8 +385,8 @@ LAYER_EXPORT VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL vkGetInstanceProcAddr(VkIn
   return next(instance, pName);
 }
 
-LAYER_EXPORT VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL vkGetDeviceProcAddr(VkDevice device, const char* pName) {
-  if (!std::strcmp(pName, "vkGetDeviceProcAddr")) return reinterpret_cast<PFN_vkVoidFunction>(&vkGetDeviceProcAddr);
+VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL GetDeviceProcAddr(VkDevice device, const char* pName) {
+  if (!std::strcmp(pName, "vkGetDeviceProcAddr")) return reinterpret_cast<PFN_vkVoidFunction>(&GetDeviceProcAddr);
   DeviceData* d = device_data(device);
   if (!d) return nullptr;
   if (PFN_vkVoidFunction f = device_function(pName)) {
@@ -395,11 +396,21 @@ LAYER_EXPORT VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL vkGetDeviceProcAddr(VkDevi
   return d->next_gdpa(device, pName);
 }
 
+}  // namespace
+
+LAYER_EXPORT VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL vkGetInstanceProcAddr(VkInstance instance, const char* pName) {
+  return GetInstanceProcAddr(instance, pName);
+}
+
+LAYER_EXPORT VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL vkGetDeviceProcAddr(VkDevice device, const char* pName) {
+  return GetDeviceProcAddr(device, pName);
+}
+
 LAYER_EXPORT VKAPI_ATTR VkResult VKAPI_CALL vkNegotiateLoaderLayerInterfaceVersion(VkNegotiateLayerInterface* pVersion) {
   if (pVersion->loaderLayerInterfaceVersion < 2) return VK_ERROR_INITIALIZATION_FAILED;
   pVersion->loaderLayerInterfaceVersion = 2;
-  pVersion->pfnGetInstanceProcAddr = &vkGetInstanceProcAddr;
-  pVersion->pfnGetDeviceProcAddr = &vkGetDeviceProcAddr;
+  pVersion->pfnGetInstanceProcAddr = &GetInstanceProcAddr;
+  pVersion->pfnGetDeviceProcAddr = &GetDeviceProcAddr;
   pVersion->pfnGetPhysicalDeviceProcAddr = nullptr;
   return VK_SUCCESS;
 }
