@@ -7,6 +7,7 @@ packages=(
   libvulkan-dev vulkan-tools vulkan-validationlayers mesa-vulkan-drivers
   spirv-headers spirv-tools glslang-tools glslang-dev
   libglm-dev libgtest-dev libgmock-dev libbenchmark-dev libpng-dev xvfb
+  libx11-dev libxcb1-dev libxcb-shm0-dev libx11-xcb-dev  # WSI headers (the ICD dlopens the libraries)
 )
 missing=()
 for p in "${packages[@]}"; do
