@@ -13,20 +13,21 @@ if(MOSAIC_XCB_LIB AND MOSAIC_X11_LIB AND MOSAIC_X11_XCB_LIB)
   add_dependencies(wsi_x11_test mosaic_icd)
 endif()
 
-# Real samples from Debian's vulkan-tools, Mosaic vs lavapipe, frame 20 of 30
-# (the cube turns by a fixed angle per frame, so frame 20 is the same picture on
+# Real samples from Debian's vulkan-tools, Mosaic vs lavapipe, frame 10 of 12 (500x500)
+# (the cube turns by a fixed angle per frame, so frame 10 is the same picture on
 # both). RMSE tolerance 2.0 of 255: rasterization and filtering rounding differ
 # slightly at edges; a wrong texture, depth test or transform is far above it.
 # Needs xvfb-run and the sample; not under the sanitizers (the samples are not
-# built with them, so they cannot load a sanitized ICD).
+# built with them, so they cannot load a sanitized ICD). Not --width/--height:
+# vkcubepp 1.3.239 then makes a window that does not exist (on lavapipe too).
 find_program(MOSAIC_XVFB_RUN xvfb-run)
 foreach(sample vkcube vkcubepp)
   find_program(MOSAIC_${sample} ${sample})
   if(MOSAIC_XVFB_RUN AND MOSAIC_${sample})
     add_test(NAME wsi_${sample}_compare
       COMMAND ${CMAKE_COMMAND} -DCOMPARE=${PROJECT_SOURCE_DIR}/tools/mosaic-compare -DBUILD=${PROJECT_BINARY_DIR}
-              -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${sample}_compare -DFRAME=20 -DMAX_RMSE=2.0
-              "-DPROGRAM=${MOSAIC_${sample}} --c 30 --present_mode 0"
+              -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${sample}_compare -DFRAME=10 -DMAX_RMSE=2.0
+              "-DPROGRAM=${MOSAIC_${sample}} --c 12 --present_mode 0"
               -P ${CMAKE_CURRENT_SOURCE_DIR}/sample_compare.cmake)
     set_tests_properties(wsi_${sample}_compare PROPERTIES LABELS "no-sanitize;x11" TIMEOUT 300)
   endif()
