@@ -52,6 +52,30 @@ TEST_F(HeadlessSwapchain, SurfaceQueries) {
   for (VkPresentModeKHR want : {VK_PRESENT_MODE_FIFO_KHR, VK_PRESENT_MODE_MAILBOX_KHR, VK_PRESENT_MODE_IMMEDIATE_KHR})
     EXPECT_NE(std::find(modes.begin(), modes.end(), want), modes.end()) << "present mode " << want;
 
+  // Device-group queries of VK_KHR_swapchain (Vulkan 1.1): one device, local presentation.
+  uint32_t rects = 0;
+  ASSERT_EQ(VK_SUCCESS, vkGetPhysicalDevicePresentRectanglesKHR(physical_, surface_, &rects, nullptr));
+  ASSERT_EQ(rects, 1u);
+  VkRect2D rect{};
+  ASSERT_EQ(VK_SUCCESS, vkGetPhysicalDevicePresentRectanglesKHR(physical_, surface_, &rects, &rect));
+  EXPECT_EQ(rect.offset.x, 0);
+  EXPECT_EQ(rect.offset.y, 0);
+  EXPECT_EQ(rect.extent.width, caps.maxImageExtent.width);
+  auto group_caps = reinterpret_cast<PFN_vkGetDeviceGroupPresentCapabilitiesKHR>(
+      vkGetDeviceProcAddr(device_, "vkGetDeviceGroupPresentCapabilitiesKHR"));
+  auto group_modes = reinterpret_cast<PFN_vkGetDeviceGroupSurfacePresentModesKHR>(
+      vkGetDeviceProcAddr(device_, "vkGetDeviceGroupSurfacePresentModesKHR"));
+  ASSERT_NE(group_caps, nullptr);
+  ASSERT_NE(group_modes, nullptr);
+  VkDeviceGroupPresentCapabilitiesKHR gc{VK_STRUCTURE_TYPE_DEVICE_GROUP_PRESENT_CAPABILITIES_KHR};
+  ASSERT_EQ(VK_SUCCESS, group_caps(device_, &gc));
+  EXPECT_EQ(gc.presentMask[0], 1u);
+  EXPECT_EQ(gc.presentMask[1], 0u);
+  EXPECT_EQ(gc.modes, VkDeviceGroupPresentModeFlagsKHR(VK_DEVICE_GROUP_PRESENT_MODE_LOCAL_BIT_KHR));
+  VkDeviceGroupPresentModeFlagsKHR gm = 0;
+  ASSERT_EQ(VK_SUCCESS, group_modes(device_, surface_, &gm));
+  EXPECT_EQ(gm, VkDeviceGroupPresentModeFlagsKHR(VK_DEVICE_GROUP_PRESENT_MODE_LOCAL_BIT_KHR));
+
   // VK_KHR_get_surface_capabilities2 answers the same.
   auto caps2_fn = reinterpret_cast<PFN_vkGetPhysicalDeviceSurfaceCapabilities2KHR>(
       vkGetInstanceProcAddr(instance_, "vkGetPhysicalDeviceSurfaceCapabilities2KHR"));
@@ -122,7 +146,13 @@ TEST_F(HeadlessSwapchain, AcquireTimeouts) {
   VkFence f0 = make_fence(false), f1 = make_fence(false), f2 = make_fence(false);
   uint32_t i0 = 9, i1 = 9, i2 = 9;
   ASSERT_EQ(VK_SUCCESS, vkAcquireNextImageKHR(device_, sc, 1'000'000'000ull, VK_NULL_HANDLE, f0, &i0));
-  ASSERT_EQ(VK_SUCCESS, vkAcquireNextImageKHR(device_, sc, 1'000'000'000ull, VK_NULL_HANDLE, f1, &i1));
+  // The second through vkAcquireNextImage2KHR.
+  VkAcquireNextImageInfoKHR ai{VK_STRUCTURE_TYPE_ACQUIRE_NEXT_IMAGE_INFO_KHR};
+  ai.swapchain = sc;
+  ai.timeout = 1'000'000'000ull;
+  ai.fence = f1;
+  ai.deviceMask = 1;
+  ASSERT_EQ(VK_SUCCESS, vkAcquireNextImage2KHR(device_, &ai, &i1));
   EXPECT_NE(i0, i1);
   // The acquire fences signal once the images are the application's.
   EXPECT_EQ(VK_SUCCESS, vkWaitForFences(device_, 1, &f0, VK_TRUE, 1'000'000'000ull));
