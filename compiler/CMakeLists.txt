@@ -20,6 +20,7 @@ add_library(mosaic_compiler STATIC
   lower_memory.cpp
   lower_image.cpp
   lower_arith.cpp
+  lower_dot.cpp
   lower_glsl.cpp
   lower_cfg.cpp
   lower_module.cpp

@@ -1,6 +1,7 @@
 // Compiler driver: SPIR-V -> validate -> specialise/simplify -> lower -> IR passes.
 #include "compiler/compiler.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <spirv/unified1/spirv.hpp11>
@@ -58,6 +59,7 @@ void reflect(const ir::Program& p, Reflection& r) {
   for (int i = 0; i < 3; ++i) r.local_size[i] = p.local_size[i];
   r.push_constant_size = p.push_constant_bytes;
   r.shared_memory_size = p.shared_bytes;
+  r.zero_shared_memory = p.zero_shared;
   r.uses_barrier = p.uses_barrier;
   for (const ir::Binding& b : p.bindings) {
     abi::DescriptorUse u;
@@ -146,6 +148,7 @@ Status dispatch(const Shader& shader, const abi::Resources& res, const uint32_t 
         wg.workgroup_id[0] = x;
         wg.workgroup_id[1] = y;
         wg.workgroup_id[2] = z;
+        if (shader.reflection().zero_shared_memory) std::fill(shared.begin(), shared.end(), uint8_t(0));
         Status st = dispatch_workgroup(shader, res, wg);
         if (!st) return st;
       }

@@ -57,6 +57,7 @@ struct Reflection {
   std::vector<abi::DescriptorUse> descriptors;
   uint32_t push_constant_size = 0;
   uint32_t shared_memory_size = 0;
+  bool zero_shared_memory = false;  // shared memory must be zero when each workgroup starts
   bool uses_barrier = false;
   // Graphics stages.
   std::vector<ir::InterfaceVar> inputs, outputs;  // Location variables

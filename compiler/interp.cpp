@@ -230,6 +230,9 @@ Status run_simd_group(const Program& p, const abi::Resources& res, abi::SimdGrou
       s.set_builtin(Builtin::kFragCoord, k, l, at(reinterpret_cast<const uint32_t*>(g.frag_coord[k])));
     s.set_builtin(Builtin::kFrontFacing, 0, l, at(g.front_facing) ? 1u : 0u);
     s.set_builtin(Builtin::kHelperInvocation, 0, l, s.helper[l]);
+    s.set_builtin(Builtin::kBaseVertex, 0, l, g.base_vertex);
+    s.set_builtin(Builtin::kBaseInstance, 0, l, g.base_instance);
+    s.set_builtin(Builtin::kDrawIndex, 0, l, g.draw_index);
     s.set_builtin(Builtin::kSubgroupSize, 0, l, W);
     s.set_builtin(Builtin::kSubgroupLocalInvocationId, 0, l, l);
   }

@@ -1,6 +1,8 @@
 // Interpreter: memory instructions, atomics and built-ins. Every access is
 // bounds-checked: out-of-range loads give 0 and stores are dropped (the
 // robustBufferAccess behaviour), so no shader can touch memory it was not given.
+#include <atomic>
+#include <cstdint>
 #include <cstring>
 
 #include "compiler/interp_state.h"
@@ -133,8 +135,24 @@ void exec_memory(State& s, const Inst& in, const uint8_t* m) {
       if (in.op != Op::kStore) d[l] = 0;
       continue;
     }
+    uint8_t* at = b.data + a;
+    if (writes && in.op != Op::kStore && in.space == Space::kStorageBuffer &&
+        (reinterpret_cast<uintptr_t>(at) & 3) == 0) {
+      // Workgroups of one dispatch run on several workers at once, so a
+      // read-modify-write of buffer memory is a real atomic. It is sequentially
+      // consistent: with a workgroup's instructions executed in program order
+      // by one worker, this is what meets the Vulkan memory model at every
+      // scope (availability, visibility, release/acquire): a seq_cst RMW
+      // orders the plain accesses around it as a release and an acquire.
+      std::atomic_ref<uint32_t> cell(*reinterpret_cast<uint32_t*>(at));
+      uint32_t old = cell.load();
+      while (!cell.compare_exchange_weak(old, atomic_apply(in.op, old, val[l], cmp[l]))) {
+      }
+      d[l] = old;
+      continue;
+    }
     uint32_t cur;
-    std::memcpy(&cur, b.data + a, 4);
+    std::memcpy(&cur, at, 4);
     if (in.op == Op::kLoad) { d[l] = cur; continue; }
     uint32_t nv = in.op == Op::kStore ? val[l] : atomic_apply(in.op, cur, val[l], cmp[l]);
     std::memcpy(b.data + a, &nv, 4);

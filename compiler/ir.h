@@ -106,7 +106,9 @@ enum class Space : uint8_t {
 enum class Builtin : uint8_t {
   kGlobalInvocationId, kLocalInvocationId, kLocalInvocationIndex, kWorkgroupId,
   kNumWorkgroups, kWorkgroupSize, kSubgroupSize, kSubgroupLocalInvocationId,
-  kVertexIndex, kInstanceIndex, kFragCoord, kFrontFacing, kHelperInvocation, kCount_
+  kVertexIndex, kInstanceIndex, kFragCoord, kFrontFacing, kHelperInvocation,
+  kBaseVertex, kBaseInstance, kDrawIndex,  // shaderDrawParameters: the same for every lane of a draw
+  kCount_
 };
 const char* builtin_name(Builtin b);
 
@@ -222,6 +224,7 @@ struct Program {
   std::vector<ImageInst> images;   // operands of Image instructions
   uint32_t private_bytes = 0;      // per lane
   uint32_t shared_bytes = 0;       // per workgroup
+  bool zero_shared = false;        // a Workgroup variable has a null initializer: shared memory starts zeroed
   uint32_t push_constant_bytes = 0;
   bool uses_barrier = false;
 

@@ -153,6 +153,9 @@ bool lower_arith_inst(Ctx& c, const spirv::Instruction& in);
 bool lower_glsl_inst(Ctx& c, const spirv::Instruction& in);
 bool lower_matrix_inst(Ctx& c, const spirv::Instruction& in);
 
+// lower_dot.cpp: integer dot products (OpSDot & co, packed and accumulating).
+bool lower_dot_inst(Ctx& c, const spirv::Instruction& in);
+
 // lower_cfg.cpp: the entry function's structured control flow.
 void lower_function(Ctx& c, uint32_t function_id);
 

@@ -26,6 +26,9 @@ int32_t map_builtin(int32_t spv_builtin) {
     case spv::BuiltIn::FragCoord: return static_cast<int32_t>(ir::Builtin::kFragCoord);
     case spv::BuiltIn::FrontFacing: return static_cast<int32_t>(ir::Builtin::kFrontFacing);
     case spv::BuiltIn::HelperInvocation: return static_cast<int32_t>(ir::Builtin::kHelperInvocation);
+    case spv::BuiltIn::BaseVertex: return static_cast<int32_t>(ir::Builtin::kBaseVertex);
+    case spv::BuiltIn::BaseInstance: return static_cast<int32_t>(ir::Builtin::kBaseInstance);
+    case spv::BuiltIn::DrawIndex: return static_cast<int32_t>(ir::Builtin::kDrawIndex);
     default: return -1;
   }
 }
@@ -332,6 +335,17 @@ void lower_global_variable(Ctx& c, const spirv::Instruction& in) {
       p.space = ir::Space::kWorkgroup;
       p.imm = c.p.shared_bytes;
       c.p.shared_bytes = align4(c.p.shared_bytes + natural_size(c, p.type));
+      // shaderZeroInitializeWorkgroupMemory: the only initializer Vulkan allows
+      // is OpConstantNull; the dispatch zeroes the workgroup's memory before it
+      // runs (no store here: invocations start at different times).
+      if (c.m.operand_count(in) > 3) {
+        const spirv::Instruction* init = c.m.def_of(c.m.operand(in, 3));
+        if (!init || init->opcode != static_cast<uint16_t>(Op::OpConstantNull)) {
+          c.unsupported("workgroup variable initializer other than OpConstantNull");
+          return;
+        }
+        c.p.zero_shared = true;
+      }
       break;
     case spv::StorageClass::Private:
       if (!t.components) { c.unsupported("private variable of unsized type"); return; }

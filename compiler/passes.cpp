@@ -146,7 +146,8 @@ void analyze_uniformity(Program& p) {
         for (int k = 0; k < op_arity(in.op); ++k) u = u && in.src[k] != kNoReg && p.regs[in.src[k]].uniform;
       } else if (in.op == Op::kBuiltin) {
         auto b = static_cast<Builtin>(in.imm);
-        u = b == Builtin::kWorkgroupId || b == Builtin::kNumWorkgroups || b == Builtin::kWorkgroupSize || b == Builtin::kSubgroupSize;
+        u = b == Builtin::kWorkgroupId || b == Builtin::kNumWorkgroups || b == Builtin::kWorkgroupSize || b == Builtin::kSubgroupSize ||
+            b == Builtin::kBaseVertex || b == Builtin::kBaseInstance || b == Builtin::kDrawIndex;
       } else if (in.op == Op::kLoad && (in.space == Space::kUniform || in.space == Space::kPushConstant)) {
         u = (in.src[0] == kNoReg || p.regs[in.src[0]].uniform) && (in.src[1] == kNoReg || p.regs[in.src[1]].uniform);
       }

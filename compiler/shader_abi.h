@@ -131,6 +131,9 @@ struct SimdGroup {
   const uint32_t* const* inputs = nullptr;
   uint32_t* const* outputs = nullptr;
   uint32_t killed_mask = 0;  // out: lanes that executed OpKill / OpTerminateInvocation
+  // Vertex: the draw's parameters (BaseVertex: vertexOffset or firstVertex;
+  // BaseInstance: firstInstance; DrawIndex: the draw of a multi-draw).
+  uint32_t base_vertex = 0, base_instance = 0, draw_index = 0;
 };
 
 // ---- Entry points ----------------------------------------------------------------

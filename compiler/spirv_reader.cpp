@@ -33,7 +33,15 @@ Status validate(std::span<const uint32_t> words) {
   spv_context ctx = spvContextCreate(SPV_ENV_VULKAN_1_3);
   spv_const_binary_t bin{words.data(), words.size()};
   spv_diagnostic diag = nullptr;
-  spv_result_t r = spvValidate(ctx, &bin, &diag);
+  // Block layouts are checked against the most permissive rules Mosaic
+  // implements (scalarBlockLayout, uniformBufferStandardLayout): explicit
+  // offsets are followed as given, and whether the application enabled the
+  // feature is the validation layer's to check, not the driver's.
+  spv_validator_options vopt = spvValidatorOptionsCreate();
+  spvValidatorOptionsSetUniformBufferStandardLayout(vopt, true);
+  spvValidatorOptionsSetScalarBlockLayout(vopt, true);
+  spv_result_t r = spvValidateWithOptions(ctx, vopt, &bin, &diag);
+  spvValidatorOptionsDestroy(vopt);
   Status st;
   if (r != SPV_SUCCESS) {
     st = Status::error(StatusCode::kInvalidSpirv,

@@ -21,6 +21,7 @@ void run_dispatch(ExecContext& ctx, const uint32_t base[3], const uint32_t group
   d.entry = p->compute->entry();
   d.resources = &r.res;
   d.shared_memory_size = p->shared_memory_size;
+  d.zero_shared_memory = p->compute->reflection().zero_shared_memory;
   for (int k = 0; k < 3; ++k) {
     d.base_group[k] = base[k];
     d.group_count[k] = groups[k];

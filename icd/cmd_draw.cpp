@@ -16,6 +16,7 @@ struct DrawArgs {
   uint32_t count, instance_count, first;
   int32_t vertex_offset;
   uint32_t first_instance;
+  uint32_t draw_index = 0;  // within a multi-draw
 };
 
 void run_draw(ExecContext& ctx, const DrawArgs& a, bool indexed) {
@@ -41,6 +42,7 @@ void run_draw(ExecContext& ctx, const DrawArgs& a, bool indexed) {
   call.first = a.first;
   call.vertex_offset = a.vertex_offset;
   call.first_instance = a.first_instance;
+  call.draw_index = a.draw_index;
   ctx.renderer->draw(s, call);
   ctx.draw_resources.push_back(std::move(res));
 }
@@ -79,6 +81,7 @@ struct CmdDrawIndirect : Cmd {
         std::memcpy(&c, p, sizeof(c));
         a = {c.vertexCount, c.instanceCount, c.firstVertex, 0, c.firstInstance};
       }
+      a.draw_index = i;
       run_draw(ctx, a, indexed);
     }
   }

@@ -17,6 +17,9 @@ struct DescriptorBindingInfo {
   uint32_t first_element = 0;  // index of element 0 in the set's element array
   uint32_t first_dynamic = 0;  // index of its first dynamic offset (dynamic buffers only)
   const Sampler* const* immutable_samplers = nullptr;  // into the layout's own storage, or null
+  // Inline uniform blocks: one element (a uniform buffer descriptor) over
+  // `inline_bytes` bytes of the set's own storage, from `inline_offset`.
+  uint32_t inline_bytes = 0, inline_offset = 0;
 };
 
 struct DescriptorSetLayout : Object {
@@ -25,6 +28,7 @@ struct DescriptorSetLayout : Object {
   std::vector<const Sampler*> immutable_samplers;
   uint32_t element_count = 0;
   uint32_t dynamic_count = 0;
+  uint32_t inline_bytes = 0;  // storage of all inline uniform blocks
 };
 
 inline bool is_dynamic_buffer(VkDescriptorType t) {
@@ -43,6 +47,8 @@ struct DescriptorSet : Object {
   DescriptorBindingInfo* info = nullptr;  // [binding_count], copied from the layout
   abi::DescriptorBinding* bindings = nullptr;  // [binding_count]
   abi::Descriptor* elements = nullptr;         // [element_count]
+  uint8_t* inline_data = nullptr;              // inline uniform blocks' bytes
+  uint32_t inline_bytes = 0;
 
   abi::DescriptorSet abi_set() const { return {bindings, binding_count}; }
 };

@@ -24,9 +24,10 @@ bool type_supported(VkDescriptorType t) {
     case VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC:
     case VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC:
     case VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT:
+    case VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK:
       return true;
     default:
-      return false;  // inline uniform blocks, acceleration structures, ...
+      return false;  // acceleration structures, mutable descriptors, ...
   }
 }
 
@@ -47,6 +48,12 @@ bool build_layout(DescriptorSetLayout* l, const VkDescriptorSetLayoutCreateInfo*
     DescriptorBindingInfo& info = l->bindings[b.binding];
     info.type = b.descriptorType;
     info.count = b.descriptorCount;
+    if (b.descriptorType == VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK) {  // descriptorCount is a size in bytes
+      info.count = b.descriptorCount ? 1 : 0;
+      info.inline_bytes = b.descriptorCount;
+      info.inline_offset = l->inline_bytes;
+      l->inline_bytes += (b.descriptorCount + 15) & ~15u;
+    }
     if (b.pImmutableSamplers && (b.descriptorType == VK_DESCRIPTOR_TYPE_SAMPLER ||
                                  b.descriptorType == VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER)) {
       info.immutable_samplers = l->immutable_samplers.data() + l->immutable_samplers.size();
@@ -69,8 +76,10 @@ bool build_layout(DescriptorSetLayout* l, const VkDescriptorSetLayoutCreateInfo*
 
 DescriptorSet* allocate_set(DescriptorPool* pool, const DescriptorSetLayout* l) {
   size_t nb = l->bindings.size(), ne = l->element_count;
-  size_t bytes = sizeof(DescriptorSet) + nb * sizeof(DescriptorBindingInfo) + nb * sizeof(abi::DescriptorBinding) +
-                 ne * sizeof(abi::Descriptor);
+  size_t head = sizeof(DescriptorSet) + nb * sizeof(DescriptorBindingInfo) + nb * sizeof(abi::DescriptorBinding) +
+                ne * sizeof(abi::Descriptor);
+  head = (head + 15) & ~size_t(15);  // inline uniform block data after the elements, 16-byte aligned
+  size_t bytes = head + l->inline_bytes;
   void* mem = host_alloc(pool->allocator, bytes, alignof(std::max_align_t), VK_SYSTEM_ALLOCATION_SCOPE_OBJECT);
   if (!mem) return nullptr;
   auto* set = new (mem) DescriptorSet();
@@ -86,12 +95,18 @@ DescriptorSet* allocate_set(DescriptorPool* pool, const DescriptorSetLayout* l) 
   p += nb * sizeof(abi::DescriptorBinding);
   set->elements = reinterpret_cast<abi::Descriptor*>(p);
   for (size_t i = 0; i < ne; ++i) new (&set->elements[i]) abi::Descriptor();
+  set->inline_data = reinterpret_cast<uint8_t*>(set) + head;
+  set->inline_bytes = l->inline_bytes;
+  std::memset(set->inline_data, 0, l->inline_bytes);
   for (size_t b = 0; b < nb; ++b) {
     set->info[b] = l->bindings[b];
     set->bindings[b] = {set->elements + l->bindings[b].first_element, l->bindings[b].count};
     if (const Sampler* const* imm = l->bindings[b].immutable_samplers)
       for (uint32_t k = 0; k < l->bindings[b].count; ++k)
         set->elements[l->bindings[b].first_element + k].image.sampler = &imm[k]->state;
+    if (l->bindings[b].inline_bytes)
+      set->elements[l->bindings[b].first_element].buffer = {set->inline_data + l->bindings[b].inline_offset,
+                                                            l->bindings[b].inline_bytes};
   }
   return set;
 }
@@ -149,6 +164,15 @@ void write_element(DescriptorSet* set, uint32_t binding, uint32_t element, VkDes
       break;
     }
   }
+}
+
+// Inline uniform block updates address bytes: `offset` (dstArrayElement) and
+// `size` (descriptorCount) within the binding, clipped to it.
+void write_inline(DescriptorSet* set, uint32_t binding, uint32_t offset, uint32_t size, const void* data) {
+  if (binding >= set->binding_count || !data) return;
+  const DescriptorBindingInfo& info = set->info[binding];
+  if (offset >= info.inline_bytes) return;
+  std::memcpy(set->inline_data + info.inline_offset + offset, data, std::min(size, info.inline_bytes - offset));
 }
 
 // Walks `count` consecutive descriptors starting at (binding, element), rolling
@@ -277,6 +301,12 @@ VKAPI_ATTR void VKAPI_CALL mosaic_UpdateDescriptorSets(VkDevice, uint32_t writeC
   for (uint32_t i = 0; i < writeCount; ++i) {
     const VkWriteDescriptorSet& w = pWrites[i];
     DescriptorSet* set = from_handle<DescriptorSet>(w.dstSet);
+    if (w.descriptorType == VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK) {
+      auto* data = find_in_chain<VkWriteDescriptorSetInlineUniformBlock>(
+          w.pNext, VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET_INLINE_UNIFORM_BLOCK);
+      if (data) write_inline(set, w.dstBinding, w.dstArrayElement, std::min(w.descriptorCount, data->dataSize), data->pData);
+      continue;
+    }
     for_each_element(set, w.dstBinding, w.dstArrayElement, w.descriptorCount,
                      [&](uint32_t binding, uint32_t element, uint32_t k) {
                        write_element(set, binding, element, w.descriptorType,
@@ -289,6 +319,15 @@ VKAPI_ATTR void VKAPI_CALL mosaic_UpdateDescriptorSets(VkDevice, uint32_t writeC
     const VkCopyDescriptorSet& c = pCopies[i];
     const DescriptorSet* src = from_handle<DescriptorSet>(c.srcSet);
     DescriptorSet* dst = from_handle<DescriptorSet>(c.dstSet);
+    if (c.srcBinding < src->binding_count && src->info[c.srcBinding].type == VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK) {
+      const DescriptorBindingInfo& si = src->info[c.srcBinding];
+      if (c.srcArrayElement >= si.inline_bytes) continue;
+      uint32_t n = std::min(c.descriptorCount, si.inline_bytes - c.srcArrayElement);
+      std::vector<uint8_t> bytes(src->inline_data + si.inline_offset + c.srcArrayElement,
+                                 src->inline_data + si.inline_offset + c.srcArrayElement + n);
+      write_inline(dst, c.dstBinding, c.dstArrayElement, n, bytes.data());
+      continue;
+    }
     // Gather first: source and destination ranges may overlap within one set.
     std::vector<abi::Descriptor> tmp;
     tmp.reserve(c.descriptorCount);
@@ -336,6 +375,10 @@ VKAPI_ATTR void VKAPI_CALL mosaic_UpdateDescriptorSetWithTemplate(VkDevice, VkDe
   DescriptorSet* set = from_handle<DescriptorSet>(descriptorSet);
   const auto* bytes = static_cast<const uint8_t*>(pData);
   for (const VkDescriptorUpdateTemplateEntry& e : from_handle<DescriptorUpdateTemplate>(tmpl)->entries) {
+    if (e.descriptorType == VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK) {
+      write_inline(set, e.dstBinding, e.dstArrayElement, e.descriptorCount, bytes + e.offset);
+      continue;
+    }
     for_each_element(set, e.dstBinding, e.dstArrayElement, e.descriptorCount,
                      [&](uint32_t binding, uint32_t element, uint32_t k) {
                        const void* item = bytes + e.offset + size_t(k) * e.stride;

@@ -30,6 +30,7 @@ void fill_interface(const Shader& vs, const Shader* fs, raster::ShaderInterface&
   for (const ir::InterfaceVar& o : v.outputs)
     io.varying_count = std::max(io.varying_count, o.location * 4 + o.component + o.slots);
   io.writes_point_size = v.builtin_outputs & 2;
+  io.writes_clip_distance = v.builtin_outputs & 8;
   if (!fs) return;
   const Reflection& f = fs->reflection();
   for (const ir::InterfaceVar& in : f.inputs) {

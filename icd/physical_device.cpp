@@ -97,8 +97,10 @@ void fill_limits(VkPhysicalDeviceLimits& l) {
   l.maxSampleMaskWords = 1;
   l.timestampComputeAndGraphics = VK_TRUE;
   l.timestampPeriod = 1.0f;  // nanoseconds
+  // Clip distances are clip planes in raster/clip.cpp; cull distances are not
+  // implemented (shaderCullDistance off).
   l.maxClipDistances = 8;
-  l.maxCullDistances = 8;
+  l.maxCullDistances = 0;
   l.maxCombinedClipAndCullDistances = 8;
   l.discreteQueuePriorities = 2;
   l.pointSizeRange[0] = 1.0f;
@@ -135,6 +137,34 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.p13.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_PROPERTIES;
   // Features: implemented and tested ones only.
   c.features.fillModeNonSolid = VK_TRUE;  // tests/render: polygon mode LINE and POINT against lavapipe
+  c.features.independentBlend = VK_TRUE;  // render_fixed_function_test IndependentBlend
+  c.features.logicOp = VK_TRUE;  // render_fixed_function_test LogicOps
+  c.features.depthClamp = VK_TRUE;  // render_fixed_function_test DepthClamp
+  c.features.depthBiasClamp = VK_TRUE;  // render_fixed_function_test DepthBiasSlopeAndClamp
+  c.features.depthBounds = VK_TRUE;  // render_fixed_function_test DepthBounds
+  c.features.sampleRateShading = VK_TRUE;  // render_fixed_function_test SampleRateShading
+  c.features.alphaToOne = VK_TRUE;  // render_fixed_function_test AlphaToOne
+  c.features.fullDrawIndexUint32 = VK_TRUE;  // render_fixed_function_test FullDrawIndexUint32
+  c.features.imageCubeArray = VK_TRUE;  // render_fixed_function_test CubeArray
+  c.features.shaderClipDistance = VK_TRUE;  // render_fixed_function_test ClipDistances
+  c.features.robustBufferAccess = VK_TRUE;  // api_shader_features_test RobustBufferAccess
+  c.features.shaderUniformBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays
+  c.features.shaderStorageBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays
+  c.features.shaderSampledImageArrayDynamicIndexing = VK_TRUE;  // api_image_fetch_test
+  c.v11.shaderDrawParameters = VK_TRUE;  // render_fixed_function_test DrawParameters
+  c.v12.imagelessFramebuffer = VK_TRUE;  // api_imageless_framebuffer_test
+  c.v12.samplerMirrorClampToEdge = VK_TRUE;  // render_fixed_function_test SamplerMirrorClampToEdge
+  c.v12.uniformBufferStandardLayout = VK_TRUE;  // api_shader_features_test Std430UniformAndScalarLayouts
+  c.v12.scalarBlockLayout = VK_TRUE;  // api_shader_features_test Std430UniformAndScalarLayouts
+  c.v12.vulkanMemoryModel = VK_TRUE;  // api_shader_features_test VulkanMemoryModelMessagePassing
+  c.v12.vulkanMemoryModelDeviceScope = VK_TRUE;  // (buffer atomics are seq_cst: compiler/interp_memory.cpp)
+  c.v13.pipelineCreationCacheControl = VK_TRUE;  // api_pipeline_cache_control_test
+  c.v13.shaderDemoteToHelperInvocation = VK_TRUE;  // render_fragment_control_test DemoteToHelperInvocation
+  c.v13.shaderTerminateInvocation = VK_TRUE;  // render_fragment_control_test TerminateInvocation
+  c.v13.shaderZeroInitializeWorkgroupMemory = VK_TRUE;  // api_shader_features_test ZeroInitializedWorkgroupMemory
+  c.v13.shaderIntegerDotProduct = VK_TRUE;  // compiler_dot_test (every form against a 128-bit reference)
+  c.v13.robustImageAccess = VK_TRUE;  // api_image_fetch_test (out-of-range texel fetches give zero)
+  c.v13.inlineUniformBlock = VK_TRUE;  // api_inline_uniform_block_test
   c.v12.timelineSemaphore = VK_TRUE;
   c.v12.separateDepthStencilLayouts = VK_TRUE;  // layouts are bookkeeping only on a CPU device
   c.v13.synchronization2 = VK_TRUE;
@@ -206,7 +236,13 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.p13.maxSubgroupSize = 8;
   c.p13.maxComputeWorkgroupSubgroups = 1024 / 8;
   c.p13.requiredSubgroupSizeStages = 0;
-  c.p13.maxInlineUniformBlockSize = 0;
+  // Inline uniform blocks live in the descriptor set's own allocation.
+  c.p13.maxInlineUniformBlockSize = 4096;
+  c.p13.maxPerStageDescriptorInlineUniformBlocks = 32;
+  c.p13.maxPerStageDescriptorUpdateAfterBindInlineUniformBlocks = 32;  // checked like the ordinary limit
+  c.p13.maxDescriptorSetInlineUniformBlocks = 32;
+  c.p13.maxDescriptorSetUpdateAfterBindInlineUniformBlocks = 32;
+  c.p13.maxInlineUniformTotalSize = 32 * 4096;
   c.p13.maxBufferSize = pd->heap_size;
   c.p13.storageTexelBufferOffsetAlignmentBytes = 16;
   c.p13.uniformTexelBufferOffsetAlignmentBytes = 16;

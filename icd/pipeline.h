@@ -31,14 +31,21 @@ struct PipelineCache : Object {
   PipelineCache() : Object(VK_OBJECT_TYPE_PIPELINE_CACHE) {}
 };
 
-// vkCreate*Pipelines: creates each, nulls the failed ones, returns the first error.
+// vkCreate*Pipelines: creates each, nulls the failed ones, returns the first
+// error. Mosaic keeps no compiled code in pipeline caches, so a pipeline that
+// may not be compiled (FAIL_ON_PIPELINE_COMPILE_REQUIRED, pipelineCreationCacheControl)
+// is never created: VK_PIPELINE_COMPILE_REQUIRED. EARLY_RETURN_ON_FAILURE stops
+// at the first pipeline that is not created; the rest stay VK_NULL_HANDLE.
 template <class Info, class Create>
 VkResult create_pipelines(uint32_t count, const Info* infos, VkPipeline* out, Create create) {
   VkResult result = VK_SUCCESS;
+  for (uint32_t i = 0; i < count; ++i) out[i] = VK_NULL_HANDLE;
   for (uint32_t i = 0; i < count; ++i) {
-    out[i] = VK_NULL_HANDLE;
-    VkResult r = create(infos[i], &out[i]);
+    VkResult r = (infos[i].flags & VK_PIPELINE_CREATE_FAIL_ON_PIPELINE_COMPILE_REQUIRED_BIT)
+                     ? VK_PIPELINE_COMPILE_REQUIRED
+                     : create(infos[i], &out[i]);
     if (r != VK_SUCCESS && result == VK_SUCCESS) result = r;
+    if (r != VK_SUCCESS && (infos[i].flags & VK_PIPELINE_CREATE_EARLY_RETURN_ON_FAILURE_BIT)) break;
   }
   return result;
 }

@@ -4,7 +4,9 @@
 // range allows, so most triangles are never clipped in x/y. A w > 0 plane
 // keeps w <= 0 from ever reaching setup. Then the viewport transform, and the
 // primitive goes to setup as triangles (lines as parallelograms, points as
-// squares, polygon modes as their edges or vertices).
+// squares, polygon modes as their edges or vertices). Written clip distances
+// (gl_ClipDistance) are further planes: inside where the distance is >= 0,
+// interpolated linearly along clipped edges like the position.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -19,18 +21,24 @@ constexpr double kMinW = 1e-30;
 
 struct Vert {
   double p[4];
+  double d[kMaxClipDistances];  // clip distances (0 when not written)
   float v[kMaxVaryingComponents];
 };
 
-struct Plane { double a[4]; };  // inside: a . p >= 0
+// Inside: a . p >= 0, or for a user plane, clip distance `user` >= 0.
+struct Plane {
+  double a[4];
+  int user = -1;
+};
 
 struct ClipSetup {
-  Plane planes[7];
+  Plane planes[7 + kMaxClipDistances];
   int count = 0;
 };
 
-// The planes a primitive with vertices `p` needs; false when it is trivially outside.
-bool choose_planes(const DrawContext& ctx, const double (*p)[4], int n, ClipSetup& cs) {
+// The planes a primitive with vertices `p` (clip distances `clip`, or null)
+// needs; false when it is trivially outside.
+bool choose_planes(const DrawContext& ctx, const double (*p)[4], const float* const* clip, int n, ClipSetup& cs) {
   bool clamp = ctx.state.depth_clamp;
   // Trivial reject against the view volume.
   auto all_out = [&](auto f) {
@@ -44,6 +52,14 @@ bool choose_planes(const DrawContext& ctx, const double (*p)[4], int n, ClipSetu
     return false;
   if (!clamp && (all_out([](const double* q) { return q[2] < 0; }) || all_out([](const double* q) { return q[2] > q[3]; })))
     return false;
+  if (clip) {
+    for (int k = 0; k < int(kMaxClipDistances); ++k) {
+      int out = 0;
+      for (int i = 0; i < n; ++i) out += clip[i][k] < 0;
+      if (out == n) return false;
+      if (out) cs.planes[cs.count++] = Plane{{0, 0, 0, 0}, k};
+    }
+  }
   auto add = [&](double a, double b, double c, double d) {
     for (int i = 0; i < n; ++i) {
       if (a * p[i][0] + b * p[i][1] + c * p[i][2] + d * p[i][3] < 0) {
@@ -82,7 +98,9 @@ bool choose_planes(const DrawContext& ctx, const double (*p)[4], int n, ClipSetu
   return true;
 }
 
-double dist(const Plane& pl, const double* p) {
+double dist(const Plane& pl, const Vert& v) {
+  if (pl.user >= 0) return v.d[pl.user];
+  const double* p = v.p;
   double d = pl.a[0] * p[0] + pl.a[1] * p[1] + pl.a[2] * p[2] + pl.a[3] * p[3];
   return pl.a[3] == 1 && pl.a[0] == 0 && pl.a[1] == 0 && pl.a[2] == 0 ? d - kMinW : d;
 }
@@ -92,6 +110,7 @@ double dist(const Plane& pl, const double* p) {
 void intersect(const Vert& in, double din, const Vert& out, double dout, uint32_t vc, Vert& r) {
   double t = din / (din - dout);
   for (int k = 0; k < 4; ++k) r.p[k] = in.p[k] + t * (out.p[k] - in.p[k]);
+  for (uint32_t k = 0; k < kMaxClipDistances; ++k) r.d[k] = in.d[k] + t * (out.d[k] - in.d[k]);
   float tf = float(t);
   for (uint32_t c = 0; c < vc; ++c) r.v[c] = in.v[c] + tf * (out.v[c] - in.v[c]);
 }
@@ -105,7 +124,7 @@ int clip_polygon(const ClipSetup& cs, Vert* a, Vert* b, int n, uint32_t vc, Vert
     for (int i = 0; i < n; ++i) {
       const Vert& p = src[i];
       const Vert& q = src[(i + 1) % n];
-      double dp = dist(pl, p.p), dq = dist(pl, q.p);
+      double dp = dist(pl, p), dq = dist(pl, q);
       if (dp >= 0) {
         if (m < kMaxPolygon) dst[m++] = p;
         if (dq < 0 && m < kMaxPolygon) intersect(p, dp, q, dq, vc, dst[m++]);
@@ -138,8 +157,9 @@ bool finite4(const float* p) {
   return true;
 }
 
-void load(Vert& v, const float* pos, const uint32_t* var, uint32_t vc) {
+void load(Vert& v, const float* pos, const uint32_t* var, const float* clip, uint32_t vc) {
   for (int k = 0; k < 4; ++k) v.p[k] = pos[k];
+  for (uint32_t k = 0; k < kMaxClipDistances; ++k) v.d[k] = clip ? clip[k] : 0.0;
   std::memcpy(v.v, var, vc * 4);
 }
 
@@ -190,12 +210,12 @@ void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink
   for (int i = 0; i < 3; ++i)
     for (int k = 0; k < 4; ++k) p[i][k] = in.pos[i][k];
   ClipSetup cs;
-  if (!choose_planes(ctx, p, 3, cs)) { st.primitives_culled++; return; }
+  if (!choose_planes(ctx, p, in.clip[0] ? in.clip : nullptr, 3, cs)) { st.primitives_culled++; return; }
   const uint32_t* flat = in.var[in.provoking];
   ScreenVertex sv[kMaxPolygon];
   int n = 3;
   Vert* poly = bufa;
-  for (int i = 0; i < 3; ++i) load(bufa[i], in.pos[i], in.var[i], vc);
+  for (int i = 0; i < 3; ++i) load(bufa[i], in.pos[i], in.var[i], in.clip[i], vc);
   if (cs.count) {
     st.primitives_clipped++;
     n = clip_polygon(cs, bufa, bufb, 3, vc, poly);
@@ -226,8 +246,8 @@ void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink
   if (!any) st.primitives_culled++;
 }
 
-void process_line(const DrawContext& ctx, const float* const pos[2], const uint32_t* const var[2], uint32_t provoking,
-                  BinSink& sink) {
+void process_line(const DrawContext& ctx, const float* const pos[2], const uint32_t* const var[2],
+                  const float* const clip[2], uint32_t provoking, BinSink& sink) {
   RenderStats& st = *sink.stats;
   st.primitives_in++;
   uint32_t vc = ctx.varying_count;
@@ -236,13 +256,13 @@ void process_line(const DrawContext& ctx, const float* const pos[2], const uint3
   for (int i = 0; i < 2; ++i)
     for (int k = 0; k < 4; ++k) p[i][k] = pos[i][k];
   ClipSetup cs;
-  if (!choose_planes(ctx, p, 2, cs)) { st.primitives_culled++; return; }
+  if (!choose_planes(ctx, p, clip[0] ? clip : nullptr, 2, cs)) { st.primitives_culled++; return; }
   Vert v[2];
-  load(v[0], pos[0], var[0], vc);
-  load(v[1], pos[1], var[1], vc);
+  load(v[0], pos[0], var[0], clip[0], vc);
+  load(v[1], pos[1], var[1], clip[1], vc);
   if (cs.count) st.primitives_clipped++;
   for (int pi = 0; pi < cs.count; ++pi) {
-    double d0 = dist(cs.planes[pi], v[0].p), d1 = dist(cs.planes[pi], v[1].p);
+    double d0 = dist(cs.planes[pi], v[0]), d1 = dist(cs.planes[pi], v[1]);
     if (d0 < 0 && d1 < 0) { st.primitives_culled++; return; }
     if (d0 < 0) { Vert r; intersect(v[1], d1, v[0], d0, vc, r); v[0] = r; }
     else if (d1 < 0) { Vert r; intersect(v[0], d0, v[1], d1, vc, r); v[1] = r; }
@@ -251,16 +271,17 @@ void process_line(const DrawContext& ctx, const float* const pos[2], const uint3
   if (!emit_line(ctx, a, b, var[provoking], 1, false, sink)) st.primitives_culled++;
 }
 
-void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var, BinSink& sink) {
+void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var, const float* clip, BinSink& sink) {
   RenderStats& st = *sink.stats;
   st.primitives_in++;
   uint32_t vc = ctx.varying_count;
   // A point whose vertex is outside the clip volume is discarded whole.
   bool inside = finite4(pos) && pos[3] > 0 && pos[0] >= -pos[3] && pos[0] <= pos[3] && pos[1] >= -pos[3] &&
                 pos[1] <= pos[3] && (ctx.state.depth_clamp || (pos[2] >= 0 && pos[2] <= pos[3]));
+  for (uint32_t k = 0; clip && k < kMaxClipDistances; ++k) inside = inside && !(clip[k] < 0);
   if (!inside) { st.primitives_culled++; return; }
   Vert v;
-  load(v, pos, var, vc);
+  load(v, pos, var, clip, vc);
   ScreenVertex s = project(ctx, v);
   if (!emit_point(ctx, s, var, 1, false, sink)) st.primitives_culled++;
 }

@@ -1,6 +1,7 @@
 #include "raster/compute.h"
 
 #include <atomic>
+#include <cstring>
 #include <vector>
 
 namespace mosaic::raster {
@@ -25,6 +26,7 @@ int dispatch_compute(ThreadPool& pool, const ComputeDispatch& d) {
     }
     wg.shared_memory = d.shared_memory_size ? shared.data() + size_t(d.shared_memory_size) * worker : nullptr;
     wg.shared_memory_size = d.shared_memory_size;
+    if (d.zero_shared_memory && wg.shared_memory) std::memset(wg.shared_memory, 0, d.shared_memory_size);
     int r = d.entry.run_workgroup(d.entry.stage, d.resources, &wg);
     if (r != 0) {
       int expected = 0;

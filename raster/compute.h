@@ -14,6 +14,7 @@ struct ComputeDispatch {
   uint32_t base_group[3] = {0, 0, 0};
   uint32_t group_count[3] = {1, 1, 1};
   uint32_t shared_memory_size = 0;
+  bool zero_shared_memory = false;  // zeroed before each workgroup (null-initialized Workgroup variables)
 };
 
 // Returns 0, or the first non-zero status a workgroup returned.

@@ -118,6 +118,7 @@ struct ShaderInterface {
   uint32_t varying_count = 0;  // highest used component + 1
   Varying varyings[kMaxVaryingComponents];
   bool writes_point_size = false;
+  bool writes_clip_distance = false;  // gl_ClipDistance: its 8 slots (unwritten ones stay 0: inside)
   // Fragment shader properties that decide early tests and skipping.
   bool fragment_discards = false;     // OpKill / demote
   bool fragment_writes_depth = false;
@@ -188,6 +189,7 @@ struct DrawCall {
   uint32_t first = 0;                     // first vertex or first index
   int32_t vertex_offset = 0;              // indexed draws
   uint32_t first_instance = 0;
+  uint32_t draw_index = 0;                // DrawIndex of this draw in a multi-draw
 };
 
 // What the engine did and skipped (DESIGN §5), summed over a flush.

@@ -155,13 +155,15 @@ void fetch_vertices(const DrawState& s, const DrawCall& c, const uint32_t* verte
 struct PrimInput {
   const float* pos[3];
   const uint32_t* var[3];
+  const float* clip[3];  // kMaxClipDistances clip distances per vertex, or null
   uint32_t provoking;
 };
+constexpr uint32_t kMaxClipDistances = 8;
 // Clip, cull, project and set up (and bin) one primitive (clip.cpp).
 void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink);
-void process_line(const DrawContext& ctx, const float* const pos[2], const uint32_t* const var[2], uint32_t provoking,
-                  BinSink& sink);
-void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var, BinSink& sink);
+void process_line(const DrawContext& ctx, const float* const pos[2], const uint32_t* const var[2],
+                  const float* const clip[2], uint32_t provoking, BinSink& sink);
+void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var, const float* clip, BinSink& sink);
 
 // A vertex in framebuffer space: x, y in pixels, z in depth units, 1/w.
 struct ScreenVertex {

@@ -88,6 +88,10 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
   uint32_t* iid = scratch.alloc_array<uint32_t>(cap);
   uint32_t* sink_lanes = scratch.alloc_array<uint32_t>(abi::kMaxSimdWidth);
   std::memset(out_soa, 0, size_t(vc) * cap * 4);
+  // gl_ClipDistance outputs, when written; unwritten elements stay 0 (inside).
+  const bool clipd = s.interface.writes_clip_distance;
+  float* clip_soa = clipd ? scratch.alloc_array<float>(size_t(kMaxClipDistances) * cap) : nullptr;
+  if (clipd) std::memset(clip_soa, 0, size_t(kMaxClipDistances) * cap * 4);
   std::memset(pos_soa, 0, size_t(4) * cap * 4);
   for (uint32_t i = 0; i < cap; ++i) {
     uint32_t id = i < vcount ? ids[i] : ids[0];
@@ -111,12 +115,18 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
     }
     for (uint32_t k = 0; k < 4; ++k)
       group_out[abi::kSlotPosition + k] = reinterpret_cast<uint32_t*>(pos_soa + size_t(k) * cap + g);
+    if (clipd)
+      for (uint32_t k = 0; k < kMaxClipDistances; ++k)
+        group_out[abi::kSlotClipDistance + k] = reinterpret_cast<uint32_t*>(clip_soa + size_t(k) * cap + g);
     abi::SimdGroup grp;
     grp.lane_count = W;
     uint32_t live = std::min(W, vcount - std::min(vcount, g));
     grp.exec_mask = live >= 32 ? 0xffffffffu : (1u << live) - 1;
     grp.vertex_index = vid + g;
     grp.instance_index = iid + g;
+    grp.base_vertex = indexed ? uint32_t(c.vertex_offset) : c.first;
+    grp.base_instance = c.first_instance;
+    grp.draw_index = c.draw_index;
     grp.inputs = group_in;
     grp.outputs = group_out;
     if (s.vertex.run_simd_group) {
@@ -133,10 +143,14 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
   // Transpose to per-vertex records for clipping and setup.
   float* pos = scratch.alloc_array<float>(size_t(vcount) * 4);
   uint32_t* var = scratch.alloc_array<uint32_t>(size_t(vcount) * (vc ? vc : 1));
+  float* clip = clipd ? scratch.alloc_array<float>(size_t(vcount) * kMaxClipDistances) : nullptr;
   for (uint32_t i = 0; i < vcount; ++i) {
     for (int k = 0; k < 4; ++k) pos[i * 4 + k] = pos_soa[size_t(k) * cap + i];
     for (uint32_t k = 0; k < vc; ++k) var[size_t(i) * vc + k] = out_soa[size_t(k) * cap + i];
+    if (clipd)
+      for (uint32_t k = 0; k < kMaxClipDistances; ++k) clip[i * kMaxClipDistances + k] = clip_soa[size_t(k) * cap + i];
   }
+  auto clip_of = [&](uint32_t slot) -> const float* { return clip ? clip + size_t(slot) * kMaxClipDistances : nullptr; };
 
   // 3. Clip, set up and bin, in API order.
   BinSink sink{&pass.grid, pass.bins.data(), pass.workers, worker, job.first_task + task, &w.prims, &w.stats};
@@ -148,15 +162,17 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
       for (int i = 0; i < 3; ++i) {
         in.pos[i] = pos + sl[i] * 4;
         in.var[i] = var + size_t(sl[i]) * vc;
+        in.clip[i] = clip_of(sl[i]);
       }
       in.provoking = ap.provoking;
       process_triangle(ctx, in, sink);
     } else if (ap.count == 2) {
       const float* lp[2] = {pos + sl[0] * 4, pos + sl[1] * 4};
       const uint32_t* lv[2] = {var + size_t(sl[0]) * vc, var + size_t(sl[1]) * vc};
-      process_line(ctx, lp, lv, ap.provoking, sink);
+      const float* lc[2] = {clip_of(sl[0]), clip_of(sl[1])};
+      process_line(ctx, lp, lv, lc, ap.provoking, sink);
     } else {
-      process_point(ctx, pos + sl[0] * 4, var + size_t(sl[0]) * vc, sink);
+      process_point(ctx, pos + sl[0] * 4, var + size_t(sl[0]) * vc, clip_of(sl[0]), sink);
     }
   }
 }

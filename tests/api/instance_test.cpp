@@ -101,7 +101,7 @@ TEST_F(VkTest, ReportedFeaturesMatchImplementation) {
   EXPECT_FALSE(f2.features.geometryShader);
   EXPECT_TRUE(f2.features.fillModeNonSolid);
   EXPECT_TRUE(f13.dynamicRendering);
-  EXPECT_FALSE(f13.inlineUniformBlock);
+  EXPECT_FALSE(f2.features.shaderCullDistance);
 }
 
 TEST(DeviceCreation, UnsupportedFeatureIsRejected) {
@@ -125,7 +125,7 @@ TEST(DeviceCreation, UnsupportedFeatureIsRejected) {
   VkDevice dev = VK_NULL_HANDLE;
   EXPECT_EQ(VK_ERROR_FEATURE_NOT_PRESENT, vkCreateDevice(pd, &dci, nullptr, &dev));
   VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  f13.inlineUniformBlock = VK_TRUE;
+  f13.subgroupSizeControl = VK_TRUE;  // not implemented
   dci.pEnabledFeatures = nullptr;
   dci.pNext = &f13;
   EXPECT_EQ(VK_ERROR_FEATURE_NOT_PRESENT, vkCreateDevice(pd, &dci, nullptr, &dev));

@@ -16,63 +16,11 @@
 #include "tools/imagediff/png_io.h"
 #include "tools/render/scene_runner.h"
 #include "tools/render/scenes.h"
+#include "render/render_fixture.h"
 
 using namespace mosaic_tools;
 namespace diff = mosaic::imagediff;
 
-namespace {
-
-class Render : public ::testing::Test {
- protected:
-  void SetUp() override {
-    // Mosaic runs with the validation layer on: the scenes are valid Vulkan, and
-    // the driver must not make the layer see otherwise.
-    mosaic_ = std::make_unique<SceneRunner>(mosaic_manifest(), true);
-    ASSERT_TRUE(mosaic_->ok()) << mosaic_->error();
-    ASSERT_EQ(mosaic_->device_name().rfind("Mosaic", 0), 0u);
-    lavapipe_ = std::make_unique<SceneRunner>(lavapipe_manifest());
-    if (!lavapipe_->ok()) GTEST_SKIP() << "lavapipe is not available";
-  }
-
-  // Renders on both; checks the images agree within `tol`; returns Mosaic's.
-  diff::CompareResult compare(const char* name, const Scene& s, diff::Tolerance tol, int threshold = 0) {
-    SceneResult m = mosaic_->render(s), l = lavapipe_->render(s);
-    for (const std::string& e : mosaic_->take_validation_errors()) ADD_FAILURE() << name << ": validation: " << e;
-    EXPECT_TRUE(m.ok) << name << " on Mosaic: " << m.error;
-    EXPECT_TRUE(l.ok) << name << " on lavapipe: " << l.error;
-    diff::CompareResult r;
-    if (!m.ok || !l.ok) return r;
-    diff::RgbaView a{m.rgba.data(), s.width, s.height, size_t(s.width) * 4};
-    diff::RgbaView b{l.rgba.data(), s.width, s.height, size_t(s.width) * 4};
-    diff::CompareOptions opt;
-    opt.threshold = threshold;
-    std::string err;
-    EXPECT_TRUE(diff::compare_rgba8(a, b, opt, r, err)) << err;
-    bool ok = diff::within_tolerance(r, tol);
-    EXPECT_TRUE(ok) << name << ": " << diff::describe(r);
-    std::printf("%s: %s (Mosaic %.2f ms, lavapipe %.2f ms)\n", name, diff::describe(r).c_str(), m.median_ms(),
-                l.median_ms());
-    // MOSAIC_TEST_SAVE_IMAGES=1 writes the images of passing scenes too, to look at.
-    if (!ok || std::getenv("MOSAIC_TEST_SAVE_IMAGES")) {
-      diff::Image ia(s.width, s.height), ib(s.width, s.height), id;
-      ia.rgba = m.rgba;
-      ib.rgba = l.rgba;
-      diff::save_png(std::string(name) + "-mosaic.png", ia, err);
-      diff::save_png(std::string(name) + "-lavapipe.png", ib, err);
-      if (diff::make_diff_image(a, b, opt, diff::DiffStyle::kHighlight, 1, id, err))
-        diff::save_png(std::string(name) + "-diff.png", id, err);
-    }
-    // Something was drawn: the image is not just the clear colour.
-    bool any = false;
-    for (size_t i = 0; i < m.rgba.size(); i += 4) any |= m.rgba[i] != m.rgba[0] || m.rgba[i + 1] != m.rgba[1];
-    EXPECT_TRUE(any) << name << ": Mosaic drew nothing";
-    return r;
-  }
-
-  std::unique_ptr<SceneRunner> mosaic_, lavapipe_;
-};
-
-}  // namespace
 
 TEST_F(Render, FlatTriangle) {
   Scene s = color_scene({{{-0.8f, -0.7f, 0.5f, 1}, {1, 0, 0, 1}},

@@ -125,6 +125,17 @@ SceneResult SceneRunner::render(const Scene& sc) {
     depth = make_image(d, depth_format, sc.width, sc.height, sc.samples, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                        VK_IMAGE_ASPECT_DEPTH_BIT);
   VkImage final_image = msaa ? resolve.image : color.image;
+  // Further colour attachments (blend_states past the first), single-sampled.
+  const uint32_t color_count = std::max<uint32_t>(1, uint32_t(sc.blend_states.size()));
+  if (color_count > 1 && msaa) {
+    res.error = "extra colour attachments need a single-sampled scene";
+    return res;
+  }
+  std::vector<Image> extra;
+  for (uint32_t i = 1; i < color_count; ++i)
+    extra.push_back(make_image(d, color_format, sc.width, sc.height, VK_SAMPLE_COUNT_1_BIT,
+                               VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                               VK_IMAGE_ASPECT_COLOR_BIT));
 
   // Render pass and framebuffer (unless dynamic rendering).
   VkRenderPass pass = VK_NULL_HANDLE;
@@ -146,7 +157,12 @@ SceneResult SceneRunner::render(const Scene& sc) {
       atts.push_back({0, color_format, VK_SAMPLE_COUNT_1_BIT, VK_ATTACHMENT_LOAD_OP_DONT_CARE,
                       VK_ATTACHMENT_STORE_OP_STORE, VK_ATTACHMENT_LOAD_OP_DONT_CARE, VK_ATTACHMENT_STORE_OP_DONT_CARE,
                       VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL});
-    VkSubpassDescription sub{0, VK_PIPELINE_BIND_POINT_GRAPHICS, 0, nullptr, 1, &color_ref,
+    std::vector<VkAttachmentReference> color_refs{color_ref};
+    for (uint32_t i = 1; i < color_count; ++i) {
+      color_refs.push_back({uint32_t(atts.size()), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL});
+      atts.push_back(atts[0]);
+    }
+    VkSubpassDescription sub{0, VK_PIPELINE_BIND_POINT_GRAPHICS, 0, nullptr, color_count, color_refs.data(),
                              msaa ? &resolve_ref : nullptr, sc.depth ? &depth_ref : nullptr, 0, nullptr};
     // The copy after the pass reads what the pass wrote.
     VkSubpassDependency dep{0, VK_SUBPASS_EXTERNAL, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -158,6 +174,7 @@ SceneResult SceneRunner::render(const Scene& sc) {
     std::vector<VkImageView> views{color.view};
     if (sc.depth) views.push_back(depth.view);
     if (msaa) views.push_back(resolve.view);
+    for (const Image& e : extra) views.push_back(e.view);
     VkFramebufferCreateInfo fci{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO, nullptr, 0, pass, uint32_t(views.size()),
                                 views.data(), sc.width, sc.height, 1};
     vkCreateFramebuffer(d.device, &fci, nullptr, &fb);
@@ -176,13 +193,14 @@ SceneResult SceneRunner::render(const Scene& sc) {
   VkImageView tex_view = VK_NULL_HANDLE;
   VkSampler sampler = VK_NULL_HANDLE;
   std::vector<VkBufferImageCopy> tex_copies;
+  const uint32_t tex_layers = tx.cube ? 6 * std::max(tx.cubes, 1u) : 1;
   if (textured) {
     VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     ici.imageType = VK_IMAGE_TYPE_2D;
     ici.format = VK_FORMAT_R8G8B8A8_UNORM;
     ici.extent = {tx.width, tx.height, 1};
     ici.mipLevels = tx.levels;
-    ici.arrayLayers = tx.cube ? 6 : 1;
+    ici.arrayLayers = tex_layers;
     ici.flags = tx.cube ? VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT : 0;
     ici.samples = VK_SAMPLE_COUNT_1_BIT;
     ici.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -196,7 +214,7 @@ SceneResult SceneRunner::render(const Scene& sc) {
     vkBindImageMemory(d.device, tex_image, tex_memory, 0);
     VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     vci.image = tex_image;
-    vci.viewType = tx.cube ? VK_IMAGE_VIEW_TYPE_CUBE : VK_IMAGE_VIEW_TYPE_2D;
+    vci.viewType = !tx.cube ? VK_IMAGE_VIEW_TYPE_2D : tx.cubes > 1 ? VK_IMAGE_VIEW_TYPE_CUBE_ARRAY : VK_IMAGE_VIEW_TYPE_CUBE;
     vci.format = ici.format;
     vci.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, tx.levels, 0, ici.arrayLayers};
     vkCreateImageView(d.device, &vci, nullptr, &tex_view);
@@ -212,7 +230,7 @@ SceneResult SceneRunner::render(const Scene& sc) {
     VkDeviceSize offset = 0;
     for (uint32_t l = 0; l < tx.levels; ++l) {
       uint32_t w = std::max(tx.width >> l, 1u), h = std::max(tx.height >> l, 1u);
-      const uint32_t layers = tx.cube ? 6 : 1;
+      const uint32_t layers = tex_layers;
       tex_copies.push_back({offset, 0, 0, {VK_IMAGE_ASPECT_COLOR_BIT, l, 0, layers}, {0, 0, 0}, {w, h, 1}});
       offset += VkDeviceSize(w) * h * 4 * layers;
     }
@@ -270,12 +288,23 @@ SceneResult SceneRunner::render(const Scene& sc) {
   rs.cullMode = sc.cull;
   rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   rs.lineWidth = 1.0f;
+  rs.depthClampEnable = sc.depth_clamp;
+  rs.depthBiasEnable = sc.depth_bias;
+  rs.depthBiasConstantFactor = sc.depth_bias_constant;
+  rs.depthBiasClamp = sc.depth_bias_clamp;
+  rs.depthBiasSlopeFactor = sc.depth_bias_slope;
   VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   ms.rasterizationSamples = sc.samples;
+  ms.sampleShadingEnable = sc.min_sample_shading > 0;
+  ms.minSampleShading = sc.min_sample_shading;
+  ms.alphaToOneEnable = sc.alpha_to_one;
   VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   ds.depthTestEnable = sc.depth;
-  ds.depthWriteEnable = sc.depth;
+  ds.depthWriteEnable = sc.depth && sc.depth_write;
   ds.depthCompareOp = sc.depth_compare;
+  ds.depthBoundsTestEnable = sc.depth_bounds;
+  ds.minDepthBounds = sc.min_depth_bounds;
+  ds.maxDepthBounds = sc.max_depth_bounds;
   VkPipelineColorBlendAttachmentState cba{};
   cba.colorWriteMask = 0xf;
   if (sc.blend) {
@@ -287,12 +316,17 @@ SceneResult SceneRunner::render(const Scene& sc) {
     cba.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
     cba.alphaBlendOp = VK_BLEND_OP_ADD;
   }
+  std::vector<VkPipelineColorBlendAttachmentState> blends = sc.blend_states;
+  if (blends.empty()) blends.push_back(cba);
   VkPipelineColorBlendStateCreateInfo cb_state{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  cb_state.attachmentCount = 1;
-  cb_state.pAttachments = &cba;
+  cb_state.logicOpEnable = sc.logic_op_enable;
+  cb_state.logicOp = sc.logic_op;
+  cb_state.attachmentCount = color_count;
+  cb_state.pAttachments = blends.data();
+  const std::vector<VkFormat> color_formats(color_count, color_format);
   VkPipelineRenderingCreateInfo prci{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-  prci.colorAttachmentCount = 1;
-  prci.pColorAttachmentFormats = &color_format;
+  prci.colorAttachmentCount = color_count;
+  prci.pColorAttachmentFormats = color_formats.data();
   prci.depthAttachmentFormat = sc.depth ? depth_format : VK_FORMAT_UNDEFINED;
   VkGraphicsPipelineCreateInfo gpci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
   gpci.pNext = sc.dynamic_rendering ? &prci : nullptr;
@@ -321,7 +355,8 @@ SceneResult SceneRunner::render(const Scene& sc) {
     std::memcpy(ibuf.map, sc.indices.data(), sc.indices.size() * 4);
   }
   Driver::Buffer indirect = d.make_buffer(64, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
-  Driver::Buffer readback = d.make_buffer(VkDeviceSize(sc.width) * sc.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+  const VkDeviceSize image_bytes = VkDeviceSize(sc.width) * sc.height * 4;
+  Driver::Buffer readback = d.make_buffer(image_bytes * color_count, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
 
   VkCommandPoolCreateInfo cpci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   VkCommandPool cpool;
@@ -336,28 +371,36 @@ SceneResult SceneRunner::render(const Scene& sc) {
     if (textured) {  // upload every level, then make the texture readable by fragment shaders
       image_barrier(cb, tex_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
-                    VK_ACCESS_2_TRANSFER_WRITE_BIT, tx.levels, tx.cube ? 6 : 1);
+                    VK_ACCESS_2_TRANSFER_WRITE_BIT, tx.levels, tex_layers);
       vkCmdCopyBufferToImage(cb, staging.buffer, tex_image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                              uint32_t(tex_copies.size()), tex_copies.data());
       image_barrier(cb, tex_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
                     VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, tx.levels, tx.cube ? 6 : 1);
+                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, tx.levels, tex_layers);
     }
-    VkClearValue clears[3];
+    // Clear values by attachment index: colour, depth, resolve, then the extra colours.
+    std::vector<VkClearValue> clears(3 + extra.size());
     std::memcpy(clears[0].color.float32, sc.clear, sizeof(sc.clear));
-    clears[1].depthStencil = {1.0f, 0};
-    clears[2] = clears[0];
+    clears[1].depthStencil = {sc.clear_depth, 0};
+    for (size_t i = 2; i < clears.size(); ++i) clears[i] = clears[0];
     if (!sc.dynamic_rendering) {
+      std::vector<VkClearValue> pass_clears{clears[0]};
+      if (sc.depth) pass_clears.push_back(clears[1]);
+      if (msaa) pass_clears.push_back(clears[0]);
+      for (size_t i = 0; i < extra.size(); ++i) pass_clears.push_back(clears[0]);
       VkRenderPassBeginInfo rpbi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO, nullptr, pass, fb, scissor,
-                                 sc.depth ? 2u : 1u, clears};
-      if (msaa) rpbi.clearValueCount = sc.depth ? 3 : 2;
+                                 uint32_t(pass_clears.size()), pass_clears.data()};
       vkCmdBeginRenderPass(cb, &rpbi, VK_SUBPASS_CONTENTS_INLINE);
     } else {
       const VkPipelineStageFlags2 out = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
       image_barrier(cb, color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0, out,
                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+      for (const Image& e : extra)
+        image_barrier(cb, e.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0, out,
+                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
       if (msaa)
         image_barrier(cb, resolve.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                       VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0, out,
@@ -386,8 +429,13 @@ SceneResult SceneRunner::render(const Scene& sc) {
       VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
       ri.renderArea = scissor;
       ri.layerCount = 1;
-      ri.colorAttachmentCount = 1;
-      ri.pColorAttachments = &ca;
+      std::vector<VkRenderingAttachmentInfo> cas{ca};
+      for (const Image& e : extra) {
+        cas.push_back(ca);
+        cas.back().imageView = e.view;
+      }
+      ri.colorAttachmentCount = color_count;
+      ri.pColorAttachments = cas.data();
       ri.pDepthAttachment = sc.depth ? &da : nullptr;
       vkCmdBeginRendering(cb, &ri);
     }
@@ -399,30 +447,38 @@ SceneResult SceneRunner::render(const Scene& sc) {
     if (!sc.indices.empty()) {
       vkCmdBindIndexBuffer(cb, ibuf.buffer, 0, VK_INDEX_TYPE_UINT32);
       if (sc.indirect) {
-        VkDrawIndexedIndirectCommand c{uint32_t(sc.indices.size()), sc.instances, 0, 0, 0};
+        VkDrawIndexedIndirectCommand c{uint32_t(sc.indices.size()), sc.instances, 0, sc.vertex_offset,
+                                       sc.first_instance};
         std::memcpy(static_cast<uint8_t*>(indirect.map) + 16, &c, sizeof(c));
         vkCmdDrawIndexedIndirect(cb, indirect.buffer, 16, 1, sizeof(c));
       } else {
-        vkCmdDrawIndexed(cb, uint32_t(sc.indices.size()), sc.instances, 0, 0, 0);
+        vkCmdDrawIndexed(cb, uint32_t(sc.indices.size()), sc.instances, 0, sc.vertex_offset, sc.first_instance);
       }
     } else if (sc.indirect) {
-      VkDrawIndirectCommand c{vertex_count, sc.instances, 0, 0};
+      VkDrawIndirectCommand c{vertex_count, sc.instances, 0, sc.first_instance};
       std::memcpy(static_cast<uint8_t*>(indirect.map) + 16, &c, sizeof(c));
       vkCmdDrawIndirect(cb, indirect.buffer, 16, 1, sizeof(c));
     } else {
-      vkCmdDraw(cb, vertex_count, sc.instances, 0, 0);
+      vkCmdDraw(cb, vertex_count, sc.instances, 0, sc.first_instance);
     }
     if (!sc.dynamic_rendering) {
       vkCmdEndRenderPass(cb);
     } else {
       vkCmdEndRendering(cb);
-      image_barrier(cb, final_image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                    VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
-                    VK_ACCESS_2_TRANSFER_READ_BIT);
+      std::vector<VkImage> outs{final_image};
+      for (const Image& e : extra) outs.push_back(e.image);
+      for (VkImage im : outs)
+        image_barrier(cb, im, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+                      VK_ACCESS_2_TRANSFER_READ_BIT);
     }
     VkBufferImageCopy region{0, 0, 0, {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1}, {0, 0, 0}, {sc.width, sc.height, 1}};
     vkCmdCopyImageToBuffer(cb, final_image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.buffer, 1, &region);
+    for (size_t i = 0; i < extra.size(); ++i) {
+      region.bufferOffset = image_bytes * (i + 1);
+      vkCmdCopyImageToBuffer(cb, extra[i].image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.buffer, 1, &region);
+    }
     vkEndCommandBuffer(cb);
     VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO, nullptr, 0, nullptr, nullptr, 1, &cb, 0, nullptr};
     for (uint32_t f = 0; f < std::max(sc.frames, 1u); ++f) {
@@ -431,8 +487,10 @@ SceneResult SceneRunner::render(const Scene& sc) {
       vkQueueWaitIdle(d.queue);
       res.frame_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t).count());
     }
-    res.rgba.resize(size_t(sc.width) * sc.height * 4);
-    std::memcpy(res.rgba.data(), readback.map, res.rgba.size());
+    const uint8_t* rb = static_cast<const uint8_t*>(readback.map);
+    res.rgba.assign(rb, rb + image_bytes);
+    for (size_t i = 0; i < extra.size(); ++i)
+      res.extra.emplace_back(rb + image_bytes * (i + 1), rb + image_bytes * (i + 2));
     res.ok = true;
   } else {
     res.error = "vkCreateGraphicsPipelines failed";
@@ -459,6 +517,7 @@ SceneResult SceneRunner::render(const Scene& sc) {
   destroy(d, color);
   if (msaa) destroy(d, resolve);
   if (sc.depth) destroy(d, depth);
+  for (Image& e : extra) destroy(d, e);
   return res;
 }
 

@@ -15,6 +15,7 @@ namespace mosaic_tools {
 struct SceneTexture {
   uint32_t width = 0, height = 0, levels = 1;  // width 0: no texture
   bool cube = false;                            // 6 layers (faces), viewed as a cube
+  uint32_t cubes = 1;                           // cube: more than 1 is a cube array (imageCubeArray)
   std::vector<uint8_t> rgba;                    // per level (level 0 first), per layer, tightly packed
   VkFilter mag = VK_FILTER_NEAREST, min = VK_FILTER_NEAREST;
   VkSamplerMipmapMode mipmap = VK_SAMPLER_MIPMAP_MODE_NEAREST;
@@ -39,6 +40,24 @@ struct Scene {
   VkCullModeFlags cull = VK_CULL_MODE_NONE;
   VkPolygonMode polygon_mode = VK_POLYGON_MODE_FILL;
   bool blend = false;                 // src alpha / one minus src alpha
+  // Per colour attachment blend states; non-empty: overrides `blend`, and each
+  // entry past the first adds an RGBA8 attachment (location i, single-sampled
+  // only) read back into SceneResult::extra.
+  std::vector<VkPipelineColorBlendAttachmentState> blend_states;
+  bool logic_op_enable = false;       // (feature logicOp)
+  VkLogicOp logic_op = VK_LOGIC_OP_COPY;
+  // Rasterization and depth state behind optional features.
+  bool depth_clamp = false;           // depthClamp
+  bool depth_bias = false;            // constant, clamp (depthBiasClamp), slope
+  float depth_bias_constant = 0, depth_bias_clamp = 0, depth_bias_slope = 0;
+  bool depth_bounds = false;          // depthBounds
+  float min_depth_bounds = 0, max_depth_bounds = 1;
+  bool depth_write = true;
+  float clear_depth = 1.0f;
+  float min_sample_shading = 0;       // > 0: sample shading on (sampleRateShading)
+  bool alpha_to_one = false;          // alphaToOne
+  int32_t vertex_offset = 0;          // of indexed draws
+  uint32_t first_instance = 0;
   std::vector<uint8_t> uniforms;      // set 0 binding 0 uniform buffer, vertex and fragment; empty: none
   SceneTexture texture;
   float clear[4] = {0, 0, 0, 1};
@@ -49,6 +68,7 @@ struct SceneResult {
   bool ok = false;
   std::string error;
   std::vector<uint8_t> rgba;          // width * height * 4, rows top to bottom
+  std::vector<std::vector<uint8_t>> extra;  // further colour attachments, as rgba
   std::vector<double> frame_ms;       // submission to completion, per frame
   double pipeline_ms = 0;             // vkCreateGraphicsPipelines
   double median_ms() const;

@@ -171,18 +171,19 @@ Scene texture_ops_scene() {
   return s;
 }
 
-Scene cube_map_scene() {
+Scene cube_map_scene(uint32_t cubes) {
   Scene s = color_scene({{{-0.9f, -0.9f, 0.5f, 1}, {-2.1f, -1.9f, 1, 1}},
                          {{0.9f, -0.9f, 0.5f, 1}, {2.1f, -1.9f, 1, 1}},
                          {{-0.9f, 0.9f, 0.5f, 1}, {-2.1f, 1.9f, 1, 1}},
                          {{0.9f, -0.9f, 0.5f, 1}, {2.1f, -1.9f, 1, 1}},
                          {{0.9f, 0.9f, 0.5f, 1}, {2.1f, 1.9f, 1, 1}},
                          {{-0.9f, 0.9f, 0.5f, 1}, {-2.1f, 1.9f, 1, 1}}});
-  s.fragment_spirv = spirv("cube.frag");
+  s.fragment_spirv = spirv(cubes > 1 ? "cube_array.frag" : "cube.frag");
   SceneTexture& t = s.texture;
   t.width = t.height = 8;
   t.cube = true;
-  for (uint32_t face = 0; face < 6; ++face)
+  t.cubes = cubes;
+  for (uint32_t face = 0; face < 6 * cubes; ++face)
     for (uint32_t y = 0; y < 8; ++y)
       for (uint32_t x = 0; x < 8; ++x) {
         bool on = ((x + y) & 1) != 0;

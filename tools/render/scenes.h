@@ -40,6 +40,8 @@ Scene texture_ops_scene();
 
 // A quad whose interpolated directions sweep five faces of a cube map (8x8 per
 // face, a checker tinted per face), nearest filtering, 64x64 (cube.frag).
-Scene cube_map_scene();
+// cubes > 1: a cube array of that many (tinted per layer), the cube chosen by
+// the pixel's x (cube_array.frag).
+Scene cube_map_scene(uint32_t cubes = 1);
 
 }  // namespace mosaic_tools

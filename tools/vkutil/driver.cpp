@@ -91,16 +91,14 @@ Driver::Driver(const std::string& icd_manifest, bool validation) {
   name = p.deviceName;
   float prio = 1.0f;
   VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO, nullptr, 0, 0, 1, &prio};
+  // Every feature the driver reports is enabled, so scenes and kernels may use
+  // any of them (the validation layer checks each use against the enabled set).
   VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  VkPhysicalDeviceFeatures2 have{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
+  VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &f13};
+  VkPhysicalDeviceVulkan11Features f11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES, &f12};
+  VkPhysicalDeviceFeatures2 have{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f11};
   vkGetPhysicalDeviceFeatures2(physical, &have);
-  VkPhysicalDeviceVulkan13Features want{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  want.dynamicRendering = f13.dynamicRendering;  // used by scenes that ask for it
-  want.synchronization2 = f13.synchronization2;
-  VkPhysicalDeviceFeatures core{};
-  core.fillModeNonSolid = have.features.fillModeNonSolid;  // polygon-mode scenes
-  VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &want};
-  dci.pEnabledFeatures = &core;
+  VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &have};
   dci.queueCreateInfoCount = 1;
   dci.pQueueCreateInfos = &qci;
   if (vkCreateDevice(physical, &dci, nullptr, &device) != VK_SUCCESS) {
