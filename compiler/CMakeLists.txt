@@ -35,3 +35,30 @@ add_library(mosaic_compiler STATIC
 target_include_directories(mosaic_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(mosaic_compiler PRIVATE ${GEN_DIR})
 target_link_libraries(mosaic_compiler PRIVATE SPIRV-Tools-opt SPIRV-Tools-static)
+
+# The LLVM JIT backend (compiler/jit/). Only its files see LLVM's headers; it
+# links the shared libLLVM so links stay fast. Without LLVM 19 the
+# interpreter is the only backend.
+option(MOSAIC_JIT "Build the LLVM JIT shader backend (needs LLVM 19)" ON)
+set(MOSAIC_HAVE_JIT OFF CACHE INTERNAL "the JIT backend is built")
+if(MOSAIC_JIT)
+  find_package(LLVM 19.1 CONFIG QUIET PATHS /usr/lib/llvm-19/lib/cmake/llvm NO_DEFAULT_PATH)
+  if(LLVM_FOUND)
+    set(MOSAIC_HAVE_JIT ON CACHE INTERNAL "the JIT backend is built")
+  else()
+    message(WARNING "LLVM 19 not found (apt-get install llvm-19-dev): building without the JIT backend")
+  endif()
+endif()
+if(MOSAIC_HAVE_JIT)
+  set(JIT_SOURCES jit/jit_engine.cpp jit/jit_codegen.cpp jit/jit_codegen_ops.cpp jit/jit_codegen_memory.cpp
+      jit/jit_runtime.cpp)
+  target_sources(mosaic_compiler PRIVATE ${JIT_SOURCES})
+  set(LLVM_FLAGS)
+  foreach(dir ${LLVM_INCLUDE_DIRS})
+    list(APPEND LLVM_FLAGS -isystem ${dir})  # system headers: LLVM's warnings are not ours
+  endforeach()
+  separate_arguments(LLVM_DEFS NATIVE_COMMAND "${LLVM_DEFINITIONS}")
+  set_source_files_properties(${JIT_SOURCES} PROPERTIES COMPILE_OPTIONS "${LLVM_FLAGS};${LLVM_DEFS}")
+  target_compile_definitions(mosaic_compiler PRIVATE MOSAIC_HAVE_JIT=1)
+  target_link_libraries(mosaic_compiler PRIVATE LLVM)
+endif()

@@ -6,6 +6,9 @@
 #include <spirv/unified1/spirv.hpp11>
 
 #include "compiler/interp.h"
+#if MOSAIC_HAVE_JIT
+#include "compiler/jit/jit.h"
+#endif
 #include "compiler/lower.h"
 #include "compiler/passes.h"
 #include "compiler/spirv_reader.h"
@@ -35,15 +38,37 @@ Status Module::create(std::span<const uint32_t> words, std::unique_ptr<Module>& 
 
 namespace {
 
+// Compiles the program with the JIT when it is the backend; a program the JIT
+// refuses stays on the interpreter, which is said under MOSAIC_DEBUG=1.
+void select_backend(const ir::Program& p, const CompileOptions& options, std::shared_ptr<const jit::Code>& out) {
+  out.reset();
+#if MOSAIC_HAVE_JIT
+  if (!jit::enabled()) return;
+  Status st = jit::compile(p, options.simd_width, out);
+  const char* debug = std::getenv("MOSAIC_DEBUG");
+  if (!st && debug && debug[0] == '1')
+    std::fprintf(stderr, "mosaic: %s '%s' runs on the interpreter: %s\n", p.stage == abi::Stage::kCompute ? "compute shader" : "shader",
+                 p.entry_name.c_str(), st.message.c_str());
+#else
+  (void)p;
+  (void)options;
+#endif
+}
+
 int run_workgroup_entry(const abi::CompiledStage* stage, const abi::Resources* res, const abi::ComputeWorkgroup* wg) {
   Status st = dispatch_workgroup(*stage->shader, *res, *wg);
   return static_cast<int>(st.code);
 }
 
 int run_simd_group_entry(const abi::CompiledStage* stage, const abi::Resources* res, abi::SimdGroup* g) {
+  const Shader& sh = *stage->shader;
+#if MOSAIC_HAVE_JIT
+  if (const jit::Code* code = sh.jit_code(); code && code->width == g->lane_count)
+    return static_cast<int>(jit::run_simd_group(*code, sh.program(), *res, *g, sh.options().max_steps).code);
+#endif
   interp::Limits lim;
-  lim.max_steps = stage->shader->options().max_steps;
-  return static_cast<int>(interp::run_simd_group(stage->shader->program(), *res, *g, lim).code);
+  lim.max_steps = sh.options().max_steps;
+  return static_cast<int>(interp::run_simd_group(sh.program(), *res, *g, lim).code);
 }
 
 void reflect(const ir::Program& p, Reflection& r) {
@@ -108,6 +133,7 @@ Status compile(const Module& module, const CompileOptions& options, std::unique_
   const char* dump_env = std::getenv("MOSAIC_DUMP_IR");
   if (dump_env && dump_env[0] == '1') std::fputs(ir::dump(sh->program_).c_str(), stderr);
   reflect(sh->program_, sh->reflection_);
+  select_backend(sh->program_, sh->options_, sh->jit_);
   out = std::move(sh);
   return Status::ok();
 }
@@ -123,12 +149,17 @@ Status eliminate_unread_outputs(Shader& producer, const Shader& consumer) {
   ir::analyze_uniformity(producer.program_);
   producer.reflection_ = Reflection{};
   reflect(producer.program_, producer.reflection_);
+  select_backend(producer.program_, producer.options_, producer.jit_);  // the program changed
   return Status::ok();
 }
 
 Status dispatch_workgroup(const Shader& shader, const abi::Resources& res, const abi::ComputeWorkgroup& wg) {
   if (shader.program().stage != abi::Stage::kCompute)
     return Status::error(StatusCode::kInvalidArgument, "not a compute shader");
+#if MOSAIC_HAVE_JIT
+  if (const jit::Code* code = shader.jit_code())
+    return jit::run_workgroup(*code, shader.program(), res, wg, shader.options().max_steps);
+#endif
   interp::Limits lim;
   lim.max_steps = shader.options().max_steps;
   return interp::run_workgroup(shader.program(), shader.options().simd_width, res, wg, lim);

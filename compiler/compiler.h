@@ -67,6 +67,7 @@ struct Reflection {
 };
 
 class Shader;
+namespace jit { class Code; }
 }  // namespace mosaic
 
 namespace mosaic::abi {
@@ -86,6 +87,9 @@ class Shader {
   const ir::Program& program() const { return program_; }
   const CompileOptions& options() const { return options_; }
   abi::StageEntry entry() const;
+  // The JIT's code for this shader, or nullptr: the interpreter runs it
+  // (MOSAIC_BACKEND=interp, a build without LLVM, or a program the JIT refused).
+  const jit::Code* jit_code() const { return jit_.get(); }
 
  private:
   friend Status compile(const Module&, const CompileOptions&, std::unique_ptr<Shader>&);
@@ -93,6 +97,7 @@ class Shader {
   Reflection reflection_;
   ir::Program program_;
   CompileOptions options_;
+  std::shared_ptr<const jit::Code> jit_;
   abi::CompiledStage stage_{this};
 };
 
@@ -104,7 +109,7 @@ Status compile(const Module& module, const CompileOptions& options, std::unique_
 // (fragment) does not read, with the code that only computed them.
 Status eliminate_unread_outputs(Shader& producer, const Shader& consumer);
 
-// Runs one compute workgroup with the interpreter (the ABI entry's body).
+// Runs one compute workgroup with the shader's backend (the ABI entry's body).
 Status dispatch_workgroup(const Shader& shader, const abi::Resources& res, const abi::ComputeWorkgroup& wg);
 
 // Convenience for tests and simple callers: every workgroup of a dispatch,

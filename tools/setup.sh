@@ -6,7 +6,7 @@ packages=(
   build-essential cmake ninja-build ccache python3 pkg-config clang
   libvulkan-dev vulkan-tools vulkan-validationlayers mesa-vulkan-drivers
   spirv-headers spirv-tools glslang-tools glslang-dev
-  libglm-dev libgtest-dev libgmock-dev libbenchmark-dev libpng-dev xvfb
+  llvm-19-dev libglm-dev libgtest-dev libgmock-dev libbenchmark-dev libpng-dev xvfb
 )
 missing=()
 for p in "${packages[@]}"; do

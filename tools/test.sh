@@ -9,6 +9,8 @@ echo "== build (RelWithDebInfo) =="
 MOSAIC_BUILD_DIR=build tools/build.sh -DMOSAIC_WERROR=ON
 echo "== tests =="
 ctest --test-dir build --output-on-failure -j"$jobs" --timeout 600
+echo "== tests with the interpreter backend =="
+MOSAIC_BACKEND=interp ctest --test-dir build --output-on-failure -j"$jobs" --timeout 600
 echo "== build (ASan + UBSan) =="
 MOSAIC_BUILD_DIR=build-asan tools/build.sh -DMOSAIC_SANITIZE=ON -DMOSAIC_WERROR=ON
 echo "== tests under sanitizers =="

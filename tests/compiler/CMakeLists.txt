@@ -61,3 +61,8 @@ endwhile()
 mosaic_add_test(NAME compiler_texture_test SOURCES texture_test.cpp
   LIBS mosaic_compiler_harness mosaic_compiler mosaic_raster LABELS compiler)
 add_dependencies(compiler_texture_test mosaic_compiler_test_shaders)
+# The JIT against the interpreter on random programs.
+if(MOSAIC_HAVE_JIT)
+  mosaic_add_test(NAME compiler_jit_diff_test SOURCES jit_diff_test.cpp random_program.cpp
+    LIBS mosaic_compiler LABELS compiler)
+endif()

@@ -1,0 +1,40 @@
+// The LLVM JIT backend (DESIGN §4): Mosaic IR compiled to native SIMD code,
+// one SIMD group of W lanes per call, values as <W x i32>, execution masks as
+// <W x i1>. It reproduces the reference interpreter bit for bit; programs it
+// cannot compile (or workgroups with barriers) stay on the interpreter.
+// This header has no LLVM types, so the rest of the build does not see LLVM.
+#pragma once
+#include <cstdint>
+#include <memory>
+
+#include "compiler/ir.h"
+#include "compiler/shader_abi.h"
+#include "compiler/status.h"
+
+namespace mosaic::jit {
+
+struct Frame;  // jit_frame.h: what generated code reads and writes
+using GroupFn = int32_t (*)(Frame* frame);
+
+// Native code for one program at one SIMD width; shared through the cache.
+class Code {
+ public:
+  virtual ~Code() = default;
+  GroupFn fn = nullptr;
+  uint32_t width = 8;
+};
+
+// Compiles `p` for `simd_width` lanes (or returns cached code for an identical
+// program and width). kUnsupported: the caller keeps the interpreter.
+Status compile(const ir::Program& p, uint32_t simd_width, std::shared_ptr<const Code>& out);
+
+// Whether the JIT is the backend: MOSAIC_BACKEND=interp|jit (default jit).
+bool enabled();
+
+// Entry points with the interpreter's contracts (interp.h).
+Status run_workgroup(const Code& code, const ir::Program& p, const abi::Resources& res,
+                     const abi::ComputeWorkgroup& wg, uint64_t max_steps);
+Status run_simd_group(const Code& code, const ir::Program& p, const abi::Resources& res, abi::SimdGroup& g,
+                      uint64_t max_steps);
+
+}  // namespace mosaic::jit

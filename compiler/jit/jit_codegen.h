@@ -1,0 +1,78 @@
+// Internal: Mosaic IR -> LLVM IR for one program at SIMD width W.
+//
+// Every IR register is an alloca of <W x i32> (bool registers hold 0/1, float
+// registers their bits) that SROA/mem2reg promote to SSA; a masked register
+// write is a select. Execution masks are allocas of <W x i1>, laid out exactly
+// like the interpreter's per-construct masks (interp.cpp), so the generated
+// control flow is the interpreter's, with branches around regions whose mask
+// is empty. Split by concern: jit_codegen.cpp (function, registers, control
+// flow), jit_codegen_ops.cpp (pure ops), jit_codegen_memory.cpp (memory,
+// built-ins, derivatives, images).
+#pragma once
+#include <llvm/IR/IRBuilder.h>
+#include <llvm/IR/LLVMContext.h>
+#include <llvm/IR/Module.h>
+
+#include <string>
+#include <vector>
+
+#include "compiler/ir.h"
+
+namespace mosaic::jit {
+
+struct Codegen {
+  const ir::Program& p;
+  uint32_t W;
+  llvm::LLVMContext& ctx;
+  llvm::Module& mod;
+  llvm::IRBuilder<> b;
+  llvm::Function* fn = nullptr;
+  llvm::Value* frame = nullptr;          // Frame*
+  llvm::BasicBlock* over_budget = nullptr;
+  std::string error;                     // set when something cannot be compiled
+
+  llvm::Type* i32 = nullptr;
+  llvm::Type* i64 = nullptr;
+  llvm::Type* f32 = nullptr;
+  llvm::Type* ptr = nullptr;
+  llvm::VectorType* vi32 = nullptr;  // <W x i32>
+  llvm::VectorType* vf32 = nullptr;
+  llvm::VectorType* vi1 = nullptr;
+  llvm::VectorType* vi64 = nullptr;
+  llvm::VectorType* vptr = nullptr;
+
+  std::vector<llvm::AllocaInst*> regs;   // per IR register (nullptr: constant)
+  std::vector<llvm::AllocaInst*> masks;  // 4 per construct node, as in the interpreter
+  llvm::AllocaInst* helper = nullptr;    // <W x i1>: demoted / helper lanes
+  llvm::AllocaInst* killed = nullptr;
+  llvm::AllocaInst* steps = nullptr;     // i64 budget left
+  llvm::AllocaInst* scratch = nullptr;   // [5 x W x i32] thunk operands
+  llvm::AllocaInst* image_area = nullptr;
+
+  Codegen(const ir::Program& prog, uint32_t width, llvm::LLVMContext& c, llvm::Module& m)
+      : p(prog), W(width), ctx(c), mod(m), b(c) {}
+
+  // jit_codegen.cpp
+  bool build(const std::string& name);
+  llvm::Value* read(ir::Reg r);                                  // <W x i32>
+  llvm::Value* read_f(ir::Reg r) { return b.CreateBitCast(read(r), vf32); }
+  void write(ir::Reg r, llvm::Value* v, llvm::Value* mask);       // v: <W x i32> or <W x float>
+  llvm::Value* splat(uint32_t v) { return llvm::ConstantInt::get(vi32, v); }
+  llvm::Value* any(llvm::Value* mask);                            // i1
+  llvm::Value* mask_bits(llvm::Value* mask);                      // i32 lane bits
+  llvm::Value* frame_field(size_t offset, llvm::Type* t);         // load of a Frame member
+  llvm::Value* thunk(const char* name, void* addr, llvm::Type* ret, std::vector<llvm::Value*> args);
+  llvm::Value* scratch_slot(uint32_t k);                          // ptr to W words
+  void region(const ir::Region& r, llvm::AllocaInst* mask, size_t begin = 0, size_t end = ~size_t(0));
+  void node(uint32_t idx, llvm::AllocaInst* mask);
+  void inst(uint32_t index, llvm::AllocaInst* mask);
+
+  // jit_codegen_ops.cpp: the value of a pure op on all lanes (<W x i32>).
+  llvm::Value* pure(const ir::Inst& in);
+  // jit_codegen_memory.cpp
+  void memory(uint32_t index, llvm::Value* mask);
+  void image(const ir::Inst& in, llvm::Value* mask);
+  void deriv(const ir::Inst& in, llvm::Value* mask);
+};
+
+}  // namespace mosaic::jit

@@ -1,0 +1,166 @@
+// JIT code generation: memory, built-ins, derivatives and images. Accesses
+// whose binding and offset pattern are known at compile time are inlined
+// (vector loads for interface and private slots, masked gathers/scatters with
+// the interpreter's bounds rule for buffers); the rest (atomics, dynamic
+// descriptor indices or interface offsets) call mosaic_jit_memory, which is
+// the interpreter's rule word for word.
+#include <llvm/IR/Intrinsics.h>
+
+#include "compiler/jit/jit_codegen.h"
+#include "compiler/jit/jit_frame.h"
+
+namespace mosaic::jit {
+using namespace ir;
+
+namespace {
+// The compile-time value of an operand: constants and absent operands (0).
+bool constant_of(const Program& p, Reg r, uint32_t& v) {
+  if (r == kNoReg) { v = 0; return true; }
+  if (!p.regs[r].is_const) return false;
+  v = p.regs[r].value;
+  return true;
+}
+}  // namespace
+
+void Codegen::memory(uint32_t index, llvm::Value* m) {
+  const Inst& in = p.insts[index];
+  auto gep8 = [&](llvm::Value* base, uint64_t off) { return b.CreateConstInBoundsGEP1_64(b.getInt8Ty(), base, off); };
+  switch (in.op) {
+    case Op::kBuiltin: {
+      uint64_t row = uint64_t(in.imm) * 4 + (in.imm2 < 4 ? in.imm2 : 0);
+      if (in.imm >= uint32_t(Builtin::kCount_)) { write(in.dst, splat(0), m); return; }
+      llvm::Value* base = frame_field(offsetof(Frame, builtins), ptr);
+      write(in.dst, b.CreateAlignedLoad(vi32, gep8(base, row * W * 4), llvm::Align(4)), m);
+      return;
+    }
+    case Op::kBarrier: error = "barrier"; return;  // compile() keeps such programs on the interpreter
+    case Op::kImage: image(in, m); return;
+    case Op::kDeriv: deriv(in, m); return;
+    default: break;
+  }
+  uint32_t off = 0, desc = 0;
+  const bool const_off = constant_of(p, in.src[0], off);
+  const bool const_desc = constant_of(p, in.src[1], desc);
+  const bool plain = in.op == Op::kLoad || in.op == Op::kStore;
+  llvm::Value* not_helper = b.CreateNot(b.CreateLoad(vi1, helper));
+
+  // Interface and private slots at a constant offset: whole-vector accesses.
+  if (plain && const_off && (in.space == Space::kInput || in.space == Space::kOutput || in.space == Space::kPrivate)) {
+    uint64_t word = (uint64_t(off) + in.imm2) / 4;
+    if (in.space == Space::kPrivate) {
+      if (word >= p.private_bytes / 4) {
+        if (in.op == Op::kLoad) write(in.dst, splat(0), m);
+        return;
+      }
+      llvm::Value* cell = gep8(frame_field(offsetof(Frame, priv), ptr), word * W * 4);
+      // Lane arrays outside the function are only 4-byte aligned.
+      if (in.op == Op::kLoad) write(in.dst, b.CreateAlignedLoad(vi32, cell, llvm::Align(4)), m);
+      else b.CreateMaskedStore(read(in.src[2]), cell, llvm::Align(4), m);
+      return;
+    }
+    if (word >= abi::kSlotCount || (in.op == Op::kStore && in.space == Space::kInput)) {
+      if (in.op == Op::kLoad) write(in.dst, splat(0), m);
+      return;
+    }
+    llvm::Value* table = frame_field(in.space == Space::kInput ? offsetof(Frame, inputs) : offsetof(Frame, outputs), ptr);
+    llvm::Value* has_table = b.CreateICmpNE(table, llvm::ConstantPointerNull::get(b.getPtrTy()));
+    auto* from = b.GetInsertBlock();
+    auto* look = llvm::BasicBlock::Create(ctx, "slot", fn);
+    auto* have = llvm::BasicBlock::Create(ctx, "slot_have", fn);
+    auto* done = llvm::BasicBlock::Create(ctx, "slot_done", fn);
+    b.CreateCondBr(has_table, look, done);
+    b.SetInsertPoint(look);
+    llvm::Value* lanes = b.CreateLoad(ptr, gep8(table, word * sizeof(void*)));
+    b.CreateCondBr(b.CreateICmpNE(lanes, llvm::ConstantPointerNull::get(b.getPtrTy())), have, done);
+    b.SetInsertPoint(have);
+    llvm::Value* loaded = nullptr;
+    if (in.op == Op::kLoad) loaded = b.CreateAlignedLoad(vi32, lanes, llvm::Align(4));
+    else b.CreateMaskedStore(read(in.src[2]), lanes, llvm::Align(4), b.CreateAnd(m, not_helper));
+    b.CreateBr(done);
+    b.SetInsertPoint(done);
+    if (in.op == Op::kLoad) {
+      auto* phi = b.CreatePHI(vi32, 3);
+      phi->addIncoming(splat(0), from);
+      phi->addIncoming(splat(0), look);
+      phi->addIncoming(loaded, have);
+      write(in.dst, phi, m);
+    }
+    return;
+  }
+
+  // Buffers, push constants and workgroup memory: per-lane bounds, as the interpreter.
+  const bool buffer_space = in.space == Space::kStorageBuffer || in.space == Space::kUniform;
+  const bool span_known = (buffer_space && const_desc && desc == 0) || in.space == Space::kPushConstant ||
+                          in.space == Space::kWorkgroup;
+  if (plain && span_known) {
+    llvm::Value* data, *size;
+    if (buffer_space) {
+      llvm::Value* spans = frame_field(offsetof(Frame, buffers), ptr);
+      llvm::Value* span = gep8(spans, uint64_t(in.imm) * sizeof(BufferSpan));
+      data = b.CreateLoad(ptr, gep8(span, offsetof(BufferSpan, data)));
+      size = b.CreateLoad(i64, gep8(span, offsetof(BufferSpan, size)));
+    } else if (in.space == Space::kPushConstant) {
+      data = frame_field(offsetof(Frame, push), ptr);
+      size = frame_field(offsetof(Frame, push_size), i64);
+    } else {
+      data = frame_field(offsetof(Frame, shared), ptr);
+      size = frame_field(offsetof(Frame, shared_size), i64);
+    }
+    if (in.op == Op::kStore && (in.space == Space::kPushConstant || in.space == Space::kUniform)) return;  // read-only
+    llvm::Value* addr = b.CreateAdd(b.CreateZExt(read(in.src[0]), vi64), llvm::ConstantInt::get(vi64, in.imm2));
+    llvm::Value* end = b.CreateAdd(addr, llvm::ConstantInt::get(vi64, 4));
+    llvm::Value* ok = b.CreateAnd(m, b.CreateICmpULE(end, b.CreateVectorSplat(W, size)));
+    ok = b.CreateAnd(ok, b.CreateVectorSplat(W, b.CreateICmpNE(data, llvm::ConstantPointerNull::get(b.getPtrTy()))));
+    llvm::Value* ptrs = b.CreateGEP(b.getInt8Ty(), data, addr);
+    if (in.op == Op::kLoad) {
+      write(in.dst, b.CreateMaskedGather(vi32, ptrs, llvm::Align(1), ok, splat(0)), m);
+    } else {
+      // Overlapping lanes are written in lane order (LangRef), as the interpreter does.
+      b.CreateMaskedScatter(read(in.src[2]), ptrs, llvm::Align(1), b.CreateAnd(ok, not_helper));
+    }
+    return;
+  }
+
+  // Everything else: the runtime, lane by lane.
+  b.CreateStore(read(in.dst), scratch_slot(0));
+  for (int k = 0; k < 4; ++k) b.CreateStore(read(in.src[k]), scratch_slot(uint32_t(k) + 1));
+  thunk("mosaic_jit_memory", reinterpret_cast<void*>(&mosaic_jit_memory), b.getVoidTy(),
+        {frame, b.getInt32(W), b.getInt32(index), mask_bits(m), mask_bits(b.CreateLoad(vi1, helper)), scratch_slot(0),
+         scratch_slot(1), scratch_slot(2), scratch_slot(3), scratch_slot(4)});
+  if (in.op != Op::kStore) write(in.dst, b.CreateLoad(vi32, scratch_slot(0)), m);
+}
+
+void Codegen::deriv(const Inst& in, llvm::Value* m) {
+  // Quads are lanes 4q..4q+3: (x,y) (x+1,y) (x,y+1) (x+1,y+1); see interp_memory.cpp.
+  std::vector<int> hi(W), lo(W);
+  std::vector<llvm::Constant*> in_quad(W);
+  for (uint32_t l = 0; l < W; ++l) {
+    uint32_t q = l & ~3u, k = l & 3u;
+    uint32_t row = in.imm2 ? (k >> 1) : 0, col = in.imm2 ? (k & 1) : 0;
+    bool full = q + 4 <= W;
+    hi[l] = !full ? l : in.imm == 0 ? q + row * 2 + 1 : q + 2 + col;
+    lo[l] = !full ? l : in.imm == 0 ? q + row * 2 : q + col;
+    in_quad[l] = b.getInt1(full);
+  }
+  llvm::Value* v = read_f(in.src[0]);
+  llvm::Value* d = b.CreateFSub(b.CreateShuffleVector(v, hi), b.CreateShuffleVector(v, lo));
+  write(in.dst, d, b.CreateAnd(m, llvm::ConstantVector::get(in_quad)));
+}
+
+void Codegen::image(const Inst& in, llvm::Value* m) {
+  if (in.imm >= p.images.size()) { error = "image operand index"; return; }
+  const ImageInst& ii = p.images[in.imm];
+  Reg names[kMaxImageRegs];
+  const uint32_t n = image_regs(ii, names);
+  auto slot = [&](uint32_t i) { return b.CreateConstInBoundsGEP1_64(i32, image_area, uint64_t(i) * W); };
+  for (uint32_t i = 0; i < n; ++i) b.CreateStore(read(names[i]), slot(i));
+  thunk("mosaic_jit_image", reinterpret_cast<void*>(&mosaic_jit_image), b.getVoidTy(),
+        {frame, b.getInt32(W), b.getInt32(in.imm), mask_bits(m), image_area});
+  for (int k = 0; k < 4; ++k) {
+    if (ii.result[k] == kNoReg) continue;
+    for (uint32_t i = 0; i < n; ++i)
+      if (names[i] == ii.result[k]) write(ii.result[k], b.CreateLoad(vi32, slot(i)), m);
+  }
+}
+
+}  // namespace mosaic::jit

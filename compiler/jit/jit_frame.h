@@ -1,0 +1,71 @@
+// Internal: the frame a JIT-compiled SIMD group runs against, and the runtime
+// thunks the generated code calls for what is not worth inlining (rare pure
+// ops, dynamic memory addressing, atomics, images). Plain C++: both the code
+// generator (for field offsets and thunk addresses) and the runtime include it.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+#include "compiler/ir.h"
+#include "compiler/shader_abi.h"
+
+namespace mosaic::jit {
+
+struct BufferSpan {
+  uint8_t* data = nullptr;
+  uint64_t size = 0;
+};
+
+// One SIMD group's view of the world. Lanes are SoA: arrays of W words.
+struct Frame {
+  const ir::Program* program = nullptr;
+  const abi::Resources* res = nullptr;
+  const BufferSpan* buffers = nullptr;      // per binding slot: its descriptor element 0
+  const uint32_t* builtins = nullptr;       // [(builtin * 4 + component) * W + lane]
+  const uint32_t* const* inputs = nullptr;  // graphics: abi slot -> lanes (nullptr reads 0)
+  uint32_t* const* outputs = nullptr;
+  uint8_t* shared = nullptr;                // compute: workgroup memory
+  uint64_t shared_size = 0;
+  uint32_t* priv = nullptr;                 // private memory [word * W + lane], zeroed
+  const uint8_t* push = nullptr;
+  uint64_t push_size = 0;
+  uint64_t steps_left = 0;  // watchdog budget, shared by the groups of a workgroup
+  uint32_t exec_mask = 0;   // in: lanes that run (live or helper)
+  uint32_t helper_mask = 0; // in: helper lanes; out: helpers including demoted lanes
+  uint32_t killed_mask = 0; // out: lanes that executed OpKill
+};
+
+// Return codes of a compiled group function.
+constexpr int32_t kGroupOk = 0;
+constexpr int32_t kGroupOverBudget = 1;
+
+// The distinct registers an Image instruction names, in the order the code
+// generator spills them and the runtime finds them (kNoReg excluded).
+constexpr uint32_t kMaxImageRegs = 21;
+inline uint32_t image_regs(const ir::ImageInst& ii, ir::Reg out[kMaxImageRegs]) {
+  uint32_t n = 0;
+  auto add = [&](ir::Reg r) {
+    if (r == ir::kNoReg) return;
+    for (uint32_t i = 0; i < n; ++i)
+      if (out[i] == r) return;
+    out[n++] = r;
+  };
+  ii.for_each_src(add);
+  for (int k = 0; k < 4; ++k) add(ii.result[k]);
+  return n;
+}
+
+// Thunks (jit_runtime.cpp). All lane arrays hold W words.
+extern "C" {
+// d[l] = op(a[l], b[l], c[l], e[l]) for every lane, with ir_eval.h's semantics.
+void mosaic_jit_pure(uint32_t op, uint32_t width, uint32_t* d, const uint32_t* a, const uint32_t* b,
+                     const uint32_t* c, const uint32_t* e);
+// A Load/Store/Atomic/ArrayLength with the interpreter's exact bounds rules,
+// for lanes in `mask`; `helper` lanes do not write. d holds the old dst lanes.
+void mosaic_jit_memory(Frame* f, uint32_t width, uint32_t inst, uint32_t mask, uint32_t helper, uint32_t* d,
+                       const uint32_t* off, const uint32_t* desc, const uint32_t* val, const uint32_t* cmp);
+// An Image instruction; `area` holds image_regs()' registers, W words each.
+void mosaic_jit_image(Frame* f, uint32_t width, uint32_t image, uint32_t mask, uint32_t* area);
+}
+
+}  // namespace mosaic::jit

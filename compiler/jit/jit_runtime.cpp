@@ -1,0 +1,254 @@
+// JIT runtime: the thunks generated code calls, and the ABI entry points that
+// set up a Frame per SIMD group and call the compiled function.
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include "compiler/image_call.h"
+#include "compiler/ir_eval.h"
+#include "compiler/jit/jit.h"
+#include "compiler/jit/jit_frame.h"
+
+namespace mosaic::jit {
+using namespace ir;
+
+namespace {
+
+uint32_t atomic_apply(Op op, uint32_t old, uint32_t v, uint32_t cmp) {
+  switch (op) {
+    case Op::kAtomicAdd: return old + v;
+    case Op::kAtomicSub: return old - v;
+    case Op::kAtomicSMin: return static_cast<int32_t>(v) < static_cast<int32_t>(old) ? v : old;
+    case Op::kAtomicSMax: return static_cast<int32_t>(v) > static_cast<int32_t>(old) ? v : old;
+    case Op::kAtomicUMin: return v < old ? v : old;
+    case Op::kAtomicUMax: return v > old ? v : old;
+    case Op::kAtomicAnd: return old & v;
+    case Op::kAtomicOr: return old | v;
+    case Op::kAtomicXor: return old ^ v;
+    case Op::kAtomicExchange: return v;
+    case Op::kAtomicCompareExchange: return old == cmp ? v : old;
+    default: return old;
+  }
+}
+
+BufferSpan buffer(const Frame& f, uint32_t slot, uint32_t index) {
+  const abi::Descriptor* d = descriptor_element(*f.program, *f.res, slot, index);
+  return d ? BufferSpan{d->buffer.data, d->buffer.size} : BufferSpan{};
+}
+
+struct ImageArea {
+  const Reg* regs;
+  uint32_t count;
+  uint32_t* area;
+  uint32_t width;
+  const uint32_t* zero;
+};
+uint32_t* image_reg(void* ctx, Reg r) {
+  auto* a = static_cast<ImageArea*>(ctx);
+  for (uint32_t i = 0; i < a->count; ++i)
+    if (a->regs[i] == r) return a->area + size_t(i) * a->width;
+  return const_cast<uint32_t*>(a->zero);  // kNoReg: zeros, never written
+}
+
+}  // namespace
+
+extern "C" void mosaic_jit_pure(uint32_t op, uint32_t width, uint32_t* d, const uint32_t* a, const uint32_t* b,
+                                const uint32_t* c, const uint32_t* e) {
+  for (uint32_t l = 0; l < width; ++l) d[l] = eval::pure(static_cast<Op>(op), a[l], b[l], c[l], e[l]);
+}
+
+extern "C" void mosaic_jit_memory(Frame* f, uint32_t width, uint32_t inst, uint32_t mask, uint32_t helper, uint32_t* d,
+                                  const uint32_t* off, const uint32_t* desc, const uint32_t* val, const uint32_t* cmp) {
+  const Program& p = *f->program;
+  const Inst& in = p.insts[inst];
+  if (in.op == Op::kArrayLength) {
+    uint32_t stride = p.regs[in.src[2]].value;
+    for (uint32_t l = 0; l < width; ++l) {
+      if (!((mask >> l) & 1u)) continue;
+      BufferSpan b = buffer(*f, in.imm, desc[l]);
+      d[l] = b.size > in.imm2 && stride ? static_cast<uint32_t>((b.size - in.imm2) / stride) : 0;
+    }
+    return;
+  }
+  for (uint32_t l = 0; l < width; ++l) {
+    if (!((mask >> l) & 1u)) continue;
+    const bool is_helper = (helper >> l) & 1u;
+    if (in.space == Space::kInput || in.space == Space::kOutput) {
+      uint64_t slot = (uint64_t(off[l]) + in.imm2) / 4;
+      bool in_range = slot < abi::kSlotCount;
+      if (in.op == Op::kLoad) {
+        const uint32_t* src = !in_range                   ? nullptr
+                              : in.space == Space::kInput ? (f->inputs ? f->inputs[slot] : nullptr)
+                                                          : (f->outputs ? f->outputs[slot] : nullptr);
+        d[l] = src ? src[l] : 0;
+      } else if (in.op == Op::kStore && in.space == Space::kOutput && in_range && f->outputs && f->outputs[slot] &&
+                 !is_helper) {
+        f->outputs[slot][l] = val[l];
+      }
+      continue;
+    }
+    if (in.space == Space::kPrivate) {
+      uint64_t w = (uint64_t(off[l]) + in.imm2) / 4;
+      if (w >= p.private_bytes / 4) {
+        if (in.op == Op::kLoad) d[l] = 0;
+        continue;
+      }
+      uint32_t& cell = f->priv[w * width + l];
+      if (in.op == Op::kLoad) d[l] = cell;
+      else if (in.op == Op::kStore) cell = val[l];
+      else { d[l] = cell; cell = atomic_apply(in.op, cell, val[l], cmp[l]); }
+      continue;
+    }
+    BufferSpan b;
+    switch (in.space) {
+      case Space::kStorageBuffer:
+      case Space::kUniform: b = buffer(*f, in.imm, desc[l]); break;
+      case Space::kPushConstant: b = {const_cast<uint8_t*>(f->push), f->push_size}; break;
+      case Space::kWorkgroup: b = {f->shared, f->shared_size}; break;
+      default: break;
+    }
+    uint64_t a = uint64_t(off[l]) + in.imm2;
+    bool ok = b.data && a + 4 <= b.size;
+    if (in.op != Op::kLoad && (is_helper || in.space == Space::kPushConstant || in.space == Space::kUniform)) ok = false;
+    if (!ok) {
+      if (in.op != Op::kStore) d[l] = 0;
+      continue;
+    }
+    uint32_t cur;
+    std::memcpy(&cur, b.data + a, 4);
+    if (in.op == Op::kLoad) { d[l] = cur; continue; }
+    uint32_t nv = in.op == Op::kStore ? val[l] : atomic_apply(in.op, cur, val[l], cmp[l]);
+    std::memcpy(b.data + a, &nv, 4);
+    if (in.op != Op::kStore) d[l] = cur;
+  }
+}
+
+extern "C" void mosaic_jit_image(Frame* f, uint32_t width, uint32_t image, uint32_t mask, uint32_t* area) {
+  const ImageInst& ii = f->program->images[image];
+  Reg regs[kMaxImageRegs];
+  const uint32_t n = image_regs(ii, regs);
+  static const uint32_t kZero[abi::kMaxSimdWidth] = {};
+  ImageArea a{regs, n, area, width, kZero};
+  call_image(*f->program, ii, *f->res, width, mask, RegLanes{image_reg, &a});
+}
+
+bool enabled() {
+  static const bool on = [] {
+    const char* b = std::getenv("MOSAIC_BACKEND");
+    return !(b && std::strcmp(b, "interp") == 0);
+  }();
+  return on;
+}
+
+namespace {
+
+// Descriptor element 0 of every buffer binding, resolved once per call so
+// that loads and stores with a constant descriptor index need no lookup.
+void resolve_buffers(const Program& p, const abi::Resources& res, std::vector<BufferSpan>& out) {
+  out.assign(p.bindings.size(), BufferSpan{});
+  for (size_t s = 0; s < p.bindings.size(); ++s) {
+    Space sp = p.bindings[s].space;
+    if (sp != Space::kStorageBuffer && sp != Space::kUniform) continue;
+    const abi::Descriptor* d = descriptor_element(p, res, static_cast<uint32_t>(s), 0);
+    if (d) out[s] = {d->buffer.data, d->buffer.size};
+  }
+}
+
+Frame base_frame(const Program& p, const abi::Resources& res, const std::vector<BufferSpan>& buffers,
+                 uint64_t max_steps) {
+  Frame f;
+  f.program = &p;
+  f.res = &res;
+  f.buffers = buffers.data();
+  f.push = res.push_constants;
+  f.push_size = res.push_constant_size;
+  f.steps_left = max_steps;
+  return f;
+}
+
+}  // namespace
+
+Status run_workgroup(const Code& code, const Program& p, const abi::Resources& res, const abi::ComputeWorkgroup& wg,
+                     uint64_t max_steps) {
+  if (p.stage != abi::Stage::kCompute) return Status::error(StatusCode::kInvalidArgument, "not a compute program");
+  if (wg.shared_memory_size < p.shared_bytes || (p.shared_bytes && !wg.shared_memory))
+    return Status::error(StatusCode::kInvalidArgument, "workgroup shared memory is smaller than the shader needs");
+  const uint32_t W = code.width;
+  const uint32_t* ls = p.local_size;
+  const uint32_t n = ls[0] * ls[1] * ls[2];
+  std::vector<BufferSpan> buffers;
+  resolve_buffers(p, res, buffers);
+  thread_local std::vector<uint32_t> builtins, priv;
+  builtins.assign(size_t(Builtin::kCount_) * 4 * W, 0);
+  Frame f = base_frame(p, res, buffers, max_steps);
+  f.builtins = builtins.data();
+  f.shared = wg.shared_memory;
+  f.shared_size = wg.shared_memory_size;
+  auto set = [&](Builtin b, uint32_t comp, uint32_t lane, uint32_t v) { builtins[(size_t(b) * 4 + comp) * W + lane] = v; };
+  for (uint32_t l = 0; l < W; ++l)
+    for (uint32_t k = 0; k < 3; ++k) {
+      uint32_t group = wg.workgroup_id[k] + wg.base_workgroup[k];
+      set(Builtin::kWorkgroupId, k, l, group);
+      set(Builtin::kNumWorkgroups, k, l, wg.num_workgroups[k]);
+      set(Builtin::kWorkgroupSize, k, l, ls[k]);
+      set(Builtin::kSubgroupSize, 0, l, W);
+      set(Builtin::kSubgroupLocalInvocationId, 0, l, l);
+    }
+  // No barriers (compile() refuses them), so the SIMD groups run one after the other.
+  for (uint32_t base = 0; base < n; base += W) {
+    f.exec_mask = 0;
+    for (uint32_t l = 0; l < W; ++l) {
+      uint32_t i = base + l;
+      if (i < n) f.exec_mask |= 1u << l;
+      uint32_t lid[3] = {i % ls[0], (i / ls[0]) % ls[1], i / (ls[0] * ls[1])};
+      for (uint32_t k = 0; k < 3; ++k) {
+        set(Builtin::kLocalInvocationId, k, l, lid[k]);
+        set(Builtin::kGlobalInvocationId, k, l, (wg.workgroup_id[k] + wg.base_workgroup[k]) * ls[k] + lid[k]);
+      }
+      set(Builtin::kLocalInvocationIndex, 0, l, i);
+    }
+    priv.assign(size_t(p.private_bytes / 4 + 1) * W, 0);
+    f.priv = priv.data();
+    f.helper_mask = 0;
+    if (code.fn(&f) != kGroupOk)
+      return Status::error(StatusCode::kRuntimeLimit, "instruction budget exhausted (endless loop?)");
+  }
+  return Status::ok();
+}
+
+Status run_simd_group(const Code& code, const Program& p, const abi::Resources& res, abi::SimdGroup& g,
+                      uint64_t max_steps) {
+  if (p.stage == abi::Stage::kCompute) return Status::error(StatusCode::kInvalidArgument, "compute programs run per workgroup");
+  const uint32_t W = code.width;
+  if (g.lane_count != W) return Status::error(StatusCode::kInvalidArgument, "lane count differs from the compiled width");
+  std::vector<BufferSpan> buffers;
+  resolve_buffers(p, res, buffers);
+  thread_local std::vector<uint32_t> builtins, priv;
+  builtins.assign(size_t(Builtin::kCount_) * 4 * W, 0);
+  Frame f = base_frame(p, res, buffers, max_steps);
+  f.builtins = builtins.data();
+  f.inputs = g.inputs;
+  f.outputs = g.outputs;
+  const uint32_t all = W >= 32 ? ~0u : (1u << W) - 1;
+  f.exec_mask = (g.exec_mask | g.helper_mask) & all;
+  f.helper_mask = g.helper_mask & ~g.exec_mask & all;
+  auto set = [&](Builtin b, uint32_t comp, uint32_t lane, uint32_t v) { builtins[(size_t(b) * 4 + comp) * W + lane] = v; };
+  for (uint32_t l = 0; l < W; ++l) {
+    auto at = [&](const uint32_t* a) { return a ? a[l] : 0u; };
+    set(Builtin::kVertexIndex, 0, l, at(g.vertex_index));
+    set(Builtin::kInstanceIndex, 0, l, at(g.instance_index));
+    for (uint32_t k = 0; k < 4; ++k) set(Builtin::kFragCoord, k, l, at(reinterpret_cast<const uint32_t*>(g.frag_coord[k])));
+    set(Builtin::kFrontFacing, 0, l, at(g.front_facing) ? 1u : 0u);
+    set(Builtin::kHelperInvocation, 0, l, (f.helper_mask >> l) & 1u);
+    set(Builtin::kSubgroupSize, 0, l, W);
+    set(Builtin::kSubgroupLocalInvocationId, 0, l, l);
+  }
+  priv.assign(size_t(p.private_bytes / 4 + 1) * W, 0);
+  f.priv = priv.data();
+  int32_t rc = code.fn(&f);
+  g.killed_mask = (f.killed_mask | (f.helper_mask & g.exec_mask)) & all;  // demoted lanes write nothing
+  if (rc != kGroupOk) return Status::error(StatusCode::kRuntimeLimit, "instruction budget exhausted (endless loop?)");
+  return Status::ok();
+}
+
+}  // namespace mosaic::jit

@@ -1,0 +1,160 @@
+// Differential tests of the JIT against the reference interpreter (DESIGN §2):
+// random programs (random_program.h) run on both and at SIMD widths 8 and 16
+// must write the same bits. The seed of a failing program is printed;
+// MOSAIC_DUMP_IR-style output comes from ir::dump.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "compiler/interp.h"
+#include "compiler/jit/jit.h"
+#include "random_program.h"
+
+namespace mosaic::test {
+namespace {
+
+struct Buffers {
+  std::vector<uint32_t> in, out;
+  abi::Descriptor d[2];
+  abi::DescriptorBinding b[2];
+  abi::DescriptorSet set;
+  abi::Resources res;
+  explicit Buffers(uint32_t invocations, uint32_t seed) : in(kInputWords), out(size_t(invocations) * kOutputSlots, 0) {
+    std::mt19937 rng(seed ^ 0x9e3779b9u);
+    for (uint32_t& w : in) {
+      switch (rng() % 4) {
+        case 0: w = rng(); break;
+        case 1: w = rng() % 100; break;
+        case 2: { float f = float(int(rng() % 2000) - 1000) / 16.0f; std::memcpy(&w, &f, 4); break; }
+        default: w = (rng() % 2 ? 0x7fc00000u : 0x80000000u) | (rng() % 3); break;
+      }
+    }
+    d[0].buffer = {reinterpret_cast<uint8_t*>(in.data()), in.size() * 4};
+    d[1].buffer = {reinterpret_cast<uint8_t*>(out.data()), out.size() * 4};
+    b[0] = {&d[0], 1};
+    b[1] = {&d[1], 1};
+    set = {b, 2};
+    res.sets = &set;
+    res.set_count = 1;
+  }
+};
+
+constexpr uint32_t kInvocations = 32;  // two or four SIMD groups
+constexpr uint64_t kSteps = uint64_t(1) << 24;
+
+std::vector<uint32_t> run_interp(const ir::Program& p, uint32_t width, uint32_t seed) {
+  Buffers bufs(kInvocations, seed);
+  abi::ComputeWorkgroup wg;
+  interp::Limits lim;
+  lim.max_steps = kSteps;
+  Status st = interp::run_workgroup(p, width, bufs.res, wg, lim);
+  EXPECT_TRUE(st.is_ok()) << "seed " << seed << ": " << st.message;
+  return bufs.out;
+}
+
+std::vector<uint32_t> run_jit(const ir::Program& p, uint32_t width, uint32_t seed) {
+  std::shared_ptr<const jit::Code> code;
+  Status st = jit::compile(p, width, code);
+  EXPECT_TRUE(st.is_ok()) << "seed " << seed << ": " << st.message;
+  if (!code) return {};
+  Buffers bufs(kInvocations, seed);
+  abi::ComputeWorkgroup wg;
+  st = jit::run_workgroup(*code, p, bufs.res, wg, kSteps);
+  EXPECT_TRUE(st.is_ok()) << "seed " << seed << ": " << st.message;
+  return bufs.out;
+}
+
+// The first differing word, for the failure message.
+std::string first_difference(const std::vector<uint32_t>& a, const std::vector<uint32_t>& b) {
+  if (a.size() != b.size()) return "sizes differ";
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i] != b[i]) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "invocation %zu word %zu: 0x%08x vs 0x%08x", i / kOutputSlots, i % kOutputSlots,
+                    a[i], b[i]);
+      return buf;
+    }
+  return "";
+}
+
+TEST(JitDiff, RandomProgramsMatchTheInterpreterBitForBit) {
+  const auto start = std::chrono::steady_clock::now();
+  for (uint32_t seed = 1; seed <= 40; ++seed) {
+    ir::Program p = random_program(seed, kInvocations);
+    if (std::getenv("JITDIFF_TRACE")) std::fprintf(stderr, "seed %u\n", seed);
+    ASSERT_EQ(ir::verify(p), "") << "generator produced an invalid program, seed " << seed;
+    std::vector<uint32_t> ref = run_interp(p, 8, seed);
+    std::vector<uint32_t> ref16 = run_interp(p, 16, seed);
+    ASSERT_EQ(ref, ref16) << "interpreter differs between W=8 and W=16, seed " << seed;
+    const uint32_t width = seed % 2 ? 8 : 16;
+    std::vector<uint32_t> got = run_jit(p, width, seed);
+    ASSERT_EQ(first_difference(ref, got), "") << "seed " << seed << " W=" << width << "\n" << ir::dump(p);
+  }
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("40 random programs in %.2f s\n", s);
+}
+
+TEST(JitDiff, Simd8And16GiveIdenticalResults) {
+  for (uint32_t seed = 1000; seed < 1010; ++seed) {
+    ir::Program p = random_program(seed, kInvocations);
+    std::vector<uint32_t> w8 = run_jit(p, 8, seed), w16 = run_jit(p, 16, seed);
+    ASSERT_EQ(first_difference(w8, w16), "") << "seed " << seed;
+    ASSERT_EQ(first_difference(run_interp(p, 8, seed), w8), "") << "seed " << seed;
+  }
+}
+
+// The watchdog: an endless loop returns the runtime-limit status instead of hanging.
+TEST(JitDiff, EndlessLoopStopsAtTheBudget) {
+  ir::Program p;
+  p.stage = abi::Stage::kCompute;
+  p.local_size[0] = 8;
+  ir::Reg one = p.new_reg(ir::Type::kI32);
+  p.regs[one].is_const = true;
+  p.regs[one].value = 1;
+  ir::Reg x = p.new_reg(ir::Type::kI32);
+  ir::Inst inc;
+  inc.op = ir::Op::kIAdd;
+  inc.dst = x;
+  inc.src[0] = x;
+  inc.src[1] = one;
+  p.insts.push_back(inc);
+  ir::Node loop;
+  loop.kind = ir::NodeKind::kLoop;
+  loop.regions = {ir::Region{ir::Stmt{0, 0}}, ir::Region{}};
+  p.nodes.push_back(loop);
+  p.body.push_back(ir::Stmt{0, 1});
+  std::shared_ptr<const jit::Code> code;
+  ASSERT_TRUE(jit::compile(p, 8, code).is_ok());
+  abi::Resources res;
+  abi::ComputeWorkgroup wg;
+  Status st = jit::run_workgroup(*code, p, res, wg, 100000);
+  EXPECT_EQ(st.code, StatusCode::kRuntimeLimit);
+}
+
+// Identical programs share code; a different width does not.
+TEST(JitDiff, CompiledCodeIsCachedByProgramAndWidth) {
+  ir::Program a = random_program(7, kInvocations), b = random_program(7, kInvocations);
+  std::shared_ptr<const jit::Code> ca, cb, c16;
+  ASSERT_TRUE(jit::compile(a, 8, ca).is_ok());
+  ASSERT_TRUE(jit::compile(b, 8, cb).is_ok());
+  ASSERT_TRUE(jit::compile(b, 16, c16).is_ok());
+  EXPECT_EQ(ca.get(), cb.get());
+  EXPECT_NE(ca.get(), c16.get());
+  EXPECT_EQ(c16->width, 16u);
+}
+
+// Programs the JIT does not take are refused with a status, not a crash.
+TEST(JitDiff, BarriersAreRefused) {
+  ir::Program p = random_program(3, kInvocations);
+  p.uses_barrier = true;
+  std::shared_ptr<const jit::Code> code;
+  Status st = jit::compile(p, 8, code);
+  EXPECT_EQ(st.code, StatusCode::kUnsupported);
+  EXPECT_EQ(code, nullptr);
+}
+
+}  // namespace
+}  // namespace mosaic::test

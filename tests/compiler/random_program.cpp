@@ -1,0 +1,311 @@
+#include "random_program.h"
+
+#include <random>
+#include <vector>
+
+namespace mosaic::test {
+using namespace ir;
+
+namespace {
+
+const uint32_t kSpecial[] = {0u, 1u, 2u, 0xffffffffu, 0x80000000u, 0x7fffffffu, 31u, 32u, 33u,
+                             0x3f800000u /*1.0*/, 0xbf800000u /*-1.0*/, 0x80000000u /*-0.0*/, 0x7f800000u /*inf*/,
+                             0xff800000u, 0x7fc00000u /*qNaN*/, 0x7f800001u /*sNaN*/, 0xffc00001u, 0x00000001u /*denorm*/,
+                             0x807fffffu, 0x00800000u /*min normal*/, 0x7f7fffffu /*max*/, 0x3f000000u /*0.5*/,
+                             0x4f000000u /*2^31*/, 0xcf000000u, 0x4f800000u /*2^32*/, 0x40490fdbu /*pi*/,
+                             0x3effffffu, 0x4b000001u, 0xc0200000u /*-2.5*/, 0x3fc00000u /*1.5*/};
+
+struct Gen {
+  Program p;
+  std::mt19937 rng;
+  std::vector<Reg> pool;  // registers readable at the current point (dominating writes)
+  Reg gid = kNoReg;
+  uint32_t insts_left = 160;
+
+  explicit Gen(uint32_t seed) : rng(seed) {}
+  uint32_t pick(uint32_t n) { return static_cast<uint32_t>(rng() % n); }
+  bool chance(uint32_t percent) { return pick(100) < percent; }
+
+  Reg constant(uint32_t v, Type t = Type::kI32) {
+    Reg r = p.new_reg(t);
+    p.regs[r].is_const = true;
+    p.regs[r].value = v;
+    return r;
+  }
+  Reg random_constant() {
+    if (chance(60)) return constant(kSpecial[pick(sizeof(kSpecial) / 4)]);
+    if (chance(50)) return constant(pick(64));
+    return constant(static_cast<uint32_t>(rng()));
+  }
+  Reg operand() {
+    if (pool.empty() || chance(15)) return random_constant();
+    return pool[pick(static_cast<uint32_t>(pool.size()))];
+  }
+  void emit(Region& r, const Inst& in) {
+    r.push_back(Stmt{static_cast<uint32_t>(p.insts.size()), 0});
+    p.insts.push_back(in);
+    if (insts_left) --insts_left;
+  }
+  Reg op(Region& r, Op o, Reg a, Reg b = kNoReg, Reg c = kNoReg, Reg d = kNoReg) {
+    Inst in;
+    in.op = o;
+    in.dst = p.new_reg(Type::kI32);
+    in.src[0] = a; in.src[1] = b; in.src[2] = c; in.src[3] = d;
+    emit(r, in);
+    return in.dst;
+  }
+  uint32_t node(NodeKind k) {
+    Node n;
+    n.kind = k;
+    p.nodes.push_back(n);
+    return static_cast<uint32_t>(p.nodes.size() - 1);
+  }
+  void put_node(Region& r, uint32_t idx) { r.push_back(Stmt{idx, 1}); }
+
+  void pure(Region& r) {
+    static const Op kOps[] = {
+#define MOSAIC_X(n, ar) Op::k##n,
+        MOSAIC_IR_PURE_OPS(MOSAIC_X)
+#undef MOSAIC_X
+    };
+    Op o = kOps[pick(sizeof(kOps) / sizeof(kOps[0]))];
+    Inst in;
+    in.op = o;
+    in.dst = p.new_reg(Type::kI32);
+    for (int k = 0; k < op_arity(o); ++k) in.src[k] = operand();
+    emit(r, in);
+    pool.push_back(in.dst);
+  }
+  Reg own_slot(Region& r) {  // byte offset of one of this invocation's output words
+    Reg base = op(r, Op::kIMul, gid, constant(kOutputSlots * 4));
+    return op(r, Op::kIAdd, base, constant(pick(kOutputSlots) * 4));
+  }
+  void memory(Region& r) {
+    Inst in;
+    in.type = Type::kI32;
+    switch (pick(6)) {
+      case 0:
+      case 1: {  // input buffer: in range, out of range, or a descriptor index beyond the binding
+        in.op = Op::kLoad;
+        in.space = Space::kStorageBuffer;
+        in.imm = 0;
+        in.src[0] = chance(80) ? op(r, Op::kBitAnd, operand(), constant(0x3fc)) : operand();
+        if (chance(15)) in.src[1] = op(r, Op::kBitAnd, operand(), constant(1));
+        in.imm2 = chance(20) ? pick(8) * 4 : 0;
+        in.dst = p.new_reg(Type::kI32);
+        emit(r, in);
+        pool.push_back(in.dst);
+        return;
+      }
+      case 2: {  // own output words, sometimes redirected out of range (dropped)
+        in.op = chance(80) ? Op::kStore : static_cast<Op>(uint32_t(Op::kAtomicAdd) + pick(11));
+        in.space = Space::kStorageBuffer;
+        in.imm = 1;
+        Reg slot = own_slot(r);
+        in.src[0] = chance(85) ? slot : op(r, Op::kIAdd, slot, constant(0x7ffffff0u));
+        in.src[2] = operand();
+        in.src[3] = operand();
+        if (in.op != Op::kStore) {
+          in.dst = p.new_reg(Type::kI32);
+          pool.push_back(in.dst);
+        }
+        emit(r, in);
+        return;
+      }
+      case 3: {  // private: constant or dynamic word, sometimes past the end
+        in.op = Op::kStore;
+        in.space = Space::kPrivate;
+        in.src[0] = chance(50) ? constant(pick(20) * 4) : op(r, Op::kBitAnd, operand(), constant(0x7c));
+        in.src[2] = operand();
+        emit(r, in);
+        return;
+      }
+      case 4: {
+        in.op = Op::kLoad;
+        in.space = Space::kPrivate;
+        in.src[0] = chance(50) ? constant(pick(20) * 4) : op(r, Op::kBitAnd, operand(), constant(0x7c));
+        in.dst = p.new_reg(Type::kI32);
+        emit(r, in);
+        pool.push_back(in.dst);
+        return;
+      }
+      default: {
+        in.op = Op::kBuiltin;
+        static const Builtin kB[] = {Builtin::kGlobalInvocationId, Builtin::kLocalInvocationId,
+                                     Builtin::kLocalInvocationIndex, Builtin::kWorkgroupId, Builtin::kNumWorkgroups,
+                                     Builtin::kWorkgroupSize};
+        in.imm = static_cast<uint32_t>(kB[pick(6)]);
+        in.imm2 = pick(3);
+        in.dst = p.new_reg(Type::kI32);
+        emit(r, in);
+        pool.push_back(in.dst);
+        return;
+      }
+    }
+  }
+
+  // `open`: enclosing constructs (targets for Break), `loops`: enclosing loops.
+  Region region(int depth, std::vector<uint32_t>& open, std::vector<uint32_t>& loops) {
+    Region r;
+    const size_t pool_mark = pool.size();
+    uint32_t n = 1 + pick(6);
+    for (uint32_t i = 0; i < n && insts_left; ++i) {
+      uint32_t k = pick(100);
+      if (k < 50) pure(r);
+      else if (k < 68) memory(r);
+      else if (k < 76 && depth < 3) if_node(r, depth, open, loops);
+      else if (k < 83 && depth < 3) loop_node(r, depth, open, loops);
+      else if (k < 88 && depth < 3) switch_node(r, depth, open, loops);
+      else if (k < 93 && !open.empty()) {  // Break or Continue to any enclosing construct, under a condition
+        uint32_t jump = loops.empty() || chance(50) ? node(NodeKind::kBreak) : node(NodeKind::kContinue);
+        p.nodes[jump].target = p.nodes[jump].kind == NodeKind::kBreak ? open[pick(uint32_t(open.size()))]
+                                                                     : loops[pick(uint32_t(loops.size()))];
+        conditional(r, jump, open);
+      } else if (k < 95) {
+        conditional(r, node(NodeKind::kReturn), open);
+      } else {
+        pure(r);
+      }
+    }
+    pool.resize(pool_mark);  // values defined here do not dominate what follows the construct
+    return r;
+  }
+  // if (operand) { jump }
+  void conditional(Region& r, uint32_t jump, std::vector<uint32_t>& open) {
+    uint32_t n = node(NodeKind::kIf);
+    p.nodes[n].cond = op(r, Op::kIEq, op(r, Op::kBitAnd, operand(), constant(3)), constant(pick(4)));
+    p.nodes[n].regions.resize(2);
+    open.push_back(n);
+    Region then;
+    put_node(then, jump);
+    open.pop_back();
+    p.nodes[n].regions[0] = then;
+    put_node(r, n);
+  }
+  void if_node(Region& r, int depth, std::vector<uint32_t>& open, std::vector<uint32_t>& loops) {
+    uint32_t n = node(NodeKind::kIf);
+    p.nodes[n].cond = chance(70) ? op(r, Op::kULt, op(r, Op::kBitAnd, operand(), constant(7)), constant(pick(8))) : operand();
+    open.push_back(n);
+    Region a = region(depth + 1, open, loops);
+    Region b = chance(60) ? region(depth + 1, open, loops) : Region{};
+    open.pop_back();
+    p.nodes[n].regions = {a, b};
+    put_node(r, n);
+  }
+  void loop_node(Region& r, int depth, std::vector<uint32_t>& open, std::vector<uint32_t>& loops) {
+    // counter = 0; limit = x & 7; loop { if (counter >= limit) break; body } continue { counter += 1 }
+    Reg counter = op(r, Op::kCopy, constant(0));
+    Reg limit = op(r, Op::kBitAnd, operand(), constant(7));
+    uint32_t n = node(NodeKind::kLoop);
+    open.push_back(n);
+    loops.push_back(n);
+    Region body;
+    uint32_t exit = node(NodeKind::kIf);
+    p.nodes[exit].cond = op(body, Op::kUGe, counter, limit);
+    uint32_t brk = node(NodeKind::kBreak);
+    p.nodes[brk].target = n;
+    p.nodes[exit].regions = {Region{Stmt{brk, 1}}, Region{}};
+    put_node(body, exit);
+    pool.push_back(counter);
+    Region rest = region(depth + 1, open, loops);
+    body.insert(body.end(), rest.begin(), rest.end());
+    pool.pop_back();
+    Region cont;
+    Inst inc;
+    inc.op = Op::kIAdd;
+    inc.dst = counter;
+    inc.src[0] = counter;
+    inc.src[1] = constant(1);
+    emit(cont, inc);
+    loops.pop_back();
+    open.pop_back();
+    p.nodes[n].regions = {body, cont};
+    put_node(r, n);
+  }
+  void switch_node(Region& r, int depth, std::vector<uint32_t>& open, std::vector<uint32_t>& loops) {
+    uint32_t n = node(NodeKind::kSwitch);
+    p.nodes[n].cond = op(r, Op::kBitAnd, operand(), constant(3));
+    open.push_back(n);
+    std::vector<SwitchCase> cases(3);
+    cases[0].values = {0};
+    cases[1].values = {1, 2};
+    cases[2].is_default = true;
+    if (chance(50)) std::swap(cases[1], cases[2]);
+    std::vector<Region> regions;
+    for (size_t i = 0; i < cases.size(); ++i) {
+      Region c;
+      if (chance(40)) {  // an edge copy for direct entries only
+        cases[i].prologue = 1;
+        pure(c);
+      }
+      Region body = region(depth + 1, open, loops);
+      c.insert(c.end(), body.begin(), body.end());
+      if (i + 1 < cases.size() && chance(40)) {
+        uint32_t ft = node(NodeKind::kFallThrough);
+        p.nodes[ft].target = n;
+        put_node(c, ft);
+      }
+      regions.push_back(c);
+    }
+    open.pop_back();
+    p.nodes[n].cases = cases;
+    p.nodes[n].regions = regions;
+    put_node(r, n);
+  }
+};
+
+}  // namespace
+
+Program random_program(uint32_t seed, uint32_t invocations) {
+  Gen g(seed);
+  Program& p = g.p;
+  p.stage = abi::Stage::kCompute;
+  p.entry_name = "random";
+  p.local_size[0] = invocations;
+  p.private_bytes = 64;  // 16 words; offsets up to 19 words test the bounds
+  p.has_side_effects = true;
+  Binding in, out;
+  in.space = out.space = Space::kStorageBuffer;
+  out.binding = 1;
+  out.written = true;
+  p.bindings = {in, out};
+  Region& body = p.body;
+  Inst bi;
+  bi.op = Op::kBuiltin;
+  bi.imm = static_cast<uint32_t>(Builtin::kGlobalInvocationId);
+  bi.dst = p.new_reg(Type::kI32);
+  g.emit(body, bi);
+  g.gid = bi.dst;
+  g.pool.push_back(g.gid);
+  for (int k = 0; k < 4; ++k) {  // per-lane varied inputs
+    Inst ld;
+    ld.op = Op::kLoad;
+    ld.space = Space::kStorageBuffer;
+    ld.src[0] = g.op(body, Op::kShl, g.op(body, Op::kIAdd, g.gid, g.constant(uint32_t(k) * 37)), g.constant(2));
+    ld.dst = p.new_reg(Type::kI32);
+    g.emit(body, ld);
+    g.pool.push_back(ld.dst);
+  }
+  std::vector<uint32_t> open, loops;
+  g.insts_left = 160;
+  Region main = g.region(0, open, loops);
+  // Keep the top-level values visible to the final stores.
+  std::vector<Reg> results;
+  for (Stmt s : main)
+    if (!s.is_node && p.insts[s.index].dst != kNoReg) results.push_back(p.insts[s.index].dst);
+  body.insert(body.end(), main.begin(), main.end());
+  // Every invocation stores a sample of the registers to its own output words.
+  for (uint32_t k = 0; k < kOutputSlots; ++k) {
+    Inst st;
+    st.op = Op::kStore;
+    st.space = Space::kStorageBuffer;
+    st.imm = 1;
+    st.src[0] = g.op(body, Op::kIAdd, g.op(body, Op::kIMul, g.gid, g.constant(kOutputSlots * 4)), g.constant(k * 4));
+    // Any register: values defined in constructs too (masked writes leave the rest 0).
+    st.src[2] = k < results.size() && g.chance(50) ? results[k] : static_cast<Reg>(g.pick(static_cast<uint32_t>(p.regs.size())));
+    g.emit(body, st);
+  }
+  return p;
+}
+
+}  // namespace mosaic::test

@@ -1,0 +1,21 @@
+// Random Mosaic IR programs for differential testing of the backends: expression
+// trees over every pure op with adversarial constants (NaN, Inf, -0, denormals,
+// INT_MIN), nested If/Loop/Switch with Break/Continue/FallThrough/Return, and
+// loads/stores/atomics on buffers and private memory, in bounds and out of them.
+// Every loop counts towards a per-lane limit, so every program terminates.
+#pragma once
+#include <cstdint>
+
+#include "compiler/ir.h"
+
+namespace mosaic::test {
+
+// Buffer layout the programs expect: set 0 binding 0 holds kInputWords words
+// (read only); binding 1 holds kOutputSlots words per invocation.
+constexpr uint32_t kInputWords = 256;
+constexpr uint32_t kOutputSlots = 24;
+
+// A compute program of `invocations` lanes (local_size x).
+ir::Program random_program(uint32_t seed, uint32_t invocations);
+
+}  // namespace mosaic::test
