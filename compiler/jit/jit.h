@@ -22,6 +22,8 @@ class Code {
   virtual ~Code() = default;
   GroupFn fn = nullptr;
   uint32_t width = 8;
+  uint32_t builtins_used = 0;  // bit per ir::Builtin the program reads: the rest is not filled in
+  bool uses_private = false;
 };
 
 // Compiles `p` for `simd_width` lanes (or returns cached code for an identical

@@ -175,6 +175,7 @@ bool Codegen::build(const std::string& name) {
   vi1 = llvm::FixedVectorType::get(b.getInt1Ty(), W);
   vi64 = llvm::FixedVectorType::get(i64, W);
   vptr = llvm::FixedVectorType::get(ptr, W);
+  zero_word = new llvm::GlobalVariable(mod, i32, true, llvm::GlobalValue::InternalLinkage, b.getInt32(0), "zero_word");
   auto* ft = llvm::FunctionType::get(i32, {ptr}, false);
   fn = llvm::Function::Create(ft, llvm::Function::ExternalLinkage, name, mod);
   frame = fn->getArg(0);

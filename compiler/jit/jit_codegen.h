@@ -48,6 +48,7 @@ struct Codegen {
   llvm::AllocaInst* steps = nullptr;     // i64 budget left
   llvm::AllocaInst* scratch = nullptr;   // [5 x W x i32] thunk operands
   llvm::AllocaInst* image_area = nullptr;
+  llvm::Constant* zero_word = nullptr;   // what out-of-bounds scalar loads read
 
   Codegen(const ir::Program& prog, uint32_t width, llvm::LLVMContext& c, llvm::Module& m)
       : p(prog), W(width), ctx(c), mod(m), b(c) {}

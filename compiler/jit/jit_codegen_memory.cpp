@@ -107,16 +107,57 @@ void Codegen::memory(uint32_t index, llvm::Value* m) {
       size = frame_field(offsetof(Frame, shared_size), i64);
     }
     if (in.op == Op::kStore && (in.space == Space::kPushConstant || in.space == Space::kUniform)) return;  // read-only
+    llvm::Value* has_data = b.CreateICmpNE(data, llvm::ConstantPointerNull::get(b.getPtrTy()));
+    if (in.op == Op::kLoad && const_off) {
+      // One address for every lane (uniform-buffer constants): one scalar load.
+      uint64_t a = uint64_t(off) + in.imm2;
+      llvm::Value* ok = b.CreateAnd(has_data, b.CreateICmpULE(b.getInt64(a + 4), size));
+      llvm::Value* word = b.CreateSelect(ok, gep8(data, 0), zero_word);
+      llvm::Value* at = b.CreateSelect(ok, b.getInt64(a), b.getInt64(0));
+      llvm::Value* v = b.CreateAlignedLoad(i32, b.CreateGEP(b.getInt8Ty(), word, at), llvm::Align(1));
+      write(in.dst, b.CreateVectorSplat(W, v), m);
+      return;
+    }
     llvm::Value* addr = b.CreateAdd(b.CreateZExt(read(in.src[0]), vi64), llvm::ConstantInt::get(vi64, in.imm2));
     llvm::Value* end = b.CreateAdd(addr, llvm::ConstantInt::get(vi64, 4));
     llvm::Value* ok = b.CreateAnd(m, b.CreateICmpULE(end, b.CreateVectorSplat(W, size)));
-    ok = b.CreateAnd(ok, b.CreateVectorSplat(W, b.CreateICmpNE(data, llvm::ConstantPointerNull::get(b.getPtrTy()))));
+    ok = b.CreateAnd(ok, b.CreateVectorSplat(W, has_data));
+    llvm::Value* store_mask = in.op == Op::kStore ? b.CreateAnd(ok, not_helper) : ok;
+    // Consecutive words from an active lane 0, all in bounds: one vector access;
+    // otherwise a gather/scatter with each lane's own bounds check.
+    std::vector<llvm::Constant*> steps_c(W);
+    for (uint32_t l = 0; l < W; ++l) steps_c[l] = b.getInt64(uint64_t(l) * 4);
+    llvm::Value* first = b.CreateExtractElement(addr, uint64_t(0));
+    llvm::Value* expect = b.CreateAdd(b.CreateVectorSplat(W, first), llvm::ConstantVector::get(steps_c));
+    llvm::Value* lane_ok = b.CreateOr(b.CreateICmpEQ(addr, expect), b.CreateNot(m));
+    llvm::Value* contiguous = b.CreateAnd(b.CreateAnd(has_data, b.CreateExtractElement(m, uint64_t(0))),
+                                          b.CreateICmpULE(b.CreateAdd(first, b.getInt64(uint64_t(W) * 4)), size));
+    contiguous = b.CreateAnd(contiguous, b.CreateICmpEQ(b.CreateBitCast(lane_ok, b.getIntNTy(W)),
+                                                        llvm::ConstantInt::getAllOnesValue(b.getIntNTy(W))));
+    auto* vec = llvm::BasicBlock::Create(ctx, "contiguous", fn);
+    auto* lanes = llvm::BasicBlock::Create(ctx, "per_lane", fn);
+    auto* done = llvm::BasicBlock::Create(ctx, "access_done", fn);
+    b.CreateCondBr(contiguous, vec, lanes);
+    b.SetInsertPoint(vec);
+    llvm::Value* base = b.CreateGEP(b.getInt8Ty(), data, first);
+    llvm::Value* fast = nullptr;
+    llvm::Value* vmask = in.op == Op::kStore ? b.CreateAnd(m, not_helper) : m;
+    if (in.op == Op::kLoad) fast = b.CreateMaskedLoad(vi32, base, llvm::Align(1), vmask, splat(0));
+    else b.CreateMaskedStore(read(in.src[2]), base, llvm::Align(1), vmask);
+    b.CreateBr(done);
+    b.SetInsertPoint(lanes);
     llvm::Value* ptrs = b.CreateGEP(b.getInt8Ty(), data, addr);
+    llvm::Value* slow = nullptr;
+    // Overlapping lanes are written in lane order (LangRef), as the interpreter does.
+    if (in.op == Op::kLoad) slow = b.CreateMaskedGather(vi32, ptrs, llvm::Align(1), ok, splat(0));
+    else b.CreateMaskedScatter(read(in.src[2]), ptrs, llvm::Align(1), store_mask);
+    b.CreateBr(done);
+    b.SetInsertPoint(done);
     if (in.op == Op::kLoad) {
-      write(in.dst, b.CreateMaskedGather(vi32, ptrs, llvm::Align(1), ok, splat(0)), m);
-    } else {
-      // Overlapping lanes are written in lane order (LangRef), as the interpreter does.
-      b.CreateMaskedScatter(read(in.src[2]), ptrs, llvm::Align(1), b.CreateAnd(ok, not_helper));
+      auto* phi = b.CreatePHI(vi32, 2);
+      phi->addIncoming(fast, vec);
+      phi->addIncoming(slow, lanes);
+      write(in.dst, phi, m);
     }
     return;
   }

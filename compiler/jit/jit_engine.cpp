@@ -154,6 +154,9 @@ Status compile(const Program& p, uint32_t simd_width, std::shared_ptr<const Code
   if (const char* dump = std::getenv("MOSAIC_DUMP_LLVM"); dump && dump[0] == '1') mod->print(llvm::errs(), nullptr);
   auto code = std::make_shared<JitCode>();
   code->width = simd_width;
+  for (const Inst& in : p.insts)
+    if (in.op == Op::kBuiltin && in.imm < 32) code->builtins_used |= 1u << in.imm;
+  code->uses_private = p.private_bytes > 0;
   code->tracker = e.lljit->getMainJITDylib().createResourceTracker();
   if (llvm::Error err = e.lljit->addIRModule(code->tracker, llvm::orc::ThreadSafeModule(std::move(mod), std::move(ctx))))
     return Status::error(StatusCode::kUnsupported, "JIT: " + llvm::toString(std::move(err)));

@@ -176,7 +176,7 @@ Status run_workgroup(const Code& code, const Program& p, const abi::Resources& r
   const uint32_t W = code.width;
   const uint32_t* ls = p.local_size;
   const uint32_t n = ls[0] * ls[1] * ls[2];
-  std::vector<BufferSpan> buffers;
+  thread_local std::vector<BufferSpan> buffers;
   resolve_buffers(p, res, buffers);
   thread_local std::vector<uint32_t> builtins, priv;
   builtins.assign(size_t(Builtin::kCount_) * 4 * W, 0);
@@ -195,20 +195,31 @@ Status run_workgroup(const Code& code, const Program& p, const abi::Resources& r
       set(Builtin::kSubgroupLocalInvocationId, 0, l, l);
     }
   // No barriers (compile() refuses them), so the SIMD groups run one after the other.
+  const uint32_t used = code.builtins_used;
+  const bool per_lane = used & ((1u << uint32_t(Builtin::kLocalInvocationId)) | (1u << uint32_t(Builtin::kGlobalInvocationId)) |
+                                (1u << uint32_t(Builtin::kLocalInvocationIndex)));
+  uint32_t lid[3] = {0, 0, 0};  // of the next lane, stepped without divisions
+  static uint32_t no_private[1];
   for (uint32_t base = 0; base < n; base += W) {
-    f.exec_mask = 0;
-    for (uint32_t l = 0; l < W; ++l) {
-      uint32_t i = base + l;
-      if (i < n) f.exec_mask |= 1u << l;
-      uint32_t lid[3] = {i % ls[0], (i / ls[0]) % ls[1], i / (ls[0] * ls[1])};
+    const uint32_t count = n - base < W ? n - base : W;
+    f.exec_mask = count >= 32 ? ~0u : (1u << count) - 1;
+    for (uint32_t l = 0; per_lane && l < W; ++l) {
       for (uint32_t k = 0; k < 3; ++k) {
         set(Builtin::kLocalInvocationId, k, l, lid[k]);
         set(Builtin::kGlobalInvocationId, k, l, (wg.workgroup_id[k] + wg.base_workgroup[k]) * ls[k] + lid[k]);
       }
-      set(Builtin::kLocalInvocationIndex, 0, l, i);
+      set(Builtin::kLocalInvocationIndex, 0, l, base + l);
+      if (++lid[0] == ls[0]) {
+        lid[0] = 0;
+        if (++lid[1] == ls[1]) { lid[1] = 0; ++lid[2]; }
+      }
     }
-    priv.assign(size_t(p.private_bytes / 4 + 1) * W, 0);
-    f.priv = priv.data();
+    if (code.uses_private) {
+      priv.assign(size_t(p.private_bytes / 4 + 1) * W, 0);
+      f.priv = priv.data();
+    } else {
+      f.priv = no_private;
+    }
     f.helper_mask = 0;
     if (code.fn(&f) != kGroupOk)
       return Status::error(StatusCode::kRuntimeLimit, "instruction budget exhausted (endless loop?)");
@@ -221,7 +232,7 @@ Status run_simd_group(const Code& code, const Program& p, const abi::Resources& 
   if (p.stage == abi::Stage::kCompute) return Status::error(StatusCode::kInvalidArgument, "compute programs run per workgroup");
   const uint32_t W = code.width;
   if (g.lane_count != W) return Status::error(StatusCode::kInvalidArgument, "lane count differs from the compiled width");
-  std::vector<BufferSpan> buffers;
+  thread_local std::vector<BufferSpan> buffers;
   resolve_buffers(p, res, buffers);
   thread_local std::vector<uint32_t> builtins, priv;
   builtins.assign(size_t(Builtin::kCount_) * 4 * W, 0);

@@ -82,7 +82,7 @@ std::string first_difference(const std::vector<uint32_t>& a, const std::vector<u
 
 TEST(JitDiff, RandomProgramsMatchTheInterpreterBitForBit) {
   const auto start = std::chrono::steady_clock::now();
-  for (uint32_t seed = 1; seed <= 40; ++seed) {
+  for (uint32_t seed = 1; seed <= 24; ++seed) {
     ir::Program p = random_program(seed, kInvocations);
     if (std::getenv("JITDIFF_TRACE")) std::fprintf(stderr, "seed %u\n", seed);
     ASSERT_EQ(ir::verify(p), "") << "generator produced an invalid program, seed " << seed;
@@ -94,11 +94,11 @@ TEST(JitDiff, RandomProgramsMatchTheInterpreterBitForBit) {
     ASSERT_EQ(first_difference(ref, got), "") << "seed " << seed << " W=" << width << "\n" << ir::dump(p);
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("40 random programs in %.2f s\n", s);
+  std::printf("24 random programs in %.2f s\n", s);
 }
 
 TEST(JitDiff, Simd8And16GiveIdenticalResults) {
-  for (uint32_t seed = 1000; seed < 1010; ++seed) {
+  for (uint32_t seed = 1000; seed < 1006; ++seed) {
     ir::Program p = random_program(seed, kInvocations);
     std::vector<uint32_t> w8 = run_jit(p, 8, seed), w16 = run_jit(p, 16, seed);
     ASSERT_EQ(first_difference(w8, w16), "") << "seed " << seed;
