@@ -4,6 +4,7 @@ file(STRINGS ${Vulkan_INCLUDE_DIR}/vulkan/vulkan_core.h MOSAIC_VK_HEADER_LINE RE
 string(REGEX REPLACE ".* ([0-9]+)$" "\\1" MOSAIC_VK_HEADER_VERSION "${MOSAIC_VK_HEADER_LINE}")
 add_custom_command(
   OUTPUT ${GEN_DIR}/entrypoints.h ${GEN_DIR}/entrypoints.cpp ${GEN_DIR}/vk_names.h ${GEN_DIR}/vk_names.cpp
+         ${GEN_DIR}/extension_commands.h
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gen/gen_entrypoints.py ${MOSAIC_VK_XML} ${GEN_DIR}
   DEPENDS gen/gen_entrypoints.py gen/extensions.py ${MOSAIC_VK_XML}
   COMMENT "Generating entry points from vk.xml")

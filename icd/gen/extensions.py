@@ -19,4 +19,40 @@ DEVICE = [
     "VK_KHR_swapchain",
     "VK_KHR_synchronization2",
     "VK_KHR_timeline_semaphore",
+] + [
+    # Core functionality of Vulkan 1.1-1.3 that Mosaic implements and reports
+    # (features on where the extension has any), under its extension name too:
+    # programs written for 1.0/1.1 devices ask for these names. Their commands
+    # alias the core ones; tests/api/extension_commands_test.cpp checks that
+    # every command of every exposed extension resolves.
+    "VK_EXT_host_query_reset",
+    "VK_EXT_image_robustness",
+    "VK_EXT_inline_uniform_block",
+    "VK_EXT_pipeline_creation_cache_control",
+    "VK_EXT_private_data",
+    "VK_EXT_scalar_block_layout",
+    "VK_EXT_shader_demote_to_helper_invocation",
+    "VK_EXT_tooling_info",
+    "VK_KHR_create_renderpass2",
+    "VK_KHR_descriptor_update_template",
+    "VK_KHR_draw_indirect_count",
+    "VK_KHR_driver_properties",
+    "VK_KHR_dynamic_rendering",
+    "VK_KHR_format_feature_flags2",
+    "VK_KHR_image_format_list",
+    "VK_KHR_imageless_framebuffer",
+    "VK_KHR_maintenance1",
+    "VK_KHR_maintenance2",
+    "VK_KHR_maintenance3",
+    "VK_KHR_maintenance4",
+    "VK_KHR_relaxed_block_layout",
+    "VK_KHR_sampler_mirror_clamp_to_edge",
+    "VK_KHR_separate_depth_stencil_layouts",
+    "VK_KHR_shader_draw_parameters",
+    "VK_KHR_shader_integer_dot_product",
+    "VK_KHR_shader_terminate_invocation",
+    "VK_KHR_storage_buffer_storage_class",
+    "VK_KHR_uniform_buffer_standard_layout",
+    "VK_KHR_vulkan_memory_model",
+    "VK_KHR_zero_initialize_workgroup_memory",
 ]

@@ -59,3 +59,6 @@ target_compile_definitions(api_image_fetch_test PRIVATE MOSAIC_API_SHADER_DIR="$
 mosaic_add_test(NAME api_inline_uniform_block_test SOURCES inline_uniform_block_test.cpp LIBS mosaic_vk_fixture)
 add_dependencies(api_inline_uniform_block_test mosaic_api_test_shaders mosaic_icd)
 target_compile_definitions(api_inline_uniform_block_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+mosaic_add_test(NAME api_extension_commands_test SOURCES extension_commands_test.cpp LIBS mosaic_vk_fixture)
+target_include_directories(api_extension_commands_test PRIVATE ${PROJECT_BINARY_DIR}/icd/generated)
+add_dependencies(api_extension_commands_test mosaic_icd)

@@ -160,7 +160,6 @@ const std::set<std::string> kKnownMissing = {
     "multiview",                       // no view mask in render passes or dynamic rendering
     "subgroupBroadcastDynamicId",      // subgroup operations beyond basic are not implemented
     "shaderSubgroupExtendedTypes",     // subgroup arithmetic is not implemented
-    "hostQueryReset",                  // queries: another engineer's work
     "subgroupSizeControl",             // one subgroup size (8); the control structures are not read
     "computeFullSubgroups",            // as subgroupSizeControl
     "bufferDeviceAddress",             // PhysicalStorageBuffer pointers are not implemented
