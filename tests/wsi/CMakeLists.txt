@@ -39,3 +39,6 @@ if(MOSAIC_XVFB_RUN)
     COMMAND ${CMAKE_COMMAND} -DICD=${MOSAIC_ICD_JSON} -P ${CMAKE_CURRENT_SOURCE_DIR}/vulkaninfo_x11.cmake)
   set_tests_properties(wsi_vulkaninfo_x11 PROPERTIES LABELS "no-sanitize;x11")
 endif()
+
+add_test(NAME wsi_no_x_link_dependency
+  COMMAND ${CMAKE_COMMAND} -DICD_LIB=$<TARGET_FILE:mosaic_icd> -P ${CMAKE_CURRENT_SOURCE_DIR}/no_x_link.cmake)
