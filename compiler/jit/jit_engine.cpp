@@ -6,10 +6,17 @@
 #include <llvm/ExecutionEngine/Orc/LLJIT.h>
 #include <llvm/IR/Verifier.h>
 #include <llvm/Passes/PassBuilder.h>
+#include <llvm/Transforms/InstCombine/InstCombine.h>
+#include <llvm/Transforms/Scalar/ADCE.h>
+#include <llvm/Transforms/Scalar/EarlyCSE.h>
+#include <llvm/Transforms/Scalar/SROA.h>
+#include <llvm/Transforms/Scalar/SimplifyCFG.h>
 #include <llvm/Support/TargetSelect.h>
 #include <llvm/Target/TargetMachine.h>
 #include <llvm/TargetParser/Host.h>
 
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <mutex>
@@ -38,7 +45,7 @@ Engine* create_engine() {
   llvm::InitializeNativeTargetAsmPrinter();
   auto jtmb = llvm::orc::JITTargetMachineBuilder::detectHost();
   if (!jtmb) { e->error = llvm::toString(jtmb.takeError()); return e; }
-  jtmb->setCodeGenOptLevel(llvm::CodeGenOptLevel::Default);
+  jtmb->setCodeGenOptLevel(llvm::CodeGenOptLevel::Less);  // the IR is optimised already; -O1 instruction selection compiles faster
   jtmb->getOptions().AllowFPOpFusion = llvm::FPOpFusion::Strict;  // never contract: DESIGN §2
   e->cpu = jtmb->getCPU();
   e->features = jtmb->getFeatures().getString();
@@ -105,6 +112,11 @@ std::string cache_key(const Program& p, uint32_t width) {
   return s;
 }
 
+// The code is vector code already and has no calls to inline or loops to
+// vectorise, so the full -O2 module pipeline spends most of its time finding
+// nothing: by default a lean function pipeline (promotion to SSA, combining,
+// CSE, CFG cleanup) gives the same code in a fraction of the compile time.
+// MOSAIC_JIT_OPT=2 runs LLVM's -O2 pipeline instead.
 void optimize(Engine& e, llvm::Module& m) {
   llvm::LoopAnalysisManager lam;
   llvm::FunctionAnalysisManager fam;
@@ -116,8 +128,26 @@ void optimize(Engine& e, llvm::Module& m) {
   pb.registerFunctionAnalyses(fam);
   pb.registerLoopAnalyses(lam);
   pb.crossRegisterProxies(lam, fam, cgam, mam);
-  llvm::ModulePassManager mpm = pb.buildPerModuleDefaultPipeline(llvm::OptimizationLevel::O2);
-  mpm.run(m, mam);
+  static const bool full = [] {
+    const char* o = std::getenv("MOSAIC_JIT_OPT");
+    return o && o[0] == '2';
+  }();
+  if (full) {
+    llvm::ModulePassManager mpm = pb.buildPerModuleDefaultPipeline(llvm::OptimizationLevel::O2);
+    mpm.run(m, mam);
+    return;
+  }
+  llvm::FunctionPassManager fpm;
+  fpm.addPass(llvm::SROAPass(llvm::SROAOptions::ModifyCFG));
+  fpm.addPass(llvm::EarlyCSEPass());
+  fpm.addPass(llvm::InstCombinePass());
+  fpm.addPass(llvm::SimplifyCFGPass());
+  fpm.addPass(llvm::EarlyCSEPass());
+  fpm.addPass(llvm::InstCombinePass());
+  fpm.addPass(llvm::ADCEPass());
+  fpm.addPass(llvm::SimplifyCFGPass());
+  for (llvm::Function& f : m)
+    if (!f.isDeclaration()) fpm.run(f, fam);
 }
 
 }  // namespace
@@ -138,6 +168,8 @@ Status compile(const Program& p, uint32_t simd_width, std::shared_ptr<const Code
       if ((out = it->second.lock())) return Status::ok();
     name = "mosaic_stage_" + std::to_string(e.next_id++);
   }
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
   auto ctx = std::make_unique<llvm::LLVMContext>();
   auto mod = std::make_unique<llvm::Module>(name, *ctx);
   mod->setDataLayout(e.tm->createDataLayout());
@@ -150,7 +182,9 @@ Status compile(const Program& p, uint32_t simd_width, std::shared_ptr<const Code
   cg.fn->addFnAttr("target-cpu", e.cpu);
   cg.fn->addFnAttr("target-features", e.features);
   cg.fn->addFnAttr(llvm::Attribute::NoUnwind);
+  const auto t1 = clock::now();
   optimize(e, *mod);
+  const auto t2 = clock::now();
   if (const char* dump = std::getenv("MOSAIC_DUMP_LLVM"); dump && dump[0] == '1') mod->print(llvm::errs(), nullptr);
   auto code = std::make_shared<JitCode>();
   code->width = simd_width;
@@ -163,6 +197,11 @@ Status compile(const Program& p, uint32_t simd_width, std::shared_ptr<const Code
   auto sym = e.lljit->lookup(name);
   if (!sym) return Status::error(StatusCode::kUnsupported, "JIT: " + llvm::toString(sym.takeError()));
   code->fn = sym->toPtr<GroupFn>();
+  if (const char* stats = std::getenv("MOSAIC_JIT_STATS"); stats && stats[0] == '1') {
+    auto ms = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+    std::fprintf(stderr, "mosaic jit: %s W=%u %zu insts: IR %.2f ms, passes %.2f ms, machine code %.2f ms\n",
+                 p.entry_name.c_str(), simd_width, p.insts.size(), ms(t0, t1), ms(t1, t2), ms(t2, clock::now()));
+  }
   {
     std::lock_guard<std::mutex> lock(e.mu);
     e.cache[key] = code;
