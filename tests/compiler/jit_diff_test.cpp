@@ -1,7 +1,8 @@
 // Differential tests of the JIT against the reference interpreter (DESIGN §2):
 // random programs (random_program.h) run on both and at SIMD widths 8 and 16
-// must write the same bits. The seed of a failing program is printed;
-// MOSAIC_DUMP_IR-style output comes from ir::dump.
+// must write the same bits. A failure prints the seed, the first differing
+// word and the program (ir::dump). Mutating one inlined op (FMin's NaN rule)
+// makes the random test fail, so it sees the values the programs compute.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -84,7 +85,6 @@ TEST(JitDiff, RandomProgramsMatchTheInterpreterBitForBit) {
   const auto start = std::chrono::steady_clock::now();
   for (uint32_t seed = 1; seed <= 24; ++seed) {
     ir::Program p = random_program(seed, kInvocations);
-    if (std::getenv("JITDIFF_TRACE")) std::fprintf(stderr, "seed %u\n", seed);
     ASSERT_EQ(ir::verify(p), "") << "generator produced an invalid program, seed " << seed;
     std::vector<uint32_t> ref = run_interp(p, 8, seed);
     std::vector<uint32_t> ref16 = run_interp(p, 16, seed);

@@ -289,20 +289,22 @@ Program random_program(uint32_t seed, uint32_t invocations) {
   std::vector<uint32_t> open, loops;
   g.insts_left = 160;
   Region main = g.region(0, open, loops);
-  // Keep the top-level values visible to the final stores.
-  std::vector<Reg> results;
-  for (Stmt s : main)
-    if (!s.is_node && p.insts[s.index].dst != kNoReg) results.push_back(p.insts[s.index].dst);
   body.insert(body.end(), main.begin(), main.end());
-  // Every invocation stores a sample of the registers to its own output words.
-  for (uint32_t k = 0; k < kOutputSlots; ++k) {
+  // Every invocation stores every register an instruction wrote to its own
+  // output words, so no wrong value can go unseen.
+  std::vector<uint8_t> seen(p.regs.size(), 0);
+  std::vector<Reg> written;
+  for (const Inst& in : p.insts)
+    if (in.dst != kNoReg && !seen[in.dst]) { seen[in.dst] = 1; written.push_back(in.dst); }
+  Reg base = g.op(body, Op::kIMul, g.gid, g.constant(kOutputSlots * 4));
+  for (uint32_t k = 0; k < kOutputSlots && k < written.size(); ++k) {
     Inst st;
     st.op = Op::kStore;
     st.space = Space::kStorageBuffer;
     st.imm = 1;
-    st.src[0] = g.op(body, Op::kIAdd, g.op(body, Op::kIMul, g.gid, g.constant(kOutputSlots * 4)), g.constant(k * 4));
-    // Any register: values defined in constructs too (masked writes leave the rest 0).
-    st.src[2] = k < results.size() && g.chance(50) ? results[k] : static_cast<Reg>(g.pick(static_cast<uint32_t>(p.regs.size())));
+    st.src[0] = base;
+    st.imm2 = k * 4;
+    st.src[2] = written[k];
     g.emit(body, st);
   }
   return p;

@@ -11,9 +11,10 @@
 namespace mosaic::test {
 
 // Buffer layout the programs expect: set 0 binding 0 holds kInputWords words
-// (read only); binding 1 holds kOutputSlots words per invocation.
+// (read only); binding 1 holds kOutputSlots words per invocation: at the end
+// every register an instruction wrote (up to kOutputSlots) is stored there.
 constexpr uint32_t kInputWords = 256;
-constexpr uint32_t kOutputSlots = 24;
+constexpr uint32_t kOutputSlots = 256;
 
 // A compute program of `invocations` lanes (local_size x).
 ir::Program random_program(uint32_t seed, uint32_t invocations);
