@@ -253,6 +253,9 @@ Status run_simd_group(const Code& code, const Program& p, const abi::Resources& 
     set(Builtin::kHelperInvocation, 0, l, (f.helper_mask >> l) & 1u);
     set(Builtin::kSubgroupSize, 0, l, W);
     set(Builtin::kSubgroupLocalInvocationId, 0, l, l);
+    set(Builtin::kBaseVertex, 0, l, g.base_vertex);  // shaderDrawParameters: one value per draw
+    set(Builtin::kBaseInstance, 0, l, g.base_instance);
+    set(Builtin::kDrawIndex, 0, l, g.draw_index);
   }
   priv.assign(size_t(p.private_bytes / 4 + 1) * W, 0);
   f.priv = priv.data();

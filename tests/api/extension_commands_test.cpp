@@ -43,11 +43,20 @@ class ExtensionCommands : public VkTest {
     vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, nullptr);
     device_list_.resize(n);
     vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, device_list_.data());
+    // Some extensions require their feature on when enabled (e.g. drawIndirectCount
+    // with VK_KHR_draw_indirect_count): enable every feature the device reports.
+    f2_.pNext = &f11_, f11_.pNext = &f12_, f12_.pNext = &f13_;
+    vkGetPhysicalDeviceFeatures2(pd, &f2_);
     vkDestroyInstance(probe, nullptr);
+    device_features_chain_ = &f2_;
     for (const VkExtensionProperties& e : device_list_) device_extensions_.push_back(e.extensionName);
     VkTest::SetUp();
   }
   std::vector<VkExtensionProperties> instance_list_, device_list_;
+  VkPhysicalDeviceFeatures2 f2_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+  VkPhysicalDeviceVulkan11Features f11_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
+  VkPhysicalDeviceVulkan12Features f12_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  VkPhysicalDeviceVulkan13Features f13_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
 };
 
 TEST_F(ExtensionCommands, EveryCommandOfEveryExposedExtensionResolves) {
