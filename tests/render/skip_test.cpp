@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <unistd.h>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -24,11 +25,13 @@ namespace diff = mosaic::imagediff;
 namespace {
 
 // The ICD reads MOSAIC_STATS once, at its first submission: set it before
-// anything runs. Every submission appends one line to this file.
+// anything runs. Every submission appends one line to this file, one file per
+// process (ctest runs the cases of this program in parallel processes).
 const std::string kStatsFile = [] {
-  std::string path = std::string(MOSAIC_BINARY_DIR) + "/tests/render/skip_test_stats.txt";
+  std::string path = std::string(MOSAIC_BINARY_DIR) + "/tests/render/skip_test_stats_" + std::to_string(getpid()) + ".txt";
   std::remove(path.c_str());
   setenv("MOSAIC_STATS", path.c_str(), 1);
+  std::atexit([] { std::remove((std::string(MOSAIC_BINARY_DIR) + "/tests/render/skip_test_stats_" + std::to_string(getpid()) + ".txt").c_str()); });
   return path;
 }();
 
