@@ -63,7 +63,12 @@ set_target_properties(mosaic_icd PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_options(mosaic_icd PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/mosaic_icd.map -Wl,--no-undefined)
+# -z nodelete: the loader dlcloses the ICD at vkDestroyInstance, but the JIT's
+# LLVM state (one ORC engine per process, LLVM's own globals and atexit
+# handlers) cannot be torn down and reloaded safely; staying resident is what
+# Mesa's LLVM drivers do too, and it keeps that state reachable for LeakSanitizer.
+target_link_options(mosaic_icd PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/mosaic_icd.map -Wl,--no-undefined
+                    -Wl,-z,nodelete)
 set_property(TARGET mosaic_icd APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mosaic_icd.map)
 
 # The build tree's manifest points at the built library, so that
