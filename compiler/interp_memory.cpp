@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "compiler/interp_state.h"
+#include "compiler/ir_eval.h"
 
 namespace mosaic::interp {
 using namespace ir;
@@ -27,22 +28,7 @@ Span buffer(State& s, uint32_t slot, uint32_t desc_index) {
   return {db.elements[desc_index].buffer.data, db.elements[desc_index].buffer.size};
 }
 
-uint32_t atomic_apply(Op op, uint32_t old, uint32_t v, uint32_t cmp) {
-  switch (op) {
-    case Op::kAtomicAdd: return old + v;
-    case Op::kAtomicSub: return old - v;
-    case Op::kAtomicSMin: return static_cast<int32_t>(v) < static_cast<int32_t>(old) ? v : old;
-    case Op::kAtomicSMax: return static_cast<int32_t>(v) > static_cast<int32_t>(old) ? v : old;
-    case Op::kAtomicUMin: return v < old ? v : old;
-    case Op::kAtomicUMax: return v > old ? v : old;
-    case Op::kAtomicAnd: return old & v;
-    case Op::kAtomicOr: return old | v;
-    case Op::kAtomicXor: return old ^ v;
-    case Op::kAtomicExchange: return v;
-    case Op::kAtomicCompareExchange: return old == cmp ? v : old;
-    default: return old;
-  }
-}
+using eval::atomic_apply;
 
 }  // namespace
 
@@ -138,17 +124,7 @@ void exec_memory(State& s, const Inst& in, const uint8_t* m) {
     uint8_t* at = b.data + a;
     if (writes && in.op != Op::kStore && in.space == Space::kStorageBuffer &&
         (reinterpret_cast<uintptr_t>(at) & 3) == 0) {
-      // Workgroups of one dispatch run on several workers at once, so a
-      // read-modify-write of buffer memory is a real atomic. It is sequentially
-      // consistent: with a workgroup's instructions executed in program order
-      // by one worker, this is what meets the Vulkan memory model at every
-      // scope (availability, visibility, release/acquire): a seq_cst RMW
-      // orders the plain accesses around it as a release and an acquire.
-      std::atomic_ref<uint32_t> cell(*reinterpret_cast<uint32_t*>(at));
-      uint32_t old = cell.load();
-      while (!cell.compare_exchange_weak(old, atomic_apply(in.op, old, val[l], cmp[l]))) {
-      }
-      d[l] = old;
+      d[l] = eval::atomic_buffer_word(in.op, reinterpret_cast<uint32_t*>(at), val[l], cmp[l]);
       continue;
     }
     uint32_t cur;

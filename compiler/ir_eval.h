@@ -4,6 +4,7 @@
 // some results undefined (division by zero, out-of-range conversions, shifts
 // >= 32); Mosaic defines them here so that no input can trap.
 #pragma once
+#include <atomic>
 #include <cstdint>
 
 #include "compiler/glsl_math.h"
@@ -242,6 +243,39 @@ inline u32 pure(Op op, u32 a, u32 b, u32 c, u32 d) {
 #undef MOSAIC_X
     default: return 0;
   }
+}
+
+// Atomic*: the new value from the old one, the operand `v` and the comparator.
+inline u32 atomic_apply(Op op, u32 old, u32 v, u32 cmp) {
+  switch (op) {
+    case Op::kAtomicAdd: return old + v;
+    case Op::kAtomicSub: return old - v;
+    case Op::kAtomicSMin: return S(v) < S(old) ? v : old;
+    case Op::kAtomicSMax: return S(v) > S(old) ? v : old;
+    case Op::kAtomicUMin: return v < old ? v : old;
+    case Op::kAtomicUMax: return v > old ? v : old;
+    case Op::kAtomicAnd: return old & v;
+    case Op::kAtomicOr: return old | v;
+    case Op::kAtomicXor: return old ^ v;
+    case Op::kAtomicExchange: return v;
+    case Op::kAtomicCompareExchange: return old == cmp ? v : old;
+    default: return old;
+  }
+}
+
+// An atomic on a 4-byte-aligned buffer word; returns the old value.
+// Workgroups of one dispatch run on several workers at once, so a
+// read-modify-write of buffer memory is a real atomic. It is sequentially
+// consistent: with a workgroup's instructions executed in program order by
+// one worker, this is what meets the Vulkan memory model at every scope
+// (availability, visibility, release/acquire): a seq_cst RMW orders the plain
+// accesses around it as a release and an acquire. Every backend uses it.
+inline u32 atomic_buffer_word(Op op, u32* word, u32 v, u32 cmp) {
+  std::atomic_ref<u32> cell(*word);
+  u32 old = cell.load();
+  while (!cell.compare_exchange_weak(old, atomic_apply(op, old, v, cmp))) {
+  }
+  return old;
 }
 
 }  // namespace mosaic::ir::eval

@@ -14,22 +14,7 @@ using namespace ir;
 
 namespace {
 
-uint32_t atomic_apply(Op op, uint32_t old, uint32_t v, uint32_t cmp) {
-  switch (op) {
-    case Op::kAtomicAdd: return old + v;
-    case Op::kAtomicSub: return old - v;
-    case Op::kAtomicSMin: return static_cast<int32_t>(v) < static_cast<int32_t>(old) ? v : old;
-    case Op::kAtomicSMax: return static_cast<int32_t>(v) > static_cast<int32_t>(old) ? v : old;
-    case Op::kAtomicUMin: return v < old ? v : old;
-    case Op::kAtomicUMax: return v > old ? v : old;
-    case Op::kAtomicAnd: return old & v;
-    case Op::kAtomicOr: return old | v;
-    case Op::kAtomicXor: return old ^ v;
-    case Op::kAtomicExchange: return v;
-    case Op::kAtomicCompareExchange: return old == cmp ? v : old;
-    default: return old;
-  }
-}
+using eval::atomic_apply;
 
 BufferSpan buffer(const Frame& f, uint32_t slot, uint32_t index) {
   const abi::Descriptor* d = descriptor_element(*f.program, *f.res, slot, index);
@@ -114,8 +99,15 @@ extern "C" void mosaic_jit_memory(Frame* f, uint32_t width, uint32_t inst, uint3
       if (in.op != Op::kStore) d[l] = 0;
       continue;
     }
+    uint8_t* at = b.data + a;
+    if (in.op != Op::kLoad && in.op != Op::kStore && in.space == Space::kStorageBuffer &&
+        (reinterpret_cast<uintptr_t>(at) & 3) == 0) {
+      // Other workgroups run on other workers: a real atomic (ir_eval.h).
+      d[l] = eval::atomic_buffer_word(in.op, reinterpret_cast<uint32_t*>(at), val[l], cmp[l]);
+      continue;
+    }
     uint32_t cur;
-    std::memcpy(&cur, b.data + a, 4);
+    std::memcpy(&cur, at, 4);
     if (in.op == Op::kLoad) { d[l] = cur; continue; }
     uint32_t nv = in.op == Op::kStore ? val[l] : atomic_apply(in.op, cur, val[l], cmp[l]);
     std::memcpy(b.data + a, &nv, 4);

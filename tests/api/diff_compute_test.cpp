@@ -89,6 +89,18 @@ TEST_F(Differential, AtomicsHistogramMatchesExactly) {
   EXPECT_EQ(got, want);
 }
 
+// Workgroups run on several workers: buffer atomics must be real atomics in
+// every backend (the values are exact, so a lost update shows).
+TEST_F(Differential, ContendedBufferAtomicsLoseNothing) {
+  const uint32_t groups = 1024;
+  auto [m, l] = both("contended_counters", {std::vector<uint8_t>(9 * 4, 0)}, groups);
+  std::vector<uint32_t> got(9);
+  std::memcpy(got.data(), m[0].data(), 36);
+  for (int k = 0; k < 8; ++k) EXPECT_EQ(got[k], groups * 64 / 8) << "counter " << k;
+  EXPECT_EQ(got[8], groups * 64 - 1);
+  EXPECT_TRUE(same_words(m[0], l[0]));
+}
+
 TEST_F(Differential, ReductionMatchesExactly) {
   std::vector<uint32_t> v(256 * 9);
   for (uint32_t i = 0; i < v.size(); ++i) v[i] = i * 2654435761u >> 12;
