@@ -121,18 +121,7 @@ void exec_memory(State& s, const Inst& in, const uint8_t* m) {
       if (in.op != Op::kStore) d[l] = 0;
       continue;
     }
-    uint8_t* at = b.data + a;
-    if (writes && in.op != Op::kStore && in.space == Space::kStorageBuffer &&
-        (reinterpret_cast<uintptr_t>(at) & 3) == 0) {
-      d[l] = eval::atomic_buffer_word(in.op, reinterpret_cast<uint32_t*>(at), val[l], cmp[l]);
-      continue;
-    }
-    uint32_t cur;
-    std::memcpy(&cur, at, 4);
-    if (in.op == Op::kLoad) { d[l] = cur; continue; }
-    uint32_t nv = in.op == Op::kStore ? val[l] : atomic_apply(in.op, cur, val[l], cmp[l]);
-    std::memcpy(b.data + a, &nv, 4);
-    if (in.op != Op::kStore) d[l] = cur;
+    eval::buffer_word(in.op, in.space, b.data + a, val[l], cmp[l], d[l]);
   }
 }
 

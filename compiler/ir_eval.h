@@ -6,6 +6,7 @@
 #pragma once
 #include <atomic>
 #include <cstdint>
+#include <cstring>
 
 #include "compiler/glsl_math.h"
 #include "compiler/ir.h"
@@ -276,6 +277,25 @@ inline u32 atomic_buffer_word(Op op, u32* word, u32 v, u32 cmp) {
   while (!cell.compare_exchange_weak(old, atomic_apply(op, old, v, cmp))) {
   }
   return old;
+}
+
+// Load, Store or Atomic* on an in-range buffer word at `at` (bounds and
+// helper-lane checks done by the caller); sets `d` to the loaded or old value
+// (not for Store). Storage-buffer atomics on aligned words are real atomics.
+inline void buffer_word(Op op, Space space, uint8_t* at, u32 v, u32 cmp, u32& d) {
+  if (op != Op::kLoad && op != Op::kStore && space == Space::kStorageBuffer && (reinterpret_cast<uintptr_t>(at) & 3) == 0) {
+    d = atomic_buffer_word(op, reinterpret_cast<u32*>(at), v, cmp);
+    return;
+  }
+  u32 cur;
+  std::memcpy(&cur, at, 4);
+  if (op == Op::kLoad) {
+    d = cur;
+    return;
+  }
+  const u32 nv = op == Op::kStore ? v : atomic_apply(op, cur, v, cmp);
+  std::memcpy(at, &nv, 4);
+  if (op != Op::kStore) d = cur;
 }
 
 }  // namespace mosaic::ir::eval
