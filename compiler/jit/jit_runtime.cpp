@@ -215,7 +215,9 @@ Status run_simd_group(const Code& code, const Program& p, const abi::Resources& 
   thread_local std::vector<BufferSpan> buffers;
   resolve_buffers(p, res, buffers);
   thread_local std::vector<uint32_t> builtins, priv;
-  builtins.assign(size_t(Builtin::kCount_) * 4 * W, 0);
+  // Called per SIMD group of vertices or fragments: only the built-ins the
+  // program reads are written (the code reads no others), nothing is cleared.
+  builtins.resize(size_t(Builtin::kCount_) * 4 * W);
   Frame f = base_frame(p, res, buffers, max_steps);
   f.builtins = builtins.data();
   f.inputs = g.inputs;
@@ -223,8 +225,11 @@ Status run_simd_group(const Code& code, const Program& p, const abi::Resources& 
   const uint32_t all = W >= 32 ? ~0u : (1u << W) - 1;
   f.exec_mask = (g.exec_mask | g.helper_mask) & all;
   f.helper_mask = g.helper_mask & ~g.exec_mask & all;
-  auto set = [&](Builtin b, uint32_t comp, uint32_t lane, uint32_t v) { builtins[(size_t(b) * 4 + comp) * W + lane] = v; };
-  for (uint32_t l = 0; l < W; ++l) {
+  const uint32_t used = code.builtins_used;
+  auto set = [&](Builtin b, uint32_t comp, uint32_t lane, uint32_t v) {
+    if (used & (1u << uint32_t(b))) builtins[(size_t(b) * 4 + comp) * W + lane] = v;
+  };
+  for (uint32_t l = 0; used && l < W; ++l) {
     auto at = [&](const uint32_t* a) { return a ? a[l] : 0u; };
     set(Builtin::kVertexIndex, 0, l, at(g.vertex_index));
     set(Builtin::kInstanceIndex, 0, l, at(g.instance_index));
@@ -237,8 +242,13 @@ Status run_simd_group(const Code& code, const Program& p, const abi::Resources& 
     set(Builtin::kBaseInstance, 0, l, g.base_instance);
     set(Builtin::kDrawIndex, 0, l, g.draw_index);
   }
-  priv.assign(size_t(p.private_bytes / 4 + 1) * W, 0);
-  f.priv = priv.data();
+  static uint32_t no_private[1];
+  if (code.uses_private) {
+    priv.assign(size_t(p.private_bytes / 4 + 1) * W, 0);
+    f.priv = priv.data();
+  } else {
+    f.priv = no_private;
+  }
   int32_t rc = code.fn(&f);
   g.killed_mask = (f.killed_mask | (f.helper_mask & g.exec_mask)) & all;  // demoted lanes write nothing
   if (rc != kGroupOk) return Status::error(StatusCode::kRuntimeLimit, "instruction budget exhausted (endless loop?)");
