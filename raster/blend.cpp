@@ -73,12 +73,6 @@ bool init_tables() {
 }
 const bool tables_ready = init_tables();
 
-inline uint8_t encode_unorm8(float x) {  // encode_texel's UNORM rounding
-  if (!(x > 0.0f)) return 0;
-  if (x >= 1.0f) return 255;
-  return uint8_t(std::floor(double(x) * 255.0 + 0.5));
-}
-
 inline void decode(const ColorTarget& t, const uint8_t* src, TexelValue* v) {
   switch (t.fast) {
     case ColorTarget::Fast::RGBA8Unorm:
@@ -101,20 +95,7 @@ inline void decode(const ColorTarget& t, const uint8_t* src, TexelValue* v) {
 }
 
 inline void encode(const ColorTarget& t, const TexelValue& v, uint8_t* dst) {
-  switch (t.fast) {
-    case ColorTarget::Fast::RGBA8Unorm:
-      for (int c = 0; c < 4; ++c) dst[c] = encode_unorm8(v.f[c]);
-      return;
-    case ColorTarget::Fast::BGRA8Unorm:
-      dst[0] = encode_unorm8(v.f[2]);
-      dst[1] = encode_unorm8(v.f[1]);
-      dst[2] = encode_unorm8(v.f[0]);
-      dst[3] = encode_unorm8(v.f[3]);
-      return;
-    case ColorTarget::Fast::RGBA32: std::memcpy(dst, v.u, 16); return;
-    case ColorTarget::Fast::R32: std::memcpy(dst, v.u, 4); return;
-    case ColorTarget::Fast::None: encode_texel(*t.fmt, v, dst); return;
-  }
+  if (!encode_color_fast(t, v.u, dst)) encode_texel(*t.fmt, v, dst);
 }
 
 }  // namespace
@@ -149,10 +130,10 @@ void init_color_target(ColorTarget& t, const FormatInfo* f) {
   t.logic_op_ok = !any_srgb && (all_norm || f->kind != ValueKind::Float);
 }
 
-void encode_color(const ColorTarget& t, const uint32_t src[4], uint8_t* block) {
+void encode_color_slow(const ColorTarget& t, const uint32_t src[4], uint8_t* block) {
   TexelValue v;
   std::memcpy(v.u, src, 16);
-  encode(t, v, block);
+  encode_texel(*t.fmt, v, block);
 }
 
 void write_color(const ColorTarget& t, const DrawState& s, uint32_t att, const uint32_t src[4], uint8_t* dst) {

@@ -5,6 +5,7 @@
 // channels keep their exact bits.
 #pragma once
 #include <cstdint>
+#include <cstring>
 
 #include "raster/draw.h"
 
@@ -27,7 +28,40 @@ void init_color_target(ColorTarget& t, const FormatInfo* f);
 // Writes `src` (the shader's four output words for this attachment) into the
 // sample's block `dst` with blending/logic op and the write mask of `att`.
 void write_color(const ColorTarget& t, const DrawState& s, uint32_t att, const uint32_t src[4], uint8_t* dst);
+// encode_texel's UNORM rounding (round half away from zero, exact in double:
+// the product of a float and 255 fits in 53 bits), without a libm call.
+// Branch-free so that the four channels of a texel vectorize (NaN gives 0).
+inline uint8_t encode_unorm8(float x) {
+  float c = x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f;
+  return uint8_t(int32_t(double(c) * 255.0 + 0.5));
+}
+
+// The formats with an inline conversion; false for the others.
+inline bool encode_color_fast(const ColorTarget& t, const uint32_t src[4], uint8_t* dst) {
+  float f[4];
+  switch (t.fast) {
+    case ColorTarget::Fast::RGBA8Unorm:
+      std::memcpy(f, src, 16);
+      for (int c = 0; c < 4; ++c) dst[c] = encode_unorm8(f[c]);
+      return true;
+    case ColorTarget::Fast::BGRA8Unorm:
+      std::memcpy(f, src, 16);
+      dst[0] = encode_unorm8(f[2]);
+      dst[1] = encode_unorm8(f[1]);
+      dst[2] = encode_unorm8(f[0]);
+      dst[3] = encode_unorm8(f[3]);
+      return true;
+    case ColorTarget::Fast::RGBA32: std::memcpy(dst, src, 16); return true;
+    case ColorTarget::Fast::R32: std::memcpy(dst, src, 4); return true;
+    case ColorTarget::Fast::None: return false;
+  }
+  return false;
+}
+void encode_color_slow(const ColorTarget& t, const uint32_t src[4], uint8_t* block);
+
 // The block `src` encodes to (no blending, logic op or mask).
-void encode_color(const ColorTarget& t, const uint32_t src[4], uint8_t* block);
+inline void encode_color(const ColorTarget& t, const uint32_t src[4], uint8_t* block) {
+  if (!encode_color_fast(t, src, block)) encode_color_slow(t, src, block);
+}
 
 }  // namespace mosaic::raster::detail

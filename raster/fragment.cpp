@@ -157,61 +157,108 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
   const uint32_t* var = t.varyings();
 
   bool plain[kMaxColorAttachments];
-  for (uint32_t a = 0; a < kMaxColorAttachments; ++a)
+  uint32_t atts[kMaxColorAttachments], n_atts = 0;  // the attachments written
+  for (uint32_t a = 0; a < kMaxColorAttachments; ++a) {
     plain[a] = ctx.color_write[a] == 0xf && !s.blend[a].enable && !(s.logic_op_enable && tc.color[a].logic_op_ok);
+    if (ctx.color_write[a]) atts[n_atts++] = a;
+  }
+  // Lanes past the live quads stay 0 (they are outside the execution mask).
+  const uint32_t n_lanes = nlive * 4;
+  alignas(64) float e[3][kW], l1[kW], l2[kW], p1[kW], p2[kW], iw[kW], px[kW], py[kW];
+  alignas(64) float cl1[kW], cl2[kW], cp1[kW], cp2[kW];  // centroid barycentrics
   for (uint32_t r = 0; r < rounds; ++r) {
     uint32_t sample_set = per_sample ? (1u << r) : pixel_bits(S);
-    uint32_t exec = 0, helper = 0;
+    uint32_t exec = (1u << n_lanes) - 1, helper = 0;  // n_lanes <= 16
     // Outputs a shader leaves unwritten read as 0, whatever ran before (determinism).
-    for (uint32_t a = 0; a < kMaxColorAttachments; ++a)
-      if (ctx.color_write[a]) std::memset(out[a * 4], 0, sizeof(uint32_t) * 4 * kW);
+    for (uint32_t ai = 0; ai < n_atts; ++ai)
+      for (uint32_t c = 0; c < 4; ++c)
+        for (uint32_t l = 0; l < W; ++l) out[atts[ai] * 4 + c][l] = 0;  // (not memset: rep stos starts slowly)
+    // Exact edge values at every lane's shading position (the quad's first one
+    // plus whole pixel steps), then barycentrics for all lanes at once in
+    // structure-of-arrays loops the compiler vectorizes.
+    const SampleOffset pos = per_sample ? so[r] : kCenter;
     for (uint32_t li = 0; li < nlive; ++li) {
       const Quad& qd = quads[live[li]];
-      // Edge values at the quad's first shading position; the others step by a pixel.
-      SampleOffset qpos = per_sample ? so[r] : kCenter;
-      int64_t e00[3];
-      for (int i = 0; i < 3; ++i)
-        e00[i] = int64_t(t.edge_a[i]) * (int64_t(qd.x) * kSubPixel + qpos.x) +
-                 int64_t(t.edge_b[i]) * (int64_t(qd.y) * kSubPixel + qpos.y) + t.edge_c[i];
+      for (int i = 0; i < 3; ++i) {
+        int64_t e00 = int64_t(t.edge_a[i]) * (int64_t(qd.x) * kSubPixel + pos.x) +
+                      int64_t(t.edge_b[i]) * (int64_t(qd.y) * kSubPixel + pos.y) + t.edge_c[i];
+        int64_t ax = int64_t(t.edge_a[i]) * kSubPixel, by = int64_t(t.edge_b[i]) * kSubPixel;
+        e[i][li * 4 + 0] = float(e00);
+        e[i][li * 4 + 1] = float(e00 + ax);
+        e[i][li * 4 + 2] = float(e00 + by);
+        e[i][li * 4 + 3] = float(e00 + ax + by);
+      }
       for (uint32_t p = 0; p < 4; ++p) {
         uint32_t lane = li * 4 + p;
-        uint32_t pc = (qd.coverage >> (p * S)) & sample_set;
-        exec |= 1u << lane;
-        if (!pc) helper |= 1u << lane;
-        int32_t x = qd.x + int32_t(p & 1), y = qd.y + int32_t(p >> 1);
-        SampleOffset pos = per_sample ? so[r] : kCenter;
-        int64_t ep[3];
-        for (int i = 0; i < 3; ++i)
-          ep[i] = e00[i] + (p & 1 ? int64_t(t.edge_a[i]) * kSubPixel : 0) + (p >> 1 ? int64_t(t.edge_b[i]) * kSubPixel : 0);
-        Bary b = barycentrics_from_edges(t, ep);
-        Bary bc = b;
-        if (any_centroid && !per_sample && pc && pc != pixel_bits(S)) {
-          uint32_t first = uint32_t(__builtin_ctz(pc));
-          bc = barycentrics(t, int64_t(x) * kSubPixel + so[first].x, int64_t(y) * kSubPixel + so[first].y);
-        }
-        for (uint32_t c = 0; c < vc; ++c) {
-          const Varying& v = s.interface.varyings[c];
-          const uint32_t* tv = var + c * 3;
-          if (v.interpolation == Interpolation::Flat) {
-            in[c][lane] = tv[0];
-            continue;
-          }
-          const Bary& bb = v.location == InterpolationLocation::Centroid ? bc : b;
-          float v0, d1, d2;
-          std::memcpy(&v0, &tv[0], 4);
-          std::memcpy(&d1, &tv[1], 4);
-          std::memcpy(&d2, &tv[2], 4);
-          float val = v.interpolation == Interpolation::NoPerspective ? v0 + bb.l1 * d1 + bb.l2 * d2
-                                                                        : v0 + bb.p1 * d1 + bb.p2 * d2;
-          std::memcpy(&in[c][lane], &val, 4);
-        }
-        fc[0][lane] = float(x) + float(pos.x) / 256.0f;
-        fc[1][lane] = float(y) + float(pos.y) / 256.0f;
-        fc[2][lane] = depth_at(t, ctx, b.l1, b.l2);
-        fc[3][lane] = b.inv_w;
-        fdepth[lane] = fc[2][lane];
-        facing[lane] = t.front_facing ? 1u : 0u;
+        if (!((qd.coverage >> (p * S)) & sample_set)) helper |= 1u << lane;
+        px[lane] = float(qd.x + int32_t(p & 1));
+        py[lane] = float(qd.y + int32_t(p >> 1));
       }
+    }
+    for (uint32_t l = n_lanes; l < W; ++l) e[0][l] = e[1][l] = e[2][l] = px[l] = py[l] = 0.0f;
+    for (uint32_t l = 0; l < W; ++l) {  // barycentrics_from_edges, lane-parallel
+      float b0 = e[0][l] * t.inv_area2, b1 = e[1][l] * t.inv_area2, b2 = e[2][l] * t.inv_area2;
+      float q0 = b0 * t.inv_w[0], q1 = b1 * t.inv_w[1], q2 = b2 * t.inv_w[2];
+      float sum = q0 + q1 + q2;
+      float rcp = 1.0f / (sum != 0 ? sum : 1.0f);
+      rcp = sum != 0 ? rcp : 0.0f;
+      l1[l] = b1;
+      l2[l] = b2;
+      p1[l] = q1 * rcp;
+      p2[l] = q2 * rcp;
+      iw[l] = sum;
+    }
+    if (any_centroid) {
+      std::memcpy(cl1, l1, sizeof(float) * W);
+      std::memcpy(cl2, l2, sizeof(float) * W);
+      std::memcpy(cp1, p1, sizeof(float) * W);
+      std::memcpy(cp2, p2, sizeof(float) * W);
+      if (!per_sample)
+        for (uint32_t li = 0; li < nlive; ++li) {
+          const Quad& qd = quads[live[li]];
+          for (uint32_t p = 0; p < 4; ++p) {
+            uint32_t pc = (qd.coverage >> (p * S)) & sample_set, lane = li * 4 + p;
+            if (!pc || pc == pixel_bits(S)) continue;
+            // Partly covered pixel: interpolate at its first covered sample.
+            uint32_t first = uint32_t(__builtin_ctz(pc));
+            int32_t x = qd.x + int32_t(p & 1), y = qd.y + int32_t(p >> 1);
+            Bary bc = barycentrics(t, int64_t(x) * kSubPixel + so[first].x, int64_t(y) * kSubPixel + so[first].y);
+            cl1[lane] = bc.l1;
+            cl2[lane] = bc.l2;
+            cp1[lane] = bc.p1;
+            cp2[lane] = bc.p2;
+          }
+        }
+    }
+    for (uint32_t c = 0; c < vc; ++c) {
+      const Varying v = s.interface.varyings[c];
+      const uint32_t* tv = var + c * 3;
+      uint32_t* dst = in[c];
+      if (v.interpolation == Interpolation::Flat) {
+        for (uint32_t l = 0; l < W; ++l) dst[l] = tv[0];
+        continue;
+      }
+      const bool centroid = v.location == InterpolationLocation::Centroid && any_centroid;
+      const bool noperspective = v.interpolation == Interpolation::NoPerspective;
+      const float* w1 = noperspective ? (centroid ? cl1 : l1) : (centroid ? cp1 : p1);
+      const float* w2 = noperspective ? (centroid ? cl2 : l2) : (centroid ? cp2 : p2);
+      float v0, d1, d2;
+      std::memcpy(&v0, &tv[0], 4);
+      std::memcpy(&d1, &tv[1], 4);
+      std::memcpy(&d2, &tv[2], 4);
+      alignas(64) float val[kW];
+      for (uint32_t l = 0; l < W; ++l) val[l] = v0 + w1[l] * d1 + w2[l] * d2;
+      std::memcpy(dst, val, sizeof(float) * W);
+    }
+    const float ox = float(pos.x) / 256.0f, oy = float(pos.y) / 256.0f;
+    const uint32_t ff = t.front_facing ? 1u : 0u;
+    for (uint32_t l = 0; l < W; ++l) {
+      fc[0][l] = px[l] + ox;
+      fc[1][l] = py[l] + oy;
+      fc[2][l] = std::clamp(t.z0 + l1[l] * t.dz1 + l2[l] * t.dz2, ctx.depth_min, ctx.depth_max);
+      fc[3][l] = iw[l];
+      fdepth[l] = fc[2][l];
+      facing[l] = ff;
     }
     abi::SimdGroup g;
     g.lane_count = W;
@@ -256,8 +303,8 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
       round_cov &= qd.coverage;
       if (qc) qc->samples_passed += uint32_t(__builtin_popcount(round_cov));
       if (!round_cov) continue;
-      for (uint32_t a = 0; a < kMaxColorAttachments; ++a) {
-        if (!ctx.color_write[a]) continue;
+      for (uint32_t ai = 0; ai < n_atts; ++ai) {
+        const uint32_t a = atts[ai];
         for (uint32_t p = 0; p < 4; ++p) {
           uint32_t lane = li * 4 + p;
           uint32_t src[4] = {out[a * 4][lane], out[a * 4 + 1][lane], out[a * 4 + 2][lane], out[a * 4 + 3][lane]};
@@ -269,6 +316,10 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
           uint8_t encoded[kMaxBlockBytes];
           if (plain[a]) {  // no blend, logic op or mask: encode once for all samples
             if (!((round_cov >> (p * S)) & pixel_bits(S))) continue;
+            if (S == 1) {
+              encode_color(tc.color[a], src, tc.color_at(a, x, y, 0));
+              continue;
+            }
             encode_color(tc.color[a], src, encoded);
           }
           for (uint32_t smp = 0; smp < S; ++smp)
