@@ -40,5 +40,7 @@ target_sources(mosaic_raster PRIVATE
 )
 # The per-pixel and per-texel loops are written as structure-of-arrays loops
 # over the lanes of a SIMD group; -O3 vectorizes them (no fast-math, no FMA
-# contraction beyond the baseline ISA, so results are unchanged).
-set_source_files_properties(rasterize.cpp fragment.cpp blend.cpp tile.cpp sampler.cpp PROPERTIES COMPILE_OPTIONS -O3)
+# contraction beyond the baseline ISA, so results are unchanged). -fno-trapping-math
+# lets selects around divisions vectorize; it changes no value, only which
+# floating-point exception flags may be raised.
+set_source_files_properties(rasterize.cpp fragment.cpp blend.cpp tile.cpp sampler.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math")

@@ -13,6 +13,9 @@ namespace mosaic::raster::detail {
 namespace {
 
 constexpr uint32_t kW = abi::kMaxSimdWidth;
+// Four float lanes (GCC/Clang vector extension): for loops the vectorizer
+// leaves scalar.
+using F4 = float __attribute__((vector_size(16)));
 
 struct Bary {
   float l0, l1, l2;     // screen-space barycentrics
@@ -48,9 +51,10 @@ inline float depth_at(const TrianglePrim& t, const DrawContext& ctx, float l1, f
 
 inline uint32_t pixel_bits(uint32_t S) { return (1u << S) - 1; }
 
-}  // namespace
-
-void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count) {
+// WT: the lane count the per-lane loops run over, a constant so that they
+// compile to straight vector code (8 for the usual SIMD width, else 16).
+template <uint32_t WT>
+void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count) {
   const DrawContext& ctx = *t.ctx;
   const DrawState& s = ctx.state;
   const uint32_t S = tc.samples;
@@ -62,7 +66,7 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
   QueryCounters* qc = s.query_slot != kNoQuerySlot ? &tc.w->queries[s.query_slot] : nullptr;
 
   // Depth of every sample of every quad.
-  float z[kW / 4][4 * kMaxSamples];
+  float z[kMaxShadeQuads][4 * kMaxSamples];
   if (has_depth) {
     for (uint32_t q = 0; q < count; ++q)
       for (uint32_t p = 0; p < 4; ++p)
@@ -136,7 +140,7 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
   }
 
   // Live quads go to the shader.
-  uint32_t live[kW / 4], nlive = 0;
+  uint32_t live[kMaxShadeQuads], nlive = 0;
   for (uint32_t q = 0; q < count; ++q)
     if (quads[q].coverage) live[nlive++] = q;
   if (!nlive) return;
@@ -157,181 +161,230 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
   const uint32_t* var = t.varyings();
 
   bool plain[kMaxColorAttachments];
+  bool packed8[kMaxColorAttachments];
   uint32_t atts[kMaxColorAttachments], n_atts = 0;  // the attachments written
+  alignas(64) uint32_t enc[kMaxColorAttachments][WT];
   for (uint32_t a = 0; a < kMaxColorAttachments; ++a) {
     plain[a] = ctx.color_write[a] == 0xf && !s.blend[a].enable && !(s.logic_op_enable && tc.color[a].logic_op_ok);
+    packed8[a] = plain[a] && S == 1 && !s.alpha_to_one &&
+                 (tc.color[a].fast == ColorTarget::Fast::RGBA8Unorm || tc.color[a].fast == ColorTarget::Fast::BGRA8Unorm);
     if (ctx.color_write[a]) atts[n_atts++] = a;
   }
-  // Lanes past the live quads stay 0 (they are outside the execution mask).
-  const uint32_t n_lanes = nlive * 4;
-  alignas(64) float e[3][kW], l1[kW], l2[kW], p1[kW], p2[kW], iw[kW], px[kW], py[kW];
-  alignas(64) float cl1[kW], cl2[kW], cp1[kW], cp2[kW];  // centroid barycentrics
-  for (uint32_t r = 0; r < rounds; ++r) {
-    uint32_t sample_set = per_sample ? (1u << r) : pixel_bits(S);
-    uint32_t exec = (1u << n_lanes) - 1, helper = 0;  // n_lanes <= 16
-    // Outputs a shader leaves unwritten read as 0, whatever ran before (determinism).
-    for (uint32_t ai = 0; ai < n_atts; ++ai)
-      for (uint32_t c = 0; c < 4; ++c)
-        for (uint32_t l = 0; l < W; ++l) out[atts[ai] * 4 + c][l] = 0;  // (not memset: rep stos starts slowly)
-    // Exact edge values at every lane's shading position (the quad's first one
-    // plus whole pixel steps), then barycentrics for all lanes at once in
-    // structure-of-arrays loops the compiler vectorizes.
-    const SampleOffset pos = per_sample ? so[r] : kCenter;
-    for (uint32_t li = 0; li < nlive; ++li) {
-      const Quad& qd = quads[live[li]];
-      for (int i = 0; i < 3; ++i) {
-        int64_t e00 = int64_t(t.edge_a[i]) * (int64_t(qd.x) * kSubPixel + pos.x) +
-                      int64_t(t.edge_b[i]) * (int64_t(qd.y) * kSubPixel + pos.y) + t.edge_c[i];
-        int64_t ax = int64_t(t.edge_a[i]) * kSubPixel, by = int64_t(t.edge_b[i]) * kSubPixel;
-        e[i][li * 4 + 0] = float(e00);
-        e[i][li * 4 + 1] = float(e00 + ax);
-        e[i][li * 4 + 2] = float(e00 + by);
-        e[i][li * 4 + 3] = float(e00 + ax + by);
-      }
-      for (uint32_t p = 0; p < 4; ++p) {
-        uint32_t lane = li * 4 + p;
-        if (!((qd.coverage >> (p * S)) & sample_set)) helper |= 1u << lane;
-        px[lane] = float(qd.x + int32_t(p & 1));
-        py[lane] = float(qd.y + int32_t(p >> 1));
-      }
-    }
-    for (uint32_t l = n_lanes; l < W; ++l) e[0][l] = e[1][l] = e[2][l] = px[l] = py[l] = 0.0f;
-    for (uint32_t l = 0; l < W; ++l) {  // barycentrics_from_edges, lane-parallel
-      float b0 = e[0][l] * t.inv_area2, b1 = e[1][l] * t.inv_area2, b2 = e[2][l] * t.inv_area2;
-      float q0 = b0 * t.inv_w[0], q1 = b1 * t.inv_w[1], q2 = b2 * t.inv_w[2];
-      float sum = q0 + q1 + q2;
-      float rcp = 1.0f / (sum != 0 ? sum : 1.0f);
-      rcp = sum != 0 ? rcp : 0.0f;
-      l1[l] = b1;
-      l2[l] = b2;
-      p1[l] = q1 * rcp;
-      p2[l] = q2 * rcp;
-      iw[l] = sum;
-    }
-    if (any_centroid) {
-      std::memcpy(cl1, l1, sizeof(float) * W);
-      std::memcpy(cl2, l2, sizeof(float) * W);
-      std::memcpy(cp1, p1, sizeof(float) * W);
-      std::memcpy(cp2, p2, sizeof(float) * W);
-      if (!per_sample)
-        for (uint32_t li = 0; li < nlive; ++li) {
-          const Quad& qd = quads[live[li]];
-          for (uint32_t p = 0; p < 4; ++p) {
-            uint32_t pc = (qd.coverage >> (p * S)) & sample_set, lane = li * 4 + p;
-            if (!pc || pc == pixel_bits(S)) continue;
-            // Partly covered pixel: interpolate at its first covered sample.
-            uint32_t first = uint32_t(__builtin_ctz(pc));
-            int32_t x = qd.x + int32_t(p & 1), y = qd.y + int32_t(p >> 1);
-            Bary bc = barycentrics(t, int64_t(x) * kSubPixel + so[first].x, int64_t(y) * kSubPixel + so[first].y);
-            cl1[lane] = bc.l1;
-            cl2[lane] = bc.l2;
-            cp1[lane] = bc.p1;
-            cp2[lane] = bc.p2;
-          }
+  // SIMD groups of W / 4 quads; the set-up above is shared by all of them.
+  const uint32_t per_group = W / 4;
+  for (uint32_t chunk = 0; chunk < nlive; chunk += per_group) {
+    const uint32_t* glive = live + chunk;
+    const uint32_t gn = std::min(per_group, nlive - chunk);
+    // Lanes past the live quads stay 0 (they are outside the execution mask).
+    const uint32_t n_lanes = gn * 4;
+    alignas(64) float e[3][kW], l1[kW], l2[kW], p1[kW], p2[kW], iw[kW], px[kW], py[kW];
+    alignas(64) float cl1[kW], cl2[kW], cp1[kW], cp2[kW];  // centroid barycentrics
+    for (uint32_t r = 0; r < rounds; ++r) {
+      uint32_t sample_set = per_sample ? (1u << r) : pixel_bits(S);
+      uint32_t exec = (1u << n_lanes) - 1, helper = 0;  // n_lanes <= 16
+      // Outputs a shader leaves unwritten read as 0, whatever ran before (determinism).
+      for (uint32_t ai = 0; ai < n_atts; ++ai)
+        for (uint32_t c = 0; c < 4; ++c)
+          for (uint32_t l = 0; l < WT; ++l) out[atts[ai] * 4 + c][l] = 0;  // (not memset: rep stos starts slowly)
+      // Exact edge values at every lane's shading position (the quad's first one
+      // plus whole pixel steps), then barycentrics for all lanes at once in
+      // structure-of-arrays loops the compiler vectorizes.
+      const SampleOffset pos = per_sample ? so[r] : kCenter;
+      for (uint32_t li = 0; li < gn; ++li) {
+        const Quad& qd = quads[glive[li]];
+        for (int i = 0; i < 3; ++i) {
+          int64_t e00 = int64_t(t.edge_a[i]) * (int64_t(qd.x) * kSubPixel + pos.x) +
+                        int64_t(t.edge_b[i]) * (int64_t(qd.y) * kSubPixel + pos.y) + t.edge_c[i];
+          int64_t ax = int64_t(t.edge_a[i]) * kSubPixel, by = int64_t(t.edge_b[i]) * kSubPixel;
+          e[i][li * 4 + 0] = float(e00);
+          e[i][li * 4 + 1] = float(e00 + ax);
+          e[i][li * 4 + 2] = float(e00 + by);
+          e[i][li * 4 + 3] = float(e00 + ax + by);
         }
-    }
-    for (uint32_t c = 0; c < vc; ++c) {
-      const Varying v = s.interface.varyings[c];
-      const uint32_t* tv = var + c * 3;
-      uint32_t* dst = in[c];
-      if (v.interpolation == Interpolation::Flat) {
-        for (uint32_t l = 0; l < W; ++l) dst[l] = tv[0];
-        continue;
-      }
-      const bool centroid = v.location == InterpolationLocation::Centroid && any_centroid;
-      const bool noperspective = v.interpolation == Interpolation::NoPerspective;
-      const float* w1 = noperspective ? (centroid ? cl1 : l1) : (centroid ? cp1 : p1);
-      const float* w2 = noperspective ? (centroid ? cl2 : l2) : (centroid ? cp2 : p2);
-      float v0, d1, d2;
-      std::memcpy(&v0, &tv[0], 4);
-      std::memcpy(&d1, &tv[1], 4);
-      std::memcpy(&d2, &tv[2], 4);
-      alignas(64) float val[kW];
-      for (uint32_t l = 0; l < W; ++l) val[l] = v0 + w1[l] * d1 + w2[l] * d2;
-      std::memcpy(dst, val, sizeof(float) * W);
-    }
-    const float ox = float(pos.x) / 256.0f, oy = float(pos.y) / 256.0f;
-    const uint32_t ff = t.front_facing ? 1u : 0u;
-    for (uint32_t l = 0; l < W; ++l) {
-      fc[0][l] = px[l] + ox;
-      fc[1][l] = py[l] + oy;
-      fc[2][l] = std::clamp(t.z0 + l1[l] * t.dz1 + l2[l] * t.dz2, ctx.depth_min, ctx.depth_max);
-      fc[3][l] = iw[l];
-      fdepth[l] = fc[2][l];
-      facing[l] = ff;
-    }
-    abi::SimdGroup g;
-    g.lane_count = W;
-    g.exec_mask = exec;
-    g.helper_mask = helper;
-    for (int k = 0; k < 4; ++k) g.frag_coord[k] = fc[k];
-    g.front_facing = facing;
-    g.inputs = fs.in_ptr;
-    g.outputs = fs.out_ptr;
-    g.killed_mask = 0;
-    if (s.fragment.run_simd_group) {
-      int rc = s.fragment.run_simd_group(s.fragment.stage, s.resources, &g);
-      if (rc != 0) {
-        int expected = 0;
-        tc.pass->status.compare_exchange_strong(expected, rc);
-      }
-    }
-    st.quads_shaded += nlive;
-    if (qc) qc->fs_invocations += uint32_t(__builtin_popcount(exec & ~helper));
-
-    for (uint32_t li = 0; li < nlive; ++li) {
-      uint32_t q = live[li];
-      Quad& qd = quads[q];
-      uint32_t round_cov = 0;
-      for (uint32_t p = 0; p < 4; ++p) {
-        uint32_t lane = li * 4 + p;
-        uint32_t pm = ((sample_set & pixel_bits(S)) << (p * S));
-        if ((g.killed_mask >> lane) & 1) qd.coverage &= ~pm;
-        if (s.interface.fragment_writes_depth && has_depth) {
-          float fd = std::clamp(fdepth[lane], ctx.depth_min, ctx.depth_max);
-          for (uint32_t smp = 0; smp < S; ++smp) z[q][p * S + smp] = fd;
-        }
-        if (s.alpha_to_coverage) {
-          float a;
-          std::memcpy(&a, &out[3][lane], 4);
-          uint32_t n = S == 1 ? (a >= 0.5f ? 1 : 0) : uint32_t(std::clamp(a, 0.0f, 1.0f) * 4.0f + 0.5f);
-          qd.coverage &= ~(pm & ~(((1u << n) - 1) << (p * S)));
-        }
-        round_cov |= qd.coverage & pm;
-      }
-      if (!ctx.early_tests && tests) run_tests(q, sample_set);
-      round_cov &= qd.coverage;
-      if (qc) qc->samples_passed += uint32_t(__builtin_popcount(round_cov));
-      if (!round_cov) continue;
-      for (uint32_t ai = 0; ai < n_atts; ++ai) {
-        const uint32_t a = atts[ai];
         for (uint32_t p = 0; p < 4; ++p) {
           uint32_t lane = li * 4 + p;
-          uint32_t src[4] = {out[a * 4][lane], out[a * 4 + 1][lane], out[a * 4 + 2][lane], out[a * 4 + 3][lane]};
-          if (s.alpha_to_one && tc.color[a].fmt && tc.color[a].fmt->kind == ValueKind::Float) {
-            float one = 1.0f;
-            std::memcpy(&src[3], &one, 4);
-          }
-          int32_t x = qd.x + int32_t(p & 1), y = qd.y + int32_t(p >> 1);
-          uint8_t encoded[kMaxBlockBytes];
-          if (plain[a]) {  // no blend, logic op or mask: encode once for all samples
-            if (!((round_cov >> (p * S)) & pixel_bits(S))) continue;
-            if (S == 1) {
-              encode_color(tc.color[a], src, tc.color_at(a, x, y, 0));
-              continue;
+          if (!((qd.coverage >> (p * S)) & sample_set)) helper |= 1u << lane;
+          px[lane] = float(qd.x + int32_t(p & 1));
+          py[lane] = float(qd.y + int32_t(p >> 1));
+        }
+      }
+      for (uint32_t l = n_lanes; l < WT; ++l) e[0][l] = e[1][l] = e[2][l] = px[l] = py[l] = 0.0f;
+      // The triangle's constants in locals: with -fno-strict-aliasing the stores
+      // below could otherwise alias them, which keeps the loops scalar.
+      const float ia = t.inv_area2, rw0 = t.inv_w[0], rw1 = t.inv_w[1], rw2 = t.inv_w[2];
+      for (uint32_t l = 0; l < WT; ++l) {  // barycentrics_from_edges, lane-parallel
+        float b0 = e[0][l] * ia, b1 = e[1][l] * ia, b2 = e[2][l] * ia;
+        float q0 = b0 * rw0, q1 = b1 * rw1, q2 = b2 * rw2;
+        float sum = q0 + q1 + q2;
+        float rcp = 1.0f / (sum != 0 ? sum : 1.0f);
+        rcp = sum != 0 ? rcp : 0.0f;
+        l1[l] = b1;
+        l2[l] = b2;
+        p1[l] = q1 * rcp;
+        p2[l] = q2 * rcp;
+        iw[l] = sum;
+      }
+      if (any_centroid) {
+        std::memcpy(cl1, l1, sizeof(float) * WT);
+        std::memcpy(cl2, l2, sizeof(float) * WT);
+        std::memcpy(cp1, p1, sizeof(float) * WT);
+        std::memcpy(cp2, p2, sizeof(float) * WT);
+        if (!per_sample)
+          for (uint32_t li = 0; li < gn; ++li) {
+            const Quad& qd = quads[glive[li]];
+            for (uint32_t p = 0; p < 4; ++p) {
+              uint32_t pc = (qd.coverage >> (p * S)) & sample_set, lane = li * 4 + p;
+              if (!pc || pc == pixel_bits(S)) continue;
+              // Partly covered pixel: interpolate at its first covered sample.
+              uint32_t first = uint32_t(__builtin_ctz(pc));
+              int32_t x = qd.x + int32_t(p & 1), y = qd.y + int32_t(p >> 1);
+              Bary bc = barycentrics(t, int64_t(x) * kSubPixel + so[first].x, int64_t(y) * kSubPixel + so[first].y);
+              cl1[lane] = bc.l1;
+              cl2[lane] = bc.l2;
+              cp1[lane] = bc.p1;
+              cp2[lane] = bc.p2;
             }
-            encode_color(tc.color[a], src, encoded);
           }
-          for (uint32_t smp = 0; smp < S; ++smp)
-            if ((round_cov >> (p * S + smp)) & 1) {
-              uint8_t* dst = tc.color_at(a, x, y, smp);
-              if (plain[a]) std::memcpy(dst, encoded, tc.color[a].bytes);
-              else write_color(tc.color[a], s, a, src, dst);
+      }
+      for (uint32_t c = 0; c < vc; ++c) {
+        const Varying v = s.interface.varyings[c];
+        const uint32_t* tv = var + c * 3;
+        uint32_t* dst = in[c];
+        if (v.interpolation == Interpolation::Flat) {
+          for (uint32_t l = 0; l < WT; ++l) dst[l] = tv[0];
+          continue;
+        }
+        const bool centroid = v.location == InterpolationLocation::Centroid && any_centroid;
+        const bool noperspective = v.interpolation == Interpolation::NoPerspective;
+        const float* w1 = noperspective ? (centroid ? cl1 : l1) : (centroid ? cp1 : p1);
+        const float* w2 = noperspective ? (centroid ? cl2 : l2) : (centroid ? cp2 : p2);
+        float v0, d1, d2;
+        std::memcpy(&v0, &tv[0], 4);
+        std::memcpy(&d1, &tv[1], 4);
+        std::memcpy(&d2, &tv[2], 4);
+        for (uint32_t l = 0; l < WT; l += 4) {  // 4 lanes per step, the same IEEE operations per lane
+          F4 a, b;
+          std::memcpy(&a, w1 + l, sizeof a);
+          std::memcpy(&b, w2 + l, sizeof b);
+          F4 val = v0 + a * d1 + b * d2;
+          std::memcpy(dst + l, &val, sizeof val);
+        }
+      }
+      const float ox = float(pos.x) / 256.0f, oy = float(pos.y) / 256.0f;
+      const uint32_t ff = t.front_facing ? 1u : 0u;
+      const float z0 = t.z0, dz1 = t.dz1, dz2 = t.dz2, zlo = ctx.depth_min, zhi = ctx.depth_max;
+      alignas(64) float fz[WT];
+      for (uint32_t l = 0; l < WT; ++l) {
+        float zv = z0 + l1[l] * dz1 + l2[l] * dz2;
+        fz[l] = zv < zlo ? zlo : (zhi < zv ? zhi : zv);  // std::clamp's order of comparisons
+        px[l] += ox;
+        py[l] += oy;
+      }
+      std::memcpy(fc[0], px, sizeof(float) * WT);
+      std::memcpy(fc[1], py, sizeof(float) * WT);
+      std::memcpy(fc[2], fz, sizeof(float) * WT);
+      std::memcpy(fc[3], iw, sizeof(float) * WT);
+      std::memcpy(fdepth, fz, sizeof(float) * WT);
+      for (uint32_t l = 0; l < WT; ++l) facing[l] = ff;
+      abi::SimdGroup g;
+      g.lane_count = W;
+      g.exec_mask = exec;
+      g.helper_mask = helper;
+      for (int k = 0; k < 4; ++k) g.frag_coord[k] = fc[k];
+      g.front_facing = facing;
+      g.inputs = fs.in_ptr;
+      g.outputs = fs.out_ptr;
+      g.killed_mask = 0;
+      if (s.fragment.run_simd_group) {
+        int rc = s.fragment.run_simd_group(s.fragment.stage, s.resources, &g);
+        if (rc != 0) {
+          int expected = 0;
+          tc.pass->status.compare_exchange_strong(expected, rc);
+        }
+      }
+      // Plain 8-bit UNORM attachments at one sample: encode every lane at once.
+      for (uint32_t ai = 0; ai < n_atts; ++ai) {
+        const uint32_t a = atts[ai];
+        if (!packed8[a]) continue;
+        const bool bgra = tc.color[a].fast == ColorTarget::Fast::BGRA8Unorm;
+        alignas(64) float ch[4][WT];
+        for (uint32_t c = 0; c < 4; ++c) std::memcpy(ch[c], out[a * 4 + c], sizeof ch[c]);
+        for (uint32_t l = 0; l < WT; ++l) {
+          uint32_t r = encode_unorm8(ch[0][l]), gg = encode_unorm8(ch[1][l]), b = encode_unorm8(ch[2][l]);
+          uint32_t al = encode_unorm8(ch[3][l]);
+          enc[a][l] = (bgra ? b | r << 16 : r | b << 16) | gg << 8 | al << 24;  // byte order of the block
+        }
+      }
+      st.quads_shaded += gn;
+      if (qc) qc->fs_invocations += uint32_t(__builtin_popcount(exec & ~helper));
+
+      for (uint32_t li = 0; li < gn; ++li) {
+        uint32_t q = glive[li];
+        Quad& qd = quads[q];
+        uint32_t round_cov = 0;
+        for (uint32_t p = 0; p < 4; ++p) {
+          uint32_t lane = li * 4 + p;
+          uint32_t pm = ((sample_set & pixel_bits(S)) << (p * S));
+          if ((g.killed_mask >> lane) & 1) qd.coverage &= ~pm;
+          if (s.interface.fragment_writes_depth && has_depth) {
+            float fd = std::clamp(fdepth[lane], ctx.depth_min, ctx.depth_max);
+            for (uint32_t smp = 0; smp < S; ++smp) z[q][p * S + smp] = fd;
+          }
+          if (s.alpha_to_coverage) {
+            float a;
+            std::memcpy(&a, &out[3][lane], 4);
+            uint32_t n = S == 1 ? (a >= 0.5f ? 1 : 0) : uint32_t(std::clamp(a, 0.0f, 1.0f) * 4.0f + 0.5f);
+            qd.coverage &= ~(pm & ~(((1u << n) - 1) << (p * S)));
+          }
+          round_cov |= qd.coverage & pm;
+        }
+        if (!ctx.early_tests && tests) run_tests(q, sample_set);
+        round_cov &= qd.coverage;
+        if (qc) qc->samples_passed += uint32_t(__builtin_popcount(round_cov));
+        if (!round_cov) continue;
+        for (uint32_t ai = 0; ai < n_atts; ++ai) {
+          const uint32_t a = atts[ai];
+          if (packed8[a]) {
+            for (uint32_t p = 0; p < 4; ++p)
+              if ((round_cov >> p) & 1)
+                std::memcpy(tc.color_at(a, qd.x + int32_t(p & 1), qd.y + int32_t(p >> 1), 0), &enc[a][li * 4 + p], 4);
+            continue;
+          }
+          for (uint32_t p = 0; p < 4; ++p) {
+            uint32_t lane = li * 4 + p;
+            uint32_t src[4] = {out[a * 4][lane], out[a * 4 + 1][lane], out[a * 4 + 2][lane], out[a * 4 + 3][lane]};
+            if (s.alpha_to_one && tc.color[a].fmt && tc.color[a].fmt->kind == ValueKind::Float) {
+              float one = 1.0f;
+              std::memcpy(&src[3], &one, 4);
             }
+            int32_t x = qd.x + int32_t(p & 1), y = qd.y + int32_t(p >> 1);
+            uint8_t encoded[kMaxBlockBytes];
+            if (plain[a]) {  // no blend, logic op or mask: encode once for all samples
+              if (!((round_cov >> (p * S)) & pixel_bits(S))) continue;
+              if (S == 1) {
+                encode_color(tc.color[a], src, tc.color_at(a, x, y, 0));
+                continue;
+              }
+              encode_color(tc.color[a], src, encoded);
+            }
+            for (uint32_t smp = 0; smp < S; ++smp)
+              if ((round_cov >> (p * S + smp)) & 1) {
+                uint8_t* dst = tc.color_at(a, x, y, smp);
+                if (plain[a]) std::memcpy(dst, encoded, tc.color[a].bytes);
+                else write_color(tc.color[a], s, a, src, dst);
+              }
+          }
         }
       }
     }
   }
+}
+
+}  // namespace
+
+void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count) {
+  if (t.ctx->state.fragment.simd_width == 8) shade_quads_w<8>(tc, t, quads, count);
+  else shade_quads_w<kW>(tc, t, quads, count);
 }
 
 }  // namespace mosaic::raster::detail

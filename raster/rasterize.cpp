@@ -94,9 +94,7 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
   for (int i = 0; i < 3; ++i) bias[i] = (t.top_left >> i) & 1 ? 0 : -1;
   bool hiz = ctx.hiz_reject_ok && tc.depth_fmt != 0;
 
-  uint32_t W = ctx.has_fragment_shader ? std::clamp<uint32_t>(ctx.state.fragment.simd_width, 4, abi::kMaxSimdWidth) : 16;
-  uint32_t per_group = W / 4;
-  Quad batch[abi::kMaxSimdWidth / 4];
+  Quad batch[kMaxShadeQuads];
   uint32_t nq = 0;
   RenderStats& st = tc.w->stats;
 
@@ -151,7 +149,7 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
           if (!qc) continue;
           st.quads_rasterized++;
           batch[nq++] = Quad{qx, qy, qc};
-          if (nq == per_group) {
+          if (nq == kMaxShadeQuads) {
             shade_quads(tc, t, batch, nq);
             nq = 0;
           }

@@ -37,10 +37,12 @@ struct TileCtx {
 };
 
 // Rasterizes a triangle over the tile: coverage, hierarchical depth, and the
-// quads with coverage go to shade_quads in batches of a SIMD group.
+// quads with coverage go to shade_quads in batches of up to kMaxShadeQuads.
 void rasterize_triangle(TileCtx& tc, const TrianglePrim& t);
 // Early tests, fragment shading, late tests and colour output of up to
-// kMaxSimdWidth / 4 quads of one triangle.
+// kMaxShadeQuads quads of one triangle (one 8x8 block's worth, so that the
+// per-call set-up is shared by several SIMD groups).
+inline constexpr uint32_t kMaxShadeQuads = 16;
 void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count);
 // Recomputes a block's hierarchical depth bounds if stale.
 void refresh_block_depth(TileCtx& tc, uint32_t block);
