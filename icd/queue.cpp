@@ -158,3 +158,21 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_QueueWaitIdle(VkQueue queue) {
   from_handle<Queue>(queue)->wait_idle();
   return VK_SUCCESS;
 }
+
+// No queue family reports VK_QUEUE_SPARSE_BINDING_BIT and sparseBinding is
+// not a feature, so no sparse resource can exist and no bind can be valid;
+// what remains of a batch is its semaphore waits and signals and the fence,
+// which order like an empty vkQueueSubmit.
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_QueueBindSparse(VkQueue queue, uint32_t count, const VkBindSparseInfo* pInfos,
+                                                      VkFence fence) {
+  return submit(queue, count, fence, [&](uint32_t i, SubmitBatch& b) {
+    const VkBindSparseInfo& s = pInfos[i];
+    if ((s.bufferBindCount || s.imageOpaqueBindCount || s.imageBindCount) && debug_enabled())
+      debug_message("vkQueueBindSparse: sparse binding is not supported; the binds of batch %u are ignored", i);
+    auto* tl = find_in_chain<VkTimelineSemaphoreSubmitInfo>(s.pNext, VK_STRUCTURE_TYPE_TIMELINE_SEMAPHORE_SUBMIT_INFO);
+    for (uint32_t k = 0; k < s.waitSemaphoreCount; ++k)
+      b.waits.push_back({from_handle<Semaphore>(s.pWaitSemaphores[k]), timeline_value(tl, true, k)});
+    for (uint32_t k = 0; k < s.signalSemaphoreCount; ++k)
+      b.signals.push_back({from_handle<Semaphore>(s.pSignalSemaphores[k]), timeline_value(tl, false, k)});
+  });
+}

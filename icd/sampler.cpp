@@ -36,3 +36,16 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateSampler(VkDevice device, const VkSam
 VKAPI_ATTR void VKAPI_CALL mosaic_DestroySampler(VkDevice, VkSampler sampler, const VkAllocationCallbacks* pAllocator) {
   destroy_object(from_handle<Sampler>(sampler), pAllocator);
 }
+
+// Vulkan 1.1 core commands of a feature Mosaic does not report
+// (samplerYcbcrConversion is VK_FALSE): creating a conversion fails clearly,
+// and destroying VK_NULL_HANDLE (the only handle there can be) does nothing.
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateSamplerYcbcrConversion(VkDevice, const VkSamplerYcbcrConversionCreateInfo*,
+                                                                   const VkAllocationCallbacks*,
+                                                                   VkSamplerYcbcrConversion* pConversion) {
+  *pConversion = VK_NULL_HANDLE;
+  MOSAIC_FAIL(VK_ERROR_FEATURE_NOT_PRESENT, "vkCreateSamplerYcbcrConversion: samplerYcbcrConversion is not supported");
+}
+
+VKAPI_ATTR void VKAPI_CALL mosaic_DestroySamplerYcbcrConversion(VkDevice, VkSamplerYcbcrConversion,
+                                                                const VkAllocationCallbacks*) {}

@@ -264,6 +264,14 @@ def main():
           "  const char* command;", "};", "inline constexpr MosaicExtensionCommand kMosaicExtensionCommands[] = {"]
     for ext, kind, name in ext_commands:
         xh.append(f'    {{"{ext}", {"true" if kind == "device" else "false"}, "{name}"}},')
+    xh += ["};", "", "// Every command of Vulkan 1.0-1.3: a 1.3 device must resolve them all.",
+           "// level: 0 global, 1 instance (VkInstance / VkPhysicalDevice first), 2 device.",
+           "struct MosaicCoreCommand {", "  const char* command;", "  int level;", "};",
+           "inline constexpr MosaicCoreCommand kMosaicCoreCommands[] = {"]
+    for name in sorted(n for n, (ver, ext) in origin.items() if ver is not None):
+        first = cmds[resolve(name)].first_type
+        level = 0 if name in GLOBAL_COMMANDS else 1 if first in ("VkInstance", "VkPhysicalDevice") else 2
+        xh.append(f'    {{"{name}", {level}}},')
     xh += ["};", ""]
 
     os.makedirs(out_dir, exist_ok=True)

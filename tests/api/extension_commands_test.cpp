@@ -77,4 +77,82 @@ TEST_F(ExtensionCommands, EveryCommandOfEveryExposedExtensionResolves) {
   EXPECT_GT(checked, 30);
 }
 
+// Core commands whose every use is invalid on Mosaic's device (a group of
+// one, no sparse binding, no Y'CbCr conversion): they must still behave, so
+// these run without the validation layer, which would rightly object.
+class CoreCommandsWithoutTheirFeature : public VkTest {
+ protected:
+  CoreCommandsWithoutTheirFeature() { use_validation_ = false; }
+};
+
+// The version's own commands resolve whatever the features: the loader and
+// programs (vkd3d resolves vkQueueBindSparse up front) rely on every 1.0-1.3
+// command existing; those of unreported features fail at call time instead.
+TEST_F(CoreCommandsWithoutTheirFeature, EveryCoreCommandResolves) {
+  ASSERT_NE(device_, VK_NULL_HANDLE);
+  int checked = 0;
+  for (const MosaicCoreCommand& c : kMosaicCoreCommands) {
+    // The loader's vkGetInstanceProcAddr answers every core command with a
+    // trampoline (and the validation layer, off here, every device command
+    // with its own), so device commands are asked of the device, where the
+    // loader hands out the driver's own pointer or NULL.
+    PFN_vkVoidFunction f = c.level == 2   ? vkGetDeviceProcAddr(device_, c.command)
+                           : c.level == 1 ? vkGetInstanceProcAddr(instance_, c.command)
+                                          : vkGetInstanceProcAddr(VK_NULL_HANDLE, c.command);
+    EXPECT_NE(f, nullptr) << c.command;
+    ++checked;
+  }
+  EXPECT_GT(checked, 200);
+}
+
+TEST_F(CoreCommandsWithoutTheirFeature, DeviceGroupOfOneYcbcrAndSparseBinding) {
+  ASSERT_NE(device_, VK_NULL_HANDLE);
+  VkPeerMemoryFeatureFlags peer = ~0u;
+  vkGetDeviceGroupPeerMemoryFeatures(device_, 0, 0, 0, &peer);
+  EXPECT_EQ(peer, 0u);
+
+  VkSamplerYcbcrConversionCreateInfo ci{VK_STRUCTURE_TYPE_SAMPLER_YCBCR_CONVERSION_CREATE_INFO};
+  ci.format = VK_FORMAT_G8_B8R8_2PLANE_420_UNORM;
+  VkSamplerYcbcrConversion conv = reinterpret_cast<VkSamplerYcbcrConversion>(uintptr_t(1));
+  EXPECT_EQ(vkCreateSamplerYcbcrConversion(device_, &ci, nullptr, &conv), VK_ERROR_FEATURE_NOT_PRESENT);
+  EXPECT_EQ(conv, VK_NULL_HANDLE);
+  vkDestroySamplerYcbcrConversion(device_, VK_NULL_HANDLE, nullptr);
+
+  // A bind-sparse batch without binds still orders its semaphore and fence:
+  // it waits for a timeline value signalled from the host and then signals.
+  VkSemaphoreTypeCreateInfo type{VK_STRUCTURE_TYPE_SEMAPHORE_TYPE_CREATE_INFO};
+  type.semaphoreType = VK_SEMAPHORE_TYPE_TIMELINE;
+  VkSemaphoreCreateInfo sci{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO, &type};
+  VkSemaphore wait_sem, signal_sem;
+  ASSERT_EQ(vkCreateSemaphore(device_, &sci, nullptr, &wait_sem), VK_SUCCESS);
+  ASSERT_EQ(vkCreateSemaphore(device_, &sci, nullptr, &signal_sem), VK_SUCCESS);
+  VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VkFence fence;
+  ASSERT_EQ(vkCreateFence(device_, &fci, nullptr, &fence), VK_SUCCESS);
+  uint64_t wait_value = 5, signal_value = 7;
+  VkTimelineSemaphoreSubmitInfo tl{VK_STRUCTURE_TYPE_TIMELINE_SEMAPHORE_SUBMIT_INFO};
+  tl.waitSemaphoreValueCount = 1;
+  tl.pWaitSemaphoreValues = &wait_value;
+  tl.signalSemaphoreValueCount = 1;
+  tl.pSignalSemaphoreValues = &signal_value;
+  VkBindSparseInfo bind{VK_STRUCTURE_TYPE_BIND_SPARSE_INFO, &tl};
+  bind.waitSemaphoreCount = 1;
+  bind.pWaitSemaphores = &wait_sem;
+  bind.signalSemaphoreCount = 1;
+  bind.pSignalSemaphores = &signal_sem;
+  ASSERT_EQ(vkQueueBindSparse(queue_, 1, &bind, fence), VK_SUCCESS);
+  EXPECT_EQ(vkWaitForFences(device_, 1, &fence, VK_TRUE, 20'000'000), VK_TIMEOUT);  // still waiting for value 5
+  VkSemaphoreSignalInfo sig{VK_STRUCTURE_TYPE_SEMAPHORE_SIGNAL_INFO};
+  sig.semaphore = wait_sem;
+  sig.value = 5;
+  ASSERT_EQ(vkSignalSemaphore(device_, &sig), VK_SUCCESS);
+  EXPECT_EQ(vkWaitForFences(device_, 1, &fence, VK_TRUE, 5'000'000'000), VK_SUCCESS);
+  uint64_t value = 0;
+  ASSERT_EQ(vkGetSemaphoreCounterValue(device_, signal_sem, &value), VK_SUCCESS);
+  EXPECT_EQ(value, 7u);
+  vkDestroyFence(device_, fence, nullptr);
+  vkDestroySemaphore(device_, wait_sem, nullptr);
+  vkDestroySemaphore(device_, signal_sem, nullptr);
+}
+
 }  // namespace
