@@ -4,6 +4,8 @@
 // application's own device and queue, after the work the present waits for,
 // and writes it to MOSAIC_CAPTURE_PNG. At vkDestroyDevice it writes the number
 // of presents and the time per frame to MOSAIC_CAPTURE_TIMES (if set).
+// MOSAIC_CAPTURE_EXIT_AFTER=N ends the process after its N-th present (with
+// the times written), for programs that run until their window is closed.
 // Enabled with VK_LAYER_PATH=<build>/tools/capture_layer and
 // VK_INSTANCE_LAYERS=VK_LAYER_MOSAIC_capture; tools/mosaic-compare uses it.
 #include <vulkan/vk_layer.h>
@@ -346,7 +348,22 @@ VKAPI_ATTR VkResult VKAPI_CALL QueuePresentKHR(VkQueue queue, const VkPresentInf
       info.pWaitSemaphores = &wait;
     }
   }
-  return d->QueuePresentKHR(queue, &info);
+  VkResult r = d->QueuePresentKHR(queue, &info);
+  static const long exit_after = [] {
+    const char* v = std::getenv("MOSAIC_CAPTURE_EXIT_AFTER");
+    return v ? std::atol(v) : 0L;
+  }();
+  if (exit_after > 0 && long(frame) >= exit_after) {
+    DeviceData copy;
+    {
+      std::lock_guard<std::mutex> lock(g_mutex);
+      copy.presents = d->presents;
+    }
+    write_times(copy);
+    std::fflush(nullptr);
+    std::_Exit(0);
+  }
+  return r;
 }
 
 PFN_vkVoidFunction device_function(const char* name) {
