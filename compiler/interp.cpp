@@ -233,6 +233,7 @@ Status run_simd_group(const Program& p, const abi::Resources& res, abi::SimdGrou
     s.set_builtin(Builtin::kBaseVertex, 0, l, g.base_vertex);
     s.set_builtin(Builtin::kBaseInstance, 0, l, g.base_instance);
     s.set_builtin(Builtin::kDrawIndex, 0, l, g.draw_index);
+    s.set_builtin(Builtin::kViewIndex, 0, l, g.view_index);
     s.set_builtin(Builtin::kSubgroupSize, 0, l, W);
     s.set_builtin(Builtin::kSubgroupLocalInvocationId, 0, l, l);
   }

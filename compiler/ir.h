@@ -109,6 +109,7 @@ enum class Builtin : uint8_t {
   kNumWorkgroups, kWorkgroupSize, kSubgroupSize, kSubgroupLocalInvocationId,
   kVertexIndex, kInstanceIndex, kFragCoord, kFrontFacing, kHelperInvocation,
   kBaseVertex, kBaseInstance, kDrawIndex,  // shaderDrawParameters: the same for every lane of a draw
+  kViewIndex,                              // multiview: the view being drawn, the same for every lane
   kCount_
 };
 const char* builtin_name(Builtin b);

@@ -29,7 +29,7 @@ const char* builtin_name(Builtin b) {
   static const char* const names[] = {"GlobalInvocationId", "LocalInvocationId", "LocalInvocationIndex", "WorkgroupId",
                                       "NumWorkgroups", "WorkgroupSize", "SubgroupSize", "SubgroupLocalInvocationId",
                                       "VertexIndex", "InstanceIndex", "FragCoord", "FrontFacing", "HelperInvocation",
-                                      "BaseVertex", "BaseInstance", "DrawIndex"};
+                                      "BaseVertex", "BaseInstance", "DrawIndex", "ViewIndex"};
   auto i = static_cast<size_t>(b);
   return i < sizeof(names) / sizeof(names[0]) ? names[i] : "?";
 }

@@ -29,6 +29,7 @@ int32_t map_builtin(int32_t spv_builtin) {
     case spv::BuiltIn::BaseVertex: return static_cast<int32_t>(ir::Builtin::kBaseVertex);
     case spv::BuiltIn::BaseInstance: return static_cast<int32_t>(ir::Builtin::kBaseInstance);
     case spv::BuiltIn::DrawIndex: return static_cast<int32_t>(ir::Builtin::kDrawIndex);
+    case spv::BuiltIn::ViewIndex: return static_cast<int32_t>(ir::Builtin::kViewIndex);
     default: return -1;
   }
 }

@@ -150,6 +150,8 @@ struct SimdGroup {
   // Vertex: the draw's parameters (BaseVertex: vertexOffset or firstVertex;
   // BaseInstance: firstInstance; DrawIndex: the draw of a multi-draw).
   uint32_t base_vertex = 0, base_instance = 0, draw_index = 0;
+  // Vertex and fragment: ViewIndex, the view of a multiview subpass (else 0).
+  uint32_t view_index = 0;
 };
 
 // ---- Entry points ----------------------------------------------------------------

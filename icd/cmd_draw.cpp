@@ -1,6 +1,7 @@
 // The draw commands: vkCmdDraw, DrawIndexed, their Indirect and IndirectCount
 // forms. Each builds a raster::DrawCall from the bound buffers and hands it,
-// with the current draw state, to the subpass's Renderer.
+// with the current draw state, to the subpass's Renderer (one per view under
+// multiview).
 #include <cstring>
 
 #include "icd/bound_resources.h"
@@ -20,7 +21,7 @@ struct DrawArgs {
 };
 
 void run_draw(ExecContext& ctx, const DrawArgs& a, bool indexed) {
-  if (!ctx.renderer || !ctx.graphics_pipeline || ctx.discarding || a.count == 0 || a.instance_count == 0) return;
+  if (ctx.view_count == 0 || !ctx.graphics_pipeline || ctx.discarding || a.count == 0 || a.instance_count == 0) return;
   auto res = std::make_unique<ResolvedResources>();
   res->build(ctx.push_constants, ctx.graphics_descriptors);
   raster::DrawState& s = ctx.draw_state;
@@ -44,7 +45,11 @@ void run_draw(ExecContext& ctx, const DrawArgs& a, bool indexed) {
   call.vertex_offset = a.vertex_offset;
   call.first_instance = a.first_instance;
   call.draw_index = a.draw_index;
-  ctx.renderer->draw(s, call);
+  // Multiview: the draw runs once per view, each into its view's layer.
+  for (uint32_t k = 0; k < ctx.view_count; ++k) {
+    s.view_index = ctx.view_index[k];
+    ctx.renderers[k]->draw(s, call);
+  }
   ctx.draw_resources.push_back(std::move(res));
 }
 

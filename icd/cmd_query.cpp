@@ -20,12 +20,20 @@ ActiveQuery& active_of(ExecContext& ctx, const QueryPool* p) {
   return p->type == VK_QUERY_TYPE_OCCLUSION ? ctx.queries.occlusion : ctx.queries.statistics;
 }
 
+// Inside a multiview subpass a query uses as many consecutive queries as the
+// view mask has views (pass_query_count); past the pool's end is invalid usage.
+uint32_t queries_used(const ExecContext& ctx, const QueryPool* pool, uint32_t query) {
+  return query < pool->count ? std::min(pass_query_count(ctx), pool->count - query) : 0;
+}
+
 struct CmdBeginQuery : Cmd {
   QueryPool* pool;
   uint32_t query;
   void run(ExecContext& ctx) const {
-    if (query >= pool->count) return;
-    std::memset(pool->entries[query].values, 0, sizeof(pool->entries[query].values));
+    uint32_t n = queries_used(ctx, pool, query);
+    if (n == 0) return;
+    for (uint32_t i = 0; i < n; ++i)
+      std::memset(pool->entries[query + i].values, 0, sizeof(pool->entries[query + i].values));
     active_of(ctx, pool) = ActiveQuery{pool, query};
   }
 };
@@ -37,8 +45,10 @@ struct CmdEndQuery : Cmd {
     ActiveQuery& a = active_of(ctx, pool);
     if (a == ActiveQuery{pool, query}) a = ActiveQuery{};
     // Inside a pass the draws so far are shaded only when it flushes.
-    if (in_pass(ctx)) ctx.queries.ended.push_back(ActiveQuery{pool, query});
-    else pool->make_available(query);
+    for (uint32_t i = 0, n = std::max(1u, queries_used(ctx, pool, query)); i < n; ++i) {
+      if (in_pass(ctx)) ctx.queries.ended.push_back(ActiveQuery{pool, query + i});
+      else pool->make_available(query + i);
+    }
   }
 };
 
@@ -48,9 +58,10 @@ struct CmdWriteTimestamp : Cmd {
   void run(ExecContext& ctx) const {
     if (query >= pool->count) return;
     // Any stage: the commands before it are done when it is written, so a
-    // timestamp inside a pass waits for the pass's flush.
+    // timestamp inside a pass waits for the pass's flush (one per view).
     if (in_pass(ctx)) {
-      ctx.queries.timestamps.push_back(ActiveQuery{pool, query});
+      for (uint32_t i = 0, n = queries_used(ctx, pool, query); i < n; ++i)
+        ctx.queries.timestamps.push_back(ActiveQuery{pool, query + i});
       return;
     }
     pool->entries[query].values[0] = timestamp_now();
@@ -103,10 +114,13 @@ uint32_t draw_query_slot(ExecContext& ctx) {
   return uint32_t(q.slots.size() - 1);
 }
 
-void finish_pass_queries(ExecContext& ctx, const raster::Renderer& r) {
+void finish_pass_queries(ExecContext& ctx) {
   QueryState& q = ctx.queries;
   for (uint32_t i = 0; i < q.slots.size(); ++i) {
-    raster::QueryCounters c = r.query_counters(i);
+    // Under multiview the first of a query's consecutive queries gets every
+    // view's counts and the others stay 0 (an allowed distribution).
+    raster::QueryCounters c;
+    for (uint32_t k = 0; k < ctx.view_count; ++k) c.add(ctx.renderers[k]->query_counters(i));
     if (ActiveQuery a = q.slots[i].occlusion; a.pool) a.pool->add_counters(a.query, c);
     if (ActiveQuery a = q.slots[i].statistics; a.pool) a.pool->add_counters(a.query, c);
   }

@@ -47,7 +47,6 @@ void set_area(raster::RenderTarget& t, const VkRect2D& a) {
 // Attachments of the current subpass of a render pass object.
 void subpass_target(const PassInstance& p, raster::RenderTarget& t) {
   const Subpass& sp = p.pass->subpasses[p.subpass];
-  t = raster::RenderTarget{};
   set_area(t, p.area);
   t.samples = uint32_t(sp.samples);
   t.color_count = uint32_t(sp.color.size());
@@ -83,6 +82,13 @@ void subpass_target(const PassInstance& p, raster::RenderTarget& t) {
   }
 }
 
+void begin_subpass(ExecContext& ctx) {
+  raster::RenderTarget t;
+  subpass_target(ctx.pass, t);
+  ctx.pass.view_mask = ctx.pass.pass->subpasses[ctx.pass.subpass].view_mask;
+  begin_render_pass(ctx, t, ctx.pass.view_mask);
+}
+
 struct CmdBeginRenderPass : Cmd {
   const RenderPass* pass;
   const ImageView* const* views;
@@ -98,18 +104,16 @@ struct CmdBeginRenderPass : Cmd {
     for (uint32_t i = 0; i < p.attachment_count; ++i) p.views[i] = views[i];
     for (uint32_t i = 0; i < clear_count && i < 16; ++i) p.clears[i] = clears[i];
     p.area = area;
-    subpass_target(p, ctx.target);
-    renderer_of(ctx).begin(ctx.target);
+    begin_subpass(ctx);
   }
 };
 
 struct CmdNextSubpass : Cmd {
   void run(ExecContext& ctx) const {
-    if (!ctx.pass.pass) return;
+    if (!ctx.pass.pass || ctx.pass.subpass + 1 >= ctx.pass.pass->subpasses.size()) return;
     end_render_pass(ctx);
     ++ctx.pass.subpass;
-    subpass_target(ctx.pass, ctx.target);
-    renderer_of(ctx).begin(ctx.target);
+    begin_subpass(ctx);
   }
 };
 
@@ -125,11 +129,12 @@ struct CmdEndRenderPass : Cmd {
 // that can change later (views and their images are fixed by then).
 struct CmdBeginRendering : Cmd {
   raster::RenderTarget target;
+  uint32_t view_mask;
   void run(ExecContext& ctx) const {
     ctx.pass = PassInstance{};
     ctx.pass.dynamic_rendering = true;
-    ctx.target = target;
-    renderer_of(ctx).begin(ctx.target);
+    ctx.pass.view_mask = view_mask;
+    begin_render_pass(ctx, target, view_mask);
   }
 };
 
@@ -151,18 +156,22 @@ struct CmdClearAttachments : Cmd {
   uint32_t attachment_count;
   const VkClearRect* rects;
   uint32_t rect_count;
+  // Under multiview the clear applies to every view (the rectangles' layers are 0..1 then).
   void run(ExecContext& ctx) const {
-    if (!ctx.renderer || ctx.discarding) return;
+    if (ctx.discarding) return;
+    for (uint32_t k = 0; k < ctx.view_count; ++k) clear_view(*ctx.renderers[k]);
+  }
+  void clear_view(raster::Renderer& renderer) const {
     for (uint32_t r = 0; r < rect_count; ++r) {
       const VkRect2D& rc = rects[r].rect;
       raster::Rect rect{rc.offset.x, rc.offset.y, rc.extent.width, rc.extent.height};
       for (uint32_t i = 0; i < attachment_count; ++i) {
         const VkClearAttachment& a = attachments[i];
         if (a.aspectMask & VK_IMAGE_ASPECT_COLOR_BIT)
-          ctx.renderer->clear_color(a.colorAttachment, clear_color(a.clearValue), rect);
+          renderer.clear_color(a.colorAttachment, clear_color(a.clearValue), rect);
         bool d = a.aspectMask & VK_IMAGE_ASPECT_DEPTH_BIT, s = a.aspectMask & VK_IMAGE_ASPECT_STENCIL_BIT;
         if (d || s)
-          ctx.renderer->clear_depth_stencil(d, a.clearValue.depthStencil.depth, s, a.clearValue.depthStencil.stencil,
+          renderer.clear_depth_stencil(d, a.clearValue.depthStencil.depth, s, a.clearValue.depthStencil.stencil,
                                             rect);
       }
     }
@@ -219,7 +228,9 @@ VKAPI_ATTR void VKAPI_CALL mosaic_CmdBeginRendering(VkCommandBuffer commandBuffe
   auto* c = record<CmdBeginRendering>(cmd_buffer(commandBuffer));
   if (!c) return;
   bool resuming = pInfo->flags & VK_RENDERING_RESUMING_BIT;
+  c->view_mask = pInfo->viewMask;
   raster::RenderTarget& t = c->target;
+  t = raster::RenderTarget{};
   set_area(t, pInfo->renderArea);
   t.color_count = std::min<uint32_t>(pInfo->colorAttachmentCount, raster::kMaxColorAttachments);
   for (uint32_t i = 0; i < t.color_count; ++i) {

@@ -17,11 +17,45 @@ void CommandBuffer::clear() {
   state = State::Initial;
 }
 
-ExecContext::~ExecContext() { delete renderer; }
+ExecContext::~ExecContext() {
+  for (raster::Renderer* r : renderers) delete r;
+}
 
-raster::Renderer& renderer_of(ExecContext& ctx) {
-  if (!ctx.renderer) ctx.renderer = new raster::Renderer(*ctx.device->workers);
-  return *ctx.renderer;
+namespace {
+// Layers every attachment of `t` has from its base layer on.
+uint32_t target_layers(const raster::RenderTarget& t) {
+  uint32_t n = UINT32_MAX;
+  auto bound = [&](const raster::Surface& s) {
+    if (s.base) n = std::min(n, s.layers);
+  };
+  for (uint32_t i = 0; i < t.color_count && i < raster::kMaxColorAttachments; ++i) {
+    bound(t.color[i].surface);
+    bound(t.color[i].resolve);
+  }
+  for (const raster::Attachment* a : {&t.depth, &t.stencil}) {
+    bound(a->surface);
+    bound(a->resolve);
+  }
+  return n;
+}
+}  // namespace
+
+void begin_render_pass(ExecContext& ctx, const raster::RenderTarget& target, uint32_t view_mask) {
+  uint32_t n = 0;
+  if (view_mask == 0) {
+    ctx.view_index[n++] = 0;
+  } else {
+    uint32_t layers = target_layers(target);
+    for (uint32_t v = 0; v < 32 && n < kMaxViews; ++v)
+      if ((view_mask >> v & 1) && v < layers) ctx.view_index[n++] = v;
+  }
+  ctx.view_count = n;
+  for (uint32_t k = 0; k < n; ++k) {
+    ctx.targets[k] = target;
+    ctx.targets[k].layer = ctx.view_index[k];
+    if (!ctx.renderers[k]) ctx.renderers[k] = new raster::Renderer(*ctx.device->workers);
+    ctx.renderers[k]->begin(ctx.targets[k]);
+  }
 }
 
 void execute_commands(const CommandBuffer* cb, ExecContext& ctx) {
@@ -29,13 +63,20 @@ void execute_commands(const CommandBuffer* cb, ExecContext& ctx) {
 }
 
 void end_render_pass(ExecContext& ctx) {
-  raster::Renderer& r = renderer_of(ctx);
-  r.end();
-  if (r.status() != 0 && debug_enabled())
-    debug_message("render pass: a shader stopped with status %d (e.g. its instruction budget ran out)", r.status());
-  if (ctx.stats) ctx.stats->add(r.stats());
-  finish_pass_queries(ctx, r);
+  for (uint32_t k = 0; k < ctx.view_count; ++k) {
+    raster::Renderer& r = *ctx.renderers[k];
+    r.end();
+    if (r.status() != 0 && debug_enabled())
+      debug_message("render pass: a shader stopped with status %d (e.g. its instruction budget ran out)", r.status());
+    if (ctx.stats) ctx.stats->add(r.stats());
+  }
+  finish_pass_queries(ctx);
+  ctx.view_count = 0;
   ctx.draw_resources.clear();
+}
+
+uint32_t pass_query_count(const ExecContext& ctx) {
+  return ctx.pass.view_mask ? std::max(1, __builtin_popcount(ctx.pass.view_mask)) : 1;
 }
 
 void execute_command_buffer(Queue* q, CommandBuffer* cb, raster::RenderStats* stats) {

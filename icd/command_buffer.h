@@ -37,6 +37,10 @@ struct BoundBuffer {
   VkDeviceSize offset = 0, size = 0;  // size: VK_WHOLE_SIZE resolved
 };
 
+// Views of a multiview subpass (maxMultiviewViewCount); view mask bits past it
+// are not drawn.
+inline constexpr uint32_t kMaxViews = 8;
+
 // The render pass instance being executed: which attachments, which subpass.
 struct PassInstance {
   const RenderPass* pass = nullptr;  // null outside a pass
@@ -46,6 +50,7 @@ struct PassInstance {
   VkRect2D area = {};
   VkClearValue clears[16] = {};
   uint32_t layers = 1;
+  uint32_t view_mask = 0;  // of the current subpass (or VkRenderingInfo); 0: no multiview
   bool dynamic_rendering = false;
 };
 
@@ -83,8 +88,13 @@ struct ExecContext {
   BoundBuffer index_buffer;
   VkIndexType index_type = VK_INDEX_TYPE_UINT32;
   PassInstance pass;
-  raster::RenderTarget target;  // of the current subpass; the renderer reads it until end()
-  raster::Renderer* renderer = nullptr;  // made on first use, see renderer_of()
+  // The Renderer passes of the current subpass: one, or under multiview one
+  // per view, each drawing into the view's layer (so a draw runs once per view).
+  // The renderers read the targets until end(); renderers are made on first use.
+  raster::RenderTarget targets[kMaxViews];
+  uint32_t view_index[kMaxViews] = {};
+  uint32_t view_count = 0;  // Renderer passes begun; 0 outside a pass
+  raster::Renderer* renderers[kMaxViews] = {};
   // Descriptors of the draws of the current subpass: fragment shading reads them
   // when the subpass is flushed, so they live until then.
   std::vector<std::unique_ptr<ResolvedResources>> draw_resources;
@@ -94,7 +104,10 @@ struct ExecContext {
   ~ExecContext();
 };
 
-raster::Renderer& renderer_of(ExecContext& ctx);
+// Begins the Renderer passes of a subpass: `target` (layer 0) as is when
+// `view_mask` is 0, else one pass per view, at layer = view index. Views past
+// kMaxViews or past an attachment's layers are not drawn (invalid usage).
+void begin_render_pass(ExecContext& ctx, const raster::RenderTarget& target, uint32_t view_mask);
 
 // A recorded command: a node in the buffer's list with the function that runs it.
 struct Cmd {
@@ -162,14 +175,16 @@ T* record(CommandBuffer* cb, Args&&... args) {
 
 inline CommandBuffer* cmd_buffer(VkCommandBuffer h) { return from_handle<CommandBuffer>(h); }
 
-// Ends the current Renderer pass and adds its counters to the submission's.
+// Ends the current Renderer passes and adds their counters to the submission's.
 void end_render_pass(ExecContext& ctx);
+// Queries used inside the current subpass take one query per view (at least one).
+uint32_t pass_query_count(const ExecContext& ctx);
 
 // icd/cmd_query.cpp: the query slot a draw counts into now (raster::kNoQuerySlot
 // when no occlusion or statistics query is active); after a pass's flush, its
 // counters into the queries, and what ended inside it made available.
 uint32_t draw_query_slot(ExecContext& ctx);
-void finish_pass_queries(ExecContext& ctx, const raster::Renderer& r);
+void finish_pass_queries(ExecContext& ctx);
 void count_compute_invocations(ExecContext& ctx, uint64_t invocations);
 
 // Run by the queue worker.

@@ -4,6 +4,8 @@
 // are the ones the compiler layer is built to.
 #include "icd/physical_device.h"
 
+#include "icd/command_buffer.h"
+
 #include <cstdio>
 #include <cstring>
 #include <mutex>
@@ -166,6 +168,7 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.features.shaderStorageBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays
   c.features.shaderSampledImageArrayDynamicIndexing = VK_TRUE;  // api_image_fetch_test
   c.v11.shaderDrawParameters = VK_TRUE;  // render_fixed_function_test DrawParameters
+  c.v11.multiview = VK_TRUE;  // api_multiview_test (no geometry or tessellation stages: those stay off)
   c.v12.imagelessFramebuffer = VK_TRUE;  // api_imageless_framebuffer_test
   c.v12.samplerMirrorClampToEdge = VK_TRUE;  // render_fixed_function_test SamplerMirrorClampToEdge
   c.v12.uniformBufferStandardLayout = VK_TRUE;  // api_shader_features_test Std430UniformAndScalarLayouts
@@ -206,8 +209,8 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.p11.subgroupSupportedOperations = VK_SUBGROUP_FEATURE_BASIC_BIT;
   c.p11.subgroupQuadOperationsInAllStages = VK_FALSE;
   c.p11.pointClippingBehavior = VK_POINT_CLIPPING_BEHAVIOR_ALL_CLIP_PLANES;
-  c.p11.maxMultiviewViewCount = 0;
-  c.p11.maxMultiviewInstanceIndex = 0;
+  c.p11.maxMultiviewViewCount = kMaxViews;  // one Renderer pass per view (icd/command_buffer.h)
+  c.p11.maxMultiviewInstanceIndex = INT32_MAX;  // instance indices are plain 32-bit counters
   c.p11.protectedNoFault = VK_FALSE;
   c.p11.maxPerSetDescriptors = 1u << 20;
   c.p11.maxMemoryAllocationSize = pd->heap_size;

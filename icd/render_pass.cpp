@@ -61,7 +61,6 @@ VkResult build(RenderPass* rp, const VkRenderPassCreateInfo2& ci) {
     for (uint32_t a : sp.color)
       if (a != kUnusedAttachment) sp.samples = rp->attachments[a].samples;
     if (sp.depth_stencil != kUnusedAttachment) sp.samples = rp->attachments[sp.depth_stencil].samples;
-    if (sp.view_mask) MOSAIC_FAIL(VK_ERROR_FEATURE_NOT_PRESENT, "vkCreateRenderPass: multiview is not supported");
   }
   return VK_SUCCESS;
 }
@@ -109,6 +108,11 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateRenderPass(VkDevice device, const Vk
     }
     std::vector<std::vector<VkAttachmentReference2>> refs(ci->subpassCount * 4);
     std::vector<VkSubpassDescription2> subs(ci->subpassCount);
+    // Multiview: the view masks. View offsets and correlation masks are hints
+    // for tiling GPUs; every view here is its own pass anyway.
+    auto* mv = find_in_chain<VkRenderPassMultiviewCreateInfo>(ci->pNext,
+                                                              VK_STRUCTURE_TYPE_RENDER_PASS_MULTIVIEW_CREATE_INFO);
+    bool masks = mv && mv->subpassCount == ci->subpassCount && mv->pViewMasks;
     for (uint32_t s = 0; s < ci->subpassCount; ++s) {
       const VkSubpassDescription& d = ci->pSubpasses[s];
       auto& color = refs[s * 4], &resolve = refs[s * 4 + 1], &input = refs[s * 4 + 2], &ds = refs[s * 4 + 3];
@@ -118,7 +122,8 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateRenderPass(VkDevice device, const Vk
       }
       for (uint32_t k = 0; k < d.inputAttachmentCount; ++k) input.push_back(to2(d.pInputAttachments[k]));
       if (d.pDepthStencilAttachment) ds.push_back(to2(*d.pDepthStencilAttachment));
-      subs[s] = {VK_STRUCTURE_TYPE_SUBPASS_DESCRIPTION_2, nullptr, d.flags, d.pipelineBindPoint, 0,
+      subs[s] = {VK_STRUCTURE_TYPE_SUBPASS_DESCRIPTION_2, nullptr, d.flags, d.pipelineBindPoint,
+                 masks ? mv->pViewMasks[s] : 0u,
                  d.inputAttachmentCount, input.data(), d.colorAttachmentCount, color.data(),
                  d.pResolveAttachments ? resolve.data() : nullptr, ds.empty() ? nullptr : ds.data(),
                  d.preserveAttachmentCount, d.pPreserveAttachments};
@@ -128,8 +133,6 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateRenderPass(VkDevice device, const Vk
     ci2.pAttachments = atts.data();
     ci2.subpassCount = ci->subpassCount;
     ci2.pSubpasses = subs.data();
-    if (find_in_chain<VkRenderPassMultiviewCreateInfo>(ci->pNext, VK_STRUCTURE_TYPE_RENDER_PASS_MULTIVIEW_CREATE_INFO))
-      MOSAIC_FAIL(VK_ERROR_FEATURE_NOT_PRESENT, "vkCreateRenderPass: multiview is not supported");
     return create(device, ci2, pAllocator, pRenderPass);
   } catch (const std::bad_alloc&) {
     return VK_ERROR_OUT_OF_HOST_MEMORY;

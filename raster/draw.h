@@ -48,7 +48,7 @@ struct RenderTarget {
   int32_t area_x = 0, area_y = 0;            // render area
   uint32_t area_width = 0, area_height = 0;
   uint32_t samples = 1;                      // 1 or 4
-  uint32_t layer = 0;                        // framebuffer layer (multiview later)
+  uint32_t layer = 0;                        // layer of every attachment (and resolve) drawn: the view of a multiview subpass
 };
 
 // ---- Fixed-function state of a draw (pipeline state with dynamic state applied)
@@ -145,6 +145,8 @@ struct QueryCounters {
 struct DrawState {
   // Query slot whose counters this draw adds to, or kNoQuerySlot.
   uint32_t query_slot = kNoQuerySlot;
+  // ViewIndex of both stages: the view of a multiview subpass this draw renders (else 0).
+  uint32_t view_index = 0;
   // Shaders (vertex required; fragment may be absent: depth-only passes).
   abi::StageEntry vertex;
   abi::StageEntry fragment;

@@ -219,6 +219,7 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
     g.helper_mask = helper;
     for (int k = 0; k < 4; ++k) g.frag_coord[k] = fc[k];
     g.front_facing = facing;
+    g.view_index = s.view_index;
     g.inputs = fs.in_ptr;
     g.outputs = fs.out_ptr;
     g.killed_mask = 0;

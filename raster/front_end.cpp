@@ -127,6 +127,7 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
     grp.base_vertex = indexed ? uint32_t(c.vertex_offset) : c.first;
     grp.base_instance = c.first_instance;
     grp.draw_index = c.draw_index;
+    grp.view_index = s.view_index;
     grp.inputs = group_in;
     grp.outputs = group_out;
     if (s.vertex.run_simd_group) {

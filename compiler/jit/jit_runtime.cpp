@@ -241,6 +241,7 @@ Status run_simd_group(const Code& code, const Program& p, const abi::Resources& 
     set(Builtin::kBaseVertex, 0, l, g.base_vertex);  // shaderDrawParameters: one value per draw
     set(Builtin::kBaseInstance, 0, l, g.base_instance);
     set(Builtin::kDrawIndex, 0, l, g.draw_index);
+    set(Builtin::kViewIndex, 0, l, g.view_index);
   }
   static uint32_t no_private[1];
   if (code.uses_private) {

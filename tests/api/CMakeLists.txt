@@ -62,3 +62,6 @@ target_compile_definitions(api_inline_uniform_block_test PRIVATE MOSAIC_API_SHAD
 mosaic_add_test(NAME api_extension_commands_test SOURCES extension_commands_test.cpp LIBS mosaic_vk_fixture)
 target_include_directories(api_extension_commands_test PRIVATE ${PROJECT_BINARY_DIR}/icd/generated)
 add_dependencies(api_extension_commands_test mosaic_icd)
+mosaic_add_test(NAME api_multiview_test SOURCES multiview_test.cpp LIBS mosaic_vk_fixture)
+add_dependencies(api_multiview_test mosaic_api_graphics_shaders mosaic_icd)
+target_compile_definitions(api_multiview_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")

@@ -157,7 +157,6 @@ std::vector<Requirement> feature_requirements(const Caps& c) {
 // Feature requirements Mosaic does not meet yet, and why. Remove a line when
 // its feature is implemented, tested and reported.
 const std::set<std::string> kKnownMissing = {
-    "multiview",                       // no view mask in render passes or dynamic rendering
     "subgroupBroadcastDynamicId",      // subgroup operations beyond basic are not implemented
     "shaderSubgroupExtendedTypes",     // subgroup arithmetic is not implemented
     "subgroupSizeControl",             // one subgroup size (8); the control structures are not read
