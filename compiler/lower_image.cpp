@@ -207,8 +207,44 @@ void set_coords(ir::ImageInst& ii, const std::vector<Reg>& coord, uint32_t n) {
   for (uint32_t k = 0; k < n && k < coord.size() && k < 4; ++k) ii.coord[k] = coord[k];
 }
 
+Reg builtin(Ctx& c, ir::Builtin b, uint32_t component, Type t) {
+  ir::Inst in;
+  in.op = ir::Op::kBuiltin;
+  in.type = t;
+  in.imm = static_cast<uint32_t>(b);
+  in.imm2 = component;
+  in.dst = c.p.new_reg(t);
+  c.emit_inst(in);
+  return in.dst;
+}
+
+// subpassLoad: a storage read of the input attachment's view at the
+// fragment's pixel (integer FragCoord plus the coordinate operand, an offset)
+// and layer ViewIndex (0 without multiview; a 2D view ignores it).
+void subpass_read(Ctx& c, const spirv::Instruction& in, const ImageHandle& h) {
+  if (c.type(h.image_type).image_ms) { c.unsupported("multisampled input attachments (subpassInputMS)"); return; }
+  if (c.p.stage != abi::Stage::kFragment) { c.fail(StatusCode::kInvalidSpirv, "subpass data outside a fragment shader"); return; }
+  if (4 < c.m.operand_count(in) && c.m.operand(in, 4) != 0) { c.unsupported("image operands on a subpass read"); return; }
+  ImageHandle copy = h;
+  copy.sampler_slot = ~0u;
+  copy.sampler_index = ir::kNoReg;
+  std::vector<Reg> offset = c.val(c.m.operand(in, 3));
+  Reg coord[3];
+  for (uint32_t k = 0; k < 2; ++k) {
+    coord[k] = c.emit(ir::Op::kFToS, Type::kI32, builtin(c, ir::Builtin::kFragCoord, k, Type::kF32));
+    if (k < offset.size()) coord[k] = c.emit(ir::Op::kIAdd, Type::kI32, coord[k], offset[k]);
+  }
+  coord[2] = builtin(c, ir::Builtin::kViewIndex, 0, Type::kI32);
+  ir::ImageInst& ii = new_image_inst(c, in.result_id, in.result_type, ir::ImageOpKind::kRead, copy);
+  for (uint32_t k = 0; k < 3; ++k) ii.coord[k] = coord[k];
+}
+
 void storage_read(Ctx& c, const spirv::Instruction& in) {
   const ImageHandle* h = handle(c, c.m.operand(in, 2));
+  if (h && static_cast<spv::Dim>(c.type(h->image_type).image_dim) == spv::Dim::SubpassData) {
+    subpass_read(c, in, *h);
+    return;
+  }
   if (!h || !storage_image_type(c, *h, 4, in)) return;
   ImageHandle copy = *h;
   copy.sampler_slot = ~0u;

@@ -146,10 +146,8 @@ void write_element(DescriptorSet* set, uint32_t binding, uint32_t element, VkDes
       d.image.image = sampled_image(image->imageView);
       break;
     case VK_DESCRIPTOR_TYPE_STORAGE_IMAGE:
+    case VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT:  // subpassLoad is a storage read (compiler/lower_image.cpp)
       d.image.image = sampled_image(image->imageView);  // storage access reads level[0]
-      break;
-    case VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT:
-      d.image.image = from_handle<ImageView>(image->imageView);
       break;
     case VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER:
     case VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER: {

@@ -7,11 +7,10 @@
 // outside the mask keep what they held before.
 #include <array>
 #include <cmath>
-#include <fstream>
-#include <iterator>
 
-#include "api/vk_fixture.h"
+#include "api/graphics_util.h"
 
+using mosaic_test::load_spirv;
 using mosaic_test::TestBuffer;
 using mosaic_test::TestImage;
 using mosaic_test::VkTest;
@@ -38,14 +37,6 @@ VkClearValue clear_value(const Rgba& c) {
   VkClearValue v{};
   for (int i = 0; i < 4; ++i) v.color.float32[i] = c[i] / 255.0f;
   return v;
-}
-
-std::vector<uint32_t> load_spirv(const char* name) {
-  std::ifstream f(std::string(MOSAIC_API_SHADER_DIR) + "/" + name + ".spv", std::ios::binary);
-  std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  std::vector<uint32_t> words(bytes.size() / 4);
-  std::memcpy(words.data(), bytes.data(), words.size() * 4);
-  return words;
 }
 
 class Multiview : public VkTest {
@@ -117,42 +108,11 @@ class Multiview : public VkTest {
 
   // For subpass 0 of `pass`, or for dynamic rendering with `view_mask` when `pass` is null.
   VkPipeline make_pipeline(VkRenderPass pass, uint32_t view_mask) {
-    VkPipelineShaderStageCreateInfo stages[2] = {
-        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs_, "main"},
-        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs_, "main"}};
-    VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-    ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-    VkViewport viewport{0, 0, float(kSize), float(kSize), 0, 1};
-    VkRect2D scissor{{0, 0}, {kSize, kSize}};
-    VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, nullptr, 0, 1,
-                                         &viewport, 1, &scissor};
-    VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-    rs.lineWidth = 1.0f;
-    VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-    ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-    VkPipelineColorBlendAttachmentState cba{};
-    cba.colorWriteMask = 0xf;
-    VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    cb.attachmentCount = 1;
-    cb.pAttachments = &cba;
     VkPipelineRenderingCreateInfo ri{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
     ri.viewMask = view_mask;
     ri.colorAttachmentCount = 1;
     ri.pColorAttachmentFormats = &kFormat;
-    VkGraphicsPipelineCreateInfo gp{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, pass ? nullptr : &ri};
-    gp.stageCount = 2;
-    gp.pStages = stages;
-    gp.pVertexInputState = &vi;
-    gp.pInputAssemblyState = &ia;
-    gp.pViewportState = &vp;
-    gp.pRasterizationState = &rs;
-    gp.pMultisampleState = &ms;
-    gp.pColorBlendState = &cb;
-    gp.layout = layout_;
-    gp.renderPass = pass;
-    VkPipeline p = VK_NULL_HANDLE;
-    EXPECT_EQ(VK_SUCCESS, vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &p));
+    VkPipeline p = mosaic_test::make_vertexless_pipeline(device_, vs_, fs_, layout_, kSize, pass, 0, &ri);
     pipelines_.push_back(p);
     return p;
   }
