@@ -1,7 +1,8 @@
 // Input attachments: a render pass of two subpasses, the first writes a colour
-// from the pixel position into attachment A, the second reads A at its own
-// pixel (subpassLoad) and writes it rearranged into attachment B. Both are read
-// back and compared with the colours the test computes.
+// from the pixel position (and view) into attachment A, the second reads A at
+// its own pixel (subpassLoad) and writes it rearranged into attachment B. Both
+// are read back and compared with the colours the test computes. Under
+// multiview both subpasses draw 2 views and the read is from the view's layer.
 #include <array>
 #include <cmath>
 
@@ -20,14 +21,21 @@ using Rgba = std::array<uint8_t, 4>;
 
 uint8_t unorm8(double v) { return uint8_t(std::lround(v * 255.0)); }
 
-// input_write.frag at pixel (x, y): (FragCoord.xy / 32, 0.25, 1).
-Rgba written(uint32_t x, uint32_t y) { return {unorm8((x + 0.5) / 32.0), unorm8((y + 0.5) / 32.0), unorm8(0.25), 255}; }
+// input_write.frag at pixel (x, y) of view v: (FragCoord.xy / 32, 0.25 + 0.5 v, 1).
+Rgba written(uint32_t x, uint32_t y, uint32_t v) {
+  return {unorm8((x + 0.5) / 32.0), unorm8((y + 0.5) / 32.0), unorm8(0.25 + 0.5 * v), 255};
+}
 
 // input_read.frag of what it read: (g, r, 1 - b, 1), each from the 8-bit value.
 Rgba rearranged(const Rgba& c) { return {c[1], c[0], unorm8(1.0 - c[2] / 255.0), 255}; }
 
 class InputAttachment : public VkTest {
  protected:
+  VkPhysicalDeviceVulkan11Features f11_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
+  InputAttachment() {
+    f11_.multiview = VK_TRUE;  // input_write.frag reads gl_ViewIndex
+    device_features_chain_ = &f11_;
+  }
   VkShaderModule vs_ = VK_NULL_HANDLE, write_fs_ = VK_NULL_HANDLE, read_fs_ = VK_NULL_HANDLE;
   VkDescriptorSetLayout dsl_ = VK_NULL_HANDLE;
   VkPipelineLayout empty_layout_ = VK_NULL_HANDLE, read_layout_ = VK_NULL_HANDLE;
@@ -64,21 +72,25 @@ class InputAttachment : public VkTest {
     }
     VkTest::TearDown();
   }
+
+  // Without multiview: 2D images; with it: 2-layer arrays and view mask 0b11 in both subpasses.
+  void run(bool multiview);
 };
 
 }  // namespace
 
-TEST_F(InputAttachment, SecondSubpassReadsWhatTheFirstWrote) {
+void InputAttachment::run(bool multiview) {
+  const uint32_t layers = multiview ? 2 : 1;
   const VkImageUsageFlags usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-  TestImage img[2] = {make_image_2d(kFormat, kSize, kSize, usage | VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT),
-                      make_image_2d(kFormat, kSize, kSize, usage)};
+  TestImage img[2] = {make_image_2d(kFormat, kSize, kSize, usage | VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT, 1, layers),
+                      make_image_2d(kFormat, kSize, kSize, usage, 1, layers)};
   VkImageView view[2];
   for (int i = 0; i < 2; ++i) {
     VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     vci.image = img[i].image;
-    vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    vci.viewType = multiview ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
     vci.format = kFormat;
-    vci.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vci.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, layers};
     VK_CHECK(vkCreateImageView(device_, &vci, nullptr, &view[i]));
   }
   VkAttachmentDescription att{0, kFormat, VK_SAMPLE_COUNT_1_BIT, VK_ATTACHMENT_LOAD_OP_CLEAR,
@@ -98,7 +110,10 @@ TEST_F(InputAttachment, SecondSubpassReadsWhatTheFirstWrote) {
        VK_ACCESS_INPUT_ATTACHMENT_READ_BIT, VK_DEPENDENCY_BY_REGION_BIT},
       {1, VK_SUBPASS_EXTERNAL, out, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
        VK_ACCESS_TRANSFER_READ_BIT, 0}};
-  VkRenderPassCreateInfo rpci{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO, nullptr, 0, 2, atts, 2, subs, 2, deps};
+  const uint32_t masks[2] = {0b11, 0b11};
+  VkRenderPassMultiviewCreateInfo mv{VK_STRUCTURE_TYPE_RENDER_PASS_MULTIVIEW_CREATE_INFO, nullptr, 2, masks};
+  VkRenderPassCreateInfo rpci{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO, multiview ? &mv : nullptr, 0, 2, atts, 2,
+                              subs, 2, deps};
   VkRenderPass pass;
   VK_CHECK(vkCreateRenderPass(device_, &rpci, nullptr, &pass));
   VkFramebufferCreateInfo fci{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO, nullptr, 0, pass, 2, view, kSize, kSize, 1};
@@ -119,7 +134,8 @@ TEST_F(InputAttachment, SecondSubpassReadsWhatTheFirstWrote) {
                          VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT, &dii};
   vkUpdateDescriptorSets(device_, 1, &w, 0, nullptr);
 
-  TestBuffer result = make_buffer(2 * kSize * kSize * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+  const VkDeviceSize image_bytes = VkDeviceSize(layers) * kSize * kSize * 4;
+  TestBuffer result = make_buffer(2 * image_bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
   VkCommandBuffer cb = begin_commands();
   VkClearValue clears[2] = {};  // black: a read of the wrong texel or none shows
   VkRenderPassBeginInfo bi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO, nullptr, pass, fb, {{0, 0}, {kSize, kSize}}, 2,
@@ -133,20 +149,22 @@ TEST_F(InputAttachment, SecondSubpassReadsWhatTheFirstWrote) {
   vkCmdDraw(cb, 3, 1, 0, 0);
   vkCmdEndRenderPass(cb);
   for (uint32_t i = 0; i < 2; ++i) {
-    VkBufferImageCopy region{VkDeviceSize(i) * kSize * kSize * 4, 0, 0, {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
-                             {0, 0, 0}, {kSize, kSize, 1}};
+    VkBufferImageCopy region{i * image_bytes, 0, 0, {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, layers}, {0, 0, 0},
+                             {kSize, kSize, 1}};
     vkCmdCopyImageToBuffer(cb, img[i].image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, result.buffer, 1, &region);
   }
   submit_and_wait(cb);
 
   for (uint32_t i = 0; i < 2; ++i)
-    for (uint32_t y = 0; y < kSize; ++y)
-      for (uint32_t x = 0; x < kSize; ++x) {
-        Rgba want = i == 0 ? written(x, y) : rearranged(written(x, y));
-        const uint8_t* px = result.data + ((size_t(i) * kSize + y) * kSize + x) * 4;
-        for (int c = 0; c < 4; ++c)
-          ASSERT_EQ(px[c], want[c]) << "attachment " << i << " pixel " << x << "," << y << " channel " << c;
-      }
+    for (uint32_t l = 0; l < layers; ++l)
+      for (uint32_t y = 0; y < kSize; ++y)
+        for (uint32_t x = 0; x < kSize; ++x) {
+          Rgba want = i == 0 ? written(x, y, l) : rearranged(written(x, y, l));
+          const uint8_t* px = result.data + i * image_bytes + ((size_t(l) * kSize + y) * kSize + x) * 4;
+          for (int c = 0; c < 4; ++c)
+            ASSERT_EQ(px[c], want[c]) << "attachment " << i << " layer " << l << " pixel " << x << "," << y
+                                      << " channel " << c;
+        }
   vkDestroyDescriptorPool(device_, dp, nullptr);
   vkDestroyPipeline(device_, write, nullptr);
   vkDestroyPipeline(device_, read, nullptr);
@@ -154,3 +172,6 @@ TEST_F(InputAttachment, SecondSubpassReadsWhatTheFirstWrote) {
   vkDestroyRenderPass(device_, pass, nullptr);
   for (VkImageView v : view) vkDestroyImageView(device_, v, nullptr);
 }
+
+TEST_F(InputAttachment, SecondSubpassReadsWhatTheFirstWrote) { run(false); }
+TEST_F(InputAttachment, MultiviewReadsTheViewsLayer) { run(true); }
