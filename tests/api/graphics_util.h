@@ -19,12 +19,13 @@ struct PixelRect {
 int overlap_area(const PixelRect& a, const PixelRect& b);
 
 // A pipeline without vertex input (shaders make their vertices from the vertex
-// index): triangle lists, a size x size viewport and scissor, one single-sampled
-// colour attachment with every channel written. For `subpass` of `pass`, or
-// for dynamic rendering (`rendering` chained) when `pass` is null.
+// index): triangle lists, a size x size viewport and scissor, one colour
+// attachment with every channel written. For `subpass` of `pass`, or for
+// dynamic rendering (`rendering` chained) when `pass` is null.
 VkPipeline make_vertexless_pipeline(VkDevice device, VkShaderModule vs, VkShaderModule fs, VkPipelineLayout layout,
                                     uint32_t size, VkRenderPass pass, uint32_t subpass,
-                                    const VkPipelineRenderingCreateInfo* rendering = nullptr);
+                                    const VkPipelineRenderingCreateInfo* rendering = nullptr,
+                                    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
 class GraphicsTest : public VkTest {
  protected:

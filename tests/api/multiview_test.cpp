@@ -346,6 +346,74 @@ TEST_F(Multiview, OcclusionQueryUsesOneQueryPerView) {
   vkDestroyQueryPool(device_, qp, nullptr);
 }
 
+// A 4-sample multiview subpass with a resolve attachment: both views are
+// resolved, each into its own layer (the rectangle's edges lie on pixel
+// boundaries, so every pixel is fully covered or not at all).
+TEST_F(Multiview, ResolveEveryView) {
+  const uint32_t kLayers = 2, kMask = 0b11;
+  VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  ici.imageType = VK_IMAGE_TYPE_2D;
+  ici.format = kFormat;
+  ici.extent = {kSize, kSize, 1};
+  ici.mipLevels = 1;
+  ici.arrayLayers = kLayers;
+  ici.samples = VK_SAMPLE_COUNT_4_BIT;
+  ici.tiling = VK_IMAGE_TILING_OPTIMAL;
+  ici.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+  TestImage ms = make_image(ici);
+  TestImage single = make_image_2d(kFormat, kSize, kSize,
+                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1, kLayers);
+  VkImageView views[2] = {array_view(ms, 0, kLayers), array_view(single, 0, kLayers)};
+  VkAttachmentDescription2 atts[2] = {
+      {VK_STRUCTURE_TYPE_ATTACHMENT_DESCRIPTION_2, nullptr, 0, kFormat, VK_SAMPLE_COUNT_4_BIT,
+       VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_DONT_CARE, VK_ATTACHMENT_LOAD_OP_DONT_CARE,
+       VK_ATTACHMENT_STORE_OP_DONT_CARE, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL},
+      {VK_STRUCTURE_TYPE_ATTACHMENT_DESCRIPTION_2, nullptr, 0, kFormat, VK_SAMPLE_COUNT_1_BIT,
+       VK_ATTACHMENT_LOAD_OP_DONT_CARE, VK_ATTACHMENT_STORE_OP_STORE, VK_ATTACHMENT_LOAD_OP_DONT_CARE,
+       VK_ATTACHMENT_STORE_OP_DONT_CARE, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL}};
+  VkAttachmentReference2 refs[2] = {
+      {VK_STRUCTURE_TYPE_ATTACHMENT_REFERENCE_2, nullptr, 0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+       VK_IMAGE_ASPECT_COLOR_BIT},
+      {VK_STRUCTURE_TYPE_ATTACHMENT_REFERENCE_2, nullptr, 1, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+       VK_IMAGE_ASPECT_COLOR_BIT}};
+  VkSubpassDescription2 sub{VK_STRUCTURE_TYPE_SUBPASS_DESCRIPTION_2};
+  sub.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  sub.viewMask = kMask;
+  sub.colorAttachmentCount = 1;
+  sub.pColorAttachments = &refs[0];
+  sub.pResolveAttachments = &refs[1];
+  VkSubpassDependency2 dep{VK_STRUCTURE_TYPE_SUBPASS_DEPENDENCY_2, nullptr, 0, VK_SUBPASS_EXTERNAL,
+                           VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                           VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT, 0, 0};
+  VkRenderPassCreateInfo2 rpci{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO_2};
+  rpci.attachmentCount = 2;
+  rpci.pAttachments = atts;
+  rpci.subpassCount = 1;
+  rpci.pSubpasses = &sub;
+  rpci.dependencyCount = 1;
+  rpci.pDependencies = &dep;
+  VkRenderPass pass;
+  VK_CHECK(vkCreateRenderPass2(device_, &rpci, nullptr, &pass));
+  VkFramebufferCreateInfo fci{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO, nullptr, 0, pass, 2, views, kSize, kSize, 1};
+  VkFramebuffer fb;
+  VK_CHECK(vkCreateFramebuffer(device_, &fci, nullptr, &fb));
+  VkPipeline pipe =
+      mosaic_test::make_vertexless_pipeline(device_, vs_, fs_, layout_, kSize, pass, 0, nullptr, VK_SAMPLE_COUNT_4_BIT);
+  pipelines_.push_back(pipe);
+  VkCommandBuffer cb = begin_commands();
+  VkClearValue cv[2] = {clear_value(kClear), {}};
+  VkRenderPassBeginInfo bi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO, nullptr, pass, fb, {{0, 0}, {kSize, kSize}}, 2, cv};
+  vkCmdBeginRenderPass(cb, &bi, VK_SUBPASS_CONTENTS_INLINE);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe);
+  vkCmdDraw(cb, 6, 1, 0, 0);
+  vkCmdEndRenderPass(cb);
+  TestBuffer out = copy_layers(cb, single);
+  submit_and_wait(cb);
+  check_layers(out, kLayers, [](uint32_t l, uint32_t x, uint32_t y) { return drawn(l, x, y); });
+  vkDestroyFramebuffer(device_, fb, nullptr);
+  vkDestroyRenderPass(device_, pass, nullptr);
+}
+
 // Invalid usage the validation layer would report (so it is off): a view mask
 // with more views than the attachment has layers (and a bit past
 // maxMultiviewViewCount) draws the views that exist and nothing else, without
