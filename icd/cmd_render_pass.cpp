@@ -1,6 +1,7 @@
 // Render pass instances: vkCmdBeginRenderPass(2) / NextSubpass / End, dynamic
 // rendering (vkCmdBeginRendering), and vkCmdClearAttachments. Each subpass is
-// one Renderer pass: begin() with the subpass's attachments, end() flushes.
+// one Renderer pass (one per view under multiview: begin_render_pass):
+// begin() with the subpass's attachments, end() flushes.
 #include <cstring>
 
 #include "icd/bound_resources.h"
