@@ -22,6 +22,7 @@ add_library(mosaic_compiler STATIC
   lower_arith.cpp
   lower_dot.cpp
   lower_glsl.cpp
+  lower_subgroup.cpp
   lower_cfg.cpp
   lower_module.cpp
   passes.cpp
@@ -32,6 +33,8 @@ add_library(mosaic_compiler STATIC
   interp_memory.cpp
   image_call.cpp
   interp_image.cpp
+  subgroup.cpp
+  interp_subgroup.cpp
   compiler.cpp)
 target_include_directories(mosaic_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(mosaic_compiler PRIVATE ${GEN_DIR})

@@ -4,6 +4,7 @@
 
 #include "compiler/interp_state.h"
 #include "compiler/ir_eval.h"
+#include "compiler/subgroup.h"
 
 namespace mosaic::interp {
 using namespace ir;
@@ -201,8 +202,8 @@ Status run_workgroup(const Program& p, uint32_t simd_width, const abi::Resources
       s.set_builtin(Builtin::kGlobalInvocationId, k, l, group * ls[k] + lid[k]);
     }
     s.set_builtin(Builtin::kLocalInvocationIndex, 0, l, l);
-    s.set_builtin(Builtin::kSubgroupSize, 0, l, simd_width);
-    s.set_builtin(Builtin::kSubgroupLocalInvocationId, 0, l, l % simd_width);
+    s.set_builtin(Builtin::kSubgroupSize, 0, l, kSubgroupSize);
+    s.set_builtin(Builtin::kSubgroupLocalInvocationId, 0, l, (l % simd_width) % kSubgroupSize);
   }
   std::vector<uint8_t> mask(L, 0);
   for (uint32_t l = 0; l < n; ++l) mask[l] = 1;
@@ -233,8 +234,8 @@ Status run_simd_group(const Program& p, const abi::Resources& res, abi::SimdGrou
     s.set_builtin(Builtin::kBaseVertex, 0, l, g.base_vertex);
     s.set_builtin(Builtin::kBaseInstance, 0, l, g.base_instance);
     s.set_builtin(Builtin::kDrawIndex, 0, l, g.draw_index);
-    s.set_builtin(Builtin::kSubgroupSize, 0, l, W);
-    s.set_builtin(Builtin::kSubgroupLocalInvocationId, 0, l, l);
+    s.set_builtin(Builtin::kSubgroupSize, 0, l, kSubgroupSize);
+    s.set_builtin(Builtin::kSubgroupLocalInvocationId, 0, l, l % kSubgroupSize);
   }
   bool ok = run_body(s, mask.data());
   g.killed_mask = 0;

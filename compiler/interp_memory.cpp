@@ -43,6 +43,7 @@ void exec_memory(State& s, const Inst& in, const uint8_t* m) {
   }
   if (in.op == Op::kBarrier) return;  // lockstep: see interp.h
   if (in.op == Op::kImage) return exec_image(s, in, m);
+  if (in.op == Op::kSubgroup) return exec_subgroup(s, in, m);
   if (in.op == Op::kDeriv) {
     // Quads are lanes 4q..4q+3: (x,y) (x+1,y) (x,y+1) (x+1,y+1). Coarse uses the
     // quad's first row/column for all four lanes; fine uses the lane's own.

@@ -40,6 +40,8 @@ struct State {
 void exec_memory(State& s, const ir::Inst& in, const uint8_t* mask);
 // interp_image.cpp
 void exec_image(State& s, const ir::Inst& in, const uint8_t* mask);
+// interp_subgroup.cpp
+void exec_subgroup(State& s, const ir::Inst& in, const uint8_t* mask);
 // interp.cpp: runs the program body under `mask` (L bytes); false when over budget.
 bool run_body(State& s, uint8_t* mask);
 

@@ -73,10 +73,14 @@ enum class Type : uint8_t { kBool, kI32, kF32 };
 //            abi::ImageCallbacks; imm indexes Program::images, which holds its
 //            operands and its 4 result registers (too many for src[]/dst).
 //            Kept by DCE; never uniform.
+//  Subgroup  dst = cross-lane op of the active lanes of the lane's subgroup
+//            (compiler/subgroup.h): src0 value, src1 lane operand, imm kind and
+//            combining op, imm2 cluster size. Never uniform (two subgroups may
+//            share a SIMD group); removable when unused.
 #define MOSAIC_IR_SPECIAL_OPS(X)                                                                   \
   X(Load) X(Store) X(AtomicAdd) X(AtomicSub) X(AtomicSMin) X(AtomicSMax) X(AtomicUMin) X(AtomicUMax) \
   X(AtomicAnd) X(AtomicOr) X(AtomicXor) X(AtomicExchange) X(AtomicCompareExchange)                 \
-  X(Builtin) X(ArrayLength) X(Barrier) X(Deriv) X(Image)
+  X(Builtin) X(ArrayLength) X(Barrier) X(Deriv) X(Image) X(Subgroup)
 
 enum class Op : uint16_t {
 #define MOSAIC_X(n, ...) k##n,

@@ -3,6 +3,7 @@
 
 #include "compiler/glsl_math.h"
 #include "compiler/ir.h"
+#include "compiler/subgroup.h"
 
 namespace mosaic::ir {
 
@@ -99,6 +100,12 @@ struct Dumper {
         s += ")";
         if (ii.kind == ImageOpKind::kAtomic) s += " op " + std::to_string(static_cast<uint32_t>(ii.atomic));
       }
+    } else if (in.op == Op::kSubgroup) {
+      // Subgroup kind[/op] value, lane operand [cluster n]
+      s += std::string(" ") + subgroup_kind_name(subgroup_kind(in.imm));
+      if (subgroup_op(in.imm) != Op::kCopy) s += std::string("/") + op_name(subgroup_op(in.imm));
+      s += " " + reg(in.src[0]) + ", " + reg(in.src[1]);
+      if (subgroup_kind(in.imm) == SubgroupKind::kClusteredReduce) s += " cluster " + std::to_string(in.imm2);
     } else if (!is_pure(in.op) && in.op != Op::kBarrier) {
       s += std::string(" ") + space_name(in.space) + "#" + std::to_string(in.imm) + "[" + reg(in.src[1]) + "] +" +
            reg(in.src[0]) + " +" + std::to_string(in.imm2);

@@ -2,6 +2,7 @@
 #include <vector>
 
 #include "compiler/ir.h"
+#include "compiler/subgroup.h"
 
 namespace mosaic::ir {
 
@@ -41,6 +42,13 @@ struct Verifier {
       ii.for_each_src([&](Reg r) { ok = ok && reg_ok(r); });
       for (Reg r : ii.result) ok = ok && r != kNoReg && r < p.regs.size() && !p.regs[r].is_const;
       if (!ok) return fail("image instruction " + std::to_string(i) + " has bad operands");
+    } else if (in.op == Op::kSubgroup) {
+      const SubgroupKind k = subgroup_kind(in.imm);
+      uint32_t id;
+      const bool arith = k >= SubgroupKind::kReduce;
+      if (k >= SubgroupKind::kCount_ || in.dst == kNoReg || (k != SubgroupKind::kElect && in.src[0] == kNoReg) ||
+          (arith && !subgroup_identity(subgroup_op(in.imm), id)))
+        return fail("malformed subgroup instruction " + std::to_string(i));
     } else if (in.op == Op::kBuiltin && in.imm >= static_cast<uint32_t>(Builtin::kCount_)) {
       return fail("unknown built-in");
     }

@@ -165,6 +165,15 @@ bool lower_matrix_inst(Ctx& c, const spirv::Instruction& in);
 // lower_dot.cpp: integer dot products (OpSDot & co, packed and accumulating).
 bool lower_dot_inst(Ctx& c, const spirv::Instruction& in);
 
+// lower_subgroup.cpp: OpGroupNonUniform* (Subgroup scope only).
+bool lower_subgroup_inst(Ctx& c, const spirv::Instruction& in);
+// Built-ins computed in the IR rather than read (SubgroupSize, NumSubgroups,
+// SubgroupId, SubgroupEq/Ge/Gt/Le/LtMask): Ptr::builtin codes from
+// kDerivedBuiltin on (-1 for others), and the value of one component.
+constexpr int32_t kDerivedBuiltin = 0x10000;
+int32_t derived_builtin(int32_t spv_builtin);
+Reg load_derived_builtin(Ctx& c, int32_t code, uint32_t component);
+
 // lower_cfg.cpp: the entry function's structured control flow.
 void lower_function(Ctx& c, uint32_t function_id);
 

@@ -273,6 +273,9 @@ bool lower_arith_inst(Ctx& c, const spirv::Instruction& in) {
     case Op::OpUMulExtended: extended(c, in, ir::Op::kIMul, ir::Op::kUMulHi); return true;
     case Op::OpSMulExtended: extended(c, in, ir::Op::kIMul, ir::Op::kSMulHi); return true;
     case Op::OpControlBarrier: {
+      // A subgroup's lanes run in lockstep in every backend: nothing to wait for.
+      uint32_t scope = 0;
+      if (c.const_u32(c.m.operand(in, 0), scope) && scope == static_cast<uint32_t>(spv::Scope::Subgroup)) return true;
       ir::Inst b;
       b.op = ir::Op::kBarrier;
       c.emit_inst(b);

@@ -123,7 +123,7 @@ struct Walker {
         continue;
       }
       if (lower_image_inst(c, in) || lower_memory_inst(c, in) || lower_arith_inst(c, in) || lower_glsl_inst(c, in) ||
-          lower_matrix_inst(c, in) || lower_dot_inst(c, in))
+          lower_matrix_inst(c, in) || lower_dot_inst(c, in) || lower_subgroup_inst(c, in))
         continue;
       c.unsupported(std::string("instruction ") + spirv::opcode_name(in.opcode));
     }

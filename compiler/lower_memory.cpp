@@ -19,7 +19,6 @@ int32_t map_builtin(int32_t spv_builtin) {
     case spv::BuiltIn::WorkgroupId: return static_cast<int32_t>(ir::Builtin::kWorkgroupId);
     case spv::BuiltIn::NumWorkgroups: return static_cast<int32_t>(ir::Builtin::kNumWorkgroups);
     case spv::BuiltIn::WorkgroupSize: return static_cast<int32_t>(ir::Builtin::kWorkgroupSize);
-    case spv::BuiltIn::SubgroupSize: return static_cast<int32_t>(ir::Builtin::kSubgroupSize);
     case spv::BuiltIn::SubgroupLocalInvocationId: return static_cast<int32_t>(ir::Builtin::kSubgroupLocalInvocationId);
     case spv::BuiltIn::VertexIndex: return static_cast<int32_t>(ir::Builtin::kVertexIndex);
     case spv::BuiltIn::InstanceIndex: return static_cast<int32_t>(ir::Builtin::kInstanceIndex);
@@ -29,7 +28,7 @@ int32_t map_builtin(int32_t spv_builtin) {
     case spv::BuiltIn::BaseVertex: return static_cast<int32_t>(ir::Builtin::kBaseVertex);
     case spv::BuiltIn::BaseInstance: return static_cast<int32_t>(ir::Builtin::kBaseInstance);
     case spv::BuiltIn::DrawIndex: return static_cast<int32_t>(ir::Builtin::kDrawIndex);
-    default: return -1;
+    default: return derived_builtin(spv_builtin);
   }
 }
 
@@ -234,6 +233,10 @@ ir::Inst mem_inst(ir::Op op, const Ptr& p, Type t) {
 void load(Ctx& c, uint32_t result, const Ptr& p) {
   std::vector<Reg> out;
   for_each_scalar(c, p, [&](const Ptr& e, Type t) {
+    if (e.builtin >= kDerivedBuiltin) {
+      out.push_back(load_derived_builtin(c, e.builtin, e.imm / 4));
+      return;
+    }
     if (e.builtin >= 0) {
       ir::Inst in;
       in.op = ir::Op::kBuiltin;

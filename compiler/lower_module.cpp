@@ -16,9 +16,8 @@ bool capability_supported(spv::Capability cap) {
     case spv::Capability::PhysicalStorageBufferAddresses: case spv::Capability::StorageBuffer16BitAccess:
     case spv::Capability::StorageBuffer8BitAccess: case spv::Capability::UniformAndStorageBuffer8BitAccess:
     case spv::Capability::UniformAndStorageBuffer16BitAccess: case spv::Capability::StoragePushConstant16:
-    case spv::Capability::StoragePushConstant8: case spv::Capability::GroupNonUniform:
-    case spv::Capability::GroupNonUniformArithmetic: case spv::Capability::GroupNonUniformBallot:
-    case spv::Capability::GroupNonUniformVote: case spv::Capability::GroupNonUniformShuffle:
+    case spv::Capability::StoragePushConstant8: case spv::Capability::GroupNonUniformPartitionedNV:
+    case spv::Capability::GroupNonUniformRotateKHR:
       return false;
     default: return true;
   }

@@ -16,7 +16,8 @@ std::vector<uint32_t> count_defs(const Program& p) {
 bool has_effect(const Inst& in) {
   // Image ops are kept although they only read: their results live in the
   // side table (Program::images), which DCE does not track.
-  return !is_pure(in.op) && in.op != Op::kLoad && in.op != Op::kBuiltin && in.op != Op::kArrayLength && in.op != Op::kDeriv;
+  return !is_pure(in.op) && in.op != Op::kLoad && in.op != Op::kBuiltin && in.op != Op::kArrayLength && in.op != Op::kDeriv &&
+         in.op != Op::kSubgroup;
 }
 
 void drop_insts(Program& p, const std::vector<uint8_t>& dead) {

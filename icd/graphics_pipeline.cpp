@@ -19,7 +19,7 @@ VkResult compile_stage(const VkPipelineShaderStageCreateInfo& s, abi::Stage stag
   Status st = compile(*sm->module, opt, out);
   if (!st.is_ok())
     MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateGraphicsPipelines: %s: %s", status_code_name(st.code), st.message.c_str());
-  return VK_SUCCESS;
+  return check_subgroup_size(s, out->reflection(), "vkCreateGraphicsPipelines");
 }
 
 // The varyings as the rasterizer interpolates them: the fragment stage's

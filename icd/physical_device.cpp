@@ -3,6 +3,7 @@
 // once implemented and tested (DESIGN §6). Subgroup and shader-related values
 // are the ones the compiler layer is built to.
 #include "icd/physical_device.h"
+#include "compiler/subgroup.h"
 
 #include <cstdio>
 #include <cstring>
@@ -179,6 +180,9 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.v13.shaderIntegerDotProduct = VK_TRUE;  // compiler_dot_test (every form against a 128-bit reference)
   c.v13.robustImageAccess = VK_TRUE;  // api_image_fetch_test (out-of-range texel fetches give zero)
   c.v13.inlineUniformBlock = VK_TRUE;  // api_inline_uniform_block_test
+  c.v12.subgroupBroadcastDynamicId = VK_TRUE;  // compiler_subgroup_test (word 70)
+  c.v13.subgroupSizeControl = VK_TRUE;  // api_subgroup_test RequiredSubgroupSize
+  c.v13.computeFullSubgroups = VK_TRUE;  // api_subgroup_test RequiredSubgroupSize
   c.v12.timelineSemaphore = VK_TRUE;
   c.v12.separateDepthStencilLayouts = VK_TRUE;  // layouts are bookkeeping only on a CPU device
   c.v13.synchronization2 = VK_TRUE;
@@ -201,10 +205,15 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   make_uuid(c.p11.driverUUID, "mosaic-driver-0.1");
   c.p11.deviceNodeMask = 0;
   c.p11.deviceLUIDValid = VK_FALSE;
-  c.p11.subgroupSize = 8;
-  c.p11.subgroupSupportedStages = VK_SHADER_STAGE_COMPUTE_BIT;
-  c.p11.subgroupSupportedOperations = VK_SUBGROUP_FEATURE_BASIC_BIT;
-  c.p11.subgroupQuadOperationsInAllStages = VK_FALSE;
+  // compiler/subgroup.h; compiler_subgroup_test (every operation, compute),
+  // api_subgroup_test (vertex and fragment stages, size control).
+  c.p11.subgroupSize = kSubgroupSize;
+  c.p11.subgroupSupportedStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
+  c.p11.subgroupSupportedOperations = VK_SUBGROUP_FEATURE_BASIC_BIT | VK_SUBGROUP_FEATURE_VOTE_BIT |
+                                      VK_SUBGROUP_FEATURE_ARITHMETIC_BIT | VK_SUBGROUP_FEATURE_BALLOT_BIT |
+                                      VK_SUBGROUP_FEATURE_SHUFFLE_BIT | VK_SUBGROUP_FEATURE_SHUFFLE_RELATIVE_BIT |
+                                      VK_SUBGROUP_FEATURE_CLUSTERED_BIT | VK_SUBGROUP_FEATURE_QUAD_BIT;
+  c.p11.subgroupQuadOperationsInAllStages = VK_TRUE;  // quads are lanes 4q..4q+3 in every stage
   c.p11.pointClippingBehavior = VK_POINT_CLIPPING_BEHAVIOR_ALL_CLIP_PLANES;
   c.p11.maxMultiviewViewCount = 0;
   c.p11.maxMultiviewInstanceIndex = 0;
@@ -246,10 +255,10 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.p12.maxTimelineSemaphoreValueDifference = UINT64_MAX;
   c.p12.framebufferIntegerColorSampleCounts = VK_SAMPLE_COUNT_1_BIT;
 
-  c.p13.minSubgroupSize = 8;
-  c.p13.maxSubgroupSize = 8;
-  c.p13.maxComputeWorkgroupSubgroups = 1024 / 8;
-  c.p13.requiredSubgroupSizeStages = 0;
+  c.p13.minSubgroupSize = kSubgroupSize;
+  c.p13.maxSubgroupSize = kSubgroupSize;
+  c.p13.maxComputeWorkgroupSubgroups = abi::kMaxWorkgroupInvocations / kSubgroupSize;
+  c.p13.requiredSubgroupSizeStages = VK_SHADER_STAGE_COMPUTE_BIT;  // icd/pipeline.cpp check_subgroup_size
   // Inline uniform blocks live in the descriptor set's own allocation.
   c.p13.maxInlineUniformBlockSize = 4096;
   c.p13.maxPerStageDescriptorInlineUniformBlocks = 32;

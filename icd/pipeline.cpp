@@ -3,6 +3,7 @@
 
 #include <cstring>
 
+#include "compiler/subgroup.h"
 #include "icd/physical_device.h"
 
 using namespace mosaic;
@@ -30,6 +31,25 @@ void apply_specialization(const VkSpecializationInfo* info, CompileOptions& opt)
     if (e.size > 4) words.push_back(uint32_t(v >> 32));
     opt.spec_constants[e.constantID] = words;
   }
+}
+
+VkResult check_subgroup_size(const VkPipelineShaderStageCreateInfo& s, const Reflection& refl, const char* where) {
+  constexpr VkPipelineShaderStageCreateFlags kKnown =
+      VK_PIPELINE_SHADER_STAGE_CREATE_ALLOW_VARYING_SUBGROUP_SIZE_BIT | VK_PIPELINE_SHADER_STAGE_CREATE_REQUIRE_FULL_SUBGROUPS_BIT;
+  if (s.flags & ~kKnown) MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: unknown shader stage flags 0x%x", where, s.flags);
+  const bool compute = s.stage == VK_SHADER_STAGE_COMPUTE_BIT;
+  if ((s.flags & VK_PIPELINE_SHADER_STAGE_CREATE_REQUIRE_FULL_SUBGROUPS_BIT) && !compute)
+    MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: REQUIRE_FULL_SUBGROUPS on a stage other than compute", where);
+  uint32_t required = 0;
+  for (auto* e = static_cast<const VkBaseInStructure*>(s.pNext); e; e = e->pNext)
+    if (e->sType == VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_REQUIRED_SUBGROUP_SIZE_CREATE_INFO)
+      required = reinterpret_cast<const VkPipelineShaderStageRequiredSubgroupSizeCreateInfo*>(e)->requiredSubgroupSize;
+  if (required && (required != kSubgroupSize || !compute))
+    MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: required subgroup size %u (only %u, compute only)", where, required, kSubgroupSize);
+  if ((s.flags & VK_PIPELINE_SHADER_STAGE_CREATE_REQUIRE_FULL_SUBGROUPS_BIT) && refl.local_size[0] % kSubgroupSize)
+    MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: REQUIRE_FULL_SUBGROUPS with a workgroup X size (%u) not a multiple of %u", where,
+                refl.local_size[0], kSubgroupSize);
+  return VK_SUCCESS;
 }
 
 }  // namespace mosaic
@@ -159,6 +179,10 @@ static VkResult create_compute_pipeline(VkDevice device, const VkComputePipeline
       uint64_t(refl.local_size[0]) * refl.local_size[1] * refl.local_size[2] > lim.maxComputeWorkGroupInvocations) {
     destroy_object(p, pAllocator);
     MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateComputePipelines: workgroup size or shared memory beyond the limits");
+  }
+  if (VkResult r = check_subgroup_size(ci.stage, refl, "vkCreateComputePipelines")) {
+    destroy_object(p, pAllocator);
+    return r;
   }
   p->shared_memory_size = refl.shared_memory_size;
   *out = to_handle<VkPipeline>(p);

@@ -50,6 +50,13 @@ VkResult create_pipelines(uint32_t count, const Info* infos, VkPipeline* out, Cr
   return result;
 }
 
+// Subgroup size control (Vulkan 1.3): the one subgroup size is 8, so a
+// VkPipelineShaderStageRequiredSubgroupSizeCreateInfo must ask for 8 and is
+// only valid for compute; ALLOW_VARYING_SUBGROUP_SIZE changes nothing, and
+// REQUIRE_FULL_SUBGROUPS needs a workgroup X size that is a multiple of 8 (the
+// application's obligation), which makes every subgroup full.
+VkResult check_subgroup_size(const VkPipelineShaderStageCreateInfo& s, const Reflection& refl, const char* where);
+
 // VkSpecializationInfo -> the compiler's SpecId -> value words.
 void apply_specialization(const VkSpecializationInfo* info, CompileOptions& opt);
 

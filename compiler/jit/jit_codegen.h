@@ -7,7 +7,7 @@
 // control flow is the interpreter's, with branches around regions whose mask
 // is empty. Split by concern: jit_codegen.cpp (function, registers, control
 // flow), jit_codegen_ops.cpp (pure ops), jit_codegen_memory.cpp (memory,
-// built-ins, derivatives, images).
+// built-ins, derivatives, images, subgroup operations).
 #pragma once
 #include <llvm/IR/IRBuilder.h>
 #include <llvm/IR/LLVMContext.h>
@@ -74,6 +74,7 @@ struct Codegen {
   void memory(uint32_t index, llvm::Value* mask);
   void image(const ir::Inst& in, llvm::Value* mask);
   void deriv(const ir::Inst& in, llvm::Value* mask);
+  void subgroup(const ir::Inst& in, llvm::Value* mask);
 };
 
 }  // namespace mosaic::jit

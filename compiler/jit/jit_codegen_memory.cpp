@@ -36,6 +36,7 @@ void Codegen::memory(uint32_t index, llvm::Value* m) {
     case Op::kBarrier: error = "barrier"; return;  // compile() keeps such programs on the interpreter
     case Op::kImage: image(in, m); return;
     case Op::kDeriv: deriv(in, m); return;
+    case Op::kSubgroup: subgroup(in, m); return;
     default: break;
   }
   uint32_t off = 0, desc = 0;
@@ -186,6 +187,16 @@ void Codegen::deriv(const Inst& in, llvm::Value* m) {
   llvm::Value* v = read_f(in.src[0]);
   llvm::Value* d = b.CreateFSub(b.CreateShuffleVector(v, hi), b.CreateShuffleVector(v, lo));
   write(in.dst, d, b.CreateAnd(m, llvm::ConstantVector::get(in_quad)));
+}
+
+void Codegen::subgroup(const Inst& in, llvm::Value* m) {
+  // Cross-lane and rare: the shared runtime (compiler/subgroup.cpp) computes it.
+  b.CreateStore(read(in.src[0]), scratch_slot(1));
+  b.CreateStore(read(in.src[1]), scratch_slot(2));
+  thunk("mosaic_jit_subgroup", reinterpret_cast<void*>(&mosaic_jit_subgroup), b.getVoidTy(),
+        {b.getInt32(in.imm), b.getInt32(in.imm2), b.getInt32(W), mask_bits(m), scratch_slot(0), scratch_slot(1),
+         scratch_slot(2)});
+  write(in.dst, b.CreateLoad(vi32, scratch_slot(0)), m);
 }
 
 void Codegen::image(const Inst& in, llvm::Value* m) {

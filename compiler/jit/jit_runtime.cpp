@@ -6,6 +6,7 @@
 
 #include "compiler/image_call.h"
 #include "compiler/ir_eval.h"
+#include "compiler/subgroup.h"
 #include "compiler/jit/jit.h"
 #include "compiler/jit/jit_frame.h"
 
@@ -112,6 +113,11 @@ extern "C" void mosaic_jit_image(Frame* f, uint32_t width, uint32_t image, uint3
   call_image(*f->program, ii, *f->res, width, mask, RegLanes{image_reg, &a});
 }
 
+extern "C" void mosaic_jit_subgroup(uint32_t imm, uint32_t imm2, uint32_t width, uint32_t mask, uint32_t* d,
+                                    const uint32_t* a, const uint32_t* b) {
+  subgroup_apply(imm, imm2, width, mask, d, a, b);
+}
+
 bool enabled() {
   static const bool on = [] {
     const char* b = std::getenv("MOSAIC_BACKEND");
@@ -171,8 +177,8 @@ Status run_workgroup(const Code& code, const Program& p, const abi::Resources& r
       set(Builtin::kWorkgroupId, k, l, group);
       set(Builtin::kNumWorkgroups, k, l, wg.num_workgroups[k]);
       set(Builtin::kWorkgroupSize, k, l, ls[k]);
-      set(Builtin::kSubgroupSize, 0, l, W);
-      set(Builtin::kSubgroupLocalInvocationId, 0, l, l);
+      set(Builtin::kSubgroupSize, 0, l, kSubgroupSize);
+      set(Builtin::kSubgroupLocalInvocationId, 0, l, l % kSubgroupSize);
     }
   // No barriers (compile() refuses them), so the SIMD groups run one after the other.
   const uint32_t used = code.builtins_used;
@@ -236,8 +242,8 @@ Status run_simd_group(const Code& code, const Program& p, const abi::Resources& 
     for (uint32_t k = 0; k < 4; ++k) set(Builtin::kFragCoord, k, l, at(reinterpret_cast<const uint32_t*>(g.frag_coord[k])));
     set(Builtin::kFrontFacing, 0, l, at(g.front_facing) ? 1u : 0u);
     set(Builtin::kHelperInvocation, 0, l, (f.helper_mask >> l) & 1u);
-    set(Builtin::kSubgroupSize, 0, l, W);
-    set(Builtin::kSubgroupLocalInvocationId, 0, l, l);
+    set(Builtin::kSubgroupSize, 0, l, kSubgroupSize);
+    set(Builtin::kSubgroupLocalInvocationId, 0, l, l % kSubgroupSize);
     set(Builtin::kBaseVertex, 0, l, g.base_vertex);  // shaderDrawParameters: one value per draw
     set(Builtin::kBaseInstance, 0, l, g.base_instance);
     set(Builtin::kDrawIndex, 0, l, g.draw_index);

@@ -158,10 +158,7 @@ std::vector<Requirement> feature_requirements(const Caps& c) {
 // its feature is implemented, tested and reported.
 const std::set<std::string> kKnownMissing = {
     "multiview",                       // no view mask in render passes or dynamic rendering
-    "subgroupBroadcastDynamicId",      // subgroup operations beyond basic are not implemented
-    "shaderSubgroupExtendedTypes",     // subgroup arithmetic is not implemented
-    "subgroupSizeControl",             // one subgroup size (8); the control structures are not read
-    "computeFullSubgroups",            // as subgroupSizeControl
+    "shaderSubgroupExtendedTypes",     // needs 8/16/64-bit types
     "bufferDeviceAddress",             // PhysicalStorageBuffer pointers are not implemented
 };
 

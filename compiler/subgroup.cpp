@@ -1,0 +1,110 @@
+#include "compiler/subgroup.h"
+
+#include "compiler/ir_eval.h"
+
+namespace mosaic {
+using ir::Op;
+
+const char* subgroup_kind_name(SubgroupKind k) {
+  static const char* const kNames[] = {"elect",        "all",          "any",         "all_equal",     "broadcast",
+                                       "broadcast_first", "ballot",    "shuffle",     "shuffle_xor",   "shuffle_up",
+                                       "shuffle_down", "quad_broadcast", "quad_swap", "reduce",        "inclusive_scan",
+                                       "exclusive_scan", "clustered_reduce"};
+  static_assert(sizeof(kNames) / sizeof(kNames[0]) == size_t(SubgroupKind::kCount_));
+  return k < SubgroupKind::kCount_ ? kNames[size_t(k)] : "?";
+}
+
+bool subgroup_identity(Op op, uint32_t& out) {
+  switch (op) {
+    case Op::kIAdd: case Op::kUMax: case Op::kBitOr: case Op::kBitXor: case Op::kLOr: case Op::kLNe: out = 0; return true;
+    case Op::kIMul: case Op::kLAnd: out = 1; return true;
+    case Op::kFAdd: out = 0; return true;            // +0.0
+    case Op::kFMul: out = 0x3f800000u; return true;  // 1.0
+    case Op::kFMin: out = 0x7f800000u; return true;  // +inf
+    case Op::kFMax: out = 0xff800000u; return true;  // -inf
+    case Op::kSMin: out = 0x7fffffffu; return true;
+    case Op::kSMax: out = 0x80000000u; return true;
+    case Op::kUMin: case Op::kBitAnd: out = ~0u; return true;
+    default: return false;
+  }
+}
+
+namespace {
+
+// One subgroup: lanes [0, n) of the arrays, `act` its active lanes.
+void apply_one(SubgroupKind kind, Op op, uint32_t cluster, uint32_t n, uint32_t act, uint32_t* d, const uint32_t* a,
+               const uint32_t* b) {
+  auto active = [&](uint32_t l) { return l < n && ((act >> l) & 1u); };
+  auto lane_of = [&](uint32_t src) { return active(src) ? a[src] : 0u; };
+  auto combine = [&](uint32_t x, uint32_t y) { return ir::eval::pure(op, x, y, 0, 0); };
+  const uint32_t first = static_cast<uint32_t>(__builtin_ctz(act));
+  uint32_t identity = 0;
+  subgroup_identity(op, identity);
+  // Folds lanes [lo, hi) in lane order, starting from the first active one so
+  // that float results are exactly the sequential sums the spec describes.
+  auto fold = [&](uint32_t lo, uint32_t hi) {
+    bool any = false;
+    uint32_t acc = identity;
+    for (uint32_t l = lo; l < hi; ++l) {
+      if (!active(l)) continue;
+      acc = any ? combine(acc, a[l]) : a[l];
+      any = true;
+    }
+    return acc;
+  };
+  uint32_t all = 1, any = 0, ballot = 0, equal = 1;
+  for (uint32_t l = 0; l < n; ++l) {
+    if (!active(l)) continue;
+    all &= a[l] != 0;
+    any |= a[l] != 0;
+    if (a[l]) ballot |= 1u << l;
+    if (kind == SubgroupKind::kAllEqual && !combine(a[first], a[l])) equal = 0;
+  }
+  const uint32_t reduced = kind == SubgroupKind::kReduce ? fold(0, n) : 0;
+  for (uint32_t l = 0; l < n; ++l) {
+    if (!active(l)) continue;
+    uint32_t r = 0;
+    switch (kind) {
+      case SubgroupKind::kElect: r = l == first; break;
+      case SubgroupKind::kAll: r = all; break;
+      case SubgroupKind::kAny: r = any; break;
+      case SubgroupKind::kAllEqual: r = equal; break;
+      case SubgroupKind::kBroadcast: case SubgroupKind::kShuffle: r = lane_of(b[l]); break;
+      case SubgroupKind::kBroadcastFirst: r = a[first]; break;
+      case SubgroupKind::kBallot: r = ballot; break;
+      case SubgroupKind::kShuffleXor: r = lane_of(l ^ b[l]); break;
+      case SubgroupKind::kShuffleUp: r = b[l] <= l ? lane_of(l - b[l]) : 0u; break;
+      case SubgroupKind::kShuffleDown: r = b[l] < kSubgroupSize ? lane_of(l + b[l]) : 0u; break;
+      case SubgroupKind::kQuadBroadcast: r = b[l] < 4 ? lane_of((l & ~3u) | b[l]) : 0u; break;
+      case SubgroupKind::kQuadSwap: r = b[l] < 3 ? lane_of(l ^ (b[l] + 1)) : 0u; break;
+      case SubgroupKind::kReduce: r = reduced; break;
+      case SubgroupKind::kInclusiveScan: r = fold(0, l + 1); break;
+      case SubgroupKind::kExclusiveScan: r = fold(0, l); break;
+      case SubgroupKind::kClusteredReduce: {
+        const uint32_t lo = l & ~(cluster - 1);
+        r = fold(lo, lo + cluster);
+        break;
+      }
+      default: break;
+    }
+    d[l] = r;
+  }
+}
+
+}  // namespace
+
+void subgroup_apply(uint32_t imm, uint32_t imm2, uint32_t lane_count, uint32_t mask, uint32_t* d, const uint32_t* a,
+                    const uint32_t* b) {
+  const SubgroupKind kind = subgroup_kind(imm);
+  if (kind >= SubgroupKind::kCount_) return;
+  // Cluster sizes are powers of two (the lowering checks); clamp to the subgroup.
+  uint32_t cluster = imm2 == 0 || imm2 > kSubgroupSize ? kSubgroupSize : imm2;
+  if (cluster & (cluster - 1)) cluster = kSubgroupSize;
+  for (uint32_t base = 0; base < lane_count; base += kSubgroupSize) {
+    const uint32_t n = lane_count - base < kSubgroupSize ? lane_count - base : kSubgroupSize;
+    const uint32_t act = (mask >> base) & ((1u << n) - 1);
+    if (act) apply_one(kind, subgroup_op(imm), cluster, n, act, d + base, a + base, b + base);
+  }
+}
+
+}  // namespace mosaic
