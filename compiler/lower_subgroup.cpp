@@ -6,6 +6,7 @@
 #include <spirv/unified1/spirv.hpp11>
 
 #include "compiler/lower.h"
+#include "compiler/spirv_tables.h"
 #include "compiler/subgroup.h"
 
 namespace mosaic::lower {

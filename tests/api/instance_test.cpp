@@ -127,7 +127,7 @@ TEST(DeviceCreation, UnsupportedFeatureIsRejected) {
   VkDevice dev = VK_NULL_HANDLE;
   EXPECT_EQ(VK_ERROR_FEATURE_NOT_PRESENT, vkCreateDevice(pd, &dci, nullptr, &dev));
   VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  f13.subgroupSizeControl = VK_TRUE;  // not implemented
+  f13.textureCompressionASTC_HDR = VK_TRUE;  // not implemented
   dci.pEnabledFeatures = nullptr;
   dci.pNext = &f13;
   EXPECT_EQ(VK_ERROR_FEATURE_NOT_PRESENT, vkCreateDevice(pd, &dci, nullptr, &dev));

@@ -239,10 +239,14 @@ TEST_F(Subgroups, VertexStage) {
     };
     for (const Member& e : m) {
       EXPECT_EQ(at(0, e.vid, 2), sum) << "vertex " << e.vid;
-      if (const Member* x = partner(e.id ^ 1u)) EXPECT_EQ(at(0, e.vid, 3), x->vid) << "vertex " << e.vid;
+      if (const Member* x = partner(e.id ^ 1u)) {
+        EXPECT_EQ(at(0, e.vid, 3), x->vid) << "vertex " << e.vid;
+      }
       EXPECT_EQ(at(1, e.vid, 0), ballot) << "vertex " << e.vid;
       EXPECT_EQ(at(1, e.vid, 1), uint32_t(std::popcount(ballot & ((2u << e.id) - 1u)))) << "vertex " << e.vid;
-      if (const Member* x = partner(e.id ^ 3u)) EXPECT_EQ(at(1, e.vid, 2), x->vid) << "vertex " << e.vid;
+      if (const Member* x = partner(e.id ^ 3u)) {
+        EXPECT_EQ(at(1, e.vid, 2), x->vid) << "vertex " << e.vid;
+      }
       EXPECT_EQ(at(1, e.vid, 3), max) << "vertex " << e.vid;
     }
   }

@@ -3,6 +3,8 @@
 #include <random>
 #include <vector>
 
+#include "compiler/subgroup.h"
+
 namespace mosaic::test {
 using namespace ir;
 
@@ -73,6 +75,25 @@ struct Gen {
     in.op = o;
     in.dst = p.new_reg(Type::kI32);
     for (int k = 0; k < op_arity(o); ++k) in.src[k] = operand();
+    emit(r, in);
+    pool.push_back(in.dst);
+  }
+  // A cross-lane op of any kind on random operands, lane operands mostly in 0..7.
+  void subgroup(Region& r) {
+    static const Op kCombine[] = {Op::kIAdd, Op::kIMul, Op::kSMin, Op::kUMin, Op::kSMax, Op::kUMax, Op::kBitAnd,
+                                  Op::kBitOr, Op::kBitXor, Op::kFAdd, Op::kFMul, Op::kFMin, Op::kFMax, Op::kLAnd,
+                                  Op::kLOr, Op::kLNe};
+    const auto kind = static_cast<SubgroupKind>(pick(uint32_t(SubgroupKind::kCount_)));
+    Op combine = Op::kCopy;
+    if (kind == SubgroupKind::kAllEqual) combine = chance(50) ? Op::kIEq : Op::kFOrdEq;
+    if (kind >= SubgroupKind::kReduce) combine = kCombine[pick(sizeof(kCombine) / sizeof(kCombine[0]))];
+    Inst in;
+    in.op = Op::kSubgroup;
+    in.imm = subgroup_imm(kind, combine);
+    in.imm2 = 1u << pick(4);
+    in.src[0] = operand();
+    in.src[1] = chance(70) ? op(r, Op::kBitAnd, operand(), constant(7)) : operand();
+    in.dst = p.new_reg(Type::kI32);
     emit(r, in);
     pool.push_back(in.dst);
   }
@@ -163,6 +184,8 @@ struct Gen {
         conditional(r, jump, open);
       } else if (k < 95) {
         conditional(r, node(NodeKind::kReturn), open);
+      } else if (k < 98) {
+        subgroup(r);
       } else {
         pure(r);
       }

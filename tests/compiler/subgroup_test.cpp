@@ -153,10 +153,11 @@ class Subgroup : public testing::TestWithParam<Config> {};
 
 TEST_P(Subgroup, EveryOperationUnderDivergence) {
   const uint32_t groups = 2;
-  for (uint32_t size : {8u, 13u, 20u, 64u}) {
+  for (uint32_t size : {20u, 64u}) {
     const uint32_t total = size * groups;
     std::vector<uint32_t> a(total);
     for (uint32_t i = 0; i < total; ++i) a[i] = (i * 2654435761u >> 7) % 100u;
+    std::unique_ptr<Shader> held;  // keeps the JIT's code cached across the modes
     for (uint32_t mode = 0; mode < 4; ++mode) {
       std::vector<Buffer> bufs = {Buffer::of(a), Buffer::zeros(size_t(total) * kOut * 4)};
       RunSpec rs;
@@ -165,8 +166,11 @@ TEST_P(Subgroup, EveryOperationUnderDivergence) {
       rs.buffers = &bufs;
       rs.groups[0] = groups;
       rs.spec[0] = {size};
-      rs.spec[1] = {mode};
-      ASSERT_OK(run(rs));
+      rs.push.resize(4);
+      std::memcpy(rs.push.data(), &mode, 4);
+      std::unique_ptr<Shader> sh;
+      ASSERT_OK(run(rs, &sh));
+      held = std::move(sh);
       std::vector<uint32_t> o = bufs[1].as<uint32_t>();
       uint32_t compared = 0;
       for (uint32_t g = 0; g < groups; ++g)

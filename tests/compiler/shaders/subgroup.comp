@@ -1,7 +1,8 @@
 #version 450
-// Every subgroup operation under a divergence pattern chosen by spec constant
-// 1 (0 all lanes, 1 odd local indices, 2 data-dependent, 3 the first 5 lanes of
-// each subgroup); the local size (spec constant 0) need not be a multiple of 8.
+// Every subgroup operation under a divergence pattern chosen by the push
+// constant (0 all lanes, 1 odd local indices, 2 data-dependent, 3 the first 5
+// lanes of each subgroup); the local size (spec constant 0) need not be a
+// multiple of 8.
 // Each invocation writes kOut words; inactive ones write nothing.
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_vote : require
@@ -12,7 +13,7 @@
 #extension GL_KHR_shader_subgroup_clustered : require
 #extension GL_KHR_shader_subgroup_quad : require
 layout(local_size_x_id = 0) in;
-layout(constant_id = 1) const uint kMode = 0u;
+layout(push_constant) uniform P { uint mode; } pc;
 const uint kOut = 80u;
 layout(std430, set = 0, binding = 0) readonly buffer A { uint a[]; };
 layout(std430, set = 0, binding = 1) writeonly buffer O { uint o[]; };
@@ -27,7 +28,8 @@ void main() {
   uint gid = gl_GlobalInvocationID.x;
   uint lid = gl_LocalInvocationIndex;
   uint x = a[gid];
-  bool on = kMode == 0u ? true : kMode == 1u ? (lid & 1u) == 1u : kMode == 2u ? x % 3u != 0u : (lid & 7u) < 5u;
+  uint m = pc.mode;
+  bool on = m == 0u ? true : m == 1u ? (lid & 1u) == 1u : m == 2u ? x % 3u != 0u : (lid & 7u) < 5u;
   base = gid * kOut;
   if (!on) return;
   int s = int(x) - 50;
