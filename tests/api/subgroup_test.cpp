@@ -290,7 +290,7 @@ TEST_F(Subgroups, RequiredSubgroupSizeWithFullSubgroups) {
   VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, &req,
               VK_PIPELINE_SHADER_STAGE_CREATE_REQUIRE_FULL_SUBGROUPS_BIT, VK_SHADER_STAGE_COMPUTE_BIT,
-              module("subgroup_full.comp"), "main"};
+              module("subgroup_full"), "main"};
   ci.layout = layout_;
   VkPipeline pipe = VK_NULL_HANDLE;
   VK_CHECK(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &ci, nullptr, &pipe));
@@ -343,7 +343,7 @@ TEST_F(SubgroupsInvalid, UnsupportedSizeAndPartialSubgroupsAreRejected) {
       VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_REQUIRED_SUBGROUP_SIZE_CREATE_INFO, nullptr, 16};
   VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, &req, 0, VK_SHADER_STAGE_COMPUTE_BIT,
-              module("subgroup_full.comp"), "main"};
+              module("subgroup_full"), "main"};
   ci.layout = layout_;
   VkPipeline pipe = VK_NULL_HANDLE;
   // The same request with size 8 is valid: the failures below are the checks'.
@@ -357,7 +357,7 @@ TEST_F(SubgroupsInvalid, UnsupportedSizeAndPartialSubgroupsAreRejected) {
   // Full subgroups need a workgroup X size that is a multiple of 8: invocations.comp has 4 x 2.
   ci.stage.pNext = nullptr;
   ci.stage.flags = VK_PIPELINE_SHADER_STAGE_CREATE_REQUIRE_FULL_SUBGROUPS_BIT;
-  ci.stage.module = module("invocations.comp");
+  ci.stage.module = module("invocations");
   ci.stage.flags = 0;
   VK_CHECK(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &ci, nullptr, &pipe));
   pipelines_.push_back(pipe);
