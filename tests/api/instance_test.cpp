@@ -46,8 +46,9 @@ class VkTestNoLayers : public VkTest {
 };
 
 TEST_F(VkTestNoLayers, UnimplementedCommandsAreNull) {
-  // What does not exist must come back NULL, not as a do-nothing stub.
-  EXPECT_EQ(vkGetDeviceProcAddr(device_, "vkQueueBindSparse"), nullptr);  // no sparse binding
+  // What does not exist must come back NULL, not as a do-nothing stub. (Core
+  // commands always exist, even those of unreported features such as
+  // vkQueueBindSparse: extension_commands_test checks every one.)
   EXPECT_EQ(vkGetDeviceProcAddr(device_, "vkCmdBeginQueryIndexedEXT"), nullptr);  // no transform feedback
   EXPECT_EQ(vkGetDeviceProcAddr(device_, "vkNoSuchFunction"), nullptr);
   // Implemented ones are there.
