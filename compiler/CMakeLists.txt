@@ -21,6 +21,7 @@ add_library(mosaic_compiler STATIC
   lower_image.cpp
   lower_arith.cpp
   lower_dot.cpp
+  lower_int64.cpp
   lower_glsl.cpp
   lower_cfg.cpp
   lower_module.cpp

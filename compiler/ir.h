@@ -58,10 +58,17 @@ enum class Type : uint8_t { kBool, kI32, kF32 };
   X(Ldexp, 2) X(FrexpMant, 1) X(FrexpExp, 1)                                                         \
   X(PackHalf2x16, 2) X(UnpackHalf2x16, 2) X(PackSnorm2x16, 2) X(PackUnorm2x16, 2)                    \
   X(UnpackSnorm2x16, 2) X(UnpackUnorm2x16, 2) X(PackSnorm4x8, 4) X(PackUnorm4x8, 4)                  \
-  X(UnpackSnorm4x8, 2) X(UnpackUnorm4x8, 2)
+  X(UnpackSnorm4x8, 2) X(UnpackUnorm4x8, 2)                                                         \
+  X(UDiv64Lo, 4) X(UDiv64Hi, 4) X(SDiv64Lo, 4) X(SDiv64Hi, 4) X(UMod64Lo, 4) X(UMod64Hi, 4)          \
+  X(SRem64Lo, 4) X(SRem64Hi, 4) X(SMod64Lo, 4) X(SMod64Hi, 4) X(U64ToF, 2) X(S64ToF, 2)              \
+  X(FToU64Lo, 1) X(FToU64Hi, 1) X(FToS64Lo, 1) X(FToS64Hi, 1)
+
+// 64-bit integers are (low, high) register pairs (lower_int64.cpp); the *64Lo /
+// *64Hi ops give one half of a 64-bit result from operands (a.lo, a.hi, b.lo, b.hi).
 
 // Operations with effects or inputs beyond their operands: X(name).
 //  Load      dst = mem[space, slot, src0 (byte offset) + imm]          src1: descriptor index
+//            (kPhysical: the address is src0 | src1 << 32, plus imm2)
 //  Store     mem[...] = src2                                           src1: descriptor index
 //  Atomic*   dst = old value; src2 value, src3 comparator (CompareExchange)
 //  Builtin   dst = built-in `imm` (abi-level BuiltIn), component `imm2`
@@ -101,6 +108,7 @@ enum class Space : uint8_t {
   kInput,          // per lane: stage inputs, byte offset = abi slot * 4
   kOutput,         // per lane: stage outputs, byte offset = abi slot * 4
   kImage,          // image / sampler / combined descriptors (UniformConstant)
+  kPhysical,       // PhysicalStorageBuffer: a 64-bit address (src0 low, src1 high word) + imm2
 };
 
 // Built-ins the IR knows, independent of SPIR-V's numbering.

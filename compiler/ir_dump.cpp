@@ -43,6 +43,7 @@ const char* space_name(Space s) {
     case Space::kPushConstant: return "push";
     case Space::kWorkgroup: return "shared";
     case Space::kPrivate: return "private";
+    case Space::kPhysical: return "physical";
     default: return "none";
   }
 }

@@ -98,6 +98,40 @@ inline u32 unpack_norm(u32 v, u32 comp, bool snorm, int bits) {
   float scale = static_cast<float>((1 << (bits - 1)) - 1);
   return U(fmax(static_cast<float>(s) / scale, -1.0f));
 }
+// 64-bit integers as (lo, hi) words; out-of-range cases defined as for 32 bits.
+using u64 = uint64_t;
+inline u64 W64(u32 lo, u32 hi) { return u64(lo) | (u64(hi) << 32); }
+inline int64_t S64(u32 lo, u32 hi) { return static_cast<int64_t>(W64(lo, hi)); }
+inline u64 sdiv64(u64 a, u64 b) {
+  if (b == 0) return 0;
+  if (a == (u64(1) << 63) && b == ~u64(0)) return a;
+  return static_cast<u64>(static_cast<int64_t>(a) / static_cast<int64_t>(b));
+}
+inline u64 srem64(u64 a, u64 b) {
+  if (b == 0 || (a == (u64(1) << 63) && b == ~u64(0))) return 0;
+  return static_cast<u64>(static_cast<int64_t>(a) % static_cast<int64_t>(b));
+}
+inline u64 smod64(u64 a, u64 b) {  // sign of b
+  u64 r = srem64(a, b);
+  if (r != 0 && ((r ^ b) >> 63)) r += b;
+  return r;
+}
+inline u64 ftou64(u32 a) {
+  float f = F(a);
+  if (!(f > 0.0f)) return 0;
+  if (f >= 18446744073709551616.0f) return ~u64(0);
+  return static_cast<u64>(f);
+}
+inline u64 ftos64(u32 a) {
+  float f = F(a);
+  if (math::is_nan(f)) return 0;
+  if (f >= 9223372036854775808.0f) return (u64(1) << 63) - 1;
+  if (f <= -9223372036854775808.0f) return u64(1) << 63;
+  return static_cast<u64>(static_cast<int64_t>(f));
+}
+inline u32 lo32(u64 v) { return static_cast<u32>(v); }
+inline u32 hi32(u64 v) { return static_cast<u32>(v >> 32); }
+
 inline bool unord(float a, float b) { return math::is_nan(a) || math::is_nan(b); }
 
 // One function per pure op, all with the same signature; arity says how many
@@ -234,6 +268,22 @@ E(PackUnorm4x8) {
 }
 E(UnpackSnorm4x8) { return unpack_norm(a, b & 3, true, 8); }
 E(UnpackUnorm4x8) { return unpack_norm(a, b & 3, false, 8); }
+E(UDiv64Lo) { u64 y = W64(c, d); return y ? lo32(W64(a, b) / y) : 0; }
+E(UDiv64Hi) { u64 y = W64(c, d); return y ? hi32(W64(a, b) / y) : 0; }
+E(SDiv64Lo) { return lo32(sdiv64(W64(a, b), W64(c, d))); }
+E(SDiv64Hi) { return hi32(sdiv64(W64(a, b), W64(c, d))); }
+E(UMod64Lo) { u64 y = W64(c, d); return y ? lo32(W64(a, b) % y) : 0; }
+E(UMod64Hi) { u64 y = W64(c, d); return y ? hi32(W64(a, b) % y) : 0; }
+E(SRem64Lo) { return lo32(srem64(W64(a, b), W64(c, d))); }
+E(SRem64Hi) { return hi32(srem64(W64(a, b), W64(c, d))); }
+E(SMod64Lo) { return lo32(smod64(W64(a, b), W64(c, d))); }
+E(SMod64Hi) { return hi32(smod64(W64(a, b), W64(c, d))); }
+E(U64ToF) { return U(static_cast<float>(W64(a, b))); }  // round to nearest even (the C++ conversion)
+E(S64ToF) { return U(static_cast<float>(S64(a, b))); }
+E(FToU64Lo) { return lo32(ftou64(a)); }
+E(FToU64Hi) { return hi32(ftou64(a)); }
+E(FToS64Lo) { return lo32(ftos64(a)); }
+E(FToS64Hi) { return hi32(ftos64(a)); }
 #undef E
 
 // Scalar evaluation for folding.
@@ -283,7 +333,7 @@ inline u32 atomic_buffer_word(Op op, u32* word, u32 v, u32 cmp) {
 // helper-lane checks done by the caller); sets `d` to the loaded or old value
 // (not for Store). Storage-buffer atomics on aligned words are real atomics.
 inline void buffer_word(Op op, Space space, uint8_t* at, u32 v, u32 cmp, u32& d) {
-  if (op != Op::kLoad && op != Op::kStore && space == Space::kStorageBuffer && (reinterpret_cast<uintptr_t>(at) & 3) == 0) {
+  if (op != Op::kLoad && op != Op::kStore && (space == Space::kStorageBuffer || space == Space::kPhysical) && (reinterpret_cast<uintptr_t>(at) & 3) == 0) {
     d = atomic_buffer_word(op, reinterpret_cast<u32*>(at), v, cmp);
     return;
   }
@@ -296,6 +346,23 @@ inline void buffer_word(Op op, Space space, uint8_t* at, u32 v, u32 cmp, u32& d)
   const u32 nv = op == Op::kStore ? v : atomic_apply(op, cur, v, cmp);
   std::memcpy(at, &nv, 4);
   if (op != Op::kStore) d = cur;
+}
+
+// The word at a PhysicalStorageBuffer address, or nullptr when [addr, addr + 4)
+// is not inside one of the device's device-address buffers (res.address_ranges,
+// sorted by begin and disjoint): such loads give 0 and stores are dropped, so a
+// bogus address never touches memory. One binary search per lane and access.
+inline uint8_t* physical_word(const abi::Resources& res, u64 addr) {
+  const abi::AddressRange* r = res.address_ranges;
+  uint32_t lo = 0, hi = res.address_range_count;  // first range with begin > addr
+  while (lo < hi) {
+    uint32_t mid = (lo + hi) / 2;
+    if (r[mid].begin <= addr) lo = mid + 1;
+    else hi = mid;
+  }
+  if (lo == 0 || addr > ~u64(0) - 4) return nullptr;
+  const abi::AddressRange& in = r[lo - 1];
+  return addr + 4 <= in.end ? reinterpret_cast<uint8_t*>(static_cast<uintptr_t>(addr)) : nullptr;
 }
 
 }  // namespace mosaic::ir::eval

@@ -72,6 +72,9 @@ struct Ptr {
   uint32_t vec_stride = 4;      // pointee is a vector: stride between components
   int32_t builtin = -1;         // ir::Builtin when pointing at a built-in input
   uint32_t builtin_members = 0; // builtin block: struct whose members are built-ins
+  // Space kPhysical (PhysicalStorageBuffer): the 64-bit base address as two
+  // registers; offset and imm are signed 32-bit offsets from it.
+  Reg phys_lo = ir::kNoReg, phys_hi = ir::kNoReg;
 };
 
 struct Block {
@@ -137,6 +140,10 @@ struct Ctx {
 };
 
 // lower_types.cpp: types, decorations, constants, layouts.
+// 64-bit integers and physical pointers are two 32-bit words (low, high).
+bool is_wide(const Ctx& c, uint32_t type);      // a 64-bit integer or a PhysicalStorageBuffer pointer
+bool has_wide(const Ctx& c, uint32_t type);     // is_wide, or a vector of them
+bool is_physical_pointer(const Ctx& c, uint32_t type);
 void collect_decorations(Ctx& c);
 void lower_type(Ctx& c, const spirv::Instruction& in);
 void lower_constant(Ctx& c, const spirv::Instruction& in);
@@ -154,6 +161,11 @@ void store_ptr(Ctx& c, const Ptr& p, const std::vector<Reg>& v);
 // lower_image.cpp: OpSampledImage, OpImage, sampling, fetches, queries, storage
 // image reads/writes and image atomics.
 bool lower_image_inst(Ctx& c, const spirv::Instruction& in);
+
+// lower_int64.cpp: arithmetic, compares and conversions on 64-bit integers.
+bool lower_int64_inst(Ctx& c, const spirv::Instruction& in);
+// 64-bit helpers shared with memory lowering: (lo, hi) + sign-extended 32-bit `add`.
+void add64_signed32(Ctx& c, Reg lo, Reg hi, Reg add, Reg& out_lo, Reg& out_hi);
 
 // lower_arith.cpp: arithmetic, logic, conversions, composites.
 bool lower_arith_inst(Ctx& c, const spirv::Instruction& in);

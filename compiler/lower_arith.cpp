@@ -159,7 +159,9 @@ bool lower_arith_inst(Ctx& c, const spirv::Instruction& in) {
     case Op::OpBitcast: {
       uint32_t src = c.m.operand(in, 2);
       auto pit = c.ptrs.find(src);
-      if (pit != c.ptrs.end()) { c.ptrs[in.result_id] = pit->second; return true; }
+      // Physical pointers are values as well: the result (maybe another pointee
+      // type, or uvec2 / uint64) is built from the address words.
+      if (pit != c.ptrs.end() && pit->second.space != ir::Space::kPhysical) { c.ptrs[in.result_id] = pit->second; return true; }
       std::vector<Reg> v = c.val(src);
       if (op == Op::OpBitcast) {
         std::vector<ir::Type> rt = flat_types(c, in.result_type);

@@ -122,7 +122,7 @@ struct Walker {
         c.p.discards = true;
         continue;
       }
-      if (lower_image_inst(c, in) || lower_memory_inst(c, in) || lower_arith_inst(c, in) || lower_glsl_inst(c, in) ||
+      if (lower_image_inst(c, in) || lower_int64_inst(c, in) || lower_memory_inst(c, in) || lower_arith_inst(c, in) || lower_glsl_inst(c, in) ||
           lower_matrix_inst(c, in) || lower_dot_inst(c, in))
         continue;
       c.unsupported(std::string("instruction ") + spirv::opcode_name(in.opcode));

@@ -69,9 +69,44 @@ void builtin_member(Ctx& c, Ptr& p, const TypeInfo& t, uint32_t k) {
   }
 }
 
+// A PhysicalStorageBuffer pointer held as a value (loaded, converted from an
+// integer, a phi or a select): its two address words are the base.
+Ptr physical_ptr(Ctx& c, uint32_t pointer_type, const std::vector<Reg>& v) {
+  Ptr p;
+  p.space = ir::Space::kPhysical;
+  p.type = c.type(pointer_type).elem;
+  p.explicit_layout = true;
+  p.phys_lo = v.size() > 0 ? v[0] : c.konst(Type::kI32, 0);
+  p.phys_hi = v.size() > 1 ? v[1] : c.konst(Type::kI32, 0);
+  return p;
+}
+
+// The pointer's address with its dynamic offset added (static imm stays apart).
+Ptr fold_physical(Ctx& c, const Ptr& p) {
+  if (p.space != ir::Space::kPhysical || p.offset == ir::kNoReg) return p;
+  Ptr q = p;
+  add64_signed32(c, p.phys_lo, p.phys_hi, p.offset, q.phys_lo, q.phys_hi);
+  q.offset = ir::kNoReg;
+  return q;
+}
+
+// Address words of a physical pointer (as stored or converted to an integer).
+std::vector<Reg> physical_value(Ctx& c, const Ptr& p) {
+  Ptr q = fold_physical(c, p);
+  if (q.imm == 0) return {q.phys_lo, q.phys_hi};
+  Reg lo, hi;
+  add64_signed32(c, q.phys_lo, q.phys_hi, c.konst(Type::kI32, q.imm), lo, hi);
+  return {lo, hi};
+}
+
 Ptr ptr_of(Ctx& c, uint32_t id) {
   auto it = c.ptrs.find(id);
   if (it == c.ptrs.end()) {
+    const spirv::Instruction* d = c.m.def_of(id);
+    if (d && is_physical_pointer(c, d->result_type)) {
+      const std::vector<Reg>& v = c.val(id);
+      return physical_ptr(c, d->result_type, v);
+    }
     c.unsupported("pointer %" + std::to_string(id) + " without a known root (variable pointers?)");
     return Ptr{};
   }
@@ -89,10 +124,27 @@ void add_dynamic(Ctx& c, Ptr& p, Reg idx, uint32_t stride) {
   p.offset = p.offset == ir::kNoReg ? scaled : c.emit(ir::Op::kIAdd, Type::kI32, p.offset, scaled);
 }
 
+// Byte stride between the components of a vector the pointer points at.
+uint32_t component_stride(const Ctx& c, const Ptr& p, const TypeInfo& vec) {
+  if (is_wide(c, vec.elem)) return 8;
+  return p.builtin >= 0 ? 4 : p.vec_stride;
+}
+
 void access_chain(Ctx& c, const spirv::Instruction& in) {
   Ptr p = ptr_of(c, c.m.operand(in, 2));
   if (c.failed()) return;
-  for (uint32_t i = 3; i < c.m.operand_count(in); ++i) {
+  uint32_t first = 3;
+  if (in.opcode == static_cast<uint16_t>(Op::OpPtrAccessChain)) {
+    // The Element operand steps over whole pointees by the pointer type's ArrayStride.
+    if (p.space != ir::Space::kPhysical) { c.unsupported("OpPtrAccessChain outside PhysicalStorageBuffer"); return; }
+    const spirv::Instruction* base = c.m.def_of(c.m.operand(in, 2));
+    uint32_t stride = base ? c.type(base->result_type).array_stride : 0;
+    Reg idx = c.scalar(c.m.operand(in, 3));
+    if (c.failed()) return;
+    add_dynamic(c, p, idx, stride);
+    first = 4;
+  }
+  for (uint32_t i = first; i < c.m.operand_count(in); ++i) {
     uint32_t index_id = c.m.operand(in, i);
     const TypeInfo& t = c.type(p.type);
     auto op = static_cast<Op>(t.op);
@@ -146,12 +198,17 @@ void access_chain(Ctx& c, const spirv::Instruction& in) {
       }
       p.type = t.elem;
     } else if (op == Op::OpTypeVector) {
-      add_dynamic(c, p, idx, p.vec_stride);
+      add_dynamic(c, p, idx, component_stride(c, p, t));
       p.type = t.elem;
     } else {
       c.fail(StatusCode::kInvalidSpirv, "access chain through a non-composite");
       return;
     }
+  }
+  if (p.space == ir::Space::kPhysical) {
+    // Also a value: it may be stored, converted to an integer, selected or a phi operand.
+    p = fold_physical(c, p);
+    c.vals[in.result_id] = physical_value(c, p);
   }
   c.ptrs[in.result_id] = p;
 }
@@ -165,13 +222,22 @@ void for_each_scalar(Ctx& c, const Ptr& p, Fn&& fn) {
     case Op::OpTypeBool:
     case Op::OpTypeInt:
     case Op::OpTypeFloat:
-      if (t.width != 32) { c.unsupported("memory access of a non-32-bit scalar"); return; }
+    case Op::OpTypePointer:
+      if (is_wide(c, p.type)) {  // two words, low first (little endian)
+        if (p.interface_layout || p.builtin >= 0) { c.unsupported("64-bit stage inputs/outputs"); return; }
+        Ptr hi = p;
+        hi.imm += 4;
+        fn(p, Type::kI32);
+        fn(hi, Type::kI32);
+        return;
+      }
+      if (t.width != 32 || op == Op::OpTypePointer) { c.unsupported("memory access of a non-32-bit scalar"); return; }
       fn(p, t.scalar);
       return;
     case Op::OpTypeVector:
       for (uint32_t i = 0; i < t.count; ++i) {
         Ptr e = p;
-        e.imm += i * (p.builtin >= 0 ? 4 : p.vec_stride);
+        e.imm += i * component_stride(c, p, t);
         e.type = t.elem;
         for_each_scalar(c, e, fn);
       }
@@ -219,6 +285,7 @@ void for_each_scalar(Ctx& c, const Ptr& p, Fn&& fn) {
   }
 }
 
+// `p` must be folded (fold_physical) when it is physical.
 ir::Inst mem_inst(ir::Op op, const Ptr& p, Type t) {
   ir::Inst in;
   in.op = op;
@@ -226,12 +293,13 @@ ir::Inst mem_inst(ir::Op op, const Ptr& p, Type t) {
   in.space = p.space;
   in.imm = p.slot;
   in.imm2 = p.imm;
-  in.src[0] = p.offset;
-  in.src[1] = p.desc;
+  in.src[0] = p.space == ir::Space::kPhysical ? p.phys_lo : p.offset;
+  in.src[1] = p.space == ir::Space::kPhysical ? p.phys_hi : p.desc;
   return in;
 }
 
-void load(Ctx& c, uint32_t result, const Ptr& p) {
+void load(Ctx& c, uint32_t result, const Ptr& pointer) {
+  const Ptr p = fold_physical(c, pointer);
   std::vector<Reg> out;
   for_each_scalar(c, p, [&](const Ptr& e, Type t) {
     if (e.builtin >= 0) {
@@ -256,7 +324,9 @@ void load(Ctx& c, uint32_t result, const Ptr& p) {
 
 }  // namespace
 
-void store_ptr(Ctx& c, const Ptr& p, const std::vector<Reg>& v) {
+void store_ptr(Ctx& c, const Ptr& pointer, const std::vector<Reg>& v) {
+  const Ptr p = fold_physical(c, pointer);
+  if (p.space == ir::Space::kPhysical) c.p.has_side_effects = true;
   size_t i = 0;
   for_each_scalar(c, p, [&](const Ptr& e, Type t) {
     if (e.space == ir::Space::kNone || e.builtin >= 0) { c.unsupported("store to this storage class"); return; }
@@ -435,7 +505,24 @@ bool lower_memory_inst(Ctx& c, const spirv::Instruction& in) {
   switch (op) {
     case Op::OpVariable: function_variable(c, in); return true;
     case Op::OpAccessChain:
-    case Op::OpInBoundsAccessChain: access_chain(c, in); return true;
+    case Op::OpInBoundsAccessChain:
+    case Op::OpPtrAccessChain: access_chain(c, in); return true;
+    case Op::OpConvertUToPtr: {
+      // bufferDeviceAddress: the address is the host pointer (icd/buffer.cpp).
+      std::vector<Reg> v = c.val(c.m.operand(in, 2));
+      if (v.size() == 1) v.push_back(c.konst(Type::kI32, 0));
+      c.vals[in.result_id] = v;
+      return true;
+    }
+    case Op::OpConvertPtrToU: {
+      Ptr p = ptr_of(c, c.m.operand(in, 2));
+      if (c.failed()) return true;
+      if (p.space != ir::Space::kPhysical) { c.unsupported("OpConvertPtrToU of a logical pointer"); return true; }
+      std::vector<Reg> v = physical_value(c, p);
+      if (!is_wide(c, in.result_type)) v.resize(1);
+      c.vals[in.result_id] = v;
+      return true;
+    }
     case Op::OpLoad: {
       Ptr p = ptr_of(c, c.m.operand(in, 2));
       if (!c.failed()) load(c, in.result_id, p);
@@ -485,11 +572,13 @@ bool lower_memory_inst(Ctx& c, const spirv::Instruction& in) {
   if (aop == ir::Op::kCount_) return false;
   Ptr p = ptr_of(c, c.m.operand(in, 2));
   if (c.failed()) return true;
+  p = fold_physical(c, p);
   if (c.type(p.type).width != 32 || c.type(p.type).op != static_cast<uint16_t>(Op::OpTypeInt)) {
     c.unsupported("atomics on non-32-bit-integer types");
     return true;
   }
-  if (p.space != ir::Space::kStorageBuffer && p.space != ir::Space::kWorkgroup && p.space != ir::Space::kPrivate) {
+  if (p.space != ir::Space::kStorageBuffer && p.space != ir::Space::kWorkgroup && p.space != ir::Space::kPrivate &&
+      p.space != ir::Space::kPhysical) {
     c.unsupported("atomics in this storage class");
     return true;
   }

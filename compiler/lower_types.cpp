@@ -110,9 +110,33 @@ void collect_decorations(Ctx& c) {
   }
 }
 
+bool is_physical_pointer(const Ctx& c, uint32_t type) {
+  const TypeInfo& t = c.type(type);
+  return t.op == static_cast<uint16_t>(Op::OpTypePointer) &&
+         t.storage == static_cast<uint32_t>(spv::StorageClass::PhysicalStorageBuffer);
+}
+bool is_wide(const Ctx& c, uint32_t type) {
+  const TypeInfo& t = c.type(type);
+  return (t.op == static_cast<uint16_t>(Op::OpTypeInt) && t.width == 64) || is_physical_pointer(c, type);
+}
+bool has_wide(const Ctx& c, uint32_t type) {
+  const TypeInfo& t = c.type(type);
+  return is_wide(c, type) || (t.op == static_cast<uint16_t>(Op::OpTypeVector) && is_wide(c, t.elem));
+}
+
 void lower_type(Ctx& c, const spirv::Instruction& in) {
-  TypeInfo& t = c.types[in.result_id];
   auto op = static_cast<Op>(in.opcode);
+  if (op == Op::OpTypeForwardPointer) {
+    // Structs may hold the pointer before its OpTypePointer (buffer_reference
+    // lists): what its size and layout need is known now.
+    uint32_t id = c.m.operand(in, 0);
+    if (id >= c.types.size()) return;
+    c.types[id].op = static_cast<uint16_t>(Op::OpTypePointer);
+    c.types[id].storage = c.m.operand(in, 1);
+    c.types[id].components = is_physical_pointer(c, id) ? 2 : 0;
+    return;
+  }
+  TypeInfo& t = c.types[in.result_id];
   t.op = in.opcode;
   auto operand = [&](uint32_t i) { return c.m.operand(in, i); };
   switch (op) {
@@ -122,7 +146,7 @@ void lower_type(Ctx& c, const spirv::Instruction& in) {
       t.width = operand(1);
       t.is_signed = operand(2) != 0;
       t.scalar = ir::Type::kI32;
-      t.components = 1;
+      t.components = t.width == 64 ? 2 : 1;
       break;
     case Op::OpTypeFloat: t.width = operand(1); t.scalar = ir::Type::kF32; t.components = 1; break;
     case Op::OpTypeVector:
@@ -160,7 +184,11 @@ void lower_type(Ctx& c, const spirv::Instruction& in) {
       t.components = sized && comps <= (1u << 20) ? static_cast<uint32_t>(comps) : 0;
       break;
     }
-    case Op::OpTypePointer: t.storage = operand(1); t.elem = operand(2); break;
+    case Op::OpTypePointer:
+      t.storage = operand(1);
+      t.elem = operand(2);
+      if (t.storage == static_cast<uint32_t>(spv::StorageClass::PhysicalStorageBuffer)) t.components = 2;
+      break;
     case Op::OpTypeImage:
       t.elem = operand(1);
       t.image_dim = operand(2);
@@ -180,6 +208,9 @@ std::vector<ir::Type> flat_types(const Ctx& c, uint32_t type) {
   auto op = static_cast<Op>(t.op);
   if (op == Op::OpTypeBool || op == Op::OpTypeInt || op == Op::OpTypeFloat) {
     out.push_back(t.scalar);
+    if (is_wide(c, type)) out.push_back(t.scalar);
+  } else if (is_physical_pointer(c, type)) {
+    out = {ir::Type::kI32, ir::Type::kI32};
   } else if (op == Op::OpTypeVector || op == Op::OpTypeMatrix || op == Op::OpTypeArray) {
     std::vector<ir::Type> e = flat_types(c, t.elem);
     for (uint32_t i = 0; i < t.count; ++i) out.insert(out.end(), e.begin(), e.end());
@@ -215,8 +246,9 @@ uint32_t explicit_size(const Ctx& c, uint32_t type, uint32_t matrix_stride, bool
   switch (static_cast<Op>(t.op)) {
     case Op::OpTypeBool:
     case Op::OpTypeInt:
-    case Op::OpTypeFloat: return 4;
-    case Op::OpTypeVector: return 4 * t.count;
+    case Op::OpTypeFloat: return t.width == 64 ? 8 : 4;
+    case Op::OpTypePointer: return is_physical_pointer(c, type) ? 8 : 0;
+    case Op::OpTypeVector: return explicit_size(c, t.elem, 0, false) * t.count;
     case Op::OpTypeMatrix: {
       uint32_t rows = c.type(t.elem).count;
       if (row_major) return matrix_stride * (rows - 1) + 4 * t.count;
@@ -248,6 +280,10 @@ void lower_constant(Ctx& c, const spirv::Instruction& in) {
     case Op::OpSpecConstantFalse: out = {c.konst(ir::Type::kBool, 0)}; break;
     case Op::OpConstant:
     case Op::OpSpecConstant:
+      if (t.width == 64 && t.op == static_cast<uint16_t>(Op::OpTypeInt) && c.m.operand_count(in) > 3) {
+        out = {c.konst(t.scalar, c.m.operand(in, 2)), c.konst(t.scalar, c.m.operand(in, 3))};  // low word first
+        break;
+      }
       if (t.width != 32) { c.unsupported("non-32-bit constant"); return; }
       out = {c.konst(t.scalar, c.m.operand(in, 2))};
       break;

@@ -99,12 +99,22 @@ struct ImageCallbacks {
   void (*atomic)(const ImageDescriptor* d, const ImageOperands* op) = nullptr;  // real atomics: threads share images
 };
 
+// Host memory [begin, end) of a buffer that shaders may reach through a
+// PhysicalStorageBuffer pointer (bufferDeviceAddress: the address is the host
+// pointer).
+struct AddressRange {
+  uint64_t begin = 0, end = 0;
+};
+
 struct Resources {
   const DescriptorSet* sets = nullptr;  // indexed by set number
   uint32_t set_count = 0;
   const uint8_t* push_constants = nullptr;
   uint32_t push_constant_size = 0;
   const ImageCallbacks* images = nullptr;
+  // Sorted by begin, disjoint: physical accesses outside them read 0 and drop writes.
+  const AddressRange* address_ranges = nullptr;
+  uint32_t address_range_count = 0;
 };
 
 // ---- Compute -------------------------------------------------------------------

@@ -36,6 +36,7 @@ add_library(mosaic_icd SHARED
   debug.cpp
   descriptor_set.cpp
   device.cpp
+  device_address.cpp
   dynamic_state.cpp
   format_properties.cpp
   graphics_pipeline.cpp

@@ -1,11 +1,13 @@
 // Descriptor sets and push constants bound at a bind point, as the shader ABI
 // reads them.
 #pragma once
+#include <memory>
 #include <vector>
 
 #include "compiler/shader_abi.h"
 #include "icd/command_buffer.h"
 #include "icd/descriptor.h"
+#include "icd/device_address.h"
 
 namespace mosaic {
 
@@ -16,8 +18,9 @@ struct ResolvedResources {
   std::vector<abi::DescriptorBinding> bindings;
   std::vector<abi::Descriptor> elements;
   abi::Resources res;
+  std::shared_ptr<const AddressRanges> addresses;  // held while the command's shaders run
 
-  void build(const uint8_t* push_constants, const BoundDescriptors& b);
+  void build(const uint8_t* push_constants, const BoundDescriptors& b, const DeviceAddressRegistry& registry);
 };
 
 }  // namespace mosaic

@@ -28,7 +28,9 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateBuffer(VkDevice device, const VkBuff
 }
 
 VKAPI_ATTR void VKAPI_CALL mosaic_DestroyBuffer(VkDevice, VkBuffer buffer, const VkAllocationCallbacks* pAllocator) {
-  destroy_object(from_handle<Buffer>(buffer), pAllocator);
+  Buffer* b = from_handle<Buffer>(buffer);
+  if (b && b->device) b->device->addresses.remove(b);
+  destroy_object(b, pAllocator);
 }
 
 VKAPI_ATTR void VKAPI_CALL mosaic_GetBufferMemoryRequirements(VkDevice, VkBuffer buffer,
@@ -48,10 +50,30 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetDeviceBufferMemoryRequirements(VkDevice, co
   fill_dedicated_requirements(pReqs->pNext);
 }
 
-VKAPI_ATTR VkResult VKAPI_CALL mosaic_BindBufferMemory(VkDevice, VkBuffer buffer, VkDeviceMemory memory,
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_BindBufferMemory(VkDevice device, VkBuffer buffer, VkDeviceMemory memory,
                                                        VkDeviceSize offset) {
-  from_handle<Buffer>(buffer)->data = from_handle<DeviceMemory>(memory)->data + offset;
+  Buffer* b = from_handle<Buffer>(buffer);
+  DeviceMemory* mem = from_handle<DeviceMemory>(memory);
+  b->data = mem->data + offset;
+  if ((b->usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) && b->size && offset < mem->size) {
+    // Only the memory the buffer covers (the bind is valid: size fits the memory).
+    uint64_t begin = reinterpret_cast<uintptr_t>(b->data);
+    uint64_t end = begin + std::min<uint64_t>(b->size, mem->size - offset);
+    b->device = from_handle<Device>(device);
+    b->device->addresses.add(b, mem, begin, end);
+  }
   return VK_SUCCESS;
+}
+
+// The device address is the host pointer (Vulkan 1.2 core; the KHR and EXT
+// names alias these).
+VKAPI_ATTR VkDeviceAddress VKAPI_CALL mosaic_GetBufferDeviceAddress(VkDevice, const VkBufferDeviceAddressInfo* pInfo) {
+  return reinterpret_cast<uintptr_t>(from_handle<Buffer>(pInfo->buffer)->data);
+}
+
+// bufferDeviceAddressCaptureReplay is not reported: no opaque addresses to give.
+VKAPI_ATTR uint64_t VKAPI_CALL mosaic_GetBufferOpaqueCaptureAddress(VkDevice, const VkBufferDeviceAddressInfo*) {
+  return 0;
 }
 
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_BindBufferMemory2(VkDevice device, uint32_t count,

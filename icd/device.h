@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "icd/device_address.h"
 #include "icd/instance.h"
 #include "raster/thread_pool.h"
 
@@ -81,6 +82,8 @@ struct Device : DispatchableObject {
 
   // The engine's workers (MOSAIC_THREADS), shared by the device's queues.
   std::unique_ptr<raster::ThreadPool> workers;  // device memory in use, against the heap size
+
+  DeviceAddressRegistry addresses;  // bufferDeviceAddress: what physical pointers may reach
 
   // VK_EXT_private_data / Vulkan 1.3 private data: (slot, object handle) -> value.
   std::mutex private_mutex;

@@ -60,6 +60,7 @@ VKAPI_ATTR void VKAPI_CALL mosaic_FreeMemory(VkDevice device, VkDeviceMemory mem
   DeviceMemory* mem = from_handle<DeviceMemory>(memory);
   if (!mem) return;
   Device* dev = from_handle<Device>(device);
+  dev->addresses.remove_memory(mem);
   if (mem->mapped_pages)
     munmap(mem->data, mem->reserved);
   else
@@ -87,4 +88,10 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_InvalidateMappedMemoryRanges(VkDevice, uin
 VKAPI_ATTR void VKAPI_CALL mosaic_GetDeviceMemoryCommitment(VkDevice, VkDeviceMemory memory,
                                                             VkDeviceSize* pCommitted) {
   *pCommitted = from_handle<DeviceMemory>(memory)->size;
+}
+
+// bufferDeviceAddressCaptureReplay is not reported (see mosaic_GetBufferOpaqueCaptureAddress).
+VKAPI_ATTR uint64_t VKAPI_CALL mosaic_GetDeviceMemoryOpaqueCaptureAddress(VkDevice,
+                                                                          const VkDeviceMemoryOpaqueCaptureAddressInfo*) {
+  return 0;
 }

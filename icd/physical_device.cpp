@@ -179,6 +179,8 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.v13.shaderIntegerDotProduct = VK_TRUE;  // compiler_dot_test (every form against a 128-bit reference)
   c.v13.robustImageAccess = VK_TRUE;  // api_image_fetch_test (out-of-range texel fetches give zero)
   c.v13.inlineUniformBlock = VK_TRUE;  // api_inline_uniform_block_test
+  c.features.shaderInt64 = VK_TRUE;  // compiler_int64_test (Int64 arithmetic, conversions; no 64-bit atomics)
+  c.v12.bufferDeviceAddress = VK_TRUE;  // api_buffer_device_address_test (capture/replay, multi-device: no)
   c.v12.timelineSemaphore = VK_TRUE;
   c.v12.separateDepthStencilLayouts = VK_TRUE;  // layouts are bookkeeping only on a CPU device
   c.v13.synchronization2 = VK_TRUE;

@@ -13,6 +13,7 @@ struct Buffer : Object {
   VkBufferUsageFlags usage = 0;
   VkBufferCreateFlags flags = 0;
   uint8_t* data = nullptr;  // set by vkBindBufferMemory
+  Device* device = nullptr;  // whose address registry holds it (SHADER_DEVICE_ADDRESS usage, bound)
 };
 
 struct BufferView : Object {

@@ -33,6 +33,7 @@ DEVICE = [
     "VK_EXT_scalar_block_layout",
     "VK_EXT_shader_demote_to_helper_invocation",
     "VK_EXT_tooling_info",
+    "VK_KHR_buffer_device_address",
     "VK_KHR_create_renderpass2",
     "VK_KHR_descriptor_update_template",
     "VK_KHR_draw_indirect_count",

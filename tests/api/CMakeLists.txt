@@ -62,3 +62,6 @@ target_compile_definitions(api_inline_uniform_block_test PRIVATE MOSAIC_API_SHAD
 mosaic_add_test(NAME api_extension_commands_test SOURCES extension_commands_test.cpp LIBS mosaic_vk_fixture)
 target_include_directories(api_extension_commands_test PRIVATE ${PROJECT_BINARY_DIR}/icd/generated)
 add_dependencies(api_extension_commands_test mosaic_icd)
+mosaic_add_test(NAME api_buffer_device_address_test SOURCES buffer_device_address_test.cpp LIBS mosaic_vk_fixture)
+add_dependencies(api_buffer_device_address_test mosaic_api_test_shaders mosaic_icd)
+target_compile_definitions(api_buffer_device_address_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")

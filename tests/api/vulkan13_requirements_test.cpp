@@ -162,7 +162,6 @@ const std::set<std::string> kKnownMissing = {
     "shaderSubgroupExtendedTypes",     // subgroup arithmetic is not implemented
     "subgroupSizeControl",             // one subgroup size (8); the control structures are not read
     "computeFullSubgroups",            // as subgroupSizeControl
-    "bufferDeviceAddress",             // PhysicalStorageBuffer pointers are not implemented
 };
 
 // A limit and the bound the "Limit Requirements" table gives it.
