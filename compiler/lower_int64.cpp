@@ -10,6 +10,7 @@
 #include <spirv/unified1/spirv.hpp11>
 
 #include "compiler/lower.h"
+#include "compiler/spirv_tables.h"
 
 namespace mosaic::lower {
 using spv::Op;
