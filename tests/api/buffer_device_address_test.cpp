@@ -25,9 +25,12 @@ std::vector<uint32_t> load_spirv(const char* name) {
 
 class BufferDeviceAddress : public VkTest {
  protected:
-  VkPhysicalDeviceVulkan12Features f12_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  VkPhysicalDeviceVulkan13Features f13_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  VkPhysicalDeviceVulkan12Features f12_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &f13_};
   VkPhysicalDeviceFeatures2 f2_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12_};
   BufferDeviceAddress() {
+    f13_.maintenance4 = VK_TRUE;  // glslang's LocalSizeId
+    device_extensions_ = {"VK_KHR_buffer_device_address"};  // for the KHR alias
     f12_.bufferDeviceAddress = VK_TRUE;
     f2_.features.shaderInt64 = VK_TRUE;
     device_features_chain_ = &f2_;
