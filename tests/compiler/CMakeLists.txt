@@ -47,7 +47,8 @@ set(COMPILER_TESTS
   compiler_graphics_test graphics_test.cpp
   compiler_composite_test composite_test.cpp
   compiler_dot_test dot_test.cpp
-  compiler_int64_test int64_test.cpp)
+  compiler_int64_test int64_test.cpp
+  compiler_physical_test physical_test.cpp)
 # The harness is built once and shared by every test program.
 add_library(mosaic_compiler_harness STATIC harness.cpp)
 target_link_libraries(mosaic_compiler_harness PUBLIC mosaic_compiler GTest::gtest)

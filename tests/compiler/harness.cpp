@@ -47,6 +47,8 @@ Status run(const RunSpec& spec, std::unique_ptr<Shader>* keep) {
   res.set_count = 1;
   res.push_constants = spec.push.data();
   res.push_constant_size = static_cast<uint32_t>(spec.push.size());
+  res.address_ranges = spec.address_ranges.data();
+  res.address_range_count = static_cast<uint32_t>(spec.address_ranges.size());
   st = dispatch(*sh, res, spec.groups);
   if (keep) *keep = std::move(sh);
   return st;

@@ -49,6 +49,7 @@ struct RunSpec {
   uint32_t groups[3] = {1, 1, 1};
   std::map<uint32_t, std::vector<uint32_t>> spec;
   uint64_t max_steps = uint64_t(1) << 30;
+  std::vector<abi::AddressRange> address_ranges;  // what PhysicalStorageBuffer pointers may reach (sorted)
 };
 
 // Compiles and dispatches; returns the status of the first failing step.
