@@ -100,7 +100,9 @@ uint32_t type_of(const Ctx& c, uint32_t id) {
 W64 elem(const std::vector<Reg>& v, size_t i, bool wide) {
   if (v.empty()) return {ir::kNoReg, ir::kNoReg};
   size_t n = wide ? v.size() / 2 : v.size();
+  if (n == 0) return {v[0], v[0]};  // a 32-bit value where 64 bits are expected (invalid SPIR-V)
   if (n == 1) i = 0;  // scalar operands of vector ops (shift amounts) broadcast
+  if (i >= n) i = n - 1;  // mismatched sizes (invalid SPIR-V): stay in bounds
   if (wide) return {v[2 * i], v[2 * i + 1]};
   return {v[i], ir::kNoReg};
 }
@@ -241,26 +243,32 @@ bool lower_int64_inst(Ctx& c, const spirv::Instruction& in) {
         put({e.op(u ? ir::Op::kFToU64Lo : ir::Op::kFToS64Lo, f), e.op(u ? ir::Op::kFToU64Hi : ir::Op::kFToS64Hi, f)});
         break;
       }
-      case Op::OpVectorExtractDynamic: {
-        const std::vector<Reg>& v = arg(2);
-        Reg idx = low(3, 0);
-        W64 r = elem(v, 0, true);  // out-of-range indices give element 0, as for 32 bits
-        for (uint32_t k = 1; k < v.size() / 2; ++k)
-          r = e.select(e.cmp(ir::Op::kIEq, idx, e.k(k)), elem(v, k, true), r);
-        put(r);
-        i = n;
-        break;
-      }
+      case Op::OpVectorExtractDynamic:
       case Op::OpVectorInsertDynamic: {
+        // 64-bit elements, or a 64-bit index into a 32-bit vector.
+        const bool we = arg_wide(2);
+        const uint32_t words = we ? 2 : 1;
         std::vector<Reg> v = arg(2);
-        W64 comp = elem(arg(3), 0, true);
-        Reg idx = low(4, 0);
-        for (uint32_t k = 0; k < v.size() / 2; ++k) {
-          W64 r = e.select(e.cmp(ir::Op::kIEq, idx, e.k(k)), comp, elem(v, k, true));
-          v[2 * k] = r.lo;
-          v[2 * k + 1] = r.hi;
+        const bool insert = op == Op::OpVectorInsertDynamic;
+        Reg idx = low(insert ? 4 : 3, 0);
+        auto pick = [&](Reg cond, W64 a, W64 b) {
+          return we ? e.select(cond, a, b)
+                    : W64{c.emit(ir::Op::kSelect, c.p.regs[b.lo].type, cond, a.lo, b.lo), ir::kNoReg};
+        };
+        if (!insert) {
+          W64 r = elem(v, 0, we);  // out-of-range indices give element 0, as for 32 bits
+          for (uint32_t k = 1; k < v.size() / words; ++k) r = pick(e.cmp(ir::Op::kIEq, idx, e.k(k)), elem(v, k, we), r);
+          out.push_back(r.lo);
+          if (we) out.push_back(r.hi);
+        } else {
+          W64 comp = elem(arg(3), 0, we);
+          for (uint32_t k = 0; k < v.size() / words; ++k) {
+            W64 r = pick(e.cmp(ir::Op::kIEq, idx, e.k(k)), comp, elem(v, k, we));
+            v[words * k] = r.lo;
+            if (we) v[words * k + 1] = r.hi;
+          }
+          out = v;
         }
-        out = v;
         i = n;
         break;
       }
