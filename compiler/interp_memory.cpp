@@ -112,7 +112,7 @@ void exec_memory(State& s, const Inst& in, const uint8_t* m) {
       case Space::kUniform: b = buffer(s, in.imm, desc[l]); break;
       case Space::kPushConstant: b = {const_cast<uint8_t*>(s.res.push_constants), s.res.push_constant_size}; break;
       case Space::kWorkgroup: b = {s.shared, s.shared_size}; break;
-      case Space::kPhysical: b = {eval::physical_word(s.res, eval::W64(off[l], desc[l]) + in.imm2), 4}; break;
+      case Space::kPhysical: b = {eval::physical_word(s.res, eval::physical_address(off[l], desc[l], in.imm2)), 4}; break;
       default: break;
     }
     uint64_t a = in.space == Space::kPhysical ? 0 : uint64_t(off[l]) + in.imm2;

@@ -348,6 +348,9 @@ inline void buffer_word(Op op, Space space, uint8_t* at, u32 v, u32 cmp, u32& d)
   if (op != Op::kStore) d = cur;
 }
 
+// A physical access's address: the pointer's words plus the signed static offset.
+inline u64 physical_address(u32 lo, u32 hi, u32 imm) { return W64(lo, hi) + static_cast<u64>(int64_t(S(imm))); }
+
 // The word at a PhysicalStorageBuffer address, or nullptr when [addr, addr + 4)
 // is not inside one of the device's device-address buffers (res.address_ranges,
 // sorted by begin and disjoint): such loads give 0 and stores are dropped, so a

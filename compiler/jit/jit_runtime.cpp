@@ -90,7 +90,7 @@ extern "C" void mosaic_jit_memory(Frame* f, uint32_t width, uint32_t inst, uint3
       case Space::kUniform: b = buffer(*f, in.imm, desc[l]); break;
       case Space::kPushConstant: b = {const_cast<uint8_t*>(f->push), f->push_size}; break;
       case Space::kWorkgroup: b = {f->shared, f->shared_size}; break;
-      case Space::kPhysical: b = {eval::physical_word(*f->res, eval::W64(off[l], desc[l]) + in.imm2), 4}; break;
+      case Space::kPhysical: b = {eval::physical_word(*f->res, eval::physical_address(off[l], desc[l], in.imm2)), 4}; break;
       default: break;
     }
     uint64_t a = in.space == Space::kPhysical ? 0 : uint64_t(off[l]) + in.imm2;
