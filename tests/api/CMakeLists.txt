@@ -71,3 +71,6 @@ target_compile_definitions(api_multiview_test PRIVATE MOSAIC_API_SHADER_DIR="${C
 mosaic_add_test(NAME api_input_attachment_test SOURCES input_attachment_test.cpp graphics_util.cpp LIBS mosaic_vk_fixture)
 add_dependencies(api_input_attachment_test mosaic_api_graphics_shaders mosaic_icd)
 target_compile_definitions(api_input_attachment_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+mosaic_add_test(NAME api_buffer_device_address_test SOURCES buffer_device_address_test.cpp LIBS mosaic_vk_fixture)
+add_dependencies(api_buffer_device_address_test mosaic_api_test_shaders mosaic_icd)
+target_compile_definitions(api_buffer_device_address_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
