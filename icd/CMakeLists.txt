@@ -39,6 +39,7 @@ add_library(mosaic_icd SHARED
   dynamic_state.cpp
   format_properties.cpp
   graphics_pipeline.cpp
+  graphics_state.cpp
   image.cpp
   instance.cpp
   loader_interface.cpp

@@ -121,8 +121,15 @@ VKAPI_ATTR void VKAPI_CALL mosaic_CmdBindIndexBuffer(VkCommandBuffer commandBuff
 
 VKAPI_ATTR void VKAPI_CALL mosaic_CmdBindPipeline(VkCommandBuffer commandBuffer, VkPipelineBindPoint,
                                                   VkPipeline pipeline) {
+  const Pipeline* p = from_handle<Pipeline>(pipeline);
+  if (!p) return;
+  // A pipeline library is not a pipeline one can draw with (invalid usage): binding it does nothing.
+  if (p->is_library) {
+    if (debug_enabled()) debug_message("vkCmdBindPipeline: a pipeline library cannot be bound; ignored");
+    return;
+  }
   auto* c = record<CmdBindPipeline>(cmd_buffer(commandBuffer));
-  if (c) c->pipeline = from_handle<Pipeline>(pipeline);
+  if (c) c->pipeline = p;
 }
 
 VKAPI_ATTR void VKAPI_CALL mosaic_CmdBindDescriptorSets(VkCommandBuffer commandBuffer, VkPipelineBindPoint bindPoint,

@@ -2,6 +2,8 @@
 // dynamic states to DrawState groups.
 #include "icd/dynamic_state.h"
 
+#include <bit>
+
 #include "icd/command_buffer.h"
 
 using namespace mosaic;
@@ -36,6 +38,28 @@ uint32_t dynamic_bit(VkDynamicState s) {
     case VK_DYNAMIC_STATE_PRIMITIVE_RESTART_ENABLE: return kDynPrimitiveRestart;
     default: return 0;
   }
+}
+
+uint32_t dynamic_part_mask(VkGraphicsPipelineLibraryFlagsEXT parts) {
+  constexpr uint32_t kVertexInput = kDynTopology | kDynVertexStride | kDynPrimitiveRestart;
+  constexpr uint32_t kPreRasterization = kDynViewport | kDynScissor | kDynLineWidth | kDynDepthBias | kDynCullMode |
+                                         kDynFrontFace | kDynRasterizerDiscard | kDynDepthBiasEnable;
+  constexpr uint32_t kFragmentShader = kDynDepthBounds | kDynStencilCompareMask | kDynStencilWriteMask |
+                                       kDynStencilReference | kDynDepthTestEnable | kDynDepthWriteEnable |
+                                       kDynDepthCompareOp | kDynDepthBoundsTestEnable | kDynStencilTestEnable |
+                                       kDynStencilOp;
+  constexpr uint32_t kFragmentOutput = kDynBlendConstants;
+  // Every group in exactly one part: a new DynamicBit must be placed here.
+  constexpr uint32_t kAll = kVertexInput | kPreRasterization | kFragmentShader | kFragmentOutput;
+  static_assert(kAll == (kDynPrimitiveRestart << 1) - 1 &&
+                std::popcount(kAll) == std::popcount(kVertexInput) + std::popcount(kPreRasterization) +
+                                           std::popcount(kFragmentShader) + std::popcount(kFragmentOutput));
+  uint32_t m = 0;
+  if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_VERTEX_INPUT_INTERFACE_BIT_EXT) m |= kVertexInput;
+  if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT) m |= kPreRasterization;
+  if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT) m |= kFragmentShader;
+  if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_OUTPUT_INTERFACE_BIT_EXT) m |= kFragmentOutput;
+  return m;
 }
 
 void copy_dynamic(uint32_t m, const raster::DrawState& f, raster::DrawState& t) {

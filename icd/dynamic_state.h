@@ -38,6 +38,12 @@ enum DynamicBit : uint32_t {
 // The bit of a VkDynamicState, or 0 for one Mosaic does not support.
 uint32_t dynamic_bit(VkDynamicState s);
 
+// The groups that belong to the given parts of a graphics pipeline
+// (VkGraphicsPipelineLibraryFlagsEXT), as the spec's "Graphics Pipeline
+// Library" section assigns each dynamic state to one part: a library's
+// dynamic states apply only to the parts it holds.
+uint32_t dynamic_part_mask(VkGraphicsPipelineLibraryFlagsEXT parts);
+
 // Copies the groups named in `mask` from `from` into `to`.
 void copy_dynamic(uint32_t mask, const raster::DrawState& from, raster::DrawState& to);
 

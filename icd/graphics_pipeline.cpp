@@ -1,7 +1,12 @@
-// vkCreateGraphicsPipelines: compiles the vertex and fragment stages, links
-// them (unread varyings removed), and turns the fixed-function create info into
-// a raster::DrawState.
+// vkCreateGraphicsPipelines: a pipeline is made of the four parts of
+// VK_EXT_graphics_pipeline_library (icd/graphics_state.h), each given in the
+// create info itself or taken from a library named in its
+// VkPipelineLibraryCreateInfoKHR. A library keeps its parts; a pipeline that
+// is not a library links them: it compiles the vertex and fragment stages it
+// was given, links them (unread varyings removed), and derives the shader
+// interface. A monolithic pipeline is the case of all four parts given at once.
 #include "icd/dynamic_state.h"
+#include "icd/graphics_state.h"
 #include "icd/physical_device.h"
 #include "icd/pipeline.h"
 
@@ -9,16 +14,15 @@ using namespace mosaic;
 
 namespace {
 
-VkResult compile_stage(const VkPipelineShaderStageCreateInfo& s, abi::Stage stage, std::unique_ptr<Shader>& out) {
-  const ShaderModule* sm = from_handle<ShaderModule>(s.module);
-  if (!sm) MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateGraphicsPipelines: stage without a shader module");
-  CompileOptions opt;
-  opt.entry_point = s.pName;
-  opt.stage = stage;
-  apply_specialization(s.pSpecializationInfo, opt);
-  Status st = compile(*sm->module, opt, out);
-  if (!st.is_ok())
-    MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateGraphicsPipelines: %s: %s", status_code_name(st.code), st.message.c_str());
+constexpr const char* kWhere = "vkCreateGraphicsPipelines";
+
+VkResult compile_stage(const VkPipelineShaderStageCreateInfo& s, abi::Stage stage, StageSource& src,
+                       std::shared_ptr<Shader>& out) {
+  if (VkResult r = stage_source(s, stage, kWhere, src)) return r;
+  std::unique_ptr<Shader> shader;
+  Status st = compile(*src.module, src.options, shader);
+  if (!st.is_ok()) MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: %s: %s", kWhere, status_code_name(st.code), st.message.c_str());
+  out = std::move(shader);
   return VK_SUCCESS;
 }
 
@@ -52,119 +56,119 @@ void fill_interface(const Shader& vs, const Shader* fs, raster::ShaderInterface&
   io.early_fragment_tests = f.early_fragment_tests;
 }
 
-raster::StencilFace stencil_face(const VkStencilOpState& s) {
-  return {raster::StencilOp(s.failOp), raster::StencilOp(s.passOp), raster::StencilOp(s.depthFailOp),
-          raster::CompareOp(s.compareOp), s.compareMask, s.writeMask, s.reference};
+// The parts the create info gives itself: its VkGraphicsPipelineLibraryCreateInfoEXT's,
+// else none for a library or a link and all four for a monolithic pipeline.
+VkGraphicsPipelineLibraryFlagsEXT direct_parts(const VkGraphicsPipelineCreateInfo& ci,
+                                               const VkPipelineLibraryCreateInfoKHR* libs) {
+  if (const auto* g = find_in_chain<VkGraphicsPipelineLibraryCreateInfoEXT>(
+          ci.pNext, VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_LIBRARY_CREATE_INFO_EXT))
+    return g->flags & kAllGraphicsParts;
+  bool linking = (ci.flags & VK_PIPELINE_CREATE_LIBRARY_BIT_KHR) || (libs && libs->libraryCount);
+  return linking ? 0 : kAllGraphicsParts;
 }
 
-VkResult fill_state(const VkGraphicsPipelineCreateInfo& ci, const DeviceCaps& caps, Pipeline* p) {
-  raster::DrawState& s = p->state;
+// The parts given in the create info itself: dynamic states, fixed-function
+// state and the shader stages that belong to them.
+VkResult add_direct_parts(const VkGraphicsPipelineCreateInfo& ci, VkGraphicsPipelineLibraryFlagsEXT parts,
+                          const DeviceCaps& caps, Pipeline* p, bool& vertex_compiled) {
   if (const VkPipelineDynamicStateCreateInfo* d = ci.pDynamicState)
     for (uint32_t i = 0; i < d->dynamicStateCount; ++i) {
       uint32_t bit = dynamic_bit(d->pDynamicStates[i]);
-      if (!bit) MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateGraphicsPipelines: dynamic state %d not supported",
-                            int(d->pDynamicStates[i]));
-      p->dynamic_mask |= bit;
+      if (!bit) MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: dynamic state %d not supported", kWhere, int(d->pDynamicStates[i]));
+      p->dynamic_mask |= bit & dynamic_part_mask(parts);
     }
-  if (const VkPipelineVertexInputStateCreateInfo* vi = ci.pVertexInputState) {
-    s.binding_count = 0;
-    for (uint32_t i = 0; i < vi->vertexBindingDescriptionCount; ++i) {
-      const VkVertexInputBindingDescription& b = vi->pVertexBindingDescriptions[i];
-      if (b.binding >= raster::kMaxVertexBindings) return VK_ERROR_UNKNOWN;
-      s.bindings[b.binding] = {b.stride, b.inputRate == VK_VERTEX_INPUT_RATE_INSTANCE, 1};
-      s.binding_count = std::max(s.binding_count, b.binding + 1);
+  if (VkResult r = fill_part_state(parts, ci, caps, p->state)) return r;
+  for (uint32_t i = 0; i < ci.stageCount; ++i) {
+    const VkPipelineShaderStageCreateInfo& st = ci.pStages[i];
+    VkResult r = VK_SUCCESS;
+    if (st.stage == VK_SHADER_STAGE_VERTEX_BIT) {
+      if (!(parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT)) continue;
+      r = compile_stage(st, abi::Stage::kVertex, p->vertex_source, p->vertex);
+      vertex_compiled = r == VK_SUCCESS;
+    } else if (st.stage == VK_SHADER_STAGE_FRAGMENT_BIT) {
+      if (!(parts & VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT)) continue;
+      StageSource src;
+      r = compile_stage(st, abi::Stage::kFragment, src, p->fragment);
+    } else {
+      // Geometry and tessellation stages are not reported.
+      MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: shader stage 0x%x not supported", kWhere, unsigned(st.stage));
     }
-    s.attribute_count = vi->vertexAttributeDescriptionCount;
-    if (s.attribute_count > raster::kMaxVertexAttributes) return VK_ERROR_UNKNOWN;
-    for (uint32_t i = 0; i < s.attribute_count; ++i) {
-      const VkVertexInputAttributeDescription& a = vi->pVertexAttributeDescriptions[i];
-      s.attributes[i] = {a.location, a.binding, raster::FormatId(a.format), a.offset};
+    if (r != VK_SUCCESS) return r;
+  }
+  if ((parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT) && !p->vertex)
+    MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: pre-rasterization shader state without a vertex shader", kWhere);
+  p->parts |= parts;
+  return VK_SUCCESS;
+}
+
+// The parts of the libraries: shared shaders, copied state.
+VkResult add_library_parts(const VkPipelineLibraryCreateInfoKHR& libs, Pipeline* p) {
+  for (uint32_t i = 0; i < libs.libraryCount; ++i) {
+    const Pipeline* lib = from_handle<Pipeline>(libs.pLibraries[i]);
+    if (!lib || !lib->is_library || lib->bind_point != VK_PIPELINE_BIND_POINT_GRAPHICS)
+      MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: pLibraries[%u] is not a graphics pipeline library", kWhere, i);
+    if (lib->parts & p->parts)
+      MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: pLibraries[%u] gives parts 0x%x that the pipeline already has", kWhere, i,
+                  unsigned(lib->parts & p->parts));
+    copy_part_state(lib->parts, lib->state, p->state);
+    p->dynamic_mask |= lib->dynamic_mask;
+    if (lib->parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT) {
+      p->vertex = lib->vertex;
+      p->vertex_source = lib->vertex_source;
+    }
+    if (lib->parts & VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT) p->fragment = lib->fragment;
+    p->parts |= lib->parts;
+  }
+  return VK_SUCCESS;
+}
+
+// A complete pipeline from its parts. Unread varyings are removed from a
+// vertex stage compiled for this pipeline; one from a library is shared as it
+// is (fast linking) unless LINK_TIME_OPTIMIZATION asks for it to be compiled
+// again for this fragment stage.
+VkResult link(const VkGraphicsPipelineCreateInfo& ci, bool vertex_compiled, Pipeline* p) {
+  constexpr VkGraphicsPipelineLibraryFlagsEXT kRequired =
+      VK_GRAPHICS_PIPELINE_LIBRARY_VERTEX_INPUT_INTERFACE_BIT_EXT |
+      VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT;
+  // Without rasterizer discard the fragment parts are needed too.
+  bool discard = p->state.rasterizer_discard && !(p->dynamic_mask & kDynRasterizerDiscard);
+  VkGraphicsPipelineLibraryFlagsEXT needed = discard ? kRequired : kAllGraphicsParts;
+  if ((p->parts & needed) != needed)
+    MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: the pipeline lacks parts 0x%x (VkGraphicsPipelineLibraryFlagBitsEXT)", kWhere,
+                unsigned(needed & ~p->parts));
+  if (p->fragment) {
+    if (!vertex_compiled && (ci.flags & VK_PIPELINE_CREATE_LINK_TIME_OPTIMIZATION_BIT_EXT)) {
+      std::unique_ptr<Shader> own;
+      Status st = compile(*p->vertex_source.module, p->vertex_source.options, own);
+      if (!st.is_ok()) MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: %s: %s", kWhere, status_code_name(st.code), st.message.c_str());
+      p->vertex = std::move(own);
+      vertex_compiled = true;
+    }
+    if (vertex_compiled) {
+      Status st = eliminate_unread_outputs(*p->vertex, *p->fragment);
+      if (!st.is_ok()) MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: %s", kWhere, st.message.c_str());
     }
   }
-  if (const VkPipelineInputAssemblyStateCreateInfo* ia = ci.pInputAssemblyState) {
-    if (ia->topology > VK_PRIMITIVE_TOPOLOGY_TRIANGLE_FAN)
-      MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateGraphicsPipelines: adjacency and patch topologies are not supported");
-    s.topology = raster::Topology(ia->topology);
-    s.primitive_restart = ia->primitiveRestartEnable;
-  }
-  if (const VkPipelineViewportStateCreateInfo* vp = ci.pViewportState) {
-    if (vp->pViewports && vp->viewportCount) {
-      const VkViewport& v = vp->pViewports[0];
-      s.viewport = {v.x, v.y, v.width, v.height, v.minDepth, v.maxDepth};
-    }
-    if (vp->pScissors && vp->scissorCount) {
-      const VkRect2D& r = vp->pScissors[0];
-      s.scissor = {r.offset.x, r.offset.y, r.extent.width, r.extent.height};
-    }
-  }
-  if (const VkPipelineRasterizationStateCreateInfo* rs = ci.pRasterizationState) {
-    s.rasterizer_discard = rs->rasterizerDiscardEnable;
-    s.depth_clamp = rs->depthClampEnable && caps.features.depthClamp;
-    s.polygon_mode = raster::PolygonMode(rs->polygonMode);
-    s.cull_mode = raster::CullMode(rs->cullMode & 3);
-    s.front_face_clockwise = rs->frontFace == VK_FRONT_FACE_CLOCKWISE;
-    s.depth_bias_enable = rs->depthBiasEnable;
-    s.depth_bias_constant = rs->depthBiasConstantFactor;
-    s.depth_bias_clamp = rs->depthBiasClamp;
-    s.depth_bias_slope = rs->depthBiasSlopeFactor;
-    s.line_width = rs->lineWidth;
-  }
-  if (const VkPipelineMultisampleStateCreateInfo* ms = ci.pMultisampleState) {
-    s.sample_mask = ms->pSampleMask ? ms->pSampleMask[0] : 0xffffffffu;
-    s.alpha_to_coverage = ms->alphaToCoverageEnable;
-    s.alpha_to_one = ms->alphaToOneEnable;
-    s.sample_shading_enable = ms->sampleShadingEnable;
-    s.min_sample_shading = ms->minSampleShading;
-  }
-  if (const VkPipelineDepthStencilStateCreateInfo* ds = ci.pDepthStencilState) {
-    s.depth_test = ds->depthTestEnable;
-    s.depth_write = ds->depthWriteEnable;
-    s.depth_compare = raster::CompareOp(ds->depthCompareOp);
-    s.depth_bounds_test = ds->depthBoundsTestEnable;
-    s.min_depth_bounds = ds->minDepthBounds;
-    s.max_depth_bounds = ds->maxDepthBounds;
-    s.stencil_test = ds->stencilTestEnable;
-    s.front = stencil_face(ds->front);
-    s.back = stencil_face(ds->back);
-  }
-  if (const VkPipelineColorBlendStateCreateInfo* cb = ci.pColorBlendState) {
-    s.logic_op_enable = cb->logicOpEnable;
-    s.logic_op = raster::LogicOp(cb->logicOp);
-    for (uint32_t i = 0; i < cb->attachmentCount && i < raster::kMaxColorAttachments; ++i) {
-      const VkPipelineColorBlendAttachmentState& a = cb->pAttachments[i];
-      s.blend[i] = {bool(a.blendEnable), raster::BlendFactor(a.srcColorBlendFactor),
-                    raster::BlendFactor(a.dstColorBlendFactor), raster::BlendOp(a.colorBlendOp),
-                    raster::BlendFactor(a.srcAlphaBlendFactor), raster::BlendFactor(a.dstAlphaBlendFactor),
-                    raster::BlendOp(a.alphaBlendOp), uint8_t(a.colorWriteMask)};
-    }
-    for (int i = 0; i < 4; ++i) s.blend_constants[i] = cb->blendConstants[i];
-  }
+  p->state.vertex = p->vertex->entry();
+  if (p->fragment) p->state.fragment = p->fragment->entry();
+  fill_interface(*p->vertex, p->fragment.get(), p->state.interface);
   return VK_SUCCESS;
 }
 
 VkResult create_graphics_pipeline(VkDevice device, const VkGraphicsPipelineCreateInfo& ci,
                                   const VkAllocationCallbacks* pAllocator, VkPipeline* out) {
   const DeviceCaps& caps = device_caps(from_handle<Device>(device)->physical);
+  const auto* libs = find_in_chain<VkPipelineLibraryCreateInfoKHR>(ci.pNext, VK_STRUCTURE_TYPE_PIPELINE_LIBRARY_CREATE_INFO_KHR);
   Pipeline* p;
   if (VkResult r = create_object(device, pAllocator, &p)) return r;
   p->bind_point = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  p->is_library = ci.flags & VK_PIPELINE_CREATE_LIBRARY_BIT_KHR;
   VkResult r = VK_SUCCESS;
   try {
-    for (uint32_t i = 0; i < ci.stageCount && r == VK_SUCCESS; ++i) {
-      const VkPipelineShaderStageCreateInfo& st = ci.pStages[i];
-      if (st.stage == VK_SHADER_STAGE_VERTEX_BIT)
-        r = compile_stage(st, abi::Stage::kVertex, p->vertex);
-      else if (st.stage == VK_SHADER_STAGE_FRAGMENT_BIT)
-        r = compile_stage(st, abi::Stage::kFragment, p->fragment);
-      else
-        r = VK_ERROR_UNKNOWN;  // geometry and tessellation stages are not reported
-    }
-    if (r == VK_SUCCESS && !p->vertex) r = VK_ERROR_UNKNOWN;
-    if (r == VK_SUCCESS && p->fragment) {
-      Status st = eliminate_unread_outputs(*p->vertex, *p->fragment);
-      if (!st.is_ok()) r = VK_ERROR_UNKNOWN;
-    }
-    if (r == VK_SUCCESS) r = fill_state(ci, caps, p);
+    bool vertex_compiled = false;
+    r = add_direct_parts(ci, direct_parts(ci, libs), caps, p, vertex_compiled);
+    if (r == VK_SUCCESS && libs) r = add_library_parts(*libs, p);
+    if (r == VK_SUCCESS && !p->is_library) r = link(ci, vertex_compiled, p);
   } catch (const std::bad_alloc&) {
     r = VK_ERROR_OUT_OF_HOST_MEMORY;
   }
@@ -172,9 +176,6 @@ VkResult create_graphics_pipeline(VkDevice device, const VkGraphicsPipelineCreat
     destroy_object(p, pAllocator);
     return r;
   }
-  p->state.vertex = p->vertex->entry();
-  if (p->fragment) p->state.fragment = p->fragment->entry();
-  fill_interface(*p->vertex, p->fragment.get(), p->state.interface);
   *out = to_handle<VkPipeline>(p);
   return VK_SUCCESS;
 }

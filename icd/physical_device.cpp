@@ -301,6 +301,10 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceFeatures2(VkPhysicalDevice ph
     cr->conditionalRendering = VK_TRUE;
     cr->inheritedConditionalRendering = VK_TRUE;
   }
+  // VK_EXT_graphics_pipeline_library (tests/api/graphics_pipeline_library_test.cpp).
+  if (auto* gpl = find_in_chain_mut<VkPhysicalDeviceGraphicsPipelineLibraryFeaturesEXT>(
+          pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_GRAPHICS_PIPELINE_LIBRARY_FEATURES_EXT))
+    gpl->graphicsPipelineLibrary = VK_TRUE;
 }
 
 VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceProperties(VkPhysicalDevice physicalDevice,
@@ -321,6 +325,16 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceProperties2(VkPhysicalDevice 
       sp->supportedStages = c.p11.subgroupSupportedStages;
       sp->supportedOperations = c.p11.subgroupSupportedOperations;
       sp->quadOperationsInAllStages = c.p11.subgroupQuadOperationsInAllStages;
+    }
+    if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_GRAPHICS_PIPELINE_LIBRARY_PROPERTIES_EXT) {
+      auto* gp = reinterpret_cast<VkPhysicalDeviceGraphicsPipelineLibraryPropertiesEXT*>(s);
+      // Linking without LINK_TIME_OPTIMIZATION shares the libraries' compiled
+      // shaders; nothing is compiled.
+      gp->graphicsPipelineLibraryFastLinking = VK_TRUE;
+      // Interpolation is decided by the fragment stage's input decorations
+      // alone (fill_interface in icd/graphics_pipeline.cpp), so the vertex
+      // stage's Flat / NoPerspective need not match.
+      gp->graphicsPipelineLibraryIndependentInterpolationDecoration = VK_TRUE;
     }
   }
 }

@@ -15,10 +15,6 @@ VkResult status_to_result(const Status& s, const char* where) {
   return VK_ERROR_UNKNOWN;
 }
 
-}  // namespace
-
-namespace mosaic {
-
 void apply_specialization(const VkSpecializationInfo* info, CompileOptions& opt) {
   if (!info) return;
   const auto* data = static_cast<const uint8_t*>(info->pData);
@@ -32,6 +28,34 @@ void apply_specialization(const VkSpecializationInfo* info, CompileOptions& opt)
   }
 }
 
+VkResult create_module(const VkShaderModuleCreateInfo& ci, const char* where, std::shared_ptr<const Module>& out) {
+  std::unique_ptr<Module> m;
+  if (VkResult r = status_to_result(Module::create({ci.pCode, ci.codeSize / 4}, m), where)) return r;
+  out = std::move(m);
+  return VK_SUCCESS;
+}
+
+}  // namespace
+
+namespace mosaic {
+
+VkResult stage_source(const VkPipelineShaderStageCreateInfo& s, abi::Stage stage, const char* where,
+                      StageSource& out) {
+  if (const ShaderModule* sm = from_handle<ShaderModule>(s.module)) {
+    out.module = sm->module;
+  } else {
+    const auto* inline_ci =
+        find_in_chain<VkShaderModuleCreateInfo>(s.pNext, VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO);
+    if (!inline_ci) MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: stage without a shader module", where);
+    if (VkResult r = create_module(*inline_ci, where, out.module)) return r;
+  }
+  out.options = CompileOptions{};
+  out.options.entry_point = s.pName ? s.pName : "";
+  out.options.stage = stage;
+  apply_specialization(s.pSpecializationInfo, out.options);
+  return VK_SUCCESS;
+}
+
 }  // namespace mosaic
 
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateShaderModule(VkDevice device, const VkShaderModuleCreateInfo* pCreateInfo,
@@ -40,8 +64,7 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateShaderModule(VkDevice device, const 
   ShaderModule* m;
   if (VkResult r = create_object(device, pAllocator, &m)) return r;
   try {
-    Status s = Module::create({pCreateInfo->pCode, pCreateInfo->codeSize / 4}, m->module);
-    if (VkResult r = status_to_result(s, "vkCreateShaderModule")) {
+    if (VkResult r = create_module(*pCreateInfo, "vkCreateShaderModule", m->module)) {
       destroy_object(m, pAllocator);
       return r;
     }
@@ -130,25 +153,19 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_MergePipelineCaches(VkDevice, VkPipelineCa
 
 static VkResult create_compute_pipeline(VkDevice device, const VkComputePipelineCreateInfo& ci,
                                         const VkAllocationCallbacks* pAllocator, VkPipeline* out) {
-  const ShaderModule* sm = from_handle<ShaderModule>(ci.stage.module);
-  std::unique_ptr<Module> inline_module;
-  if (!sm) {
-    // maintenance5-style inline SPIR-V is not exposed; a module is required.
-    MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateComputePipelines: no shader module");
-  }
   Pipeline* p;
   if (VkResult r = create_object(device, pAllocator, &p)) return r;
   p->bind_point = VK_PIPELINE_BIND_POINT_COMPUTE;
   try {
-    CompileOptions opt;
-    opt.entry_point = ci.stage.pName;
-    opt.stage = abi::Stage::kCompute;
-    apply_specialization(ci.stage.pSpecializationInfo, opt);
-    Status s = compile(*sm->module, opt, p->compute);
-    if (VkResult r = status_to_result(s, "vkCreateComputePipelines")) {
+    StageSource src;
+    VkResult r = stage_source(ci.stage, abi::Stage::kCompute, "vkCreateComputePipelines", src);
+    std::unique_ptr<Shader> shader;
+    if (r == VK_SUCCESS) r = status_to_result(compile(*src.module, src.options, shader), "vkCreateComputePipelines");
+    if (r != VK_SUCCESS) {
       destroy_object(p, pAllocator);
       return r;
     }
+    p->compute = std::move(shader);
   } catch (const std::bad_alloc&) {
     destroy_object(p, pAllocator);
     return VK_ERROR_OUT_OF_HOST_MEMORY;

@@ -11,7 +11,13 @@ namespace mosaic {
 
 struct ShaderModule : Object {
   ShaderModule() : Object(VK_OBJECT_TYPE_SHADER_MODULE) {}
-  std::unique_ptr<Module> module;
+  std::shared_ptr<const Module> module;  // shared: pipeline libraries keep it for link-time optimization
+};
+
+// The SPIR-V of a pipeline stage and how it is compiled.
+struct StageSource {
+  std::shared_ptr<const Module> module;
+  CompileOptions options;
 };
 
 struct Pipeline : Object {
@@ -22,9 +28,18 @@ struct Pipeline : Object {
 
   // Graphics: the stages and the fixed-function state, with the groups listed
   // in dynamic_mask (icd/dynamic_state.h) taken from vkCmdSet* instead.
-  std::unique_ptr<Shader> vertex, fragment;
+  // Shaders are shared with the libraries a pipeline was linked from, so
+  // destroying those leaves it whole.
+  std::shared_ptr<Shader> vertex, fragment;
+  StageSource vertex_source;  // for VK_PIPELINE_CREATE_LINK_TIME_OPTIMIZATION_BIT_EXT links
   raster::DrawState state;
   uint32_t dynamic_mask = 0;
+  // VK_EXT_graphics_pipeline_library: the parts of the graphics pipeline this
+  // one holds (VkGraphicsPipelineLibraryFlagsEXT); only their fields of
+  // `state` and bits of dynamic_mask mean anything in a library, which cannot
+  // be bound.
+  VkGraphicsPipelineLibraryFlagsEXT parts = 0;
+  bool is_library = false;
 };
 
 struct PipelineCache : Object {
@@ -50,7 +65,10 @@ VkResult create_pipelines(uint32_t count, const Info* infos, VkPipeline* out, Cr
   return result;
 }
 
-// VkSpecializationInfo -> the compiler's SpecId -> value words.
-void apply_specialization(const VkSpecializationInfo* info, CompileOptions& opt);
+// A stage's SPIR-V (its shader module, or the VkShaderModuleCreateInfo chained
+// to it when module is VK_NULL_HANDLE, as VK_EXT_graphics_pipeline_library
+// allows) and compile options (entry point, stage, specialization constants).
+// `where` names the command in MOSAIC_DEBUG messages.
+VkResult stage_source(const VkPipelineShaderStageCreateInfo& s, abi::Stage stage, const char* where, StageSource& out);
 
 }  // namespace mosaic

@@ -12,10 +12,12 @@ INSTANCE = [
 
 DEVICE = [
     "VK_EXT_conditional_rendering",
+    "VK_EXT_graphics_pipeline_library",
     "VK_KHR_bind_memory2",
     "VK_KHR_copy_commands2",
     "VK_KHR_dedicated_allocation",
     "VK_KHR_get_memory_requirements2",
+    "VK_KHR_pipeline_library",
     "VK_KHR_swapchain",
     "VK_KHR_synchronization2",
     "VK_KHR_timeline_semaphore",

@@ -62,3 +62,7 @@ target_compile_definitions(api_inline_uniform_block_test PRIVATE MOSAIC_API_SHAD
 mosaic_add_test(NAME api_extension_commands_test SOURCES extension_commands_test.cpp LIBS mosaic_vk_fixture)
 target_include_directories(api_extension_commands_test PRIVATE ${PROJECT_BINARY_DIR}/icd/generated)
 add_dependencies(api_extension_commands_test mosaic_icd)
+mosaic_add_test(NAME api_graphics_pipeline_library_test SOURCES graphics_pipeline_library_test.cpp graphics_util.cpp
+                LIBS mosaic_vk_fixture)
+add_dependencies(api_graphics_pipeline_library_test mosaic_api_graphics_shaders mosaic_icd)
+target_compile_definitions(api_graphics_pipeline_library_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")

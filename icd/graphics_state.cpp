@@ -1,0 +1,182 @@
+// The fixed-function state of each part of a graphics pipeline. The members
+// of VkGraphicsPipelineCreateInfo belong to the parts as the spec's "Graphics
+// Pipeline Library" section says: vertex input interface (vertex input, input
+// assembly), pre-rasterization shaders (viewport, rasterization), fragment
+// shader (depth/stencil, sample shading) and fragment output interface (colour
+// blend, the other multisample members). Each fill_* here has its copy_* list
+// beside it, so a field added to one is seen next to the other.
+#include "icd/graphics_state.h"
+
+#include <algorithm>
+
+#include "icd/object.h"
+#include "icd/physical_device.h"
+
+namespace mosaic {
+
+namespace {
+
+VkResult fill_vertex_input(const VkGraphicsPipelineCreateInfo& ci, raster::DrawState& s) {
+  if (const VkPipelineVertexInputStateCreateInfo* vi = ci.pVertexInputState) {
+    s.binding_count = 0;
+    for (uint32_t i = 0; i < vi->vertexBindingDescriptionCount; ++i) {
+      const VkVertexInputBindingDescription& b = vi->pVertexBindingDescriptions[i];
+      if (b.binding >= raster::kMaxVertexBindings)
+        MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateGraphicsPipelines: vertex binding %u beyond the limit", b.binding);
+      s.bindings[b.binding] = {b.stride, b.inputRate == VK_VERTEX_INPUT_RATE_INSTANCE, 1};
+      s.binding_count = std::max(s.binding_count, b.binding + 1);
+    }
+    if (vi->vertexAttributeDescriptionCount > raster::kMaxVertexAttributes)
+      MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateGraphicsPipelines: too many vertex attributes");
+    s.attribute_count = vi->vertexAttributeDescriptionCount;
+    for (uint32_t i = 0; i < s.attribute_count; ++i) {
+      const VkVertexInputAttributeDescription& a = vi->pVertexAttributeDescriptions[i];
+      s.attributes[i] = {a.location, a.binding, raster::FormatId(a.format), a.offset};
+    }
+  }
+  if (const VkPipelineInputAssemblyStateCreateInfo* ia = ci.pInputAssemblyState) {
+    if (ia->topology > VK_PRIMITIVE_TOPOLOGY_TRIANGLE_FAN)
+      MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateGraphicsPipelines: adjacency and patch topologies are not supported");
+    s.topology = raster::Topology(ia->topology);
+    s.primitive_restart = ia->primitiveRestartEnable;
+  }
+  return VK_SUCCESS;
+}
+
+void copy_vertex_input(const raster::DrawState& f, raster::DrawState& t) {
+  t.binding_count = f.binding_count;
+  std::copy(std::begin(f.bindings), std::end(f.bindings), t.bindings);
+  t.attribute_count = f.attribute_count;
+  std::copy(std::begin(f.attributes), std::end(f.attributes), t.attributes);
+  t.topology = f.topology;
+  t.primitive_restart = f.primitive_restart;
+}
+
+void fill_pre_rasterization(const VkGraphicsPipelineCreateInfo& ci, const DeviceCaps& caps, raster::DrawState& s) {
+  if (const VkPipelineViewportStateCreateInfo* vp = ci.pViewportState) {
+    if (vp->pViewports && vp->viewportCount) {
+      const VkViewport& v = vp->pViewports[0];
+      s.viewport = {v.x, v.y, v.width, v.height, v.minDepth, v.maxDepth};
+    }
+    if (vp->pScissors && vp->scissorCount) {
+      const VkRect2D& r = vp->pScissors[0];
+      s.scissor = {r.offset.x, r.offset.y, r.extent.width, r.extent.height};
+    }
+  }
+  if (const VkPipelineRasterizationStateCreateInfo* rs = ci.pRasterizationState) {
+    s.rasterizer_discard = rs->rasterizerDiscardEnable;
+    s.depth_clamp = rs->depthClampEnable && caps.features.depthClamp;
+    s.polygon_mode = raster::PolygonMode(rs->polygonMode);
+    s.cull_mode = raster::CullMode(rs->cullMode & 3);
+    s.front_face_clockwise = rs->frontFace == VK_FRONT_FACE_CLOCKWISE;
+    s.depth_bias_enable = rs->depthBiasEnable;
+    s.depth_bias_constant = rs->depthBiasConstantFactor;
+    s.depth_bias_clamp = rs->depthBiasClamp;
+    s.depth_bias_slope = rs->depthBiasSlopeFactor;
+    s.line_width = rs->lineWidth;
+  }
+}
+
+void copy_pre_rasterization(const raster::DrawState& f, raster::DrawState& t) {
+  t.viewport = f.viewport;
+  t.scissor = f.scissor;
+  t.rasterizer_discard = f.rasterizer_discard;
+  t.depth_clamp = f.depth_clamp;
+  t.polygon_mode = f.polygon_mode;
+  t.cull_mode = f.cull_mode;
+  t.front_face_clockwise = f.front_face_clockwise;
+  t.depth_bias_enable = f.depth_bias_enable;
+  t.depth_bias_constant = f.depth_bias_constant;
+  t.depth_bias_clamp = f.depth_bias_clamp;
+  t.depth_bias_slope = f.depth_bias_slope;
+  t.line_width = f.line_width;
+  t.provoking_vertex_last = f.provoking_vertex_last;
+}
+
+raster::StencilFace stencil_face(const VkStencilOpState& s) {
+  return {raster::StencilOp(s.failOp), raster::StencilOp(s.passOp), raster::StencilOp(s.depthFailOp),
+          raster::CompareOp(s.compareOp), s.compareMask, s.writeMask, s.reference};
+}
+
+void fill_fragment_shader(const VkGraphicsPipelineCreateInfo& ci, raster::DrawState& s) {
+  if (const VkPipelineMultisampleStateCreateInfo* ms = ci.pMultisampleState) {
+    s.sample_shading_enable = ms->sampleShadingEnable;
+    s.min_sample_shading = ms->minSampleShading;
+  }
+  if (const VkPipelineDepthStencilStateCreateInfo* ds = ci.pDepthStencilState) {
+    s.depth_test = ds->depthTestEnable;
+    s.depth_write = ds->depthWriteEnable;
+    s.depth_compare = raster::CompareOp(ds->depthCompareOp);
+    s.depth_bounds_test = ds->depthBoundsTestEnable;
+    s.min_depth_bounds = ds->minDepthBounds;
+    s.max_depth_bounds = ds->maxDepthBounds;
+    s.stencil_test = ds->stencilTestEnable;
+    s.front = stencil_face(ds->front);
+    s.back = stencil_face(ds->back);
+  }
+}
+
+void copy_fragment_shader(const raster::DrawState& f, raster::DrawState& t) {
+  t.sample_shading_enable = f.sample_shading_enable;
+  t.min_sample_shading = f.min_sample_shading;
+  t.depth_test = f.depth_test;
+  t.depth_write = f.depth_write;
+  t.depth_compare = f.depth_compare;
+  t.depth_bounds_test = f.depth_bounds_test;
+  t.min_depth_bounds = f.min_depth_bounds;
+  t.max_depth_bounds = f.max_depth_bounds;
+  t.stencil_test = f.stencil_test;
+  t.front = f.front;
+  t.back = f.back;
+}
+
+void fill_fragment_output(const VkGraphicsPipelineCreateInfo& ci, raster::DrawState& s) {
+  if (const VkPipelineMultisampleStateCreateInfo* ms = ci.pMultisampleState) {
+    s.sample_mask = ms->pSampleMask ? ms->pSampleMask[0] : 0xffffffffu;
+    s.alpha_to_coverage = ms->alphaToCoverageEnable;
+    s.alpha_to_one = ms->alphaToOneEnable;
+  }
+  if (const VkPipelineColorBlendStateCreateInfo* cb = ci.pColorBlendState) {
+    s.logic_op_enable = cb->logicOpEnable;
+    s.logic_op = raster::LogicOp(cb->logicOp);
+    for (uint32_t i = 0; i < cb->attachmentCount && i < raster::kMaxColorAttachments; ++i) {
+      const VkPipelineColorBlendAttachmentState& a = cb->pAttachments[i];
+      s.blend[i] = {bool(a.blendEnable), raster::BlendFactor(a.srcColorBlendFactor),
+                    raster::BlendFactor(a.dstColorBlendFactor), raster::BlendOp(a.colorBlendOp),
+                    raster::BlendFactor(a.srcAlphaBlendFactor), raster::BlendFactor(a.dstAlphaBlendFactor),
+                    raster::BlendOp(a.alphaBlendOp), uint8_t(a.colorWriteMask)};
+    }
+    for (int i = 0; i < 4; ++i) s.blend_constants[i] = cb->blendConstants[i];
+  }
+}
+
+void copy_fragment_output(const raster::DrawState& f, raster::DrawState& t) {
+  t.sample_mask = f.sample_mask;
+  t.alpha_to_coverage = f.alpha_to_coverage;
+  t.alpha_to_one = f.alpha_to_one;
+  t.logic_op_enable = f.logic_op_enable;
+  t.logic_op = f.logic_op;
+  std::copy(std::begin(f.blend), std::end(f.blend), t.blend);
+  std::copy(std::begin(f.blend_constants), std::end(f.blend_constants), t.blend_constants);
+}
+
+}  // namespace
+
+VkResult fill_part_state(VkGraphicsPipelineLibraryFlagsEXT parts, const VkGraphicsPipelineCreateInfo& ci,
+                         const DeviceCaps& caps, raster::DrawState& s) {
+  if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_VERTEX_INPUT_INTERFACE_BIT_EXT)
+    if (VkResult r = fill_vertex_input(ci, s)) return r;
+  if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT) fill_pre_rasterization(ci, caps, s);
+  if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT) fill_fragment_shader(ci, s);
+  if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_OUTPUT_INTERFACE_BIT_EXT) fill_fragment_output(ci, s);
+  return VK_SUCCESS;
+}
+
+void copy_part_state(VkGraphicsPipelineLibraryFlagsEXT parts, const raster::DrawState& from, raster::DrawState& to) {
+  if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_VERTEX_INPUT_INTERFACE_BIT_EXT) copy_vertex_input(from, to);
+  if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT) copy_pre_rasterization(from, to);
+  if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT) copy_fragment_shader(from, to);
+  if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_OUTPUT_INTERFACE_BIT_EXT) copy_fragment_output(from, to);
+}
+
+}  // namespace mosaic

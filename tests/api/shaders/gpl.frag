@@ -1,0 +1,7 @@
+#version 450
+// VK_EXT_graphics_pipeline_library test: colour * uniform-buffer tint + push-constant offset.
+layout(location = 0) in vec4 v_color;
+layout(location = 0) out vec4 o_color;
+layout(set = 0, binding = 0) uniform Tint { vec4 tint; } u;
+layout(push_constant) uniform Offset { vec4 offset; } pc;
+void main() { o_color = v_color * u.tint + pc.offset; }
