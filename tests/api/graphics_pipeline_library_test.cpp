@@ -132,6 +132,7 @@ class GraphicsPipelineLibrary : public GraphicsTest {
   void TearDown() override {
     if (device_) {
       vkDeviceWaitIdle(device_);
+      for (VkPipeline p : kept_) vkDestroyPipeline(device_, p, nullptr);
       vkDestroyImageView(device_, color_view_, nullptr);
       vkDestroyImageView(device_, ds_view_, nullptr);
       vkDestroyDescriptorPool(device_, pool_set_, nullptr);
@@ -228,11 +229,15 @@ class GraphicsPipelineLibrary : public GraphicsTest {
     ri.pColorAttachmentFormats = &color_format;
     ri.depthAttachmentFormat = ds_format_;
     ri.stencilAttachmentFormat = ds_format_;
-    VkPipelineLibraryCreateInfoKHR li{VK_STRUCTURE_TYPE_PIPELINE_LIBRARY_CREATE_INFO_KHR, &ri, uint32_t(libs.size()),
-                                      libs.data()};
+    // The attachment formats go to the fragment parts only (a link that gives no
+    // part takes them from its libraries): the validation layer (1.3.239)
+    // misreads them in a pre-rasterization library.
+    const void* rendering = (parts & (kFragment | kOutput)) ? &ri : nullptr;
+    VkPipelineLibraryCreateInfoKHR li{VK_STRUCTURE_TYPE_PIPELINE_LIBRARY_CREATE_INFO_KHR, rendering,
+                                      uint32_t(libs.size()), libs.data()};
     // (This structure's pNext is not const in the headers.)
     VkGraphicsPipelineLibraryCreateInfoEXT gli{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_LIBRARY_CREATE_INFO_EXT,
-                                               libs.empty() ? static_cast<void*>(&ri) : &li, parts};
+                                               libs.empty() ? const_cast<void*>(rendering) : &li, parts};
     VkGraphicsPipelineCreateInfo gp{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
     bool monolithic = parts == kAll && libs.empty() && !(flags & VK_PIPELINE_CREATE_LIBRARY_BIT_KHR);
     // A link that gives no part itself names no VkGraphicsPipelineLibraryCreateInfoEXT: as if its flags were 0.
@@ -251,6 +256,16 @@ class GraphicsPipelineLibrary : public GraphicsTest {
     if (parts & kFragment) gp.pDepthStencilState = &ds;
     if (parts & (kFragment | kOutput)) gp.pMultisampleState = &ms;
     if (parts & kOutput) gp.pColorBlendState = &cb;
+    // Where the part they belong to is not given, other depth/stencil and
+    // blend states, which the spec says are ignored (the image would show
+    // them otherwise). The validation layer (1.3.239) wants them there.
+    VkPipelineDepthStencilStateCreateInfo ignored_ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    VkPipelineColorBlendAttachmentState ignored_cba{};
+    ignored_cba.colorWriteMask = 0xf;
+    VkPipelineColorBlendStateCreateInfo ignored_cb = cb;
+    ignored_cb.pAttachments = &ignored_cba;
+    if (!(parts & kFragment)) gp.pDepthStencilState = &ignored_ds;
+    if (!(parts & kOutput)) gp.pColorBlendState = &ignored_cb;
     if (!dyn.empty()) gp.pDynamicState = &dy;
     if (parts & (kPreRaster | kFragment) || !(flags & VK_PIPELINE_CREATE_LIBRARY_BIT_KHR)) gp.layout = gpl_layout_;
     *out = VK_NULL_HANDLE;
@@ -264,11 +279,14 @@ class GraphicsPipelineLibrary : public GraphicsTest {
     return p;
   }
 
-  // Links `libs` into a pipeline and destroys them.
-  VkPipeline link(const std::vector<VkPipeline>& libs, VkPipelineCreateFlags flags = 0) {
+  // Links `libs` into a pipeline and destroys them, or with `keep` leaves them to TearDown.
+  VkPipeline link(const std::vector<VkPipeline>& libs, VkPipelineCreateFlags flags = 0, bool keep = false) {
     VkPipeline p;
     EXPECT_EQ(VK_SUCCESS, create(0, flags, libs, &p));
-    for (VkPipeline l : libs) vkDestroyPipeline(device_, l, nullptr);
+    for (VkPipeline l : libs) {
+      if (keep) kept_.push_back(l);
+      else vkDestroyPipeline(device_, l, nullptr);
+    }
     return p;
   }
 
@@ -361,6 +379,7 @@ class GraphicsPipelineLibrary : public GraphicsTest {
   VkPhysicalDeviceGraphicsPipelineLibraryFeaturesEXT gpl_features_{
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_GRAPHICS_PIPELINE_LIBRARY_FEATURES_EXT};
   std::vector<uint32_t> vs_code_, fs_code_;
+  std::vector<VkPipeline> kept_;
   VkShaderModule gpl_vs_ = VK_NULL_HANDLE, gpl_fs_ = VK_NULL_HANDLE;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout gpl_layout_ = VK_NULL_HANDLE;
@@ -402,10 +421,29 @@ TEST_F(GraphicsPipelineLibrary, MonolithicMatchesReference) {
 }
 
 TEST_F(GraphicsPipelineLibrary, FourLibrariesLinked) {
+  // The libraries live until the end: see LibrariesDestroyedFirst.
+  expect_scene(link({library(kVertexInput), library(kPreRaster), library(kFragment), library(kOutput)}, 0, true));
+}
+
+TEST_F(GraphicsPipelineLibrary, TwoLibrariesWithInlineShaderModules) {
+  // The stages name no VkShaderModule: the SPIR-V is chained to them.
+  expect_scene(
+      link({library(kVertexInput | kPreRaster, 0, {}, true), library(kFragment | kOutput, 0, {}, true)}, 0, true));
+}
+
+// The libraries (and with them everything the linked pipeline took from them)
+// are destroyed before it draws. Without the validation layer: 1.3.239 crashes
+// in vkCmdDraw on a pipeline whose libraries are gone.
+class LibrariesDestroyedFirst : public GraphicsPipelineLibrary {
+ protected:
+  LibrariesDestroyedFirst() { use_validation_ = false; }
+};
+
+TEST_F(LibrariesDestroyedFirst, FourLibrariesLinked) {
   expect_scene(link({library(kVertexInput), library(kPreRaster), library(kFragment), library(kOutput)}));
 }
 
-TEST_F(GraphicsPipelineLibrary, FourLibrariesLinkTimeOptimized) {
+TEST_F(LibrariesDestroyedFirst, FourLibrariesLinkTimeOptimized) {
   constexpr VkPipelineCreateFlags kRetain = VK_PIPELINE_CREATE_RETAIN_LINK_TIME_OPTIMIZATION_INFO_BIT_EXT;
   // In another order than the parts': the order of pLibraries does not matter.
   expect_scene(link({library(kOutput, kRetain), library(kFragment, kRetain), library(kPreRaster, kRetain),
@@ -413,12 +451,11 @@ TEST_F(GraphicsPipelineLibrary, FourLibrariesLinkTimeOptimized) {
                     VK_PIPELINE_CREATE_LINK_TIME_OPTIMIZATION_BIT_EXT));
 }
 
-TEST_F(GraphicsPipelineLibrary, TwoLibrariesWithInlineShaderModules) {
-  // The stages name no VkShaderModule: the SPIR-V is chained to them.
+TEST_F(LibrariesDestroyedFirst, TwoLibrariesWithInlineShaderModules) {
   expect_scene(link({library(kVertexInput | kPreRaster, 0, {}, true), library(kFragment | kOutput, 0, {}, true)}));
 }
 
-TEST_F(GraphicsPipelineLibrary, LibraryLinkedFromLibraries) {
+TEST_F(LibrariesDestroyedFirst, LibraryLinkedFromLibraries) {
   VkPipeline vi = library(kVertexInput), pr = library(kPreRaster);
   VkPipeline front = library(0, 0, {vi, pr});  // a library of two libraries, which then go away
   vkDestroyPipeline(device_, vi, nullptr);
@@ -426,7 +463,7 @@ TEST_F(GraphicsPipelineLibrary, LibraryLinkedFromLibraries) {
   expect_scene(link({front, library(kFragment | kOutput)}));
 }
 
-TEST_F(GraphicsPipelineLibrary, PartsGivenDirectlyAndFromLibraries) {
+TEST_F(LibrariesDestroyedFirst, PartsGivenDirectlyAndFromLibraries) {
   // The fragment parts in the create info itself, the others from a library.
   VkPipeline front = library(kVertexInput | kPreRaster);
   VkPipeline p;
