@@ -71,6 +71,7 @@ class GraphicsPipelineLibrary : public GraphicsTest {
     ci.codeSize = fs_code_.size() * 4;
     ci.pCode = fs_code_.data();
     VK_CHECK(vkCreateShaderModule(device_, &ci, nullptr, &gpl_fs_));
+    fragment_module_ = gpl_fs_;
 
     VkDescriptorSetLayoutBinding b{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
     VkDescriptorSetLayoutCreateInfo dslci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO, nullptr, 0, 1, &b};
@@ -182,7 +183,7 @@ class GraphicsPipelineLibrary : public GraphicsTest {
                         VK_SHADER_STAGE_VERTEX_BIT, inline_modules ? VK_NULL_HANDLE : gpl_vs_, "main"});
     if (parts & kFragment)
       stages.push_back({VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, inline_modules ? &fs_inline : nullptr, 0,
-                        VK_SHADER_STAGE_FRAGMENT_BIT, inline_modules ? VK_NULL_HANDLE : gpl_fs_, "main"});
+                        VK_SHADER_STAGE_FRAGMENT_BIT, inline_modules ? VK_NULL_HANDLE : fragment_module_, "main"});
     VkVertexInputBindingDescription bind{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
     VkVertexInputAttributeDescription attrs[2] = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
                                                   {1, 0, VK_FORMAT_R8G8B8A8_UNORM, offsetof(Vertex, rgba)}};
@@ -290,8 +291,9 @@ class GraphicsPipelineLibrary : public GraphicsTest {
     return p;
   }
 
-  // Clears, draws the scene with `pipeline` (bind it when `bind`), reads the colour back.
-  std::vector<uint8_t> render(VkPipeline pipeline) {
+  // Clears, draws the scene (or `count` vertices of `other` with stencil
+  // reference 1) with `pipeline`, reads the colour back.
+  std::vector<uint8_t> render(VkPipeline pipeline, const TestBuffer* other = nullptr, uint32_t count = 0) {
     VkCommandBuffer cb = begin_commands();
     VkImageMemoryBarrier b[2] = {{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER}, {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER}};
     b[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
@@ -336,10 +338,10 @@ class GraphicsPipelineLibrary : public GraphicsTest {
     for (int k = 0; k < 4; ++k) offset[k] = float(kOffset[k]) / 255.0f;
     vkCmdPushConstants(cb, gpl_layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, 16, offset);
     VkDeviceSize zero = 0;
-    vkCmdBindVertexBuffers(cb, 0, 1, &scene_.buffer, &zero);
-    for (uint32_t i = 0; i < std::size(kDraws); ++i) {
-      vkCmdSetStencilReference(cb, VK_STENCIL_FACE_FRONT_AND_BACK, kDraws[i].stencil_reference);
-      vkCmdDraw(cb, 6, 1, i * 6, 0);
+    vkCmdBindVertexBuffers(cb, 0, 1, other ? &other->buffer : &scene_.buffer, &zero);
+    for (uint32_t i = 0; i < (other ? 1 : std::size(kDraws)); ++i) {
+      vkCmdSetStencilReference(cb, VK_STENCIL_FACE_FRONT_AND_BACK, other ? 1 : kDraws[i].stencil_reference);
+      vkCmdDraw(cb, other ? count : 6, 1, i * 6, 0);
     }
     vkCmdEndRendering(cb);
     TestBuffer out = make_buffer(kSize * kSize * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
@@ -381,6 +383,7 @@ class GraphicsPipelineLibrary : public GraphicsTest {
   std::vector<uint32_t> vs_code_, fs_code_;
   std::vector<VkPipeline> kept_;
   VkShaderModule gpl_vs_ = VK_NULL_HANDLE, gpl_fs_ = VK_NULL_HANDLE;
+  VkShaderModule fragment_module_ = VK_NULL_HANDLE;  // the fragment stage create() uses
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout gpl_layout_ = VK_NULL_HANDLE;
   VkDescriptorPool pool_set_ = VK_NULL_HANDLE;
@@ -429,6 +432,40 @@ TEST_F(GraphicsPipelineLibrary, TwoLibrariesWithInlineShaderModules) {
   // The stages name no VkShaderModule: the SPIR-V is chained to them.
   expect_scene(
       link({library(kVertexInput | kPreRaster, 0, {}, true), library(kFragment | kOutput, 0, {}, true)}, 0, true));
+}
+
+TEST_F(GraphicsPipelineLibrary, IndependentInterpolationDecoration) {
+  // gpl.vert's output has no Flat; gpl_flat.frag's input has: the fragment
+  // library decides, so the triangle has its first (provoking) vertex's colour.
+  std::vector<uint32_t> code = load_spirv("gpl_flat.frag");
+  ASSERT_FALSE(code.empty());
+  VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, code.size() * 4, code.data()};
+  VkShaderModule flat;
+  VK_CHECK(vkCreateShaderModule(device_, &ci, nullptr, &flat));
+  VkPipeline front = library(kVertexInput | kPreRaster);
+  fragment_module_ = flat;
+  VkPipeline back = library(kFragment | kOutput);
+  VkPipeline p = link({front, back}, 0, true);
+  ASSERT_NE(VK_NULL_HANDLE, p);
+  TestBuffer tri = make_buffer(sizeof(Vertex) * 3, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  const Vertex v[3] = {{-1, -1, 0.5f, {255, 0, 0, 255}}, {1, -1, 0.5f, {0, 255, 0, 255}},
+                       {-1, 1, 0.5f, {0, 0, 255, 255}}};
+  std::memcpy(tri.data, v, sizeof(v));
+  std::vector<uint8_t> got = render(p, &tri, 3);
+  // Red * tint + offset, added to the clear colour; pixel centres with x + y < 63 are inside.
+  const std::array<uint8_t, 4> inside = {255, 16, 96, 255};
+  int wrong = 0;
+  for (uint32_t y = 0; y < kSize; ++y)
+    for (uint32_t x = 0; x < kSize; ++x) {
+      if (x + y == 63) continue;  // centres on the edge
+      const std::array<uint8_t, 4>& want = x + y < 63 ? inside : kClear;
+      if (!std::equal(want.begin(), want.end(), got.begin() + (y * kSize + x) * 4) && wrong++ < 5)
+        ADD_FAILURE() << "pixel " << x << "," << y << ": " << int(got[(y * kSize + x) * 4]) << ","
+                      << int(got[(y * kSize + x) * 4 + 1]) << "," << int(got[(y * kSize + x) * 4 + 2]);
+    }
+  EXPECT_EQ(0, wrong);
+  vkDestroyPipeline(device_, p, nullptr);
+  vkDestroyShaderModule(device_, flat, nullptr);
 }
 
 // The libraries (and with them everything the linked pipeline took from them)
