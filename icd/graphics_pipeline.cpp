@@ -103,6 +103,7 @@ VkResult add_direct_parts(const VkGraphicsPipelineCreateInfo& ci, VkGraphicsPipe
 
 // The parts of the libraries: shared shaders, copied state.
 VkResult add_library_parts(const VkPipelineLibraryCreateInfoKHR& libs, Pipeline* p) {
+  if (libs.libraryCount && !libs.pLibraries) MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: pLibraries is null", kWhere);
   for (uint32_t i = 0; i < libs.libraryCount; ++i) {
     const Pipeline* lib = from_handle<Pipeline>(libs.pLibraries[i]);
     if (!lib || !lib->is_library || lib->bind_point != VK_PIPELINE_BIND_POINT_GRAPHICS)

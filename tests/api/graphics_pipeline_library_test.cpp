@@ -80,6 +80,7 @@ class GraphicsPipelineLibrary : public GraphicsTest {
     VkPipelineLayoutCreateInfo plci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO, nullptr, 0, 1, &set_layout_, 1,
                                     &range};
     VK_CHECK(vkCreatePipelineLayout(device_, &plci, nullptr, &gpl_layout_));
+    pre_raster_layout_ = fragment_layout_ = link_layout_ = gpl_layout_;
     VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1};
     VkDescriptorPoolCreateInfo dpci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO, nullptr, 0, 1, 1, &size};
     VK_CHECK(vkCreateDescriptorPool(device_, &dpci, nullptr, &pool_set_));
@@ -268,7 +269,9 @@ class GraphicsPipelineLibrary : public GraphicsTest {
     if (!(parts & kFragment)) gp.pDepthStencilState = &ignored_ds;
     if (!(parts & kOutput)) gp.pColorBlendState = &ignored_cb;
     if (!dyn.empty()) gp.pDynamicState = &dy;
-    if (parts & (kPreRaster | kFragment) || !(flags & VK_PIPELINE_CREATE_LIBRARY_BIT_KHR)) gp.layout = gpl_layout_;
+    if (!(flags & VK_PIPELINE_CREATE_LIBRARY_BIT_KHR)) gp.layout = link_layout_;
+    else if (parts & kFragment) gp.layout = fragment_layout_;
+    else if (parts & kPreRaster) gp.layout = pre_raster_layout_;
     *out = VK_NULL_HANDLE;
     return vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, out);
   }
@@ -333,10 +336,10 @@ class GraphicsPipelineLibrary : public GraphicsTest {
     VkRect2D s{{0, 0}, {kSize, kSize}};
     vkCmdSetViewport(cb, 0, 1, &v);
     vkCmdSetScissor(cb, 0, 1, &s);
-    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, gpl_layout_, 0, 1, &set_, 0, nullptr);
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, link_layout_, 0, 1, &set_, 0, nullptr);
     float offset[4];
     for (int k = 0; k < 4; ++k) offset[k] = float(kOffset[k]) / 255.0f;
-    vkCmdPushConstants(cb, gpl_layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, 16, offset);
+    vkCmdPushConstants(cb, link_layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, 16, offset);
     VkDeviceSize zero = 0;
     vkCmdBindVertexBuffers(cb, 0, 1, other ? &other->buffer : &scene_.buffer, &zero);
     for (uint32_t i = 0; i < (other ? 1 : std::size(kDraws)); ++i) {
@@ -386,6 +389,9 @@ class GraphicsPipelineLibrary : public GraphicsTest {
   VkShaderModule fragment_module_ = VK_NULL_HANDLE;  // the fragment stage create() uses
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout gpl_layout_ = VK_NULL_HANDLE;
+  // The layouts create() gives libraries with these parts, and pipelines that are not libraries.
+  VkPipelineLayout pre_raster_layout_ = VK_NULL_HANDLE, fragment_layout_ = VK_NULL_HANDLE,
+                   link_layout_ = VK_NULL_HANDLE;
   VkDescriptorPool pool_set_ = VK_NULL_HANDLE;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
   TestBuffer tint_, scene_;
@@ -466,6 +472,44 @@ TEST_F(GraphicsPipelineLibrary, IndependentInterpolationDecoration) {
   EXPECT_EQ(0, wrong);
   vkDestroyPipeline(device_, p, nullptr);
   vkDestroyShaderModule(device_, flat, nullptr);
+}
+
+TEST_F(GraphicsPipelineLibrary, IndependentSetLayouts) {
+  // VK_PIPELINE_LAYOUT_CREATE_INDEPENDENT_SETS_BIT_EXT: the pre-rasterization
+  // library's layout leaves set 0 out (the vertex stage has no descriptors).
+  VkPushConstantRange range{VK_SHADER_STAGE_FRAGMENT_BIT, 0, 16};
+  VkDescriptorSetLayout none = VK_NULL_HANDLE;
+  VkPipelineLayoutCreateInfo plci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO, nullptr,
+                                  VK_PIPELINE_LAYOUT_CREATE_INDEPENDENT_SETS_BIT_EXT, 1, &none, 1, &range};
+  VkPipelineLayout partial, full;
+  VK_CHECK(vkCreatePipelineLayout(device_, &plci, nullptr, &partial));
+  plci.pSetLayouts = &set_layout_;
+  VK_CHECK(vkCreatePipelineLayout(device_, &plci, nullptr, &full));
+  pre_raster_layout_ = partial;
+  fragment_layout_ = link_layout_ = full;
+  expect_scene(link({library(kVertexInput), library(kPreRaster), library(kFragment | kOutput)}, 0, true));
+  vkDestroyPipelineLayout(device_, partial, nullptr);
+  vkDestroyPipelineLayout(device_, full, nullptr);
+}
+
+TEST_F(GraphicsPipelineLibrary, ComputeStageWithInlineShaderModule) {
+  // The extension lets any stage give its SPIR-V inline, compute ones too.
+  make_counter_pipeline();
+  std::vector<uint32_t> code = load_spirv("invocations");
+  VkShaderModuleCreateInfo smci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, code.size() * 4, code.data()};
+  VkComputePipelineCreateInfo cpci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  cpci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, &smci, 0, VK_SHADER_STAGE_COMPUTE_BIT,
+                VK_NULL_HANDLE, "main"};
+  cpci.layout = cpl_;
+  VkPipeline p;
+  VK_CHECK(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &cpci, nullptr, &p));
+  VkCommandBuffer cb = begin_commands();
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, p);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, cpl_, 0, 1, &cset_, 0, nullptr);
+  vkCmdDispatch(cb, 3, 1, 1);
+  submit_and_wait(cb);
+  EXPECT_EQ(3u * 4 * 2, counter_value());
+  vkDestroyPipeline(device_, p, nullptr);
 }
 
 // The libraries (and with them everything the linked pipeline took from them)
