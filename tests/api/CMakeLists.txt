@@ -64,5 +64,5 @@ target_include_directories(api_extension_commands_test PRIVATE ${PROJECT_BINARY_
 add_dependencies(api_extension_commands_test mosaic_icd)
 mosaic_add_test(NAME api_graphics_pipeline_library_test SOURCES graphics_pipeline_library_test.cpp graphics_util.cpp
                 LIBS mosaic_vk_fixture)
-add_dependencies(api_graphics_pipeline_library_test mosaic_api_graphics_shaders mosaic_icd)
+add_dependencies(api_graphics_pipeline_library_test mosaic_api_graphics_shaders mosaic_api_test_shaders mosaic_icd)
 target_compile_definitions(api_graphics_pipeline_library_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")

@@ -495,6 +495,7 @@ TEST_F(GraphicsPipelineLibrary, IndependentSetLayouts) {
 TEST_F(GraphicsPipelineLibrary, ComputeStageWithInlineShaderModule) {
   // The extension lets any stage give its SPIR-V inline, compute ones too.
   make_counter_pipeline();
+  if (HasFatalFailure()) return;
   std::vector<uint32_t> code = load_spirv("invocations");
   VkShaderModuleCreateInfo smci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, code.size() * 4, code.data()};
   VkComputePipelineCreateInfo cpci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
