@@ -74,3 +74,7 @@ target_compile_definitions(api_input_attachment_test PRIVATE MOSAIC_API_SHADER_D
 mosaic_add_test(NAME api_buffer_device_address_test SOURCES buffer_device_address_test.cpp LIBS mosaic_vk_fixture)
 add_dependencies(api_buffer_device_address_test mosaic_api_test_shaders mosaic_icd)
 target_compile_definitions(api_buffer_device_address_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+mosaic_add_test(NAME api_graphics_pipeline_library_test SOURCES graphics_pipeline_library_test.cpp graphics_util.cpp
+                LIBS mosaic_vk_fixture)
+add_dependencies(api_graphics_pipeline_library_test mosaic_api_graphics_shaders mosaic_api_test_shaders mosaic_icd)
+target_compile_definitions(api_graphics_pipeline_library_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
