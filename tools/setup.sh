@@ -7,6 +7,7 @@ packages=(
   libvulkan-dev vulkan-tools vulkan-validationlayers mesa-vulkan-drivers
   spirv-headers spirv-tools glslang-tools glslang-dev
   llvm-19-dev libglm-dev libgtest-dev libgmock-dev libbenchmark-dev libpng-dev xvfb
+  vkd3d-demos  # vkd3d-gears: a third real program for the presenting tests
   libx11-dev libxcb1-dev libxcb-shm0-dev libx11-xcb-dev  # WSI headers (the ICD dlopens the libraries)
 )
 missing=()

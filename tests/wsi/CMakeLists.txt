@@ -33,6 +33,16 @@ foreach(sample vkcube vkcubepp)
   endif()
 endforeach()
 
+# A third real program: vkd3d-gears (tests/wsi/gears_compare.cmake says how).
+find_program(MOSAIC_VKD3D_GEARS vkd3d-gears)
+if(MOSAIC_XVFB_RUN AND MOSAIC_VKD3D_GEARS)
+  add_test(NAME wsi_vkd3d_gears_compare
+    COMMAND ${CMAKE_COMMAND} -DCOMPARE=${PROJECT_SOURCE_DIR}/tools/mosaic-compare -DBUILD=${PROJECT_BINARY_DIR}
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/vkd3d_gears_compare -DPROGRAM=${MOSAIC_VKD3D_GEARS}
+            -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/gear_colours.py -P ${CMAKE_CURRENT_SOURCE_DIR}/gears_compare.cmake)
+  set_tests_properties(wsi_vkd3d_gears_compare PROPERTIES LABELS "no-sanitize;x11" TIMEOUT 300)
+endif()
+
 # vulkaninfo's surface section, under Xvfb.
 if(MOSAIC_XVFB_RUN)
   add_test(NAME wsi_vulkaninfo_x11
