@@ -17,8 +17,13 @@ option(MOSAIC_TESTS "Build the test suite" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  # Paths below the checkout's parent and the build directory (which -g puts
+  # in the objects) do not enter the cache key, so clones and worktrees side
+  # by side share one cache.
+  get_filename_component(MOSAIC_CCACHE_BASE ${PROJECT_SOURCE_DIR}/.. ABSOLUTE)
+  set(MOSAIC_CCACHE ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${MOSAIC_CCACHE_BASE} CCACHE_NOHASHDIR=1 ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${MOSAIC_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${MOSAIC_CCACHE})
 endif()
 
 # Vulkan structures are initialised as {sType} by idiom, so missing initialisers are not warned about.
