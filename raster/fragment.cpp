@@ -23,16 +23,27 @@ struct Bary {
   float inv_w;          // interpolated 1/w
 };
 
-inline Bary barycentrics_from_edges(const TrianglePrim& t, const int64_t ev[3]) {
+// The triangle's constants the barycentrics need, held in locals: with
+// -fno-strict-aliasing, stores in the lane loops could otherwise alias them,
+// which keeps those loops scalar.
+struct BaryConstants {
+  float inv_area2, inv_w0, inv_w1, inv_w2;
+  explicit BaryConstants(const TrianglePrim& t)
+      : inv_area2(t.inv_area2), inv_w0(t.inv_w[0]), inv_w1(t.inv_w[1]), inv_w2(t.inv_w[2]) {}
+};
+
+// Barycentrics from the edge values at a position: the one formula for the
+// lane loops and for single positions (branch-free, so the loops vectorize).
+inline Bary barycentrics_from_edges(const BaryConstants& k, float e0, float e1, float e2) {
   Bary b;
-  float e[3] = {float(ev[0]), float(ev[1]), float(ev[2])};
-  b.l0 = e[0] * t.inv_area2;
-  b.l1 = e[1] * t.inv_area2;
-  b.l2 = e[2] * t.inv_area2;
-  float q0 = b.l0 * t.inv_w[0], q1 = b.l1 * t.inv_w[1], q2 = b.l2 * t.inv_w[2];
+  b.l0 = e0 * k.inv_area2;
+  b.l1 = e1 * k.inv_area2;
+  b.l2 = e2 * k.inv_area2;
+  float q0 = b.l0 * k.inv_w0, q1 = b.l1 * k.inv_w1, q2 = b.l2 * k.inv_w2;
   float sum = q0 + q1 + q2;
   b.inv_w = sum;
-  float r = sum != 0 ? 1.0f / sum : 0.0f;
+  float r = 1.0f / (sum != 0 ? sum : 1.0f);
+  r = sum != 0 ? r : 0.0f;
   b.p1 = q1 * r;
   b.p2 = q2 * r;
   return b;
@@ -41,7 +52,7 @@ inline Bary barycentrics_from_edges(const TrianglePrim& t, const int64_t ev[3]) 
 inline Bary barycentrics(const TrianglePrim& t, int64_t fx, int64_t fy) {
   int64_t e[3];
   for (int i = 0; i < 3; ++i) e[i] = int64_t(t.edge_a[i]) * fx + int64_t(t.edge_b[i]) * fy + t.edge_c[i];
-  return barycentrics_from_edges(t, e);
+  return barycentrics_from_edges(BaryConstants(t), float(e[0]), float(e[1]), float(e[2]));
 }
 
 inline float depth_at(const TrianglePrim& t, const DrawContext& ctx, float l1, float l2) {
@@ -209,20 +220,14 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
         }
       }
       for (uint32_t l = n_lanes; l < WT; ++l) e[0][l] = e[1][l] = e[2][l] = px[l] = py[l] = 0.0f;
-      // The triangle's constants in locals: with -fno-strict-aliasing the stores
-      // below could otherwise alias them, which keeps the loops scalar.
-      const float ia = t.inv_area2, rw0 = t.inv_w[0], rw1 = t.inv_w[1], rw2 = t.inv_w[2];
-      for (uint32_t l = 0; l < WT; ++l) {  // barycentrics_from_edges, lane-parallel
-        float b0 = e[0][l] * ia, b1 = e[1][l] * ia, b2 = e[2][l] * ia;
-        float q0 = b0 * rw0, q1 = b1 * rw1, q2 = b2 * rw2;
-        float sum = q0 + q1 + q2;
-        float rcp = 1.0f / (sum != 0 ? sum : 1.0f);
-        rcp = sum != 0 ? rcp : 0.0f;
-        l1[l] = b1;
-        l2[l] = b2;
-        p1[l] = q1 * rcp;
-        p2[l] = q2 * rcp;
-        iw[l] = sum;
+      const BaryConstants bk(t);
+      for (uint32_t l = 0; l < WT; ++l) {
+        Bary b = barycentrics_from_edges(bk, e[0][l], e[1][l], e[2][l]);
+        l1[l] = b.l1;
+        l2[l] = b.l2;
+        p1[l] = b.p1;
+        p2[l] = b.p2;
+        iw[l] = b.inv_w;
       }
       if (any_centroid) {
         std::memcpy(cl1, l1, sizeof(float) * WT);

@@ -5,23 +5,14 @@
 // hold the next node's address; writes and atomics through a pointer; and
 // bogus addresses, which read 0 and whose writes land nowhere. Every expected
 // value is computed here from the buffers' contents.
-#include <fstream>
-#include <iterator>
-
+#include "api/graphics_util.h"
 #include "api/vk_fixture.h"
 
+using mosaic_test::load_spirv;
 using mosaic_test::TestBuffer;
 using mosaic_test::VkTest;
 
 namespace {
-
-std::vector<uint32_t> load_spirv(const char* name) {
-  std::ifstream f(std::string(MOSAIC_API_SHADER_DIR) + "/" + name + ".spv", std::ios::binary);
-  std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  std::vector<uint32_t> words(bytes.size() / 4);
-  std::memcpy(words.data(), bytes.data(), words.size() * 4);
-  return words;
-}
 
 class BufferDeviceAddress : public VkTest {
  protected:
