@@ -156,10 +156,40 @@ void set_defaults(const FormatInfo& f, TexelValue* out) {
   }
 }
 
+// 8-bit UNORM to float, exactly float(i) / 255.0f: one load instead of a division.
+struct Unorm8Table {
+  float v[256];
+  constexpr Unorm8Table() : v() {
+    for (int i = 0; i < 256; ++i) v[i] = float(i) / 255.0f;
+  }
+};
+constexpr Unorm8Table kUnorm8;
+
 }  // namespace
 
 void decode_texel(const FormatInfo& f, const void* src, TexelValue* out) {
   const auto* p = static_cast<const uint8_t*>(src);
+  // The formats textures and attachments use most, without the generic
+  // component loop (same results: the table and bits_float are exact).
+  switch (f.id) {
+    case fmt::R8G8B8A8_UNORM:
+    case fmt::B8G8R8A8_UNORM: {
+      const int r = f.id == fmt::R8G8B8A8_UNORM ? 0 : 2;
+      out->f[r] = kUnorm8.v[p[0]];
+      out->f[1] = kUnorm8.v[p[1]];
+      out->f[2 - r] = kUnorm8.v[p[2]];
+      out->f[3] = kUnorm8.v[p[3]];
+      return;
+    }
+    case fmt::R32_SFLOAT:
+    case fmt::D32_SFLOAT: {
+      std::memcpy(&out->f[0], p, 4);
+      out->f[1] = out->f[2] = 0.0f;
+      out->f[3] = 1.0f;
+      return;
+    }
+    default: break;
+  }
   set_defaults(f, out);
   if (f.id == fmt::E5B9G9R9_UFLOAT_PACK32) {
     uint32_t w;

@@ -366,7 +366,10 @@ float lambda_base(const SampledImage& img, const abi::ImageOperands* op, uint32_
 void cb_sample(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
   Pair p = unpack(d);
   if (!p.img || !p.smp || !p.img->format) return zero_lanes(op);
-  const bool implicit = (op->flags & abi::kImageImplicitLod) != 0;
+  // With one level and one filter for magnification and minification, lambda
+  // changes nothing: skip the derivatives.
+  const bool lod_matters = p.img->levels > 1 || p.smp->min_filter != p.smp->mag_filter;
+  const bool implicit = lod_matters && (op->flags & abi::kImageImplicitLod) != 0;
   uint32_t quad = ~0u;
   float quad_base = 0.0f;
   for (uint32_t l = 0; l < op->lane_count; ++l) {
@@ -380,7 +383,7 @@ void cb_sample(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
     float base = 0.0f, bias = 0.0f;
     if (op->flags & abi::kImageLod) {
       base = lane_f(op->lod, l);
-    } else if ((op->flags & abi::kImageGrad) && !p.smp->unnormalized) {
+    } else if (lod_matters && (op->flags & abi::kImageGrad) && !p.smp->unnormalized) {
       base = lambda_base(*p.img, op, l);
     } else if (implicit && !p.smp->unnormalized) {
       if ((l >> 2) != quad) {  // once per quad: the same value for its four lanes

@@ -21,8 +21,9 @@ struct Surface {
 // Address of the texel block that holds texel (x, y, z) of layer `layer`, sample `s`.
 inline uint8_t* texel_address(const Surface& s, uint32_t block_bytes, uint32_t bw, uint32_t bh,
                               uint32_t x, uint32_t y, uint32_t z, uint32_t layer, uint32_t sample = 0) {
-  return s.base + layer * s.layer_pitch + z * s.slice_pitch + (y / bh) * s.row_pitch +
-         (uint64_t((x / bw)) * s.samples + sample) * block_bytes;
+  if (bw != 1 || bh != 1) x /= bw, y /= bh;  // compressed blocks; the division is rare
+  return s.base + layer * s.layer_pitch + z * s.slice_pitch + y * s.row_pitch +
+         (uint64_t(x) * s.samples + sample) * block_bytes;
 }
 
 struct Offset3 { int32_t x = 0, y = 0, z = 0; };

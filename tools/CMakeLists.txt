@@ -2,7 +2,8 @@
 add_subdirectory(imagediff)
 add_subdirectory(capture_layer)
 
-add_library(mosaic_vkutil STATIC vkutil/driver.cpp render/scene_runner.cpp)
+add_library(mosaic_vkutil STATIC vkutil/driver.cpp render/scene_runner.cpp render/vk_objects.cpp
+            render/shadow_map.cpp)
 target_include_directories(mosaic_vkutil PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mosaic_vkutil PUBLIC Vulkan::Vulkan)
 target_compile_definitions(mosaic_vkutil PRIVATE MOSAIC_DEFAULT_MANIFEST="${PROJECT_BINARY_DIR}/mosaic_icd.x86_64.json")

@@ -31,6 +31,7 @@ struct ImageArea {
 };
 uint32_t* image_reg(void* ctx, Reg r) {
   auto* a = static_cast<ImageArea*>(ctx);
+  if (r == kNoReg) return const_cast<uint32_t*>(a->zero);  // most operand slots are unused
   for (uint32_t i = 0; i < a->count; ++i)
     if (a->regs[i] == r) return a->area + size_t(i) * a->width;
   return const_cast<uint32_t*>(a->zero);  // kNoReg: zeros, never written

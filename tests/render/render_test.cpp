@@ -66,6 +66,13 @@ TEST_F(Render, LitMeshSingleSample) {
   compare("lit-sphere", s, {1.0, 5.0}, 2);
 }
 
+// Two passes: a depth-only pass without a fragment shader into a D32 map, then
+// a pass averaging four depth-compare taps of it (PCF).
+TEST_F(Render, ShadowMapTwoPasses) {
+  Scene s = shadow_map_scene(160, 120, 256);
+  compare("shadow-map", s, {1.0, 5.0}, 2);
+}
+
 TEST_F(Render, IndirectDraws) {
   Scene s = lit_sphere_scene(VK_SAMPLE_COUNT_1_BIT);
   s.indirect = true;  // vkCmdDrawIndexedIndirect

@@ -161,6 +161,11 @@ std::vector<BenchScene> bench_scenes(bool quick) {
   msaa.height = quick ? 240 : 480;
   add("4x MSAA lit sphere " + std::to_string(msaa.width) + "x" + std::to_string(msaa.height), msaa);
 
+  Scene shadow = shadow_map_scene(quick ? 320 : 640, quick ? 240 : 480, quick ? 512 : 1024);
+  add("shadow map: 2 passes " + std::to_string(shadow.width) + "x" + std::to_string(shadow.height) + ", map " +
+          std::to_string(shadow.shadow.size),
+      shadow);
+
   BenchScene k;
   k.is_compute = true;
   k.kernel = matmul(quick ? 128 : 256);

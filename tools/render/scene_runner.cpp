@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cstring>
 
+#include "tools/render/shadow_map.h"
+#include "tools/render/vk_objects.h"
 #include "tools/vkutil/driver.h"
 
 namespace mosaic_tools {
@@ -35,72 +37,6 @@ const std::string& SceneRunner::error() const { return impl_->driver.error; }
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-struct Image {
-  VkImage image = VK_NULL_HANDLE;
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  VkImageView view = VK_NULL_HANDLE;
-};
-
-Image make_image(const Driver& d, VkFormat format, uint32_t w, uint32_t h, VkSampleCountFlagBits samples,
-                 VkImageUsageFlags usage, VkImageAspectFlags aspect) {
-  Image img;
-  VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-  ici.imageType = VK_IMAGE_TYPE_2D;
-  ici.format = format;
-  ici.extent = {w, h, 1};
-  ici.mipLevels = 1;
-  ici.arrayLayers = 1;
-  ici.samples = samples;
-  ici.tiling = VK_IMAGE_TILING_OPTIMAL;
-  ici.usage = usage;
-  vkCreateImage(d.device, &ici, nullptr, &img.image);
-  VkMemoryRequirements req;
-  vkGetImageMemoryRequirements(d.device, img.image, &req);
-  VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, nullptr, req.size,
-                           d.memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)};
-  vkAllocateMemory(d.device, &mai, nullptr, &img.memory);
-  vkBindImageMemory(d.device, img.image, img.memory, 0);
-  VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-  vci.image = img.image;
-  vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
-  vci.format = format;
-  vci.subresourceRange = {aspect, 0, 1, 0, 1};
-  vkCreateImageView(d.device, &vci, nullptr, &img.view);
-  return img;
-}
-
-void destroy(const Driver& d, Image& i) {
-  vkDestroyImageView(d.device, i.view, nullptr);
-  vkDestroyImage(d.device, i.image, nullptr);
-  vkFreeMemory(d.device, i.memory, nullptr);
-}
-
-VkShaderModule make_module(const Driver& d, const std::vector<uint32_t>& code) {
-  VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, code.size() * 4, code.data()};
-  VkShaderModule m = VK_NULL_HANDLE;
-  vkCreateShaderModule(d.device, &ci, nullptr, &m);
-  return m;
-}
-
-void image_barrier(VkCommandBuffer cb, VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
-                   VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
-                   VkAccessFlags2 dst_access, uint32_t levels = 1, uint32_t layers = 1) {
-  VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  b.srcStageMask = src_stage;
-  b.srcAccessMask = src_access;
-  b.dstStageMask = dst_stage;
-  b.dstAccessMask = dst_access;
-  b.oldLayout = from;
-  b.newLayout = to;
-  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image;
-  b.subresourceRange = {aspect, 0, levels, 0, layers};
-  VkDependencyInfo di{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  di.imageMemoryBarrierCount = 1;
-  di.pImageMemoryBarriers = &b;
-  vkCmdPipelineBarrier2(cb, &di);
-}
 
 }  // namespace
 
@@ -235,15 +171,17 @@ SceneResult SceneRunner::render(const Scene& sc) {
       offset += VkDeviceSize(w) * h * 4 * layers;
     }
   }
-  VkDescriptorSetLayoutBinding dsb[2] = {
-      {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
-  const bool with_ubo = !sc.uniforms.empty();
+  const bool with_ubo = !sc.uniforms.empty(), shadowed = sc.shadow.size != 0;
+  std::vector<VkDescriptorSetLayoutBinding> dsb;
+  const VkShaderStageFlags vf = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  if (with_ubo) dsb.push_back({0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, vf, nullptr});
+  if (textured) dsb.push_back({1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
+  if (shadowed) dsb.push_back({2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
   VkDescriptorSetLayoutCreateInfo dslci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO, nullptr, 0,
-                                        (with_ubo ? 1u : 0u) + (textured ? 1u : 0u), with_ubo ? &dsb[0] : &dsb[1]};
+                                        uint32_t(dsb.size()), dsb.data()};
   vkCreateDescriptorSetLayout(d.device, &dslci, nullptr, &dsl);
-  if (with_ubo || textured) {
-    VkDescriptorPoolSize ps[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}};
+  if (!dsb.empty()) {
+    VkDescriptorPoolSize ps[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}};
     VkDescriptorPoolCreateInfo dpci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO, nullptr, 0, 1, 2, ps};
     vkCreateDescriptorPool(d.device, &dpci, nullptr, &dpool);
     VkDescriptorSetAllocateInfo dsai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO, nullptr, dpool, 1, &dsl};
@@ -345,6 +283,15 @@ SceneResult SceneRunner::render(const Scene& sc) {
   auto t0 = Clock::now();
   VkResult pr = vkCreateGraphicsPipelines(d.device, VK_NULL_HANDLE, 1, &gpci, nullptr, &pipeline);
   res.pipeline_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  ShadowMapPass shadow;
+  if (shadowed) {
+    if (!shadow.create(d, sc, vi, layout, res.error)) pr = VK_ERROR_INITIALIZATION_FAILED;
+    res.pipeline_ms += shadow.pipeline_ms;
+    VkDescriptorImageInfo ii = shadow.descriptor();
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, set, 2, 0, 1,
+                           VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &ii, nullptr, nullptr};
+    vkUpdateDescriptorSets(d.device, 1, &w, 0, nullptr);
+  }
 
   // Geometry and readback.
   Driver::Buffer vbuf = d.make_buffer(sc.vertices.size(), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
@@ -379,6 +326,30 @@ SceneResult SceneRunner::render(const Scene& sc) {
                     VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, tx.levels, tex_layers);
     }
+    // The scene's draw call with its vertex and index buffers, recorded by every pass.
+    auto draw = [&](VkCommandBuffer cb) {
+      VkDeviceSize zero = 0;
+      vkCmdBindVertexBuffers(cb, 0, 1, &vbuf.buffer, &zero);
+      uint32_t vertex_count = sc.stride ? uint32_t(sc.vertices.size() / sc.stride) : 3;
+      if (!sc.indices.empty()) {
+        vkCmdBindIndexBuffer(cb, ibuf.buffer, 0, VK_INDEX_TYPE_UINT32);
+        if (sc.indirect) {
+          VkDrawIndexedIndirectCommand c{uint32_t(sc.indices.size()), sc.instances, 0, sc.vertex_offset,
+                                         sc.first_instance};
+          std::memcpy(static_cast<uint8_t*>(indirect.map) + 16, &c, sizeof(c));
+          vkCmdDrawIndexedIndirect(cb, indirect.buffer, 16, 1, sizeof(c));
+        } else {
+          vkCmdDrawIndexed(cb, uint32_t(sc.indices.size()), sc.instances, 0, sc.vertex_offset, sc.first_instance);
+        }
+      } else if (sc.indirect) {
+        VkDrawIndirectCommand c{vertex_count, sc.instances, 0, sc.first_instance};
+        std::memcpy(static_cast<uint8_t*>(indirect.map) + 16, &c, sizeof(c));
+        vkCmdDrawIndirect(cb, indirect.buffer, 16, 1, sizeof(c));
+      } else {
+        vkCmdDraw(cb, vertex_count, sc.instances, 0, sc.first_instance);
+      }
+    };
+    if (shadowed) shadow.record(cb, layout, set, draw);
     // Clear values by attachment index: colour, depth, resolve, then the extra colours.
     std::vector<VkClearValue> clears(3 + extra.size());
     std::memcpy(clears[0].color.float32, sc.clear, sizeof(sc.clear));
@@ -441,26 +412,7 @@ SceneResult SceneRunner::render(const Scene& sc) {
     }
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     if (set) vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
-    VkDeviceSize zero = 0;
-    vkCmdBindVertexBuffers(cb, 0, 1, &vbuf.buffer, &zero);
-    uint32_t vertex_count = sc.stride ? uint32_t(sc.vertices.size() / sc.stride) : 3;
-    if (!sc.indices.empty()) {
-      vkCmdBindIndexBuffer(cb, ibuf.buffer, 0, VK_INDEX_TYPE_UINT32);
-      if (sc.indirect) {
-        VkDrawIndexedIndirectCommand c{uint32_t(sc.indices.size()), sc.instances, 0, sc.vertex_offset,
-                                       sc.first_instance};
-        std::memcpy(static_cast<uint8_t*>(indirect.map) + 16, &c, sizeof(c));
-        vkCmdDrawIndexedIndirect(cb, indirect.buffer, 16, 1, sizeof(c));
-      } else {
-        vkCmdDrawIndexed(cb, uint32_t(sc.indices.size()), sc.instances, 0, sc.vertex_offset, sc.first_instance);
-      }
-    } else if (sc.indirect) {
-      VkDrawIndirectCommand c{vertex_count, sc.instances, 0, sc.first_instance};
-      std::memcpy(static_cast<uint8_t*>(indirect.map) + 16, &c, sizeof(c));
-      vkCmdDrawIndirect(cb, indirect.buffer, 16, 1, sizeof(c));
-    } else {
-      vkCmdDraw(cb, vertex_count, sc.instances, 0, sc.first_instance);
-    }
+    draw(cb);
     if (!sc.dynamic_rendering) {
       vkCmdEndRenderPass(cb);
     } else {
@@ -493,7 +445,7 @@ SceneResult SceneRunner::render(const Scene& sc) {
       res.extra.emplace_back(rb + image_bytes * (i + 1), rb + image_bytes * (i + 2));
     res.ok = true;
   } else {
-    res.error = "vkCreateGraphicsPipelines failed";
+    if (res.error.empty()) res.error = "vkCreateGraphicsPipelines failed";
   }
   vkDestroyCommandPool(d.device, cpool, nullptr);
   d.destroy(readback);
@@ -507,6 +459,7 @@ SceneResult SceneRunner::render(const Scene& sc) {
   vkDestroyImage(d.device, tex_image, nullptr);
   vkFreeMemory(d.device, tex_memory, nullptr);
   vkDestroyPipeline(d.device, pipeline, nullptr);
+  shadow.destroy(d);
   vkDestroyShaderModule(d.device, vs, nullptr);
   vkDestroyShaderModule(d.device, fs, nullptr);
   vkDestroyPipelineLayout(d.device, layout, nullptr);

@@ -23,6 +23,17 @@ struct SceneTexture {
   float max_lod = VK_LOD_CLAMP_NONE;
 };
 
+// An optional first pass (two-pass shadow mapping): the scene's vertices and
+// indices drawn depth-only with `vertex_spirv` (which sees the scene's
+// uniforms) into a D32_SFLOAT map of size x size, then read by the main pass at
+// set 0 binding 2 through a compare sampler (LESS_OR_EQUAL, nearest filtering,
+// clamp to an opaque white border).
+struct SceneShadowMap {
+  uint32_t size = 0;  // 0: no shadow pass
+  std::vector<uint32_t> vertex_spirv;
+  float depth_bias_constant = 0, depth_bias_slope = 0;
+};
+
 struct Scene {
   uint32_t width = 64, height = 64;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
@@ -60,6 +71,7 @@ struct Scene {
   uint32_t first_instance = 0;
   std::vector<uint8_t> uniforms;      // set 0 binding 0 uniform buffer, vertex and fragment; empty: none
   SceneTexture texture;
+  SceneShadowMap shadow;
   float clear[4] = {0, 0, 0, 1};
   uint32_t frames = 1;                // rendered this many times (for timing); the image is the last
 };
@@ -70,7 +82,7 @@ struct SceneResult {
   std::vector<uint8_t> rgba;          // width * height * 4, rows top to bottom
   std::vector<std::vector<uint8_t>> extra;  // further colour attachments, as rgba
   std::vector<double> frame_ms;       // submission to completion, per frame
-  double pipeline_ms = 0;             // vkCreateGraphicsPipelines
+  double pipeline_ms = 0;             // vkCreateGraphicsPipelines, of every pass
   double median_ms() const;
 };
 

@@ -68,6 +68,53 @@ Mat rotate_translate(float angle, float tz) {
   m[0] = c, m[2] = -s, m[5] = 1, m[8] = s, m[10] = c, m[14] = tz, m[15] = 1;
   return m;
 }
+Mat look_at(const float eye[3], const float at[3], const float up[3]) {
+  auto norm = [](float v[3]) {
+    float l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    for (int i = 0; i < 3; ++i) v[i] /= l;
+  };
+  auto cross = [](const float a[3], const float b[3], float r[3]) {
+    r[0] = a[1] * b[2] - a[2] * b[1], r[1] = a[2] * b[0] - a[0] * b[2], r[2] = a[0] * b[1] - a[1] * b[0];
+  };
+  float f[3] = {at[0] - eye[0], at[1] - eye[1], at[2] - eye[2]}, s[3], u[3];
+  norm(f);
+  cross(f, up, s);
+  norm(s);
+  cross(s, f, u);
+  Mat m{};
+  for (int i = 0; i < 3; ++i) m[i * 4 + 0] = s[i], m[i * 4 + 1] = u[i], m[i * 4 + 2] = -f[i];
+  for (int r = 0; r < 3; ++r) {
+    const float* axis = r == 0 ? s : r == 1 ? u : f;
+    float d = axis[0] * eye[0] + axis[1] * eye[1] + axis[2] * eye[2];
+    m[12 + r] = r == 2 ? d : -d;
+  }
+  m[15] = 1;
+  return m;
+}
+// Orthographic projection of the view-space box |x|, |y| <= half, depth n..f to Vulkan's 0..1.
+Mat ortho(float half, float n, float f) {
+  Mat m{};
+  m[0] = 1 / half, m[5] = -1 / half, m[10] = -1 / (f - n), m[14] = -n / (f - n), m[15] = 1;
+  return m;
+}
+
+// Appends an axis-aligned box (positions and outward normals, two triangles per face).
+void box(const float lo[3], const float hi[3], std::vector<float>& verts, std::vector<uint32_t>& idx) {
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side) {
+      const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+      const uint32_t base = uint32_t(verts.size() / 6);
+      for (int k = 0; k < 4; ++k) {
+        float p[3], n[3] = {0, 0, 0};
+        p[axis] = side ? hi[axis] : lo[axis];
+        p[a] = (k == 1 || k == 2) ? hi[a] : lo[a];
+        p[b] = k >= 2 ? hi[b] : lo[b];
+        n[axis] = side ? 1.0f : -1.0f;
+        verts.insert(verts.end(), {p[0], p[1], p[2], n[0], n[1], n[2]});
+      }
+      idx.insert(idx.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    }
+}
 
 }  // namespace
 
@@ -94,6 +141,53 @@ Scene lit_sphere_scene(VkSampleCountFlagBits samples) {
   std::memcpy(s.uniforms.data() + 64, model.data(), 64);
   std::memcpy(s.uniforms.data() + 128, light, 16);
   s.clear[0] = 0.1f, s.clear[1] = 0.1f, s.clear[2] = 0.15f;
+  return s;
+}
+
+Scene shadow_map_scene(uint32_t width, uint32_t height, uint32_t map_size) {
+  Scene s;
+  s.width = width;
+  s.height = height;
+  s.depth = true;
+  s.vertex_spirv = spirv("shadowed.vert");
+  s.fragment_spirv = spirv("shadowed.frag");
+  s.shadow.size = map_size;
+  s.shadow.vertex_spirv = spirv("shadow_depth.vert");
+  s.shadow.depth_bias_constant = 2.0f;
+  s.shadow.depth_bias_slope = 2.0f;
+  // A ground plane, nine boxes of varied height and a sphere above the middle one.
+  std::vector<float> v = {-5, 0, -5, 0, 1, 0, 5, 0, -5, 0, 1, 0, 5, 0, 5, 0, 1, 0, -5, 0, 5, 0, 1, 0};
+  s.indices = {0, 2, 1, 0, 3, 2};
+  for (int i = 0; i < 9; ++i) {
+    const float x = -2.2f + 2.2f * (i % 3), z = -2.2f + 2.2f * (i / 3), h = 0.4f + 0.25f * ((i * 5) % 7);
+    const float lo[3] = {x - 0.45f, 0, z - 0.45f}, hi[3] = {x + 0.45f, h, z + 0.45f};
+    box(lo, hi, v, s.indices);
+  }
+  std::vector<float> ball;
+  std::vector<uint32_t> ball_idx;
+  sphere(16, 24, ball, ball_idx);
+  const uint32_t base = uint32_t(v.size() / 6);
+  for (size_t i = 0; i < ball.size(); i += 6)
+    v.insert(v.end(), {ball[i] * 0.7f + 0.4f, ball[i + 1] * 0.7f + 2.6f, ball[i + 2] * 0.7f - 0.3f, ball[i + 3],
+                       ball[i + 4], ball[i + 5]});
+  for (uint32_t i : ball_idx) s.indices.push_back(base + i);
+  s.vertices.resize(v.size() * 4);
+  std::memcpy(s.vertices.data(), v.data(), s.vertices.size());
+  s.stride = 24;
+  s.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}, {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12}};
+  const float eye[3] = {3.5f, 6.5f, 9.0f}, at[3] = {0, 0.5f, 0}, up[3] = {0, 1, 0};
+  const float light[4] = {0.45f, 1.0f, 0.3f, 0};
+  const float light_eye[3] = {light[0] * 10, light[1] * 10, light[2] * 10}, origin[3] = {0, 0, 0};
+  Mat model{};
+  model[0] = model[5] = model[10] = model[15] = 1;
+  Mat mvp = mul(perspective(0.8f, float(width) / float(height), 1.0f, 30.0f), look_at(eye, at, up));
+  Mat light_vp = mul(ortho(6.5f, 2.0f, 20.0f), look_at(light_eye, origin, up));
+  s.uniforms.resize(64 * 3 + 16);
+  std::memcpy(s.uniforms.data(), mvp.data(), 64);
+  std::memcpy(s.uniforms.data() + 64, model.data(), 64);
+  std::memcpy(s.uniforms.data() + 128, light, 16);
+  std::memcpy(s.uniforms.data() + 144, light_vp.data(), 64);
+  s.clear[0] = 0.55f, s.clear[1] = 0.7f, s.clear[2] = 0.85f;
   return s;
 }
 

@@ -22,6 +22,11 @@ Scene color_scene(const std::vector<Vertex>& verts);
 // A lit UV sphere (24 x 32 quads) under perspective, depth-tested, 128x96.
 Scene lit_sphere_scene(VkSampleCountFlagBits samples);
 
+// Two passes: a shadow map of `map_size` squared drawn from a directional
+// light, then a ground plane, nine boxes and a sphere lit through it with
+// four-tap percentage-closer filtering (shadowed.vert/frag), width x height.
+Scene shadow_map_scene(uint32_t width, uint32_t height, uint32_t map_size);
+
 // RGBA8 texture of `size` x `size` (a power of two) with all mips down to 1x1,
 // box-filtered: a checkerboard of `cell`-texel squares in varied colours.
 SceneTexture checker_texture(uint32_t size, uint32_t cell, bool mips);
