@@ -202,4 +202,22 @@ TEST_F(Skipping, EmptyAreasAreNotRasterized) {
   EXPECT_EQ(c.touched + c.skipped, 64u);
 }
 
+TEST_F(Skipping, NoFragmentShadingWhenNothingIsWritten) {
+  // A depth-tested mesh whose colour write mask is 0: the fragment shader has
+  // no side effects and does not discard, so depth alone is written and not one
+  // quad is shaded. The image (the clear colour) must match lavapipe's.
+  Scene s = occluder_scene(true, 8);
+  s.blend_states.resize(1);
+  s.blend_states[0] = {};
+  s.blend_states[0].colorWriteMask = 0;
+  s.clear[0] = 0.25f, s.clear[1] = 0.6f, s.clear[2] = 0.2f;  // no ties at x * 255 + 0.5
+  const Counters c = render("masked-colour", s, {0.0, 0.0});
+  EXPECT_GT(c.rasterized, 0u);
+  EXPECT_EQ(c.shaded, 0u);
+  // With the mask on, the same scene shades (the counter can fail).
+  s.blend_states[0].colorWriteMask = 0xf;
+  const Counters on = render("unmasked-colour", s, {0.0, 0.0});
+  EXPECT_GT(on.shaded, 0u);
+}
+
 }  // namespace
