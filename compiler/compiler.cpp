@@ -39,23 +39,6 @@ Status Module::create(std::span<const uint32_t> words, std::unique_ptr<Module>& 
 
 namespace {
 
-// Compiles the program with the JIT when it is the backend; a program the JIT
-// refuses stays on the interpreter, which is said under MOSAIC_DEBUG=1.
-void select_backend(const ir::Program& p, const CompileOptions& options, std::shared_ptr<const jit::Code>& out) {
-  out.reset();
-#if MOSAIC_HAVE_JIT
-  if (!jit::enabled()) return;
-  Status st = jit::compile(p, options.simd_width, out);
-  const char* debug = std::getenv("MOSAIC_DEBUG");
-  if (!st && debug && debug[0] == '1')
-    std::fprintf(stderr, "mosaic: %s '%s' runs on the interpreter: %s\n", p.stage == abi::Stage::kCompute ? "compute shader" : "shader",
-                 p.entry_name.c_str(), st.message.c_str());
-#else
-  (void)p;
-  (void)options;
-#endif
-}
-
 int run_workgroup_entry(const abi::CompiledStage* stage, const abi::Resources* res, const abi::ComputeWorkgroup* wg) {
   Status st = dispatch_workgroup(*stage->shader, *res, *wg);
   return static_cast<int>(st.code);
@@ -101,6 +84,25 @@ void reflect(const ir::Program& p, Reflection& r) {
 
 }  // namespace
 
+// Compiles the program with the JIT when it is the backend; a program the JIT
+// refuses stays on the interpreter, which is said under MOSAIC_DEBUG=1.
+void Shader::select_backend() const {
+  std::lock_guard<std::mutex> lock(jit_mu_);
+  if (jit_ready_.load(std::memory_order_relaxed)) return;
+  jit_.reset();
+#if MOSAIC_HAVE_JIT
+  if (jit::enabled()) {
+    Status st = jit::compile(program_, options_.simd_width, jit_);
+    const char* debug = std::getenv("MOSAIC_DEBUG");
+    if (!st && debug && debug[0] == '1')
+      std::fprintf(stderr, "mosaic: %s '%s' runs on the interpreter: %s\n",
+                   program_.stage == abi::Stage::kCompute ? "compute shader" : "shader", program_.entry_name.c_str(),
+                   st.message.c_str());
+  }
+#endif
+  jit_ready_.store(true, std::memory_order_release);
+}
+
 abi::StageEntry Shader::entry() const {
   abi::StageEntry e;
   e.stage = &stage_;
@@ -135,7 +137,6 @@ Status compile(const Module& module, const CompileOptions& options, std::unique_
   const char* dump_env = std::getenv("MOSAIC_DUMP_IR");
   if (dump_env && dump_env[0] == '1') std::fputs(ir::dump(sh->program_).c_str(), stderr);
   reflect(sh->program_, sh->reflection_);
-  select_backend(sh->program_, sh->options_, sh->jit_);
   out = std::move(sh);
   return Status::ok();
 }
@@ -151,7 +152,11 @@ Status eliminate_unread_outputs(Shader& producer, const Shader& consumer) {
   ir::analyze_uniformity(producer.program_);
   producer.reflection_ = Reflection{};
   reflect(producer.program_, producer.reflection_);
-  select_backend(producer.program_, producer.options_, producer.jit_);  // the program changed
+  {  // the program changed: code compiled for it before (if any) is stale
+    std::lock_guard<std::mutex> lock(producer.jit_mu_);
+    producer.jit_.reset();
+    producer.jit_ready_.store(false, std::memory_order_release);
+  }
   return Status::ok();
 }
 

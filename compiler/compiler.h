@@ -10,9 +10,11 @@
 //   e.run_workgroup(e.stage, &resources, &workgroup);         // per workgroup (vkCmdDispatch)
 //   e.run_simd_group(e.stage, &resources, &group);            // vertex/fragment: per SIMD group
 #pragma once
+#include <atomic>
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <span>
 #include <string>
 #include <vector>
@@ -90,15 +92,24 @@ class Shader {
   abi::StageEntry entry() const;
   // The JIT's code for this shader, or nullptr: the interpreter runs it
   // (MOSAIC_BACKEND=interp, a build without LLVM, or a program the JIT refused).
-  const jit::Code* jit_code() const { return jit_.get(); }
+  // Compiled at the first call (the first draw or dispatch), as lavapipe
+  // compiles its shader variants: pipeline creation stays cheap, and a vertex
+  // stage that linking changes is compiled once. Thread-safe.
+  const jit::Code* jit_code() const {
+    if (!jit_ready_.load(std::memory_order_acquire)) select_backend();
+    return jit_.get();
+  }
 
  private:
   friend Status compile(const Module&, const CompileOptions&, std::unique_ptr<Shader>&);
   friend Status eliminate_unread_outputs(Shader&, const Shader&);
+  void select_backend() const;
   Reflection reflection_;
   ir::Program program_;
   CompileOptions options_;
-  std::shared_ptr<const jit::Code> jit_;
+  mutable std::mutex jit_mu_;
+  mutable std::atomic<bool> jit_ready_{false};
+  mutable std::shared_ptr<const jit::Code> jit_;
   abi::CompiledStage stage_{this};
 };
 

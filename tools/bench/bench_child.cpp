@@ -18,7 +18,7 @@ void median_and_spread(std::vector<double> t, double& median, double& spread) {
 
 int write_result(const std::string& out, const ChildResult& r) {
   std::ofstream f(out);
-  f << (r.ok ? "ok" : "failed") << " " << r.median_ms << " " << r.spread << " " << r.pipeline_ms << "\n"
+  f << (r.ok ? "ok" : "failed") << " " << r.median_ms << " " << r.spread << " " << r.pipeline_ms << " " << r.first_ms << "\n"
     << r.error << "\n";
   std::ofstream d(out + ".data", std::ios::binary);
   d.write(reinterpret_cast<const char*>(r.data.data()), std::streamsize(r.data.size()));
@@ -73,6 +73,7 @@ int child_main(int argc, char** argv) {
   if (res.frame_ms.size() > 1)
     median_and_spread(std::vector<double>(res.frame_ms.begin() + 1, res.frame_ms.end()), r.median_ms, r.spread);
   r.pipeline_ms = res.pipeline_ms;
+  r.first_ms = res.pipeline_ms + (res.frame_ms.empty() ? 0 : res.frame_ms[0]);
   r.data = std::move(res.rgba);
   return write_result(out, r);
 }
@@ -81,7 +82,7 @@ ChildResult read_child_result(const std::string& path) {
   ChildResult r;
   std::ifstream f(path);
   std::string status;
-  if (!(f >> status >> r.median_ms >> r.spread >> r.pipeline_ms)) {
+  if (!(f >> status >> r.median_ms >> r.spread >> r.pipeline_ms >> r.first_ms)) {
     r.error = "no result from the child process";
     return r;
   }

@@ -16,6 +16,9 @@ struct ChildResult {
   std::string error;
   double median_ms = 0, spread = 0;  // spread: interquartile range over the median
   double pipeline_ms = 0;
+  // Pipeline creation plus the warm-up frame: where both drivers pay for
+  // compiling shaders (lavapipe and Mosaic compile at the first draw).
+  double first_ms = 0;
   std::vector<uint8_t> data;         // RGBA8 image, or the kernel's output buffer
 };
 

@@ -150,8 +150,8 @@ int main(int argc, char** argv) {
   std::printf("mosaic-bench%s: %zu scenes, median of %u frames after a warm-up frame, each driver in its own process\n"
               "machine: %u hardware threads; Mosaic %s; lavapipe %s\n\n",
               o.quick ? " --quick" : "", scenes.size(), o.frames, cores, mosaic.c_str(), lavapipe.c_str());
-  std::printf("%-36s %-16s %9s %8s %13s %7s %7s %4s %6s %9s %8s\n", "scene", "driver", "ms", "±%", "ratio M/L", "RMSE",
-              "PSNR", "max", "%diff", "ref RMSE", "pipe ms");
+  std::printf("%-36s %-16s %9s %8s %13s %7s %7s %4s %6s %9s %8s %8s\n", "scene", "driver", "ms", "±%", "ratio M/L",
+              "RMSE", "PSNR", "max", "%diff", "ref RMSE", "pipe ms", "1st ms");
   std::vector<Row> rows;
   auto skipped = [&](size_t i) { return !o.only.empty() && scenes[i].name.find(o.only) == std::string::npos; };
   for (size_t i = 0; i < scenes.size(); ++i) {
@@ -186,19 +186,22 @@ int main(int argc, char** argv) {
       if (r.vs_reference.valid) std::snprintf(ref, sizeof(ref), "%.4f", r.vs_reference.rmse);
       if (s.is_compute) std::snprintf(ref, sizeof(ref), "%.1e rel", r.compute_rel_err);
       if (r.vs_lavapipe.valid)
-        std::printf("%-36s %-16s %9.3f %7.0f%% %13s %7.4f %7.1f %4.0f %5.2f%% %9s %8.2f\n", s.name.c_str(),
+        std::printf("%-36s %-16s %9.3f %7.0f%% %13s %7.4f %7.1f %4.0f %5.2f%% %9s %8.2f %8.1f\n", s.name.c_str(),
                     r.driver.c_str(), r.r.median_ms, r.r.spread * 100, ratio, r.vs_lavapipe.rmse, r.vs_lavapipe.psnr,
-                    r.vs_lavapipe.max_abs, r.vs_lavapipe.differing, ref, r.r.pipeline_ms);
+                    r.vs_lavapipe.max_abs, r.vs_lavapipe.differing, ref, r.r.pipeline_ms, r.r.first_ms);
       else
-        std::printf("%-36s %-16s %9.3f %7.0f%% %13s %7s %7s %4s %6s %9s %8.2f\n", s.name.c_str(), r.driver.c_str(),
-                    r.r.median_ms, r.r.spread * 100, ratio, "", "", "", "", ref, r.r.pipeline_ms);
+        std::printf("%-36s %-16s %9.3f %7.0f%% %13s %7s %7s %4s %6s %9s %8.2f %8.1f\n", s.name.c_str(),
+                    r.driver.c_str(), r.r.median_ms, r.r.spread * 100, ratio, "", "", "", "", ref, r.r.pipeline_ms,
+                    r.r.first_ms);
     }
     for (Row& r : group) rows.push_back(r);
   }
   std::printf("\nms: median time per frame (submission to completion); ±: interquartile range over the median.\n"
               "ratio: Mosaic over lavapipe (< 1: Mosaic faster), ± combining both spreads. RMSE/PSNR/max/%%diff: "
               "Mosaic's image against lavapipe's (0..255).\nref RMSE: against the exact image computed by the tool "
-              "(rasterization rules and interpolation in double precision); compute: max relative error.\n");
+              "(rasterization rules and interpolation in double precision); compute: max relative error.\n"
+              "pipe ms: vkCreateGraphicsPipelines; 1st ms: that plus the warm-up frame, where both drivers compile "
+              "their shaders' machine code.\n");
 
   // Thread scaling of Mosaic (default backend) on every scene.
   struct Scaling {
@@ -227,12 +230,13 @@ int main(int argc, char** argv) {
     FILE* f = std::fopen(o.csv.c_str(), "w");
     if (f) {
       std::fprintf(f, "scene,driver,median_ms,spread,ratio,ratio_spread,rmse,psnr_db,max_abs,differing_percent,"
-                      "reference_rmse,compute_max_rel_error,pipeline_ms\n");
+                      "reference_rmse,compute_max_rel_error,pipeline_ms,first_frame_ms\n");
       for (const Row& r : rows)
-        std::fprintf(f, "\"%s\",%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.0f,%.4f,%.4f,%.3e,%.3f\n", r.scene.c_str(),
+        std::fprintf(f, "\"%s\",%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.0f,%.4f,%.4f,%.3e,%.3f,%.3f\n", r.scene.c_str(),
                      r.driver.c_str(), r.r.median_ms, r.r.spread, r.ratio, r.ratio_spread, r.vs_lavapipe.rmse,
                      r.vs_lavapipe.psnr, r.vs_lavapipe.max_abs, r.vs_lavapipe.differing,
-                     r.vs_reference.valid ? r.vs_reference.rmse : NAN, r.compute_rel_err, r.r.pipeline_ms);
+                     r.vs_reference.valid ? r.vs_reference.rmse : NAN, r.compute_rel_err, r.r.pipeline_ms,
+                     r.r.first_ms);
       std::fclose(f);
     }
   }
@@ -248,7 +252,8 @@ int main(int argc, char** argv) {
         << num(r.r.spread) << ", \"ratio\": " << num(r.ratio) << ", \"rmse\": "
         << num(r.vs_lavapipe.valid ? r.vs_lavapipe.rmse : NAN) << ", \"reference_rmse\": "
         << num(r.vs_reference.valid ? r.vs_reference.rmse : NAN) << ", \"compute_max_rel_error\": "
-        << num(r.compute_rel_err) << ", \"pipeline_ms\": " << num(r.r.pipeline_ms) << "}"
+        << num(r.compute_rel_err) << ", \"pipeline_ms\": " << num(r.r.pipeline_ms)
+        << ", \"first_frame_ms\": " << num(r.r.first_ms) << "}"
         << (i + 1 < rows.size() ? "," : "") << "\n";
     }
     f << "  ],\n  \"scaling\": {\"threads\": [";
