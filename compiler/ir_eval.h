@@ -185,10 +185,14 @@ E(UMin) { return b < a ? b : a; }
 E(UMax) { return a < b ? b : a; }
 E(SClamp) { return ev_SMin(ev_SMax(a, b, 0, 0), c, 0, 0); }
 E(UClamp) { return ev_UMin(ev_UMax(a, b, 0, 0), c, 0, 0); }
-E(FAdd) { return U(F(a) + F(b)); }
-E(FSub) { return U(F(a) - F(b)); }
-E(FMul) { return U(F(a) * F(b)); }
-E(FDiv) { return U(F(a) / F(b)); }
+// A NaN result is the canonical quiet NaN: with two NaN operands IEEE 754
+// leaves the payload open and compilers may commute the operands, so the
+// backends could disagree on bits that floatBitsToInt makes visible.
+inline uint32_t canonical_nan(uint32_t r) { return (r & 0x7fffffffu) > 0x7f800000u ? 0x7fc00000u : r; }
+E(FAdd) { return canonical_nan(U(F(a) + F(b))); }
+E(FSub) { return canonical_nan(U(F(a) - F(b))); }
+E(FMul) { return canonical_nan(U(F(a) * F(b))); }
+E(FDiv) { return canonical_nan(U(F(a) / F(b))); }
 E(FRem) { return U(math::frem(F(a), F(b))); }
 E(FMod) { return U(math::fmod_glsl(F(a), F(b))); }
 E(FNegate) { return a ^ 0x80000000u; }
@@ -227,10 +231,10 @@ E(Fract) { return U(math::fract(F(a))); }
 E(FMin) { return U(fmin(F(a), F(b))); }
 E(FMax) { return U(fmax(F(a), F(b))); }
 E(FClamp) { return U(fmin(fmax(F(a), F(b)), F(c))); }
-E(FMix) { return U(F(a) * (1.0f - F(c)) + F(b) * F(c)); }
+E(FMix) { return canonical_nan(U(F(a) * (1.0f - F(c)) + F(b) * F(c))); }
 E(Step) { return U(F(b) < F(a) ? 0.0f : 1.0f); }  // step(edge=a, x=b)
 E(SmoothStep) { return U(smoothstep(F(a), F(b), F(c))); }
-E(Fma) { return U(F(a) * F(b) + F(c)); }  // never fused: same bits with or without FMA hardware
+E(Fma) { return canonical_nan(U(F(a) * F(b) + F(c))); }  // never fused: same bits with or without FMA hardware
 E(Sqrt) { return U(math::sqrt(F(a))); }
 E(InverseSqrt) { return U(math::inverse_sqrt(F(a))); }
 E(Exp) { return U(math::exp(F(a))); }

@@ -23,6 +23,11 @@ llvm::Value* Codegen::pure(const Inst& in) {
   auto fmin = [&](llvm::Value* x, llvm::Value* y) { return b.CreateSelect(b.CreateFCmpOLT(y, x), y, x); };
   auto fmax = [&](llvm::Value* x, llvm::Value* y) { return b.CreateSelect(b.CreateFCmpOLT(x, y), y, x); };
   auto sel = [&](llvm::Value* c, llvm::Value* x, llvm::Value* y) { return b.CreateSelect(c, x, y); };
+  // In the integer domain: LLVM may fold a float select between NaNs away.
+  auto canonical_nan = [&](llvm::Value* f) {
+    llvm::Value* bits = b.CreateBitCast(f, vi32);
+    return sel(b.CreateICmpUGT(b.CreateAnd(bits, splat(0x7fffffffu)), splat(0x7f800000u)), splat(0x7fc00000u), bits);
+  };
   auto smin = [&](llvm::Value* x, llvm::Value* y) { return sel(b.CreateICmpSLT(y, x), y, x); };
   auto smax = [&](llvm::Value* x, llvm::Value* y) { return sel(b.CreateICmpSLT(x, y), y, x); };
   auto umin = [&](llvm::Value* x, llvm::Value* y) { return sel(b.CreateICmpULT(y, x), y, x); };
@@ -96,10 +101,11 @@ llvm::Value* Codegen::pure(const Inst& in) {
     case Op::kUMax: return umax(I(0), I(1));
     case Op::kSClamp: return smin(smax(I(0), I(1)), I(2));
     case Op::kUClamp: return umin(umax(I(0), I(1)), I(2));
-    case Op::kFAdd: return b.CreateFAdd(F(0), F(1));
-    case Op::kFSub: return b.CreateFSub(F(0), F(1));
-    case Op::kFMul: return b.CreateFMul(F(0), F(1));
-    case Op::kFDiv: return b.CreateFDiv(F(0), F(1));
+    // NaN results canonical, as ir_eval.h's.
+    case Op::kFAdd: return canonical_nan(b.CreateFAdd(F(0), F(1)));
+    case Op::kFSub: return canonical_nan(b.CreateFSub(F(0), F(1)));
+    case Op::kFMul: return canonical_nan(b.CreateFMul(F(0), F(1)));
+    case Op::kFDiv: return canonical_nan(b.CreateFDiv(F(0), F(1)));
     case Op::kFNegate: return b.CreateXor(I(0), splat(0x80000000u));
     case Op::kFAbs: return b.CreateAnd(I(0), splat(0x7fffffffu));
     case Op::kFOrdEq: return B(b.CreateFCmpOEQ(F(0), F(1)));
@@ -143,9 +149,10 @@ llvm::Value* Codegen::pure(const Inst& in) {
     case Op::kFMin: return fmin(F(0), F(1));
     case Op::kFMax: return fmax(F(0), F(1));
     case Op::kFClamp: return fmin(fmax(F(0), F(1)), F(2));
-    case Op::kFMix: return b.CreateFAdd(b.CreateFMul(F(0), b.CreateFSub(fsplat(1.0f), F(2))), b.CreateFMul(F(1), F(2)));
+    case Op::kFMix:
+      return canonical_nan(b.CreateFAdd(b.CreateFMul(F(0), b.CreateFSub(fsplat(1.0f), F(2))), b.CreateFMul(F(1), F(2))));
     case Op::kStep: return sel(b.CreateFCmpOLT(F(1), F(0)), fsplat(0.0f), fsplat(1.0f));
-    case Op::kFma: return b.CreateFAdd(b.CreateFMul(F(0), F(1)), F(2));  // never fused, as ir_eval.h
+    case Op::kFma: return canonical_nan(b.CreateFAdd(b.CreateFMul(F(0), F(1)), F(2)));  // never fused, as ir_eval.h
     default: break;
   }
   // Everything else: ir_eval.h per lane, in the runtime.

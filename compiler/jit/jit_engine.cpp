@@ -32,7 +32,8 @@ namespace {
 
 struct Engine {
   std::unique_ptr<llvm::orc::LLJIT> lljit;
-  std::unique_ptr<llvm::TargetMachine> tm;
+  std::unique_ptr<llvm::orc::JITTargetMachineBuilder> jtmb;  // for each thread's TargetMachine
+  std::unique_ptr<llvm::TargetMachine> tm;  // data layout and triple only (const use)
   std::string cpu, features, error;
   std::mutex mu;  // LLJIT is thread-safe; the cache and the counter are not
   uint64_t next_id = 0;
@@ -52,7 +53,13 @@ Engine* create_engine() {
   auto tm = jtmb->createTargetMachine();
   if (!tm) { e->error = llvm::toString(tm.takeError()); return e; }
   e->tm = std::move(*tm);
-  auto lljit = llvm::orc::LLJITBuilder().setJITTargetMachineBuilder(std::move(*jtmb)).create();
+  e->jtmb = std::make_unique<llvm::orc::JITTargetMachineBuilder>(*jtmb);
+  // Shaders compile on whichever thread first runs them (raster workers, the
+  // application's threads), so several at once: a TargetMachine per compile.
+  auto lljit = llvm::orc::LLJITBuilder()
+                   .setJITTargetMachineBuilder(std::move(*jtmb))
+                   .setSupportConcurrentCompilation(true)
+                   .create();
   if (!lljit) { e->error = llvm::toString(lljit.takeError()); return e; }
   e->lljit = std::move(*lljit);
   return e;
@@ -117,12 +124,25 @@ std::string cache_key(const Program& p, uint32_t width) {
 // nothing: by default a lean function pipeline (promotion to SSA, combining,
 // CSE, CFG cleanup) gives the same code in a fraction of the compile time.
 // MOSAIC_JIT_OPT=2 runs LLVM's -O2 pipeline instead.
+// A TargetMachine caches subtargets as it is used, so each compiling thread has its own.
+llvm::TargetMachine* thread_target_machine(Engine& e) {
+  thread_local std::unique_ptr<llvm::TargetMachine> tm = [&e]() -> std::unique_ptr<llvm::TargetMachine> {
+    auto t = e.jtmb->createTargetMachine();
+    if (!t) {
+      llvm::consumeError(t.takeError());
+      return nullptr;
+    }
+    return std::move(*t);
+  }();
+  return tm.get();
+}
+
 void optimize(Engine& e, llvm::Module& m) {
   llvm::LoopAnalysisManager lam;
   llvm::FunctionAnalysisManager fam;
   llvm::CGSCCAnalysisManager cgam;
   llvm::ModuleAnalysisManager mam;
-  llvm::PassBuilder pb(e.tm.get());
+  llvm::PassBuilder pb(thread_target_machine(e));
   pb.registerModuleAnalyses(mam);
   pb.registerCGSCCAnalyses(cgam);
   pb.registerFunctionAnalyses(fam);

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstring>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "compiler/interp.h"
@@ -68,11 +69,17 @@ std::vector<uint32_t> run_jit(const ir::Program& p, uint32_t width, uint32_t see
   return bufs.out;
 }
 
-// The first differing word, for the failure message.
+// A quiet NaN of either sign with any payload.
+bool is_nan_bits(uint32_t w) { return (w & 0x7f800000u) == 0x7f800000u && (w & 0x007fffffu) != 0; }
+
+// The first differing word, for the failure message. Two NaNs are equal: when
+// both operands of an arithmetic op are NaNs, which payload the result carries
+// is unspecified in IEEE 754 and in LLVM IR (it may commute the operands), and
+// no Vulkan rule depends on it; every other bit must match.
 std::string first_difference(const std::vector<uint32_t>& a, const std::vector<uint32_t>& b) {
   if (a.size() != b.size()) return "sizes differ";
   for (size_t i = 0; i < a.size(); ++i)
-    if (a[i] != b[i]) {
+    if (a[i] != b[i] && !(is_nan_bits(a[i]) && is_nan_bits(b[i]))) {
       char buf[96];
       std::snprintf(buf, sizeof buf, "invocation %zu word %zu: 0x%08x vs 0x%08x", i / kOutputSlots, i % kOutputSlots,
                     a[i], b[i]);
@@ -104,6 +111,28 @@ TEST(JitDiff, Simd8And16GiveIdenticalResults) {
     ASSERT_EQ(first_difference(w8, w16), "") << "seed " << seed;
     ASSERT_EQ(first_difference(run_interp(p, 8, seed), w8), "") << "seed " << seed;
   }
+}
+
+// Shaders compile at their first use, on whichever raster worker or
+// application thread gets there first: compiles on several threads at once
+// must each give the interpreter's bits.
+TEST(JitDiff, CompilesOnSeveralThreadsAtOnce) {
+  constexpr uint32_t kThreads = 4, kPerThread = 3;
+  std::vector<std::vector<uint32_t>> got(kThreads * kPerThread);
+  std::vector<ir::Program> programs;
+  for (uint32_t i = 0; i < kThreads * kPerThread; ++i) programs.push_back(random_program(2000 + i, kInvocations));
+  std::vector<std::thread> threads;
+  for (uint32_t t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] {
+      for (uint32_t k = 0; k < kPerThread; ++k) {
+        const uint32_t i = t * kPerThread + k;
+        got[i] = run_jit(programs[i], 8, 2000 + i);
+      }
+    });
+  for (std::thread& th : threads) th.join();
+  for (uint32_t i = 0; i < kThreads * kPerThread; ++i)
+    EXPECT_EQ(first_difference(run_interp(programs[i], 8, 2000 + i), got[i]), "") << "seed " << 2000 + i << "\n"
+                                                                                  << ir::dump(programs[i]);
 }
 
 // The watchdog: an endless loop returns the runtime-limit status instead of hanging.
