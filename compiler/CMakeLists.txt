@@ -35,6 +35,7 @@ add_library(mosaic_compiler STATIC
   image_call.cpp
   interp_image.cpp
   subgroup.cpp
+  geometry.cpp
   interp_subgroup.cpp
   compiler.cpp)
 target_include_directories(mosaic_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

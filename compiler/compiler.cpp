@@ -29,7 +29,8 @@ Status Module::create(std::span<const uint32_t> words, std::unique_ptr<Module>& 
     EntryPointInfo e;
     e.stage = static_cast<abi::Stage>(m.operand(in, 0));
     e.name = m.string_at(in, 2);
-    e.supported = e.stage == abi::Stage::kCompute || e.stage == abi::Stage::kVertex || e.stage == abi::Stage::kFragment;
+    e.supported = e.stage == abi::Stage::kCompute || e.stage == abi::Stage::kVertex || e.stage == abi::Stage::kFragment ||
+                  e.stage == abi::Stage::kGeometry;
     mod->entry_points_.push_back(e);
   }
   mod->words_ = std::move(m.words);
@@ -76,6 +77,7 @@ void reflect(const ir::Program& p, Reflection& r) {
   r.inputs = p.inputs;
   r.outputs = p.outputs;
   r.builtin_outputs = p.builtin_outputs;
+  r.geometry = p.geometry;
   r.discards = p.discards;
   r.early_fragment_tests = p.early_fragment_tests;
   r.has_side_effects = p.has_side_effects;

@@ -219,6 +219,7 @@ Status run_simd_group(const Program& p, const abi::Resources& res, abi::SimdGrou
   s.init(W, W, limits.max_steps);
   s.inputs = g.inputs;
   s.outputs = g.outputs;
+  s.geometry = g.geometry;
   std::vector<uint8_t> mask(W, 0);
   for (uint32_t l = 0; l < W; ++l) {
     bool live = (g.exec_mask >> l) & 1u, helper = (g.helper_mask >> l) & 1u;
@@ -235,6 +236,8 @@ Status run_simd_group(const Program& p, const abi::Resources& res, abi::SimdGrou
     s.set_builtin(Builtin::kBaseInstance, 0, l, g.base_instance);
     s.set_builtin(Builtin::kDrawIndex, 0, l, g.draw_index);
     s.set_builtin(Builtin::kViewIndex, 0, l, g.view_index);
+    s.set_builtin(Builtin::kPrimitiveId, 0, l, at(g.primitive_id));
+    s.set_builtin(Builtin::kInvocationId, 0, l, at(g.invocation_id));
     s.set_builtin(Builtin::kSubgroupSize, 0, l, kSubgroupSize);
     s.set_builtin(Builtin::kSubgroupLocalInvocationId, 0, l, l % kSubgroupSize);
   }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "compiler/geometry.h"
 #include "compiler/interp_state.h"
 #include "compiler/ir_eval.h"
 
@@ -44,6 +45,11 @@ void exec_memory(State& s, const Inst& in, const uint8_t* m) {
   if (in.op == Op::kBarrier) return;  // lockstep: see interp.h
   if (in.op == Op::kImage) return exec_image(s, in, m);
   if (in.op == Op::kSubgroup) return exec_subgroup(s, in, m);
+  if (in.op == Op::kEmit) {
+    uint32_t mask = 0;
+    for (uint32_t l = 0; l < s.lanes && l < 32; ++l) mask |= uint32_t(m[l] != 0) << l;
+    return geometry_emit(s.geometry, s.outputs, in.imm, s.lanes, mask);
+  }
   if (in.op == Op::kDeriv) {
     // Quads are lanes 4q..4q+3: (x,y) (x+1,y) (x,y+1) (x+1,y+1). Coarse uses the
     // quad's first row/column for all four lanes; fine uses the lane's own.
@@ -79,7 +85,7 @@ void exec_memory(State& s, const Inst& in, const uint8_t* m) {
     for (uint32_t l = 0; l < L; ++l) {
       if (!m[l]) continue;
       uint64_t slot = (uint64_t(off[l]) + in.imm2) / 4;
-      bool in_range = slot < abi::kSlotCount;
+      bool in_range = slot < (in.space == Space::kInput ? abi::input_slot_count(s.p.stage) : abi::kSlotCount);
       if (in.op == Op::kLoad) {
         const uint32_t* src = !in_range ? nullptr : in.space == Space::kInput ? (s.inputs ? s.inputs[slot] : nullptr)
                                                                               : (s.outputs ? s.outputs[slot] : nullptr);

@@ -20,6 +20,7 @@ struct State {
   std::vector<uint32_t> builtin;   // [(builtin * 4 + component) * L + lane]
   const uint32_t* const* inputs = nullptr;  // graphics stages: abi slot -> lanes
   uint32_t* const* outputs = nullptr;
+  abi::GeometryOutput* geometry = nullptr;  // geometry stage: EmitVertex's sink
   uint8_t* shared = nullptr;
   uint32_t shared_size = 0;
   uint64_t steps = 0;

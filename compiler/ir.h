@@ -84,10 +84,12 @@ enum class Type : uint8_t { kBool, kI32, kF32 };
 //            (compiler/subgroup.h): src0 value, src1 lane operand, imm kind and
 //            combining op, imm2 cluster size. Never uniform (two subgroups may
 //            share a SIMD group); removable when unused.
+//  Emit      geometry: imm 0 EmitVertex, 1 EndPrimitive (stream 0) for the
+//            active lanes, through geometry_emit (compiler/geometry.h).
 #define MOSAIC_IR_SPECIAL_OPS(X)                                                                   \
   X(Load) X(Store) X(AtomicAdd) X(AtomicSub) X(AtomicSMin) X(AtomicSMax) X(AtomicUMin) X(AtomicUMax) \
   X(AtomicAnd) X(AtomicOr) X(AtomicXor) X(AtomicExchange) X(AtomicCompareExchange)                 \
-  X(Builtin) X(ArrayLength) X(Barrier) X(Deriv) X(Image) X(Subgroup)
+  X(Builtin) X(ArrayLength) X(Barrier) X(Deriv) X(Image) X(Subgroup) X(Emit)
 
 enum class Op : uint16_t {
 #define MOSAIC_X(n, ...) k##n,
@@ -122,6 +124,7 @@ enum class Builtin : uint8_t {
   kVertexIndex, kInstanceIndex, kFragCoord, kFrontFacing, kHelperInvocation,
   kBaseVertex, kBaseInstance, kDrawIndex,  // shaderDrawParameters: the same for every lane of a draw
   kViewIndex,                              // multiview: the view being drawn, the same for every lane
+  kPrimitiveId, kInvocationId,             // geometry: gl_PrimitiveIDIn, gl_InvocationID
   kCount_
 };
 const char* builtin_name(Builtin b);
@@ -226,10 +229,20 @@ struct InterfaceVar {
   bool flat = false, no_perspective = false, centroid = false, sample = false;
 };
 
+// Geometry stage execution modes.
+enum class GeometryOutputKind : uint8_t { kPoints, kLineStrip, kTriangleStrip };
+struct GeometryInfo {
+  uint32_t input_vertices = 0;  // 1 points, 2 lines, 4 lines adjacency, 3 triangles, 6 triangles adjacency
+  GeometryOutputKind output = GeometryOutputKind::kPoints;
+  uint32_t max_vertices = 0;    // OutputVertices
+  uint32_t invocations = 1;     // Invocations
+};
+
 struct Program {
   abi::Stage stage = abi::Stage::kCompute;
+  GeometryInfo geometry;  // stage kGeometry
   std::vector<InterfaceVar> inputs, outputs;
-  uint32_t builtin_outputs = 0;  // bit per abi output slot group: 1 Position, 2 PointSize, 4 FragDepth, 8 ClipDistance
+  uint32_t builtin_outputs = 0;  // bit per abi output slot group: 1 Position, 2 PointSize, 4 FragDepth, 8 ClipDistance, 16 PrimitiveId
   bool discards = false;         // OpKill / OpTerminateInvocation / OpDemoteToHelperInvocation
   bool early_fragment_tests = false;
   bool has_side_effects = false; // buffer or image stores, atomics

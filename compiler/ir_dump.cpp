@@ -30,7 +30,8 @@ const char* builtin_name(Builtin b) {
   static const char* const names[] = {"GlobalInvocationId", "LocalInvocationId", "LocalInvocationIndex", "WorkgroupId",
                                       "NumWorkgroups", "WorkgroupSize", "SubgroupSize", "SubgroupLocalInvocationId",
                                       "VertexIndex", "InstanceIndex", "FragCoord", "FrontFacing", "HelperInvocation",
-                                      "BaseVertex", "BaseInstance", "DrawIndex", "ViewIndex"};
+                                      "BaseVertex", "BaseInstance", "DrawIndex", "ViewIndex", "PrimitiveId",
+                                      "InvocationId"};
   auto i = static_cast<size_t>(b);
   return i < sizeof(names) / sizeof(names[0]) ? names[i] : "?";
 }
@@ -107,6 +108,8 @@ struct Dumper {
       if (subgroup_op(in.imm) != Op::kCopy) s += std::string("/") + op_name(subgroup_op(in.imm));
       s += " " + reg(in.src[0]) + ", " + reg(in.src[1]);
       if (subgroup_kind(in.imm) == SubgroupKind::kClusteredReduce) s += " cluster " + std::to_string(in.imm2);
+    } else if (in.op == Op::kEmit) {
+      s += in.imm ? " end_primitive" : " vertex";
     } else if (!is_pure(in.op) && in.op != Op::kBarrier) {
       s += std::string(" ") + space_name(in.space) + "#" + std::to_string(in.imm) + "[" + reg(in.src[1]) + "] +" +
            reg(in.src[0]) + " +" + std::to_string(in.imm2);

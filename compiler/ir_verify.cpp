@@ -49,6 +49,8 @@ struct Verifier {
       if (k >= SubgroupKind::kCount_ || in.dst == kNoReg || (k != SubgroupKind::kElect && in.src[0] == kNoReg) ||
           (arith && !subgroup_identity(subgroup_op(in.imm), id)))
         return fail("malformed subgroup instruction " + std::to_string(i));
+    } else if (in.op == Op::kEmit && (in.imm > 1 || p.stage != abi::Stage::kGeometry)) {
+      return fail("emit outside a geometry stage");
     } else if (in.op == Op::kBuiltin && in.imm >= static_cast<uint32_t>(Builtin::kCount_)) {
       return fail("unknown built-in");
     }

@@ -72,6 +72,7 @@ struct Ptr {
   uint32_t vec_stride = 4;      // pointee is a vector: stride between components
   int32_t builtin = -1;         // ir::Builtin when pointing at a built-in input
   uint32_t builtin_members = 0; // builtin block: struct whose members are built-ins
+  bool vertex_array = false;    // geometry input: the next index is the vertex (abi::kGeometryInputSlots)
   // Space kPhysical (PhysicalStorageBuffer): the 64-bit base address as two
   // registers; offset and imm are signed 32-bit offsets from it.
   Reg phys_lo = ir::kNoReg, phys_hi = ir::kNoReg;

@@ -122,11 +122,32 @@ struct Walker {
         c.p.discards = true;
         continue;
       }
+      if (op == Op::OpEmitVertex || op == Op::OpEndPrimitive || op == Op::OpEmitStreamVertex ||
+          op == Op::OpEndStreamPrimitive) {
+        emit(in);
+        continue;
+      }
       if (lower_image_inst(c, in) || lower_int64_inst(c, in) || lower_memory_inst(c, in) || lower_arith_inst(c, in) ||
           lower_glsl_inst(c, in) || lower_matrix_inst(c, in) || lower_dot_inst(c, in) || lower_subgroup_inst(c, in))
         continue;
       c.unsupported(std::string("instruction ") + spirv::opcode_name(in.opcode));
     }
+  }
+
+  // Geometry EmitVertex / EndPrimitive: stream 0 only (no geometryStreams).
+  void emit(const spirv::Instruction& in) {
+    auto op = static_cast<Op>(in.opcode);
+    if (c.p.stage != abi::Stage::kGeometry) { c.fail(StatusCode::kInvalidSpirv, "EmitVertex outside a geometry shader"); return; }
+    uint32_t stream = 0;
+    if ((op == Op::OpEmitStreamVertex || op == Op::OpEndStreamPrimitive) &&
+        (!c.const_u32(c.m.operand(in, 0), stream) || stream != 0)) {
+      c.unsupported("geometry stream other than 0");
+      return;
+    }
+    ir::Inst e;
+    e.op = ir::Op::kEmit;
+    e.imm = op == Op::OpEmitVertex || op == Op::OpEmitStreamVertex ? 0 : 1;
+    c.emit_inst(e);
   }
 
   struct Saved { int32_t node; uint32_t region; };

@@ -29,6 +29,7 @@ int32_t map_builtin(int32_t spv_builtin) {
     case spv::BuiltIn::BaseInstance: return static_cast<int32_t>(ir::Builtin::kBaseInstance);
     case spv::BuiltIn::DrawIndex: return static_cast<int32_t>(ir::Builtin::kDrawIndex);
     case spv::BuiltIn::ViewIndex: return static_cast<int32_t>(ir::Builtin::kViewIndex);
+    case spv::BuiltIn::InvocationId: return static_cast<int32_t>(ir::Builtin::kInvocationId);
     default: return derived_builtin(spv_builtin);
   }
 }
@@ -42,12 +43,13 @@ int32_t output_slot(int32_t spv_builtin) {
     case spv::BuiltIn::PointSize: return abi::kSlotPointSize;
     case spv::BuiltIn::FragDepth: return abi::kSlotFragDepth;
     case spv::BuiltIn::ClipDistance: return abi::kSlotClipDistance;
+    case spv::BuiltIn::PrimitiveId: return abi::kSlotPrimitiveId;
     default: return -1;
   }
 }
 uint32_t output_bit(int32_t slot) {
   return slot == int32_t(abi::kSlotPosition) ? 1u : slot == int32_t(abi::kSlotPointSize) ? 2u
-       : slot == int32_t(abi::kSlotFragDepth) ? 4u : 8u;
+       : slot == int32_t(abi::kSlotFragDepth) ? 4u : slot == int32_t(abi::kSlotPrimitiveId) ? 16u : 8u;
 }
 
 // Byte size of `type` in the layout `p` uses when it is not explicit.
@@ -55,11 +57,16 @@ uint32_t implicit_size(const Ctx& c, const Ptr& p, uint32_t type) {
   return p.interface_layout ? 16u * locations(c, type) : natural_size(c, type);
 }
 
-// Selects member k of a built-in block (gl_PerVertex): an input built-in or an output slot.
+// Selects member k of a built-in block (gl_PerVertex): an input built-in or an
+// output slot; a geometry stage's gl_in[] reads the previous stage's output slots.
 void builtin_member(Ctx& c, Ptr& p, const TypeInfo& t, uint32_t k) {
   p.builtin_members = 0;
   p.type = t.members[k];
-  if (p.space == ir::Space::kOutput) {
+  if (p.space == ir::Space::kInput) {
+    int32_t slot = output_slot(t.member_builtin[k]);
+    if (slot < 0 || slot == int32_t(abi::kSlotPrimitiveId)) { p.space = ir::Space::kNone; return; }
+    p.imm += static_cast<uint32_t>(slot) * 4u;
+  } else if (p.space == ir::Space::kOutput) {
     int32_t slot = output_slot(t.member_builtin[k]);
     if (slot < 0) { p.space = ir::Space::kNone; return; }  // e.g. CullDistance: rejected if written
     p.imm = static_cast<uint32_t>(slot) * 4u;
@@ -148,6 +155,14 @@ void access_chain(Ctx& c, const spirv::Instruction& in) {
     uint32_t index_id = c.m.operand(in, i);
     const TypeInfo& t = c.type(p.type);
     auto op = static_cast<Op>(t.op);
+    if (p.vertex_array) {  // geometry input: the vertex selects a whole slot table
+      Reg v = c.scalar(index_id);
+      if (c.failed()) return;
+      add_dynamic(c, p, v, abi::kSlotCount * 4);
+      p.type = t.elem;
+      p.vertex_array = false;
+      continue;
+    }
     if (p.builtin_members) {  // gl_PerVertex-like block of built-ins
       uint32_t k;
       if (!c.const_u32(index_id, k) || k >= t.member_builtin.size()) { c.unsupported("built-in block index"); return; }
@@ -255,11 +270,12 @@ void for_each_scalar(Ctx& c, const Ptr& p, Fn&& fn) {
       return;
     }
     case Op::OpTypeArray: {
-      uint32_t stride = p.explicit_layout ? t.array_stride : implicit_size(c, p, t.elem);
+      uint32_t stride = p.vertex_array ? abi::kSlotCount * 4 : p.explicit_layout ? t.array_stride : implicit_size(c, p, t.elem);
       for (uint32_t i = 0; i < t.count && !c.failed(); ++i) {
         Ptr e = p;
         e.imm += i * stride;
         e.type = t.elem;
+        e.vertex_array = false;
         for_each_scalar(c, e, fn);
       }
       return;
@@ -432,6 +448,12 @@ void lower_global_variable(Ctx& c, const spirv::Instruction& in) {
       bool out = sc == spv::StorageClass::Output;
       auto b = c.builtin_of.find(id);
       auto loc = c.location_of.find(id);
+      // Geometry inputs other than PrimitiveIdIn / InvocationId are arrays over the input vertices.
+      const bool per_vertex = !out && c.p.stage == abi::Stage::kGeometry && b == c.builtin_of.end() &&
+                              t.op == static_cast<uint16_t>(Op::OpTypeArray);
+      const uint32_t vtype = per_vertex ? t.elem : p.type;
+      const TypeInfo& vt = c.type(vtype);
+      p.vertex_array = per_vertex;
       if (b != c.builtin_of.end()) {
         if (out) {
           int32_t slot = output_slot(b->second);
@@ -439,23 +461,29 @@ void lower_global_variable(Ctx& c, const spirv::Instruction& in) {
           p.space = ir::Space::kOutput;
           p.imm = static_cast<uint32_t>(slot) * 4u;
           c.p.builtin_outputs |= output_bit(slot);
+        } else if (b->second == static_cast<int32_t>(spv::BuiltIn::PrimitiveId)) {
+          // gl_PrimitiveIDIn; the fragment stage's gl_PrimitiveID is not supported yet.
+          p.builtin = c.p.stage == abi::Stage::kGeometry ? static_cast<int32_t>(ir::Builtin::kPrimitiveId) : -1;
+          if (p.builtin < 0) p.space = ir::Space::kNone;
         } else {
           p.builtin = map_builtin(b->second);
+          if (p.builtin == static_cast<int32_t>(ir::Builtin::kInvocationId) && c.p.stage != abi::Stage::kGeometry)
+            p.builtin = -1;  // tessellation control: not supported
           if (p.builtin < 0) p.space = ir::Space::kNone;  // unknown built-in: rejected at first use
         }
-      } else if (t.op == static_cast<uint16_t>(Op::OpTypeStruct) && !t.member_builtin.empty() && t.member_builtin[0] >= 0) {
+      } else if (vt.op == static_cast<uint16_t>(Op::OpTypeStruct) && !vt.member_builtin.empty() && vt.member_builtin[0] >= 0) {
         p.builtin_members = 1;
-        p.space = out ? ir::Space::kOutput : ir::Space::kNone;
+        p.space = out ? ir::Space::kOutput : per_vertex ? ir::Space::kInput : ir::Space::kNone;
       } else if (loc != c.location_of.end()) {
         uint32_t comp = c.component_of.count(id) ? c.component_of[id] : 0;
-        if (loc->second + locations(c, p.type) > abi::kMaxLocations) { c.unsupported("location beyond 31"); return; }
+        if (loc->second + locations(c, vtype) > abi::kMaxLocations) { c.unsupported("location beyond 31"); return; }
         p.space = out ? ir::Space::kOutput : ir::Space::kInput;
         p.interface_layout = true;
         p.imm = (loc->second * 4 + comp) * 4;
         ir::InterfaceVar v;
         v.location = loc->second;
         v.component = comp;
-        v.slots = 4 * locations(c, p.type) - comp;
+        v.slots = 4 * locations(c, vtype) - comp;
         uint8_t f = c.interp_of.count(id) ? c.interp_of[id] : 0;
         v.flat = f & 1;
         v.no_perspective = f & 2;

@@ -23,6 +23,24 @@ bool capability_supported(spv::Capability cap) {
   }
 }
 
+// Geometry execution modes: input primitive, output strip kind, limits.
+void geometry_mode(const spirv::SpirvModule& m, const spirv::Instruction& in, ir::GeometryInfo& g) {
+  using M = spv::ExecutionMode;
+  switch (static_cast<M>(m.operand(in, 1))) {
+    case M::InputPoints: g.input_vertices = 1; break;
+    case M::InputLines: g.input_vertices = 2; break;
+    case M::InputLinesAdjacency: g.input_vertices = 4; break;
+    case M::Triangles: g.input_vertices = 3; break;
+    case M::InputTrianglesAdjacency: g.input_vertices = 6; break;
+    case M::OutputPoints: g.output = ir::GeometryOutputKind::kPoints; break;
+    case M::OutputLineStrip: g.output = ir::GeometryOutputKind::kLineStrip; break;
+    case M::OutputTriangleStrip: g.output = ir::GeometryOutputKind::kTriangleStrip; break;
+    case M::OutputVertices: g.max_vertices = m.operand(in, 2); break;
+    case M::Invocations: g.invocations = m.operand(in, 2); break;
+    default: break;
+  }
+}
+
 }  // namespace
 
 Status lower_entry_point(const spirv::SpirvModule& m, const std::string& name, abi::Stage stage, ir::Program& out) {
@@ -44,8 +62,9 @@ Status lower_entry_point(const spirv::SpirvModule& m, const std::string& name, a
     }
   }
   if (!fn) return Status::error(StatusCode::kInvalidArgument, "no entry point '" + name + "' for this stage");
-  if (stage != abi::Stage::kCompute && stage != abi::Stage::kVertex && stage != abi::Stage::kFragment)
-    return Status::error(StatusCode::kUnsupported, "only vertex, fragment and compute entry points are lowered");
+  if (stage != abi::Stage::kCompute && stage != abi::Stage::kVertex && stage != abi::Stage::kFragment &&
+      stage != abi::Stage::kGeometry)
+    return Status::error(StatusCode::kUnsupported, "only vertex, geometry, fragment and compute entry points are lowered");
   out.stage = stage;
   out.entry_name = name;
   collect_decorations(c);
@@ -62,6 +81,7 @@ Status lower_entry_point(const spirv::SpirvModule& m, const std::string& name, a
         if (m.operand(in, 1) == static_cast<uint32_t>(spv::ExecutionMode::LocalSize))
           for (int i = 0; i < 3; ++i) out.local_size[i] = m.operand(in, 2 + static_cast<uint32_t>(i));
         if (m.operand(in, 1) == static_cast<uint32_t>(spv::ExecutionMode::EarlyFragmentTests)) out.early_fragment_tests = true;
+        if (stage == abi::Stage::kGeometry) geometry_mode(m, in, out.geometry);
         break;
       case Op::OpExecutionModeId:
         if (m.operand(in, 0) == fn && m.operand(in, 1) == static_cast<uint32_t>(spv::ExecutionMode::LocalSizeId))
@@ -95,6 +115,15 @@ Status lower_entry_point(const spirv::SpirvModule& m, const std::string& name, a
   uint64_t invocations = uint64_t(out.local_size[0]) * out.local_size[1] * out.local_size[2];
   if (stage == abi::Stage::kCompute && (invocations == 0 || invocations > abi::kMaxWorkgroupInvocations))
     return Status::error(StatusCode::kUnsupported, "workgroup size must be 1..1024 invocations");
+  if (stage == abi::Stage::kGeometry) {
+    const ir::GeometryInfo& g = out.geometry;
+    if (!g.input_vertices || !g.max_vertices)
+      return Status::error(StatusCode::kInvalidSpirv, "geometry shader without an input primitive or OutputVertices");
+    if (g.max_vertices > abi::kMaxGeometryOutputVertices || g.invocations == 0 || g.invocations > abi::kMaxGeometryInvocations)
+      return Status::error(StatusCode::kUnsupported, "geometry OutputVertices over " +
+                                                         std::to_string(abi::kMaxGeometryOutputVertices) + " or Invocations over " +
+                                                         std::to_string(abi::kMaxGeometryInvocations));
+  }
   // Private variables with initialisers: stored before the entry function runs.
   for (const spirv::Instruction& in : m.insts) {
     if (in.opcode == static_cast<uint16_t>(Op::OpFunction)) break;

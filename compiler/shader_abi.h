@@ -13,7 +13,7 @@ constexpr uint32_t kMaxSimdWidth = 16;
 constexpr uint32_t kMaxWorkgroupInvocations = 1024;
 constexpr uint32_t kMaxLocations = 32;
 
-enum class Stage : uint32_t { kVertex = 0, kFragment = 4, kCompute = 5 };  // SPIR-V ExecutionModel values
+enum class Stage : uint32_t { kVertex = 0, kGeometry = 3, kFragment = 4, kCompute = 5 };  // SPIR-V ExecutionModel values
 
 // ---- Resources ---------------------------------------------------------------
 
@@ -138,7 +138,31 @@ constexpr uint32_t kSlotPosition = kMaxLocations * 4;    // 4 slots: gl_Position
 constexpr uint32_t kSlotPointSize = kSlotPosition + 4;
 constexpr uint32_t kSlotFragDepth = kSlotPointSize + 1;
 constexpr uint32_t kSlotClipDistance = kSlotFragDepth + 1;  // 8 slots
-constexpr uint32_t kSlotCount = kSlotClipDistance + 8;
+constexpr uint32_t kSlotPrimitiveId = kSlotClipDistance + 8;  // geometry output gl_PrimitiveID
+constexpr uint32_t kSlotCount = kSlotPrimitiveId + 1;
+
+// Geometry inputs are per-vertex arrays: vertex v's slot s is input slot
+// v * kSlotCount + s, so SimdGroup::inputs holds kGeometryInputSlots pointers.
+constexpr uint32_t kMaxGeometryInputVertices = 6;  // triangles with adjacency
+// Limits of a geometry stage (VkPhysicalDeviceLimits: the spec's minimums).
+constexpr uint32_t kMaxGeometryOutputVertices = 256;
+constexpr uint32_t kMaxGeometryInvocations = 32;
+constexpr uint32_t kGeometryInputSlots = kSlotCount * kMaxGeometryInputVertices;
+inline uint32_t input_slot_count(Stage s) { return s == Stage::kGeometry ? kGeometryInputSlots : kSlotCount; }
+
+// What a geometry SIMD group emits (one lane = one input primitive x
+// invocation): EmitVertex appends the lane's current outputs[slots[k]] to its
+// vertex list, EndPrimitive ends its current strip (compiler/geometry.h).
+// The caller sets everything but count/cut, which it zeroes before the call.
+struct GeometryOutput {
+  uint32_t max_vertices = 0;         // per lane: vertices past it are dropped
+  uint32_t slot_count = 0;           // words per vertex
+  const uint32_t* slots = nullptr;   // output slot of each word (>= kSlotCount: 0)
+  uint32_t* vertices = nullptr;      // [(lane * max_vertices + v) * slot_count + k]
+  uint8_t* strip_start = nullptr;    // [lane * max_vertices + v]: 1 when vertex v begins a strip
+  uint32_t count[kMaxSimdWidth] = {};  // vertices emitted per lane
+  uint8_t cut[kMaxSimdWidth] = {};     // EndPrimitive since the lane's last vertex
+};
 
 // One SIMD group of a vertex or fragment stage: SoA, one array of
 // lane_count 32-bit words per slot. For fragments, lanes 4q..4q+3 form 2x2
@@ -162,6 +186,11 @@ struct SimdGroup {
   uint32_t base_vertex = 0, base_instance = 0, draw_index = 0;
   // Vertex and fragment: ViewIndex, the view of a multiview subpass (else 0).
   uint32_t view_index = 0;
+  // Geometry: gl_PrimitiveIDIn and gl_InvocationID per lane, and the sink of
+  // EmitVertex / EndPrimitive (required for a geometry stage).
+  const uint32_t* primitive_id = nullptr;
+  const uint32_t* invocation_id = nullptr;
+  GeometryOutput* geometry = nullptr;
 };
 
 // ---- Entry points ----------------------------------------------------------------
@@ -177,7 +206,7 @@ struct StageEntry {
   const CompiledStage* stage = nullptr;
   uint32_t simd_width = 8;
   ComputeWorkgroupFn run_workgroup = nullptr;  // compute
-  SimdGroupFn run_simd_group = nullptr;        // vertex/fragment
+  SimdGroupFn run_simd_group = nullptr;        // vertex/geometry/fragment
 };
 
 // ---- Reflection ------------------------------------------------------------------

@@ -27,14 +27,23 @@ VkResult compile_stage(const VkPipelineShaderStageCreateInfo& s, abi::Stage stag
 }
 
 // The varyings as the rasterizer interpolates them: the fragment stage's
-// inputs decide interpolation; every slot the vertex stage writes is carried.
-void fill_interface(const Shader& vs, const Shader* fs, raster::ShaderInterface& io) {
+// inputs decide interpolation; every slot the last pre-rasterization stage
+// (geometry, else vertex) writes is carried.
+void fill_interface(const Shader& vs, const Shader* gs, const Shader* fs, raster::ShaderInterface& io) {
   io = raster::ShaderInterface{};
+  auto output_count = [](const Reflection& r) {
+    uint32_t n = 0;
+    for (const ir::InterfaceVar& o : r.outputs) n = std::max(n, o.location * 4 + o.component + o.slots);
+    return n;
+  };
   const Reflection& v = vs.reflection();
-  for (const ir::InterfaceVar& o : v.outputs)
-    io.varying_count = std::max(io.varying_count, o.location * 4 + o.component + o.slots);
-  io.writes_point_size = v.builtin_outputs & 2;
-  io.writes_clip_distance = v.builtin_outputs & 8;
+  const Reflection& last = gs ? gs->reflection() : v;
+  io.varying_count = output_count(last);
+  io.writes_point_size = last.builtin_outputs & 2;
+  io.writes_clip_distance = last.builtin_outputs & 8;
+  io.vertex_output_count = output_count(v);
+  io.vertex_writes_point_size = v.builtin_outputs & 2;
+  io.vertex_writes_clip_distance = v.builtin_outputs & 8;
   if (!fs) return;
   const Reflection& f = fs->reflection();
   for (const ir::InterfaceVar& in : f.inputs) {
@@ -85,12 +94,16 @@ VkResult add_direct_parts(const VkGraphicsPipelineCreateInfo& ci, VkGraphicsPipe
       if (!(parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT)) continue;
       r = compile_stage(st, abi::Stage::kVertex, p->vertex_source, p->vertex);
       vertex_compiled = r == VK_SUCCESS;
+    } else if (st.stage == VK_SHADER_STAGE_GEOMETRY_BIT) {
+      if (!(parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT)) continue;
+      StageSource src;
+      r = compile_stage(st, abi::Stage::kGeometry, src, p->geometry);
     } else if (st.stage == VK_SHADER_STAGE_FRAGMENT_BIT) {
       if (!(parts & VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT)) continue;
       StageSource src;
       r = compile_stage(st, abi::Stage::kFragment, src, p->fragment);
     } else {
-      // Geometry and tessellation stages are not reported.
+      // Tessellation stages are not reported.
       MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: shader stage 0x%x not supported", kWhere, unsigned(st.stage));
     }
     if (r != VK_SUCCESS) return r;
@@ -115,6 +128,7 @@ VkResult add_library_parts(const VkPipelineLibraryCreateInfoKHR& libs, Pipeline*
     p->dynamic_mask |= lib->dynamic_mask;
     if (lib->parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT) {
       p->vertex = lib->vertex;
+      p->geometry = lib->geometry;
       p->vertex_source = lib->vertex_source;
     }
     if (lib->parts & VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT) p->fragment = lib->fragment;
@@ -137,7 +151,11 @@ VkResult link(const VkGraphicsPipelineCreateInfo& ci, bool vertex_compiled, Pipe
   if ((p->parts & needed) != needed)
     MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: the pipeline lacks parts 0x%x (VkGraphicsPipelineLibraryFlagBitsEXT)", kWhere,
                 unsigned(needed & ~p->parts));
-  if (p->fragment) {
+  const raster::Topology topo = p->state.topology;
+  if (!p->geometry && topo > raster::Topology::TriangleFan && !(p->dynamic_mask & kDynTopology))
+    MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: an adjacency topology without a geometry shader", kWhere);
+  // With a geometry stage the vertex outputs feed it, so none are removed.
+  if (p->fragment && !p->geometry) {
     if (!vertex_compiled && (ci.flags & VK_PIPELINE_CREATE_LINK_TIME_OPTIMIZATION_BIT_EXT)) {
       std::unique_ptr<Shader> own;
       Status st = compile(*p->vertex_source.module, p->vertex_source.options, own);
@@ -152,7 +170,18 @@ VkResult link(const VkGraphicsPipelineCreateInfo& ci, bool vertex_compiled, Pipe
   }
   p->state.vertex = p->vertex->entry();
   if (p->fragment) p->state.fragment = p->fragment->entry();
-  fill_interface(*p->vertex, p->fragment.get(), p->state.interface);
+  if (p->geometry) {
+    const ir::GeometryInfo& g = p->geometry->reflection().geometry;
+    raster::GeometryState& gs = p->state.geometry;
+    gs.entry = p->geometry->entry();
+    gs.input_vertices = g.input_vertices;
+    gs.output = g.output == ir::GeometryOutputKind::kPoints      ? raster::GeometryStrip::Points
+                : g.output == ir::GeometryOutputKind::kLineStrip ? raster::GeometryStrip::LineStrip
+                                                                 : raster::GeometryStrip::TriangleStrip;
+    gs.max_vertices = g.max_vertices;
+    gs.invocations = g.invocations;
+  }
+  fill_interface(*p->vertex, p->geometry.get(), p->fragment.get(), p->state.interface);
   return VK_SUCCESS;
 }
 

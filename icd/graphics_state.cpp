@@ -35,8 +35,9 @@ VkResult fill_vertex_input(const VkGraphicsPipelineCreateInfo& ci, raster::DrawS
     }
   }
   if (const VkPipelineInputAssemblyStateCreateInfo* ia = ci.pInputAssemblyState) {
-    if (ia->topology > VK_PRIMITIVE_TOPOLOGY_TRIANGLE_FAN)
-      MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateGraphicsPipelines: adjacency and patch topologies are not supported");
+    // Lists and line strips with adjacency feed a geometry stage (checked at link time).
+    if (ia->topology > VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST_WITH_ADJACENCY)
+      MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateGraphicsPipelines: triangle strips with adjacency and patch topologies are not supported");
     s.topology = raster::Topology(ia->topology);
     s.primitive_restart = ia->primitiveRestartEnable;
   }

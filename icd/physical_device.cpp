@@ -51,7 +51,13 @@ void fill_limits(VkPhysicalDeviceLimits& l) {
   l.maxVertexInputBindingStride = 2048;
   l.maxVertexOutputComponents = 128;
   l.maxTessellationGenerationLevel = 0;
-  l.maxGeometryShaderInvocations = 0;
+  // Geometry stage (compiler/shader_abi.h): OutputVertices and Invocations
+  // are the spec's minimums; every output location (32) can be carried.
+  l.maxGeometryShaderInvocations = abi::kMaxGeometryInvocations;
+  l.maxGeometryInputComponents = 64;
+  l.maxGeometryOutputComponents = 128;
+  l.maxGeometryOutputVertices = abi::kMaxGeometryOutputVertices;
+  l.maxGeometryTotalOutputComponents = 1024;
   l.maxFragmentInputComponents = 128;
   l.maxFragmentOutputAttachments = 8;
   l.maxFragmentDualSrcAttachments = 0;
@@ -164,6 +170,7 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.features.fullDrawIndexUint32 = VK_TRUE;  // render_fixed_function_test FullDrawIndexUint32
   c.features.imageCubeArray = VK_TRUE;  // render_fixed_function_test CubeArray
   c.features.shaderClipDistance = VK_TRUE;  // render_fixed_function_test ClipDistances
+  c.features.geometryShader = VK_TRUE;      // geometry_shader_test (no streams, no gl_Layer / gl_PrimitiveID in fragments)
   c.features.robustBufferAccess = VK_TRUE;  // api_shader_features_test RobustBufferAccess
   c.features.shaderUniformBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays
   c.features.shaderStorageBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays

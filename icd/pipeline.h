@@ -30,7 +30,7 @@ struct Pipeline : Object {
   // in dynamic_mask (icd/dynamic_state.h) taken from vkCmdSet* instead.
   // Shaders are shared with the libraries a pipeline was linked from, so
   // destroying those leaves it whole.
-  std::shared_ptr<Shader> vertex, fragment;
+  std::shared_ptr<Shader> vertex, geometry, fragment;  // geometry: optional, part of pre-rasterization
   StageSource vertex_source;  // for VK_PIPELINE_CREATE_LINK_TIME_OPTIMIZATION_BIT_EXT links
   raster::DrawState state;
   uint32_t dynamic_mask = 0;

@@ -44,6 +44,8 @@ void QueryPool::add_counters(uint32_t query, const raster::QueryCounters& c) {
   v[0] += c.ia_vertices;       // INPUT_ASSEMBLY_VERTICES
   v[1] += c.ia_primitives;     // INPUT_ASSEMBLY_PRIMITIVES
   v[2] += c.vs_invocations;    // VERTEX_SHADER_INVOCATIONS
+  v[3] += c.gs_invocations;    // GEOMETRY_SHADER_INVOCATIONS
+  v[4] += c.gs_primitives;     // GEOMETRY_SHADER_PRIMITIVES
   v[5] += c.clip_invocations;  // CLIPPING_INVOCATIONS
   v[6] += c.clip_primitives;   // CLIPPING_PRIMITIVES
   v[7] += c.fs_invocations;    // FRAGMENT_SHADER_INVOCATIONS

@@ -30,6 +30,7 @@ target_sources(mosaic_raster PRIVATE
   arena.cpp
   vertex_fetch.cpp
   front_end.cpp
+  geometry_stage.cpp
   clip.cpp
   setup.cpp
   rasterize.cpp

@@ -7,9 +7,11 @@
 
 namespace mosaic::raster::detail {
 
+constexpr uint32_t kMaxPrimVertices = 6;  // triangles with adjacency (geometry input)
+
 struct AssembledPrim {
-  uint32_t pos[3];     // stream positions (0 = DrawCall::first)
-  uint8_t count;       // 1 point, 2 line, 3 triangle
+  uint32_t pos[kMaxPrimVertices];  // stream positions (0 = DrawCall::first)
+  uint8_t count;       // 1 point, 2 line, 3 triangle; 4 / 6: lines / triangles with adjacency
   uint8_t provoking;   // index into pos
 };
 
@@ -26,7 +28,62 @@ inline uint32_t read_index(const DrawCall& c, uint64_t pos) {
 
 // Positions per primitive step, used to size chunks.
 inline uint32_t positions_per_primitive(Topology t) {
-  return t == Topology::TriangleList ? 3 : t == Topology::LineList ? 2 : 1;
+  switch (t) {
+    case Topology::TriangleList: return 3;
+    case Topology::LineList: return 2;
+    case Topology::LineListWithAdjacency: return 4;
+    case Topology::TriangleListWithAdjacency: return 6;
+    default: return 1;
+  }
+}
+
+// The primitive that position k completes, in a restart segment (or geometry
+// output strip) that began at position seg; false when k completes none.
+inline bool primitive_at(Topology topo, bool last_provoking, uint32_t k, uint32_t seg, AssembledPrim& p) {
+  uint32_t r = k - seg;
+  switch (topo) {
+    case Topology::PointList:
+      p = {{k}, 1, 0};
+      return true;
+    case Topology::LineList:
+      if (r % 2 != 1) return false;
+      p = {{k - 1, k}, 2, uint8_t(last_provoking ? 1 : 0)};
+      return true;
+    case Topology::LineStrip:
+      if (r < 1) return false;
+      p = {{k - 1, k}, 2, uint8_t(last_provoking ? 1 : 0)};
+      return true;
+    case Topology::TriangleList:
+      if (r % 3 != 2) return false;
+      p = {{k - 2, k - 1, k}, 3, uint8_t(last_provoking ? 2 : 0)};
+      return true;
+    case Topology::TriangleStrip:
+      if (r < 2) return false;
+      // Primitive i: v_i, v_i+(1+i%2), v_i+(2-i%2); provoking v_i or v_i+2.
+      if ((r - 2) % 2 == 0) p = {{k - 2, k - 1, k}, 3, uint8_t(last_provoking ? 2 : 0)};
+      else p = {{k - 2, k, k - 1}, 3, uint8_t(last_provoking ? 1 : 0)};
+      return true;
+    case Topology::TriangleFan:
+      if (r < 2) return false;
+      // Primitive i: v_i+1, v_i+2, v_0; provoking v_i+1 or v_i+2.
+      p = {{k - 1, k, seg}, 3, uint8_t(last_provoking ? 1 : 0)};
+      return true;
+    // Adjacency: the geometry stage sees every vertex in stream order
+    // (lines: v1-v2 with neighbours v0, v3; triangles: v0, v2, v4 with v1, v3, v5).
+    case Topology::LineListWithAdjacency:
+      if (r % 4 != 3) return false;
+      p = {{k - 3, k - 2, k - 1, k}, 4, uint8_t(last_provoking ? 2 : 1)};
+      return true;
+    case Topology::LineStripWithAdjacency:
+      if (r < 3) return false;
+      p = {{k - 3, k - 2, k - 1, k}, 4, uint8_t(last_provoking ? 2 : 1)};
+      return true;
+    case Topology::TriangleListWithAdjacency:
+      if (r % 6 != 5) return false;
+      p = {{k - 5, k - 4, k - 3, k - 2, k - 1, k}, 6, uint8_t(last_provoking ? 4 : 0)};
+      return true;
+  }
+  return false;
 }
 
 // Calls emit(prim) for every primitive whose last vertex lies in [p0, p1),
@@ -40,36 +97,8 @@ void assemble(Topology topo, bool last_provoking, const DrawCall& c, bool restar
       seg = k + 1;
       continue;
     }
-    uint32_t r = k - seg;
     AssembledPrim p{};
-    switch (topo) {
-      case Topology::PointList:
-        p = {{k, 0, 0}, 1, 0};
-        break;
-      case Topology::LineList:
-        if (r % 2 != 1) continue;
-        p = {{k - 1, k, 0}, 2, uint8_t(last_provoking ? 1 : 0)};
-        break;
-      case Topology::LineStrip:
-        if (r < 1) continue;
-        p = {{k - 1, k, 0}, 2, uint8_t(last_provoking ? 1 : 0)};
-        break;
-      case Topology::TriangleList:
-        if (r % 3 != 2) continue;
-        p = {{k - 2, k - 1, k}, 3, uint8_t(last_provoking ? 2 : 0)};
-        break;
-      case Topology::TriangleStrip:
-        if (r < 2) continue;
-        // Primitive i: v_i, v_i+(1+i%2), v_i+(2-i%2); provoking v_i or v_i+2.
-        if ((r - 2) % 2 == 0) p = {{k - 2, k - 1, k}, 3, uint8_t(last_provoking ? 2 : 0)};
-        else p = {{k - 2, k, k - 1}, 3, uint8_t(last_provoking ? 1 : 0)};
-        break;
-      case Topology::TriangleFan:
-        if (r < 2) continue;
-        // Primitive i: v_i+1, v_i+2, v_0; provoking v_i+1 or v_i+2.
-        p = {{k - 1, k, seg}, 3, uint8_t(last_provoking ? 1 : 0)};
-        break;
-    }
+    if (!primitive_at(topo, last_provoking, k, seg, p)) continue;
     emit(p);
   }
 }

@@ -55,6 +55,7 @@ struct RenderTarget {
 
 enum class Topology : uint8_t {
   PointList, LineList, LineStrip, TriangleList, TriangleStrip, TriangleFan,
+  LineListWithAdjacency, LineStripWithAdjacency, TriangleListWithAdjacency,  // only with a geometry stage
 };
 enum class CullMode : uint8_t { None = 0, Front = 1, Back = 2, FrontAndBack = 3 };
 enum class PolygonMode : uint8_t { Fill, Line, Point };
@@ -114,8 +115,14 @@ struct Varying {
   InterpolationLocation location = InterpolationLocation::Center;
 };
 struct ShaderInterface {
-  // Vertex outputs = fragment inputs, as 32-bit components [location * 4 + component].
+  // Last pre-rasterization stage's outputs = fragment inputs, as 32-bit
+  // components [location * 4 + component].
   uint32_t varying_count = 0;  // highest used component + 1
+  // With a geometry stage: the vertex stage's outputs (geometry inputs), as
+  // varying_count, and whether it writes gl_ClipDistance / gl_PointSize.
+  uint32_t vertex_output_count = 0;
+  bool vertex_writes_clip_distance = false;
+  bool vertex_writes_point_size = false;
   Varying varyings[kMaxVaryingComponents];
   bool writes_point_size = false;
   bool writes_clip_distance = false;  // gl_ClipDistance: its 8 slots (unwritten ones stay 0: inside)
@@ -126,6 +133,16 @@ struct ShaderInterface {
   bool early_fragment_tests = false;  // EarlyFragmentTests execution mode
   bool sample_shading = false;        // reads SampleId / SamplePosition, or sample-rate shading requested
   uint32_t color_outputs = 0;         // bit per output location written
+};
+
+// A geometry stage: its entry and execution modes (compiler reflection).
+enum class GeometryStrip : uint8_t { Points, LineStrip, TriangleStrip };
+struct GeometryState {
+  abi::StageEntry entry;
+  uint32_t input_vertices = 1;  // 1, 2, 3, 4 (lines with adjacency) or 6 (triangles with adjacency)
+  GeometryStrip output = GeometryStrip::Points;
+  uint32_t max_vertices = 1;    // per invocation (OutputVertices)
+  uint32_t invocations = 1;
 };
 
 // Counters of the draws that share a query slot (DrawState::query_slot), for
@@ -139,6 +156,8 @@ struct QueryCounters {
   uint64_t clip_invocations = 0;               // primitives reaching clipping (none under rasterizer discard)
   uint64_t clip_primitives = 0;                // primitives left after clipping, one per input primitive
   uint64_t fs_invocations = 0;                 // fragment shader lanes run that are not helpers
+  uint64_t gs_invocations = 0;                 // geometry lanes run (input primitives x invocations)
+  uint64_t gs_primitives = 0;                  // points, lines and triangles assembled from the geometry strips
   void add(const QueryCounters& o);
 };
 
@@ -150,6 +169,7 @@ struct DrawState {
   // Shaders (vertex required; fragment may be absent: depth-only passes).
   abi::StageEntry vertex;
   abi::StageEntry fragment;
+  GeometryState geometry;  // geometry.entry.run_simd_group == nullptr: no geometry stage
   const abi::Resources* resources = nullptr;  // descriptors and push constants of the draw
   ShaderInterface interface;
 

@@ -55,7 +55,7 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
   uint32_t max_prims = p1 - p0;
   uint32_t max_verts = (p1 - p0) + 3;
   auto* prims = scratch.alloc_array<AssembledPrim>(max_prims);
-  auto* prim_slots = scratch.alloc_array<uint32_t>(size_t(max_prims) * 3);
+  auto* prim_slots = scratch.alloc_array<uint32_t>(size_t(max_prims) * kMaxPrimVertices);
   uint32_t prim_count = 0;
   uint32_t table = 16;
   while (table < max_verts * 2) table <<= 1;
@@ -68,7 +68,7 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
     prims[prim_count] = p;
     for (uint32_t i = 0; i < p.count; ++i) {
       uint32_t id = indexed ? read_index(c, p.pos[i]) : c.first + p.pos[i];
-      prim_slots[prim_count * 3 + i] = cache.lookup_or_add(id, vcount, ids);
+      prim_slots[prim_count * kMaxPrimVertices + i] = cache.lookup_or_add(id, vcount, ids);
     }
     ++prim_count;
   });
@@ -80,7 +80,9 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
   uint32_t in_comp = 0;
   for (uint32_t a = 0; a < s.attribute_count; ++a) in_comp = std::max(in_comp, (s.attributes[a].location + 1) * 4);
   in_comp = std::min<uint32_t>(in_comp, kMaxVaryingComponents);
-  uint32_t vc = ctx.varying_count;
+  // With a geometry stage the vertex outputs are its inputs, not the varyings.
+  const bool geometry = s.geometry.entry.run_simd_group != nullptr;
+  uint32_t vc = geometry ? std::min(s.interface.vertex_output_count, kMaxVaryingComponents) : ctx.varying_count;
   uint32_t* in_soa = scratch.alloc_array<uint32_t>(size_t(in_comp) * cap);
   uint32_t* out_soa = scratch.alloc_array<uint32_t>(size_t(vc) * cap);
   float* pos_soa = scratch.alloc_array<float>(size_t(4) * cap);
@@ -89,7 +91,9 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
   uint32_t* sink_lanes = scratch.alloc_array<uint32_t>(abi::kMaxSimdWidth);
   std::memset(out_soa, 0, size_t(vc) * cap * 4);
   // gl_ClipDistance outputs, when written; unwritten elements stay 0 (inside).
-  const bool clipd = s.interface.writes_clip_distance;
+  const bool clipd = geometry ? s.interface.vertex_writes_clip_distance : s.interface.writes_clip_distance;
+  float* psize_soa = geometry && s.interface.vertex_writes_point_size ? scratch.alloc_array<float>(cap) : nullptr;
+  if (psize_soa) std::memset(psize_soa, 0, size_t(cap) * 4);
   float* clip_soa = clipd ? scratch.alloc_array<float>(size_t(kMaxClipDistances) * cap) : nullptr;
   if (clipd) std::memset(clip_soa, 0, size_t(kMaxClipDistances) * cap * 4);
   std::memset(pos_soa, 0, size_t(4) * cap * 4);
@@ -118,6 +122,7 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
     if (clipd)
       for (uint32_t k = 0; k < kMaxClipDistances; ++k)
         group_out[abi::kSlotClipDistance + k] = reinterpret_cast<uint32_t*>(clip_soa + size_t(k) * cap + g);
+    if (psize_soa) group_out[abi::kSlotPointSize] = reinterpret_cast<uint32_t*>(psize_soa + g);
     abi::SimdGroup grp;
     grp.lane_count = W;
     uint32_t live = std::min(W, vcount - std::min(vcount, g));
@@ -149,7 +154,14 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
     qc->ia_vertices += positions;
     qc->ia_primitives += prim_count;
     qc->vs_invocations += vcount;
-    if (!s.rasterizer_discard) qc->clip_invocations += prim_count;
+    if (!s.rasterizer_discard && !geometry) qc->clip_invocations += prim_count;
+  }
+  BinSink sink{&pass.grid, pass.bins.data(), pass.workers, worker, job.first_task + task, &w.prims, &w.stats, qc};
+  if (geometry) {
+    const VertexOutputs vo{out_soa, vc, pos_soa, clip_soa, psize_soa, cap};
+    const uint32_t first_primitive = job.primitive_bases ? job.primitive_bases[chunk] : 0;
+    run_geometry_stage(pass, ctx, prims, prim_slots, prim_count, first_primitive, vo, scratch, sink);
+    return;
   }
   if (s.rasterizer_discard) return;
 
@@ -166,10 +178,9 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
   auto clip_of = [&](uint32_t slot) -> const float* { return clip ? clip + size_t(slot) * kMaxClipDistances : nullptr; };
 
   // 3. Clip, set up and bin, in API order.
-  BinSink sink{&pass.grid, pass.bins.data(), pass.workers, worker, job.first_task + task, &w.prims, &w.stats, qc};
   for (uint32_t p = 0; p < prim_count; ++p) {
     const AssembledPrim& ap = prims[p];
-    const uint32_t* sl = prim_slots + p * 3;
+    const uint32_t* sl = prim_slots + p * kMaxPrimVertices;
     if (ap.count == 3) {
       PrimInput in;
       for (int i = 0; i < 3; ++i) {

@@ -87,9 +87,27 @@ struct DrawJob {
   uint32_t chunk_positions;
   uint32_t chunks;
   const uint32_t* segment_starts;  // per chunk (primitive restart), or null
+  const uint32_t* primitive_bases; // per chunk: primitives of the instance before it (geometry stage), or null
   uint32_t first_task;
 };
 void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsigned worker);
+
+// The vertex stage's outputs of one task, SoA: [slot][cap] (geometry inputs).
+struct VertexOutputs {
+  const uint32_t* var;      // `count` user slots
+  uint32_t count;
+  const float* pos;         // 4 x cap
+  const float* clip;        // kMaxClipDistances x cap, or null (not written)
+  const float* point_size;  // cap, or null
+  uint32_t cap;
+};
+struct AssembledPrim;
+// Runs the geometry stage over a task's input primitives (prim_slots:
+// kMaxPrimVertices vertex slots each) and clips, sets up and bins the points,
+// lines and triangles of its output strips in API order (geometry_stage.cpp).
+void run_geometry_stage(PassState& pass, const DrawContext& ctx, const AssembledPrim* prims, const uint32_t* prim_slots,
+                        uint32_t prim_count, uint32_t first_primitive, const VertexOutputs& vo, Arena& scratch,
+                        BinSink& sink);
 
 // Back end of one tile.
 void run_tile(PassState& pass, uint32_t tile, unsigned worker);

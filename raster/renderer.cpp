@@ -40,6 +40,8 @@ void QueryCounters::add(const QueryCounters& o) {
   clip_invocations += o.clip_invocations;
   clip_primitives += o.clip_primitives;
   fs_invocations += o.fs_invocations;
+  gs_invocations += o.gs_invocations;
+  gs_primitives += o.gs_primitives;
 }
 
 struct Renderer::Impl {
@@ -183,6 +185,8 @@ void Renderer::draw(const DrawState& state, const DrawCall& call) {
   Impl& m = *impl_;
   PassState& p = m.pass;
   if (!m.active || call.count == 0 || call.instance_count == 0) return;
+  // Adjacency topologies exist only for a geometry stage (anything else: invalid usage, nothing drawn).
+  if (state.topology > Topology::TriangleFan && !state.geometry.entry.run_simd_group) return;
   double t0 = now_ms();
   if (state.query_slot != kNoQuerySlot)  // workers index their counters without checks
     for (auto& w : p.ws)
@@ -209,6 +213,22 @@ void Renderer::draw(const DrawState& state, const DrawCall& call) {
     job.segment_starts = seg.data();
   } else {
     job.segment_starts = nullptr;
+  }
+  std::vector<uint32_t> bases;
+  if (state.geometry.entry.run_simd_group) {
+    // gl_PrimitiveIDIn counts the instance's primitives from 0, across chunks and restarts.
+    bases.resize(job.chunks);
+    bool restart = call.index_buffer && state.primitive_restart;
+    uint32_t n = 0;
+    for (uint32_t ch = 0; ch < job.chunks; ++ch) {
+      bases[ch] = n;
+      uint32_t p0 = ch * job.chunk_positions, p1 = std::min(call.count, p0 + job.chunk_positions);
+      assemble(state.topology, false, call, restart, job.segment_starts ? job.segment_starts[ch] : 0, p0, p1,
+               [&](const AssembledPrim&) { ++n; });
+    }
+    job.primitive_bases = bases.data();
+  } else {
+    job.primitive_bases = nullptr;
   }
   uint64_t tasks = uint64_t(job.chunks) * call.instance_count;
   job.first_task = p.next_task;

@@ -37,6 +37,10 @@ void Codegen::memory(uint32_t index, llvm::Value* m) {
     case Op::kImage: image(in, m); return;
     case Op::kDeriv: deriv(in, m); return;
     case Op::kSubgroup: subgroup(in, m); return;
+    case Op::kEmit:  // the shared runtime (compiler/geometry.cpp) reads the output slots
+      thunk("mosaic_jit_emit", reinterpret_cast<void*>(&mosaic_jit_emit), b.getVoidTy(),
+            {frame, b.getInt32(in.imm), b.getInt32(W), mask_bits(m)});
+      return;
     default: break;
   }
   uint32_t off = 0, desc = 0;
@@ -59,7 +63,8 @@ void Codegen::memory(uint32_t index, llvm::Value* m) {
       else b.CreateMaskedStore(read(in.src[2]), cell, llvm::Align(4), m);
       return;
     }
-    if (word >= abi::kSlotCount || (in.op == Op::kStore && in.space == Space::kInput)) {
+    const uint32_t slots = in.space == Space::kInput ? abi::input_slot_count(p.stage) : abi::kSlotCount;
+    if (word >= slots || (in.op == Op::kStore && in.space == Space::kInput)) {
       if (in.op == Op::kLoad) write(in.dst, splat(0), m);
       return;
     }

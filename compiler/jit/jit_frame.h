@@ -24,6 +24,7 @@ struct Frame {
   const uint32_t* builtins = nullptr;       // [(builtin * 4 + component) * W + lane]
   const uint32_t* const* inputs = nullptr;  // graphics: abi slot -> lanes (nullptr reads 0)
   uint32_t* const* outputs = nullptr;
+  abi::GeometryOutput* geometry = nullptr;  // geometry: EmitVertex's sink
   uint8_t* shared = nullptr;                // compute: workgroup memory
   uint64_t shared_size = 0;
   uint32_t* priv = nullptr;                 // private memory [word * W + lane], zeroed
@@ -69,6 +70,8 @@ void mosaic_jit_image(Frame* f, uint32_t width, uint32_t image, uint32_t mask, u
 // A Subgroup instruction (compiler/subgroup.h) for the lanes in `mask`.
 void mosaic_jit_subgroup(uint32_t imm, uint32_t imm2, uint32_t width, uint32_t mask, uint32_t* d, const uint32_t* a,
                          const uint32_t* b);
+// An Emit instruction (compiler/geometry.h) for the lanes in `mask`.
+void mosaic_jit_emit(Frame* f, uint32_t kind, uint32_t width, uint32_t mask);
 }
 
 }  // namespace mosaic::jit

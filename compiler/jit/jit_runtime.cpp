@@ -4,6 +4,7 @@
 #include <cstring>
 #include <vector>
 
+#include "compiler/geometry.h"
 #include "compiler/image_call.h"
 #include "compiler/ir_eval.h"
 #include "compiler/subgroup.h"
@@ -61,7 +62,7 @@ extern "C" void mosaic_jit_memory(Frame* f, uint32_t width, uint32_t inst, uint3
     const bool is_helper = (helper >> l) & 1u;
     if (in.space == Space::kInput || in.space == Space::kOutput) {
       uint64_t slot = (uint64_t(off[l]) + in.imm2) / 4;
-      bool in_range = slot < abi::kSlotCount;
+      bool in_range = slot < (in.space == Space::kInput ? abi::input_slot_count(p.stage) : abi::kSlotCount);
       if (in.op == Op::kLoad) {
         const uint32_t* src = !in_range                   ? nullptr
                               : in.space == Space::kInput ? (f->inputs ? f->inputs[slot] : nullptr)
@@ -117,6 +118,10 @@ extern "C" void mosaic_jit_image(Frame* f, uint32_t width, uint32_t image, uint3
 extern "C" void mosaic_jit_subgroup(uint32_t imm, uint32_t imm2, uint32_t width, uint32_t mask, uint32_t* d,
                                     const uint32_t* a, const uint32_t* b) {
   subgroup_apply(imm, imm2, width, mask, d, a, b);
+}
+
+extern "C" void mosaic_jit_emit(Frame* f, uint32_t kind, uint32_t width, uint32_t mask) {
+  geometry_emit(f->geometry, f->outputs, kind, width, mask);
 }
 
 bool enabled() {
@@ -229,6 +234,7 @@ Status run_simd_group(const Code& code, const Program& p, const abi::Resources& 
   f.builtins = builtins.data();
   f.inputs = g.inputs;
   f.outputs = g.outputs;
+  f.geometry = g.geometry;
   const uint32_t all = W >= 32 ? ~0u : (1u << W) - 1;
   f.exec_mask = (g.exec_mask | g.helper_mask) & all;
   f.helper_mask = g.helper_mask & ~g.exec_mask & all;
@@ -249,6 +255,8 @@ Status run_simd_group(const Code& code, const Program& p, const abi::Resources& 
     set(Builtin::kBaseInstance, 0, l, g.base_instance);
     set(Builtin::kDrawIndex, 0, l, g.draw_index);
     set(Builtin::kViewIndex, 0, l, g.view_index);
+    set(Builtin::kPrimitiveId, 0, l, at(g.primitive_id));
+    set(Builtin::kInvocationId, 0, l, at(g.invocation_id));
   }
   static uint32_t no_private[1];
   if (code.uses_private) {

@@ -1,0 +1,147 @@
+// The geometry stage of a front-end task: one SIMD lane per input primitive x
+// invocation (primitive-major, so lanes are in API order), inputs gathered
+// from the vertex stage's SoA outputs into per-vertex slot tables, vertices
+// collected by EmitVertex into abi::GeometryOutput, then each lane's strips
+// assembled (strip winding and provoking vertex as the strip topologies) and
+// sent through the same clip / setup / bin path as vertex-stage primitives.
+#include <algorithm>
+#include <cstring>
+
+#include "raster/assembly.h"
+#include "raster/pass.h"
+
+namespace mosaic::raster::detail {
+namespace {
+
+const uint32_t kZeroLanes[abi::kMaxSimdWidth] = {};
+
+Topology strip_topology(GeometryStrip s) {
+  return s == GeometryStrip::Points ? Topology::PointList
+         : s == GeometryStrip::LineStrip ? Topology::LineStrip : Topology::TriangleStrip;
+}
+
+// The vertex-stage output slots a geometry stage can read, and where they are.
+struct InputSlot {
+  uint32_t slot;
+  const uint32_t* soa;  // [vertex] of this slot
+};
+
+}  // namespace
+
+void run_geometry_stage(PassState& pass, const DrawContext& ctx, const AssembledPrim* prims, const uint32_t* prim_slots,
+                        uint32_t prim_count, uint32_t first_primitive, const VertexOutputs& vo, Arena& scratch,
+                        BinSink& sink) {
+  const DrawState& s = ctx.state;
+  const GeometryState& gs = s.geometry;
+  const uint32_t W = std::clamp<uint32_t>(gs.entry.simd_width, 1, abi::kMaxSimdWidth);
+  const uint32_t nv = std::min(gs.input_vertices, abi::kMaxGeometryInputVertices);
+  const uint32_t inv = std::max(gs.invocations, 1u);
+  const uint32_t maxv = std::max(gs.max_vertices, 1u);
+
+  // Inputs: slot tables per vertex, pointing at gathered lanes (zeros elsewhere).
+  InputSlot* used = scratch.alloc_array<InputSlot>(vo.count + 4 + 1 + kMaxClipDistances);
+  uint32_t nused = 0;
+  for (uint32_t k = 0; k < vo.count; ++k) used[nused++] = {k, vo.var + size_t(k) * vo.cap};
+  for (uint32_t k = 0; k < 4; ++k)
+    used[nused++] = {abi::kSlotPosition + k, reinterpret_cast<const uint32_t*>(vo.pos + size_t(k) * vo.cap)};
+  if (vo.point_size) used[nused++] = {abi::kSlotPointSize, reinterpret_cast<const uint32_t*>(vo.point_size)};
+  if (vo.clip)
+    for (uint32_t k = 0; k < kMaxClipDistances; ++k)
+      used[nused++] = {abi::kSlotClipDistance + k, reinterpret_cast<const uint32_t*>(vo.clip + size_t(k) * vo.cap)};
+  uint32_t* gin = scratch.alloc_array<uint32_t>(size_t(nv) * nused * W);
+  auto** in_tab = scratch.alloc_array<const uint32_t*>(abi::kGeometryInputSlots);
+  for (uint32_t k = 0; k < abi::kGeometryInputSlots; ++k) in_tab[k] = kZeroLanes;
+  for (uint32_t v = 0; v < nv; ++v)
+    for (uint32_t j = 0; j < nused; ++j) in_tab[v * abi::kSlotCount + used[j].slot] = gin + (size_t(v) * nused + j) * W;
+
+  // Outputs: a lane array per slot; EmitVertex copies the varyings, the
+  // position and the clip distances into records laid out as clip.cpp wants.
+  uint32_t* gout = scratch.alloc_array<uint32_t>(size_t(abi::kSlotCount) * W);
+  auto** out_tab = scratch.alloc_array<uint32_t*>(abi::kSlotCount);
+  for (uint32_t k = 0; k < abi::kSlotCount; ++k) out_tab[k] = gout + size_t(k) * W;
+  const uint32_t vc = ctx.varying_count;
+  const bool clipd = s.interface.writes_clip_distance;
+  const uint32_t rec = vc + 4 + (clipd ? kMaxClipDistances : 0);
+  uint32_t* capture = scratch.alloc_array<uint32_t>(rec);
+  for (uint32_t k = 0; k < vc; ++k) capture[k] = k;
+  for (uint32_t k = 0; k < 4; ++k) capture[vc + k] = abi::kSlotPosition + k;
+  for (uint32_t k = 0; clipd && k < kMaxClipDistances; ++k) capture[vc + 4 + k] = abi::kSlotClipDistance + k;
+  abi::GeometryOutput go;
+  go.max_vertices = maxv;
+  go.slot_count = rec;
+  go.slots = capture;
+  go.vertices = scratch.alloc_array<uint32_t>(size_t(W) * maxv * rec);
+  go.strip_start = scratch.alloc_array<uint8_t>(size_t(W) * maxv);
+  uint32_t prim_id[abi::kMaxSimdWidth], inv_id[abi::kMaxSimdWidth];
+
+  const Topology topo = strip_topology(gs.output);
+  QueryCounters* qc = sink.query;
+  const uint64_t lanes_total = uint64_t(prim_count) * inv;
+  for (uint64_t g0 = 0; g0 < lanes_total; g0 += W) {
+    const uint32_t n = uint32_t(std::min<uint64_t>(W, lanes_total - g0));
+    for (uint32_t l = 0; l < n; ++l) {
+      const uint32_t p = uint32_t((g0 + l) / inv);
+      prim_id[l] = first_primitive + p;
+      inv_id[l] = uint32_t((g0 + l) % inv);
+      for (uint32_t v = 0; v < nv; ++v) {
+        // Fewer vertices than the shader declares (a mismatched topology) read vertex 0.
+        const uint32_t vx = prim_slots[size_t(p) * kMaxPrimVertices + (v < prims[p].count ? v : 0)];
+        for (uint32_t j = 0; j < nused; ++j) gin[(size_t(v) * nused + j) * W + l] = used[j].soa[vx];
+      }
+    }
+    for (uint32_t l = n; l < W; ++l) prim_id[l] = inv_id[l] = 0;
+    std::memset(go.count, 0, sizeof(go.count));
+    std::memset(go.cut, 0, sizeof(go.cut));
+    abi::SimdGroup grp;
+    grp.lane_count = W;
+    grp.exec_mask = n >= 32 ? ~0u : (1u << n) - 1;
+    grp.inputs = in_tab;
+    grp.outputs = out_tab;
+    grp.primitive_id = prim_id;
+    grp.invocation_id = inv_id;
+    grp.geometry = &go;
+    grp.view_index = s.view_index;
+    int r = gs.entry.run_simd_group(gs.entry.stage, s.resources, &grp);
+    if (r != 0) {
+      int expected = 0;
+      pass.status.compare_exchange_strong(expected, r);
+    }
+    if (qc) qc->gs_invocations += n;
+    // Each lane's strips, lane by lane: API order.
+    for (uint32_t l = 0; l < n; ++l) {
+      const uint32_t* verts = go.vertices + size_t(l) * maxv * rec;
+      const uint8_t* starts = go.strip_start + size_t(l) * maxv;
+      auto pos_of = [&](uint32_t v) { return reinterpret_cast<const float*>(verts + size_t(v) * rec + vc); };
+      auto var_of = [&](uint32_t v) { return verts + size_t(v) * rec; };
+      auto clip_of = [&](uint32_t v) { return clipd ? reinterpret_cast<const float*>(verts + size_t(v) * rec + vc + 4) : nullptr; };
+      uint32_t seg = 0;
+      for (uint32_t v = 0; v < go.count[l]; ++v) {
+        if (starts[v]) seg = v;
+        AssembledPrim ap{};
+        if (!primitive_at(topo, s.provoking_vertex_last, v, seg, ap)) continue;
+        if (qc) qc->gs_primitives += 1;
+        if (s.rasterizer_discard) continue;
+        if (qc) qc->clip_invocations += 1;
+        if (ap.count == 3) {
+          PrimInput pi;
+          for (int i = 0; i < 3; ++i) {
+            pi.pos[i] = pos_of(ap.pos[i]);
+            pi.var[i] = var_of(ap.pos[i]);
+            pi.clip[i] = clip_of(ap.pos[i]);
+          }
+          pi.provoking = ap.provoking;
+          process_triangle(ctx, pi, sink);
+        } else if (ap.count == 2) {
+          const float* lp[2] = {pos_of(ap.pos[0]), pos_of(ap.pos[1])};
+          const uint32_t* lv[2] = {var_of(ap.pos[0]), var_of(ap.pos[1])};
+          const float* lc[2] = {clip_of(ap.pos[0]), clip_of(ap.pos[1])};
+          process_line(ctx, lp, lv, lc, ap.provoking, sink);
+        } else {
+          process_point(ctx, pos_of(v), var_of(v), clip_of(v), sink);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace mosaic::raster::detail
