@@ -5,7 +5,8 @@ find_program(SPIRV_AS spirv-as REQUIRED)
 
 set(SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/shaders)
 file(GLOB GLSL_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.comp
-     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag)
+     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag
+     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.geom)
 file(GLOB ASM_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.spvasm)
 set(SPV_FILES)
 foreach(src ${GLSL_SHADERS})
@@ -49,7 +50,8 @@ set(COMPILER_TESTS
   compiler_dot_test dot_test.cpp
   compiler_subgroup_test subgroup_test.cpp
   compiler_int64_test int64_test.cpp
-  compiler_physical_test physical_test.cpp)
+  compiler_physical_test physical_test.cpp
+  compiler_geometry_test geometry_test.cpp)
 # The harness is built once and shared by every test program.
 add_library(mosaic_compiler_harness STATIC harness.cpp)
 target_link_libraries(mosaic_compiler_harness PUBLIC mosaic_compiler GTest::gtest)
