@@ -32,7 +32,8 @@ add_test(NAME install_manifest
 set_tests_properties(install_manifest PROPERTIES LABELS no-sanitize)
 
 # Queries, conditional rendering and indirect-count draws: graphics shaders too.
-file(GLOB QUERY_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag)
+file(GLOB QUERY_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag
+     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.geom)
 mosaic_glsl_shaders(TARGET mosaic_api_graphics_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders SOURCES ${QUERY_SHADERS})
 foreach(t api_query_test api_indirect_draw_test api_conditional_rendering_test)
   string(REPLACE "api_" "" src ${t})
@@ -68,6 +69,9 @@ add_dependencies(api_extension_commands_test mosaic_icd)
 mosaic_add_test(NAME api_multiview_test SOURCES multiview_test.cpp graphics_util.cpp LIBS mosaic_vk_fixture)
 add_dependencies(api_multiview_test mosaic_api_graphics_shaders mosaic_icd)
 target_compile_definitions(api_multiview_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+mosaic_add_test(NAME api_geometry_shader_test SOURCES geometry_shader_test.cpp graphics_util.cpp LIBS mosaic_vk_fixture)
+add_dependencies(api_geometry_shader_test mosaic_api_graphics_shaders mosaic_icd)
+target_compile_definitions(api_geometry_shader_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
 mosaic_add_test(NAME api_input_attachment_test SOURCES input_attachment_test.cpp graphics_util.cpp LIBS mosaic_vk_fixture)
 add_dependencies(api_input_attachment_test mosaic_api_graphics_shaders mosaic_icd)
 target_compile_definitions(api_input_attachment_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
