@@ -100,8 +100,9 @@ TEST_F(VkTest, ReportedFeaturesMatchImplementation) {
   EXPECT_TRUE(tl.timelineSemaphore);  // the promoted structure agrees with Vulkan12Features
   EXPECT_TRUE(f13.synchronization2);
   EXPECT_TRUE(f13.privateData);
+  EXPECT_TRUE(f2.features.geometryShader);  // api_geometry_shader_test
   // Not implemented yet, so not reported.
-  EXPECT_FALSE(f2.features.geometryShader);
+  EXPECT_FALSE(f2.features.tessellationShader);
   EXPECT_TRUE(f2.features.fillModeNonSolid);
   EXPECT_TRUE(f13.dynamicRendering);
   EXPECT_FALSE(f2.features.shaderCullDistance);
@@ -120,7 +121,7 @@ TEST(DeviceCreation, UnsupportedFeatureIsRejected) {
   float prio = 1.0f;
   VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO, nullptr, 0, 0, 1, &prio};
   VkPhysicalDeviceFeatures f{};
-  f.geometryShader = VK_TRUE;
+  f.tessellationShader = VK_TRUE;
   VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   dci.queueCreateInfoCount = 1;
   dci.pQueueCreateInfos = &qci;

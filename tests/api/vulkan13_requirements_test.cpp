@@ -197,6 +197,12 @@ std::vector<Limit> limit_requirements(const Caps& c) {
       LMIN(l.maxVertexInputBindings, 16), LMIN(l.maxVertexInputAttributeOffset, 2047),
       LMIN(l.maxVertexInputBindingStride, 2048), LMIN(l.maxVertexOutputComponents, 64),
       LMIN(l.maxFragmentInputComponents, 64), LMIN(l.maxFragmentOutputAttachments, 4),
+      // Geometry stage limits: required only with geometryShader.
+      LMIN(l.maxGeometryShaderInvocations, f.geometryShader ? 32 : 0),
+      LMIN(l.maxGeometryInputComponents, f.geometryShader ? 64 : 0),
+      LMIN(l.maxGeometryOutputComponents, f.geometryShader ? 64 : 0),
+      LMIN(l.maxGeometryOutputVertices, f.geometryShader ? 256 : 0),
+      LMIN(l.maxGeometryTotalOutputComponents, f.geometryShader ? 1024 : 0),
       LMIN(l.maxFragmentDualSrcAttachments, f.dualSrcBlend ? 1 : 0), LMIN(l.maxFragmentCombinedOutputResources, 4),
       LMIN(l.maxComputeSharedMemorySize, 16384), LMIN(l.maxComputeWorkGroupCount[0], 65535),
       LMIN(l.maxComputeWorkGroupCount[1], 65535), LMIN(l.maxComputeWorkGroupCount[2], 65535),
@@ -336,6 +342,11 @@ TEST_F(Vulkan13Requirements, ConsistentProperties) {
   EXPECT_LE(l.maxFragmentInputComponents, mosaic::raster::kMaxVaryingComponents);
   EXPECT_LE(l.maxComputeWorkGroupInvocations, mosaic::abi::kMaxWorkgroupInvocations);
   EXPECT_LE(l.maxClipDistances, 8u);  // the clipper's user planes (raster/clip.cpp)
+  // The geometry stage's: the compiler's limits (compiler/shader_abi.h) and the interface slots.
+  EXPECT_LE(l.maxGeometryOutputVertices, mosaic::abi::kMaxGeometryOutputVertices);
+  EXPECT_LE(l.maxGeometryShaderInvocations, mosaic::abi::kMaxGeometryInvocations);
+  EXPECT_LE(l.maxGeometryInputComponents, mosaic::raster::kMaxVaryingComponents);
+  EXPECT_LE(l.maxGeometryOutputComponents, mosaic::raster::kMaxVaryingComponents);
   // Clip and cull distances are only counted when the features are there.
   if (!c.f.features.shaderClipDistance) {
     EXPECT_EQ(l.maxClipDistances, 0u);

@@ -112,6 +112,7 @@ TEST(Pipeline, PrimitiveRestartAcrossChunks) {
           case Topology::LineStrip: if (i + 1 < n) prims.push_back({s[i], s[i + 1]}); break;
           case Topology::LineList: if (i % 2 == 0 && i + 1 < n) prims.push_back({s[i], s[i + 1]}); break;
           case Topology::PointList: prims.push_back({s[i]}); break;
+          default: break;  // adjacency topologies: only with a geometry stage, not drawn here
         }
       }
     }
