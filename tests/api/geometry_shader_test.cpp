@@ -90,8 +90,10 @@ class GeometryShader : public VkTest {
     VkTest::TearDown();
   }
 
+  // `libraries`: as two graphics pipeline libraries (vertex input + pre-rasterization
+  // with the geometry stage; fragment shader + output) linked into the pipeline.
   VkPipeline pipeline(const char* gs, VkPrimitiveTopology topo, VkCullModeFlags cull = VK_CULL_MODE_NONE,
-                      bool restart = false) {
+                      bool restart = false, bool libraries = false) {
     VkPipelineShaderStageCreateInfo stages[3] = {
         {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs_, "main"},
         {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_GEOMETRY_BIT, module(gs),
@@ -133,7 +135,36 @@ class GeometryShader : public VkTest {
     gp.pColorBlendState = &cb;
     gp.layout = layout_;
     VkPipeline p = VK_NULL_HANDLE;
-    EXPECT_EQ(vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &p), VK_SUCCESS);
+    if (libraries) {
+      // As in graphics_pipeline_library_test: the attachment formats only in the
+      // fragment parts and (ignored) blend / depth states everywhere, which the
+      // validation layer (1.3.239) wants.
+      VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+      gp.pDepthStencilState = &ds;
+      VkGraphicsPipelineLibraryCreateInfoEXT part{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_LIBRARY_CREATE_INFO_EXT};
+      gp.pNext = &part;
+      gp.flags = VK_PIPELINE_CREATE_LIBRARY_BIT_KHR;
+      VkPipeline libs[2] = {};
+      part.flags = VK_GRAPHICS_PIPELINE_LIBRARY_VERTEX_INPUT_INTERFACE_BIT_EXT |
+                   VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT;
+      gp.stageCount = 2;
+      EXPECT_EQ(vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &libs[0]), VK_SUCCESS);
+      part.flags = VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT |
+                   VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_OUTPUT_INTERFACE_BIT_EXT;
+      gp.stageCount = 1;
+      gp.pStages = stages + 2;
+      part.pNext = &ri;
+      EXPECT_EQ(vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &libs[1]), VK_SUCCESS);
+      VkPipelineLibraryCreateInfoKHR li{VK_STRUCTURE_TYPE_PIPELINE_LIBRARY_CREATE_INFO_KHR, nullptr, 2, libs};
+      VkGraphicsPipelineCreateInfo link{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &li};
+      link.layout = layout_;
+      link.pColorBlendState = &cb;
+      link.pDepthStencilState = &ds;
+      EXPECT_EQ(vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &link, nullptr, &p), VK_SUCCESS);
+      pipelines_.insert(pipelines_.end(), libs, libs + 2);  // the validation layer reads them at draws
+    } else {
+      EXPECT_EQ(vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &p), VK_SUCCESS);
+    }
     pipelines_.push_back(p);
     return p;
   }
@@ -249,6 +280,25 @@ TEST_F(GeometryShader, PointsBecomeSquaresWithPrimitiveIds) {
   Image want(size_t(kSize) * kSize, Rgba{0, 0, 0, 0});
   for (int i = 0; i < 5; ++i) fill(want, kPoints[i][0] - 2, kPoints[i][1] - 2, kPoints[i][0] + 2, kPoints[i][1] + 2, point_color(i));
   expect_image(draw(pipeline("geom_quad.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST), five_points()), want);
+}
+
+// The geometry stage travels in the pre-rasterization library.
+class GeometryShaderLibraries : public GeometryShader {
+ protected:
+  VkPhysicalDeviceGraphicsPipelineLibraryFeaturesEXT gpl_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_GRAPHICS_PIPELINE_LIBRARY_FEATURES_EXT};
+  GeometryShaderLibraries() {
+    device_extensions_.push_back(VK_KHR_PIPELINE_LIBRARY_EXTENSION_NAME);
+    device_extensions_.push_back(VK_EXT_GRAPHICS_PIPELINE_LIBRARY_EXTENSION_NAME);
+    gpl_.graphicsPipelineLibrary = VK_TRUE;
+    f13_.pNext = &gpl_;
+  }
+};
+
+TEST_F(GeometryShaderLibraries, PointsBecomeSquares) {
+  Image want(size_t(kSize) * kSize, Rgba{0, 0, 0, 0});
+  for (int i = 0; i < 5; ++i) fill(want, kPoints[i][0] - 2, kPoints[i][1] - 2, kPoints[i][0] + 2, kPoints[i][1] + 2, point_color(i));
+  VkPipeline p = pipeline("geom_quad.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST, VK_CULL_MODE_NONE, false, true);
+  expect_image(draw(p, five_points()), want);
 }
 
 TEST_F(GeometryShader, OddPrimitivesEmitNothingAndAreCounted) {
