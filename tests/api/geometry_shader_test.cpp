@@ -5,7 +5,9 @@
 // with gl_PrimitiveIDIn, primitives skipped, instanced invocations, line
 // strips cut by EndPrimitive, the strip winding rule under culling, the
 // adjacency topologies (and primitive restart with them), and the
-// pipeline-statistics counters of the geometry stage.
+// pipeline-statistics counters of the geometry stage; through graphics
+// pipeline libraries; and bad input (over the OutputVertices limit, adjacency
+// without a geometry stage, triangle strips with adjacency) giving errors.
 #include <array>
 #include <cmath>
 
@@ -60,9 +62,12 @@ class GeometryShader : public VkTest {
   std::vector<VkShaderModule> modules_;
   std::vector<VkPipeline> pipelines_;
 
-  VkShaderModule module(const char* name) {
+  VkShaderModule module(const char* name, uint32_t output_vertices = 0) {
     std::vector<uint32_t> code = load_spirv(name);
     EXPECT_FALSE(code.empty()) << name;
+    // OpExecutionMode %main OutputVertices n, optionally replaced (bad-input tests).
+    for (size_t i = 5; output_vertices && i < code.size(); i += code[i] >> 16)
+      if ((code[i] & 0xffffu) == 16 && code[i + 2] == 26) code[i + 3] = output_vertices;
     VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, code.size() * 4, code.data()};
     VkShaderModule m = VK_NULL_HANDLE;
     EXPECT_EQ(vkCreateShaderModule(device_, &ci, nullptr, &m), VK_SUCCESS);
@@ -92,13 +97,18 @@ class GeometryShader : public VkTest {
 
   // `libraries`: as two graphics pipeline libraries (vertex input + pre-rasterization
   // with the geometry stage; fragment shader + output) linked into the pipeline.
+  // Bad-input tests: `gs` null leaves the geometry stage out, `output_vertices`
+  // replaces its OutputVertices, and `result_` gets what creation returned.
+  VkResult result_ = VK_SUCCESS;
+  bool expect_success_ = true;
   VkPipeline pipeline(const char* gs, VkPrimitiveTopology topo, VkCullModeFlags cull = VK_CULL_MODE_NONE,
-                      bool restart = false, bool libraries = false) {
+                      bool restart = false, bool libraries = false, uint32_t output_vertices = 0) {
     VkPipelineShaderStageCreateInfo stages[3] = {
         {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs_, "main"},
-        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_GEOMETRY_BIT, module(gs),
-         "main"},
+        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_GEOMETRY_BIT,
+         gs ? module(gs, output_vertices) : VK_NULL_HANDLE, "main"},
         {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs_, "main"}};
+    if (!gs) stages[1] = stages[2];
     VkVertexInputBindingDescription vb{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
     VkVertexInputAttributeDescription va[2] = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
                                                {1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 16}};
@@ -125,7 +135,7 @@ class GeometryShader : public VkTest {
     ri.colorAttachmentCount = 1;
     ri.pColorAttachmentFormats = &kFormat;
     VkGraphicsPipelineCreateInfo gp{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &ri};
-    gp.stageCount = 3;
+    gp.stageCount = gs ? 3 : 2;
     gp.pStages = stages;
     gp.pVertexInputState = &vi;
     gp.pInputAssemblyState = &ia;
@@ -163,7 +173,10 @@ class GeometryShader : public VkTest {
       EXPECT_EQ(vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &link, nullptr, &p), VK_SUCCESS);
       pipelines_.insert(pipelines_.end(), libs, libs + 2);  // the validation layer reads them at draws
     } else {
-      EXPECT_EQ(vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &p), VK_SUCCESS);
+      result_ = vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &p);
+      if (expect_success_) {
+        EXPECT_EQ(result_, VK_SUCCESS);
+      }
     }
     pipelines_.push_back(p);
     return p;
@@ -406,4 +419,36 @@ TEST_F(GeometryShader, LineStripWithAdjacencyAndRestart) {
   add_line_prim(want, v, p2, 2);
   expect_image(draw(pipeline("geom_adj_line.geom", VK_PRIMITIVE_TOPOLOGY_LINE_STRIP_WITH_ADJACENCY,
                              VK_CULL_MODE_NONE, true), v, Push{}, idx), want);
+}
+
+// Invalid usage the validation layer would report (so it is off here): an
+// error result and no pipeline, never a crash.
+class GeometryShaderBadInput : public GeometryShader {
+ protected:
+  GeometryShaderBadInput() {
+    use_validation_ = false;
+    expect_success_ = false;
+  }
+};
+
+TEST_F(GeometryShaderBadInput, OutputVerticesOverTheLimit) {
+  VkPhysicalDeviceProperties props;
+  vkGetPhysicalDeviceProperties(physical_, &props);
+  const uint32_t limit = props.limits.maxGeometryOutputVertices;
+  VkPipeline p = pipeline("geom_quad.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST, VK_CULL_MODE_NONE, false, false, limit + 1);
+  EXPECT_NE(result_, VK_SUCCESS);
+  EXPECT_EQ(p, VK_NULL_HANDLE);
+  p = pipeline("geom_quad.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST, VK_CULL_MODE_NONE, false, false, limit);
+  EXPECT_EQ(result_, VK_SUCCESS);  // the limit itself is fine
+  EXPECT_NE(p, VK_NULL_HANDLE);
+}
+
+TEST_F(GeometryShaderBadInput, AdjacencyWithoutGeometryStage) {
+  EXPECT_EQ(pipeline(nullptr, VK_PRIMITIVE_TOPOLOGY_LINE_LIST_WITH_ADJACENCY), VK_NULL_HANDLE);
+  EXPECT_NE(result_, VK_SUCCESS);
+}
+
+TEST_F(GeometryShaderBadInput, TriangleStripWithAdjacencyIsNotSupported) {
+  EXPECT_EQ(pipeline("geom_adj_tri.geom", VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP_WITH_ADJACENCY), VK_NULL_HANDLE);
+  EXPECT_NE(result_, VK_SUCCESS);
 }
