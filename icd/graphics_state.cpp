@@ -33,6 +33,18 @@ VkResult fill_vertex_input(const VkGraphicsPipelineCreateInfo& ci, raster::DrawS
       const VkVertexInputAttributeDescription& a = vi->pVertexAttributeDescriptions[i];
       s.attributes[i] = {a.location, a.binding, raster::FormatId(a.format), a.offset};
     }
+    // VK_EXT_vertex_attribute_divisor: per-instance bindings advance every
+    // `divisor` instances (0: never); raster/vertex_fetch.cpp applies it.
+    if (auto* dv = find_in_chain<VkPipelineVertexInputDivisorStateCreateInfoEXT>(
+            vi->pNext, VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_DIVISOR_STATE_CREATE_INFO_EXT)) {
+      for (uint32_t i = 0; i < dv->vertexBindingDivisorCount; ++i) {
+        const VkVertexInputBindingDivisorDescriptionEXT& d = dv->pVertexBindingDivisors[i];
+        if (d.binding >= raster::kMaxVertexBindings || !s.bindings[d.binding].per_instance)
+          MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateGraphicsPipelines: divisor for binding %u, not a per-instance binding",
+                      d.binding);
+        s.bindings[d.binding].divisor = d.divisor;
+      }
+    }
   }
   if (const VkPipelineInputAssemblyStateCreateInfo* ia = ci.pInputAssemblyState) {
     if (ia->topology > VK_PRIMITIVE_TOPOLOGY_TRIANGLE_FAN)
@@ -66,6 +78,11 @@ void fill_pre_rasterization(const VkGraphicsPipelineCreateInfo& ci, const Device
   if (const VkPipelineRasterizationStateCreateInfo* rs = ci.pRasterizationState) {
     s.rasterizer_discard = rs->rasterizerDiscardEnable;
     s.depth_clamp = rs->depthClampEnable && caps.features.depthClamp;
+    // VK_EXT_depth_clip_enable decouples clipping from clamping; without it
+    // depth clipping is on exactly when depth clamping is off.
+    auto* dc = find_in_chain<VkPipelineRasterizationDepthClipStateCreateInfoEXT>(
+        rs->pNext, VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_DEPTH_CLIP_STATE_CREATE_INFO_EXT);
+    s.depth_clip = dc ? bool(dc->depthClipEnable) : !s.depth_clamp;
     s.polygon_mode = raster::PolygonMode(rs->polygonMode);
     s.cull_mode = raster::CullMode(rs->cullMode & 3);
     s.front_face_clockwise = rs->frontFace == VK_FRONT_FACE_CLOCKWISE;
@@ -74,6 +91,10 @@ void fill_pre_rasterization(const VkGraphicsPipelineCreateInfo& ci, const Device
     s.depth_bias_clamp = rs->depthBiasClamp;
     s.depth_bias_slope = rs->depthBiasSlopeFactor;
     s.line_width = rs->lineWidth;
+    // VK_EXT_provoking_vertex: absent means the first vertex.
+    auto* pv = find_in_chain<VkPipelineRasterizationProvokingVertexStateCreateInfoEXT>(
+        rs->pNext, VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_PROVOKING_VERTEX_STATE_CREATE_INFO_EXT);
+    s.provoking_vertex_last = pv && pv->provokingVertexMode == VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT;
   }
 }
 
@@ -82,6 +103,7 @@ void copy_pre_rasterization(const raster::DrawState& f, raster::DrawState& t) {
   t.scissor = f.scissor;
   t.rasterizer_discard = f.rasterizer_discard;
   t.depth_clamp = f.depth_clamp;
+  t.depth_clip = f.depth_clip;
   t.polygon_mode = f.polygon_mode;
   t.cull_mode = f.cull_mode;
   t.front_face_clockwise = f.front_face_clockwise;

@@ -4,7 +4,11 @@
 #include "icd/memory.h"
 
 #include <sys/mman.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
 #include <cstdlib>
 
 #include "icd/physical_device.h"
@@ -12,6 +16,38 @@
 using namespace mosaic;
 
 static constexpr VkDeviceSize kMmapThreshold = 1u << 20;
+
+// Device memory allocated by this process, over all instances and devices.
+static std::atomic<uint64_t> process_usage{0};
+
+namespace mosaic {
+
+void fill_memory_budget(const PhysicalDevice* pd, VkPhysicalDeviceMemoryBudgetPropertiesEXT* budget) {
+  for (uint32_t i = 0; i < VK_MAX_MEMORY_HEAPS; ++i) budget->heapBudget[i] = budget->heapUsage[i] = 0;
+  uint64_t used = process_usage.load();
+  // MemAvailable counts reclaimable caches too; without /proc, free pages only.
+  uint64_t available = 0;
+  bool found = false;
+  if (FILE* f = std::fopen("/proc/meminfo", "r")) {
+    char line[128];
+    unsigned long long kb;
+    while (std::fgets(line, sizeof(line), f))
+      if (std::sscanf(line, "MemAvailable: %llu kB", &kb) == 1) {
+        available = uint64_t(kb) * 1024;
+        found = true;
+        break;
+      }
+    std::fclose(f);
+  }
+  if (!found) {
+    long pages = sysconf(_SC_AVPHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+    available = pages > 0 && page > 0 ? uint64_t(pages) * uint64_t(page) : 0;
+  }
+  budget->heapUsage[0] = used;
+  budget->heapBudget[0] = std::min<uint64_t>(pd->heap_size, used + available);
+}
+
+}  // namespace mosaic
 
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_AllocateMemory(VkDevice device, const VkMemoryAllocateInfo* pInfo,
                                                      const VkAllocationCallbacks* pAllocator,
@@ -51,6 +87,7 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_AllocateMemory(VkDevice device, const VkMe
     MOSAIC_FAIL(VK_ERROR_OUT_OF_DEVICE_MEMORY, "vkAllocateMemory: the host has no %llu bytes",
                 (unsigned long long)reserved);
   }
+  process_usage.fetch_add(reserved);
   *pMemory = to_handle<VkDeviceMemory>(mem);
   return VK_SUCCESS;
 }
@@ -66,6 +103,7 @@ VKAPI_ATTR void VKAPI_CALL mosaic_FreeMemory(VkDevice device, VkDeviceMemory mem
   else
     std::free(mem->data);
   dev->allocated_bytes.fetch_sub(mem->reserved);
+  process_usage.fetch_sub(mem->reserved);
   destroy_object(mem, pAllocator);
 }
 

@@ -12,6 +12,11 @@ struct DeviceMemory : Object {
   bool mapped_pages = false;  // from mmap (large) rather than the C heap
 };
 
+// VK_EXT_memory_budget for the one heap: usage is what this process has
+// allocated from it (every instance and device), budget that plus the host
+// memory still available, at most the heap size.
+void fill_memory_budget(const PhysicalDevice* pd, VkPhysicalDeviceMemoryBudgetPropertiesEXT* budget);
+
 // Mosaic neither prefers nor requires dedicated allocations.
 inline void fill_dedicated_requirements(void* chain) {
   if (auto* d = find_in_chain_mut<VkMemoryDedicatedRequirements>(chain, VK_STRUCTURE_TYPE_MEMORY_DEDICATED_REQUIREMENTS)) {

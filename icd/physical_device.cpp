@@ -6,6 +6,7 @@
 #include "compiler/subgroup.h"
 
 #include "icd/command_buffer.h"
+#include "icd/memory.h"
 
 #include <cstdio>
 #include <cstring>
@@ -319,6 +320,27 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceFeatures2(VkPhysicalDevice ph
   if (auto* gpl = find_in_chain_mut<VkPhysicalDeviceGraphicsPipelineLibraryFeaturesEXT>(
           pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_GRAPHICS_PIPELINE_LIBRARY_FEATURES_EXT))
     gpl->graphicsPipelineLibrary = VK_TRUE;
+  // VK_EXT_provoking_vertex (tests/api/raster_ext_test.cpp ProvokingVertex*): no
+  // transform feedback, so nothing to preserve there.
+  if (auto* pv = find_in_chain_mut<VkPhysicalDeviceProvokingVertexFeaturesEXT>(
+          pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_FEATURES_EXT)) {
+    pv->provokingVertexLast = VK_TRUE;
+    pv->transformFeedbackPreservesProvokingVertex = VK_FALSE;
+  }
+  // VK_EXT_index_type_uint8 (raster_ext_test IndexTypeUint8*: restart index 0xFF).
+  if (auto* u8 = find_in_chain_mut<VkPhysicalDeviceIndexTypeUint8FeaturesEXT>(
+          pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_INDEX_TYPE_UINT8_FEATURES_EXT))
+    u8->indexTypeUint8 = VK_TRUE;
+  // VK_EXT_vertex_attribute_divisor (raster_ext_test VertexAttributeDivisor: 0, 1, 3).
+  if (auto* dv = find_in_chain_mut<VkPhysicalDeviceVertexAttributeDivisorFeaturesEXT>(
+          pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VERTEX_ATTRIBUTE_DIVISOR_FEATURES_EXT)) {
+    dv->vertexAttributeInstanceRateDivisor = VK_TRUE;
+    dv->vertexAttributeInstanceRateZeroDivisor = VK_TRUE;
+  }
+  // VK_EXT_depth_clip_enable (raster_ext_test DepthClipEnable: clipping and clamping apart).
+  if (auto* dc = find_in_chain_mut<VkPhysicalDeviceDepthClipEnableFeaturesEXT>(
+          pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_CLIP_ENABLE_FEATURES_EXT))
+    dc->depthClipEnable = VK_TRUE;
 }
 
 VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceProperties(VkPhysicalDevice physicalDevice,
@@ -350,6 +372,16 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceProperties2(VkPhysicalDevice 
       // stage's Flat / NoPerspective need not match.
       gp->graphicsPipelineLibraryIndependentInterpolationDecoration = VK_TRUE;
     }
+    if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_PROPERTIES_EXT) {
+      auto* pv = reinterpret_cast<VkPhysicalDeviceProvokingVertexPropertiesEXT*>(s);
+      // The mode is per draw (raster::DrawState), so pipelines of one render
+      // pass may differ.
+      pv->provokingVertexModePerPipeline = VK_TRUE;
+      pv->transformFeedbackPreservesTriangleFanProvokingVertex = VK_FALSE;
+    }
+    if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VERTEX_ATTRIBUTE_DIVISOR_PROPERTIES_EXT)
+      // The element index is first_instance + instance / divisor in 64 bits (raster/vertex_fetch.cpp).
+      reinterpret_cast<VkPhysicalDeviceVertexAttributeDivisorPropertiesEXT*>(s)->maxVertexAttribDivisor = UINT32_MAX;
   }
 }
 
@@ -395,6 +427,10 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceMemoryProperties(VkPhysicalDe
 VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceMemoryProperties2(VkPhysicalDevice physicalDevice,
                                                                      VkPhysicalDeviceMemoryProperties2* pProps) {
   memory_properties(pdev(physicalDevice), &pProps->memoryProperties);
+  // VK_EXT_memory_budget (api_memory_budget_test).
+  if (auto* b = find_in_chain_mut<VkPhysicalDeviceMemoryBudgetPropertiesEXT>(
+          pProps->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MEMORY_BUDGET_PROPERTIES_EXT))
+    fill_memory_budget(pdev(physicalDevice), b);
 }
 
 // No external memory, fence or semaphore handle types are supported: report none.

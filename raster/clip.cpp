@@ -1,5 +1,6 @@
 // Clipping in homogeneous space (Vulkan clip volume: -w <= x, y <= w,
-// 0 <= z <= w). Near and far are clipped exactly (not when depth clamp is on);
+// 0 <= z <= w). Near and far are clipped exactly unless depth clipping is off
+// (DrawState::depth_clip: depth clamp, or VK_EXT_depth_clip_enable);
 // x and y only against the guard band, which is as wide as the fixed-point
 // range allows, so most triangles are never clipped in x/y. A w > 0 plane
 // keeps w <= 0 from ever reaching setup. Then the viewport transform, and the
@@ -39,7 +40,7 @@ struct ClipSetup {
 // The planes a primitive with vertices `p` (clip distances `clip`, or null)
 // needs; false when it is trivially outside.
 bool choose_planes(const DrawContext& ctx, const double (*p)[4], const float* const* clip, int n, ClipSetup& cs) {
-  bool clamp = ctx.state.depth_clamp;
+  const bool clip_z = ctx.state.depth_clip;
   // Trivial reject against the view volume.
   auto all_out = [&](auto f) {
     for (int i = 0; i < n; ++i)
@@ -50,7 +51,7 @@ bool choose_planes(const DrawContext& ctx, const double (*p)[4], const float* co
       all_out([](const double* q) { return q[1] > q[3]; }) || all_out([](const double* q) { return q[1] < -q[3]; }) ||
       all_out([](const double* q) { return q[3] <= 0; }))
     return false;
-  if (!clamp && (all_out([](const double* q) { return q[2] < 0; }) || all_out([](const double* q) { return q[2] > q[3]; })))
+  if (clip_z && (all_out([](const double* q) { return q[2] < 0; }) || all_out([](const double* q) { return q[2] > q[3]; })))
     return false;
   if (clip) {
     for (int k = 0; k < int(kMaxClipDistances); ++k) {
@@ -68,7 +69,7 @@ bool choose_planes(const DrawContext& ctx, const double (*p)[4], const float* co
       }
     }
   };
-  if (!clamp) {
+  if (clip_z) {
     add(0, 0, 1, 0);   // near: z >= 0
     add(0, 0, -1, 1);  // far: z <= w
   }
@@ -285,7 +286,7 @@ void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var
   uint32_t vc = ctx.varying_count;
   // A point whose vertex is outside the clip volume is discarded whole.
   bool inside = finite4(pos) && pos[3] > 0 && pos[0] >= -pos[3] && pos[0] <= pos[3] && pos[1] >= -pos[3] &&
-                pos[1] <= pos[3] && (ctx.state.depth_clamp || (pos[2] >= 0 && pos[2] <= pos[3]));
+                pos[1] <= pos[3] && (!ctx.state.depth_clip || (pos[2] >= 0 && pos[2] <= pos[3]));
   for (uint32_t k = 0; clip && k < kMaxClipDistances; ++k) inside = inside && !(clip[k] < 0);
   if (!inside) { st.primitives_culled++; return; }
   if (sink.query) sink.query->clip_primitives++;

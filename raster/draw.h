@@ -167,6 +167,7 @@ struct DrawState {
   Rect scissor;
   bool rasterizer_discard = false;
   bool depth_clamp = false;
+  bool depth_clip = true;   // near/far clipping (VK_EXT_depth_clip_enable; Vulkan's default is !depth_clamp)
   PolygonMode polygon_mode = PolygonMode::Fill;
   CullMode cull_mode = CullMode::None;
   bool front_face_clockwise = false;  // VK_FRONT_FACE_CLOCKWISE

@@ -12,7 +12,12 @@ INSTANCE = [
 
 DEVICE = [
     "VK_EXT_conditional_rendering",
+    "VK_EXT_depth_clip_enable",
     "VK_EXT_graphics_pipeline_library",
+    "VK_EXT_index_type_uint8",
+    "VK_EXT_memory_budget",
+    "VK_EXT_provoking_vertex",
+    "VK_EXT_vertex_attribute_divisor",
     "VK_KHR_bind_memory2",
     "VK_KHR_copy_commands2",
     "VK_KHR_dedicated_allocation",

@@ -78,3 +78,9 @@ mosaic_add_test(NAME api_graphics_pipeline_library_test SOURCES graphics_pipelin
                 LIBS mosaic_vk_fixture)
 add_dependencies(api_graphics_pipeline_library_test mosaic_api_graphics_shaders mosaic_api_test_shaders mosaic_icd)
 target_compile_definitions(api_graphics_pipeline_library_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+mosaic_add_test(NAME api_raster_ext_test SOURCES raster_ext_test.cpp raster_ext_util.cpp graphics_util.cpp
+                LIBS mosaic_vk_fixture)
+add_dependencies(api_raster_ext_test mosaic_api_graphics_shaders mosaic_icd)
+target_compile_definitions(api_raster_ext_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+mosaic_add_test(NAME api_memory_budget_test SOURCES memory_budget_test.cpp LIBS mosaic_vk_fixture)
+add_dependencies(api_memory_budget_test mosaic_icd)

@@ -112,6 +112,7 @@ TEST(FragmentOps, DepthClampKeepsWhatClippingWouldDrop) {
     t.rt.clear_depth = 1.0f;
     TestDraw d(16, 16);
     d.state.depth_clamp = clamp;
+    d.state.depth_clip = !clamp;
     d.state.depth_test = true;
     d.state.depth_write = true;
     d.state.depth_compare = CompareOp::LessOrEqual;

@@ -29,6 +29,7 @@ void random_state(TestDraw& d, std::mt19937& rng, uint32_t N) {
   s.front_face_clockwise = B(50);
   s.provoking_vertex_last = B(50);
   s.depth_clamp = B(20);
+  s.depth_clip = B(20) ? s.depth_clamp : !s.depth_clamp;
   s.depth_bias_enable = B(30);
   s.depth_bias_constant = U(-100, 100);
   s.depth_bias_slope = U(-2, 2);
