@@ -76,6 +76,7 @@ void reflect(const ir::Program& p, Reflection& r) {
   r.inputs = p.inputs;
   r.outputs = p.outputs;
   r.builtin_outputs = p.builtin_outputs;
+  r.reads_point_coord = p.reads_point_coord;
   r.discards = p.discards;
   r.early_fragment_tests = p.early_fragment_tests;
   r.has_side_effects = p.has_side_effects;

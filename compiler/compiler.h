@@ -62,6 +62,7 @@ struct Reflection {
   // Graphics stages.
   std::vector<ir::InterfaceVar> inputs, outputs;  // Location variables
   uint32_t builtin_outputs = 0;  // ir::Program::builtin_outputs bits
+  bool reads_point_coord = false;
   bool discards = false;
   bool early_fragment_tests = false;
   bool has_side_effects = false;  // stores/atomics to buffers: blocks skipping invocations

@@ -229,8 +229,10 @@ struct InterfaceVar {
 struct Program {
   abi::Stage stage = abi::Stage::kCompute;
   std::vector<InterfaceVar> inputs, outputs;
-  uint32_t builtin_outputs = 0;  // bit per abi output slot group: 1 Position, 2 PointSize, 4 FragDepth, 8 ClipDistance
+  uint32_t builtin_outputs = 0;  // bit per abi output slot group: 1 Position, 2 PointSize, 4 FragDepth, 8 ClipDistance,
+                                 // 16 SecondColor (Index 1), 32 CullDistance
   bool discards = false;         // OpKill / OpTerminateInvocation / OpDemoteToHelperInvocation
+  bool reads_point_coord = false;  // gl_PointCoord (input slots abi::kSlotPointCoord)
   bool early_fragment_tests = false;
   bool has_side_effects = false; // buffer or image stores, atomics
   std::string entry_name;

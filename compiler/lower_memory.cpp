@@ -42,12 +42,13 @@ int32_t output_slot(int32_t spv_builtin) {
     case spv::BuiltIn::PointSize: return abi::kSlotPointSize;
     case spv::BuiltIn::FragDepth: return abi::kSlotFragDepth;
     case spv::BuiltIn::ClipDistance: return abi::kSlotClipDistance;
+    case spv::BuiltIn::CullDistance: return abi::kSlotCullDistance;
     default: return -1;
   }
 }
 uint32_t output_bit(int32_t slot) {
   return slot == int32_t(abi::kSlotPosition) ? 1u : slot == int32_t(abi::kSlotPointSize) ? 2u
-       : slot == int32_t(abi::kSlotFragDepth) ? 4u : 8u;
+       : slot == int32_t(abi::kSlotFragDepth) ? 4u : slot == int32_t(abi::kSlotCullDistance) ? 32u : 8u;
 }
 
 // Byte size of `type` in the layout `p` uses when it is not explicit.
@@ -61,7 +62,7 @@ void builtin_member(Ctx& c, Ptr& p, const TypeInfo& t, uint32_t k) {
   p.type = t.members[k];
   if (p.space == ir::Space::kOutput) {
     int32_t slot = output_slot(t.member_builtin[k]);
-    if (slot < 0) { p.space = ir::Space::kNone; return; }  // e.g. CullDistance: rejected if written
+    if (slot < 0) { p.space = ir::Space::kNone; return; }  // e.g. PrimitiveShadingRate: rejected if written
     p.imm = static_cast<uint32_t>(slot) * 4u;
     c.p.builtin_outputs |= output_bit(slot);
   } else {
@@ -439,6 +440,10 @@ void lower_global_variable(Ctx& c, const spirv::Instruction& in) {
           p.space = ir::Space::kOutput;
           p.imm = static_cast<uint32_t>(slot) * 4u;
           c.p.builtin_outputs |= output_bit(slot);
+        } else if (b->second == int32_t(spv::BuiltIn::PointCoord)) {
+          p.space = ir::Space::kInput;
+          p.imm = abi::kSlotPointCoord * 4u;
+          c.p.reads_point_coord = true;
         } else {
           p.builtin = map_builtin(b->second);
           if (p.builtin < 0) p.space = ir::Space::kNone;  // unknown built-in: rejected at first use
@@ -446,6 +451,17 @@ void lower_global_variable(Ctx& c, const spirv::Instruction& in) {
       } else if (t.op == static_cast<uint16_t>(Op::OpTypeStruct) && !t.member_builtin.empty() && t.member_builtin[0] >= 0) {
         p.builtin_members = 1;
         p.space = out ? ir::Space::kOutput : ir::Space::kNone;
+      } else if (loc != c.location_of.end() && out && c.index_of.count(id) && c.index_of[id] == 1) {
+        // Dual-source blending: one second source, at location 0 (maxFragmentDualSrcAttachments = 1).
+        uint32_t comp = c.component_of.count(id) ? c.component_of[id] : 0;
+        if (loc->second != 0 || locations(c, p.type) > 1) {
+          c.unsupported("Index 1 output beyond location 0");
+          return;
+        }
+        p.space = ir::Space::kOutput;
+        p.interface_layout = true;
+        p.imm = (abi::kSlotSecondColor + comp) * 4;
+        c.p.builtin_outputs |= 16;
       } else if (loc != c.location_of.end()) {
         uint32_t comp = c.component_of.count(id) ? c.component_of[id] : 0;
         if (loc->second + locations(c, p.type) > abi::kMaxLocations) { c.unsupported("location beyond 31"); return; }

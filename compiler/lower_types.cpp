@@ -77,6 +77,7 @@ void collect_decorations(Ctx& c) {
         case spv::Decoration::SpecId: c.spec_id_of[target] = arg; break;
         case spv::Decoration::Location: c.location_of[target] = arg; break;
         case spv::Decoration::Component: c.component_of[target] = arg; break;
+        case spv::Decoration::Index: c.index_of[target] = arg; break;
         case spv::Decoration::Flat: c.interp_of[target] |= 1; break;
         case spv::Decoration::NoPerspective: c.interp_of[target] |= 2; break;
         case spv::Decoration::Centroid: c.interp_of[target] |= 4; break;

@@ -138,7 +138,14 @@ constexpr uint32_t kSlotPosition = kMaxLocations * 4;    // 4 slots: gl_Position
 constexpr uint32_t kSlotPointSize = kSlotPosition + 4;
 constexpr uint32_t kSlotFragDepth = kSlotPointSize + 1;
 constexpr uint32_t kSlotClipDistance = kSlotFragDepth + 1;  // 8 slots
-constexpr uint32_t kSlotCount = kSlotClipDistance + 8;
+// Fragment input gl_PointCoord.xy: an input slot the rasterizer fills for
+// point primitives, so both backends read it as they read any input.
+constexpr uint32_t kSlotPointCoord = kSlotClipDistance + 8;  // 2 slots
+// Fragment output location 0 with Index 1: the second source of dual-source
+// blending (Src1 blend factors).
+constexpr uint32_t kSlotSecondColor = kSlotPointCoord + 2;  // 4 slots
+constexpr uint32_t kSlotCullDistance = kSlotSecondColor + 4;  // 8 slots: gl_CullDistance
+constexpr uint32_t kSlotCount = kSlotCullDistance + 8;
 
 // One SIMD group of a vertex or fragment stage: SoA, one array of
 // lane_count 32-bit words per slot. For fragments, lanes 4q..4q+3 form 2x2

@@ -35,6 +35,7 @@ void fill_interface(const Shader& vs, const Shader* fs, raster::ShaderInterface&
     io.varying_count = std::max(io.varying_count, o.location * 4 + o.component + o.slots);
   io.writes_point_size = v.builtin_outputs & 2;
   io.writes_clip_distance = v.builtin_outputs & 8;
+  io.writes_cull_distance = v.builtin_outputs & 32;
   if (!fs) return;
   const Reflection& f = fs->reflection();
   for (const ir::InterfaceVar& in : f.inputs) {
@@ -52,6 +53,7 @@ void fill_interface(const Shader& vs, const Shader* fs, raster::ShaderInterface&
   for (const ir::InterfaceVar& o : f.outputs) io.color_outputs |= 1u << o.location;
   io.fragment_discards = f.discards;
   io.fragment_writes_depth = f.builtin_outputs & 4;
+  io.reads_point_coord = f.reads_point_coord;
   io.fragment_has_side_effects = f.has_side_effects;
   io.early_fragment_tests = f.early_fragment_tests;
 }

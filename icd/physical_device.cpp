@@ -7,6 +7,7 @@
 
 #include "icd/command_buffer.h"
 #include "icd/memory.h"
+#include "raster/draw.h"
 
 #include <cstdio>
 #include <cstring>
@@ -55,7 +56,7 @@ void fill_limits(VkPhysicalDeviceLimits& l) {
   l.maxGeometryShaderInvocations = 0;
   l.maxFragmentInputComponents = 128;
   l.maxFragmentOutputAttachments = 8;
-  l.maxFragmentDualSrcAttachments = 0;
+  l.maxFragmentDualSrcAttachments = 1;  // location 0 Index 1 (abi::kSlotSecondColor)
   l.maxFragmentCombinedOutputResources = 8 + 1024;
   l.maxComputeSharedMemorySize = 32768;
   l.maxComputeWorkGroupCount[0] = l.maxComputeWorkGroupCount[1] = l.maxComputeWorkGroupCount[2] = 65535;
@@ -101,17 +102,20 @@ void fill_limits(VkPhysicalDeviceLimits& l) {
   l.maxSampleMaskWords = 1;
   l.timestampComputeAndGraphics = VK_TRUE;
   l.timestampPeriod = 1.0f;  // nanoseconds
-  // Clip distances are clip planes in raster/clip.cpp; cull distances are not
-  // implemented (shaderCullDistance off).
+  // Clip distances are clip planes in raster/clip.cpp; cull distances discard
+  // primitives in raster/front_end.cpp. Each has its own 8 output slots.
   l.maxClipDistances = 8;
-  l.maxCullDistances = 0;
-  l.maxCombinedClipAndCullDistances = 8;
+  l.maxCullDistances = 8;
+  l.maxCombinedClipAndCullDistances = 16;
   l.discreteQueuePriorities = 2;
-  l.pointSizeRange[0] = 1.0f;
-  l.pointSizeRange[1] = 1.0f;
+  // gl_PointSize is clamped to this range (raster/clip.cpp clamp_point_size).
+  l.pointSizeRange[0] = raster::kMinPointSize;
+  l.pointSizeRange[1] = raster::kMaxPointSize;
   l.lineWidthRange[0] = 1.0f;
   l.lineWidthRange[1] = 1.0f;
-  l.pointSizeGranularity = 0.0f;
+  // A point's corners snap to 1/256 pixel like any vertex, so every multiple of
+  // 1/8 is drawn at its size (to the sub-pixel grid).
+  l.pointSizeGranularity = 0.125f;
   l.lineWidthGranularity = 0.0f;
   l.strictLines = VK_FALSE;
   l.standardSampleLocations = VK_TRUE;
@@ -140,7 +144,9 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.p12.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_PROPERTIES;
   c.p13.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_PROPERTIES;
   // Features: implemented and tested ones only.
-  c.features.fillModeNonSolid = VK_TRUE;  // tests/render: polygon mode LINE and POINT against lavapipe
+  c.features.fillModeNonSolid = VK_TRUE;
+  c.features.largePoints = VK_TRUE;
+  c.features.dualSrcBlend = VK_TRUE;  // raster_ext_test DualSourceBlend (every Src1 factor)  // raster_ext_test PointSizes, PointCoord (point sprites)  // tests/render: polygon mode LINE and POINT against lavapipe
   // tests/api/query_test.cpp: exact sample counts, every statistic, draws in secondaries.
   c.features.occlusionQueryPrecise = VK_TRUE;
   c.features.pipelineStatisticsQuery = VK_TRUE;
@@ -165,6 +171,7 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.features.fullDrawIndexUint32 = VK_TRUE;  // render_fixed_function_test FullDrawIndexUint32
   c.features.imageCubeArray = VK_TRUE;  // render_fixed_function_test CubeArray
   c.features.shaderClipDistance = VK_TRUE;  // render_fixed_function_test ClipDistances
+  c.features.shaderCullDistance = VK_TRUE;  // raster_ext_test CullDistance
   c.features.robustBufferAccess = VK_TRUE;  // api_shader_features_test RobustBufferAccess
   c.features.shaderUniformBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays
   c.features.shaderStorageBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays

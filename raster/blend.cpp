@@ -9,7 +9,7 @@
 namespace mosaic::raster::detail {
 namespace {
 
-float factor(BlendFactor f, int c, const float* s, const float* d, const float* k) {
+float factor(BlendFactor f, int c, const float* s, const float* s1, const float* d, const float* k) {
   switch (f) {
     case BlendFactor::Zero: return 0;
     case BlendFactor::One: return 1;
@@ -26,9 +26,10 @@ float factor(BlendFactor f, int c, const float* s, const float* d, const float* 
     case BlendFactor::ConstantAlpha: return k[3];
     case BlendFactor::OneMinusConstantAlpha: return 1 - k[3];
     case BlendFactor::SrcAlphaSaturate: return c == 3 ? 1 : std::min(s[3], 1 - d[3]);
-    // Dual-source blending needs a second output per location, which the ABI lacks: Src1 reads as 0.
-    case BlendFactor::Src1Color: case BlendFactor::Src1Alpha: return 0;
-    case BlendFactor::OneMinusSrc1Color: case BlendFactor::OneMinusSrc1Alpha: return 1;
+    case BlendFactor::Src1Color: return s1[c];
+    case BlendFactor::OneMinusSrc1Color: return 1 - s1[c];
+    case BlendFactor::Src1Alpha: return s1[3];
+    case BlendFactor::OneMinusSrc1Alpha: return 1 - s1[3];
   }
   return 0;
 }
@@ -136,7 +137,13 @@ void encode_color_slow(const ColorTarget& t, const uint32_t src[4], uint8_t* blo
   encode_texel(*t.fmt, v, block);
 }
 
-void write_color(const ColorTarget& t, const DrawState& s, uint32_t att, const uint32_t src[4], uint8_t* dst) {
+bool uses_src1(const BlendAttachment& b) {
+  auto is1 = [](BlendFactor f) { return f >= BlendFactor::Src1Color; };
+  return b.enable && (is1(b.src_color) || is1(b.dst_color) || is1(b.src_alpha) || is1(b.dst_alpha));
+}
+
+void write_color(const ColorTarget& t, const DrawState& s, uint32_t att, const uint32_t src[4], const uint32_t* src1,
+                 uint8_t* dst) {
   const BlendAttachment& b = s.blend[att];
   uint8_t mask = b.write_mask & 0xf;
   if (!mask || !t.fmt) return;
@@ -152,20 +159,24 @@ void write_color(const ColorTarget& t, const DrawState& s, uint32_t att, const u
   } else if (b.enable && f.kind == ValueKind::Float) {
     TexelValue dv{};
     decode(t, dst, &dv);
-    float sc[4], k[4];
+    float sc[4], s1[4] = {0, 0, 0, 0}, k[4];
+    if (src1) std::memcpy(s1, src1, 16);
     for (int c = 0; c < 4; ++c) {
       sc[c] = sv.f[c];
       k[c] = s.blend_constants[c];
-      if (t.normalized) {  // the spec clamps source and constants of normalized formats
+      if (t.normalized) {  // the spec clamps sources and constants of normalized formats
         float lo = t.snorm ? -1.0f : 0.0f;
         sc[c] = std::clamp(sc[c], lo, 1.0f);
+        s1[c] = std::clamp(s1[c], lo, 1.0f);
         k[c] = std::clamp(k[c], lo, 1.0f);
       }
     }
     TexelValue r;
     for (int c = 0; c < 3; ++c)
-      r.f[c] = apply(b.color_op, sc[c], factor(b.src_color, c, sc, dv.f, k), dv.f[c], factor(b.dst_color, c, sc, dv.f, k));
-    r.f[3] = apply(b.alpha_op, sc[3], factor(b.src_alpha, 3, sc, dv.f, k), dv.f[3], factor(b.dst_alpha, 3, sc, dv.f, k));
+      r.f[c] = apply(b.color_op, sc[c], factor(b.src_color, c, sc, s1, dv.f, k), dv.f[c],
+                     factor(b.dst_color, c, sc, s1, dv.f, k));
+    r.f[3] = apply(b.alpha_op, sc[3], factor(b.src_alpha, 3, sc, s1, dv.f, k), dv.f[3],
+                   factor(b.dst_alpha, 3, sc, s1, dv.f, k));
     encode(t, r, out);
   } else {
     encode(t, sv, out);

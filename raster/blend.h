@@ -27,7 +27,11 @@ void init_color_target(ColorTarget& t, const FormatInfo* f);
 
 // Writes `src` (the shader's four output words for this attachment) into the
 // sample's block `dst` with blending/logic op and the write mask of `att`.
-void write_color(const ColorTarget& t, const DrawState& s, uint32_t att, const uint32_t src[4], uint8_t* dst);
+// `src1`: the second source of dual-source blending (Src1 factors), or null (zeros).
+void write_color(const ColorTarget& t, const DrawState& s, uint32_t att, const uint32_t src[4], const uint32_t* src1,
+                 uint8_t* dst);
+// Whether attachment `att` blends with a Src1 factor (dual-source blending).
+bool uses_src1(const BlendAttachment& b);
 // encode_texel's UNORM rounding (round half away from zero, exact in double:
 // the product of a float and 255 fits in 53 bits), without a libm call.
 // Branch-free so that the four channels of a texel vectorize (NaN gives 0).

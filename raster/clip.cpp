@@ -189,9 +189,12 @@ bool emit_line(const DrawContext& ctx, const ScreenVertex& a, const ScreenVertex
   return r0 || r1;
 }
 
+// A point as the spec's square of side `size` centred on it: two triangles,
+// so the top-left rule decides samples on its sides.
 bool emit_point(const DrawContext& ctx, const ScreenVertex& p, const uint32_t* flat, int facing, bool polygon,
-                BinSink& sink) {
-  const double h = 0.5;  // PointSize 1 (the ABI has no PointSize output yet)
+                float size, BinSink& sink) {
+  const double h = 0.5 * double(size);
+  const float sprite[3] = {float(p.x), float(p.y), 1.0f / size};
   ScreenVertex q[4] = {p, p, p, p};
   q[0].x -= h; q[0].y -= h;
   q[1].x += h; q[1].y -= h;
@@ -199,9 +202,14 @@ bool emit_point(const DrawContext& ctx, const ScreenVertex& p, const uint32_t* f
   q[3].x -= h; q[3].y += h;
   ScreenVertex t0[3] = {q[0], q[1], q[2]}, t1[3] = {q[0], q[2], q[3]};
   int f = facing < 0 ? 1 : facing;
-  bool r0 = setup_triangle(ctx, t0, flat, f, false, polygon, sink);
-  bool r1 = setup_triangle(ctx, t1, flat, f, false, polygon, sink);
+  bool r0 = setup_triangle(ctx, t0, flat, f, false, polygon, sink, sprite);
+  bool r1 = setup_triangle(ctx, t1, flat, f, false, polygon, sink, sprite);
   return r0 || r1;
+}
+
+// gl_PointSize within pointSizeRange (NaN gives the smallest).
+float clamp_point_size(float size) {
+  return size >= kMinPointSize ? (size <= kMaxPointSize ? size : kMaxPointSize) : kMinPointSize;
 }
 
 }  // namespace
@@ -248,7 +256,7 @@ void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink
     if ((front && (cm & 1)) || (!front && (cm & 2))) { st.primitives_culled++; return; }
     for (int i = 0; i < n; ++i) {
       if (mode == PolygonMode::Line) any |= emit_line(ctx, sv[i], sv[(i + 1) % n], flat, front ? 1 : 0, true, sink);
-      else any |= emit_point(ctx, sv[i], flat, front ? 1 : 0, true, sink);
+      else any |= emit_point(ctx, sv[i], flat, front ? 1 : 0, true, 1.0f, sink);
     }
   }
   if (!any) st.primitives_culled++;
@@ -280,7 +288,8 @@ void process_line(const DrawContext& ctx, const float* const pos[2], const uint3
   if (!emit_line(ctx, a, b, var[provoking], 1, false, sink)) st.primitives_culled++;
 }
 
-void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var, const float* clip, BinSink& sink) {
+void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var, const float* clip, float size,
+                   BinSink& sink) {
   RenderStats& st = *sink.stats;
   st.primitives_in++;
   uint32_t vc = ctx.varying_count;
@@ -293,7 +302,7 @@ void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var
   Vert v;
   load(v, pos, var, clip, vc);
   ScreenVertex s = project(ctx, v);
-  if (!emit_point(ctx, s, var, 1, false, sink)) st.primitives_culled++;
+  if (!emit_point(ctx, s, var, 1, false, clamp_point_size(size), sink)) st.primitives_culled++;
 }
 
 }  // namespace mosaic::raster::detail

@@ -24,6 +24,8 @@ inline constexpr uint32_t kMaxColorAttachments = 8;
 inline constexpr uint32_t kMaxVertexAttributes = 32;
 inline constexpr uint32_t kMaxVertexBindings = 32;
 inline constexpr uint32_t kMaxVaryingComponents = 128;  // 32 locations x 4
+// gl_PointSize is clamped to [kMinPointSize, kMaxPointSize] (pointSizeRange).
+inline constexpr float kMinPointSize = 1.0f, kMaxPointSize = 256.0f;
 
 // ---- Attachments of a pass
 
@@ -117,8 +119,10 @@ struct ShaderInterface {
   // Vertex outputs = fragment inputs, as 32-bit components [location * 4 + component].
   uint32_t varying_count = 0;  // highest used component + 1
   Varying varyings[kMaxVaryingComponents];
-  bool writes_point_size = false;
+  bool writes_point_size = false;    // gl_PointSize: point primitives' side (else 1)
+  bool reads_point_coord = false;    // the fragment stage reads gl_PointCoord
   bool writes_clip_distance = false;  // gl_ClipDistance: its 8 slots (unwritten ones stay 0: inside)
+  bool writes_cull_distance = false;  // gl_CullDistance: its 8 slots (unwritten ones stay 0: kept)
   // Fragment shader properties that decide early tests and skipping.
   bool fragment_discards = false;     // OpKill / demote
   bool fragment_writes_depth = false;

@@ -89,6 +89,8 @@ struct TrianglePrim {
   float inv_w[3];
   int32_t edge_a[3], edge_b[3];  // E_i(p) = A*px + B*py + C, exact
   int64_t edge_c[3];
+  // Point sprites: centre (pixels) and 1 / size, for gl_PointCoord; 0 otherwise.
+  float point_x, point_y, point_inv_size;
   uint32_t* varyings() { return reinterpret_cast<uint32_t*>(this + 1); }
   const uint32_t* varyings() const { return reinterpret_cast<const uint32_t*>(this + 1); }
 };
@@ -164,7 +166,9 @@ constexpr uint32_t kMaxClipDistances = 8;
 void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink);
 void process_line(const DrawContext& ctx, const float* const pos[2], const uint32_t* const var[2],
                   const float* const clip[2], uint32_t provoking, BinSink& sink);
-void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var, const float* clip, BinSink& sink);
+// `size`: gl_PointSize of the vertex (clamped here to the point size range).
+void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var, const float* clip, float size,
+                   BinSink& sink);
 
 // A vertex in framebuffer space: x, y in pixels, z in depth units, 1/w.
 struct ScreenVertex {
@@ -176,7 +180,9 @@ struct ScreenVertex {
 // flat_var (the provoking vertex). Returns false when nothing was binned.
 // Depth bias applies to polygons only (also in polygon modes Line/Point), not
 // to line and point primitives: `polygon` says which.
+// `point`: centre x, y and 1 / size of the point sprite the triangle is half
+// of (TrianglePrim::point_*), or null.
 bool setup_triangle(const DrawContext& ctx, const ScreenVertex v[3], const uint32_t* flat_var, int facing,
-                    bool cull_faces, bool polygon, BinSink& sink);
+                    bool cull_faces, bool polygon, BinSink& sink, const float* point = nullptr);
 
 }  // namespace mosaic::raster::detail

@@ -181,6 +181,8 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
                  (tc.color[a].fast == ColorTarget::Fast::RGBA8Unorm || tc.color[a].fast == ColorTarget::Fast::BGRA8Unorm);
     if (ctx.color_write[a]) atts[n_atts++] = a;
   }
+  // Dual-source blending reads attachment 0's second colour (location 0, Index 1).
+  const bool dual_source = ctx.color_write[0] && uses_src1(s.blend[0]);
   // SIMD groups of W / 4 quads; the set-up above is shared by all of them.
   const uint32_t per_group = W / 4;
   for (uint32_t chunk = 0; chunk < nlive; chunk += per_group) {
@@ -197,6 +199,9 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
       for (uint32_t ai = 0; ai < n_atts; ++ai)
         for (uint32_t c = 0; c < 4; ++c)
           for (uint32_t l = 0; l < WT; ++l) out[atts[ai] * 4 + c][l] = 0;  // (not memset: rep stos starts slowly)
+      if (dual_source)
+        for (uint32_t c = 0; c < 4; ++c)
+          for (uint32_t l = 0; l < WT; ++l) fs.out1[c][l] = 0;
       // Exact edge values at every lane's shading position (the quad's first one
       // plus whole pixel steps), then barycentrics for all lanes at once in
       // structure-of-arrays loops the compiler vectorizes.
@@ -290,6 +295,14 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
       std::memcpy(fc[2], fz, sizeof(float) * WT);
       std::memcpy(fc[3], iw, sizeof(float) * WT);
       std::memcpy(fdepth, fz, sizeof(float) * WT);
+      if (s.interface.reads_point_coord) {
+        // gl_PointCoord = 1/2 + (fragment position - point centre) / size (spec "Basic Point Rasterization").
+        const float cx = t.point_x, cy = t.point_y, is = t.point_inv_size;
+        for (uint32_t l = 0; l < WT; ++l) {
+          fs.point_coord[0][l] = 0.5f + (px[l] - cx) * is;
+          fs.point_coord[1][l] = 0.5f + (py[l] - cy) * is;
+        }
+      }
       for (uint32_t l = 0; l < WT; ++l) facing[l] = ff;
       abi::SimdGroup g;
       g.lane_count = W;
@@ -359,6 +372,12 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
           for (uint32_t p = 0; p < 4; ++p) {
             uint32_t lane = li * 4 + p;
             uint32_t src[4] = {out[a * 4][lane], out[a * 4 + 1][lane], out[a * 4 + 2][lane], out[a * 4 + 3][lane]};
+            uint32_t second[4];
+            const uint32_t* src1 = nullptr;
+            if (a == 0 && dual_source) {
+              for (uint32_t c = 0; c < 4; ++c) second[c] = fs.out1[c][lane];
+              src1 = second;
+            }
             if (s.alpha_to_one && tc.color[a].fmt && tc.color[a].fmt->kind == ValueKind::Float) {
               float one = 1.0f;
               std::memcpy(&src[3], &one, 4);
@@ -377,7 +396,7 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
               if ((round_cov >> (p * S + smp)) & 1) {
                 uint8_t* dst = tc.color_at(a, x, y, smp);
                 if (plain[a]) std::memcpy(dst, encoded, tc.color[a].bytes);
-                else write_color(tc.color[a], s, a, src, dst);
+                else write_color(tc.color[a], s, a, src, src1, dst);
               }
           }
         }

@@ -35,6 +35,18 @@ struct VertexCache {
   }
 };
 
+// Cull distances (spec "Clipping"): a primitive is discarded when all its
+// vertices have a negative distance for the same plane. NaN is not negative.
+bool culled_by_distance(const float* cull_soa, uint32_t cap, const uint32_t* slots, uint32_t n) {
+  for (uint32_t k = 0; k < kMaxClipDistances; ++k) {
+    const float* d = cull_soa + size_t(k) * cap;
+    bool all = true;
+    for (uint32_t i = 0; i < n && all; ++i) all = d[slots[i]] < 0.0f;
+    if (all) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsigned worker) {
@@ -92,6 +104,14 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
   const bool clipd = s.interface.writes_clip_distance;
   float* clip_soa = clipd ? scratch.alloc_array<float>(size_t(kMaxClipDistances) * cap) : nullptr;
   if (clipd) std::memset(clip_soa, 0, size_t(kMaxClipDistances) * cap * 4);
+  // gl_CullDistance outputs, when written; unwritten elements stay 0 (kept).
+  const bool culld = s.interface.writes_cull_distance;
+  float* cull_soa = culld ? scratch.alloc_array<float>(size_t(kMaxClipDistances) * cap) : nullptr;
+  if (culld) std::memset(cull_soa, 0, size_t(kMaxClipDistances) * cap * 4);
+  // gl_PointSize of point primitives, when written (else every point has size 1).
+  const bool psized = s.interface.writes_point_size && s.topology == Topology::PointList;
+  float* psize_soa = psized ? scratch.alloc_array<float>(cap) : nullptr;
+  if (psized) std::fill(psize_soa, psize_soa + cap, 1.0f);
   std::memset(pos_soa, 0, size_t(4) * cap * 4);
   for (uint32_t i = 0; i < cap; ++i) {
     uint32_t id = i < vcount ? ids[i] : ids[0];
@@ -118,6 +138,10 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
     if (clipd)
       for (uint32_t k = 0; k < kMaxClipDistances; ++k)
         group_out[abi::kSlotClipDistance + k] = reinterpret_cast<uint32_t*>(clip_soa + size_t(k) * cap + g);
+    if (culld)
+      for (uint32_t k = 0; k < kMaxClipDistances; ++k)
+        group_out[abi::kSlotCullDistance + k] = reinterpret_cast<uint32_t*>(cull_soa + size_t(k) * cap + g);
+    if (psized) group_out[abi::kSlotPointSize] = reinterpret_cast<uint32_t*>(psize_soa + g);
     abi::SimdGroup grp;
     grp.lane_count = W;
     uint32_t live = std::min(W, vcount - std::min(vcount, g));
@@ -170,6 +194,11 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
   for (uint32_t p = 0; p < prim_count; ++p) {
     const AssembledPrim& ap = prims[p];
     const uint32_t* sl = prim_slots + p * 3;
+    if (culld && culled_by_distance(cull_soa, cap, sl, ap.count)) {
+      w.stats.primitives_in++;
+      w.stats.primitives_culled++;
+      continue;
+    }
     if (ap.count == 3) {
       PrimInput in;
       for (int i = 0; i < 3; ++i) {
@@ -185,7 +214,8 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
       const float* lc[2] = {clip_of(sl[0]), clip_of(sl[1])};
       process_line(ctx, lp, lv, lc, ap.provoking, sink);
     } else {
-      process_point(ctx, pos + sl[0] * 4, var + size_t(sl[0]) * vc, clip_of(sl[0]), sink);
+      process_point(ctx, pos + sl[0] * 4, var + size_t(sl[0]) * vc, clip_of(sl[0]), psized ? psize_soa[sl[0]] : 1.0f,
+                    sink);
     }
   }
 }

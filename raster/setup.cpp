@@ -47,7 +47,7 @@ void BinSink::append(uint32_t tile, const void* prim) {
 }
 
 bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uint32_t* flat_var, int facing,
-                    bool cull_faces, bool polygon, BinSink& sink) {
+                    bool cull_faces, bool polygon, BinSink& sink, const float* point) {
   int32_t X[3], Y[3];
   for (int i = 0; i < 3; ++i) {
     X[i] = snap(vin[i].x);
@@ -102,6 +102,9 @@ bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uin
     if (A > 0 || (A == 0 && B > 0)) t->top_left |= uint8_t(1u << i);
   }
   t->area2 = d;
+  t->point_x = point ? point[0] : 0.0f;
+  t->point_y = point ? point[1] : 0.0f;
+  t->point_inv_size = point ? point[2] : 0.0f;
   t->inv_area2 = float(1.0 / double(d));
   t->min_px = int32_t(px0);
   t->max_px = int32_t(px1);

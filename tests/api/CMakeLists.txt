@@ -84,3 +84,7 @@ add_dependencies(api_raster_ext_test mosaic_api_graphics_shaders mosaic_icd)
 target_compile_definitions(api_raster_ext_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
 mosaic_add_test(NAME api_memory_budget_test SOURCES memory_budget_test.cpp LIBS mosaic_vk_fixture)
 add_dependencies(api_memory_budget_test mosaic_icd)
+mosaic_add_test(NAME api_point_sprite_test SOURCES point_sprite_test.cpp raster_ext_util.cpp graphics_util.cpp
+                LIBS mosaic_vk_fixture)
+add_dependencies(api_point_sprite_test mosaic_api_graphics_shaders mosaic_icd)
+target_compile_definitions(api_point_sprite_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")

@@ -1,9 +1,11 @@
 // The raster extensions through the loader with the validation layer on:
 // VK_EXT_provoking_vertex, VK_EXT_index_type_uint8,
-// VK_EXT_vertex_attribute_divisor and VK_EXT_depth_clip_enable. Every vertex
+// VK_EXT_vertex_attribute_divisor, VK_EXT_depth_clip_enable, dual-source
+// blending (dualSrcBlend) and cull distances (shaderCullDistance). Every vertex
 // has its own red byte and the colour is flat, so a pixel names the vertex
 // that coloured it; the expected vertex (or coverage) is worked out here from
 // the spec's rules.
+#include <algorithm>
 #include <cmath>
 
 #include "api/raster_ext_util.h"
@@ -27,6 +29,8 @@ class RasterExt : public RasterExtTest {
     depth_clip_.depthClipEnable = VK_TRUE;
     divisor_.pNext = &depth_clip_;
     features2_.features.depthClamp = VK_TRUE;
+    features2_.features.dualSrcBlend = VK_TRUE;
+    features2_.features.shaderCullDistance = VK_TRUE;
   }
   VkPhysicalDeviceProvokingVertexFeaturesEXT provoking_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_FEATURES_EXT};
   VkPhysicalDeviceIndexTypeUint8FeaturesEXT uint8_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_INDEX_TYPE_UINT8_FEATURES_EXT};
@@ -329,4 +333,141 @@ TEST_F(RasterExt, DepthClipEnableReported) {
   VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f};
   vkGetPhysicalDeviceFeatures2(physical_, &f2);
   EXPECT_TRUE(f.depthClipEnable);
+}
+
+namespace {
+
+// A blend factor in double precision (spec "Blend Factors"), s0 / s1 the two
+// sources, d the destination, for colour channel c (3: alpha).
+double blend_factor(VkBlendFactor f, int c, const double* s0, const double* s1, const double* d) {
+  switch (f) {
+    case VK_BLEND_FACTOR_ZERO: return 0;
+    case VK_BLEND_FACTOR_ONE: return 1;
+    case VK_BLEND_FACTOR_SRC_ALPHA: return s0[3];
+    case VK_BLEND_FACTOR_DST_COLOR: return d[c];
+    case VK_BLEND_FACTOR_SRC1_COLOR: return s1[c];
+    case VK_BLEND_FACTOR_ONE_MINUS_SRC1_COLOR: return 1 - s1[c];
+    case VK_BLEND_FACTOR_SRC1_ALPHA: return s1[3];
+    case VK_BLEND_FACTOR_ONE_MINUS_SRC1_ALPHA: return 1 - s1[3];
+    default: ADD_FAILURE() << "factor " << f << " not modelled"; return 0;
+  }
+}
+
+}  // namespace
+
+// dual_source.frag writes src0 = (0.6, 0.2, 1.0, 0.5) at Index 0 and
+// src1 = (0.25, 0.75, 0.5, 0.4) at Index 1 over a target cleared to
+// (0.2, 0.4, 0.8, 1.0); every SRC1 factor, as source and destination factor,
+// for colour and alpha. Were Src1 read as 0 (or 1), every case would differ.
+TEST_F(RasterExt, DualSourceBlend) {
+  const double s0[4] = {0.6, 0.2, 1.0, 0.5}, s1[4] = {0.25, 0.75, 0.5, 0.4}, dst[4] = {0.2, 0.4, 0.8, 1.0};
+  struct Case {
+    VkBlendFactor src_color, dst_color, src_alpha, dst_alpha;
+  };
+  const Case cases[] = {
+      {VK_BLEND_FACTOR_SRC1_COLOR, VK_BLEND_FACTOR_ONE_MINUS_SRC1_COLOR, VK_BLEND_FACTOR_SRC1_ALPHA,
+       VK_BLEND_FACTOR_ONE_MINUS_SRC1_ALPHA},
+      {VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_SRC1_ALPHA, VK_BLEND_FACTOR_ONE_MINUS_SRC1_COLOR,
+       VK_BLEND_FACTOR_SRC1_COLOR},
+      {VK_BLEND_FACTOR_ONE_MINUS_SRC1_ALPHA, VK_BLEND_FACTOR_SRC1_COLOR, VK_BLEND_FACTOR_ZERO,
+       VK_BLEND_FACTOR_ONE_MINUS_SRC1_ALPHA},
+  };
+  std::vector<FlatVertex> v = {flat_vertex(0, 0, kSize, 0), flat_vertex(2 * kSize, 0, kSize, 0),
+                               flat_vertex(0, 2 * kSize, kSize, 0)};
+  for (const Case& c : cases) {
+    PipelineSpec p;
+    p.fragment_shader = "dual_source.frag";
+    p.blend = {VK_TRUE, c.src_color, c.dst_color, VK_BLEND_OP_ADD, c.src_alpha, c.dst_alpha, VK_BLEND_OP_ADD, 0xf};
+    DrawSpec d;
+    d.vertex_data = {bytes_of(v)};
+    d.count = 3;
+    for (int k = 0; k < 4; ++k) d.clear[k] = float(dst[k]);
+    std::vector<uint32_t> img = render(p, d);
+    ASSERT_EQ(img.size(), size_t(kSize * kSize));
+    int want[4];
+    for (int ch = 0; ch < 4; ++ch) {
+      VkBlendFactor fs = ch < 3 ? c.src_color : c.src_alpha, fd = ch < 3 ? c.dst_color : c.dst_alpha;
+      double r = s0[ch] * blend_factor(fs, ch, s0, s1, dst) + dst[ch] * blend_factor(fd, ch, s0, s1, dst);
+      want[ch] = int(std::lround(std::clamp(r, 0.0, 1.0) * 255));
+    }
+    int wrong = 0;
+    for (uint32_t px : img)
+      for (int ch = 0; ch < 4; ++ch)
+        if (std::abs(int(px >> (8 * ch) & 0xff) - want[ch]) > 1 && wrong++ < 4)
+          ADD_FAILURE() << "factors " << c.src_color << "/" << c.dst_color << "/" << c.src_alpha << "/" << c.dst_alpha
+                        << ": channel " << ch << " is " << (px >> (8 * ch) & 0xff) << ", expected " << want[ch];
+    EXPECT_EQ(wrong, 0);
+  }
+}
+
+TEST_F(RasterExt, DualSourceBlendReported) {
+  VkPhysicalDeviceFeatures f;
+  vkGetPhysicalDeviceFeatures(physical_, &f);
+  EXPECT_TRUE(f.dualSrcBlend);
+  VkPhysicalDeviceProperties props;
+  vkGetPhysicalDeviceProperties(physical_, &props);
+  EXPECT_EQ(props.limits.maxFragmentDualSrcAttachments, 1u);
+}
+
+// gl_CullDistance (two planes): a triangle or point is discarded when all its
+// vertices have a negative distance for the same plane, and otherwise drawn
+// whole (not clipped where a distance is negative). Zero is not negative.
+TEST_F(RasterExt, CullDistance) {
+  struct Tri {
+    float d0[3], d1[3];
+    bool culled;
+  };
+  const Tri tris[] = {
+      {{-1, -1, -1}, {1, 1, 1}, true},    // all negative for plane 0
+      {{-1, -1, 1}, {1, 1, 1}, false},    // one vertex inside: drawn whole
+      {{0, 0, 0}, {0, 0, 0}, false},      // zero is not negative
+      {{-1, 1, -1}, {-2, -1, -3}, true},  // all negative for plane 1
+      {{-1, -1, 1}, {1, 1, -1}, false},   // negative for different planes
+      {{1, 2, 3}, {1, 2, 3}, false},
+  };
+  std::vector<FlatVertex> v;
+  for (uint32_t i = 0; i < 6; ++i) {
+    const float x0 = 1.0f + 5.0f * float(i);
+    const float xy[3][2] = {{x0, 4}, {x0 + 4, 4}, {x0, 28}};
+    for (int k = 0; k < 3; ++k) {
+      FlatVertex fv = flat_vertex(xy[k][0], xy[k][1], kSize, red_for(i));
+      fv.pos[3] = tris[i].d0[k];
+      fv.color[2] = tris[i].d1[k];
+      v.push_back(fv);
+    }
+  }
+  PipelineSpec p;
+  p.vertex_shader = "cull_distance.vert";
+  DrawSpec d;
+  d.vertex_data = {bytes_of(v)};
+  d.count = uint32_t(v.size());
+  std::vector<uint32_t> img = render(p, d);
+  ASSERT_EQ(img.size(), size_t(kSize * kSize));
+  for (uint32_t i = 0; i < 6; ++i) {
+    // Next to the first two vertices (negative in several cases) and near the third.
+    for (auto [x, y] : {std::pair{2 + 5 * int(i), 5}, std::pair{1 + 5 * int(i), 22}}) {
+      uint32_t got = at(img, x, y);
+      if (tris[i].culled) EXPECT_EQ(got, 0u) << "triangle " << i << " at " << x << "," << y;
+      else EXPECT_EQ(red_of(got), red_for(i)) << "triangle " << i << " at " << x << "," << y;
+    }
+  }
+
+  // Points: plane 0 negative culls, zero and positive keep.
+  const float dists[4] = {-0.5f, 0.0f, 2.0f, -3.0f};
+  std::vector<FlatVertex> pts;
+  for (int i = 0; i < 4; ++i) {
+    FlatVertex fv = flat_vertex(4.5f + 6.0f * float(i), 30.5f, kSize, red_for(uint32_t(i)));
+    fv.pos[3] = dists[i];
+    pts.push_back(fv);
+  }
+  p.topology = VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
+  d.vertex_data = {bytes_of(pts)};
+  d.count = 4;
+  img = render(p, d);
+  ASSERT_EQ(img.size(), size_t(kSize * kSize));
+  for (int i = 0; i < 4; ++i) {
+    uint32_t got = at(img, 4 + 6 * i, 30);
+    if (dists[i] < 0) EXPECT_EQ(got, 0u) << "point " << i;
+    else EXPECT_EQ(red_of(got), red_for(uint32_t(i))) << "point " << i;
+  }
 }

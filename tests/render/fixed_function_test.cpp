@@ -2,7 +2,8 @@
 // (validation layer on, every reported feature enabled) and on lavapipe, and
 // compared: independentBlend, logicOp, depthClamp, depthBiasClamp, depthBounds,
 // sampleRateShading, alphaToOne, fullDrawIndexUint32, imageCubeArray,
-// samplerMirrorClampToEdge, shaderClipDistance, shaderDrawParameters.
+// samplerMirrorClampToEdge, shaderClipDistance, shaderDrawParameters,
+// largePoints (point sprites).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -264,4 +265,19 @@ TEST_F(Render, DrawParameters) {
   s.first_instance = 0;
   s.indirect = true;
   compare("draw-parameters-indexed-indirect", s, {0.5, 2.0}, 1);
+}
+
+// largePoints: points of sizes 1.2 to 23 (gl_PointSize from the colour's
+// alpha) at positions off the pixel grid, shaded with gl_PointCoord.
+TEST_F(Render, PointSprites) {
+  std::vector<Vertex> v;
+  for (int i = 0; i < 12; ++i) {
+    float x = -0.8f + 0.31f * float(i % 6) + 0.013f * float(i), y = i < 6 ? -0.55f : 0.45f;
+    v.push_back({{x, y, 0.5f, 1}, {0, 0, 0.1f * float(i % 4), 0.05f + 0.08f * float(i)}});
+  }
+  Scene s = color_scene(v);
+  s.vertex_spirv = spirv("point_sprite.vert");
+  s.fragment_spirv = spirv("point_coord.frag");
+  s.topology = VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
+  compare("point-sprites", s, {0.5, 2.0}, 1);
 }
