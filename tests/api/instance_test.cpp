@@ -104,7 +104,8 @@ TEST_F(VkTest, ReportedFeaturesMatchImplementation) {
   EXPECT_FALSE(f2.features.geometryShader);
   EXPECT_TRUE(f2.features.fillModeNonSolid);
   EXPECT_TRUE(f13.dynamicRendering);
-  EXPECT_FALSE(f2.features.shaderCullDistance);
+  EXPECT_TRUE(f2.features.shaderCullDistance);  // raster_ext_test CullDistance
+  EXPECT_FALSE(f2.features.wideLines);
 }
 
 TEST(DeviceCreation, UnsupportedFeatureIsRejected) {
