@@ -44,12 +44,14 @@ int32_t output_slot(int32_t spv_builtin) {
     case spv::BuiltIn::FragDepth: return abi::kSlotFragDepth;
     case spv::BuiltIn::ClipDistance: return abi::kSlotClipDistance;
     case spv::BuiltIn::PrimitiveId: return abi::kSlotPrimitiveId;
+    case spv::BuiltIn::CullDistance: return abi::kSlotCullDistance;
     default: return -1;
   }
 }
 uint32_t output_bit(int32_t slot) {
   return slot == int32_t(abi::kSlotPosition) ? 1u : slot == int32_t(abi::kSlotPointSize) ? 2u
-       : slot == int32_t(abi::kSlotFragDepth) ? 4u : slot == int32_t(abi::kSlotPrimitiveId) ? 16u : 8u;
+       : slot == int32_t(abi::kSlotFragDepth) ? 4u : slot == int32_t(abi::kSlotCullDistance) ? 32u
+       : slot == int32_t(abi::kSlotPrimitiveId) ? 64u : 8u;
 }
 
 // Byte size of `type` in the layout `p` uses when it is not explicit.
@@ -68,7 +70,7 @@ void builtin_member(Ctx& c, Ptr& p, const TypeInfo& t, uint32_t k) {
     p.imm += static_cast<uint32_t>(slot) * 4u;
   } else if (p.space == ir::Space::kOutput) {
     int32_t slot = output_slot(t.member_builtin[k]);
-    if (slot < 0) { p.space = ir::Space::kNone; return; }  // e.g. CullDistance: rejected if written
+    if (slot < 0) { p.space = ir::Space::kNone; return; }  // e.g. PrimitiveShadingRate: rejected if written
     p.imm = static_cast<uint32_t>(slot) * 4u;
     c.p.builtin_outputs |= output_bit(slot);
   } else {
@@ -465,6 +467,10 @@ void lower_global_variable(Ctx& c, const spirv::Instruction& in) {
           // gl_PrimitiveIDIn; the fragment stage's gl_PrimitiveID is not supported yet.
           p.builtin = c.p.stage == abi::Stage::kGeometry ? static_cast<int32_t>(ir::Builtin::kPrimitiveId) : -1;
           if (p.builtin < 0) p.space = ir::Space::kNone;
+        } else if (b->second == int32_t(spv::BuiltIn::PointCoord)) {
+          p.space = ir::Space::kInput;
+          p.imm = abi::kSlotPointCoord * 4u;
+          c.p.reads_point_coord = true;
         } else {
           p.builtin = map_builtin(b->second);
           if (p.builtin == static_cast<int32_t>(ir::Builtin::kInvocationId) && c.p.stage != abi::Stage::kGeometry)
@@ -474,6 +480,17 @@ void lower_global_variable(Ctx& c, const spirv::Instruction& in) {
       } else if (vt.op == static_cast<uint16_t>(Op::OpTypeStruct) && !vt.member_builtin.empty() && vt.member_builtin[0] >= 0) {
         p.builtin_members = 1;
         p.space = out ? ir::Space::kOutput : per_vertex ? ir::Space::kInput : ir::Space::kNone;
+      } else if (loc != c.location_of.end() && out && c.index_of.count(id) && c.index_of[id] == 1) {
+        // Dual-source blending: one second source, at location 0 (maxFragmentDualSrcAttachments = 1).
+        uint32_t comp = c.component_of.count(id) ? c.component_of[id] : 0;
+        if (loc->second != 0 || locations(c, p.type) > 1) {
+          c.unsupported("Index 1 output beyond location 0");
+          return;
+        }
+        p.space = ir::Space::kOutput;
+        p.interface_layout = true;
+        p.imm = (abi::kSlotSecondColor + comp) * 4;
+        c.p.builtin_outputs |= 16;
       } else if (loc != c.location_of.end()) {
         uint32_t comp = c.component_of.count(id) ? c.component_of[id] : 0;
         if (loc->second + locations(c, vtype) > abi::kMaxLocations) { c.unsupported("location beyond 31"); return; }

@@ -138,7 +138,14 @@ constexpr uint32_t kSlotPosition = kMaxLocations * 4;    // 4 slots: gl_Position
 constexpr uint32_t kSlotPointSize = kSlotPosition + 4;
 constexpr uint32_t kSlotFragDepth = kSlotPointSize + 1;
 constexpr uint32_t kSlotClipDistance = kSlotFragDepth + 1;  // 8 slots
-constexpr uint32_t kSlotPrimitiveId = kSlotClipDistance + 8;  // geometry output gl_PrimitiveID
+// Fragment input gl_PointCoord.xy: an input slot the rasterizer fills for
+// point primitives, so both backends read it as they read any input.
+constexpr uint32_t kSlotPointCoord = kSlotClipDistance + 8;  // 2 slots
+// Fragment output location 0 with Index 1: the second source of dual-source
+// blending (Src1 blend factors).
+constexpr uint32_t kSlotSecondColor = kSlotPointCoord + 2;  // 4 slots
+constexpr uint32_t kSlotCullDistance = kSlotSecondColor + 4;  // 8 slots: gl_CullDistance
+constexpr uint32_t kSlotPrimitiveId = kSlotCullDistance + 8;  // geometry output gl_PrimitiveID
 constexpr uint32_t kSlotCount = kSlotPrimitiveId + 1;
 
 // Geometry inputs are per-vertex arrays: vertex v's slot s is input slot

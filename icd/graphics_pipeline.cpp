@@ -44,6 +44,7 @@ void fill_interface(const Shader& vs, const Shader* gs, const Shader* fs, raster
   io.vertex_output_count = output_count(v);
   io.vertex_writes_point_size = v.builtin_outputs & 2;
   io.vertex_writes_clip_distance = v.builtin_outputs & 8;
+  io.writes_cull_distance = !gs && (v.builtin_outputs & 32);  // a geometry stage's are not carried yet
   if (!fs) return;
   const Reflection& f = fs->reflection();
   for (const ir::InterfaceVar& in : f.inputs) {
@@ -61,6 +62,7 @@ void fill_interface(const Shader& vs, const Shader* gs, const Shader* fs, raster
   for (const ir::InterfaceVar& o : f.outputs) io.color_outputs |= 1u << o.location;
   io.fragment_discards = f.discards;
   io.fragment_writes_depth = f.builtin_outputs & 4;
+  io.reads_point_coord = f.reads_point_coord;
   io.fragment_has_side_effects = f.has_side_effects;
   io.early_fragment_tests = f.early_fragment_tests;
 }

@@ -6,6 +6,8 @@
 #include "compiler/subgroup.h"
 
 #include "icd/command_buffer.h"
+#include "icd/memory.h"
+#include "raster/draw.h"
 
 #include <cstdio>
 #include <cstring>
@@ -60,7 +62,7 @@ void fill_limits(VkPhysicalDeviceLimits& l) {
   l.maxGeometryTotalOutputComponents = 1024;
   l.maxFragmentInputComponents = 128;
   l.maxFragmentOutputAttachments = 8;
-  l.maxFragmentDualSrcAttachments = 0;
+  l.maxFragmentDualSrcAttachments = 1;  // location 0 Index 1 (abi::kSlotSecondColor)
   l.maxFragmentCombinedOutputResources = 8 + 1024;
   l.maxComputeSharedMemorySize = 32768;
   l.maxComputeWorkGroupCount[0] = l.maxComputeWorkGroupCount[1] = l.maxComputeWorkGroupCount[2] = 65535;
@@ -106,17 +108,20 @@ void fill_limits(VkPhysicalDeviceLimits& l) {
   l.maxSampleMaskWords = 1;
   l.timestampComputeAndGraphics = VK_TRUE;
   l.timestampPeriod = 1.0f;  // nanoseconds
-  // Clip distances are clip planes in raster/clip.cpp; cull distances are not
-  // implemented (shaderCullDistance off).
+  // Clip distances are clip planes in raster/clip.cpp; cull distances discard
+  // primitives in raster/front_end.cpp. Each has its own 8 output slots.
   l.maxClipDistances = 8;
-  l.maxCullDistances = 0;
-  l.maxCombinedClipAndCullDistances = 8;
+  l.maxCullDistances = 8;
+  l.maxCombinedClipAndCullDistances = 16;
   l.discreteQueuePriorities = 2;
-  l.pointSizeRange[0] = 1.0f;
-  l.pointSizeRange[1] = 1.0f;
+  // gl_PointSize is clamped to this range (raster/clip.cpp clamp_point_size).
+  l.pointSizeRange[0] = raster::kMinPointSize;
+  l.pointSizeRange[1] = raster::kMaxPointSize;
   l.lineWidthRange[0] = 1.0f;
   l.lineWidthRange[1] = 1.0f;
-  l.pointSizeGranularity = 0.0f;
+  // A point's corners snap to 1/256 pixel like any vertex, so every multiple of
+  // 1/8 is drawn at its size (to the sub-pixel grid).
+  l.pointSizeGranularity = 0.125f;
   l.lineWidthGranularity = 0.0f;
   l.strictLines = VK_FALSE;
   l.standardSampleLocations = VK_TRUE;
@@ -145,7 +150,9 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.p12.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_PROPERTIES;
   c.p13.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_PROPERTIES;
   // Features: implemented and tested ones only.
-  c.features.fillModeNonSolid = VK_TRUE;  // tests/render: polygon mode LINE and POINT against lavapipe
+  c.features.fillModeNonSolid = VK_TRUE;
+  c.features.largePoints = VK_TRUE;
+  c.features.dualSrcBlend = VK_TRUE;  // raster_ext_test DualSourceBlend (every Src1 factor)  // raster_ext_test PointSizes, PointCoord (point sprites)  // tests/render: polygon mode LINE and POINT against lavapipe
   // tests/api/query_test.cpp: exact sample counts, every statistic, draws in secondaries.
   c.features.occlusionQueryPrecise = VK_TRUE;
   c.features.pipelineStatisticsQuery = VK_TRUE;
@@ -171,6 +178,7 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.features.imageCubeArray = VK_TRUE;  // render_fixed_function_test CubeArray
   c.features.shaderClipDistance = VK_TRUE;  // render_fixed_function_test ClipDistances
   c.features.geometryShader = VK_TRUE;      // geometry_shader_test (no streams, no gl_Layer / gl_PrimitiveID in fragments)
+  c.features.shaderCullDistance = VK_TRUE;  // raster_ext_test CullDistance
   c.features.robustBufferAccess = VK_TRUE;  // api_shader_features_test RobustBufferAccess
   c.features.shaderUniformBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays
   c.features.shaderStorageBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays
@@ -326,6 +334,27 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceFeatures2(VkPhysicalDevice ph
   if (auto* gpl = find_in_chain_mut<VkPhysicalDeviceGraphicsPipelineLibraryFeaturesEXT>(
           pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_GRAPHICS_PIPELINE_LIBRARY_FEATURES_EXT))
     gpl->graphicsPipelineLibrary = VK_TRUE;
+  // VK_EXT_provoking_vertex (tests/api/raster_ext_test.cpp ProvokingVertex*): no
+  // transform feedback, so nothing to preserve there.
+  if (auto* pv = find_in_chain_mut<VkPhysicalDeviceProvokingVertexFeaturesEXT>(
+          pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_FEATURES_EXT)) {
+    pv->provokingVertexLast = VK_TRUE;
+    pv->transformFeedbackPreservesProvokingVertex = VK_FALSE;
+  }
+  // VK_EXT_index_type_uint8 (raster_ext_test IndexTypeUint8*: restart index 0xFF).
+  if (auto* u8 = find_in_chain_mut<VkPhysicalDeviceIndexTypeUint8FeaturesEXT>(
+          pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_INDEX_TYPE_UINT8_FEATURES_EXT))
+    u8->indexTypeUint8 = VK_TRUE;
+  // VK_EXT_vertex_attribute_divisor (raster_ext_test VertexAttributeDivisor: 0, 1, 3).
+  if (auto* dv = find_in_chain_mut<VkPhysicalDeviceVertexAttributeDivisorFeaturesEXT>(
+          pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VERTEX_ATTRIBUTE_DIVISOR_FEATURES_EXT)) {
+    dv->vertexAttributeInstanceRateDivisor = VK_TRUE;
+    dv->vertexAttributeInstanceRateZeroDivisor = VK_TRUE;
+  }
+  // VK_EXT_depth_clip_enable (raster_ext_test DepthClipEnable: clipping and clamping apart).
+  if (auto* dc = find_in_chain_mut<VkPhysicalDeviceDepthClipEnableFeaturesEXT>(
+          pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_CLIP_ENABLE_FEATURES_EXT))
+    dc->depthClipEnable = VK_TRUE;
 }
 
 VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceProperties(VkPhysicalDevice physicalDevice,
@@ -357,6 +386,16 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceProperties2(VkPhysicalDevice 
       // stage's Flat / NoPerspective need not match.
       gp->graphicsPipelineLibraryIndependentInterpolationDecoration = VK_TRUE;
     }
+    if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_PROPERTIES_EXT) {
+      auto* pv = reinterpret_cast<VkPhysicalDeviceProvokingVertexPropertiesEXT*>(s);
+      // The mode is per draw (raster::DrawState), so pipelines of one render
+      // pass may differ.
+      pv->provokingVertexModePerPipeline = VK_TRUE;
+      pv->transformFeedbackPreservesTriangleFanProvokingVertex = VK_FALSE;
+    }
+    if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VERTEX_ATTRIBUTE_DIVISOR_PROPERTIES_EXT)
+      // The element index is first_instance + instance / divisor in 64 bits (raster/vertex_fetch.cpp).
+      reinterpret_cast<VkPhysicalDeviceVertexAttributeDivisorPropertiesEXT*>(s)->maxVertexAttribDivisor = UINT32_MAX;
   }
 }
 
@@ -402,6 +441,10 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceMemoryProperties(VkPhysicalDe
 VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceMemoryProperties2(VkPhysicalDevice physicalDevice,
                                                                      VkPhysicalDeviceMemoryProperties2* pProps) {
   memory_properties(pdev(physicalDevice), &pProps->memoryProperties);
+  // VK_EXT_memory_budget (api_memory_budget_test).
+  if (auto* b = find_in_chain_mut<VkPhysicalDeviceMemoryBudgetPropertiesEXT>(
+          pProps->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MEMORY_BUDGET_PROPERTIES_EXT))
+    fill_memory_budget(pdev(physicalDevice), b);
 }
 
 // No external memory, fence or semaphore handle types are supported: report none.

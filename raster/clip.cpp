@@ -1,5 +1,6 @@
 // Clipping in homogeneous space (Vulkan clip volume: -w <= x, y <= w,
-// 0 <= z <= w). Near and far are clipped exactly (not when depth clamp is on);
+// 0 <= z <= w). Near and far are clipped exactly unless depth clipping is off
+// (DrawState::depth_clip: depth clamp, or VK_EXT_depth_clip_enable);
 // x and y only against the guard band, which is as wide as the fixed-point
 // range allows, so most triangles are never clipped in x/y. A w > 0 plane
 // keeps w <= 0 from ever reaching setup. Then the viewport transform, and the
@@ -39,7 +40,7 @@ struct ClipSetup {
 // The planes a primitive with vertices `p` (clip distances `clip`, or null)
 // needs; false when it is trivially outside.
 bool choose_planes(const DrawContext& ctx, const double (*p)[4], const float* const* clip, int n, ClipSetup& cs) {
-  bool clamp = ctx.state.depth_clamp;
+  const bool clip_z = ctx.state.depth_clip;
   // Trivial reject against the view volume.
   auto all_out = [&](auto f) {
     for (int i = 0; i < n; ++i)
@@ -50,7 +51,7 @@ bool choose_planes(const DrawContext& ctx, const double (*p)[4], const float* co
       all_out([](const double* q) { return q[1] > q[3]; }) || all_out([](const double* q) { return q[1] < -q[3]; }) ||
       all_out([](const double* q) { return q[3] <= 0; }))
     return false;
-  if (!clamp && (all_out([](const double* q) { return q[2] < 0; }) || all_out([](const double* q) { return q[2] > q[3]; })))
+  if (clip_z && (all_out([](const double* q) { return q[2] < 0; }) || all_out([](const double* q) { return q[2] > q[3]; })))
     return false;
   if (clip) {
     for (int k = 0; k < int(kMaxClipDistances); ++k) {
@@ -68,7 +69,7 @@ bool choose_planes(const DrawContext& ctx, const double (*p)[4], const float* co
       }
     }
   };
-  if (!clamp) {
+  if (clip_z) {
     add(0, 0, 1, 0);   // near: z >= 0
     add(0, 0, -1, 1);  // far: z <= w
   }
@@ -188,9 +189,12 @@ bool emit_line(const DrawContext& ctx, const ScreenVertex& a, const ScreenVertex
   return r0 || r1;
 }
 
+// A point as the spec's square of side `size` centred on it: two triangles,
+// so the top-left rule decides samples on its sides.
 bool emit_point(const DrawContext& ctx, const ScreenVertex& p, const uint32_t* flat, int facing, bool polygon,
-                BinSink& sink) {
-  const double h = 0.5;  // PointSize 1 (the ABI has no PointSize output yet)
+                float size, BinSink& sink) {
+  const double h = 0.5 * double(size);
+  const float sprite[3] = {float(p.x), float(p.y), 1.0f / size};
   ScreenVertex q[4] = {p, p, p, p};
   q[0].x -= h; q[0].y -= h;
   q[1].x += h; q[1].y -= h;
@@ -198,9 +202,14 @@ bool emit_point(const DrawContext& ctx, const ScreenVertex& p, const uint32_t* f
   q[3].x -= h; q[3].y += h;
   ScreenVertex t0[3] = {q[0], q[1], q[2]}, t1[3] = {q[0], q[2], q[3]};
   int f = facing < 0 ? 1 : facing;
-  bool r0 = setup_triangle(ctx, t0, flat, f, false, polygon, sink);
-  bool r1 = setup_triangle(ctx, t1, flat, f, false, polygon, sink);
+  bool r0 = setup_triangle(ctx, t0, flat, f, false, polygon, sink, sprite);
+  bool r1 = setup_triangle(ctx, t1, flat, f, false, polygon, sink, sprite);
   return r0 || r1;
+}
+
+// gl_PointSize within pointSizeRange (NaN gives the smallest).
+float clamp_point_size(float size) {
+  return size >= kMinPointSize ? (size <= kMaxPointSize ? size : kMaxPointSize) : kMinPointSize;
 }
 
 }  // namespace
@@ -247,7 +256,7 @@ void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink
     if ((front && (cm & 1)) || (!front && (cm & 2))) { st.primitives_culled++; return; }
     for (int i = 0; i < n; ++i) {
       if (mode == PolygonMode::Line) any |= emit_line(ctx, sv[i], sv[(i + 1) % n], flat, front ? 1 : 0, true, sink);
-      else any |= emit_point(ctx, sv[i], flat, front ? 1 : 0, true, sink);
+      else any |= emit_point(ctx, sv[i], flat, front ? 1 : 0, true, 1.0f, sink);
     }
   }
   if (!any) st.primitives_culled++;
@@ -279,20 +288,21 @@ void process_line(const DrawContext& ctx, const float* const pos[2], const uint3
   if (!emit_line(ctx, a, b, var[provoking], 1, false, sink)) st.primitives_culled++;
 }
 
-void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var, const float* clip, BinSink& sink) {
+void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var, const float* clip, float size,
+                   BinSink& sink) {
   RenderStats& st = *sink.stats;
   st.primitives_in++;
   uint32_t vc = ctx.varying_count;
   // A point whose vertex is outside the clip volume is discarded whole.
   bool inside = finite4(pos) && pos[3] > 0 && pos[0] >= -pos[3] && pos[0] <= pos[3] && pos[1] >= -pos[3] &&
-                pos[1] <= pos[3] && (ctx.state.depth_clamp || (pos[2] >= 0 && pos[2] <= pos[3]));
+                pos[1] <= pos[3] && (!ctx.state.depth_clip || (pos[2] >= 0 && pos[2] <= pos[3]));
   for (uint32_t k = 0; clip && k < kMaxClipDistances; ++k) inside = inside && !(clip[k] < 0);
   if (!inside) { st.primitives_culled++; return; }
   if (sink.query) sink.query->clip_primitives++;
   Vert v;
   load(v, pos, var, clip, vc);
   ScreenVertex s = project(ctx, v);
-  if (!emit_point(ctx, s, var, 1, false, sink)) st.primitives_culled++;
+  if (!emit_point(ctx, s, var, 1, false, clamp_point_size(size), sink)) st.primitives_culled++;
 }
 
 }  // namespace mosaic::raster::detail

@@ -137,7 +137,8 @@ void run_geometry_stage(PassState& pass, const DrawContext& ctx, const Assembled
           const float* lc[2] = {clip_of(ap.pos[0]), clip_of(ap.pos[1])};
           process_line(ctx, lp, lv, lc, ap.provoking, sink);
         } else {
-          process_point(ctx, pos_of(v), var_of(v), clip_of(v), sink);
+          // Size 1: shaderTessellationAndGeometryPointSize is not reported.
+          process_point(ctx, pos_of(v), var_of(v), clip_of(v), 1.0f, sink);
         }
       }
     }

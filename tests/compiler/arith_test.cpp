@@ -65,13 +65,16 @@ TEST_P(Arith, Float) {
   ASSERT_OK(run(rs));
   std::vector<float> o = bufs[2].as<float>();
   std::vector<int32_t> oi = bufs[2].as<int32_t>();
+  // Arithmetic NaN results are the canonical quiet NaN 0x7fc00000 (ir_eval.h),
+  // where x86 makes 0/0 the negative default NaN.
+  auto canon = [](float f) { return f != f ? 0x7fc00000u : bits(f); };
   for (size_t i = 0; i < n; ++i) {
     float x = a[i], y = b[i];
     auto at = [&](int k) { return o[i * 20 + k]; };
-    EXPECT_EQ(bits(at(0)), bits(x + y));
-    EXPECT_EQ(bits(at(1)), bits(x - y));
-    EXPECT_EQ(bits(at(2)), bits(x * y));
-    EXPECT_EQ(bits(at(3)), bits(x / y)) << x << "/" << y;
+    EXPECT_EQ(bits(at(0)), canon(x + y));
+    EXPECT_EQ(bits(at(1)), canon(x - y));
+    EXPECT_EQ(bits(at(2)), canon(x * y));
+    EXPECT_EQ(bits(at(3)), canon(x / y)) << x << "/" << y;
     EXPECT_EQ(bits(at(4)), bits(-x));
     EXPECT_EQ(oi[i * 20 + 5], (x < y) | ((x <= y) << 1) | ((x > y) << 2) | ((x >= y) << 3) | ((x == y) << 4) | ((x != y) << 5));
     auto ftos = [](float f) { return f >= 2147483647.0f ? INT32_MAX : f <= -2147483648.0f ? INT32_MIN : static_cast<int32_t>(f); };
