@@ -55,10 +55,12 @@ add_library(mosaic_icd SHARED
   sync.cpp
   wsi_surface.cpp
   wsi_swapchain.cpp
+  wsi_wayland.cpp
   wsi_x11.cpp
 )
 target_include_directories(mosaic_icd PUBLIC ${PROJECT_SOURCE_DIR} ${GEN_DIR})
-# X client libraries are opened with dlopen (wsi_x11.cpp): headers only, no link.
+# X and Wayland client libraries are opened with dlopen (wsi_x11.cpp,
+# wsi_wayland.cpp): headers only, no link.
 target_link_libraries(mosaic_icd PRIVATE mosaic_raster mosaic_compiler Threads::Threads ${CMAKE_DL_LIBS})
 # Only the loader interface is exported; everything else is reached through it.
 set_target_properties(mosaic_icd PROPERTIES

@@ -21,10 +21,16 @@ struct XlibSurfaceData {
   void* display;         // Display*
   unsigned long window;  // Window
 };
+struct WaylandSurfaceData {
+  VkIcdSurfaceBase base;
+  void* display;  // wl_display*
+  void* surface;  // wl_surface*
+};
 union Surface {
   VkIcdSurfaceBase base;
   XcbSurfaceData xcb;
   XlibSurfaceData xlib;
+  WaylandSurfaceData wayland;
   VkIcdSurfaceHeadless headless;
 };
 
@@ -35,7 +41,9 @@ inline Surface* surface_of(VkSurfaceKHR s) { return reinterpret_cast<Surface*>(s
 class Presenter {
  public:
   virtual ~Presenter() = default;
-  // The window's size now; false when the window no longer exists.
+  // The window's size now; false when the window no longer exists. A window
+  // that takes the size of what is shown on it (Wayland) gives
+  // {0xFFFFFFFF, 0xFFFFFFFF}: every swapchain extent fits it.
   virtual bool window_extent(VkExtent2D* extent) = 0;
   // Shows one image (rows of width * 4 bytes, row_pitch apart) at the window's
   // top-left corner; false when the window is gone.
@@ -46,9 +54,21 @@ class Presenter {
 // reason in *result when the X libraries or the connection are unusable.
 std::unique_ptr<Presenter> make_x11_presenter(const Surface* surface, VkResult* result);
 
+// The wl_shm presenter of a Wayland surface (wsi_wayland.cpp); nullptr with the
+// reason in *result when libwayland-client or the display is unusable. FIFO and
+// MAILBOX swapchains (wait_frame) wait, boundedly, for the compositor's frame
+// callback of the previous image before showing the next.
+std::unique_ptr<Presenter> make_wayland_presenter(const Surface* surface, bool wait_frame, VkResult* result);
+// VK_SUCCESS, or VK_ERROR_SURFACE_LOST_KHR when the library does not load or the
+// display's connection has failed.
+VkResult wayland_surface_status(const Surface* surface);
+
+// The presenter for a window surface (not headless).
+std::unique_ptr<Presenter> make_presenter(const Surface* surface, VkPresentModeKHR mode, VkResult* result);
+
 // The window's size for the surface queries: VK_SUCCESS, or
-// VK_ERROR_SURFACE_LOST_KHR when the window is gone. Headless surfaces have no
-// size of their own (the swapchain decides): {0xFFFFFFFF, 0xFFFFFFFF}.
+// VK_ERROR_SURFACE_LOST_KHR when the window is gone. Headless and Wayland
+// surfaces have no size of their own (the swapchain decides): {0xFFFFFFFF, 0xFFFFFFFF}.
 VkResult surface_current_extent(const Surface* surface, VkExtent2D* extent);
 
 // The formats, present modes and image usages a swapchain may use.

@@ -29,6 +29,7 @@ bool surface_platform_supported(const Surface* s) {
     case VK_ICD_WSI_PLATFORM_HEADLESS:
     case VK_ICD_WSI_PLATFORM_XCB:
     case VK_ICD_WSI_PLATFORM_XLIB:
+    case VK_ICD_WSI_PLATFORM_WAYLAND:
       return true;
     default:
       return false;
@@ -40,11 +41,21 @@ VkResult surface_current_extent(const Surface* s, VkExtent2D* extent) {
     *extent = {0xFFFFFFFFu, 0xFFFFFFFFu};
     return VK_SUCCESS;
   }
+  if (s->base.platform == VK_ICD_WSI_PLATFORM_WAYLAND) {
+    *extent = {0xFFFFFFFFu, 0xFFFFFFFFu};
+    return wayland_surface_status(s);
+  }
   VkResult r = VK_SUCCESS;
   std::unique_ptr<Presenter> p = make_x11_presenter(s, &r);
   if (!p) return r;
   if (!p->window_extent(extent)) MOSAIC_FAIL(VK_ERROR_SURFACE_LOST_KHR, "surface query: the window is gone");
   return VK_SUCCESS;
+}
+
+std::unique_ptr<Presenter> make_presenter(const Surface* s, VkPresentModeKHR mode, VkResult* result) {
+  if (s->base.platform == VK_ICD_WSI_PLATFORM_WAYLAND)
+    return make_wayland_presenter(s, mode != VK_PRESENT_MODE_IMMEDIATE_KHR, result);
+  return make_x11_presenter(s, result);
 }
 
 }  // namespace mosaic

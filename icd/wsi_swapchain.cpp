@@ -25,6 +25,12 @@ void release_image(Swapchain* sc, uint32_t index) {
   sc->device->sync_cv.notify_all();
 }
 
+// Whether a swapchain of `extent` matches a window of `window` (which may take any size).
+bool fits(VkExtent2D window, VkExtent2D extent) {
+  if (window.width == 0xFFFFFFFFu) return true;
+  return window.width == extent.width && window.height == extent.height;
+}
+
 template <class T, size_t N>
 bool listed(const T (&list)[N], bool (*same)(const T&, const void*), const void* want) {
   for (const T& t : list)
@@ -163,7 +169,7 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateSwapchainKHR(VkDevice device, const 
   VkResult result = VK_SUCCESS;
   std::unique_ptr<Presenter> presenter;
   if (surface->base.platform != VK_ICD_WSI_PLATFORM_HEADLESS) {
-    presenter = make_x11_presenter(surface, &result);
+    presenter = make_presenter(surface, pCreateInfo->presentMode, &result);
     if (!presenter) return result;
     VkExtent2D e;
     if (!presenter->window_extent(&e)) MOSAIC_FAIL(VK_ERROR_SURFACE_LOST_KHR, "vkCreateSwapchainKHR: the window is gone");
@@ -217,7 +223,7 @@ static VkResult acquire(Swapchain* sc, uint64_t timeout, VkSemaphore semaphore, 
   if (sc->presenter) {
     VkExtent2D e;
     if (!sc->presenter->window_extent(&e)) MOSAIC_FAIL(VK_ERROR_SURFACE_LOST_KHR, "vkAcquireNextImageKHR: the window is gone");
-    if (e.width != sc->extent.width || e.height != sc->extent.height)
+    if (!fits(e, sc->extent))
       MOSAIC_FAIL(VK_ERROR_OUT_OF_DATE_KHR, "vkAcquireNextImageKHR: the window is %ux%u, the swapchain %ux%u", e.width,
                   e.height, sc->extent.width, sc->extent.height);
   }
@@ -268,7 +274,7 @@ static VkResult present_one(Queue* q, Swapchain* sc, uint32_t index, const VkPre
     VkExtent2D e;
     if (!sc->presenter->window_extent(&e))
       r = VK_ERROR_SURFACE_LOST_KHR;
-    else if (e.width != sc->extent.width || e.height != sc->extent.height)
+    else if (!fits(e, sc->extent))
       r = VK_SUBOPTIMAL_KHR;  // shown clipped to the window; the next acquire is OUT_OF_DATE
   }
   if (index >= sc->images.size()) MOSAIC_FAIL(VK_ERROR_OUT_OF_DATE_KHR, "vkQueuePresentKHR: no image %u", index);

@@ -1,4 +1,4 @@
-# The ICD must load where no X client library is installed: it opens them with
+# The ICD must load where no X or Wayland client library is installed: it opens them with
 # dlopen when a surface needs them, so none may be among its NEEDED libraries.
 find_program(READELF readelf REQUIRED)
 execute_process(COMMAND ${READELF} -d ${ICD_LIB} RESULT_VARIABLE rc OUTPUT_VARIABLE out)
