@@ -9,6 +9,7 @@ packages=(
   llvm-19-dev libglm-dev libgtest-dev libgmock-dev libbenchmark-dev libpng-dev xvfb
   vkd3d-demos  # vkd3d-gears: a third real program for the presenting tests
   libx11-dev libxcb1-dev libxcb-shm0-dev libx11-xcb-dev  # WSI headers (the ICD dlopens the libraries)
+  libwayland-dev wayland-protocols weston  # Wayland headers, xdg-shell for the test, headless compositor
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,8 +1,8 @@
 // Presenting to Wayland surfaces on a private headless weston (started by the
-// test with kiosk-shell and the pixman renderer; skipped where there is no
-// weston): surface queries, acquire/present loops in every present mode, a
-// swapchain recreated at another size, and the compositor's own screenshot
-// (weston-screenshooter) shows exactly the cleared colours. A surface without a
+// test with the pixman renderer; skipped where there is no weston): surface
+// queries, acquire/present loops in every present mode, a swapchain recreated
+// at another size, and the compositor's own screenshot (weston-screenshooter)
+// shows a window of exactly the swapchain's size in exactly the cleared colour. A surface without a
 // role never gets frame callbacks: FIFO must still make progress. A compositor
 // that dies gives VK_ERROR_SURFACE_LOST_KHR without a crash.
 #include "wsi/wsi_fixture.h"
@@ -15,6 +15,7 @@
 #include <unistd.h>
 #include <wayland-client.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -27,7 +28,7 @@
 namespace mosaic_test {
 namespace {
 
-constexpr int kOutputWidth = 320, kOutputHeight = 240;
+constexpr int kOutputWidth = 640, kOutputHeight = 480;
 
 std::string g_runtime_dir;  // private XDG_RUNTIME_DIR (0700) for every compositor of this process
 
@@ -62,7 +63,14 @@ pid_t spawn(const std::vector<std::string>& argv, const char* cwd = nullptr) {
 class Weston {
  public:
   explicit Weston(const std::string& socket) : socket_(socket) {
-    pid_ = spawn({"weston", "--backend=headless-backend.so", "--shell=kiosk-shell.so", "--use-pixman", "--debug",
+    // No fade-in of the output or of new windows: the screenshots show the colours as presented.
+    const std::string config = g_runtime_dir + "/" + socket + ".ini";
+    if (FILE* f = std::fopen(config.c_str(), "w")) {
+      std::fputs("[shell]\nstartup-animation=none\nanimation=none\nclose-animation=none\n", f);
+      std::fclose(f);
+    }
+    // --debug offers the screenshooter protocol; pixman renders real pixels.
+    pid_ = spawn({"weston", "--config=" + config, "--backend=headless-backend.so", "--use-pixman", "--debug",
                   "--socket=" + socket, "--width=" + std::to_string(kOutputWidth),
                   "--height=" + std::to_string(kOutputHeight), "--idle-time=0"});
     for (int i = 0; pid_ > 0 && i < 500; ++i) {  // up to 10 s
@@ -105,7 +113,6 @@ struct Client {
   xdg_surface* xsurface = nullptr;
   xdg_toplevel* toplevel = nullptr;
   bool configured = false;
-  int32_t configured_width = 0, configured_height = 0;
 
   ~Client() {
     if (toplevel) xdg_toplevel_destroy(toplevel);
@@ -131,12 +138,8 @@ const xdg_surface_listener kXdgSurface = {[](void* data, xdg_surface* s, uint32_
   xdg_surface_ack_configure(s, serial);
   static_cast<Client*>(data)->configured = true;
 }};
-const xdg_toplevel_listener kToplevel = {
-    [](void* data, xdg_toplevel*, int32_t w, int32_t h, wl_array*) {
-      static_cast<Client*>(data)->configured_width = w;
-      static_cast<Client*>(data)->configured_height = h;
-    },
-    [](void*, xdg_toplevel*) {}};
+const xdg_toplevel_listener kToplevel = {[](void*, xdg_toplevel*, int32_t, int32_t, wl_array*) {},
+                                          [](void*, xdg_toplevel*) {}};
 
 class WaylandPresent : public WsiTest {
  protected:
@@ -166,8 +169,7 @@ class WaylandPresent : public WsiTest {
     client_.reset();
   }
 
-  // Connects to `socket`; a toplevel (fullscreen under kiosk-shell) when
-  // `toplevel`, else a wl_surface without a role, which is never shown.
+  // Connects to `socket`; a toplevel window when `toplevel`, else a wl_surface without a role, which is never shown.
   void connect(const std::string& socket, bool toplevel) {
     client_ = std::make_unique<Client>();
     Client& c = *client_;
@@ -273,71 +275,80 @@ TEST_F(WaylandPresent, PresentationSupportAndSurfaceQueries) {
     EXPECT_NE(std::find(modes.begin(), modes.end(), m), modes.end()) << "present mode " << m;
 }
 
-// Every mode at the output's size, each swapchain replacing the previous one,
-// then a smaller one: the screenshot shows the last colour of each, exactly.
+// Where the window shows exactly `rgb`: the bounding box of those pixels and
+// how many there are.
+struct Found {
+  uint32_t x0 = UINT32_MAX, y0 = UINT32_MAX, x1 = 0, y1 = 0, count = 0;
+  uint32_t width() const { return count ? x1 - x0 + 1 : 0; }
+  uint32_t height() const { return count ? y1 - y0 + 1 : 0; }
+};
+Found find_colour(const mosaic::imagediff::Image& img, uint8_t r, uint8_t g, uint8_t b) {
+  Found f;
+  for (uint32_t y = 0; y < img.height; ++y)
+    for (uint32_t x = 0; x < img.width; ++x) {
+      const uint8_t* p = img.pixel(x, y);
+      if (p[0] != r || p[1] != g || p[2] != b) continue;
+      f.x0 = std::min(f.x0, x), f.y0 = std::min(f.y0, y), f.x1 = std::max(f.x1, x), f.y1 = std::max(f.y1, y);
+      ++f.count;
+    }
+  return f;
+}
+
+// Every mode, each swapchain replacing the previous one, then a smaller one:
+// the compositor shows a window of the swapchain's size, all of it in the
+// last colour presented, and after the resize nothing of the old colour.
 TEST_F(WaylandPresent, EveryPresentModeAndResizeReachTheCompositor) {
   connect(g_weston->socket(), true);
-  // kiosk-shell makes the toplevel fullscreen: the configure names the output's size.
-  EXPECT_EQ(client_->configured_width, kOutputWidth);
-  EXPECT_EQ(client_->configured_height, kOutputHeight);
+  const uint32_t w = 200, h = 150;
   const VkPresentModeKHR modes[] = {VK_PRESENT_MODE_FIFO_KHR, VK_PRESENT_MODE_MAILBOX_KHR,
                                     VK_PRESENT_MODE_IMMEDIATE_KHR};
   VkSwapchainKHR old = VK_NULL_HANDLE;
   for (VkPresentModeKHR mode : modes) {
-    VkSwapchainCreateInfoKHR ci = swapchain_info(kOutputWidth, kOutputHeight, 3, mode);
+    VkSwapchainCreateInfoKHR ci = swapchain_info(w, h, 3, mode);
     ci.oldSwapchain = old;
     VkSwapchainKHR sc = make_swapchain(ci);
     ASSERT_NE(sc, VK_NULL_HANDLE);
     const auto start = std::chrono::steady_clock::now();
     present_frames(sc, 12, {{0.0f, 0.0f, 1.0f, 1.0f}});
-    // FIFO shows at most one image per refresh (60 Hz); 12 frames take 11 refreshes at least.
+    // FIFO shows at most one image per refresh (60 Hz); 12 frames take 10 refreshes at least.
     if (mode == VK_PRESENT_MODE_FIFO_KHR) {
       EXPECT_GT(seconds_since(start), 10.0 / 60.0);
     }
     EXPECT_LT(seconds_since(start), 10.0) << "present mode " << mode;
     old = sc;
   }
-  // Let the last images reach the compositor, then read its output back.
-  wl_display_roundtrip(client_->display);
-  usleep(100000);
-  mosaic::imagediff::Image full = screenshot();
-  if (full.width) {
-    ASSERT_EQ(full.width, uint32_t(kOutputWidth));
-    ASSERT_EQ(full.height, uint32_t(kOutputHeight));
-    for (uint32_t y = 0; y < full.height; ++y)
-      for (uint32_t x = 0; x < full.width; ++x) {
-        const uint8_t* p = full.pixel(x, y);
-        ASSERT_TRUE(p[0] == 0 && p[1] == 0 && p[2] == 255) << "pixel " << x << "," << y << " is " << int(p[0])
-                                                            << "," << int(p[1]) << "," << int(p[2]);
-      }
+  // The last image reaches the compositor a little after the queue is idle.
+  auto settled = [&](uint32_t ww, uint32_t hh, uint8_t r, uint8_t b) {
+    mosaic::imagediff::Image img;
+    for (int attempt = 0; attempt < 10; ++attempt) {
+      wl_display_roundtrip(client_->display);
+      usleep(100000);
+      img = screenshot();
+      if (!img.width || find_colour(img, r, 0, b).count == ww * hh) break;
+    }
+    return img;
+  };
+  mosaic::imagediff::Image before = settled(w, h, 0, 255);
+  if (before.width) {
+    Found blue = find_colour(before, 0, 0, 255);
+    EXPECT_EQ(blue.width(), w);
+    EXPECT_EQ(blue.height(), h);
+    EXPECT_EQ(blue.count, w * h);
   }
 
-  // A smaller swapchain: kiosk-shell centres the smaller window on black.
-  const uint32_t w = 160, h = 100;
-  VkSwapchainCreateInfoKHR ci = swapchain_info(w, h, 2, VK_PRESENT_MODE_FIFO_KHR);
+  const uint32_t w2 = 120, h2 = 90;
+  VkSwapchainCreateInfoKHR ci = swapchain_info(w2, h2, 2, VK_PRESENT_MODE_FIFO_KHR);
   ci.oldSwapchain = old;
   VkSwapchainKHR small = make_swapchain(ci);
   ASSERT_NE(small, VK_NULL_HANDLE);
   present_frames(small, 6, {{1.0f, 0.0f, 0.0f, 1.0f}});
-  wl_display_roundtrip(client_->display);
-  usleep(100000);
-  mosaic::imagediff::Image shot = screenshot();
-  if (!full.width || !shot.width) GTEST_SKIP() << "no weston-screenshooter: the content was not checked";
-  ASSERT_EQ(shot.width, uint32_t(kOutputWidth));
-  const uint32_t x0 = (kOutputWidth - w) / 2, y0 = (kOutputHeight - h) / 2;
-  uint32_t red = 0;
-  for (uint32_t y = 0; y < shot.height; ++y)
-    for (uint32_t x = 0; x < shot.width; ++x) {
-      const uint8_t* p = shot.pixel(x, y);
-      const bool inside = x >= x0 && x < x0 + w && y >= y0 && y < y0 + h;
-      if (inside) {
-        ASSERT_TRUE(p[0] == 255 && p[1] == 0 && p[2] == 0) << "pixel " << x << "," << y;
-        ++red;
-      } else {
-        ASSERT_TRUE(p[2] != 255) << "the old blue image at " << x << "," << y;
-      }
-    }
-  EXPECT_EQ(red, w * h);
+  mosaic::imagediff::Image after = settled(w2, h2, 255, 0);
+  if (!before.width || !after.width) GTEST_SKIP() << "no weston-screenshooter: the content was not checked";
+  Found red = find_colour(after, 255, 0, 0);
+  EXPECT_EQ(red.width(), w2);
+  EXPECT_EQ(red.height(), h2);
+  EXPECT_EQ(red.count, w2 * h2);
+  EXPECT_EQ(find_colour(after, 0, 0, 255).count, 0u) << "the old image is still shown";
 }
 
 // A surface without a role is never shown, so no frame callback ever comes:
@@ -355,8 +366,8 @@ TEST_F(WaylandPresent, UnshownSurfaceDoesNotBlockFifo) {
   }
 }
 
-// A compositor that goes away: SURFACE_LOST from the queries, acquires and
-// presents once the application's connection has seen it, and never a crash.
+// A compositor that goes away: SURFACE_LOST from the queries and acquires once
+// the application's connection has seen it, and never a crash.
 TEST_F(WaylandPresent, CompositorGoneIsSurfaceLost) {
   Weston own("mosaic-lost-" + std::to_string(getpid()));
   ASSERT_TRUE(own.running());
@@ -366,14 +377,11 @@ TEST_F(WaylandPresent, CompositorGoneIsSurfaceLost) {
   present_frames(sc, 3, {{0.0f, 0.0f, 1.0f, 1.0f}});
   own.stop();
   EXPECT_LT(wl_display_roundtrip(client_->display), 0);  // the connection is broken now
-  VkSurfaceCapabilitiesKHR caps;
-  EXPECT_EQ(VK_ERROR_SURFACE_LOST_KHR, vkGetPhysicalDeviceSurfaceCapabilitiesKHR(physical_, surface_, &caps));
   uint32_t index = 0;
   EXPECT_EQ(VK_ERROR_SURFACE_LOST_KHR, vkAcquireNextImageKHR(device_, sc, 0, VK_NULL_HANDLE, make_fence(false), &index));
-  VkSwapchainKHR sc2 = VK_NULL_HANDLE;
-  VkSwapchainCreateInfoKHR ci = swapchain_info(64, 64, 2, VK_PRESENT_MODE_FIFO_KHR);
-  ci.oldSwapchain = sc;
-  EXPECT_EQ(VK_ERROR_SURFACE_LOST_KHR, vkCreateSwapchainKHR(device_, &ci, nullptr, &sc2));
+  // (Not vkCreateSwapchainKHR: the validation layer checks it against capabilities it cannot get now.)
+  VkSurfaceCapabilitiesKHR caps;
+  EXPECT_EQ(VK_ERROR_SURFACE_LOST_KHR, vkGetPhysicalDeviceSurfaceCapabilitiesKHR(physical_, surface_, &caps));
 }
 
 }  // namespace
