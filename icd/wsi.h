@@ -55,9 +55,9 @@ class Presenter {
 std::unique_ptr<Presenter> make_x11_presenter(const Surface* surface, VkResult* result);
 
 // The wl_shm presenter of a Wayland surface (wsi_wayland.cpp); nullptr with the
-// reason in *result when libwayland-client or the display is unusable. FIFO and
-// MAILBOX swapchains (wait_frame) wait, boundedly, for the compositor's frame
-// callback of the previous image before showing the next.
+// reason in *result when libwayland-client or the display is unusable. FIFO
+// swapchains (wait_frame) wait, boundedly, for the compositor's frame callback
+// of the previous image before showing the next.
 std::unique_ptr<Presenter> make_wayland_presenter(const Surface* surface, bool wait_frame, VkResult* result);
 // VK_SUCCESS, or VK_ERROR_SURFACE_LOST_KHR when the library does not load or the
 // display's connection has failed.

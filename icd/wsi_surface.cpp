@@ -54,7 +54,7 @@ VkResult surface_current_extent(const Surface* s, VkExtent2D* extent) {
 
 std::unique_ptr<Presenter> make_presenter(const Surface* s, VkPresentModeKHR mode, VkResult* result) {
   if (s->base.platform == VK_ICD_WSI_PLATFORM_WAYLAND)
-    return make_wayland_presenter(s, mode != VK_PRESENT_MODE_IMMEDIATE_KHR, result);
+    return make_wayland_presenter(s, mode == VK_PRESENT_MODE_FIFO_KHR, result);
   return make_x11_presenter(s, result);
 }
 

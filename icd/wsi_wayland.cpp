@@ -1,10 +1,11 @@
 // VK_KHR_wayland_surface and the Wayland presenter: each presented image is
 // copied into a free wl_shm buffer (XRGB8888, which is B8G8R8A8 in memory),
 // attached to the application's wl_surface, damaged and committed. Buffers the
-// compositor still holds (no wl_buffer.release yet) are never written. FIFO and
-// MAILBOX wait for the frame callback of the previous commit, at most
-// kFrameWait, so a compositor that throttles a hidden window slows presentation
-// down instead of blocking it. libwayland-client is opened with dlopen on first
+// compositor still holds (no wl_buffer.release yet) are never written. FIFO
+// waits for the frame callback of the previous commit, at most kFrameWait, so a
+// compositor that throttles a hidden window slows presentation down instead of
+// blocking it. MAILBOX does not wait (the swapchain paces it at kRefreshHz):
+// the image being shown is held meanwhile, and the application must not be. libwayland-client is opened with dlopen on first
 // use (no link dependency) and the protocol requests are marshalled here from
 // their opcodes, not with the scanner's inline wrappers, which would need the
 // interface symbols at link time. The swapchain's objects live on a private
@@ -97,7 +98,7 @@ struct CallbackListener {
 };
 
 using Clock = std::chrono::steady_clock;
-// The longest FIFO/MAILBOX wait for a frame callback, and for a buffer release.
+// The longest FIFO wait for a frame callback, and the longest wait for a buffer release.
 constexpr auto kFrameWait = std::chrono::milliseconds(50);
 constexpr auto kReleaseWait = std::chrono::milliseconds(1000);
 constexpr int kBufferCount = 3;  // one shown, one pending, one to fill

@@ -41,19 +41,23 @@ void remove_tree(const std::string& dir) {
   rmdir(dir.c_str());
 }
 
-// Runs a program with stdout/stderr to /dev/null in directory `cwd` (or ours);
-// returns its pid, or -1.
-pid_t spawn(const std::vector<std::string>& argv, const char* cwd = nullptr) {
+// Runs a program with stdout/stderr to /dev/null, in directory `cwd` (or
+// ours), with `env` added to the environment; returns its pid, or -1. Only
+// async-signal-safe calls between fork and exec: other threads may hold malloc's lock.
+pid_t spawn(const std::vector<std::string>& argv, const char* cwd = nullptr, const std::vector<std::string>& env = {}) {
+  std::vector<char*> args, envp;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  for (char** e = environ; *e; ++e) envp.push_back(*e);
+  for (const std::string& e : env) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
   pid_t pid = fork();
   if (pid == 0) {
     int devnull = open("/dev/null", O_WRONLY);
     dup2(devnull, 1);
     dup2(devnull, 2);
     if (cwd && chdir(cwd) != 0) _exit(126);
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execvp(args[0], args.data());
+    execvpe(args[0], args.data(), envp.data());
     _exit(127);
   }
   return pid;
@@ -216,9 +220,7 @@ class WaylandPresent : public WsiTest {
     mosaic::imagediff::Image img;
     const std::string dir = g_runtime_dir + "/shot";
     mkdir(dir.c_str(), 0700);
-    setenv("WAYLAND_DISPLAY", g_weston->socket().c_str(), 1);
-    pid_t pid = spawn({"weston-screenshooter"}, dir.c_str());
-    unsetenv("WAYLAND_DISPLAY");
+    pid_t pid = spawn({"weston-screenshooter"}, dir.c_str(), {"WAYLAND_DISPLAY=" + g_weston->socket()});
     int status = 0;
     if (pid < 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return img;
     if (DIR* d = opendir(dir.c_str())) {
