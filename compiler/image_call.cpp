@@ -44,6 +44,9 @@ void call_image(const Program& p, const ImageInst& ii, const abi::Resources& res
   op.dref = at(ii.dref);
   for (int k = 0; k < 4; ++k) op.texel[k] = at(ii.texel[k]);
   op.atomic = static_cast<uint32_t>(ii.atomic);
+  op.component = ii.component;
+  for (int i = 0; i < 4; ++i)
+    for (int k = 0; k < 2; ++k) op.gather_offsets[i][k] = ii.gather_offsets[i][k];
   uint32_t pending = mask & (n >= 32 ? ~0u : (1u << n) - 1);
   if (image_op_writes(ii.kind) && (pending & helpers)) {
     zero_results(op, n, pending & helpers);
@@ -65,11 +68,13 @@ void call_image(const Program& p, const ImageInst& ii, const abi::Resources& res
       d.sampler = se ? se->image.sampler : nullptr;
     }
     const abi::ImageCallbacks* cb = res.images;
-    bool ok = cb && e && d.image && (ii.kind != ImageOpKind::kSample || d.sampler);
+    const bool sampled = ii.kind == ImageOpKind::kSample || ii.kind == ImageOpKind::kGather;
+    bool ok = cb && e && d.image && (!sampled || d.sampler);
     // Callback tables from before storage images may lack these: zeros, no writes.
     if (ii.kind == ImageOpKind::kRead) ok = ok && cb->read;
     if (ii.kind == ImageOpKind::kWrite) ok = ok && cb->write;
     if (ii.kind == ImageOpKind::kAtomic) ok = ok && cb->atomic;
+    if (ii.kind == ImageOpKind::kGather) ok = ok && cb->gather;
     if (ok && ii.kind == ImageOpKind::kSample) cb->sample(&d, &op);
     else if (ok && ii.kind == ImageOpKind::kFetch) cb->fetch(&d, &op);
     else if (ok && ii.kind == ImageOpKind::kQuerySize) cb->query(&d, abi::ImageQuery::kSize, &op);
@@ -78,6 +83,7 @@ void call_image(const Program& p, const ImageInst& ii, const abi::Resources& res
     else if (ok && ii.kind == ImageOpKind::kRead) cb->read(&d, &op);
     else if (ok && ii.kind == ImageOpKind::kWrite) cb->write(&d, &op);
     else if (ok && ii.kind == ImageOpKind::kAtomic) cb->atomic(&d, &op);
+    else if (ok && ii.kind == ImageOpKind::kGather) cb->gather(&d, &op);
     else zero_results(op, n, same);  // no descriptor or no sampler: zeros, never a crash
   }
 }

@@ -195,12 +195,16 @@ struct Binding {
 // image samplers; ~0u when the op needs no sampler).
 // kRead / kWrite / kAtomic are storage image and texel buffer accesses; the
 // last two are side effects, dropped for fragment helper lanes.
-enum class ImageOpKind : uint8_t { kSample, kFetch, kQuerySize, kQueryLevels, kQuerySamples, kRead, kWrite, kAtomic };
+enum class ImageOpKind : uint8_t { kSample, kFetch, kQuerySize, kQueryLevels, kQuerySamples, kRead, kWrite, kAtomic, kGather };
 inline bool image_op_writes(ImageOpKind k) { return k == ImageOpKind::kWrite || k == ImageOpKind::kAtomic; }
 struct ImageInst {
   ImageOpKind kind = ImageOpKind::kSample;
   uint32_t flags = 0;  // abi::ImageOpFlags
   abi::ImageAtomicOp atomic = abi::ImageAtomicOp::kAdd;  // kAtomic
+  // kGather: the component gathered (constant in SPIR-V) and, with
+  // abi::kImageGatherOffsets, the four ConstOffsets (x, y) of textureGatherOffsets.
+  uint32_t component = 0;
+  int32_t gather_offsets[4][2] = {};
   uint32_t image_slot = 0, sampler_slot = ~0u;
   Reg image_index = kNoReg, sampler_index = kNoReg;
   Reg coord[4] = {kNoReg, kNoReg, kNoReg, kNoReg};

@@ -86,7 +86,7 @@ struct Dumper {
     } else if (in.op == Op::kImage && in.imm < p.images.size()) {
       // (r0, r1, r2, r3) = image kind binding#slot[index] sampler#slot[index] flags coord(...) lod dref
       const ImageInst& ii = p.images[in.imm];
-      static const char* const kinds[] = {"sample", "fetch", "size", "levels", "samples", "read", "write", "atomic"};
+      static const char* const kinds[] = {"sample", "fetch", "size", "levels", "samples", "read", "write", "atomic", "gather"};
       std::string res = "(";
       for (int k = 0; k < 4; ++k) res += (k ? ", " : "") + reg(ii.result[k]);
       s = res + ") = " + s + " " + kinds[static_cast<size_t>(ii.kind)] + " #" + std::to_string(ii.image_slot) + "[" +
@@ -95,6 +95,11 @@ struct Dumper {
       s += " flags " + std::to_string(ii.flags) + " coord(";
       for (int k = 0; k < 4; ++k) s += (k ? ", " : "") + reg(ii.coord[k]);
       s += ") lod " + reg(ii.lod) + " dref " + reg(ii.dref);
+      if (ii.kind == ImageOpKind::kGather) {
+        s += " component " + std::to_string(ii.component);
+        if (ii.flags & abi::kImageGatherOffsets)
+          for (const auto& o : ii.gather_offsets) s += " (" + std::to_string(o[0]) + "," + std::to_string(o[1]) + ")";
+      }
       if (ii.kind == ImageOpKind::kWrite || ii.kind == ImageOpKind::kAtomic) {
         s += " texel(";
         for (int k = 0; k < 4; ++k) s += (k ? ", " : "") + reg(ii.texel[k]);

@@ -77,11 +77,12 @@ ir::ImageInst& new_image_inst(Ctx& c, uint32_t result, uint32_t result_type, ir:
 }
 
 // Reads the optional image-operands mask and its ids (starting at operand `i`).
+// ConstOffsets is taken by gathers only (SPIR-V allows it nowhere else).
 bool image_operands(Ctx& c, const spirv::Instruction& in, uint32_t i, ir::ImageInst& ii, uint32_t dims) {
   if (i >= c.m.operand_count(in)) return true;
   uint32_t mask = c.m.operand(in, i++);
-  if (mask & (kConstOffsets | kSample | kMinLod)) {
-    c.unsupported("image operands ConstOffsets / Sample / MinLod");
+  if ((mask & (kSample | kMinLod)) || ((mask & kConstOffsets) && ii.kind != ir::ImageOpKind::kGather)) {
+    c.unsupported("image operands Sample / MinLod, or ConstOffsets outside a gather");
     return false;
   }
   auto next = [&]() { return i < c.m.operand_count(in) ? c.m.operand(in, i++) : 0u; };
@@ -106,6 +107,16 @@ bool image_operands(Ctx& c, const spirv::Instruction& in, uint32_t i, ir::ImageI
     ii.flags |= abi::kImageOffset;
     const std::vector<Reg> off = c.val(next());
     for (uint32_t k = 0; k < 3 && k < off.size() && k < dims; ++k) ii.offset[k] = off[k];
+  }
+  if (mask & kConstOffsets) {
+    // An array of 4 ivec2 constants: 8 constant registers.
+    const std::vector<Reg> off = c.val(next());
+    if (off.size() != 8) { c.fail(StatusCode::kInvalidSpirv, "ConstOffsets is not 4 two-component offsets"); return false; }
+    for (uint32_t k = 0; k < 8; ++k) {
+      if (!c.p.regs[off[k]].is_const) { c.fail(StatusCode::kInvalidSpirv, "ConstOffsets that are not constants"); return false; }
+      ii.gather_offsets[k / 2][k % 2] = static_cast<int32_t>(c.p.regs[off[k]].value);
+    }
+    ii.flags |= abi::kImageGatherOffsets;
   }
   return !c.failed();
 }
@@ -140,6 +151,51 @@ void sample(Ctx& c, const spirv::Instruction& in, bool explicit_lod, bool dref, 
     ii.dref = dref_reg;
   }
   image_operands(c, in, next, ii, dims);
+  c.p.images[index] = ii;
+}
+
+// OpImageGather / OpImageDrefGather: 2D, cube and their arrays; the
+// component (a constant) is ignored by the Dref form.
+void gather(Ctx& c, const spirv::Instruction& in, bool dref) {
+  const ImageHandle* h = handle(c, c.m.operand(in, 2));
+  if (!h) return;
+  if (h->sampler_slot == ~0u) { c.unsupported("gathering without a sampler"); return; }
+  const TypeInfo& it = c.type(h->image_type);
+  const auto dim = static_cast<spv::Dim>(it.image_dim);
+  if ((dim != spv::Dim::Dim2D && dim != spv::Dim::Cube) || it.image_ms) {
+    c.fail(StatusCode::kInvalidSpirv, "gather from an image that is not 2D or cube");
+    return;
+  }
+  const uint32_t dims = coord_dims(it);
+  std::vector<Reg> coord = c.val(c.m.operand(in, 3));
+  const uint32_t n = dims + (it.image_arrayed ? 1u : 0u);
+  if (coord.size() < n) { c.fail(StatusCode::kInvalidSpirv, "coordinate too short"); return; }
+  Reg dref_reg = ir::kNoReg;
+  uint32_t component = 0;
+  if (dref) {
+    dref_reg = c.scalar(c.m.operand(in, 4));
+  } else {
+    const std::vector<Reg> comp = c.val(c.m.operand(in, 4));
+    if (comp.empty() || !c.p.regs[comp[0]].is_const || c.p.regs[comp[0]].value > 3) {
+      c.fail(StatusCode::kInvalidSpirv, "gather component that is not a constant 0..3");
+      return;
+    }
+    component = c.p.regs[comp[0]].value;
+  }
+  ImageHandle copy = *h;
+  ir::ImageInst ii = new_image_inst(c, in.result_id, in.result_type, ir::ImageOpKind::kGather, copy);
+  size_t index = c.p.images.size() - 1;
+  for (uint32_t k = 0; k < n && k < 4; ++k) ii.coord[k] = coord[k];
+  ii.component = component;
+  if (dref) {
+    ii.flags |= abi::kImageDref;
+    ii.dref = dref_reg;
+  }
+  image_operands(c, in, 5, ii, dims);
+  if (ii.flags & (abi::kImageLod | abi::kImageBias | abi::kImageGrad)) {
+    c.fail(StatusCode::kInvalidSpirv, "gather with a LOD, bias or gradient operand");
+    return;
+  }
   c.p.images[index] = ii;
 }
 
@@ -394,6 +450,8 @@ bool lower_image_inst(Ctx& c, const spirv::Instruction& in) {
     case Op::OpImageSampleProjDrefImplicitLod: sample(c, in, false, true, true); return true;
     case Op::OpImageSampleProjDrefExplicitLod: sample(c, in, true, true, true); return true;
     case Op::OpImageFetch: fetch(c, in); return true;
+    case Op::OpImageGather: gather(c, in, false); return true;
+    case Op::OpImageDrefGather: gather(c, in, true); return true;
     case Op::OpImageQuerySizeLod: query(c, in, ir::ImageOpKind::kQuerySize, true); return true;
     case Op::OpImageQuerySize: query(c, in, ir::ImageOpKind::kQuerySize, false); return true;
     case Op::OpImageQueryLevels: query(c, in, ir::ImageOpKind::kQueryLevels, false); return true;

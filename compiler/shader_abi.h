@@ -62,6 +62,7 @@ enum ImageOpFlags : uint32_t {
   kImageGrad = 1u << 3,         // grad_x / grad_y give the derivatives (float)
   kImageOffset = 1u << 4,       // `offset` is an integer texel offset
   kImageDref = 1u << 5,         // depth compare against `dref`; one result component
+  kImageGatherOffsets = 1u << 6,  // gather: texel i of the footprint at gather_offsets[i]
 };
 struct ImageOperands {
   uint32_t lane_count = 0;
@@ -77,6 +78,8 @@ struct ImageOperands {
   // atomic: texel[0] is the value, texel[1] the comparator (compare-exchange).
   const uint32_t* texel[4] = {};
   uint32_t atomic = 0;       // atomic: an ImageAtomicOp
+  uint32_t component = 0;    // gather: the component gathered (0..3)
+  int32_t gather_offsets[4][2] = {};  // gather with kImageGatherOffsets (constants of the instruction)
   uint32_t* result[4] = {};  // 4 words per lane: float bits, or int bits for integer formats
 };
 enum class ImageQuery : uint32_t { kSize, kLevels, kSamples };  // kSize: at level `lod` (int)
@@ -97,6 +100,10 @@ struct ImageCallbacks {
   void (*read)(const ImageDescriptor* d, const ImageOperands* op) = nullptr;
   void (*write)(const ImageDescriptor* d, const ImageOperands* op) = nullptr;
   void (*atomic)(const ImageDescriptor* d, const ImageOperands* op) = nullptr;  // real atomics: threads share images
+  // textureGather: the 4 texels of the bilinear footprint at the view's base
+  // level, in the spec's order (i0j1, i1j1, i1j0, i0j0), one component each
+  // (with kImageDref: each texel's comparison result).
+  void (*gather)(const ImageDescriptor* d, const ImageOperands* op) = nullptr;
 };
 
 // Host memory [begin, end) of a buffer that shaders may reach through a

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <iterator>
 
+#include "raster/bc_decode.h"
 #include "raster/format_ids.h"
 #include "raster/storage_image.h"
 
@@ -90,7 +91,12 @@ FormatCaps format_caps(FormatId id, bool linear_tiling) {
   // Linear tiling: colour formats only, as most drivers report.
   if (linear_tiling && (ds || compressed)) return caps;
   caps.transfer = true;
-  if (compressed) return caps;  // block copies only until there is a decoder
+  // Compressed: block copies; the sampler decodes the BC formats bc_decode
+  // covers (optimal tiling), with linear filtering (they decode to float).
+  if (compressed) {
+    caps.sampled = caps.sampled_linear = f->compression == Compression::BC && bc_decodable(id);
+    return caps;
+  }
   // The renderer's tile buffers load and store depth/stencil planes directly.
   caps.depth_stencil_attachment = ds;
   // 64-bit components do not fit TexelValue's 32-bit lanes without loss, so they

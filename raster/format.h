@@ -89,8 +89,9 @@ void encode_depth(FormatId plane, float depth, void* dst);
 // components (they would lose bits in TexelValue; the spec requires no blits for
 // them); blit_linear for float-kind colour formats. Linear tiling: colour
 // formats only (no depth/stencil, no compressed). sampled: optimal tiling, the
-// uncompressed formats blits take plus depth formats; sampled_linear: float-kind
-// colour formats. storage (optimal tiling) and storage_texel_buffer: the spec's
+// uncompressed formats blits take plus depth formats and the BC formats
+// raster/bc_decode.h decodes; sampled_linear: float-kind colour formats and
+// those BC formats. storage (optimal tiling) and storage_texel_buffer: the spec's
 // required storage formats plus the extended ones; storage_atomic: R32_UINT /
 // R32_SINT; uniform_texel_buffer: the colour formats blits take, except sRGB.
 struct FormatCaps {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "raster/bc_decode.h"
 #include "raster/storage_image.h"
 
 namespace mosaic::raster {
@@ -55,31 +56,57 @@ uint32_t spatial_dims(ViewType v) {
 // Index of the layer coordinate in the shader's coordinate vector.
 uint32_t layer_coord(ViewType v) { return v == ViewType::k1DArray ? 1 : v == ViewType::k2DArray ? 2 : 3; }
 
-// Major axis and face coordinates (spec table "Cube map face selection").
+// Per face: which direction component gives sc, tc and ma, and their signs
+// (spec table "Cube map face selection"), indexed by face (+X, -X, +Y, -Y, +Z, -Z).
+struct FaceAxes {
+  int sc, tc, ma;
+  int sign_sc, sign_tc, sign_ma;
+};
+constexpr FaceAxes kFaceAxes[6] = {
+    {2, 1, 0, -1, -1, 1}, {2, 1, 0, 1, -1, -1}, {0, 2, 1, 1, 1, 1},
+    {0, 2, 1, 1, -1, -1}, {0, 1, 2, 1, -1, 1},  {0, 1, 2, -1, -1, -1},
+};
+
+// Major axis and face coordinates of a direction.
 struct Face {
   uint32_t face;
   float sc, tc, ma;
-  int axis_sc, axis_tc, axis_ma;  // which direction component gives sc, tc, ma
+  int axis_sc, axis_tc, axis_ma;
   float sign_sc, sign_tc;
 };
 Face select_face(const float r[3]) {
   float ax = std::fabs(r[0]), ay = std::fabs(r[1]), az = std::fabs(r[2]);
-  Face f{};
-  if (ax >= ay && ax >= az) {
-    bool pos = r[0] >= 0.0f;
-    f = {pos ? 0u : 1u, 0, 0, 0, 2, 1, 0, pos ? -1.0f : 1.0f, -1.0f};
-  } else if (ay >= az) {
-    bool pos = r[1] >= 0.0f;
-    f = {pos ? 2u : 3u, 0, 0, 0, 0, 2, 1, 1.0f, pos ? 1.0f : -1.0f};
-  } else {
-    bool pos = r[2] >= 0.0f;
-    f = {pos ? 4u : 5u, 0, 0, 0, 0, 1, 2, pos ? 1.0f : -1.0f, -1.0f};
-  }
-  f.sc = f.sign_sc * r[f.axis_sc];
-  f.tc = f.sign_tc * r[f.axis_tc];
-  f.ma = r[f.axis_ma];
+  uint32_t face = ax >= ay && ax >= az ? (r[0] >= 0.0f ? 0u : 1u) : ay >= az ? (r[1] >= 0.0f ? 2u : 3u)
+                                                                             : (r[2] >= 0.0f ? 4u : 5u);
+  const FaceAxes& a = kFaceAxes[face];
+  Face f{face, 0, 0, 0, a.sc, a.tc, a.ma, float(a.sign_sc), float(a.sign_tc)};
+  f.sc = f.sign_sc * r[a.sc];
+  f.tc = f.sign_tc * r[a.tc];
+  f.ma = r[a.ma];
   return f;
 }
+
+// Seamless cube edges (spec "Cube Map Edge Handling"): a texel one step past
+// an edge of `face` (exactly one of x, y is -1 or size) is the adjacent face's
+// edge texel. On the cube [-size, size]^3, texel centres sit at odd offsets
+// 2i + 1 - size, so in integers: the coordinate past the edge becomes the new
+// face's plane (+-size) and the old plane coordinate the first row of texel
+// centres in from the edge (+-(size - 1)); the new face is the one whose
+// major axis is the coordinate that went past.
+void cube_fold(int32_t size, uint32_t& face, int32_t& x, int32_t& y) {
+  const FaceAxes& a = kFaceAxes[face];
+  int32_t p[3];
+  p[a.ma] = a.sign_ma * (size - 1);
+  p[a.sc] = a.sign_sc * (2 * x + 1 - size);
+  p[a.tc] = a.sign_tc * (2 * y + 1 - size);
+  const int over = (x < 0 || x >= size) ? a.sc : a.tc;
+  p[over] = p[over] < 0 ? -size : size;
+  face = uint32_t(2 * over + (p[over] < 0 ? 1 : 0));
+  const FaceAxes& b = kFaceAxes[face];
+  x = (b.sign_sc * p[b.sc] + size - 1) / 2;
+  y = (b.sign_tc * p[b.tc] + size - 1) / 2;
+}
+
 // s = 0.5 * sc / |ma| + 0.5 and its derivative by the quotient rule.
 float face_coord(float c, float ma) { return 0.5f * (c / std::fabs(ma)) + 0.5f; }
 float face_deriv(float c, float dc, float ma, float dma) {
@@ -130,6 +157,15 @@ TexelValue border_value(const SampledImage& img, BorderColor b) {
   return v;
 }
 
+// Texel (x, y, z) of a level, in range: block-compressed formats decode their
+// texel of the block (raster/bc_decode.h), the others decode_texel.
+void load_texel(const FormatInfo& f, const Surface& surf, uint32_t x, uint32_t y, uint32_t z, uint32_t layer,
+                TexelValue* v) {
+  const uint8_t* p = texel_address(surf, f.block_bytes, f.block_width, f.block_height, x, y, z, layer);
+  if (f.compression == Compression::BC) decode_bc_texel(f, p, x, y, v);
+  else decode_texel(f, p, v);
+}
+
 bool compare(DepthCompareOp op, float ref, float d) {
   switch (op) {
     case DepthCompareOp::kNever: return false;
@@ -152,11 +188,7 @@ TexelValue texel(const SampledImage& img, const SamplerState& s, const SampleReq
   if (x < 0 || y < 0 || z < 0) {
     v = border_value(img, s.border);
   } else {
-    const Surface& surf = img.level[level];
-    const FormatInfo& f = *img.format;
-    const uint8_t* p = texel_address(surf, f.block_bytes, f.block_width, f.block_height, uint32_t(x), uint32_t(y),
-                                     uint32_t(z), layer);
-    decode_texel(f, p, &v);
+    load_texel(*img.format, img.level[level], uint32_t(x), uint32_t(y), uint32_t(z), layer, &v);
     if (img.depth) {
       v.f[1] = v.f[2] = 0.0f;
       v.f[3] = 1.0f;
@@ -172,31 +204,83 @@ TexelValue texel(const SampledImage& img, const SamplerState& s, const SampleReq
   return v;
 }
 
+int32_t clamp_int(int32_t v, int32_t lo, int32_t hi) { return v < lo ? lo : v > hi ? hi : v; }
+
+// Texel (x, y) of a cube face (layer = face + 6 * cube), the edges seamless.
+// Corner texels do not exist: as the spec recommends, they are the average of
+// the three texels that meet there (integer formats: the face's own).
+TexelValue cube_texel(const SampledImage& img, const SamplerState& s, const SampleRequest& r, uint32_t level,
+                      uint32_t layer, int32_t x, int32_t y) {
+  const int32_t n = int32_t(img.level[level].width);
+  x = clamp_int(x, -1, n);
+  y = clamp_int(y, -1, n);
+  const bool out_x = x < 0 || x >= n, out_y = y < 0 || y >= n;
+  const uint32_t cube = layer - layer % 6;
+  auto neighbour = [&](int32_t nx, int32_t ny) {
+    uint32_t face = layer % 6;
+    cube_fold(n, face, nx, ny);
+    return texel(img, s, r, level, nx, ny, 0, cube + face);
+  };
+  if (!out_x && !out_y) return texel(img, s, r, level, x, y, 0, layer);
+  if (out_x && out_y) {
+    const int32_t cx = clamp_int(x, 0, n - 1), cy = clamp_int(y, 0, n - 1);
+    TexelValue own = texel(img, s, r, level, cx, cy, 0, layer);
+    if (img.format->kind != ValueKind::Float) return own;
+    TexelValue a = neighbour(x, cy), b = neighbour(cx, y);
+    for (int j = 0; j < 4; ++j) own.f[j] = (own.f[j] + a.f[j] + b.f[j]) * (1.0f / 3.0f);
+    return own;
+  }
+  return neighbour(x, y);
+}
+
+// The texels the linear filter reads in each dimension (spec "Texel Coordinate
+// Systems": i0 = floor(u - 0.5), i1 = i0 + 1) and the weight of i1, wrapped per
+// address mode; cube faces are left unwrapped for cube_texel.
+struct Footprint {
+  int32_t i0[3] = {0, 0, 0}, i1[3] = {0, 0, 0};
+  float w[3] = {0, 0, 0};
+};
+Footprint linear_footprint(const SampledImage& img, const SamplerState& s, const float* st, const int32_t* offset,
+                           uint32_t level) {
+  const Surface& surf = img.level[level];
+  const int32_t size[3] = {int32_t(surf.width), int32_t(surf.height), int32_t(surf.depth)};
+  const bool cube = is_cube(img.view_type);
+  Footprint fp;
+  for (uint32_t k = 0; k < spatial_dims(img.view_type); ++k) {
+    float u = s.unnormalized ? st[k] : st[k] * static_cast<float>(size[k]);
+    float b = u + static_cast<float>(offset[k]) - 0.5f;
+    int32_t i = floor_int(b);
+    fp.w[k] = quantise8(b - std::floor(b));
+    fp.i0[k] = cube ? i : wrap(i, size[k], s.address[k]);
+    fp.i1[k] = cube ? i + 1 : wrap(i + 1, size[k], s.address[k]);
+  }
+  return fp;
+}
+
+TexelValue footprint_texel(const SampledImage& img, const SamplerState& s, const SampleRequest& r, uint32_t level,
+                           uint32_t layer, const int32_t xyz[3]) {
+  if (is_cube(img.view_type)) return cube_texel(img, s, r, level, layer, xyz[0], xyz[1]);
+  return texel(img, s, r, level, xyz[0], xyz[1], xyz[2], layer);
+}
+
 // Filters one level: nearest or (bi/tri)linear within the level.
 TexelValue sample_level(const SampledImage& img, const SamplerState& s, const SampleRequest& r, const float* st,
                         uint32_t layer, uint32_t level, FilterMode filter) {
-  const Surface& surf = img.level[level];
   const uint32_t dims = spatial_dims(img.view_type);
-  const int32_t size[3] = {int32_t(surf.width), int32_t(surf.height), int32_t(surf.depth)};
-  AddressMode mode[3] = {s.address[0], s.address[1], s.address[2]};
-  if (is_cube(img.view_type)) mode[0] = mode[1] = AddressMode::kClampToEdge;  // no seamless filtering yet
   const bool linear = filter == FilterMode::kLinear && img.format->kind == ValueKind::Float;
-  int32_t i0[3] = {0, 0, 0}, i1[3] = {0, 0, 0};
-  float w[3] = {0, 0, 0};
-  for (uint32_t k = 0; k < dims; ++k) {
-    float u = s.unnormalized ? st[k] : st[k] * static_cast<float>(size[k]);
-    u += static_cast<float>(r.offset[k]);
-    if (linear) {
-      float b = u - 0.5f;
-      int32_t i = floor_int(b);
-      w[k] = quantise8(b - std::floor(b));
-      i0[k] = wrap(i, size[k], mode[k]);
-      i1[k] = wrap(i + 1, size[k], mode[k]);
-    } else {
-      i0[k] = wrap(floor_int(u), size[k], mode[k]);
+  if (!linear) {
+    const Surface& surf = img.level[level];
+    const int32_t size[3] = {int32_t(surf.width), int32_t(surf.height), int32_t(surf.depth)};
+    AddressMode mode[3] = {s.address[0], s.address[1], s.address[2]};
+    if (is_cube(img.view_type)) mode[0] = mode[1] = AddressMode::kClampToEdge;  // nearest stays on its face
+    int32_t i[3] = {0, 0, 0};
+    for (uint32_t k = 0; k < dims; ++k) {
+      float u = s.unnormalized ? st[k] : st[k] * static_cast<float>(size[k]);
+      i[k] = wrap(floor_int(u + static_cast<float>(r.offset[k])), size[k], mode[k]);
     }
+    return texel(img, s, r, level, i[0], i[1], i[2], layer);
   }
-  if (!linear) return texel(img, s, r, level, i0[0], i0[1], i0[2], layer);
+  const Footprint fp = linear_footprint(img, s, st, r.offset, level);
   // Weighted sum in a fixed order: corner c has bit k set when it uses i1[k].
   TexelValue out;
   out.f[0] = out.f[1] = out.f[2] = out.f[3] = 0.0f;
@@ -205,10 +289,10 @@ TexelValue sample_level(const SampledImage& img, const SamplerState& s, const Sa
     int32_t xyz[3] = {0, 0, 0};
     for (uint32_t k = 0; k < dims; ++k) {
       bool hi = (c >> k) & 1u;
-      weight *= hi ? w[k] : 1.0f - w[k];
-      xyz[k] = hi ? i1[k] : i0[k];
+      weight *= hi ? fp.w[k] : 1.0f - fp.w[k];
+      xyz[k] = hi ? fp.i1[k] : fp.i0[k];
     }
-    TexelValue t = texel(img, s, r, level, xyz[0], xyz[1], xyz[2], layer);
+    TexelValue t = footprint_texel(img, s, r, level, layer, xyz);
     for (int j = 0; j < 4; ++j) out.f[j] += weight * t.f[j];
   }
   return out;
@@ -271,9 +355,13 @@ float lambda_from_gradients(const SampledImage& img, const float dx[3], const fl
   return 0.5f * lod_log2(rx > ry ? rx : ry);
 }
 
-void sample_lane(const SampledImage& img, const SamplerState& s, const SampleRequest& r, uint32_t out[4]) {
-  // Coordinates within a level, and the layer (cube: face + 6 * cube).
-  float st[3] = {r.coord[0], r.coord[1], r.coord[2]};
+namespace {
+// Coordinates within a level (cube: the face's s, t) and the layer (cube:
+// face + 6 * cube) of a request.
+uint32_t lane_coords(const SampledImage& img, const SampleRequest& r, float st[3]) {
+  st[0] = r.coord[0];
+  st[1] = r.coord[1];
+  st[2] = r.coord[2];
   uint32_t layer = 0;
   const ViewType vt = img.view_type;
   if (is_cube(vt)) {
@@ -288,6 +376,13 @@ void sample_lane(const SampledImage& img, const SamplerState& s, const SampleReq
     a = a < 0 ? 0 : a >= count ? count - 1 : a;
     layer += uint32_t(a) * (is_cube(vt) ? 6u : 1u);
   }
+  return layer;
+}
+}  // namespace
+
+void sample_lane(const SampledImage& img, const SamplerState& s, const SampleRequest& r, uint32_t out[4]) {
+  float st[3];
+  const uint32_t layer = lane_coords(img, r, st);
   // Level selection ("Image Level(s) Selection"); level[0] is the view's base.
   float lambda = s.unnormalized ? 0.0f : r.lod;
   FilterMode filter = lambda > 0.0f ? s.min_filter : s.mag_filter;
@@ -312,6 +407,31 @@ void sample_lane(const SampledImage& img, const SamplerState& s, const SampleReq
   TexelValue m;
   for (int j = 0; j < 4; ++j) m.f[j] = (1.0f - delta) * a.f[j] + delta * b.f[j];
   write_result(img, m, out);
+}
+
+void gather_lane(const SampledImage& img, const SamplerState& s, const SampleRequest& r, uint32_t component,
+                 const int32_t (*offsets)[2], uint32_t out[4]) {
+  float st[3];
+  const uint32_t layer = lane_coords(img, r, st);
+  // Result i is texel i of the footprint in the order i0j1, i1j1, i1j0, i0j0;
+  // with four offsets it is texel i0j0 of the footprint at offsets[i].
+  static constexpr bool kHiX[4] = {false, true, true, false}, kHiY[4] = {true, true, false, false};
+  const uint32_t k = r.compare ? 0u : component & 3u;
+  Footprint fp = linear_footprint(img, s, st, r.offset, 0);
+  for (uint32_t i = 0; i < 4; ++i) {
+    int32_t xyz[3];
+    if (offsets) {
+      const int32_t off[3] = {offsets[i][0], offsets[i][1], 0};
+      fp = linear_footprint(img, s, st, off, 0);
+      xyz[0] = fp.i0[0];
+      xyz[1] = fp.i0[1];
+    } else {
+      xyz[0] = kHiX[i] ? fp.i1[0] : fp.i0[0];
+      xyz[1] = kHiY[i] ? fp.i1[1] : fp.i0[1];
+    }
+    xyz[2] = 0;
+    out[i] = swizzled(img, footprint_texel(img, s, r, 0, layer, xyz), k);
+  }
 }
 
 // ---- SIMD group callbacks ---------------------------------------------------------
@@ -397,6 +517,24 @@ void cb_sample(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
   }
 }
 
+void cb_gather(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
+  Pair p = unpack(d);
+  if (!p.img || !p.smp || !p.img->format) return zero_lanes(op);
+  const bool multi = (op->flags & abi::kImageGatherOffsets) != 0;
+  for (uint32_t l = 0; l < op->lane_count; ++l) {
+    if (!((op->mask >> l) & 1u)) continue;
+    SampleRequest r;
+    for (uint32_t k = 0; k < 4; ++k) r.coord[k] = lane_f(op->coord[k], l);
+    if (op->flags & abi::kImageOffset)
+      for (uint32_t k = 0; k < 2; ++k) r.offset[k] = static_cast<int32_t>(op->offset[k][l]);
+    r.compare = (op->flags & abi::kImageDref) != 0;
+    r.dref = lane_f(op->dref, l);
+    uint32_t out[4];
+    gather_lane(*p.img, *p.smp, r, op->component, multi ? op->gather_offsets : nullptr, out);
+    for (uint32_t k = 0; k < 4; ++k) op->result[k][l] = out[k];
+  }
+}
+
 void cb_fetch(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
   const SampledImage* img = static_cast<const SampledImage*>(d->image);
   if (!img || !img->format) return zero_lanes(op);
@@ -421,9 +559,7 @@ void cb_fetch(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
       for (uint32_t k = 0; k < dims; ++k) ok = ok && c[k] >= 0 && c[k] < size[k];
       ok = ok && layer >= 0 && uint32_t(layer) < img->layers;
       if (ok) {
-        const FormatInfo& f = *img->format;
-        decode_texel(f, texel_address(s, f.block_bytes, f.block_width, f.block_height, uint32_t(c[0]), uint32_t(c[1]),
-                                      uint32_t(c[2]), uint32_t(layer)), &v);
+        load_texel(*img->format, s, uint32_t(c[0]), uint32_t(c[1]), uint32_t(c[2]), uint32_t(layer), &v);
         if (img->depth) {
           v.f[1] = v.f[2] = 0.0f;
           v.f[3] = 1.0f;
@@ -464,7 +600,8 @@ void cb_query(const abi::ImageDescriptor* d, abi::ImageQuery q, const abi::Image
   }
 }
 
-const abi::ImageCallbacks kCallbacks = {cb_sample, cb_fetch, cb_query, storage_read, storage_write, storage_atomic};
+const abi::ImageCallbacks kCallbacks = {cb_sample, cb_fetch, cb_query, storage_read, storage_write, storage_atomic,
+                                        cb_gather};
 
 }  // namespace
 

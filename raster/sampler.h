@@ -8,9 +8,9 @@
 // (frexp-style exponent + odd series), linear weights are quantised to 1/256
 // (subTexelPrecisionBits = 8), the mip fraction to 1/256 (mipmapPrecisionBits = 8).
 //
-// Not yet: seamless cube filtering (cube maps filter within the selected face,
-// clamping at its edges), anisotropy, min/max reduction, gather,
-// mirror-clamp-to-edge is implemented but not reported.
+// Cube maps are seamless: linear filtering and gathers read across face edges
+// (corners: the average of the three texels there). Not yet: anisotropy,
+// min/max reduction.
 #pragma once
 #include <cstdint>
 
@@ -74,6 +74,13 @@ struct SampleRequest {
 // Samples at r.lod: level selection, filtering, swizzle. Writes 4 words (float
 // bits, or int bits for integer formats).
 void sample_lane(const SampledImage& img, const SamplerState& s, const SampleRequest& r, uint32_t out[4]);
+// textureGather at the view's base level (r.lod is ignored): the 4 texels of
+// the bilinear footprint, whatever the filter, one component each after the
+// swizzle (r.compare: the comparison results), in the spec's order i0j1, i1j1,
+// i1j0, i0j0. `offsets` (textureGatherOffsets, or nullptr): texel i is i0j0 of
+// the footprint at r.coord + offsets[i] instead.
+void gather_lane(const SampledImage& img, const SamplerState& s, const SampleRequest& r, uint32_t component,
+                 const int32_t (*offsets)[2], uint32_t out[4]);
 // lambda' = lambda_base + clamp(sampler bias + shader bias), clamped to [min_lod, max_lod].
 float compute_lambda(const SamplerState& s, float lambda_base, float shader_bias);
 // lambda_base from the derivatives of the normalized coordinates (cube: of the
