@@ -17,6 +17,7 @@ add_library(mosaic_raster STATIC
   blit.cpp
   sampler.cpp
   bc_decode.cpp
+  bc_decode_bptc.cpp
   storage_image.cpp
   compute.cpp
   thread_pool.cpp
@@ -44,4 +45,4 @@ target_sources(mosaic_raster PRIVATE
 # contraction beyond the baseline ISA, so results are unchanged). -fno-trapping-math
 # lets selects around divisions vectorize; it changes no value, only which
 # floating-point exception flags may be raised.
-set_source_files_properties(rasterize.cpp fragment.cpp blend.cpp tile.cpp sampler.cpp bc_decode.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math")
+set_source_files_properties(rasterize.cpp fragment.cpp blend.cpp tile.cpp sampler.cpp bc_decode.cpp bc_decode_bptc.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math")

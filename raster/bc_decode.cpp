@@ -1,5 +1,6 @@
 // BC1-BC5 per the Khronos Data Format Specification: S3TC (BC1-BC3) colour
-// and alpha blocks, RGTC (BC4, BC5) single-channel blocks.
+// and alpha blocks, RGTC (BC4, BC5) single-channel blocks; BC6H and BC7 are
+// raster/bc_decode_bptc.cpp's.
 #include "raster/bc_decode.h"
 
 #include "raster/format_ids.h"
@@ -70,7 +71,7 @@ void to_float(const uint8_t rgba[4], bool srgb, TexelValue* out) {
 
 }  // namespace
 
-bool bc_decodable(FormatId id) { return id >= fmt::BC1_RGB_UNORM_BLOCK && id <= fmt::BC5_SNORM_BLOCK; }
+bool bc_decodable(FormatId id) { return id >= fmt::BC1_RGB_UNORM_BLOCK && id <= fmt::BC7_SRGB_BLOCK; }
 
 bool decode_bc_texel(const FormatInfo& f, const uint8_t* b, uint32_t x, uint32_t y, TexelValue* out) {
   const uint32_t t = (y & 3u) * 4 + (x & 3u);
@@ -103,6 +104,13 @@ bool decode_bc_texel(const FormatInfo& f, const uint8_t* b, uint32_t x, uint32_t
     case fmt::BC5_UNORM_BLOCK: case fmt::BC5_SNORM_BLOCK:
       out->f[0] = rgtc_channel(b, t, f.id == fmt::BC5_SNORM_BLOCK);
       out->f[1] = rgtc_channel(b + 8, t, f.id == fmt::BC5_SNORM_BLOCK);
+      return true;
+    case fmt::BC6H_UFLOAT_BLOCK: case fmt::BC6H_SFLOAT_BLOCK:
+      decode_bc6h_texel(b, f.id == fmt::BC6H_SFLOAT_BLOCK, t, out->f);
+      return true;
+    case fmt::BC7_UNORM_BLOCK: case fmt::BC7_SRGB_BLOCK:
+      decode_bc7_texel(b, t, rgba);
+      to_float(rgba, f.srgb, out);
       return true;
     default:
       out->f[3] = 0.0f;

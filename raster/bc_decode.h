@@ -18,7 +18,13 @@ namespace mosaic::raster {
 // not decode (out: transparent black).
 bool decode_bc_texel(const FormatInfo& f, const uint8_t* block, uint32_t x, uint32_t y, TexelValue* out);
 
-// Whether decode_bc_texel decodes format `id` (BC1 to BC5 now; not BC6H, BC7).
+// Whether decode_bc_texel decodes format `id` (every BC format).
 bool bc_decodable(FormatId id);
+
+// BC6H and BC7 (raster/bc_decode_bptc.cpp), texel t = y * 4 + x of the block.
+// BC6H: RGB as float (half-float values; UFLOAT never negative).
+// BC7: RGBA 8-bit codes. Reserved modes decode to zeros.
+void decode_bc6h_texel(const uint8_t* block, bool is_signed, uint32_t t, float rgb[3]);
+void decode_bc7_texel(const uint8_t* block, uint32_t t, uint8_t rgba[4]);
 
 }  // namespace mosaic::raster

@@ -78,3 +78,6 @@ mosaic_add_test(NAME api_graphics_pipeline_library_test SOURCES graphics_pipelin
                 LIBS mosaic_vk_fixture)
 add_dependencies(api_graphics_pipeline_library_test mosaic_api_graphics_shaders mosaic_api_test_shaders mosaic_icd)
 target_compile_definitions(api_graphics_pipeline_library_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+mosaic_add_test(NAME api_bc_image_test SOURCES bc_image_test.cpp graphics_util.cpp LIBS mosaic_vk_fixture)
+add_dependencies(api_bc_image_test mosaic_api_test_shaders mosaic_icd)
+target_compile_definitions(api_bc_image_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
