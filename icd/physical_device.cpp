@@ -163,6 +163,8 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.features.alphaToOne = VK_TRUE;  // render_fixed_function_test AlphaToOne
   c.features.fullDrawIndexUint32 = VK_TRUE;  // render_fixed_function_test FullDrawIndexUint32
   c.features.imageCubeArray = VK_TRUE;  // render_fixed_function_test CubeArray
+  c.features.shaderImageGatherExtended = VK_TRUE;  // compiler_gather_test (Offset and ConstOffsets gathers)
+  c.features.textureCompressionBC = VK_TRUE;  // raster_bc_decode_tests, api_bc_image_test, render_bc_texture_test
   c.features.shaderClipDistance = VK_TRUE;  // render_fixed_function_test ClipDistances
   c.features.robustBufferAccess = VK_TRUE;  // api_shader_features_test RobustBufferAccess
   c.features.shaderUniformBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays

@@ -16,33 +16,27 @@ uint64_t load_le64(const uint8_t* p) {
   return v;
 }
 
-// S3TC colour block: 8-bit codes of texel t. RGB565 endpoints widen by bit
-// replication; the interpolated colours round to nearest. `three_colour`: BC1,
-// where color0 <= color1 selects the 3-colour palette (index 3: black,
-// transparent when `punch_alpha`); BC2/BC3 always use the 4-colour one.
+// S3TC colour block: 8-bit codes of texel t. The palette is the spec's exact
+// fraction of the RGB565 endpoints (c / 31, c / 63, thirds or halves of them)
+// rounded once to the nearest code. `three_colour`: BC1, where color0 <= color1
+// selects the 3-colour palette (index 3: black, transparent when
+// `punch_alpha`); BC2/BC3 always use the 4-colour one.
 void s3tc_color(const uint8_t* b, uint32_t t, bool three_colour, bool punch_alpha, uint8_t rgba[4]) {
   const uint32_t c0 = b[0] | uint32_t(b[1]) << 8, c1 = b[2] | uint32_t(b[3]) << 8;
   const uint32_t index = uint32_t(load_le64(b) >> (32 + 2 * t)) & 3u;
-  auto widen = [](uint32_t c, uint32_t e[3]) {
-    const uint32_t r = c >> 11, g = (c >> 5) & 63u, bl = c & 31u;
-    e[0] = (r << 3) | (r >> 2);
-    e[1] = (g << 2) | (g >> 4);
-    e[2] = (bl << 3) | (bl >> 2);
-  };
-  uint32_t e0[3], e1[3];
-  widen(c0, e0);
-  widen(c1, e1);
   const bool four = !three_colour || c0 > c1;
+  const uint32_t shift[3] = {11, 5, 0}, max[3] = {31, 63, 31};
   rgba[3] = 255;
   for (int k = 0; k < 3; ++k) {
-    uint32_t v;
+    const uint32_t e0 = (c0 >> shift[k]) & max[k], e1 = (c1 >> shift[k]) & max[k];
+    uint32_t num, den = max[k];  // the palette entry is num / den of full scale
     switch (index) {
-      case 0: v = e0[k]; break;
-      case 1: v = e1[k]; break;
-      case 2: v = four ? (2 * e0[k] + e1[k] + 1) / 3 : (e0[k] + e1[k] + 1) / 2; break;
-      default: v = four ? (e0[k] + 2 * e1[k] + 1) / 3 : 0; break;
+      case 0: num = e0; break;
+      case 1: num = e1; break;
+      case 2: num = four ? 2 * e0 + e1 : e0 + e1; den *= four ? 3 : 2; break;
+      default: num = four ? e0 + 2 * e1 : 0; den *= 3; break;
     }
-    rgba[k] = uint8_t(v);
+    rgba[k] = uint8_t((510 * num + den) / (2 * den));  // round(255 * num / den)
   }
   if (!four && index == 3 && punch_alpha) rgba[3] = 0;
 }

@@ -13,6 +13,7 @@
 using mosaic_test::TestBuffer;
 using mosaic_test::TestImage;
 using mosaic_test::VkTest;
+using mosaic_test::load_spirv;
 
 namespace {
 

@@ -9,7 +9,7 @@ mosaic_add_test(NAME raster_sampler_tests
   SOURCES sampler_test.cpp
   LIBS mosaic_raster)
 mosaic_add_test(NAME raster_bc_decode_tests
-  SOURCES bc_decode_test.cpp
+  SOURCES bc_decode_test.cpp bc_bptc_test.cpp
   LIBS mosaic_raster)
 mosaic_add_test(NAME raster_draw_tests
   SOURCES coverage_test.cpp interpolation_test.cpp fragment_ops_test.cpp pipeline_test.cpp skipping_test.cpp random_state_test.cpp query_counter_test.cpp

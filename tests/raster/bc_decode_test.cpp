@@ -2,9 +2,9 @@
 // style: the block as a string of bits (bit 0 first), fields cut out of it,
 // and the Khronos Data Format Specification's formulas in real arithmetic
 // (RGB565 endpoints as c / 31 and c / 63, palettes as exact fractions, sRGB by
-// the EOTF). Mosaic widens endpoints to 8 bits and rounds interpolated colours
-// to 8-bit codes, so S3TC colours agree within one code (sRGB: its slope);
-// RGTC values are exact fractions, so they agree to float rounding.
+// the EOTF). Mosaic rounds S3TC palette colours to 8-bit codes, so they agree
+// within half a code (sRGB: through its slope over one code); RGTC values are
+// exact fractions, so they agree to float rounding.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -124,7 +124,7 @@ void check_block(FormatId id, const uint8_t* block) {
     for (int k = 0; k < 4; ++k) {
       double want = r.v[k], tol = 1e-6;
       if (s3tc && k < 3) {
-        tol = 1.0 / 255 + 1e-6;
+        tol = 0.5 / 255 + 1e-6;
         if (f.srgb) {  // within one code of the sRGB value, through the EOTF
           want = srgb_eotf(want);
           tol = std::max(std::fabs(srgb_eotf(std::min(1.0, r.v[k] + 1.0 / 255)) - want),

@@ -174,7 +174,10 @@ TEST(FormatCaps, WhatIsImplemented) {
   EXPECT_TRUE(format_caps(fmt::D24_UNORM_S8_UINT, false).sampled);
   EXPECT_FALSE(format_caps(fmt::D16_UNORM, false).sampled_linear);      // depth: nearest (and compare)
   EXPECT_FALSE(format_caps(fmt::S8_UINT, false).sampled);
-  EXPECT_FALSE(format_caps(fmt::BC1_RGBA_SRGB_BLOCK, false).sampled);
+  EXPECT_TRUE(format_caps(fmt::BC1_RGBA_SRGB_BLOCK, false).sampled);         // BC: decoded by the sampler
+  EXPECT_TRUE(format_caps(fmt::BC6H_SFLOAT_BLOCK, false).sampled_linear);
+  EXPECT_FALSE(format_caps(fmt::BC7_UNORM_BLOCK, true).sampled);            // linear tiling: none
+  EXPECT_FALSE(format_caps(fmt::ETC2_R8G8B8A8_UNORM_BLOCK, false).sampled);  // no ETC2 decoder
   EXPECT_FALSE(format_caps(fmt::R64_SFLOAT, false).sampled);
   c = format_caps(fmt::R32_SINT, false);
   EXPECT_TRUE(c.color_attachment);

@@ -7,3 +7,5 @@ mosaic_add_test(NAME render_fixed_function_test SOURCES fixed_function_test.cpp 
 add_dependencies(render_fixed_function_test mosaic_icd)
 mosaic_add_test(NAME render_fragment_control_test SOURCES fragment_control_test.cpp LIBS mosaic_scenes mosaic_imagediff)
 add_dependencies(render_fragment_control_test mosaic_icd)
+mosaic_add_test(NAME render_bc_texture_test SOURCES bc_texture_test.cpp LIBS mosaic_scenes mosaic_imagediff)
+add_dependencies(render_bc_texture_test mosaic_icd)

@@ -34,6 +34,17 @@ const std::string& SceneRunner::error() const { return impl_->driver.error; }
 
 namespace {
 
+// Bytes of one layer of a level of w x h texels: RGBA8, or BC blocks.
+VkDeviceSize texture_level_bytes(VkFormat f, uint32_t w, uint32_t h) {
+  if (f >= VK_FORMAT_BC1_RGB_UNORM_BLOCK && f <= VK_FORMAT_BC7_SRGB_BLOCK) {
+    const bool eight = f <= VK_FORMAT_BC1_RGBA_SRGB_BLOCK || f == VK_FORMAT_BC4_UNORM_BLOCK ||
+                       f == VK_FORMAT_BC4_SNORM_BLOCK;
+    return VkDeviceSize((w + 3) / 4) * ((h + 3) / 4) * (eight ? 8 : 16);
+  }
+  return VkDeviceSize(w) * h * 4;
+}
+
+
 using Clock = std::chrono::steady_clock;
 
 struct Image {
@@ -197,7 +208,7 @@ SceneResult SceneRunner::render(const Scene& sc) {
   if (textured) {
     VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     ici.imageType = VK_IMAGE_TYPE_2D;
-    ici.format = VK_FORMAT_R8G8B8A8_UNORM;
+    ici.format = tx.format;
     ici.extent = {tx.width, tx.height, 1};
     ici.mipLevels = tx.levels;
     ici.arrayLayers = tex_layers;
@@ -232,7 +243,7 @@ SceneResult SceneRunner::render(const Scene& sc) {
       uint32_t w = std::max(tx.width >> l, 1u), h = std::max(tx.height >> l, 1u);
       const uint32_t layers = tex_layers;
       tex_copies.push_back({offset, 0, 0, {VK_IMAGE_ASPECT_COLOR_BIT, l, 0, layers}, {0, 0, 0}, {w, h, 1}});
-      offset += VkDeviceSize(w) * h * 4 * layers;
+      offset += texture_level_bytes(tx.format, w, h) * layers;
     }
   }
   VkDescriptorSetLayoutBinding dsb[2] = {

@@ -17,6 +17,9 @@ struct SceneTexture {
   bool cube = false;                            // 6 layers (faces), viewed as a cube
   uint32_t cubes = 1;                           // cube: more than 1 is a cube array (imageCubeArray)
   std::vector<uint8_t> rgba;                    // per level (level 0 first), per layer, tightly packed
+  // The texels' format; a BC format's `rgba` holds 4x4 blocks of 8 or 16 bytes
+  // (partial blocks at the edges count whole).
+  VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
   VkFilter mag = VK_FILTER_NEAREST, min = VK_FILTER_NEAREST;
   VkSamplerMipmapMode mipmap = VK_SAMPLER_MIPMAP_MODE_NEAREST;
   VkSamplerAddressMode address = VK_SAMPLER_ADDRESS_MODE_REPEAT;
