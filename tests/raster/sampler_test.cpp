@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "raster/bc_decode.h"
 #include "raster/format_ids.h"
 #include "raster/sampler.h"
 #include "raster/test_image.h"
@@ -279,7 +280,8 @@ TEST(Sampler, EveryReportedFormat) {
     uint32_t out[4];
     sample_lane(img, s, req(0.5f, 0.75f), out);  // texel (1, 1)
     TexelValue v;
-    decode_texel(*img.format, t.at(1, 1), &v);
+    if (f.compression == Compression::BC) decode_bc_texel(f, t.at(1, 1), 1, 1, &v);  // texel (1, 1) of the block
+    else decode_texel(*img.format, t.at(1, 1), &v);
     if (f.has_depth) {
       EXPECT_EQ(out[0], v.u[0]) << f.name;
       EXPECT_EQ(f32(out[3]), 1.0f) << f.name;
