@@ -9,3 +9,5 @@ mosaic_add_test(NAME render_fragment_control_test SOURCES fragment_control_test.
 add_dependencies(render_fragment_control_test mosaic_icd)
 mosaic_add_test(NAME render_bc_texture_test SOURCES bc_texture_test.cpp LIBS mosaic_scenes mosaic_imagediff)
 add_dependencies(render_bc_texture_test mosaic_icd)
+mosaic_add_test(NAME render_gather_test SOURCES gather_test.cpp LIBS mosaic_scenes mosaic_imagediff)
+add_dependencies(render_gather_test mosaic_icd)
