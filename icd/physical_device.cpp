@@ -176,6 +176,8 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.features.alphaToOne = VK_TRUE;  // render_fixed_function_test AlphaToOne
   c.features.fullDrawIndexUint32 = VK_TRUE;  // render_fixed_function_test FullDrawIndexUint32
   c.features.imageCubeArray = VK_TRUE;  // render_fixed_function_test CubeArray
+  c.features.shaderImageGatherExtended = VK_TRUE;  // compiler_gather_test (Offset and ConstOffsets gathers)
+  c.features.textureCompressionBC = VK_TRUE;  // raster_bc_decode_tests, api_bc_image_test, render_bc_texture_test
   c.features.shaderClipDistance = VK_TRUE;  // render_fixed_function_test ClipDistances
   c.features.geometryShader = VK_TRUE;      // geometry_shader_test (no streams, no gl_Layer / gl_PrimitiveID in fragments)
   c.features.shaderCullDistance = VK_TRUE;  // raster_ext_test CullDistance
