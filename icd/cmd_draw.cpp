@@ -32,6 +32,10 @@ void run_draw(ExecContext& ctx, const DrawArgs& a, bool indexed) {
     const BoundBuffer& vb = ctx.vertex_buffers[b];
     call.vertex_buffers[b] = vb.buffer ? vb.buffer->data + vb.offset : nullptr;
     call.vertex_buffer_sizes[b] = vb.buffer ? vb.size : 0;
+    // robustBufferAccess2: an attribute is out of bounds past the last whole
+    // stride of the range (the spec's vertex input address rule).
+    const uint32_t stride = s.bindings[b].stride;
+    if (ctx.device->robust_buffer_access2 && stride) call.vertex_buffer_sizes[b] -= call.vertex_buffer_sizes[b] % stride;
   }
   if (indexed) {
     const BoundBuffer& ib = ctx.index_buffer;

@@ -39,6 +39,9 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateDevice(VkPhysicalDevice physicalDevi
   dev->api_version = inst_version < kApiVersion ? inst_version : kApiVersion;
   for (uint32_t i = 0; i < pCreateInfo->enabledExtensionCount; ++i)
     dev->enabled_extensions.set(find_device_extension(pCreateInfo->ppEnabledExtensionNames[i]));
+  if (auto* r2 = find_in_chain<VkPhysicalDeviceRobustness2FeaturesEXT>(
+          pCreateInfo->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ROBUSTNESS_2_FEATURES_EXT))
+    dev->robust_buffer_access2 = r2->robustBufferAccess2 != VK_FALSE;
   for (uint32_t i = 0; i < pCreateInfo->queueCreateInfoCount; ++i) {
     const VkDeviceQueueCreateInfo& q = pCreateInfo->pQueueCreateInfos[i];
     for (uint32_t k = 0; k < q.queueCount; ++k) {

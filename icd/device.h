@@ -85,6 +85,13 @@ struct Device : DispatchableObject {
 
   DeviceAddressRegistry addresses;  // bufferDeviceAddress: what physical pointers may reach
 
+  // VK_EXT_robustness2's robustBufferAccess2 enabled: vertex attributes are
+  // bounds-checked against the binding's range rounded down to its stride.
+  bool robust_buffer_access2 = false;
+  // VK_EXT_custom_border_color: samplers with a custom border colour that exist
+  // now, against maxCustomBorderColorSamplers.
+  std::atomic<uint32_t> custom_border_samplers{0};
+
   // VK_EXT_private_data / Vulkan 1.3 private data: (slot, object handle) -> value.
   std::mutex private_mutex;
   std::map<std::pair<uint64_t, uint64_t>, uint64_t> private_data;

@@ -6,6 +6,7 @@
 #include "compiler/subgroup.h"
 
 #include "icd/command_buffer.h"
+#include "icd/sampler.h"
 
 #include <cstdio>
 #include <cstring>
@@ -315,6 +316,23 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceFeatures2(VkPhysicalDevice ph
     cr->conditionalRendering = VK_TRUE;
     cr->inheritedConditionalRendering = VK_TRUE;
   }
+  // VK_EXT_robustness2 (tests/api/robustness2_test.cpp): buffer accesses are
+  // checked per 32-bit word against the descriptor's exact range, image and
+  // texel buffer reads outside the view give zero_texel, null descriptors read
+  // zeros and drop writes (compiler/interp_memory.cpp, raster/storage_image.h).
+  if (auto* r2 = find_in_chain_mut<VkPhysicalDeviceRobustness2FeaturesEXT>(
+          pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ROBUSTNESS_2_FEATURES_EXT)) {
+    r2->robustBufferAccess2 = VK_TRUE;
+    r2->robustImageAccess2 = VK_TRUE;
+    r2->nullDescriptor = VK_TRUE;
+  }
+  // VK_EXT_custom_border_color (tests/api/custom_border_color_test.cpp): the
+  // colour's words are used as given, so no format is needed.
+  if (auto* cbc = find_in_chain_mut<VkPhysicalDeviceCustomBorderColorFeaturesEXT>(
+          pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_CUSTOM_BORDER_COLOR_FEATURES_EXT)) {
+    cbc->customBorderColors = VK_TRUE;
+    cbc->customBorderColorWithoutFormat = VK_TRUE;
+  }
   // VK_EXT_graphics_pipeline_library (tests/api/graphics_pipeline_library_test.cpp).
   if (auto* gpl = find_in_chain_mut<VkPhysicalDeviceGraphicsPipelineLibraryFeaturesEXT>(
           pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_GRAPHICS_PIPELINE_LIBRARY_FEATURES_EXT))
@@ -340,6 +358,16 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceProperties2(VkPhysicalDevice 
       sp->supportedOperations = c.p11.subgroupSupportedOperations;
       sp->quadOperationsInAllStages = c.p11.subgroupQuadOperationsInAllStages;
     }
+    if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ROBUSTNESS_2_PROPERTIES_EXT) {
+      auto* rp = reinterpret_cast<VkPhysicalDeviceRobustness2PropertiesEXT*>(s);
+      // Every access is one 32-bit word checked as a whole against the exact
+      // range (a + 4 <= range): the range is not rounded up, which is alignment 1.
+      rp->robustStorageBufferAccessSizeAlignment = 1;
+      rp->robustUniformBufferAccessSizeAlignment = 1;
+    }
+    if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_CUSTOM_BORDER_COLOR_PROPERTIES_EXT)
+      reinterpret_cast<VkPhysicalDeviceCustomBorderColorPropertiesEXT*>(s)->maxCustomBorderColorSamplers =
+          kMaxCustomBorderColorSamplers;  // icd/sampler.cpp counts them
     if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_GRAPHICS_PIPELINE_LIBRARY_PROPERTIES_EXT) {
       auto* gp = reinterpret_cast<VkPhysicalDeviceGraphicsPipelineLibraryPropertiesEXT*>(s);
       // Linking without LINK_TIME_OPTIMIZATION shares the libraries' compiled

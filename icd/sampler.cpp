@@ -1,5 +1,7 @@
 #include "icd/sampler.h"
 
+#include <cstring>
+
 #include "icd/physical_device.h"
 
 using namespace mosaic;
@@ -9,8 +11,26 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateSampler(VkDevice device, const VkSam
   const DeviceCaps& caps = device_caps(from_handle<Device>(device)->physical);
   if (pCreateInfo->anisotropyEnable && !caps.features.samplerAnisotropy)
     MOSAIC_FAIL(VK_ERROR_FEATURE_NOT_PRESENT, "vkCreateSampler: anisotropic filtering is not supported");
+  Device* dev = from_handle<Device>(device);
+  const bool custom = pCreateInfo->borderColor == VK_BORDER_COLOR_FLOAT_CUSTOM_EXT ||
+                      pCreateInfo->borderColor == VK_BORDER_COLOR_INT_CUSTOM_EXT;
+  const auto* cbc = find_in_chain<VkSamplerCustomBorderColorCreateInfoEXT>(
+      pCreateInfo->pNext, VK_STRUCTURE_TYPE_SAMPLER_CUSTOM_BORDER_COLOR_CREATE_INFO_EXT);
+  if (custom && !cbc)
+    MOSAIC_FAIL(VK_ERROR_INITIALIZATION_FAILED, "vkCreateSampler: custom border colour without its create info");
+  // maxCustomBorderColorSamplers is a capacity the application must respect;
+  // past it the sampler is refused instead of being counted.
+  if (custom && dev->custom_border_samplers.fetch_add(1) >= kMaxCustomBorderColorSamplers) {
+    dev->custom_border_samplers.fetch_sub(1);
+    MOSAIC_FAIL(VK_ERROR_OUT_OF_DEVICE_MEMORY, "vkCreateSampler: more than %u samplers with custom border colours",
+                kMaxCustomBorderColorSamplers);
+  }
   Sampler* s;
-  if (VkResult r = create_object(device, pAllocator, &s)) return r;
+  if (VkResult r = create_object(device, pAllocator, &s)) {
+    if (custom) dev->custom_border_samplers.fetch_sub(1);
+    return r;
+  }
+  s->custom_border = custom;
   s->info = *pCreateInfo;
   s->info.pNext = nullptr;
   // The raster enums are numerically the Vulkan ones.
@@ -27,14 +47,25 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateSampler(VkDevice device, const VkSam
   st.unnormalized = pCreateInfo->unnormalizedCoordinates != VK_FALSE;
   st.compare_enable = pCreateInfo->compareEnable != VK_FALSE;
   st.compare_op = static_cast<raster::DepthCompareOp>(pCreateInfo->compareOp);
-  // Custom border colours are not exposed; the six standard ones map directly.
-  st.border = static_cast<raster::BorderColor>(pCreateInfo->borderColor);
+  // The six standard colours map directly; custom ones keep their four words
+  // (VkClearColorValue: float32 / int32 share them). customBorderColorWithoutFormat:
+  // the colour's format is not needed, the words are used as given.
+  if (custom) {
+    st.border = pCreateInfo->borderColor == VK_BORDER_COLOR_FLOAT_CUSTOM_EXT ? raster::BorderColor::kFloatCustom
+                                                                               : raster::BorderColor::kIntCustom;
+    std::memcpy(st.custom_border, cbc->customBorderColor.uint32, sizeof(st.custom_border));
+  } else {
+    st.border = static_cast<raster::BorderColor>(pCreateInfo->borderColor);
+  }
   *pSampler = to_handle<VkSampler>(s);
   return VK_SUCCESS;
 }
 
-VKAPI_ATTR void VKAPI_CALL mosaic_DestroySampler(VkDevice, VkSampler sampler, const VkAllocationCallbacks* pAllocator) {
-  destroy_object(from_handle<Sampler>(sampler), pAllocator);
+VKAPI_ATTR void VKAPI_CALL mosaic_DestroySampler(VkDevice device, VkSampler sampler,
+                                                 const VkAllocationCallbacks* pAllocator) {
+  Sampler* s = from_handle<Sampler>(sampler);
+  if (s && s->custom_border) from_handle<Device>(device)->custom_border_samplers.fetch_sub(1);
+  destroy_object(s, pAllocator);
 }
 
 // Vulkan 1.1 core commands of a feature Mosaic does not report

@@ -199,7 +199,7 @@ struct DrawState {
 // One draw call's data: vertex buffers (per binding, offset applied) and indices.
 struct DrawCall {
   const uint8_t* vertex_buffers[kMaxVertexBindings] = {};
-  uint64_t vertex_buffer_sizes[kMaxVertexBindings] = {};  // bytes from the pointer; reads beyond give 0
+  uint64_t vertex_buffer_sizes[kMaxVertexBindings] = {};  // bytes from the pointer; reads beyond give zero_texel
   const uint8_t* index_buffer = nullptr;  // offset applied; null: non-indexed draw
   uint32_t index_size = 4;                // 1, 2 or 4 bytes
   uint32_t count = 0;                     // vertices or indices

@@ -70,6 +70,12 @@ struct TexelValue {
 // components clamp into the 32-bit lanes, 64-bit floats round to float.
 // Constants for the ids are generated into "raster/format_ids.h" (fmt::R8_UNORM, ...).
 void decode_texel(const FormatInfo& f, const void* src, TexelValue* out);
+// What a texel whose stored components are all zero reads as: 0 in the
+// components the format has, (0, 0, 1) for missing G, B, A. Out-of-bounds reads
+// under robustBufferAccess2 / robustImageAccess2 and vertex attributes from
+// null or too-short vertex buffers give this (the spec's component substitution).
+// Any format, compressed ones too.
+TexelValue zero_texel(const FormatInfo& f);
 // Encoding rounds to nearest (ties away from zero for UNORM/SNORM/SCALED), clamps
 // to the format's range (integers too: a uint32 of 300 writes 255 to R8_UINT), and
 // for sRGB encodes linear to sRGB, correctly rounded. Floats to 16/11/10-bit

@@ -170,6 +170,14 @@ void decode_texel(const FormatInfo& f, const void* src, TexelValue* out) {
   for (int i = 0; i < f.component_count; ++i) decode_component(f.components[i], read_bits(f, p, f.components[i]), out);
 }
 
+TexelValue zero_texel(const FormatInfo& f) {
+  TexelValue v;
+  set_defaults(f, &v);
+  for (int i = 0; i < f.component_count; ++i)
+    if (f.components[i].channel == Channel::A) v.u[3] = 0;  // 0.0f and 0 share the bits
+  return v;
+}
+
 void encode_texel(const FormatInfo& f, const TexelValue& v, void* dst) {
   auto* p = static_cast<uint8_t*>(dst);
   if (f.id == fmt::E5B9G9R9_UFLOAT_PACK32) {

@@ -114,8 +114,15 @@ int32_t wrap(int32_t i, int32_t size, AddressMode m) {
   return 0;
 }
 
-TexelValue border_value(const SampledImage& img, BorderColor b) {
+TexelValue border_value(const SampledImage& img, const SamplerState& s) {
   TexelValue v;
+  const BorderColor b = s.border;
+  if (b == BorderColor::kFloatCustom || b == BorderColor::kIntCustom) {
+    // Used as given, like the standard colours: float bits for float-kind
+    // formats, integers for integer ones (the application pairs them).
+    for (int k = 0; k < 4; ++k) v.u[k] = s.custom_border[k];
+    return v;
+  }
   bool opaque = b != BorderColor::kFloatTransparentBlack && b != BorderColor::kIntTransparentBlack;
   bool white = b == BorderColor::kFloatOpaqueWhite || b == BorderColor::kIntOpaqueWhite;
   if (img.format->kind == ValueKind::Float) {
@@ -150,7 +157,7 @@ TexelValue texel(const SampledImage& img, const SamplerState& s, const SampleReq
                  int32_t y, int32_t z, uint32_t layer) {
   TexelValue v;
   if (x < 0 || y < 0 || z < 0) {
-    v = border_value(img, s.border);
+    v = border_value(img, s);
   } else {
     const Surface& surf = img.level[level];
     const FormatInfo& f = *img.format;
@@ -430,8 +437,11 @@ void cb_fetch(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
         }
       }
     }
-    uint32_t out[4] = {0, 0, 0, 0};
-    if (ok) write_result(*img, v, out);
+    // Outside the view (robustImageAccess2, robustBufferAccess2 for texel
+    // buffers): zero with the format's missing components substituted.
+    if (!ok) v = zero_texel(*img->format);  // depth planes: (0, 0, 0, 1)
+    uint32_t out[4];
+    write_result(*img, v, out);
     for (uint32_t k = 0; k < 4; ++k) op->result[k][l] = out[k];
   }
 }

@@ -43,8 +43,11 @@ struct SampledImage {
 enum class FilterMode : uint8_t { kNearest, kLinear };
 enum class MipmapMode : uint8_t { kNearest, kLinear };
 enum class AddressMode : uint8_t { kRepeat, kMirroredRepeat, kClampToEdge, kClampToBorder, kMirrorClampToEdge };
+// The six standard colours are numerically VkBorderColor; the custom ones
+// (VK_EXT_custom_border_color) take SamplerState::custom_border.
 enum class BorderColor : uint8_t {
-  kFloatTransparentBlack, kIntTransparentBlack, kFloatOpaqueBlack, kIntOpaqueBlack, kFloatOpaqueWhite, kIntOpaqueWhite
+  kFloatTransparentBlack, kIntTransparentBlack, kFloatOpaqueBlack, kIntOpaqueBlack, kFloatOpaqueWhite, kIntOpaqueWhite,
+  kFloatCustom, kIntCustom
 };
 enum class DepthCompareOp : uint8_t { kNever, kLess, kEqual, kLessOrEqual, kGreater, kNotEqual, kGreaterOrEqual, kAlways };
 
@@ -57,6 +60,7 @@ struct SamplerState {
   bool compare_enable = false;
   DepthCompareOp compare_op = DepthCompareOp::kNever;
   BorderColor border = BorderColor::kFloatTransparentBlack;
+  uint32_t custom_border[4] = {0, 0, 0, 0};  // kFloatCustom: float bits, kIntCustom: int bits (RGBA)
 };
 
 // Mosaic's log2 for LOD: exact for powers of two, |error| < 1e-5 elsewhere.

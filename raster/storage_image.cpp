@@ -70,8 +70,9 @@ void storage_read(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
     if (!active(op, l)) continue;
     const uint8_t* p = img ? texel_of(*img, op, l) : nullptr;
     TexelValue v;
-    v.u[0] = v.u[1] = v.u[2] = v.u[3] = 0;
+    v.u[0] = v.u[1] = v.u[2] = v.u[3] = 0;  // null descriptor (nullDescriptor): (0, 0, 0, 0)
     if (p) decode_texel(*img->format, p, &v);
+    else if (img) v = zero_texel(*img->format);  // outside the view (robustImageAccess2)
     for (uint32_t k = 0; k < 4; ++k) op->result[k][l] = v.u[k];
   }
 }

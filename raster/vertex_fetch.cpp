@@ -1,6 +1,8 @@
 // Vertex fetch: the attributes of a SIMD group's vertices, decoded through the
 // format table (every vertex format works) into structure-of-arrays words.
-// Reads past a binding's buffer give 0 in every component.
+// Reads past a binding's buffer (or from a null one) give zero with the
+// format's missing G, B, A filled with (0, 0, 1), as robustBufferAccess2 and
+// nullDescriptor require.
 #include "raster/draw_internal.h"
 
 namespace mosaic::raster::detail {
@@ -23,11 +25,9 @@ void fetch_vertices(const DrawState& s, const DrawCall& c, const uint32_t* verte
       uint64_t elem = b.per_instance ? inst_elem : vertex_ids[i];
       uint64_t off = elem * b.stride + attr.offset;
       TexelValue v;
-      if (fi && bytes && off + bytes <= size) {
-        decode_texel(*fi, buf + off, &v);
-      } else {
-        v.u[0] = v.u[1] = v.u[2] = v.u[3] = 0;
-      }
+      if (fi && bytes && off + bytes <= size) decode_texel(*fi, buf + off, &v);
+      else if (fi) v = zero_texel(*fi);
+      else v.u[0] = v.u[1] = v.u[2] = v.u[3] = 0;
       for (int k = 0; k < 4; ++k) out[k][i] = v.u[k];
     }
   }

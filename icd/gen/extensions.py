@@ -12,7 +12,9 @@ INSTANCE = [
 
 DEVICE = [
     "VK_EXT_conditional_rendering",
+    "VK_EXT_custom_border_color",
     "VK_EXT_graphics_pipeline_library",
+    "VK_EXT_robustness2",
     "VK_KHR_bind_memory2",
     "VK_KHR_copy_commands2",
     "VK_KHR_dedicated_allocation",

@@ -313,6 +313,24 @@ TEST(Pipeline, VertexFetchFormatsOutOfRangeAndInstancing) {
     }
     EXPECT_EQ(r.stats().vertices_shaded, 3u * n);
   }
+  // A format without B and A, from a null buffer (nullDescriptor) and past a
+  // buffer's end: zero with the missing B, A substituted as (0, 1).
+  d.state.attributes[1].format = fmt::R32G32_SFLOAT;
+  const float two[2] = {0.25f, 0.75f};
+  for (const float* buf : {static_cast<const float*>(nullptr), two}) {
+    c.vertex_buffers[1] = reinterpret_cast<const uint8_t*>(buf);
+    c.vertex_buffer_sizes[1] = buf ? sizeof(two) : 0;
+    c.instance_count = buf ? 3 : 1;  // with the buffer: instance 2 reads element 1, past its 8 bytes
+    Renderer r(pool);
+    r.begin(t.rt);
+    r.draw(d.state, c);
+    r.end();
+    TexelValue v = t.texel(1, 1);
+    EXPECT_EQ(v.f[0], 0.0f);
+    EXPECT_EQ(v.f[1], 0.0f);
+    EXPECT_EQ(v.f[2], 0.0f);
+    EXPECT_EQ(v.f[3], 1.0f);
+  }
 }
 
 TEST(Pipeline, PostTransformCacheShadesEachIndexOnce) {
