@@ -24,6 +24,7 @@ add_library(mosaic_icd SHARED
   bound_resources.cpp
   buffer.cpp
   cmd_bind.cpp
+  cmd_push_descriptor.cpp
   cmd_compute.cpp
   cmd_conditional.cpp
   cmd_draw.cpp

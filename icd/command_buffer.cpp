@@ -12,6 +12,7 @@ namespace mosaic {
 void CommandBuffer::clear() {
   arena.reset();
   first = last = nullptr;
+  pushed[0] = pushed[1] = nullptr;
   record_result = VK_SUCCESS;
   usage = 0;
   state = State::Initial;

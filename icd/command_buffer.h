@@ -134,6 +134,10 @@ struct CommandBuffer : DispatchableObject {
   Arena arena;
   Cmd* first = nullptr;
   Cmd* last = nullptr;
+  // VK_KHR_push_descriptor: the last set pushed per bind point (0 graphics,
+  // 1 compute), in the arena; the next push starts from a copy of it, since
+  // pushes update incrementally.
+  DescriptorSet* pushed[2] = {};
 
   void clear();  // back to the initial state, keeping one arena chunk
 

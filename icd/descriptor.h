@@ -29,7 +29,12 @@ struct DescriptorSetLayout : Object {
   uint32_t element_count = 0;
   uint32_t dynamic_count = 0;
   uint32_t inline_bytes = 0;  // storage of all inline uniform blocks
+  bool push = false;          // VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR
 };
+
+// A copy of `src` whose immutable-sampler pointers point into dst's own array
+// (pipeline layouts keep their push-descriptor set layout this way).
+void copy_set_layout(DescriptorSetLayout& dst, const DescriptorSetLayout& src);
 
 inline bool is_dynamic_buffer(VkDescriptorType t) {
   return t == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC || t == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC;
@@ -53,6 +58,23 @@ struct DescriptorSet : Object {
   abi::DescriptorSet abi_set() const { return {bindings, binding_count}; }
 };
 
+// A set of layout `l` in caller-provided memory of descriptor_set_bytes(l)
+// bytes (max_align_t-aligned): from a pool, or a command buffer's arena for
+// push descriptors. Elements start empty (null), immutable samplers filled in.
+size_t descriptor_set_bytes(const DescriptorSetLayout* l);
+DescriptorSet* construct_descriptor_set(void* mem, const DescriptorSetLayout* l);
+
+struct DescriptorUpdateTemplate : Object {
+  DescriptorUpdateTemplate() : Object(VK_OBJECT_TYPE_DESCRIPTOR_UPDATE_TEMPLATE) {}
+  std::vector<VkDescriptorUpdateTemplateEntry> entries;
+  VkPipelineBindPoint bind_point = VK_PIPELINE_BIND_POINT_GRAPHICS;  // push-descriptor templates
+};
+
+// The one implementation of descriptor writes, for vkUpdateDescriptorSets*
+// and for push descriptors (w.dstSet is ignored: `set` is written).
+void write_descriptor_set(DescriptorSet* set, const VkWriteDescriptorSet& w);
+void write_with_template(DescriptorSet* set, const DescriptorUpdateTemplate* t, const void* data);
+
 struct DescriptorPool : Object {
   DescriptorPool() : Object(VK_OBJECT_TYPE_DESCRIPTOR_POOL) {}
   uint32_t max_sets = 0;
@@ -66,6 +88,11 @@ struct PipelineLayout : Object {
   uint32_t dynamic_offset_start[kMaxSets] = {};  // first dynamic offset of each set, in binding order
   uint32_t dynamic_count[kMaxSets] = {};
   uint32_t push_constant_size = 0;
+  // VK_KHR_push_descriptor: the set number whose layout has the push flag
+  // (kMaxSets: none) and a copy of that layout, since set layouts may be
+  // destroyed while the pipeline layout is in use.
+  uint32_t push_set = kMaxSets;
+  DescriptorSetLayout push_layout;
 };
 
 }  // namespace mosaic

@@ -41,6 +41,7 @@ bool build_layout(DescriptorSetLayout* l, const VkDescriptorSetLayoutCreateInfo*
     max_binding = std::max(max_binding, b.binding + 1);
     if (b.pImmutableSamplers) immutable += b.descriptorCount;
   }
+  l->push = (ci->flags & VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR) != 0;
   l->bindings.assign(max_binding, DescriptorBindingInfo{});
   l->immutable_samplers.reserve(immutable);  // pointers into it stay valid
   for (uint32_t i = 0; i < ci->bindingCount; ++i) {
@@ -74,18 +75,40 @@ bool build_layout(DescriptorSetLayout* l, const VkDescriptorSetLayoutCreateInfo*
   return true;
 }
 
-DescriptorSet* allocate_set(DescriptorPool* pool, const DescriptorSetLayout* l) {
+size_t set_head_bytes(const DescriptorSetLayout* l) {
   size_t nb = l->bindings.size(), ne = l->element_count;
   size_t head = sizeof(DescriptorSet) + nb * sizeof(DescriptorBindingInfo) + nb * sizeof(abi::DescriptorBinding) +
                 ne * sizeof(abi::Descriptor);
-  head = (head + 15) & ~size_t(15);  // inline uniform block data after the elements, 16-byte aligned
-  size_t bytes = head + l->inline_bytes;
-  void* mem = host_alloc(pool->allocator, bytes, alignof(std::max_align_t), VK_SYSTEM_ALLOCATION_SCOPE_OBJECT);
+  return (head + 15) & ~size_t(15);  // inline uniform block data after the elements, 16-byte aligned
+}
+
+DescriptorSet* allocate_set(DescriptorPool* pool, const DescriptorSetLayout* l) {
+  void* mem = host_alloc(pool->allocator, descriptor_set_bytes(l), alignof(std::max_align_t),
+                         VK_SYSTEM_ALLOCATION_SCOPE_OBJECT);
   if (!mem) return nullptr;
-  auto* set = new (mem) DescriptorSet();
-  uint8_t* p = reinterpret_cast<uint8_t*>(set + 1);
+  DescriptorSet* set = construct_descriptor_set(mem, l);
   set->pool = pool;
   set->allocator = pool->allocator;
+  return set;
+}
+
+void free_set(DescriptorSet* set) {
+  const VkAllocationCallbacks* a = set->allocator;
+  set->~DescriptorSet();
+  host_free(a, set);
+}
+
+}  // namespace
+
+namespace mosaic {
+
+size_t descriptor_set_bytes(const DescriptorSetLayout* l) { return set_head_bytes(l) + l->inline_bytes; }
+
+DescriptorSet* construct_descriptor_set(void* mem, const DescriptorSetLayout* l) {
+  size_t nb = l->bindings.size(), ne = l->element_count;
+  size_t head = set_head_bytes(l);
+  auto* set = new (mem) DescriptorSet();
+  uint8_t* p = reinterpret_cast<uint8_t*>(set + 1);
   set->binding_count = uint32_t(nb);
   set->element_count = uint32_t(ne);
   set->dynamic_count = l->dynamic_count;
@@ -111,17 +134,27 @@ DescriptorSet* allocate_set(DescriptorPool* pool, const DescriptorSetLayout* l) 
   return set;
 }
 
-void free_set(DescriptorSet* set) {
-  const VkAllocationCallbacks* a = set->allocator;
-  set->~DescriptorSet();
-  host_free(a, set);
+void copy_set_layout(DescriptorSetLayout& dst, const DescriptorSetLayout& src) {
+  dst.bindings = src.bindings;
+  dst.immutable_samplers = src.immutable_samplers;
+  dst.element_count = src.element_count;
+  dst.dynamic_count = src.dynamic_count;
+  dst.inline_bytes = src.inline_bytes;
+  dst.push = src.push;
+  for (DescriptorBindingInfo& b : dst.bindings)  // into dst's own copy of the samplers
+    if (b.immutable_samplers)
+      b.immutable_samplers = dst.immutable_samplers.data() + (b.immutable_samplers - src.immutable_samplers.data());
 }
 
-static const void* sampled_image(VkImageView v) {
+}  // namespace mosaic
+
+namespace {
+
+const void* sampled_image(VkImageView v) {
   const ImageView* view = from_handle<ImageView>(v);
   return view ? &view->sampled : nullptr;
 }
-static const void* sampler_state(VkSampler s) {
+const void* sampler_state(VkSampler s) {
   const Sampler* smp = from_handle<Sampler>(s);
   return smp ? &smp->state : nullptr;
 }
@@ -194,6 +227,44 @@ void for_each_element(const DescriptorSet* set, uint32_t binding, uint32_t eleme
 }
 
 }  // namespace
+
+namespace mosaic {
+
+void write_descriptor_set(DescriptorSet* set, const VkWriteDescriptorSet& w) {
+  if (w.descriptorType == VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK) {
+    auto* data = find_in_chain<VkWriteDescriptorSetInlineUniformBlock>(
+        w.pNext, VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET_INLINE_UNIFORM_BLOCK);
+    if (data) write_inline(set, w.dstBinding, w.dstArrayElement, std::min(w.descriptorCount, data->dataSize), data->pData);
+    return;
+  }
+  for_each_element(set, w.dstBinding, w.dstArrayElement, w.descriptorCount,
+                   [&](uint32_t binding, uint32_t element, uint32_t k) {
+                     write_element(set, binding, element, w.descriptorType,
+                                   w.pImageInfo ? &w.pImageInfo[k] : nullptr,
+                                   w.pBufferInfo ? &w.pBufferInfo[k] : nullptr,
+                                   w.pTexelBufferView ? &w.pTexelBufferView[k] : nullptr);
+                   });
+}
+
+void write_with_template(DescriptorSet* set, const DescriptorUpdateTemplate* t, const void* pData) {
+  const auto* bytes = static_cast<const uint8_t*>(pData);
+  for (const VkDescriptorUpdateTemplateEntry& e : t->entries) {
+    if (e.descriptorType == VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK) {
+      write_inline(set, e.dstBinding, e.dstArrayElement, e.descriptorCount, bytes + e.offset);
+      continue;
+    }
+    for_each_element(set, e.dstBinding, e.dstArrayElement, e.descriptorCount,
+                     [&](uint32_t binding, uint32_t element, uint32_t k) {
+                       const void* item = bytes + e.offset + size_t(k) * e.stride;
+                       write_element(set, binding, element, e.descriptorType,
+                                     static_cast<const VkDescriptorImageInfo*>(item),
+                                     static_cast<const VkDescriptorBufferInfo*>(item),
+                                     static_cast<const VkBufferView*>(item));
+                     });
+  }
+}
+
+}  // namespace mosaic
 
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateDescriptorSetLayout(VkDevice device,
                                                                 const VkDescriptorSetLayoutCreateInfo* pCreateInfo,
@@ -300,23 +371,7 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_AllocateDescriptorSets(VkDevice device, co
 VKAPI_ATTR void VKAPI_CALL mosaic_UpdateDescriptorSets(VkDevice, uint32_t writeCount,
                                                        const VkWriteDescriptorSet* pWrites, uint32_t copyCount,
                                                        const VkCopyDescriptorSet* pCopies) {
-  for (uint32_t i = 0; i < writeCount; ++i) {
-    const VkWriteDescriptorSet& w = pWrites[i];
-    DescriptorSet* set = from_handle<DescriptorSet>(w.dstSet);
-    if (w.descriptorType == VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK) {
-      auto* data = find_in_chain<VkWriteDescriptorSetInlineUniformBlock>(
-          w.pNext, VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET_INLINE_UNIFORM_BLOCK);
-      if (data) write_inline(set, w.dstBinding, w.dstArrayElement, std::min(w.descriptorCount, data->dataSize), data->pData);
-      continue;
-    }
-    for_each_element(set, w.dstBinding, w.dstArrayElement, w.descriptorCount,
-                     [&](uint32_t binding, uint32_t element, uint32_t k) {
-                       write_element(set, binding, element, w.descriptorType,
-                                     w.pImageInfo ? &w.pImageInfo[k] : nullptr,
-                                     w.pBufferInfo ? &w.pBufferInfo[k] : nullptr,
-                                     w.pTexelBufferView ? &w.pTexelBufferView[k] : nullptr);
-                     });
-  }
+  for (uint32_t i = 0; i < writeCount; ++i) write_descriptor_set(from_handle<DescriptorSet>(pWrites[i].dstSet), pWrites[i]);
   for (uint32_t i = 0; i < copyCount; ++i) {
     const VkCopyDescriptorSet& c = pCopies[i];
     const DescriptorSet* src = from_handle<DescriptorSet>(c.srcSet);
@@ -344,19 +399,15 @@ VKAPI_ATTR void VKAPI_CALL mosaic_UpdateDescriptorSets(VkDevice, uint32_t writeC
 // ---- Update templates: a template replays writes whose data come from a raw
 // application buffer at the given offsets and strides.
 
-struct DescriptorUpdateTemplate : Object {
-  DescriptorUpdateTemplate() : Object(VK_OBJECT_TYPE_DESCRIPTOR_UPDATE_TEMPLATE) {}
-  std::vector<VkDescriptorUpdateTemplateEntry> entries;
-};
-
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateDescriptorUpdateTemplate(
     VkDevice device, const VkDescriptorUpdateTemplateCreateInfo* pCreateInfo, const VkAllocationCallbacks* pAllocator,
     VkDescriptorUpdateTemplate* pTemplate) {
-  if (pCreateInfo->templateType != VK_DESCRIPTOR_UPDATE_TEMPLATE_TYPE_DESCRIPTOR_SET)
-    MOSAIC_FAIL(VK_ERROR_INITIALIZATION_FAILED, "vkCreateDescriptorUpdateTemplate: push descriptors not supported");
+  // Push-descriptor templates (VK_KHR_push_descriptor) name the set and layout
+  // again when used (vkCmdPushDescriptorSetWithTemplateKHR), so the entries suffice.
   DescriptorUpdateTemplate* t;
   if (VkResult r = create_object(device, pAllocator, &t)) return r;
   try {
+    t->bind_point = pCreateInfo->pipelineBindPoint;
     t->entries.assign(pCreateInfo->pDescriptorUpdateEntries,
                       pCreateInfo->pDescriptorUpdateEntries + pCreateInfo->descriptorUpdateEntryCount);
   } catch (const std::bad_alloc&) {
@@ -374,20 +425,5 @@ VKAPI_ATTR void VKAPI_CALL mosaic_DestroyDescriptorUpdateTemplate(VkDevice, VkDe
 
 VKAPI_ATTR void VKAPI_CALL mosaic_UpdateDescriptorSetWithTemplate(VkDevice, VkDescriptorSet descriptorSet,
                                                                   VkDescriptorUpdateTemplate tmpl, const void* pData) {
-  DescriptorSet* set = from_handle<DescriptorSet>(descriptorSet);
-  const auto* bytes = static_cast<const uint8_t*>(pData);
-  for (const VkDescriptorUpdateTemplateEntry& e : from_handle<DescriptorUpdateTemplate>(tmpl)->entries) {
-    if (e.descriptorType == VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK) {
-      write_inline(set, e.dstBinding, e.dstArrayElement, e.descriptorCount, bytes + e.offset);
-      continue;
-    }
-    for_each_element(set, e.dstBinding, e.dstArrayElement, e.descriptorCount,
-                     [&](uint32_t binding, uint32_t element, uint32_t k) {
-                       const void* item = bytes + e.offset + size_t(k) * e.stride;
-                       write_element(set, binding, element, e.descriptorType,
-                                     static_cast<const VkDescriptorImageInfo*>(item),
-                                     static_cast<const VkDescriptorBufferInfo*>(item),
-                                     static_cast<const VkBufferView*>(item));
-                     });
-  }
+  write_with_template(from_handle<DescriptorSet>(descriptorSet), from_handle<DescriptorUpdateTemplate>(tmpl), pData);
 }

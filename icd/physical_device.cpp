@@ -365,6 +365,10 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceProperties2(VkPhysicalDevice 
       rp->robustStorageBufferAccessSizeAlignment = 1;
       rp->robustUniformBufferAccessSizeAlignment = 1;
     }
+    if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PUSH_DESCRIPTOR_PROPERTIES_KHR)
+      // The spec's minimum; pushed sets live in the command buffer's arena
+      // (icd/cmd_push_descriptor.cpp), so any count would fit.
+      reinterpret_cast<VkPhysicalDevicePushDescriptorPropertiesKHR*>(s)->maxPushDescriptors = 32;
     if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_CUSTOM_BORDER_COLOR_PROPERTIES_EXT)
       reinterpret_cast<VkPhysicalDeviceCustomBorderColorPropertiesEXT*>(s)->maxCustomBorderColorSamplers =
           kMaxCustomBorderColorSamplers;  // icd/sampler.cpp counts them

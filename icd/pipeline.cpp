@@ -115,6 +115,15 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreatePipelineLayout(VkDevice device, cons
     l->dynamic_offset_start[i] = dyn;
     l->dynamic_count[i] = sl ? sl->dynamic_count : 0;
     dyn += l->dynamic_count[i];
+    if (sl && sl->push) {
+      try {
+        copy_set_layout(l->push_layout, *sl);
+      } catch (const std::bad_alloc&) {
+        destroy_object(l, pAllocator);
+        return VK_ERROR_OUT_OF_HOST_MEMORY;
+      }
+      l->push_set = i;
+    }
   }
   for (uint32_t i = 0; i < pCreateInfo->pushConstantRangeCount; ++i) {
     const VkPushConstantRange& r = pCreateInfo->pPushConstantRanges[i];

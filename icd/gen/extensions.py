@@ -20,6 +20,7 @@ DEVICE = [
     "VK_KHR_dedicated_allocation",
     "VK_KHR_get_memory_requirements2",
     "VK_KHR_pipeline_library",
+    "VK_KHR_push_descriptor",
     "VK_KHR_swapchain",
     "VK_KHR_synchronization2",
     "VK_KHR_timeline_semaphore",

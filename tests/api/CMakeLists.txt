@@ -84,3 +84,6 @@ target_compile_definitions(api_robustness2_test PRIVATE MOSAIC_API_SHADER_DIR="$
 mosaic_add_test(NAME api_custom_border_color_test SOURCES custom_border_color_test.cpp graphics_util.cpp LIBS mosaic_vk_fixture)
 add_dependencies(api_custom_border_color_test mosaic_api_test_shaders mosaic_icd)
 target_compile_definitions(api_custom_border_color_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+mosaic_add_test(NAME api_push_descriptor_test SOURCES push_descriptor_test.cpp graphics_util.cpp LIBS mosaic_vk_fixture)
+add_dependencies(api_push_descriptor_test mosaic_api_graphics_shaders mosaic_api_test_shaders mosaic_icd)
+target_compile_definitions(api_push_descriptor_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")

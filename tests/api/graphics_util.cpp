@@ -42,7 +42,9 @@ VkPipeline make_vertexless_pipeline(VkDevice device, VkShaderModule vs, VkShader
   VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   cb.attachmentCount = 1;
   cb.pAttachments = &cba;
+  VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};  // tests off
   VkGraphicsPipelineCreateInfo gp{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, pass ? nullptr : rendering};
+  gp.pDepthStencilState = &ds;  // for a rendering info with a depth format
   gp.stageCount = 2;
   gp.pStages = stages;
   gp.pVertexInputState = &vi;

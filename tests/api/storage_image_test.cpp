@@ -612,8 +612,9 @@ TEST_F(StorageImage, UniformTexelBuffersFetchEveryStorageFormat) {
         const Comp* c = nullptr;
         for (const Comp& fc : f.comps)
           if (fc.channel == k) c = &fc;
-        if (t >= 6) {  // robust buffer access: zeros (Mosaic gives all-zero texels)
-          ASSERT_EQ(got.u[k], 0u) << "texel " << t << " component " << k;
+        if (t >= 6) {  // robustBufferAccess2: zeros, with 1 for an alpha the format lacks
+          const uint32_t one = kind ? 1u : 0x3f800000u;
+          ASSERT_EQ(got.u[k], !c && k == 3 ? one : 0u) << "texel " << t << " component " << k;
         } else if (kind) {
           ASSERT_EQ(got.i[k], c ? v.i[k] : k == 3 ? 1 : 0) << "texel " << t << " component " << k;
         } else {
