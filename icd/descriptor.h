@@ -11,6 +11,9 @@ namespace mosaic {
 
 struct Sampler;
 
+// maxPerSetDescriptors, and the most elements a variable-count binding may have.
+constexpr uint32_t kMaxPerSetDescriptors = 1u << 20;
+
 struct DescriptorBindingInfo {
   VkDescriptorType type = VK_DESCRIPTOR_TYPE_MAX_ENUM;  // MAX_ENUM: binding number unused
   uint32_t count = 0;
@@ -30,6 +33,9 @@ struct DescriptorSetLayout : Object {
   uint32_t dynamic_count = 0;
   uint32_t inline_bytes = 0;  // storage of all inline uniform blocks
   bool push = false;          // VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR
+  // The binding with VK_DESCRIPTOR_BINDING_VARIABLE_DESCRIPTOR_COUNT_BIT (the
+  // highest binding number, so its elements come last), or UINT32_MAX.
+  uint32_t variable_binding = UINT32_MAX;
 };
 
 // A copy of `src` whose immutable-sampler pointers point into dst's own array
@@ -61,8 +67,11 @@ struct DescriptorSet : Object {
 // A set of layout `l` in caller-provided memory of descriptor_set_bytes(l)
 // bytes (max_align_t-aligned): from a pool, or a command buffer's arena for
 // push descriptors. Elements start empty (null), immutable samplers filled in.
-size_t descriptor_set_bytes(const DescriptorSetLayout* l);
-DescriptorSet* construct_descriptor_set(void* mem, const DescriptorSetLayout* l);
+// `variable_count` (descriptorBindingVariableDescriptorCount) is the element
+// count of the layout's variable binding, at most its descriptorCount;
+// UINT32_MAX for the full count.
+size_t descriptor_set_bytes(const DescriptorSetLayout* l, uint32_t variable_count = UINT32_MAX);
+DescriptorSet* construct_descriptor_set(void* mem, const DescriptorSetLayout* l, uint32_t variable_count = UINT32_MAX);
 
 struct DescriptorUpdateTemplate : Object {
   DescriptorUpdateTemplate() : Object(VK_OBJECT_TYPE_DESCRIPTOR_UPDATE_TEMPLATE) {}

@@ -42,6 +42,17 @@ bool build_layout(DescriptorSetLayout* l, const VkDescriptorSetLayoutCreateInfo*
     if (b.pImmutableSamplers) immutable += b.descriptorCount;
   }
   l->push = (ci->flags & VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR) != 0;
+  // Descriptor indexing's binding flags: update-after-bind, partially bound and
+  // update-unused-while-pending need nothing (sets are read when commands
+  // execute, unwritten elements are null); a variable count shortens the last
+  // binding at allocation.
+  const auto* flags = find_in_chain<VkDescriptorSetLayoutBindingFlagsCreateInfo>(
+      ci->pNext, VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_BINDING_FLAGS_CREATE_INFO);
+  if (flags && flags->bindingCount == ci->bindingCount)
+    for (uint32_t i = 0; i < ci->bindingCount; ++i)
+      if ((flags->pBindingFlags[i] & VK_DESCRIPTOR_BINDING_VARIABLE_DESCRIPTOR_COUNT_BIT) &&
+          ci->pBindings[i].descriptorType != VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK)
+        l->variable_binding = ci->pBindings[i].binding;
   l->bindings.assign(max_binding, DescriptorBindingInfo{});
   l->immutable_samplers.reserve(immutable);  // pointers into it stay valid
   for (uint32_t i = 0; i < ci->bindingCount; ++i) {
@@ -75,18 +86,25 @@ bool build_layout(DescriptorSetLayout* l, const VkDescriptorSetLayoutCreateInfo*
   return true;
 }
 
-size_t set_head_bytes(const DescriptorSetLayout* l) {
-  size_t nb = l->bindings.size(), ne = l->element_count;
+// Elements the variable binding gives up for a variable count.
+uint32_t variable_trim(const DescriptorSetLayout* l, uint32_t variable_count) {
+  if (l->variable_binding >= l->bindings.size()) return 0;
+  uint32_t full = l->bindings[l->variable_binding].count;
+  return variable_count < full ? full - variable_count : 0;
+}
+
+size_t set_head_bytes(const DescriptorSetLayout* l, uint32_t variable_count) {
+  size_t nb = l->bindings.size(), ne = l->element_count - variable_trim(l, variable_count);
   size_t head = sizeof(DescriptorSet) + nb * sizeof(DescriptorBindingInfo) + nb * sizeof(abi::DescriptorBinding) +
                 ne * sizeof(abi::Descriptor);
   return (head + 15) & ~size_t(15);  // inline uniform block data after the elements, 16-byte aligned
 }
 
-DescriptorSet* allocate_set(DescriptorPool* pool, const DescriptorSetLayout* l) {
-  void* mem = host_alloc(pool->allocator, descriptor_set_bytes(l), alignof(std::max_align_t),
+DescriptorSet* allocate_set(DescriptorPool* pool, const DescriptorSetLayout* l, uint32_t variable_count) {
+  void* mem = host_alloc(pool->allocator, descriptor_set_bytes(l, variable_count), alignof(std::max_align_t),
                          VK_SYSTEM_ALLOCATION_SCOPE_OBJECT);
   if (!mem) return nullptr;
-  DescriptorSet* set = construct_descriptor_set(mem, l);
+  DescriptorSet* set = construct_descriptor_set(mem, l, variable_count);
   set->pool = pool;
   set->allocator = pool->allocator;
   return set;
@@ -102,11 +120,14 @@ void free_set(DescriptorSet* set) {
 
 namespace mosaic {
 
-size_t descriptor_set_bytes(const DescriptorSetLayout* l) { return set_head_bytes(l) + l->inline_bytes; }
+size_t descriptor_set_bytes(const DescriptorSetLayout* l, uint32_t variable_count) {
+  return set_head_bytes(l, variable_count) + l->inline_bytes;
+}
 
-DescriptorSet* construct_descriptor_set(void* mem, const DescriptorSetLayout* l) {
-  size_t nb = l->bindings.size(), ne = l->element_count;
-  size_t head = set_head_bytes(l);
+DescriptorSet* construct_descriptor_set(void* mem, const DescriptorSetLayout* l, uint32_t variable_count) {
+  const uint32_t trim = variable_trim(l, variable_count);
+  size_t nb = l->bindings.size(), ne = l->element_count - trim;
+  size_t head = set_head_bytes(l, variable_count);
   auto* set = new (mem) DescriptorSet();
   uint8_t* p = reinterpret_cast<uint8_t*>(set + 1);
   set->binding_count = uint32_t(nb);
@@ -123,9 +144,10 @@ DescriptorSet* construct_descriptor_set(void* mem, const DescriptorSetLayout* l)
   std::memset(set->inline_data, 0, l->inline_bytes);
   for (size_t b = 0; b < nb; ++b) {
     set->info[b] = l->bindings[b];
-    set->bindings[b] = {set->elements + l->bindings[b].first_element, l->bindings[b].count};
+    if (b == l->variable_binding) set->info[b].count -= trim;  // its elements are the last ones
+    set->bindings[b] = {set->elements + set->info[b].first_element, set->info[b].count};
     if (const Sampler* const* imm = l->bindings[b].immutable_samplers)
-      for (uint32_t k = 0; k < l->bindings[b].count; ++k)
+      for (uint32_t k = 0; k < set->info[b].count; ++k)
         set->elements[l->bindings[b].first_element + k].image.sampler = &imm[k]->state;
     if (l->bindings[b].inline_bytes)
       set->elements[l->bindings[b].first_element].buffer = {set->inline_data + l->bindings[b].inline_offset,
@@ -141,6 +163,7 @@ void copy_set_layout(DescriptorSetLayout& dst, const DescriptorSetLayout& src) {
   dst.dynamic_count = src.dynamic_count;
   dst.inline_bytes = src.inline_bytes;
   dst.push = src.push;
+  dst.variable_binding = src.variable_binding;
   for (DescriptorBindingInfo& b : dst.bindings)  // into dst's own copy of the samplers
     if (b.immutable_samplers)
       b.immutable_samplers = dst.immutable_samplers.data() + (b.immutable_samplers - src.immutable_samplers.data());
@@ -295,6 +318,10 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetDescriptorSetLayoutSupport(VkDevice, const 
   bool ok = true;
   for (uint32_t i = 0; i < ci->bindingCount; ++i) ok = ok && type_supported(ci->pBindings[i].descriptorType);
   pSupport->supported = ok;
+  // A variable-count binding may have as many elements as a set may hold.
+  if (auto* v = find_in_chain_mut<VkDescriptorSetVariableDescriptorCountLayoutSupport>(
+          pSupport->pNext, VK_STRUCTURE_TYPE_DESCRIPTOR_SET_VARIABLE_DESCRIPTOR_COUNT_LAYOUT_SUPPORT))
+    v->maxVariableDescriptorCount = ok ? kMaxPerSetDescriptors : 0;
 }
 
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateDescriptorPool(VkDevice device, const VkDescriptorPoolCreateInfo* pCreateInfo,
@@ -350,8 +377,12 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_AllocateDescriptorSets(VkDevice device, co
       result = VK_ERROR_OUT_OF_HOST_MEMORY;
     }
   }
+  const auto* variable = find_in_chain<VkDescriptorSetVariableDescriptorCountAllocateInfo>(
+      pInfo->pNext, VK_STRUCTURE_TYPE_DESCRIPTOR_SET_VARIABLE_DESCRIPTOR_COUNT_ALLOCATE_INFO);
+  if (variable && variable->descriptorSetCount != pInfo->descriptorSetCount) variable = nullptr;
   for (; result == VK_SUCCESS && made < pInfo->descriptorSetCount; ++made) {
-    DescriptorSet* s = allocate_set(pool, from_handle<DescriptorSetLayout>(pInfo->pSetLayouts[made]));
+    DescriptorSet* s = allocate_set(pool, from_handle<DescriptorSetLayout>(pInfo->pSetLayouts[made]),
+                                    variable ? variable->pDescriptorCounts[made] : UINT32_MAX);
     if (!s) {
       result = VK_ERROR_OUT_OF_HOST_MEMORY;
       break;

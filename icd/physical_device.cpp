@@ -6,6 +6,7 @@
 #include "compiler/subgroup.h"
 
 #include "icd/command_buffer.h"
+#include "icd/descriptor.h"
 #include "icd/sampler.h"
 
 #include <cstdio>
@@ -169,6 +170,19 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.features.shaderUniformBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays
   c.features.shaderStorageBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays
   c.features.shaderSampledImageArrayDynamicIndexing = VK_TRUE;  // api_image_fetch_test
+  // api_descriptor_indexing_test: every lane's own descriptor index (buffer
+  // accesses are bounds-checked per lane, image calls grouped per distinct
+  // descriptor: compiler/image_call.cpp); sets are read when commands execute,
+  // so updates after binding are seen; unwritten elements are null.
+  c.v12.shaderUniformBufferArrayNonUniformIndexing = VK_TRUE;
+  c.v12.shaderSampledImageArrayNonUniformIndexing = VK_TRUE;
+  c.v12.shaderStorageBufferArrayNonUniformIndexing = VK_TRUE;
+  c.v12.descriptorBindingUniformBufferUpdateAfterBind = VK_TRUE;
+  c.v12.descriptorBindingSampledImageUpdateAfterBind = VK_TRUE;
+  c.v12.descriptorBindingStorageBufferUpdateAfterBind = VK_TRUE;
+  c.v12.descriptorBindingPartiallyBound = VK_TRUE;
+  c.v12.descriptorBindingVariableDescriptorCount = VK_TRUE;
+  c.v12.runtimeDescriptorArray = VK_TRUE;
   c.v11.shaderDrawParameters = VK_TRUE;  // render_fixed_function_test DrawParameters
   c.v11.multiview = VK_TRUE;  // api_multiview_test (no geometry or tessellation stages: those stay off)
   c.v12.imagelessFramebuffer = VK_TRUE;  // api_imageless_framebuffer_test
@@ -224,7 +238,7 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.p11.maxMultiviewViewCount = kMaxViews;  // one Renderer pass per view (icd/command_buffer.h)
   c.p11.maxMultiviewInstanceIndex = INT32_MAX;  // instance indices are plain 32-bit counters
   c.p11.protectedNoFault = VK_FALSE;
-  c.p11.maxPerSetDescriptors = 1u << 20;
+  c.p11.maxPerSetDescriptors = kMaxPerSetDescriptors;
   c.p11.maxMemoryAllocationSize = pd->heap_size;
 
   c.p12.driverID = VkDriverId(0);  // no registered driver id
@@ -233,9 +247,10 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.p12.conformanceVersion = {0, 0, 0, 0};
   c.p12.denormBehaviorIndependence = VK_SHADER_FLOAT_CONTROLS_INDEPENDENCE_ALL;
   c.p12.roundingModeIndependence = VK_SHADER_FLOAT_CONTROLS_INDEPENDENCE_ALL;
-  // Update-after-bind is not offered (descriptorIndexing is off), but these
-  // capacities are checked against every pipeline layout, so they state the
-  // same capacities as the ordinary limits.
+  // Update-after-bind capacities are the ordinary ones: update-after-bind sets
+  // are ordinary sets (descriptorIndexing as a whole stays off: not every
+  // descriptor type's features are there).
+  c.p12.robustBufferAccessUpdateAfterBind = VK_TRUE;  // the bounds checks do not depend on how a set was updated
   c.p12.maxUpdateAfterBindDescriptorsInAllPools = 1u << 20;
   c.p12.maxPerStageDescriptorUpdateAfterBindSamplers = p.limits.maxPerStageDescriptorSamplers;
   c.p12.maxPerStageDescriptorUpdateAfterBindUniformBuffers = p.limits.maxPerStageDescriptorUniformBuffers;
