@@ -87,12 +87,13 @@ enum class ImageAtomicOp : uint32_t {
 };
 
 // Storage images and texel buffers use integer coordinates in coord[] (cube
-// and cube arrays: x, y, layer-face); out-of-range reads give 0 and
-// out-of-range writes and atomics do nothing (robustness). Texel buffers are
+// and cube arrays: x, y, layer-face); out-of-range reads give zero with the
+// format's (0, 0, 1) for missing G, B, A (robustImageAccess2) and out-of-range
+// writes and atomics do nothing; a null image reads (0, 0, 0, 0). Texel buffers are
 // 1D images with one level, so fetch / read / write / query serve them too.
 struct ImageCallbacks {
   void (*sample)(const ImageDescriptor* d, const ImageOperands* op) = nullptr;
-  void (*fetch)(const ImageDescriptor* d, const ImageOperands* op) = nullptr;  // out of range: 0
+  void (*fetch)(const ImageDescriptor* d, const ImageOperands* op) = nullptr;  // out of range: as read
   void (*query)(const ImageDescriptor* d, ImageQuery q, const ImageOperands* op) = nullptr;
   void (*read)(const ImageDescriptor* d, const ImageOperands* op) = nullptr;
   void (*write)(const ImageDescriptor* d, const ImageOperands* op) = nullptr;
