@@ -294,3 +294,103 @@ TEST_F(Robustness2, NullDescriptorsReadZerosAndDropWrites) {
   for (uint32_t i = 0; i < kInvocations; ++i)
     for (uint32_t k = 0; k < 6; ++k) EXPECT_EQ(vec(o, i, k), zero) << "invocation " << i << " read " << k;
 }
+
+namespace {
+
+// Vertex input under robustBufferAccess2 and nullDescriptor: points whose
+// attribute comes from a 40-byte buffer with a 16-byte stride (vertex 2 lies
+// inside the range but past its last whole stride, so it is out of bounds)
+// and from a null vertex buffer.
+class Robustness2Vertex : public mosaic_test::GraphicsTest {
+ protected:
+  VkPhysicalDeviceRobustness2FeaturesEXT r2_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ROBUSTNESS_2_FEATURES_EXT};
+  Robustness2Vertex() {
+    device_extensions_.push_back(VK_EXT_ROBUSTNESS_2_EXTENSION_NAME);
+    features2_.features.robustBufferAccess = VK_TRUE;
+    r2_.robustBufferAccess2 = VK_TRUE;
+    r2_.nullDescriptor = VK_TRUE;
+    features13_.pNext = &r2_;
+  }
+};
+
+}  // namespace
+
+TEST_F(Robustness2Vertex, AttributesPastTheLastStrideAndFromNullBuffersAreZeroWithAlphaOne) {
+  Target& t = make_target(VK_SAMPLE_COUNT_1_BIT);
+  auto module = [&](const char* name) {
+    std::vector<uint32_t> code = mosaic_test::load_spirv(name);
+    EXPECT_FALSE(code.empty()) << name;
+    VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, code.size() * 4, code.data()};
+    VkShaderModule m = VK_NULL_HANDLE;
+    EXPECT_EQ(VK_SUCCESS, vkCreateShaderModule(device_, &ci, nullptr, &m));
+    return m;
+  };
+  VkShaderModule vs = module("robust_vertex.vert"), fs = module("robust_vertex.frag");
+  VkPipelineShaderStageCreateInfo stages[2] = {
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main"},
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main"}};
+  VkVertexInputBindingDescription bind{0, 16, VK_VERTEX_INPUT_RATE_VERTEX};
+  VkVertexInputAttributeDescription attr{1, 0, VK_FORMAT_R32G32_SFLOAT, 0};
+  VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO, nullptr, 0, 1,
+                                          &bind, 1, &attr};
+  VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  ia.topology = VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
+  VkViewport viewport{0, 0, float(kSize), float(kSize), 0, 1};
+  VkRect2D scissor{{0, 0}, {kSize, kSize}};
+  VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, nullptr, 0, 1,
+                                       &viewport, 1, &scissor};
+  VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  rs.lineWidth = 1.0f;
+  VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+  VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  VkPipelineColorBlendAttachmentState cba{};
+  cba.colorWriteMask = 0xf;
+  VkPipelineColorBlendStateCreateInfo cb_state{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  cb_state.attachmentCount = 1;
+  cb_state.pAttachments = &cba;
+  VkFormat color = VK_FORMAT_R8G8B8A8_UNORM;
+  VkPipelineRenderingCreateInfo ri{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO, nullptr, 0, 1, &color,
+                                   VK_FORMAT_D32_SFLOAT};
+  VkGraphicsPipelineCreateInfo gp{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &ri};
+  gp.stageCount = 2;
+  gp.pStages = stages;
+  gp.pVertexInputState = &vi;
+  gp.pInputAssemblyState = &ia;
+  gp.pViewportState = &vp;
+  gp.pRasterizationState = &rs;
+  gp.pMultisampleState = &ms;
+  gp.pDepthStencilState = &ds;
+  gp.pColorBlendState = &cb_state;
+  gp.layout = layout_;
+  VkPipeline pipeline;
+  VK_CHECK(vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &pipeline));
+
+  TestBuffer vb = make_buffer(40, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  const float x[3] = {0.2f, 0.4f, 0.6f};  // at bytes 0, 16, 32; y = 0.5
+  for (uint32_t v = 0; v < 3; ++v) {
+    const float xy[2] = {x[v], 0.5f};
+    std::memcpy(vb.data + v * 16, xy, 8);
+  }
+  VkCommandBuffer cb = begin_commands();
+  prepare(cb, t);
+  begin_rendering(cb, t);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+  VkDeviceSize zero = 0;
+  vkCmdBindVertexBuffers(cb, 0, 1, &vb.buffer, &zero);
+  vkCmdDraw(cb, 4, 1, 0, 0);  // row 0
+  VkBuffer null_buffer = VK_NULL_HANDLE;
+  vkCmdBindVertexBuffers(cb, 0, 1, &null_buffer, &zero);
+  vkCmdDraw(cb, 4, 1, 0, 1);  // row 1
+  vkCmdEndRendering(cb);
+  submit_and_wait(cb);
+  std::vector<uint8_t> red = read_red(t);
+  // Pixel (x, y) is row y from the top; NDC y -1 is the top row.
+  const int want[2][4] = {{102, 153, 51, 51}, {51, 51, 51, 51}};
+  for (uint32_t row = 0; row < 2; ++row)
+    for (uint32_t v = 0; v < 4; ++v)
+      EXPECT_NEAR(int(red[row * kSize + v]), want[row][v], 1) << "row " << row << " vertex " << v;
+  vkDestroyPipeline(device_, pipeline, nullptr);
+  vkDestroyShaderModule(device_, vs, nullptr);
+  vkDestroyShaderModule(device_, fs, nullptr);
+}
