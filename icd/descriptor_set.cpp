@@ -73,6 +73,9 @@ bool build_layout(DescriptorSetLayout* l, const VkDescriptorSetLayoutCreateInfo*
         l->immutable_samplers.push_back(from_handle<Sampler>(b.pImmutableSamplers[k]));
     }
   }
+  // The spec puts a variable-count binding last; anywhere else its trimmed
+  // elements would not be the set's last ones, so the flag is ignored there.
+  if (l->variable_binding + 1 != l->bindings.size()) l->variable_binding = UINT32_MAX;
   // Elements and dynamic offsets are numbered in binding order (the spec's order
   // for pDynamicOffsets).
   for (DescriptorBindingInfo& info : l->bindings) {
