@@ -41,6 +41,18 @@ bool build_layout(DescriptorSetLayout* l, const VkDescriptorSetLayoutCreateInfo*
     max_binding = std::max(max_binding, b.binding + 1);
     if (b.pImmutableSamplers) immutable += b.descriptorCount;
   }
+  l->push = (ci->flags & VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR) != 0;
+  // Descriptor indexing's binding flags: update-after-bind, partially bound and
+  // update-unused-while-pending need nothing (sets are read when commands
+  // execute, unwritten elements are null); a variable count shortens the last
+  // binding at allocation.
+  const auto* flags = find_in_chain<VkDescriptorSetLayoutBindingFlagsCreateInfo>(
+      ci->pNext, VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_BINDING_FLAGS_CREATE_INFO);
+  if (flags && flags->bindingCount == ci->bindingCount)
+    for (uint32_t i = 0; i < ci->bindingCount; ++i)
+      if ((flags->pBindingFlags[i] & VK_DESCRIPTOR_BINDING_VARIABLE_DESCRIPTOR_COUNT_BIT) &&
+          ci->pBindings[i].descriptorType != VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK)
+        l->variable_binding = ci->pBindings[i].binding;
   l->bindings.assign(max_binding, DescriptorBindingInfo{});
   l->immutable_samplers.reserve(immutable);  // pointers into it stay valid
   for (uint32_t i = 0; i < ci->bindingCount; ++i) {
@@ -61,6 +73,9 @@ bool build_layout(DescriptorSetLayout* l, const VkDescriptorSetLayoutCreateInfo*
         l->immutable_samplers.push_back(from_handle<Sampler>(b.pImmutableSamplers[k]));
     }
   }
+  // The spec puts a variable-count binding last; anywhere else its trimmed
+  // elements would not be the set's last ones, so the flag is ignored there.
+  if (l->variable_binding + 1 != l->bindings.size()) l->variable_binding = UINT32_MAX;
   // Elements and dynamic offsets are numbered in binding order (the spec's order
   // for pDynamicOffsets).
   for (DescriptorBindingInfo& info : l->bindings) {
@@ -74,18 +89,50 @@ bool build_layout(DescriptorSetLayout* l, const VkDescriptorSetLayoutCreateInfo*
   return true;
 }
 
-DescriptorSet* allocate_set(DescriptorPool* pool, const DescriptorSetLayout* l) {
-  size_t nb = l->bindings.size(), ne = l->element_count;
+// Elements the variable binding gives up for a variable count.
+uint32_t variable_trim(const DescriptorSetLayout* l, uint32_t variable_count) {
+  if (l->variable_binding >= l->bindings.size()) return 0;
+  uint32_t full = l->bindings[l->variable_binding].count;
+  return variable_count < full ? full - variable_count : 0;
+}
+
+size_t set_head_bytes(const DescriptorSetLayout* l, uint32_t variable_count) {
+  size_t nb = l->bindings.size(), ne = l->element_count - variable_trim(l, variable_count);
   size_t head = sizeof(DescriptorSet) + nb * sizeof(DescriptorBindingInfo) + nb * sizeof(abi::DescriptorBinding) +
                 ne * sizeof(abi::Descriptor);
-  head = (head + 15) & ~size_t(15);  // inline uniform block data after the elements, 16-byte aligned
-  size_t bytes = head + l->inline_bytes;
-  void* mem = host_alloc(pool->allocator, bytes, alignof(std::max_align_t), VK_SYSTEM_ALLOCATION_SCOPE_OBJECT);
+  return (head + 15) & ~size_t(15);  // inline uniform block data after the elements, 16-byte aligned
+}
+
+DescriptorSet* allocate_set(DescriptorPool* pool, const DescriptorSetLayout* l, uint32_t variable_count) {
+  void* mem = host_alloc(pool->allocator, descriptor_set_bytes(l, variable_count), alignof(std::max_align_t),
+                         VK_SYSTEM_ALLOCATION_SCOPE_OBJECT);
   if (!mem) return nullptr;
-  auto* set = new (mem) DescriptorSet();
-  uint8_t* p = reinterpret_cast<uint8_t*>(set + 1);
+  DescriptorSet* set = construct_descriptor_set(mem, l, variable_count);
   set->pool = pool;
   set->allocator = pool->allocator;
+  return set;
+}
+
+void free_set(DescriptorSet* set) {
+  const VkAllocationCallbacks* a = set->allocator;
+  set->~DescriptorSet();
+  host_free(a, set);
+}
+
+}  // namespace
+
+namespace mosaic {
+
+size_t descriptor_set_bytes(const DescriptorSetLayout* l, uint32_t variable_count) {
+  return set_head_bytes(l, variable_count) + l->inline_bytes;
+}
+
+DescriptorSet* construct_descriptor_set(void* mem, const DescriptorSetLayout* l, uint32_t variable_count) {
+  const uint32_t trim = variable_trim(l, variable_count);
+  size_t nb = l->bindings.size(), ne = l->element_count - trim;
+  size_t head = set_head_bytes(l, variable_count);
+  auto* set = new (mem) DescriptorSet();
+  uint8_t* p = reinterpret_cast<uint8_t*>(set + 1);
   set->binding_count = uint32_t(nb);
   set->element_count = uint32_t(ne);
   set->dynamic_count = l->dynamic_count;
@@ -100,9 +147,10 @@ DescriptorSet* allocate_set(DescriptorPool* pool, const DescriptorSetLayout* l) 
   std::memset(set->inline_data, 0, l->inline_bytes);
   for (size_t b = 0; b < nb; ++b) {
     set->info[b] = l->bindings[b];
-    set->bindings[b] = {set->elements + l->bindings[b].first_element, l->bindings[b].count};
+    if (b == l->variable_binding) set->info[b].count -= trim;  // its elements are the last ones
+    set->bindings[b] = {set->elements + set->info[b].first_element, set->info[b].count};
     if (const Sampler* const* imm = l->bindings[b].immutable_samplers)
-      for (uint32_t k = 0; k < l->bindings[b].count; ++k)
+      for (uint32_t k = 0; k < set->info[b].count; ++k)
         set->elements[l->bindings[b].first_element + k].image.sampler = &imm[k]->state;
     if (l->bindings[b].inline_bytes)
       set->elements[l->bindings[b].first_element].buffer = {set->inline_data + l->bindings[b].inline_offset,
@@ -111,17 +159,28 @@ DescriptorSet* allocate_set(DescriptorPool* pool, const DescriptorSetLayout* l) 
   return set;
 }
 
-void free_set(DescriptorSet* set) {
-  const VkAllocationCallbacks* a = set->allocator;
-  set->~DescriptorSet();
-  host_free(a, set);
+void copy_set_layout(DescriptorSetLayout& dst, const DescriptorSetLayout& src) {
+  dst.bindings = src.bindings;
+  dst.immutable_samplers = src.immutable_samplers;
+  dst.element_count = src.element_count;
+  dst.dynamic_count = src.dynamic_count;
+  dst.inline_bytes = src.inline_bytes;
+  dst.push = src.push;
+  dst.variable_binding = src.variable_binding;
+  for (DescriptorBindingInfo& b : dst.bindings)  // into dst's own copy of the samplers
+    if (b.immutable_samplers)
+      b.immutable_samplers = dst.immutable_samplers.data() + (b.immutable_samplers - src.immutable_samplers.data());
 }
 
-static const void* sampled_image(VkImageView v) {
+}  // namespace mosaic
+
+namespace {
+
+const void* sampled_image(VkImageView v) {
   const ImageView* view = from_handle<ImageView>(v);
   return view ? &view->sampled : nullptr;
 }
-static const void* sampler_state(VkSampler s) {
+const void* sampler_state(VkSampler s) {
   const Sampler* smp = from_handle<Sampler>(s);
   return smp ? &smp->state : nullptr;
 }
@@ -195,6 +254,44 @@ void for_each_element(const DescriptorSet* set, uint32_t binding, uint32_t eleme
 
 }  // namespace
 
+namespace mosaic {
+
+void write_descriptor_set(DescriptorSet* set, const VkWriteDescriptorSet& w) {
+  if (w.descriptorType == VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK) {
+    auto* data = find_in_chain<VkWriteDescriptorSetInlineUniformBlock>(
+        w.pNext, VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET_INLINE_UNIFORM_BLOCK);
+    if (data) write_inline(set, w.dstBinding, w.dstArrayElement, std::min(w.descriptorCount, data->dataSize), data->pData);
+    return;
+  }
+  for_each_element(set, w.dstBinding, w.dstArrayElement, w.descriptorCount,
+                   [&](uint32_t binding, uint32_t element, uint32_t k) {
+                     write_element(set, binding, element, w.descriptorType,
+                                   w.pImageInfo ? &w.pImageInfo[k] : nullptr,
+                                   w.pBufferInfo ? &w.pBufferInfo[k] : nullptr,
+                                   w.pTexelBufferView ? &w.pTexelBufferView[k] : nullptr);
+                   });
+}
+
+void write_with_template(DescriptorSet* set, const DescriptorUpdateTemplate* t, const void* pData) {
+  const auto* bytes = static_cast<const uint8_t*>(pData);
+  for (const VkDescriptorUpdateTemplateEntry& e : t->entries) {
+    if (e.descriptorType == VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK) {
+      write_inline(set, e.dstBinding, e.dstArrayElement, e.descriptorCount, bytes + e.offset);
+      continue;
+    }
+    for_each_element(set, e.dstBinding, e.dstArrayElement, e.descriptorCount,
+                     [&](uint32_t binding, uint32_t element, uint32_t k) {
+                       const void* item = bytes + e.offset + size_t(k) * e.stride;
+                       write_element(set, binding, element, e.descriptorType,
+                                     static_cast<const VkDescriptorImageInfo*>(item),
+                                     static_cast<const VkDescriptorBufferInfo*>(item),
+                                     static_cast<const VkBufferView*>(item));
+                     });
+  }
+}
+
+}  // namespace mosaic
+
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateDescriptorSetLayout(VkDevice device,
                                                                 const VkDescriptorSetLayoutCreateInfo* pCreateInfo,
                                                                 const VkAllocationCallbacks* pAllocator,
@@ -224,6 +321,10 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetDescriptorSetLayoutSupport(VkDevice, const 
   bool ok = true;
   for (uint32_t i = 0; i < ci->bindingCount; ++i) ok = ok && type_supported(ci->pBindings[i].descriptorType);
   pSupport->supported = ok;
+  // A variable-count binding may have as many elements as a set may hold.
+  if (auto* v = find_in_chain_mut<VkDescriptorSetVariableDescriptorCountLayoutSupport>(
+          pSupport->pNext, VK_STRUCTURE_TYPE_DESCRIPTOR_SET_VARIABLE_DESCRIPTOR_COUNT_LAYOUT_SUPPORT))
+    v->maxVariableDescriptorCount = ok ? kMaxPerSetDescriptors : 0;
 }
 
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateDescriptorPool(VkDevice device, const VkDescriptorPoolCreateInfo* pCreateInfo,
@@ -279,8 +380,12 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_AllocateDescriptorSets(VkDevice device, co
       result = VK_ERROR_OUT_OF_HOST_MEMORY;
     }
   }
+  const auto* variable = find_in_chain<VkDescriptorSetVariableDescriptorCountAllocateInfo>(
+      pInfo->pNext, VK_STRUCTURE_TYPE_DESCRIPTOR_SET_VARIABLE_DESCRIPTOR_COUNT_ALLOCATE_INFO);
+  if (variable && variable->descriptorSetCount != pInfo->descriptorSetCount) variable = nullptr;
   for (; result == VK_SUCCESS && made < pInfo->descriptorSetCount; ++made) {
-    DescriptorSet* s = allocate_set(pool, from_handle<DescriptorSetLayout>(pInfo->pSetLayouts[made]));
+    DescriptorSet* s = allocate_set(pool, from_handle<DescriptorSetLayout>(pInfo->pSetLayouts[made]),
+                                    variable ? variable->pDescriptorCounts[made] : UINT32_MAX);
     if (!s) {
       result = VK_ERROR_OUT_OF_HOST_MEMORY;
       break;
@@ -300,23 +405,7 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_AllocateDescriptorSets(VkDevice device, co
 VKAPI_ATTR void VKAPI_CALL mosaic_UpdateDescriptorSets(VkDevice, uint32_t writeCount,
                                                        const VkWriteDescriptorSet* pWrites, uint32_t copyCount,
                                                        const VkCopyDescriptorSet* pCopies) {
-  for (uint32_t i = 0; i < writeCount; ++i) {
-    const VkWriteDescriptorSet& w = pWrites[i];
-    DescriptorSet* set = from_handle<DescriptorSet>(w.dstSet);
-    if (w.descriptorType == VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK) {
-      auto* data = find_in_chain<VkWriteDescriptorSetInlineUniformBlock>(
-          w.pNext, VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET_INLINE_UNIFORM_BLOCK);
-      if (data) write_inline(set, w.dstBinding, w.dstArrayElement, std::min(w.descriptorCount, data->dataSize), data->pData);
-      continue;
-    }
-    for_each_element(set, w.dstBinding, w.dstArrayElement, w.descriptorCount,
-                     [&](uint32_t binding, uint32_t element, uint32_t k) {
-                       write_element(set, binding, element, w.descriptorType,
-                                     w.pImageInfo ? &w.pImageInfo[k] : nullptr,
-                                     w.pBufferInfo ? &w.pBufferInfo[k] : nullptr,
-                                     w.pTexelBufferView ? &w.pTexelBufferView[k] : nullptr);
-                     });
-  }
+  for (uint32_t i = 0; i < writeCount; ++i) write_descriptor_set(from_handle<DescriptorSet>(pWrites[i].dstSet), pWrites[i]);
   for (uint32_t i = 0; i < copyCount; ++i) {
     const VkCopyDescriptorSet& c = pCopies[i];
     const DescriptorSet* src = from_handle<DescriptorSet>(c.srcSet);
@@ -344,19 +433,15 @@ VKAPI_ATTR void VKAPI_CALL mosaic_UpdateDescriptorSets(VkDevice, uint32_t writeC
 // ---- Update templates: a template replays writes whose data come from a raw
 // application buffer at the given offsets and strides.
 
-struct DescriptorUpdateTemplate : Object {
-  DescriptorUpdateTemplate() : Object(VK_OBJECT_TYPE_DESCRIPTOR_UPDATE_TEMPLATE) {}
-  std::vector<VkDescriptorUpdateTemplateEntry> entries;
-};
-
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateDescriptorUpdateTemplate(
     VkDevice device, const VkDescriptorUpdateTemplateCreateInfo* pCreateInfo, const VkAllocationCallbacks* pAllocator,
     VkDescriptorUpdateTemplate* pTemplate) {
-  if (pCreateInfo->templateType != VK_DESCRIPTOR_UPDATE_TEMPLATE_TYPE_DESCRIPTOR_SET)
-    MOSAIC_FAIL(VK_ERROR_INITIALIZATION_FAILED, "vkCreateDescriptorUpdateTemplate: push descriptors not supported");
+  // Push-descriptor templates (VK_KHR_push_descriptor) name the set and layout
+  // again when used (vkCmdPushDescriptorSetWithTemplateKHR), so the entries suffice.
   DescriptorUpdateTemplate* t;
   if (VkResult r = create_object(device, pAllocator, &t)) return r;
   try {
+    t->bind_point = pCreateInfo->pipelineBindPoint;
     t->entries.assign(pCreateInfo->pDescriptorUpdateEntries,
                       pCreateInfo->pDescriptorUpdateEntries + pCreateInfo->descriptorUpdateEntryCount);
   } catch (const std::bad_alloc&) {
@@ -374,20 +459,5 @@ VKAPI_ATTR void VKAPI_CALL mosaic_DestroyDescriptorUpdateTemplate(VkDevice, VkDe
 
 VKAPI_ATTR void VKAPI_CALL mosaic_UpdateDescriptorSetWithTemplate(VkDevice, VkDescriptorSet descriptorSet,
                                                                   VkDescriptorUpdateTemplate tmpl, const void* pData) {
-  DescriptorSet* set = from_handle<DescriptorSet>(descriptorSet);
-  const auto* bytes = static_cast<const uint8_t*>(pData);
-  for (const VkDescriptorUpdateTemplateEntry& e : from_handle<DescriptorUpdateTemplate>(tmpl)->entries) {
-    if (e.descriptorType == VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK) {
-      write_inline(set, e.dstBinding, e.dstArrayElement, e.descriptorCount, bytes + e.offset);
-      continue;
-    }
-    for_each_element(set, e.dstBinding, e.dstArrayElement, e.descriptorCount,
-                     [&](uint32_t binding, uint32_t element, uint32_t k) {
-                       const void* item = bytes + e.offset + size_t(k) * e.stride;
-                       write_element(set, binding, element, e.descriptorType,
-                                     static_cast<const VkDescriptorImageInfo*>(item),
-                                     static_cast<const VkDescriptorBufferInfo*>(item),
-                                     static_cast<const VkBufferView*>(item));
-                     });
-  }
+  write_with_template(from_handle<DescriptorSet>(descriptorSet), from_handle<DescriptorUpdateTemplate>(tmpl), pData);
 }

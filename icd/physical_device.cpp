@@ -6,7 +6,9 @@
 #include "compiler/subgroup.h"
 
 #include "icd/command_buffer.h"
+#include "icd/descriptor.h"
 #include "icd/memory.h"
+#include "icd/sampler.h"
 #include "raster/draw.h"
 
 #include <cstdio>
@@ -185,6 +187,19 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.features.shaderUniformBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays
   c.features.shaderStorageBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays
   c.features.shaderSampledImageArrayDynamicIndexing = VK_TRUE;  // api_image_fetch_test
+  // api_descriptor_indexing_test: every lane's own descriptor index (buffer
+  // accesses are bounds-checked per lane, image calls grouped per distinct
+  // descriptor: compiler/image_call.cpp); sets are read when commands execute,
+  // so updates after binding are seen; unwritten elements are null.
+  c.v12.shaderUniformBufferArrayNonUniformIndexing = VK_TRUE;
+  c.v12.shaderSampledImageArrayNonUniformIndexing = VK_TRUE;
+  c.v12.shaderStorageBufferArrayNonUniformIndexing = VK_TRUE;
+  c.v12.descriptorBindingUniformBufferUpdateAfterBind = VK_TRUE;
+  c.v12.descriptorBindingSampledImageUpdateAfterBind = VK_TRUE;
+  c.v12.descriptorBindingStorageBufferUpdateAfterBind = VK_TRUE;
+  c.v12.descriptorBindingPartiallyBound = VK_TRUE;
+  c.v12.descriptorBindingVariableDescriptorCount = VK_TRUE;
+  c.v12.runtimeDescriptorArray = VK_TRUE;
   c.v11.shaderDrawParameters = VK_TRUE;  // render_fixed_function_test DrawParameters
   c.v11.multiview = VK_TRUE;  // api_multiview_test (no geometry or tessellation stages: those stay off)
   c.v12.imagelessFramebuffer = VK_TRUE;  // api_imageless_framebuffer_test
@@ -240,7 +255,7 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.p11.maxMultiviewViewCount = kMaxViews;  // one Renderer pass per view (icd/command_buffer.h)
   c.p11.maxMultiviewInstanceIndex = INT32_MAX;  // instance indices are plain 32-bit counters
   c.p11.protectedNoFault = VK_FALSE;
-  c.p11.maxPerSetDescriptors = 1u << 20;
+  c.p11.maxPerSetDescriptors = kMaxPerSetDescriptors;
   c.p11.maxMemoryAllocationSize = pd->heap_size;
 
   c.p12.driverID = VkDriverId(0);  // no registered driver id
@@ -249,9 +264,10 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.p12.conformanceVersion = {0, 0, 0, 0};
   c.p12.denormBehaviorIndependence = VK_SHADER_FLOAT_CONTROLS_INDEPENDENCE_ALL;
   c.p12.roundingModeIndependence = VK_SHADER_FLOAT_CONTROLS_INDEPENDENCE_ALL;
-  // Update-after-bind is not offered (descriptorIndexing is off), but these
-  // capacities are checked against every pipeline layout, so they state the
-  // same capacities as the ordinary limits.
+  // Update-after-bind capacities are the ordinary ones: update-after-bind sets
+  // are ordinary sets (descriptorIndexing as a whole stays off: not every
+  // descriptor type's features are there).
+  c.p12.robustBufferAccessUpdateAfterBind = VK_TRUE;  // the bounds checks do not depend on how a set was updated
   c.p12.maxUpdateAfterBindDescriptorsInAllPools = 1u << 20;
   c.p12.maxPerStageDescriptorUpdateAfterBindSamplers = p.limits.maxPerStageDescriptorSamplers;
   c.p12.maxPerStageDescriptorUpdateAfterBindUniformBuffers = p.limits.maxPerStageDescriptorUniformBuffers;
@@ -332,6 +348,23 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceFeatures2(VkPhysicalDevice ph
     cr->conditionalRendering = VK_TRUE;
     cr->inheritedConditionalRendering = VK_TRUE;
   }
+  // VK_EXT_robustness2 (tests/api/robustness2_test.cpp): buffer accesses are
+  // checked per 32-bit word against the descriptor's exact range, image and
+  // texel buffer reads outside the view give zero_texel, null descriptors read
+  // zeros and drop writes (compiler/interp_memory.cpp, raster/storage_image.h).
+  if (auto* r2 = find_in_chain_mut<VkPhysicalDeviceRobustness2FeaturesEXT>(
+          pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ROBUSTNESS_2_FEATURES_EXT)) {
+    r2->robustBufferAccess2 = VK_TRUE;
+    r2->robustImageAccess2 = VK_TRUE;
+    r2->nullDescriptor = VK_TRUE;
+  }
+  // VK_EXT_custom_border_color (tests/api/custom_border_color_test.cpp): the
+  // colour's words are used as given, so no format is needed.
+  if (auto* cbc = find_in_chain_mut<VkPhysicalDeviceCustomBorderColorFeaturesEXT>(
+          pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_CUSTOM_BORDER_COLOR_FEATURES_EXT)) {
+    cbc->customBorderColors = VK_TRUE;
+    cbc->customBorderColorWithoutFormat = VK_TRUE;
+  }
   // VK_EXT_graphics_pipeline_library (tests/api/graphics_pipeline_library_test.cpp).
   if (auto* gpl = find_in_chain_mut<VkPhysicalDeviceGraphicsPipelineLibraryFeaturesEXT>(
           pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_GRAPHICS_PIPELINE_LIBRARY_FEATURES_EXT))
@@ -378,6 +411,20 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceProperties2(VkPhysicalDevice 
       sp->supportedOperations = c.p11.subgroupSupportedOperations;
       sp->quadOperationsInAllStages = c.p11.subgroupQuadOperationsInAllStages;
     }
+    if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ROBUSTNESS_2_PROPERTIES_EXT) {
+      auto* rp = reinterpret_cast<VkPhysicalDeviceRobustness2PropertiesEXT*>(s);
+      // Every access is one 32-bit word checked as a whole against the exact
+      // range (a + 4 <= range): the range is not rounded up, which is alignment 1.
+      rp->robustStorageBufferAccessSizeAlignment = 1;
+      rp->robustUniformBufferAccessSizeAlignment = 1;
+    }
+    if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PUSH_DESCRIPTOR_PROPERTIES_KHR)
+      // The spec's minimum; pushed sets live in the command buffer's arena
+      // (icd/cmd_push_descriptor.cpp), so any count would fit.
+      reinterpret_cast<VkPhysicalDevicePushDescriptorPropertiesKHR*>(s)->maxPushDescriptors = 32;
+    if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_CUSTOM_BORDER_COLOR_PROPERTIES_EXT)
+      reinterpret_cast<VkPhysicalDeviceCustomBorderColorPropertiesEXT*>(s)->maxCustomBorderColorSamplers =
+          kMaxCustomBorderColorSamplers;  // icd/sampler.cpp counts them
     if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_GRAPHICS_PIPELINE_LIBRARY_PROPERTIES_EXT) {
       auto* gp = reinterpret_cast<VkPhysicalDeviceGraphicsPipelineLibraryPropertiesEXT*>(s);
       // Linking without LINK_TIME_OPTIMIZATION shares the libraries' compiled
