@@ -242,6 +242,9 @@ struct RenderStats {
   uint64_t quads_rasterized = 0, quads_early_killed = 0, quads_shaded = 0;
   uint64_t blocks_depth_rejected = 0;  // 8x8 blocks a primitive skipped by hierarchical depth
   uint64_t vertices_shaded = 0;
+  // Attachment tiles copied from memory (LoadOp LOAD, or a later flush of the
+  // pass) and to memory (StoreOp STORE, resolves, between flushes).
+  uint64_t tile_loads = 0, tile_stores = 0;
   double front_end_ms = 0, back_end_ms = 0;
   void add(const RenderStats& o);
 };

@@ -28,6 +28,8 @@ void RenderStats::add(const RenderStats& o) {
   quads_shaded += o.quads_shaded;
   blocks_depth_rejected += o.blocks_depth_rejected;
   vertices_shaded += o.vertices_shaded;
+  tile_loads += o.tile_loads;
+  tile_stores += o.tile_stores;
   front_end_ms += o.front_end_ms;
   back_end_ms += o.back_end_ms;
 }

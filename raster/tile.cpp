@@ -107,8 +107,10 @@ void run_tile(PassState& pass, uint32_t tile, unsigned worker) {
   auto load = [&](const Attachment& at, uint8_t* buf, uint32_t pitch, auto clear) {
     LoadOp op = first ? at.load : LoadOp::Load;
     Surface ts = tile_surface(buf, at.surface.format, rt.samples, pitch);
-    if (op == LoadOp::Load) copy_texels(at.surface, fb_off, layer, ts, tile_off, 0, ext, 1);
-    else if (op == LoadOp::Clear) clear(ts);
+    if (op == LoadOp::Load) {
+      copy_texels(at.surface, fb_off, layer, ts, tile_off, 0, ext, 1);
+      w.stats.tile_loads++;
+    } else if (op == LoadOp::Clear) clear(ts);
     else {
       // DontCare: undefined for the application, but zeros rather than the worker's
       // previous tile, so the image does not depend on the thread count.
@@ -168,6 +170,7 @@ void run_tile(PassState& pass, uint32_t tile, unsigned worker) {
     if (at.store == StoreOp::DontCare && pass.final_flush) return;
     Surface ts = tile_surface(buf, at.surface.format, rt.samples, pitch);
     copy_texels(ts, tile_off, 0, at.surface, fb_off, layer, ext, 1);
+    w.stats.tile_stores++;
   };
   for (uint32_t a = 0; a < rt.color_count; ++a) {
     const Attachment& at = rt.color[a];

@@ -142,6 +142,33 @@ TEST(Skipping, DontCareStoresWriteNothing) {
   EXPECT_EQ(t.color->mem[t.color->s.row_pitch - 1], 0xAB);  // row padding untouched
 }
 
+// loadOp CLEAR and DONT_CARE read no attachment memory, storeOp DONT_CARE
+// writes none: counted per tile and attachment.
+TEST(Skipping, LoadsAndStoresOnlyWhereTheOpsAskForThem) {
+  ThreadPool pool(2);
+  auto run = [&](LoadOp color_load, LoadOp depth_load, StoreOp color_store, StoreOp depth_store) {
+    TestTarget t(fmt::R8G8B8A8_UNORM, 128, 64, fmt::D16_UNORM, false);  // 2 x 1 tiles
+    t.rt.color[0].load = color_load;
+    t.rt.depth.load = depth_load;
+    t.rt.color[0].store = color_store;
+    t.rt.depth.store = depth_store;
+    TestDraw d(128, 64);
+    d.state.depth_test = d.state.depth_write = true;
+    d.add(0, 0, 0.5f, 1); d.add(300, 0, 0.5f, 1); d.add(0, 300, 0.5f, 1);
+    return render(pool, t, {&d});
+  };
+  RenderStats a = run(LoadOp::Clear, LoadOp::DontCare, StoreOp::Store, StoreOp::DontCare);
+  EXPECT_EQ(a.tiles_touched, 2u);
+  EXPECT_EQ(a.tile_loads, 0u);
+  EXPECT_EQ(a.tile_stores, 2u);  // colour only
+  RenderStats b = run(LoadOp::Load, LoadOp::Load, StoreOp::Store, StoreOp::Store);
+  EXPECT_EQ(b.tile_loads, 4u);
+  EXPECT_EQ(b.tile_stores, 4u);
+  RenderStats c = run(LoadOp::DontCare, LoadOp::Clear, StoreOp::DontCare, StoreOp::DontCare);
+  EXPECT_EQ(c.tile_loads, 0u);
+  EXPECT_EQ(c.tile_stores, 0u);
+}
+
 TEST(Skipping, BinBudgetFlushesGiveTheSameImage) {
   const uint32_t N = 128;
   auto run = [&](const char* budget, LoadOp load, RenderStats* st) {
