@@ -91,7 +91,7 @@ double ref_channel(const Bits& b, int at, int texel, bool snorm) {
 }
 
 Rgba reference(FormatId id, const uint8_t* block, int texel) {
-  const Bits b(block, 16);
+  const Bits b(block, int(format_info(id)->block_bytes));  // 8 bytes for BC1 and BC4
   Rgba r{{0, 0, 0, 1}};
   switch (id) {
     case fmt::BC1_RGB_UNORM_BLOCK: case fmt::BC1_RGB_SRGB_BLOCK: return ref_color(b, 0, texel, true, false);
