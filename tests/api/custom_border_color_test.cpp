@@ -57,23 +57,7 @@ class CustomBorderColor : public VkTest {
 
   // A 2x2 sampled image in GENERAL layout holding `bytes`, and its view.
   VkImageView image_with(VkFormat f, const std::vector<uint8_t>& bytes) {
-    TestImage img = make_image_2d(f, kSize, kSize, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
-    TestBuffer up = make_buffer(bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-    std::memcpy(up.data, bytes.data(), bytes.size());
-    VkCommandBuffer cb = begin_commands();
-    VkImageMemoryBarrier ib{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-    ib.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    ib.newLayout = VK_IMAGE_LAYOUT_GENERAL;
-    ib.srcQueueFamilyIndex = ib.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    ib.image = img.image;
-    ib.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0,
-                         nullptr, 1, &ib);
-    VkBufferImageCopy r{};
-    r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    r.imageExtent = {kSize, kSize, 1};
-    vkCmdCopyBufferToImage(cb, up.buffer, img.image, VK_IMAGE_LAYOUT_GENERAL, 1, &r);
-    submit_and_wait(cb);
+    TestImage img = upload_image_2d(f, kSize, kSize, VK_IMAGE_USAGE_SAMPLED_BIT, bytes.data(), bytes.size());
     VkImageViewCreateInfo ci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     ci.image = img.image;
     ci.viewType = VK_IMAGE_VIEW_TYPE_2D;

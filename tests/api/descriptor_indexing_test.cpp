@@ -52,24 +52,7 @@ class DescriptorIndexing : public VkTest {
 
   // A 1x1 RGBA8_UINT sampled image in GENERAL layout holding `texel`, and its view.
   VkImageView texel_image(uint32_t texel) {
-    TestImage img = make_image_2d(VK_FORMAT_R8G8B8A8_UINT, 1, 1,
-                                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
-    TestBuffer up = make_buffer(4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-    std::memcpy(up.data, &texel, 4);
-    VkCommandBuffer cb = begin_commands();
-    VkImageMemoryBarrier ib{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-    ib.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-    ib.newLayout = VK_IMAGE_LAYOUT_GENERAL;
-    ib.srcQueueFamilyIndex = ib.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    ib.image = img.image;
-    ib.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0,
-                         nullptr, 1, &ib);
-    VkBufferImageCopy r{};
-    r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    r.imageExtent = {1, 1, 1};
-    vkCmdCopyBufferToImage(cb, up.buffer, img.image, VK_IMAGE_LAYOUT_GENERAL, 1, &r);
-    submit_and_wait(cb);
+    TestImage img = upload_image_2d(VK_FORMAT_R8G8B8A8_UINT, 1, 1, VK_IMAGE_USAGE_SAMPLED_BIT, &texel, 4);
     VkImageViewCreateInfo ci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     ci.image = img.image;
     ci.viewType = VK_IMAGE_VIEW_TYPE_2D;

@@ -166,6 +166,29 @@ TestImage VkTest::make_image_2d(VkFormat format, uint32_t w, uint32_t h, VkImage
   return make_image(ici);
 }
 
+TestImage VkTest::upload_image_2d(VkFormat format, uint32_t w, uint32_t h, VkImageUsageFlags usage,
+                                  const void* bytes, size_t size) {
+  TestImage img = make_image_2d(format, w, h, usage | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+  TestBuffer up = make_buffer(size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+  std::memcpy(up.data, bytes, size);
+  VkCommandBuffer cb = begin_commands();
+  VkImageMemoryBarrier ib{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+  ib.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  ib.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  ib.newLayout = VK_IMAGE_LAYOUT_GENERAL;
+  ib.srcQueueFamilyIndex = ib.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  ib.image = img.image;
+  ib.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0,
+                       nullptr, 1, &ib);
+  VkBufferImageCopy r{};
+  r.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  r.imageExtent = {w, h, 1};
+  vkCmdCopyBufferToImage(cb, up.buffer, img.image, VK_IMAGE_LAYOUT_GENERAL, 1, &r);
+  submit_and_wait(cb);
+  return img;
+}
+
 VkCommandBuffer VkTest::begin_commands() {
   VkCommandBufferAllocateInfo cai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   cai.commandPool = pool_;

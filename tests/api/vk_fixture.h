@@ -54,6 +54,10 @@ class VkTest : public ::testing::Test {
   TestImage make_image(const VkImageCreateInfo& info);
   TestImage make_image_2d(VkFormat format, uint32_t w, uint32_t h, VkImageUsageFlags usage, uint32_t mips = 1,
                           uint32_t layers = 1);
+  // A one-level 2D image (usage plus TRANSFER_DST) holding `bytes`, tightly
+  // packed, left in GENERAL layout.
+  TestImage upload_image_2d(VkFormat format, uint32_t w, uint32_t h, VkImageUsageFlags usage, const void* bytes,
+                            size_t size);
 
   VkCommandBuffer begin_commands();
   // Ends, submits, waits for completion and frees the command buffer.
