@@ -245,6 +245,8 @@ struct RenderStats {
   // Attachment tiles copied from memory (LoadOp LOAD, or a later flush of the
   // pass) and to memory (StoreOp STORE, resolves, between flushes).
   uint64_t tile_loads = 0, tile_stores = 0;
+  // Bin entries not drawn because a later opaque primitive covers their whole tile.
+  uint64_t prims_overwritten = 0;
   double front_end_ms = 0, back_end_ms = 0;
   void add(const RenderStats& o);
 };

@@ -67,6 +67,12 @@ struct DrawContext {
   float depth_r = 0;                   // minimum resolvable difference of the depth format (fixed point)
   bool depth_float = false;
   float vp_min_x = 0, vp_min_y = 0, vp_max_x = 0, vp_max_y = 0;
+  // Wherever it covers, every attachment ends up independent of what was there
+  // (no blending, logic op, write masks, discard, stencil; depth ALWAYS and
+  // written, or none): a tile it covers whole needs nothing drawn before.
+  bool opaque = false;
+  // Effects beyond the attachments (query counts, fragment stores): never skipped.
+  bool must_run = false;
 };
 
 enum class PrimKind : uint8_t { Triangle, ClearColor, ClearDepthStencil };
@@ -110,8 +116,14 @@ struct ClearPrim {
 // Bin lists: per tile, per worker, a chain of blocks of entries. A worker runs
 // its tasks in increasing order, so each chain is sorted by task; the back end
 // merges the workers' chains of a tile by task index to recover API order.
+enum BinFlags : uint8_t {
+  kCoversTile = 1,              // an opaque primitive covering every sample of the tile
+  kCoversTileWithPrevious = 2,  // ... together with the chain's previous entry (sharing an edge)
+  kMustRun = 4,                 // DrawContext::must_run
+};
 struct BinEntry {
   uint32_t task;
+  uint8_t flags;  // BinFlags
   const void* prim;
 };
 struct BinBlock {
@@ -144,7 +156,9 @@ struct BinSink {
   Arena* arena;
   RenderStats* stats;
   QueryCounters* query;  // the draw's query slot on this worker, or null
-  void append(uint32_t tile, const void* prim);
+  void append(uint32_t tile, const void* prim, uint8_t flags = 0);
+  // The prim of the tile's last entry from this worker, or null.
+  const void* last_prim(uint32_t tile) const;
 };
 
 // ---- Front end pieces

@@ -30,6 +30,7 @@ void RenderStats::add(const RenderStats& o) {
   vertices_shaded += o.vertices_shaded;
   tile_loads += o.tile_loads;
   tile_stores += o.tile_stores;
+  prims_overwritten += o.prims_overwritten;
   front_end_ms += o.front_end_ms;
   back_end_ms += o.back_end_ms;
 }
@@ -170,6 +171,12 @@ void Renderer::Impl::setup_context(DrawContext& c, const DrawState& s) {
   c.early_tests = in.early_fragment_tests || !c.run_fragment_shader ||
                   (!in.fragment_discards && !in.fragment_writes_depth && !in.fragment_has_side_effects && !s.alpha_to_coverage);
   auto keeps = [](const StencilFace& f) { return f.fail == StencilOp::Keep && f.depth_fail == StencilOp::Keep; };
+  c.opaque = c.run_fragment_shader && !in.fragment_discards && !s.alpha_to_coverage && !s.logic_op_enable &&
+             !s.depth_bounds_test && !has_stencil && (s.sample_mask & ((1u << c.samples) - 1)) == (1u << c.samples) - 1 &&
+             (!has_depth || (c.depth_write && s.depth_compare == CompareOp::Always));
+  for (uint32_t a = 0; a < kMaxColorAttachments; ++a)
+    if (pass.color_targets[a].fmt) c.opaque &= c.color_write[a] == 0xf && !s.blend[a].enable;
+  c.must_run = s.query_slot != kNoQuerySlot || in.fragment_has_side_effects;
   c.hiz_reject_ok = c.depth_test && c.early_tests && !(in.fragment_writes_depth && !in.early_fragment_tests) &&
                     (!c.stencil_test || (keeps(s.front) && keeps(s.back)));
   if (s.depth_clamp) {

@@ -30,9 +30,45 @@ float float_depth_r(double zmax_abs) {
   return std::ldexp(1.0f, (e - 1) - 23);
 }
 
+// Sample positions (1/256 pixel) of a rectangle of pixels: [x0, x1] x [y0, y1].
+struct SampleRect {
+  int64_t x0, y0, x1, y1;
+};
+
+// Edge i of `t` owns every sample of the rectangle: its minimum over the
+// rectangle (at a corner) is inside, or on the edge and the edge owns it.
+bool edge_holds(const TrianglePrim& t, int i, const SampleRect& r) {
+  int64_t e = int64_t(t.edge_a[i]) * (t.edge_a[i] > 0 ? r.x0 : r.x1) +
+              int64_t(t.edge_b[i]) * (t.edge_b[i] > 0 ? r.y0 : r.y1) + t.edge_c[i];
+  return e > 0 || (e == 0 && (t.top_left >> i & 1));
+}
+
+bool covers(const TrianglePrim& t, const SampleRect& r) {
+  return edge_holds(t, 0, r) && edge_holds(t, 1, r) && edge_holds(t, 2, r);
+}
+
+// Two triangles sharing an edge (the same two snapped vertices, opposite
+// directions) cover the rectangle when its samples are inside the other four
+// edges: their intersection lies in the union (samples on the shared edge
+// belong to exactly one of them by the top-left rule).
+bool pair_covers(const TrianglePrim& p, const TrianglePrim& t, const SampleRect& r) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      // Edge i runs from vertex i+1 to vertex i+2.
+      const int pa = (i + 1) % 3, pb = (i + 2) % 3, ta = (j + 1) % 3, tb = (j + 2) % 3;
+      if (p.x[pa] != t.x[tb] || p.y[pa] != t.y[tb] || p.x[pb] != t.x[ta] || p.y[pb] != t.y[ta]) continue;
+      for (int k = 0; k < 3; ++k) {
+        if (k != i && !edge_holds(p, k, r)) return false;
+        if (k != j && !edge_holds(t, k, r)) return false;
+      }
+      return true;
+    }
+  return false;
+}
+
 }  // namespace
 
-void BinSink::append(uint32_t tile, const void* prim) {
+void BinSink::append(uint32_t tile, const void* prim, uint8_t flags) {
   BinList& l = lists[size_t(tile) * workers + worker];
   BinBlock* b = l.tail;
   if (!b || b->count == BinBlock::kEntries) {
@@ -43,7 +79,12 @@ void BinSink::append(uint32_t tile, const void* prim) {
     l.tail = nb;
     b = nb;
   }
-  b->entries[b->count++] = BinEntry{task, prim};
+  b->entries[b->count++] = BinEntry{task, flags, prim};
+}
+
+const void* BinSink::last_prim(uint32_t tile) const {
+  const BinBlock* b = lists[size_t(tile) * workers + worker].tail;
+  return b && b->count ? b->entries[b->count - 1].prim : nullptr;
 }
 
 bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uint32_t* flat_var, int facing,
@@ -175,7 +216,23 @@ bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uin
         }
         if (out_of_tile) continue;
       }
-      sink.append(uint32_t(ty) * g.cols + uint32_t(tx), t);
+      const uint32_t tile = uint32_t(ty) * g.cols + uint32_t(tx);
+      uint8_t flags = ctx.must_run ? kMustRun : 0;
+      if (ctx.opaque) {
+        // The tile's pixels inside the render area; the draw's clip rectangle must hold them all.
+        const int32_t rx0 = std::max(g.x0 + tx * kTileSize, g.area_x0), ry0 = std::max(g.y0 + ty * kTileSize, g.area_y0);
+        const int32_t rx1 = std::min(g.x0 + (tx + 1) * kTileSize, g.area_x1) - 1;
+        const int32_t ry1 = std::min(g.y0 + (ty + 1) * kTileSize, g.area_y1) - 1;
+        if (ctx.clip_x0 <= rx0 && ctx.clip_y0 <= ry0 && ctx.clip_x1 > rx1 && ctx.clip_y1 > ry1) {
+          const SampleRect r{int64_t(rx0) * kSubPixel + omin, int64_t(ry0) * kSubPixel + omin,
+                             int64_t(rx1) * kSubPixel + omax, int64_t(ry1) * kSubPixel + omax};
+          const auto* prev = static_cast<const TrianglePrim*>(sink.last_prim(tile));
+          if (covers(*t, r)) flags |= kCoversTile;
+          else if (prev && prev->kind == PrimKind::Triangle && prev->ctx == &ctx && pair_covers(*prev, *t, r))
+            flags |= kCoversTileWithPrevious;
+        }
+      }
+      sink.append(tile, t, flags);
     }
   }
   return true;

@@ -54,6 +54,54 @@ void apply_clear(TileCtx& tc, const ClearPrim& c) {
   }
 }
 
+// Where drawing can start: after the last entry that leaves every attachment
+// of the tile independent of what came before (an opaque primitive covering
+// the tile, alone or with the previous entry of its chain), unless an entry
+// before it must run for its other effects.
+struct SkipPoint {
+  bool valid = false;
+  unsigned chain = 0;
+  uint32_t task = 0;      // entries of other chains with a smaller task are skipped
+  uint32_t ordinal = 0;   // ... and the first `ordinal` entries of `chain`
+};
+
+SkipPoint find_skip_point(const BinList* lists, unsigned nw) {
+  SkipPoint sp;
+  uint32_t cover_task = 0, cover_ord = 0;  // the covering (flagged) entry
+  uint32_t first_must_task[64], first_must_ord[64];
+  for (unsigned k = 0; k < nw; ++k) {
+    first_must_task[k] = first_must_ord[k] = UINT32_MAX;
+    uint32_t o = 0;
+    for (const BinBlock* b = lists[k].head; b; b = b->next)
+      for (uint32_t i = 0; i < b->count; ++i, ++o) {
+        const BinEntry& e = b->entries[i];
+        if ((e.flags & kMustRun) && first_must_ord[k] == UINT32_MAX) {
+          first_must_task[k] = e.task;
+          first_must_ord[k] = o;
+        }
+        if (!(e.flags & (kCoversTile | kCoversTileWithPrevious))) continue;
+        if (sp.valid && e.task < cover_task) continue;  // tasks grow along a chain; chains hold distinct tasks
+        sp.valid = true;
+        sp.chain = k;
+        cover_task = e.task;
+        cover_ord = o;
+        sp.ordinal = (e.flags & kCoversTile) || o == 0 ? o : o - 1;
+      }
+  }
+  if (!sp.valid) return sp;
+  // The task of the first entry drawn: the previous entry of the same chain may
+  // belong to an earlier task of the same draw.
+  uint32_t o = 0;
+  for (const BinBlock* b = lists[sp.chain].head; b; b = b->next)
+    for (uint32_t i = 0; i < b->count; ++i, ++o)
+      if (o == sp.ordinal) sp.task = b->entries[i].task;
+  for (unsigned k = 0; k < nw; ++k) {
+    const bool before = k == sp.chain ? first_must_ord[k] < cover_ord : first_must_task[k] < cover_task;
+    if (before) sp.valid = false;
+  }
+  return sp;
+}
+
 }  // namespace
 
 void run_tile(PassState& pass, uint32_t tile, unsigned worker) {
@@ -79,6 +127,8 @@ void run_tile(PassState& pass, uint32_t tile, unsigned worker) {
   const BinList* lists = &pass.bins[size_t(tile) * pass.workers];
   bool any = false;
   for (unsigned k = 0; k < pass.workers; ++k) any |= lists[k].head != nullptr;
+  const unsigned nw = std::min(pass.workers, 64u);
+  const SkipPoint skip = any ? find_skip_point(lists, nw) : SkipPoint{};
   bool first = pass.flushes == 0;
   bool must_write = false;  // work even without primitives: clears to store, resolves
   for (uint32_t a = 0; a < rt.color_count; ++a) {
@@ -105,6 +155,7 @@ void run_tile(PassState& pass, uint32_t tile, unsigned worker) {
 
   // Load (a later flush of the same pass reloads what the earlier one stored).
   auto load = [&](const Attachment& at, uint8_t* buf, uint32_t pitch, auto clear) {
+    if (skip.valid) return;  // every texel of the tile is drawn over
     LoadOp op = first ? at.load : LoadOp::Load;
     Surface ts = tile_surface(buf, at.surface.format, rt.samples, pitch);
     if (op == LoadOp::Load) {
@@ -145,7 +196,7 @@ void run_tile(PassState& pass, uint32_t tile, unsigned worker) {
   // Every primitive in API order: merge the workers' chains (each sorted by task).
   struct Cursor { const BinBlock* b; uint32_t i; };
   Cursor cur[64];
-  unsigned nw = std::min(pass.workers, 64u);
+  uint32_t taken[64] = {};  // entries taken from each chain
   for (unsigned k = 0; k < nw; ++k) cur[k] = Cursor{lists[k].head, 0};
   for (;;) {
     unsigned best = nw;
@@ -159,6 +210,12 @@ void run_tile(PassState& pass, uint32_t tile, unsigned worker) {
     Cursor& c = cur[best];
     const void* prim = c.b->entries[c.i].prim;
     if (++c.i == c.b->count) c = Cursor{c.b->next, 0};
+    if (skip.valid && (best == skip.chain ? taken[best] < skip.ordinal : best_task < skip.task)) {
+      ++taken[best];
+      w.stats.prims_overwritten++;
+      continue;
+    }
+    ++taken[best];
     PrimKind kind = *static_cast<const PrimKind*>(prim);
     if (kind == PrimKind::Triangle) rasterize_triangle(tc, *static_cast<const TrianglePrim*>(prim));
     else apply_clear(tc, *static_cast<const ClearPrim*>(prim));

@@ -169,6 +169,107 @@ TEST(Skipping, LoadsAndStoresOnlyWhereTheOpsAskForThem) {
   EXPECT_EQ(c.tile_stores, 0u);
 }
 
+// Opaque layers: `n` quads over the whole target (two triangles sharing the
+// diagonal, colour = layer index / 16), each its own draw.
+struct Layers {
+  std::vector<std::unique_ptr<TestDraw>> draws;
+  std::vector<TestDraw*> list() const {
+    std::vector<TestDraw*> v;
+    for (const auto& d : draws) v.push_back(d.get());
+    return v;
+  }
+};
+Layers opaque_layers(uint32_t n, uint32_t w, uint32_t h, float last_size = 1.0f) {
+  Layers l;
+  for (uint32_t i = 0; i < n; ++i) {
+    auto d = std::make_unique<TestDraw>(w, h);
+    const float c = float(i + 1) / 16.0f, e = i + 1 == n ? last_size : 1.0f;
+    const double x1 = w * e, y1 = h * e;
+    for (auto [x, y] : {std::pair{0.0, 0.0}, {x1, 0.0}, {x1, y1}, {0.0, 0.0}, {x1, y1}, {0.0, y1}})
+      d->add(x, y, 0.5f, 1, c, 0.25f, 1 - c, 1);
+    l.draws.push_back(std::move(d));
+  }
+  return l;
+}
+
+uint8_t unorm8(float v) { return uint8_t(std::lround(double(v) * 255.0)); }
+
+// A primitive that covers a tile and overwrites every attachment there
+// (opaque: no blending, full write mask, no discard, no stencil; depth ALWAYS
+// and written, or none) makes everything binned before it in that tile
+// invisible: those entries are not drawn and the tile is not even loaded. The
+// image is the one of drawing everything, computed here.
+TEST(Skipping, OpaqueLayersHideWhatIsUnderThem) {
+  const uint32_t W = 200, H = 130;  // 4 x 3 tiles, the last row and column partly outside
+  for (unsigned threads : {1u, 2u, 7u}) {
+    SCOPED_TRACE(threads);
+    ThreadPool pool(threads);
+    TestTarget t(fmt::R8G8B8A8_UNORM, W, H);
+    std::fill(t.color->mem.begin(), t.color->mem.end(), 0x11);
+    Layers one = opaque_layers(1, W, H), many = opaque_layers(12, W, H);
+    RenderStats a = render(pool, t, one.list());
+    RenderStats b = render(pool, t, many.list());
+    for (uint32_t y = 0; y < H; ++y)
+      for (uint32_t x = 0; x < W; ++x) {
+        const uint8_t* p = t.color->at(x, y);
+        ASSERT_EQ(p[0], unorm8(12 / 16.0f)) << x << "," << y;
+        ASSERT_EQ(p[2], unorm8(1 - 12 / 16.0f)) << x << "," << y;
+      }
+    EXPECT_EQ(b.quads_shaded, a.quads_shaded);  // one layer's quads, not twelve
+    // 11 hidden layers x 12 tiles x the layer's one or two triangles binned there.
+    EXPECT_GE(b.prims_overwritten, 11u * 12);
+    EXPECT_LE(b.prims_overwritten, 11u * 12 * 2);
+    EXPECT_EQ(b.tile_loads, 0u);                   // LoadOp LOAD, but nothing of it is visible
+    EXPECT_EQ(a.tile_loads, 0u);
+  }
+}
+
+// Everything that keeps an earlier entry visible, or observable, keeps it drawn.
+TEST(Skipping, OverwriteSkipsOnlyWhatCannotBeSeen) {
+  const uint32_t N = 128;
+  ThreadPool pool(2);
+  auto run = [&](auto change, float last_size = 1.0f, uint32_t layers = 4) {
+    TestTarget t(fmt::R8G8B8A8_UNORM, N, N, fmt::D32_SFLOAT);
+    Layers l = opaque_layers(layers, N, N, last_size);
+    for (auto& d : l.draws) {
+      d->state.depth_test = d->state.depth_write = true;
+      d->state.depth_compare = CompareOp::Always;
+      change(*d);
+    }
+    Renderer r(pool);
+    r.begin(t.rt);
+    for (auto& d : l.draws) r.draw(d->state, d->finish());
+    r.end();
+    return std::pair{r.stats(), r.query_counters(0)};
+  };
+  const uint64_t layer_quads = run([](TestDraw&) {}, 1.0f, 1).first.quads_shaded;
+  EXPECT_GE(layer_quads, N * N / 4);
+  auto [opaque, q0] = run([](TestDraw&) {});
+  EXPECT_EQ(opaque.quads_shaded, layer_quads);
+  EXPECT_GE(opaque.prims_overwritten, 3u * 4);
+  // The counter can fail: blending, a partial write mask, a depth test other
+  // than ALWAYS, no depth write and a stencil attachment each keep every layer.
+  auto blend = run([](TestDraw& d) { d.state.blend[0].enable = true; });
+  auto mask = run([](TestDraw& d) { d.state.blend[0].write_mask = 0x7; });
+  auto less = run([](TestDraw& d) { d.state.depth_compare = CompareOp::LessOrEqual; });
+  auto no_write = run([](TestDraw& d) { d.state.depth_write = false; });
+  for (const auto& [st, q] : {blend, mask, no_write}) {
+    EXPECT_EQ(st.quads_shaded, 4 * layer_quads);
+    EXPECT_EQ(st.prims_overwritten, 0u);
+  }
+  EXPECT_EQ(less.first.prims_overwritten, 0u);
+  // A query counting an earlier draw: that draw and all before it run.
+  auto queried = run([](TestDraw& d) {
+    if (d.verts[0].attr[0] < 0.1f) d.state.query_slot = 0;  // the first layer
+  });
+  EXPECT_EQ(queried.first.quads_shaded, 4 * layer_quads);
+  EXPECT_EQ(queried.second.samples_passed, uint64_t(N) * N);
+  // A last layer that leaves a border: the tiles it does not cover keep their layers.
+  auto partial = run([](TestDraw&) {}, 0.75f);
+  EXPECT_GT(partial.first.quads_shaded, layer_quads);
+  EXPECT_LT(partial.first.quads_shaded, 4 * layer_quads);
+}
+
 TEST(Skipping, BinBudgetFlushesGiveTheSameImage) {
   const uint32_t N = 128;
   auto run = [&](const char* budget, LoadOp load, RenderStats* st) {

@@ -37,7 +37,7 @@ const std::string kStatsFile = [] {
 
 struct Counters {
   unsigned long long in = 0, culled = 0, clipped = 0, touched = 0, skipped = 0, rasterized = 0, early_killed = 0,
-                     shaded = 0, depth_rejected = 0, vertices = 0;
+                     shaded = 0, depth_rejected = 0, vertices = 0, loads = 0, stores = 0, overwritten = 0;
   int lines = 0;
 };
 
@@ -53,13 +53,14 @@ Counters read_counters(std::streamoff from) {
     if (std::sscanf(line.c_str(),
                     "mosaic-stats queue %u submission %u: primitives in %llu culled %llu clipped %llu | tiles touched "
                     "%llu skipped %llu | quads rasterized %llu early-killed %llu shaded %llu | blocks depth-rejected "
-                    "%llu | vertices shaded %llu",
+                    "%llu | vertices shaded %llu | tile loads %llu stores %llu | prims overwritten %llu",
                     &q, &n, &l.in, &l.culled, &l.clipped, &l.touched, &l.skipped, &l.rasterized, &l.early_killed,
-                    &l.shaded, &l.depth_rejected, &l.vertices) != 12)
+                    &l.shaded, &l.depth_rejected, &l.vertices, &l.loads, &l.stores, &l.overwritten) != 15)
       continue;
     c.in += l.in, c.culled += l.culled, c.clipped += l.clipped, c.touched += l.touched, c.skipped += l.skipped;
     c.rasterized += l.rasterized, c.early_killed += l.early_killed, c.shaded += l.shaded;
     c.depth_rejected += l.depth_rejected, c.vertices += l.vertices;
+    c.loads += l.loads, c.stores += l.stores, c.overwritten += l.overwritten;
     ++c.lines;
   }
   return c;
@@ -218,6 +219,32 @@ TEST_F(Skipping, NoFragmentShadingWhenNothingIsWritten) {
   s.blend_states[0].colorWriteMask = 0xf;
   const Counters on = render("unmasked-colour", s, {0.0, 0.0});
   EXPECT_GT(on.shaded, 0u);
+}
+
+// Full-screen opaque layers (the bench's fill-rate scene, colours without
+// rounding ties): only the top one is shaded; what it covers is neither drawn
+// nor loaded. Blending them instead shades every layer (the counter can fail).
+TEST_F(Skipping, OpaqueLayersShadeOnlyTheTopOne) {
+  auto layers = [](uint32_t n) {
+    std::vector<Vertex> v;
+    for (uint32_t i = 0; i < n; ++i) {
+      const float c[4] = {0.12f + 0.04f * float(i), 0.32f, 0.88f - 0.04f * float(i), 1};  // no x * 255 ties
+      for (auto [x, y] : {std::pair{-1.0f, -1.0f}, {1.0f, -1.0f}, {1.0f, 1.0f}, {-1.0f, -1.0f}, {1.0f, 1.0f}, {-1.0f, 1.0f}})
+        v.push_back({{x, y, 0.5f, 1}, {c[0], c[1], c[2], c[3]}});
+    }
+    Scene s = color_scene(v);
+    s.width = s.height = 200;
+    return s;
+  };
+  const Counters one = render("one-layer", layers(1), {0.0, 0.0});
+  const Counters many = render("16-layers", layers(16), {0.0, 0.0});
+  EXPECT_EQ(many.shaded, one.shaded);
+  EXPECT_GE(many.overwritten, 15u * 16);  // 15 hidden layers x 16 tiles, one or two triangles each
+  Scene blended = layers(16);
+  blended.blend = true;
+  const Counters b = render("16-blended-layers", blended, {0.0, 0.0});
+  EXPECT_EQ(b.shaded, 16 * one.shaded);
+  EXPECT_EQ(b.overwritten, 0u);
 }
 
 }  // namespace
