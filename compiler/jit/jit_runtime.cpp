@@ -137,9 +137,9 @@ namespace {
 
 // Descriptor element 0 of every buffer binding, resolved once per call so
 // that loads and stores with a constant descriptor index need no lookup.
-void resolve_buffers(const Program& p, const abi::Resources& res, std::vector<BufferSpan>& out) {
-  out.assign(p.bindings.size(), BufferSpan{});
+void resolve_buffers(const Program& p, const abi::Resources& res, BufferSpan* out) {
   for (size_t s = 0; s < p.bindings.size(); ++s) {
+    out[s] = BufferSpan{};
     Space sp = p.bindings[s].space;
     if (sp != Space::kStorageBuffer && sp != Space::kUniform) continue;
     const abi::Descriptor* d = descriptor_element(p, res, static_cast<uint32_t>(s), 0);
@@ -147,12 +147,11 @@ void resolve_buffers(const Program& p, const abi::Resources& res, std::vector<Bu
   }
 }
 
-Frame base_frame(const Program& p, const abi::Resources& res, const std::vector<BufferSpan>& buffers,
-                 uint64_t max_steps) {
+Frame base_frame(const Program& p, const abi::Resources& res, const BufferSpan* buffers, uint64_t max_steps) {
   Frame f;
   f.program = &p;
   f.res = &res;
-  f.buffers = buffers.data();
+  f.buffers = buffers;
   f.push = res.push_constants;
   f.push_size = res.push_constant_size;
   f.steps_left = max_steps;
@@ -170,10 +169,11 @@ Status run_workgroup(const Code& code, const Program& p, const abi::Resources& r
   const uint32_t* ls = p.local_size;
   const uint32_t n = ls[0] * ls[1] * ls[2];
   thread_local std::vector<BufferSpan> buffers;
-  resolve_buffers(p, res, buffers);
+  buffers.resize(p.bindings.size());
+  resolve_buffers(p, res, buffers.data());
   thread_local std::vector<uint32_t> builtins, priv;
   builtins.assign(size_t(Builtin::kCount_) * 4 * W, 0);
-  Frame f = base_frame(p, res, buffers, max_steps);
+  Frame f = base_frame(p, res, buffers.data(), max_steps);
   f.builtins = builtins.data();
   f.shared = wg.shared_memory;
   f.shared_size = wg.shared_memory_size;
@@ -225,14 +225,22 @@ Status run_simd_group(const Code& code, const Program& p, const abi::Resources& 
   if (p.stage == abi::Stage::kCompute) return Status::error(StatusCode::kInvalidArgument, "compute programs run per workgroup");
   const uint32_t W = code.width;
   if (g.lane_count != W) return Status::error(StatusCode::kInvalidArgument, "lane count differs from the compiled width");
-  thread_local std::vector<BufferSpan> buffers;
+  // Called per SIMD group of vertices or fragments: stack arrays, not
+  // thread-locals (each of those costs a __tls_get_addr call in a shared
+  // library); only the built-ins the program reads are written (the code reads
+  // no others), nothing is cleared.
+  constexpr size_t kStackBindings = 32;
+  BufferSpan stack_buffers[kStackBindings];
+  BufferSpan* buffers = stack_buffers;
+  if (p.bindings.size() > kStackBindings) {
+    thread_local std::vector<BufferSpan> heap_buffers;
+    heap_buffers.resize(p.bindings.size());
+    buffers = heap_buffers.data();
+  }
   resolve_buffers(p, res, buffers);
-  thread_local std::vector<uint32_t> builtins, priv;
-  // Called per SIMD group of vertices or fragments: only the built-ins the
-  // program reads are written (the code reads no others), nothing is cleared.
-  builtins.resize(size_t(Builtin::kCount_) * 4 * W);
+  alignas(64) uint32_t builtins[size_t(Builtin::kCount_) * 4 * abi::kMaxSimdWidth];
   Frame f = base_frame(p, res, buffers, max_steps);
-  f.builtins = builtins.data();
+  f.builtins = builtins;
   f.inputs = g.inputs;
   f.outputs = g.outputs;
   f.geometry = g.geometry;
@@ -261,6 +269,7 @@ Status run_simd_group(const Code& code, const Program& p, const abi::Resources& 
   }
   static uint32_t no_private[1];
   if (code.uses_private) {
+    thread_local std::vector<uint32_t> priv;
     priv.assign(size_t(p.private_bytes / 4 + 1) * W, 0);
     f.priv = priv.data();
   } else {
