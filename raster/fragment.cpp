@@ -13,9 +13,22 @@ namespace mosaic::raster::detail {
 namespace {
 
 constexpr uint32_t kW = abi::kMaxSimdWidth;
-// Four float lanes (GCC/Clang vector extension): for loops the vectorizer
-// leaves scalar.
-using F4 = float __attribute__((vector_size(16)));
+// Four lanes (GCC/Clang vector extension), one SSE register: the lane loops
+// are written as vector statements over blocks of four lanes, which the
+// auto-vectorizer otherwise leaves mostly scalar (wider generic vectors are
+// split into scalars for selects without AVX). Every lane does the same IEEE
+// operations in the same order as the scalar formulas (no FMA contraction), so
+// the results do not change.
+typedef float F4 __attribute__((vector_size(16)));
+typedef int32_t I4 __attribute__((vector_size(16)));
+typedef double D4 __attribute__((vector_size(32)));
+inline F4 load4(const void* p) {
+  F4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store4(void* p, F4 v) { std::memcpy(p, &v, sizeof v); }
+inline F4 splat4(float x) { return F4{} + x; }
 
 struct Bary {
   float l0, l1, l2;     // screen-space barycentrics
@@ -224,15 +237,25 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
           py[lane] = float(qd.y + int32_t(p >> 1));
         }
       }
-      for (uint32_t l = n_lanes; l < WT; ++l) e[0][l] = e[1][l] = e[2][l] = px[l] = py[l] = 0.0f;
-      const BaryConstants bk(t);
-      for (uint32_t l = 0; l < WT; ++l) {
-        Bary b = barycentrics_from_edges(bk, e[0][l], e[1][l], e[2][l]);
-        l1[l] = b.l1;
-        l2[l] = b.l2;
-        p1[l] = b.p1;
-        p2[l] = b.p2;
-        iw[l] = b.inv_w;
+      if (n_lanes < WT)
+        for (uint32_t l = n_lanes; l < WT; ++l) e[0][l] = e[1][l] = e[2][l] = px[l] = py[l] = 0.0f;
+      {
+        // barycentrics_from_edges for all lanes.
+        const BaryConstants bk(t);
+        const F4 zero = splat4(0.0f), one = splat4(1.0f);
+        for (uint32_t l = 0; l < WT; l += 4) {
+          const F4 b0 = load4(e[0] + l) * bk.inv_area2, b1 = load4(e[1] + l) * bk.inv_area2;
+          const F4 b2 = load4(e[2] + l) * bk.inv_area2;
+          const F4 q0 = b0 * bk.inv_w0, q1 = b1 * bk.inv_w1, q2 = b2 * bk.inv_w2;
+          const F4 sum = q0 + q1 + q2;
+          F4 r = one / (sum != zero ? sum : one);
+          r = sum != zero ? r : zero;
+          store4(l1 + l, b1);
+          store4(l2 + l, b2);
+          store4(p1 + l, q1 * r);
+          store4(p2 + l, q2 * r);
+          store4(iw + l, sum);
+        }
       }
       if (any_centroid) {
         std::memcpy(cl1, l1, sizeof(float) * WT);
@@ -272,23 +295,20 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
         std::memcpy(&v0, &tv[0], 4);
         std::memcpy(&d1, &tv[1], 4);
         std::memcpy(&d2, &tv[2], 4);
-        for (uint32_t l = 0; l < WT; l += 4) {  // 4 lanes per step, the same IEEE operations per lane
-          F4 a, b;
-          std::memcpy(&a, w1 + l, sizeof a);
-          std::memcpy(&b, w2 + l, sizeof b);
-          F4 val = v0 + a * d1 + b * d2;
-          std::memcpy(dst + l, &val, sizeof val);
-        }
+        for (uint32_t l = 0; l < WT; l += 4) store4(dst + l, v0 + load4(w1 + l) * d1 + load4(w2 + l) * d2);
       }
       const float ox = float(pos.x) / 256.0f, oy = float(pos.y) / 256.0f;
       const uint32_t ff = t.front_facing ? 1u : 0u;
       const float z0 = t.z0, dz1 = t.dz1, dz2 = t.dz2, zlo = ctx.depth_min, zhi = ctx.depth_max;
       alignas(64) float fz[WT];
-      for (uint32_t l = 0; l < WT; ++l) {
-        float zv = z0 + l1[l] * dz1 + l2[l] * dz2;
-        fz[l] = zv < zlo ? zlo : (zhi < zv ? zhi : zv);  // std::clamp's order of comparisons
-        px[l] += ox;
-        py[l] += oy;
+      {
+        const F4 lo = splat4(zlo), hi = splat4(zhi);
+        for (uint32_t l = 0; l < WT; l += 4) {
+          const F4 zv = z0 + load4(l1 + l) * dz1 + load4(l2 + l) * dz2;
+          store4(fz + l, zv < lo ? lo : (hi < zv ? hi : zv));  // std::clamp's order of comparisons
+          store4(px + l, load4(px + l) + ox);
+          store4(py + l, load4(py + l) + oy);
+        }
       }
       std::memcpy(fc[0], px, sizeof(float) * WT);
       std::memcpy(fc[1], py, sizeof(float) * WT);
@@ -326,12 +346,18 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
         const uint32_t a = atts[ai];
         if (!packed8[a]) continue;
         const bool bgra = tc.color[a].fast == ColorTarget::Fast::BGRA8Unorm;
-        alignas(64) float ch[4][WT];
-        for (uint32_t c = 0; c < 4; ++c) std::memcpy(ch[c], out[a * 4 + c], sizeof ch[c]);
-        for (uint32_t l = 0; l < WT; ++l) {
-          uint32_t r = encode_unorm8(ch[0][l]), gg = encode_unorm8(ch[1][l]), b = encode_unorm8(ch[2][l]);
-          uint32_t al = encode_unorm8(ch[3][l]);
-          enc[a][l] = (bgra ? b | r << 16 : r | b << 16) | gg << 8 | al << 24;  // byte order of the block
+        // encode_unorm8 for all lanes: clamp (NaN to 0), then x * 255 + 1/2 in double, truncated.
+        const F4 zero = splat4(0.0f), one = splat4(1.0f);
+        for (uint32_t l = 0; l < WT; l += 4) {
+          I4 ch[4];
+          for (uint32_t c = 0; c < 4; ++c) {
+            const F4 x = load4(&out[a * 4 + c][l]);
+            const F4 v = x > zero ? x : zero;  // NaN: 0
+            const D4 d = __builtin_convertvector(v < one ? v : one, D4) * 255.0 + 0.5;
+            ch[c] = __builtin_convertvector(d, I4);
+          }
+          const I4 packed = (bgra ? ch[2] | ch[0] << 16 : ch[0] | ch[2] << 16) | ch[1] << 8 | ch[3] << 24;  // byte order of the block
+          std::memcpy(&enc[a][l], &packed, sizeof packed);
         }
       }
       st.quads_shaded += gn;
@@ -341,7 +367,14 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
         uint32_t q = glive[li];
         Quad& qd = quads[q];
         uint32_t round_cov = 0;
-        for (uint32_t p = 0; p < 4; ++p) {
+        const bool per_pixel = ((g.killed_mask >> (li * 4)) & 0xf) || (s.interface.fragment_writes_depth && has_depth) ||
+                               s.alpha_to_coverage;
+        if (!per_pixel) {  // the coverage of this round, unchanged by the shader
+          uint32_t pm = 0;
+          for (uint32_t p = 0; p < 4; ++p) pm |= (sample_set & pixel_bits(S)) << (p * S);
+          round_cov = qd.coverage & pm;
+        }
+        for (uint32_t p = 0; per_pixel && p < 4; ++p) {
           uint32_t lane = li * 4 + p;
           uint32_t pm = ((sample_set & pixel_bits(S)) << (p * S));
           if ((g.killed_mask >> lane) & 1) qd.coverage &= ~pm;
@@ -364,6 +397,11 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
         for (uint32_t ai = 0; ai < n_atts; ++ai) {
           const uint32_t a = atts[ai];
           if (packed8[a]) {
+            if (round_cov == 0xf) {  // the whole quad: two rows of two texels
+              std::memcpy(tc.color_at(a, qd.x, qd.y, 0), &enc[a][li * 4], 8);
+              std::memcpy(tc.color_at(a, qd.x, qd.y + 1, 0), &enc[a][li * 4 + 2], 8);
+              continue;
+            }
             for (uint32_t p = 0; p < 4; ++p)
               if ((round_cov >> p) & 1)
                 std::memcpy(tc.color_at(a, qd.x + int32_t(p & 1), qd.y + int32_t(p >> 1), 0), &enc[a][li * 4 + p], 4);
