@@ -9,10 +9,24 @@
 namespace mosaic::raster::detail {
 namespace {
 
-float factor(BlendFactor f, int c, const float* s, const float* s1, const float* d, const float* k) {
+// The blend equations on V = float (one sample) or F4 (four lanes at once):
+// the same operations either way. vmin/vmax pick like std::min/std::max.
+typedef float F4 __attribute__((vector_size(16)));
+typedef int32_t I4 __attribute__((vector_size(16)));
+typedef double D4 __attribute__((vector_size(32)));
+template <typename V>
+inline V vmin(V a, V b) { return b < a ? b : a; }
+template <typename V>
+inline V vmax(V a, V b) { return a < b ? b : a; }
+template <typename V>
+inline V vclamp(V v, V lo, V hi) { return v < lo ? lo : (hi < v ? hi : v); }  // std::clamp's comparisons
+
+template <typename V>
+V factor(BlendFactor f, int c, const V* s, const V* s1, const V* d, const V* k) {
+  const V zero = V{} + 0.0f, one = V{} + 1.0f;
   switch (f) {
-    case BlendFactor::Zero: return 0;
-    case BlendFactor::One: return 1;
+    case BlendFactor::Zero: return zero;
+    case BlendFactor::One: return one;
     case BlendFactor::SrcColor: return s[c];
     case BlendFactor::OneMinusSrcColor: return 1 - s[c];
     case BlendFactor::DstColor: return d[c];
@@ -25,24 +39,33 @@ float factor(BlendFactor f, int c, const float* s, const float* s1, const float*
     case BlendFactor::OneMinusConstantColor: return 1 - k[c];
     case BlendFactor::ConstantAlpha: return k[3];
     case BlendFactor::OneMinusConstantAlpha: return 1 - k[3];
-    case BlendFactor::SrcAlphaSaturate: return c == 3 ? 1 : std::min(s[3], 1 - d[3]);
+    case BlendFactor::SrcAlphaSaturate: return c == 3 ? one : vmin(s[3], 1 - d[3]);
     case BlendFactor::Src1Color: return s1[c];
     case BlendFactor::OneMinusSrc1Color: return 1 - s1[c];
     case BlendFactor::Src1Alpha: return s1[3];
     case BlendFactor::OneMinusSrc1Alpha: return 1 - s1[3];
   }
-  return 0;
+  return zero;
 }
 
-float apply(BlendOp op, float s, float fs, float d, float fd) {
+template <typename V>
+V apply(BlendOp op, V s, V fs, V d, V fd) {
   switch (op) {
     case BlendOp::Add: return s * fs + d * fd;
     case BlendOp::Subtract: return s * fs - d * fd;
     case BlendOp::ReverseSubtract: return d * fd - s * fs;
-    case BlendOp::Min: return std::min(s, d);
-    case BlendOp::Max: return std::max(s, d);
+    case BlendOp::Min: return vmin(s, d);
+    case BlendOp::Max: return vmax(s, d);
   }
   return s;
+}
+
+// Four samples' blended colour from clamped sources and decoded destinations.
+template <typename V>
+void blend_equations(const BlendAttachment& b, const V* sc, const V* s1, const V* d, const V* k, V* r) {
+  for (int c = 0; c < 3; ++c)
+    r[c] = apply(b.color_op, sc[c], factor(b.src_color, c, sc, s1, d, k), d[c], factor(b.dst_color, c, sc, s1, d, k));
+  r[3] = apply(b.alpha_op, sc[3], factor(b.src_alpha, 3, sc, s1, d, k), d[3], factor(b.dst_alpha, 3, sc, s1, d, k));
 }
 
 uint8_t logic(LogicOp op, uint8_t s, uint8_t d) {
@@ -166,17 +189,13 @@ void write_color(const ColorTarget& t, const DrawState& s, uint32_t att, const u
       k[c] = s.blend_constants[c];
       if (t.normalized) {  // the spec clamps sources and constants of normalized formats
         float lo = t.snorm ? -1.0f : 0.0f;
-        sc[c] = std::clamp(sc[c], lo, 1.0f);
-        s1[c] = std::clamp(s1[c], lo, 1.0f);
-        k[c] = std::clamp(k[c], lo, 1.0f);
+        sc[c] = vclamp(sc[c], lo, 1.0f);
+        s1[c] = vclamp(s1[c], lo, 1.0f);
+        k[c] = vclamp(k[c], lo, 1.0f);
       }
     }
     TexelValue r;
-    for (int c = 0; c < 3; ++c)
-      r.f[c] = apply(b.color_op, sc[c], factor(b.src_color, c, sc, s1, dv.f, k), dv.f[c],
-                     factor(b.dst_color, c, sc, s1, dv.f, k));
-    r.f[3] = apply(b.alpha_op, sc[3], factor(b.src_alpha, 3, sc, s1, dv.f, k), dv.f[3],
-                   factor(b.dst_alpha, 3, sc, s1, dv.f, k));
+    blend_equations<float>(b, sc, s1, dv.f, k, r.f);
     encode(t, r, out);
   } else {
     encode(t, sv, out);
@@ -191,6 +210,29 @@ void write_color(const ColorTarget& t, const DrawState& s, uint32_t att, const u
       if (mask & (1u << c)) keep_new |= t.channel_bits[c][i];
     dst[i] = uint8_t((out[i] & keep_new) | (dst[i] & ~keep_new));
   }
+}
+
+void blend_unorm8_x4(const DrawState& s, uint32_t att, bool bgra, const float* const src[4], uint32_t dst[4]) {
+  const F4 zero = F4{} + 0.0f, one = F4{} + 1.0f;
+  F4 sc[4], s1[4] = {}, d[4], k[4], r[4];
+  I4 px;
+  std::memcpy(&px, dst, sizeof px);
+  for (int c = 0; c < 4; ++c) {
+    std::memcpy(&sc[c], src[c], sizeof sc[c]);
+    sc[c] = vclamp(sc[c], zero, one);  // UNORM: sources and constants clamp to [0, 1]
+    k[c] = F4{} + std::clamp(s.blend_constants[c], 0.0f, 1.0f);
+    const int byte = bgra && c != 1 && c != 3 ? 2 - c : c;  // the channel's byte in the texel
+    d[c] = __builtin_convertvector((px >> (8 * byte)) & 0xff, F4) / 255.0f;  // unorm8_table's formula
+  }
+  blend_equations<F4>(s.blend[att], sc, s1, d, k, r);
+  I4 ch[4];
+  for (int c = 0; c < 4; ++c) {  // encode_unorm8
+    const F4 v = r[c] > zero ? r[c] : zero;
+    const D4 e = __builtin_convertvector(v < one ? v : one, D4) * 255.0 + 0.5;
+    ch[c] = __builtin_convertvector(e, I4);
+  }
+  const I4 out = (bgra ? ch[2] | ch[0] << 16 : ch[0] | ch[2] << 16) | ch[1] << 8 | ch[3] << 24;
+  std::memcpy(dst, &out, sizeof out);
 }
 
 }  // namespace mosaic::raster::detail

@@ -30,6 +30,10 @@ void init_color_target(ColorTarget& t, const FormatInfo* f);
 // `src1`: the second source of dual-source blending (Src1 factors), or null (zeros).
 void write_color(const ColorTarget& t, const DrawState& s, uint32_t att, const uint32_t src[4], const uint32_t* src1,
                  uint8_t* dst);
+// write_color's blending for four samples at once of an RGBA8 (or, `bgra`,
+// BGRA8) UNORM attachment with blending on and no Src1 factor: `src[c]` the
+// four lanes' channel c, `dst` their texels, replaced by the blended ones.
+void blend_unorm8_x4(const DrawState& s, uint32_t att, bool bgra, const float* const src[4], uint32_t dst[4]);
 // Whether attachment `att` blends with a Src1 factor (dual-source blending).
 bool uses_src1(const BlendAttachment& b);
 // encode_texel's UNORM rounding (round half away from zero, exact in double:

@@ -186,6 +186,7 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
 
   bool plain[kMaxColorAttachments];
   bool packed8[kMaxColorAttachments];
+  bool blend8[kMaxColorAttachments];  // blended 8-bit UNORM at one sample: four lanes at a time
   uint32_t atts[kMaxColorAttachments], n_atts = 0;  // the attachments written
   alignas(64) uint32_t enc[kMaxColorAttachments][WT];
   for (uint32_t a = 0; a < kMaxColorAttachments; ++a) {
@@ -196,6 +197,10 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
   }
   // Dual-source blending reads attachment 0's second colour (location 0, Index 1).
   const bool dual_source = ctx.color_write[0] && uses_src1(s.blend[0]);
+  for (uint32_t a = 0; a < kMaxColorAttachments; ++a)
+    blend8[a] = ctx.color_write[a] == 0xf && s.blend[a].enable && !(s.logic_op_enable && tc.color[a].logic_op_ok) &&
+                S == 1 && !s.alpha_to_one && !(a == 0 && dual_source) &&
+                (tc.color[a].fast == ColorTarget::Fast::RGBA8Unorm || tc.color[a].fast == ColorTarget::Fast::BGRA8Unorm);
   // SIMD groups of W / 4 quads; the set-up above is shared by all of them.
   const uint32_t per_group = W / 4;
   for (uint32_t chunk = 0; chunk < nlive; chunk += per_group) {
@@ -344,6 +349,21 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
       // Plain 8-bit UNORM attachments at one sample: encode every lane at once.
       for (uint32_t ai = 0; ai < n_atts; ++ai) {
         const uint32_t a = atts[ai];
+        if (blend8[a]) {
+          // The destination texels of all lanes (quads are distinct pixels), blended four at a time.
+          for (uint32_t li = 0; li < gn; ++li) {
+            const Quad& qd = quads[glive[li]];
+            std::memcpy(&enc[a][li * 4], tc.color_at(a, qd.x, qd.y, 0), 8);
+            std::memcpy(&enc[a][li * 4 + 2], tc.color_at(a, qd.x, qd.y + 1, 0), 8);
+          }
+          const bool bgra = tc.color[a].fast == ColorTarget::Fast::BGRA8Unorm;
+          for (uint32_t l = 0; l < gn * 4; l += 4) {
+            const float* src[4];
+            for (uint32_t c = 0; c < 4; ++c) src[c] = reinterpret_cast<const float*>(&out[a * 4 + c][l]);
+            blend_unorm8_x4(s, a, bgra, src, &enc[a][l]);
+          }
+          continue;
+        }
         if (!packed8[a]) continue;
         const bool bgra = tc.color[a].fast == ColorTarget::Fast::BGRA8Unorm;
         // encode_unorm8 for all lanes: clamp (NaN to 0), then x * 255 + 1/2 in double, truncated.
@@ -396,7 +416,7 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
         if (!round_cov) continue;
         for (uint32_t ai = 0; ai < n_atts; ++ai) {
           const uint32_t a = atts[ai];
-          if (packed8[a]) {
+          if (packed8[a] || blend8[a]) {
             if (round_cov == 0xf) {  // the whole quad: two rows of two texels
               std::memcpy(tc.color_at(a, qd.x, qd.y, 0), &enc[a][li * 4], 8);
               std::memcpy(tc.color_at(a, qd.x, qd.y + 1, 0), &enc[a][li * 4 + 2], 8);
