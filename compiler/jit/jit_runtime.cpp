@@ -1,5 +1,6 @@
 // JIT runtime: the thunks generated code calls, and the ABI entry points that
 // set up a Frame per SIMD group and call the compiled function.
+#include <new>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
@@ -139,7 +140,7 @@ namespace {
 // that loads and stores with a constant descriptor index need no lookup.
 void resolve_buffers(const Program& p, const abi::Resources& res, BufferSpan* out) {
   for (size_t s = 0; s < p.bindings.size(); ++s) {
-    out[s] = BufferSpan{};
+    new (&out[s]) BufferSpan{};  // `out` may be raw storage
     Space sp = p.bindings[s].space;
     if (sp != Space::kStorageBuffer && sp != Space::kUniform) continue;
     const abi::Descriptor* d = descriptor_element(p, res, static_cast<uint32_t>(s), 0);
@@ -230,8 +231,8 @@ Status run_simd_group(const Code& code, const Program& p, const abi::Resources& 
   // library); only the built-ins the program reads are written (the code reads
   // no others), nothing is cleared.
   constexpr size_t kStackBindings = 32;
-  BufferSpan stack_buffers[kStackBindings];
-  BufferSpan* buffers = stack_buffers;
+  alignas(BufferSpan) unsigned char stack_buffers[sizeof(BufferSpan) * kStackBindings];  // not cleared: resolve_buffers fills it
+  BufferSpan* buffers = reinterpret_cast<BufferSpan*>(stack_buffers);
   if (p.bindings.size() > kStackBindings) {
     thread_local std::vector<BufferSpan> heap_buffers;
     heap_buffers.resize(p.bindings.size());
