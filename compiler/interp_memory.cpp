@@ -109,7 +109,8 @@ void exec_memory(State& s, const Inst& in, const uint8_t* m) {
     }
     return;
   }
-  const bool writes = in.op != Op::kLoad;
+  const bool writes = !is_load(in.op);
+  const uint32_t bytes = access_bytes(in.op);
   // Lane order is the serialisation order of atomics: deterministic.
   for (uint32_t l = 0; l < L; ++l) {
     if (!m[l]) continue;
@@ -119,17 +120,18 @@ void exec_memory(State& s, const Inst& in, const uint8_t* m) {
       case Space::kUniform: b = buffer(s, in.imm, desc[l]); break;
       case Space::kPushConstant: b = {const_cast<uint8_t*>(s.res.push_constants), s.res.push_constant_size}; break;
       case Space::kWorkgroup: b = {s.shared, s.shared_size}; break;
-      case Space::kPhysical: b = {eval::physical_word(s.res, eval::physical_address(off[l], desc[l], in.imm2)), 4}; break;
+      case Space::kPhysical: b = {eval::physical_word(s.res, eval::physical_address(off[l], desc[l], in.imm2), bytes), bytes}; break;
       default: break;
     }
     uint64_t a = in.space == Space::kPhysical ? 0 : uint64_t(off[l]) + in.imm2;
-    bool ok = b.data && a + 4 <= b.size;
+    bool ok = b.data && a + bytes <= b.size;
     if (writes && (s.helper[l] || in.space == Space::kPushConstant || in.space == Space::kUniform)) ok = false;
     if (!ok) {
-      if (in.op != Op::kStore) d[l] = 0;
+      if (!is_store(in.op)) d[l] = 0;
       continue;
     }
-    eval::buffer_word(in.op, in.space, b.data + a, val[l], cmp[l], d[l]);
+    if (is_narrow_access(in.op)) eval::buffer_narrow(in.op, b.data + a, val[l], d[l]);
+    else eval::buffer_word(in.op, in.space, b.data + a, val[l], cmp[l], d[l]);
   }
 }
 

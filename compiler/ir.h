@@ -61,10 +61,15 @@ enum class Type : uint8_t { kBool, kI32, kF32 };
   X(UnpackSnorm4x8, 2) X(UnpackUnorm4x8, 2)                                                         \
   X(UDiv64Lo, 4) X(UDiv64Hi, 4) X(SDiv64Lo, 4) X(SDiv64Hi, 4) X(UMod64Lo, 4) X(UMod64Hi, 4)          \
   X(SRem64Lo, 4) X(SRem64Hi, 4) X(SMod64Lo, 4) X(SMod64Hi, 4) X(U64ToF, 2) X(S64ToF, 2)              \
-  X(FToU64Lo, 1) X(FToU64Hi, 1) X(FToS64Lo, 1) X(FToS64Hi, 1)
+  X(FToU64Lo, 1) X(FToU64Hi, 1) X(FToS64Lo, 1) X(FToS64Hi, 1)                                     \
+  X(RoundF16, 1)
 
 // 64-bit integers are (low, high) register pairs (lower_int64.cpp); the *64Lo /
 // *64Hi ops give one half of a 64-bit result from operands (a.lo, a.hi, b.lo, b.hi).
+// 8/16-bit integers are zero-extended 32-bit registers (lower_small_int.cpp);
+// float16 values are float32 registers holding a half-representable value:
+// RoundF16 rounds a float to the nearest half (ties to even, overflow to
+// infinity, half denormals kept) and gives it back as a float (lower_float16.cpp).
 
 // Operations with effects or inputs beyond their operands: X(name).
 //  Load      dst = mem[space, slot, src0 (byte offset) + imm]          src1: descriptor index
@@ -86,10 +91,15 @@ enum class Type : uint8_t { kBool, kI32, kF32 };
 //            share a SIMD group); removable when unused.
 //  Emit      geometry: imm 0 EmitVertex, 1 EndPrimitive (stream 0) for the
 //            active lanes, through geometry_emit (compiler/geometry.h).
+//  Load8/16  Load of 1 or 2 bytes, zero-extended; Store8/16 stores the low 1 or
+//            2 bytes of src2 and no other byte. Operands as Load/Store; only in
+//            explicitly laid out spaces (StorageBuffer, Uniform, PushConstant,
+//            Physical), bounds-checked on the bytes they access.
 #define MOSAIC_IR_SPECIAL_OPS(X)                                                                   \
   X(Load) X(Store) X(AtomicAdd) X(AtomicSub) X(AtomicSMin) X(AtomicSMax) X(AtomicUMin) X(AtomicUMax) \
   X(AtomicAnd) X(AtomicOr) X(AtomicXor) X(AtomicExchange) X(AtomicCompareExchange)                 \
-  X(Builtin) X(ArrayLength) X(Barrier) X(Deriv) X(Image) X(Subgroup) X(Emit)
+  X(Builtin) X(ArrayLength) X(Barrier) X(Deriv) X(Image) X(Subgroup) X(Emit)                      \
+  X(Load8) X(Load16) X(Store8) X(Store16)
 
 enum class Op : uint16_t {
 #define MOSAIC_X(n, ...) k##n,
@@ -103,6 +113,13 @@ const char* op_name(Op op);
 int op_arity(Op op);  // pure ops: operand count; special ops: -1
 inline bool is_pure(Op op) { return op < Op::kFirstSpecial_; }
 inline bool is_atomic(Op op) { return op >= Op::kAtomicAdd && op <= Op::kAtomicCompareExchange; }
+inline bool is_load(Op op) { return op == Op::kLoad || op == Op::kLoad8 || op == Op::kLoad16; }
+inline bool is_store(Op op) { return op == Op::kStore || op == Op::kStore8 || op == Op::kStore16; }
+inline bool is_narrow_access(Op op) { return op >= Op::kLoad8 && op <= Op::kStore16; }
+// Bytes a Load/Store/atomic touches.
+inline uint32_t access_bytes(Op op) {
+  return op == Op::kLoad8 || op == Op::kStore8 ? 1u : op == Op::kLoad16 || op == Op::kStore16 ? 2u : 4u;
+}
 
 enum class Space : uint8_t {
   kNone,

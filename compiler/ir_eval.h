@@ -288,6 +288,8 @@ E(FToU64Lo) { return lo32(ftou64(a)); }
 E(FToU64Hi) { return hi32(ftou64(a)); }
 E(FToS64Lo) { return lo32(ftos64(a)); }
 E(FToS64Hi) { return hi32(ftos64(a)); }
+// float16 arithmetic: float32 results rounded to half (NaN canonical as for float32).
+E(RoundF16) { return canonical_nan(U(math::half_to_float(math::float_to_half(F(a))))); }
 #undef E
 
 // Scalar evaluation for folding.
@@ -352,6 +354,21 @@ inline void buffer_word(Op op, Space space, uint8_t* at, u32 v, u32 cmp, u32& d)
   if (op != Op::kStore) d = cur;
 }
 
+// Load8/16 or Store8/16 on in-range bytes at `at`: exactly access_bytes(op)
+// bytes are read or written (neighbouring bytes are never rewritten, so lanes
+// and threads storing adjacent bytes do not race); loads zero-extend.
+inline void buffer_narrow(Op op, uint8_t* at, u32 v, u32& d) {
+  const u32 n = access_bytes(op);
+  if (is_load(op)) {
+    uint16_t h = 0;
+    if (n == 1) d = at[0];
+    else { std::memcpy(&h, at, 2); d = h; }
+    return;
+  }
+  if (n == 1) at[0] = static_cast<uint8_t>(v);
+  else { uint16_t h = static_cast<uint16_t>(v); std::memcpy(at, &h, 2); }
+}
+
 // A physical access's address: the pointer's words plus the signed static offset.
 inline u64 physical_address(u32 lo, u32 hi, u32 imm) { return W64(lo, hi) + static_cast<u64>(int64_t(S(imm))); }
 
@@ -359,7 +376,7 @@ inline u64 physical_address(u32 lo, u32 hi, u32 imm) { return W64(lo, hi) + stat
 // is not inside one of the device's device-address buffers (res.address_ranges,
 // sorted by begin and disjoint): such loads give 0 and stores are dropped, so a
 // bogus address never touches memory. One binary search per lane and access.
-inline uint8_t* physical_word(const abi::Resources& res, u64 addr) {
+inline uint8_t* physical_word(const abi::Resources& res, u64 addr, u32 bytes = 4) {
   const abi::AddressRange* r = res.address_ranges;
   uint32_t lo = 0, hi = res.address_range_count;  // first range with begin > addr
   while (lo < hi) {
@@ -367,9 +384,9 @@ inline uint8_t* physical_word(const abi::Resources& res, u64 addr) {
     if (r[mid].begin <= addr) lo = mid + 1;
     else hi = mid;
   }
-  if (lo == 0 || addr > ~u64(0) - 4) return nullptr;
+  if (lo == 0 || addr > ~u64(0) - bytes) return nullptr;
   const abi::AddressRange& in = r[lo - 1];
-  return addr + 4 <= in.end ? reinterpret_cast<uint8_t*>(static_cast<uintptr_t>(addr)) : nullptr;
+  return addr + bytes <= in.end ? reinterpret_cast<uint8_t*>(static_cast<uintptr_t>(addr)) : nullptr;
 }
 
 }  // namespace mosaic::ir::eval

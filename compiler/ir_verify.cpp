@@ -30,11 +30,14 @@ struct Verifier {
       for (int k = 0; k < op_arity(in.op); ++k)
         if (in.src[k] == kNoReg) return fail(std::string(op_name(in.op)) + " is missing an operand");
       if (in.dst == kNoReg) return fail("pure instruction without a result");
-    } else if (in.op == Op::kLoad || in.op == Op::kStore || is_atomic(in.op) || in.op == Op::kArrayLength) {
+    } else if (is_load(in.op) || is_store(in.op) || is_atomic(in.op) || in.op == Op::kArrayLength) {
       if (in.space == Space::kNone) return fail("memory access without a space");
+      if (is_narrow_access(in.op) && in.space != Space::kStorageBuffer && in.space != Space::kUniform &&
+          in.space != Space::kPushConstant && in.space != Space::kPhysical)
+        return fail("8/16-bit access outside an explicitly laid out space");
       if ((in.space == Space::kStorageBuffer || in.space == Space::kUniform) && in.imm >= p.bindings.size())
         return fail("memory access to a missing binding");
-      if (in.op == Op::kStore && in.src[2] == kNoReg) return fail("store without a value");
+      if (is_store(in.op) && in.src[2] == kNoReg) return fail("store without a value");
     } else if (in.op == Op::kImage) {
       if (in.imm >= p.images.size()) return fail("image instruction without operands");
       const ImageInst& ii = p.images[in.imm];

@@ -69,7 +69,7 @@ struct Ptr {
   bool desc_array = false;      // the next index selects the descriptor
   uint32_t matrix_stride = 0;   // pointee is (an array of) a matrix: its layout
   bool row_major = false;
-  uint32_t vec_stride = 4;      // pointee is a vector: stride between components
+  uint32_t vec_stride = 0;      // pointee is a vector: stride between components (0: its component size)
   int32_t builtin = -1;         // ir::Builtin when pointing at a built-in input
   uint32_t builtin_members = 0; // builtin block: struct whose members are built-ins
   bool vertex_array = false;    // geometry input: the next index is the vertex (abi::kGeometryInputSlots)
@@ -153,6 +153,13 @@ uint32_t locations(const Ctx& c, uint32_t type);      // interface locations a t
 uint32_t explicit_size(const Ctx& c, uint32_t type, uint32_t matrix_stride, bool row_major);
 ir::Type scalar_type(const Ctx& c, uint32_t type);      // of a scalar or a vector's components
 std::vector<ir::Type> flat_types(const Ctx& c, uint32_t type);
+// 8/16-bit types: integers are zero-extended registers, float16 a float32
+// register holding a half-representable value (ir.h). Narrow::kNone: 32/64-bit or bool.
+enum class Narrow : uint8_t { kNone, kI8, kI16, kF16 };
+Narrow narrow_of(const Ctx& c, uint32_t type);            // of a scalar, or a vector's/matrix's components
+std::vector<Narrow> flat_narrow(const Ctx& c, uint32_t type);  // per flattened component (parallel to flat_types)
+inline uint32_t narrow_bits(Narrow n) { return n == Narrow::kI8 ? 8 : n == Narrow::kNone ? 32 : 16; }
+uint32_t scalar_bytes(const Ctx& c, uint32_t type);       // explicit-layout bytes of a scalar/vector/matrix component
 
 // lower_memory.cpp: variables, access chains, loads, stores, atomics.
 void lower_global_variable(Ctx& c, const spirv::Instruction& in);
@@ -167,6 +174,17 @@ bool lower_image_inst(Ctx& c, const spirv::Instruction& in);
 bool lower_int64_inst(Ctx& c, const spirv::Instruction& in);
 // 64-bit helpers shared with memory lowering: (lo, hi) + sign-extended 32-bit `add`.
 void add64_signed32(Ctx& c, Reg lo, Reg hi, Reg add, Reg& out_lo, Reg& out_hi);
+
+// lower_small_int.cpp: 8/16-bit integer instructions (re-normalised to their
+// width, signed operands sign-extended) and bitcasts involving 8/16-bit types.
+bool lower_small_int_inst(Ctx& c, const spirv::Instruction& in);
+Reg zero_extend_to(Ctx& c, Reg v, uint32_t bits);  // low `bits` of v (bits < 32)
+Reg sign_extend_from(Ctx& c, Reg v, uint32_t bits);  // v's low `bits` sign-extended to 32
+
+// lower_float16.cpp: float16 results of arithmetic, conversions and built-ins
+// are computed in float32 and rounded to half (RoundF16).
+bool lower_float16_inst(Ctx& c, const spirv::Instruction& in);
+void round_half_components(Ctx& c, uint32_t result_id, uint32_t result_type);
 
 // lower_arith.cpp: arithmetic, logic, conversions, composites.
 bool lower_arith_inst(Ctx& c, const spirv::Instruction& in);

@@ -127,7 +127,8 @@ struct Walker {
         emit(in);
         continue;
       }
-      if (lower_image_inst(c, in) || lower_int64_inst(c, in) || lower_memory_inst(c, in) || lower_arith_inst(c, in) ||
+      if (lower_image_inst(c, in) || lower_int64_inst(c, in) || lower_small_int_inst(c, in) ||
+          lower_float16_inst(c, in) || lower_memory_inst(c, in) || lower_arith_inst(c, in) ||
           lower_glsl_inst(c, in) || lower_matrix_inst(c, in) || lower_dot_inst(c, in) || lower_subgroup_inst(c, in))
         continue;
       c.unsupported(std::string("instruction ") + spirv::opcode_name(in.opcode));
@@ -243,7 +244,12 @@ struct Walker {
     };
     add(merge);
     cases[add(def)].is_default = true;
-    for (uint32_t i = 2; i + 1 < c.m.operand_count(t); i += 2) cases[add(c.m.operand(t, i + 1))].values.push_back(c.m.operand(t, i));
+    // 8/16-bit selectors are zero-extended registers; signed literals come sign-extended.
+    const spirv::Instruction* sel_def = c.m.def_of(c.m.operand(t, 0));
+    const uint32_t sel_bits = sel_def ? narrow_bits(narrow_of(c, sel_def->result_type)) : 32;
+    const uint32_t sel_mask = sel_bits < 32 ? (1u << sel_bits) - 1 : ~0u;
+    for (uint32_t i = 2; i + 1 < c.m.operand_count(t); i += 2)
+      cases[add(c.m.operand(t, i + 1))].values.push_back(c.m.operand(t, i) & sel_mask);
     std::vector<size_t> order(targets.size());
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
     auto order_of = [&](uint32_t label) { auto it = c.blocks.find(label); return it == c.blocks.end() ? 0u : it->second.order; };

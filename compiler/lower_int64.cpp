@@ -202,7 +202,11 @@ bool lower_int64_inst(Ctx& c, const spirv::Instruction& in) {
         Reg s = low(3, i);
         if (!wide_result) {  // 32-bit base, 64-bit amount
           ir::Op o = op == Op::OpShiftLeftLogical ? ir::Op::kShl : op == Op::OpShiftRightLogical ? ir::Op::kShrL : ir::Op::kShrA;
-          out.push_back(e.op(o, elem(arg(2), i, false).lo, s));
+          const uint32_t bits = narrow_bits(narrow_of(c, in.result_type));  // an 8/16-bit base: sign in, width out
+          Reg base = elem(arg(2), i, false).lo;
+          if (bits < 32 && o == ir::Op::kShrA) base = sign_extend_from(c, base, bits);
+          Reg r = e.op(o, base, s);
+          out.push_back(bits < 32 ? zero_extend_to(c, r, bits) : r);
           break;
         }
         W64 a = elem(arg(2), i, true);
@@ -221,20 +225,24 @@ bool lower_int64_inst(Ctx& c, const spirv::Instruction& in) {
         break;
       }
       case Op::OpUConvert: case Op::OpSConvert: {
-        if (!wide_result) { out.push_back(elem(arg(2), i, true).lo); break; }  // 64 -> 32: the low word
-        if (arg_wide(2)) { put(elem(arg(2), i, true)); break; }
-        const TypeInfo& st = c.type(type_of(c, c.m.operand(in, 2)));
-        if ((st.op == static_cast<uint16_t>(Op::OpTypeVector) ? c.type(st.elem).width : st.width) != 32) {
-          c.unsupported("conversion from a non-32-bit integer");
-          return true;
+        if (!wide_result) {  // 64 -> 32, 16 or 8: the low word, masked to 8/16 bits
+          Reg lo = elem(arg(2), i, true).lo;
+          uint32_t bits = narrow_bits(narrow_of(c, in.result_type));
+          out.push_back(bits < 32 ? zero_extend_to(c, lo, bits) : lo);
+          break;
         }
+        if (arg_wide(2)) { put(elem(arg(2), i, true)); break; }
         Reg v = elem(arg(2), i, false).lo;
+        uint32_t from_bits = narrow_bits(narrow_of(c, type_of(c, c.m.operand(in, 2))));
+        if (from_bits < 32 && op == Op::OpSConvert) v = sign_extend_from(c, v, from_bits);  // 8/16 bits are zero-extended
         put({v, op == Op::OpSConvert ? e.op(ir::Op::kShrA, v, e.k(31)) : e.k(0)});
         break;
       }
       case Op::OpConvertUToF: case Op::OpConvertSToF: {
+        // To float16: one more rounding, exact (|x| < 2^24 is exact in float, anything larger is past the half range).
         W64 a = elem(arg(2), i, true);
-        out.push_back(c.emit(op == Op::OpConvertUToF ? ir::Op::kU64ToF : ir::Op::kS64ToF, Type::kF32, a.lo, a.hi));
+        Reg f = c.emit(op == Op::OpConvertUToF ? ir::Op::kU64ToF : ir::Op::kS64ToF, Type::kF32, a.lo, a.hi);
+        out.push_back(narrow_of(c, in.result_type) == Narrow::kF16 ? c.emit(ir::Op::kRoundF16, Type::kF32, f) : f);
         break;
       }
       case Op::OpConvertFToU: case Op::OpConvertFToS: {

@@ -136,7 +136,9 @@ void add_dynamic(Ctx& c, Ptr& p, Reg idx, uint32_t stride) {
 // Byte stride between the components of a vector the pointer points at.
 uint32_t component_stride(const Ctx& c, const Ptr& p, const TypeInfo& vec) {
   if (is_wide(c, vec.elem)) return 8;
-  return p.builtin >= 0 ? 4 : p.vec_stride;
+  if (p.builtin >= 0) return 4;
+  if (p.vec_stride) return p.vec_stride;  // a row-major matrix's column
+  return p.explicit_layout ? scalar_bytes(c, vec.elem) : 4;  // 8/16-bit components are packed in buffers
 }
 
 void access_chain(Ctx& c, const spirv::Instruction& in) {
@@ -197,7 +199,7 @@ void access_chain(Ctx& c, const spirv::Instruction& in) {
         for (uint32_t j = 0; j < k; ++j) p.imm += implicit_size(c, p, t.members[j]);
         p.matrix_stride = 0;
       }
-      p.vec_stride = 4;
+      p.vec_stride = 0;
       p.type = t.members[k];
     } else if (op == Op::OpTypeArray || op == Op::OpTypeRuntimeArray) {
       uint32_t stride = p.explicit_layout ? t.array_stride : implicit_size(c, p, t.elem);
@@ -207,11 +209,11 @@ void access_chain(Ctx& c, const spirv::Instruction& in) {
       uint32_t rows = c.type(t.elem).count;
       uint32_t mstride = p.explicit_layout ? p.matrix_stride : p.interface_layout ? 16 : 4 * rows;
       if (p.explicit_layout && p.row_major) {
-        add_dynamic(c, p, idx, 4);
+        add_dynamic(c, p, idx, scalar_bytes(c, p.type));
         p.vec_stride = mstride;
       } else {
         add_dynamic(c, p, idx, mstride);
-        p.vec_stride = 4;
+        p.vec_stride = 0;
       }
       p.type = t.elem;
     } else if (op == Op::OpTypeVector) {
@@ -244,12 +246,19 @@ void for_each_scalar(Ctx& c, const Ptr& p, Fn&& fn) {
         if (p.interface_layout || p.builtin >= 0) { c.unsupported("64-bit stage inputs/outputs"); return; }
         Ptr hi = p;
         hi.imm += 4;
-        fn(p, Type::kI32);
-        fn(hi, Type::kI32);
+        fn(p, Type::kI32, Narrow::kNone);
+        fn(hi, Type::kI32, Narrow::kNone);
         return;
       }
-      if (t.width != 32 || op == Op::OpTypePointer) { c.unsupported("memory access of a non-32-bit scalar"); return; }
-      fn(p, t.scalar);
+      if (op == Op::OpTypePointer) { c.unsupported("memory access of a logical pointer"); return; }
+      if (t.width == 8 || t.width == 16) {
+        // Buffers hold them packed; private and workgroup memory a word per value (natural layout).
+        if (p.interface_layout || p.builtin >= 0) { c.unsupported("8/16-bit stage inputs/outputs"); return; }
+        fn(p, t.scalar, p.explicit_layout ? narrow_of(c, p.type) : Narrow::kNone);
+        return;
+      }
+      if (t.width != 32) { c.unsupported("memory access of a non-32-bit scalar"); return; }
+      fn(p, t.scalar, Narrow::kNone);
       return;
     case Op::OpTypeVector:
       for (uint32_t i = 0; i < t.count; ++i) {
@@ -265,8 +274,8 @@ void for_each_scalar(Ctx& c, const Ptr& p, Fn&& fn) {
       for (uint32_t col = 0; col < t.count; ++col) {
         Ptr e = p;
         e.type = t.elem;
-        if (p.explicit_layout && p.row_major) { e.imm += 4 * col; e.vec_stride = ms; }
-        else { e.imm += ms * col; e.vec_stride = 4; }
+        if (p.explicit_layout && p.row_major) { e.imm += scalar_bytes(c, p.type) * col; e.vec_stride = ms; }
+        else { e.imm += ms * col; e.vec_stride = 0; }
         for_each_scalar(c, e, fn);
       }
       return;
@@ -286,7 +295,7 @@ void for_each_scalar(Ctx& c, const Ptr& p, Fn&& fn) {
       for (size_t k = 0; k < t.members.size() && !c.failed(); ++k) {
         Ptr e = p;
         e.type = t.members[k];
-        e.vec_stride = 4;
+        e.vec_stride = 0;
         if (p.builtin_members) {
           builtin_member(c, e, t, static_cast<uint32_t>(k));
         } else if (p.explicit_layout) {
@@ -319,7 +328,7 @@ ir::Inst mem_inst(ir::Op op, const Ptr& p, Type t) {
 void load(Ctx& c, uint32_t result, const Ptr& pointer) {
   const Ptr p = fold_physical(c, pointer);
   std::vector<Reg> out;
-  for_each_scalar(c, p, [&](const Ptr& e, Type t) {
+  for_each_scalar(c, p, [&](const Ptr& e, Type t, Narrow n) {
     if (e.builtin >= kDerivedBuiltin) {
       out.push_back(load_derived_builtin(c, e.builtin, e.imm / 4));
       return;
@@ -336,6 +345,14 @@ void load(Ctx& c, uint32_t result, const Ptr& pointer) {
       return;
     }
     if (e.builtin_members || e.space == ir::Space::kNone) { c.unsupported("load from this storage class"); return; }
+    if (n != Narrow::kNone) {
+      ir::Inst in = mem_inst(n == Narrow::kI8 ? ir::Op::kLoad8 : ir::Op::kLoad16, e, Type::kI32);
+      in.dst = c.p.new_reg(Type::kI32);
+      c.emit_inst(in);
+      // A half's bits become the float32 register form (exact).
+      out.push_back(n == Narrow::kF16 ? c.emit(ir::Op::kUnpackHalf2x16, Type::kF32, in.dst, c.konst(Type::kI32, 0)) : in.dst);
+      return;
+    }
     ir::Inst in = mem_inst(ir::Op::kLoad, e, t);
     in.dst = c.p.new_reg(t);
     c.emit_inst(in);
@@ -350,11 +367,14 @@ void store_ptr(Ctx& c, const Ptr& pointer, const std::vector<Reg>& v) {
   const Ptr p = fold_physical(c, pointer);
   if (p.space == ir::Space::kPhysical) c.p.has_side_effects = true;
   size_t i = 0;
-  for_each_scalar(c, p, [&](const Ptr& e, Type t) {
+  for_each_scalar(c, p, [&](const Ptr& e, Type t, Narrow n) {
     if (e.space == ir::Space::kNone || e.builtin >= 0) { c.unsupported("store to this storage class"); return; }
     if (i >= v.size()) { c.fail(StatusCode::kInvalidSpirv, "store of a mismatched value"); return; }
-    ir::Inst in = mem_inst(ir::Op::kStore, e, t);
-    in.src[2] = v[i++];
+    ir::Op sop = n == Narrow::kNone ? ir::Op::kStore : n == Narrow::kI8 ? ir::Op::kStore8 : ir::Op::kStore16;
+    ir::Inst in = mem_inst(sop, e, n == Narrow::kNone ? t : Type::kI32);
+    Reg value = v[i++];
+    if (n == Narrow::kF16) value = c.emit(ir::Op::kPackHalf2x16, Type::kI32, value, c.konst(Type::kF32, 0));
+    in.src[2] = value;
     c.emit_inst(in);
     if (e.space == ir::Space::kStorageBuffer || e.space == ir::Space::kUniform) {
       c.p.bindings[e.slot].written = true;

@@ -10,13 +10,9 @@ namespace {
 
 bool capability_supported(spv::Capability cap) {
   switch (cap) {
-    case spv::Capability::Float64: case spv::Capability::Int16:
-    case spv::Capability::Float16: case spv::Capability::Int8: case spv::Capability::Int64Atomics:
+    case spv::Capability::Float64: case spv::Capability::Int64Atomics:
     case spv::Capability::VariablePointers: case spv::Capability::VariablePointersStorageBuffer:
-    case spv::Capability::StorageBuffer16BitAccess:
-    case spv::Capability::StorageBuffer8BitAccess: case spv::Capability::UniformAndStorageBuffer8BitAccess:
-    case spv::Capability::UniformAndStorageBuffer16BitAccess: case spv::Capability::StoragePushConstant16:
-    case spv::Capability::StoragePushConstant8: case spv::Capability::GroupNonUniformPartitionedNV:
+    case spv::Capability::StorageInputOutput16: case spv::Capability::GroupNonUniformPartitionedNV:
     case spv::Capability::GroupNonUniformRotateKHR:
       return false;
     default: return true;

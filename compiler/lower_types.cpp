@@ -1,6 +1,7 @@
 // Lowering of types, decorations and constants; type layouts.
 #include <spirv/unified1/spirv.hpp11>
 
+#include "compiler/glsl_math.h"
 #include "compiler/lower.h"
 
 namespace mosaic::lower {
@@ -226,6 +227,40 @@ std::vector<ir::Type> flat_types(const Ctx& c, uint32_t type) {
 
 ir::Type scalar_type(const Ctx& c, uint32_t type) { return c.type(type).scalar; }
 
+Narrow narrow_of(const Ctx& c, uint32_t type) {
+  const TypeInfo* t = &c.type(type);
+  while (t->op == static_cast<uint16_t>(Op::OpTypeVector) || t->op == static_cast<uint16_t>(Op::OpTypeMatrix)) t = &c.type(t->elem);
+  if (t->op == static_cast<uint16_t>(Op::OpTypeInt)) return t->width == 8 ? Narrow::kI8 : t->width == 16 ? Narrow::kI16 : Narrow::kNone;
+  if (t->op == static_cast<uint16_t>(Op::OpTypeFloat) && t->width == 16) return Narrow::kF16;
+  return Narrow::kNone;
+}
+
+std::vector<Narrow> flat_narrow(const Ctx& c, uint32_t type) {
+  std::vector<Narrow> out;
+  const TypeInfo& t = c.type(type);
+  auto op = static_cast<Op>(t.op);
+  if (op == Op::OpTypeVector || op == Op::OpTypeMatrix || op == Op::OpTypeArray) {
+    std::vector<Narrow> e = flat_narrow(c, t.elem);
+    for (uint32_t i = 0; i < t.count; ++i) out.insert(out.end(), e.begin(), e.end());
+  } else if (op == Op::OpTypeStruct) {
+    for (uint32_t mt : t.members) {
+      std::vector<Narrow> e = flat_narrow(c, mt);
+      out.insert(out.end(), e.begin(), e.end());
+    }
+  } else {
+    out.assign(flat_types(c, type).size(), narrow_of(c, type));
+  }
+  return out;
+}
+
+uint32_t scalar_bytes(const Ctx& c, uint32_t type) {
+  const TypeInfo* t = &c.type(type);
+  while (t->op == static_cast<uint16_t>(Op::OpTypeVector) || t->op == static_cast<uint16_t>(Op::OpTypeMatrix)) t = &c.type(t->elem);
+  if (t->op == static_cast<uint16_t>(Op::OpTypeInt) || t->op == static_cast<uint16_t>(Op::OpTypeFloat))
+    return t->width / 8;
+  return 4;
+}
+
 uint32_t natural_size(const Ctx& c, uint32_t type) { return c.type(type).components * 4u; }
 
 uint32_t locations(const Ctx& c, uint32_t type) {
@@ -247,13 +282,13 @@ uint32_t explicit_size(const Ctx& c, uint32_t type, uint32_t matrix_stride, bool
   switch (static_cast<Op>(t.op)) {
     case Op::OpTypeBool:
     case Op::OpTypeInt:
-    case Op::OpTypeFloat: return t.width == 64 ? 8 : 4;
+    case Op::OpTypeFloat: return t.width == 64 ? 8 : t.width < 32 ? t.width / 8 : 4;
     case Op::OpTypePointer: return is_physical_pointer(c, type) ? 8 : 0;
     case Op::OpTypeVector: return explicit_size(c, t.elem, 0, false) * t.count;
     case Op::OpTypeMatrix: {
-      uint32_t rows = c.type(t.elem).count;
-      if (row_major) return matrix_stride * (rows - 1) + 4 * t.count;
-      return matrix_stride * (t.count - 1) + 4 * rows;
+      uint32_t rows = c.type(t.elem).count, bytes = scalar_bytes(c, type);
+      if (row_major) return matrix_stride * (rows - 1) + bytes * t.count;
+      return matrix_stride * (t.count - 1) + bytes * rows;
     }
     case Op::OpTypeArray: return t.array_stride * t.count;
     case Op::OpTypeRuntimeArray: return 0;
@@ -283,6 +318,14 @@ void lower_constant(Ctx& c, const spirv::Instruction& in) {
     case Op::OpSpecConstant:
       if (t.width == 64 && t.op == static_cast<uint16_t>(Op::OpTypeInt) && c.m.operand_count(in) > 3) {
         out = {c.konst(t.scalar, c.m.operand(in, 2)), c.konst(t.scalar, c.m.operand(in, 3))};  // low word first
+        break;
+      }
+      if (t.width == 16 && t.op == static_cast<uint16_t>(Op::OpTypeFloat)) {  // held as the float32 of the half
+        out = {c.konst(t.scalar, math::as_bits(math::half_to_float(static_cast<uint16_t>(c.m.operand(in, 2)))))};
+        break;
+      }
+      if (t.width == 8 || t.width == 16) {  // signed literals come sign-extended: keep the zero-extended form
+        out = {c.konst(t.scalar, c.m.operand(in, 2) & ((1u << t.width) - 1))};
         break;
       }
       if (t.width != 32) { c.unsupported("non-32-bit constant"); return; }

@@ -16,7 +16,7 @@ std::vector<uint32_t> count_defs(const Program& p) {
 bool has_effect(const Inst& in) {
   // Image ops are kept although they only read: their results live in the
   // side table (Program::images), which DCE does not track.
-  return !is_pure(in.op) && in.op != Op::kLoad && in.op != Op::kBuiltin && in.op != Op::kArrayLength && in.op != Op::kDeriv &&
+  return !is_pure(in.op) && !is_load(in.op) && in.op != Op::kBuiltin && in.op != Op::kArrayLength && in.op != Op::kDeriv &&
          in.op != Op::kSubgroup;
 }
 
@@ -150,7 +150,7 @@ void analyze_uniformity(Program& p) {
         u = b == Builtin::kWorkgroupId || b == Builtin::kNumWorkgroups || b == Builtin::kWorkgroupSize || b == Builtin::kSubgroupSize ||
             b == Builtin::kBaseVertex || b == Builtin::kBaseInstance || b == Builtin::kDrawIndex ||
             b == Builtin::kViewIndex;
-      } else if (in.op == Op::kLoad && (in.space == Space::kUniform || in.space == Space::kPushConstant)) {
+      } else if (is_load(in.op) && (in.space == Space::kUniform || in.space == Space::kPushConstant)) {
         u = (in.src[0] == kNoReg || p.regs[in.src[0]].uniform) && (in.src[1] == kNoReg || p.regs[in.src[1]].uniform);
       }
       if (u) { p.regs[in.dst].uniform = true; changed = true; }

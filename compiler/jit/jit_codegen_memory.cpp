@@ -174,7 +174,7 @@ void Codegen::memory(uint32_t index, llvm::Value* m) {
   thunk("mosaic_jit_memory", reinterpret_cast<void*>(&mosaic_jit_memory), b.getVoidTy(),
         {frame, b.getInt32(W), b.getInt32(index), mask_bits(m), mask_bits(b.CreateLoad(vi1, helper)), scratch_slot(0),
          scratch_slot(1), scratch_slot(2), scratch_slot(3), scratch_slot(4)});
-  if (in.op != Op::kStore) write(in.dst, b.CreateLoad(vi32, scratch_slot(0)), m);
+  if (!is_store(in.op)) write(in.dst, b.CreateLoad(vi32, scratch_slot(0)), m);
 }
 
 void Codegen::deriv(const Inst& in, llvm::Value* m) {

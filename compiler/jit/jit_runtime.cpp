@@ -58,6 +58,7 @@ extern "C" void mosaic_jit_memory(Frame* f, uint32_t width, uint32_t inst, uint3
     }
     return;
   }
+  const uint32_t bytes = access_bytes(in.op);
   for (uint32_t l = 0; l < width; ++l) {
     if (!((mask >> l) & 1u)) continue;
     const bool is_helper = (helper >> l) & 1u;
@@ -93,17 +94,18 @@ extern "C" void mosaic_jit_memory(Frame* f, uint32_t width, uint32_t inst, uint3
       case Space::kUniform: b = buffer(*f, in.imm, desc[l]); break;
       case Space::kPushConstant: b = {const_cast<uint8_t*>(f->push), f->push_size}; break;
       case Space::kWorkgroup: b = {f->shared, f->shared_size}; break;
-      case Space::kPhysical: b = {eval::physical_word(*f->res, eval::physical_address(off[l], desc[l], in.imm2)), 4}; break;
+      case Space::kPhysical: b = {eval::physical_word(*f->res, eval::physical_address(off[l], desc[l], in.imm2), bytes), bytes}; break;
       default: break;
     }
     uint64_t a = in.space == Space::kPhysical ? 0 : uint64_t(off[l]) + in.imm2;
-    bool ok = b.data && a + 4 <= b.size;
-    if (in.op != Op::kLoad && (is_helper || in.space == Space::kPushConstant || in.space == Space::kUniform)) ok = false;
+    bool ok = b.data && a + bytes <= b.size;
+    if (!is_load(in.op) && (is_helper || in.space == Space::kPushConstant || in.space == Space::kUniform)) ok = false;
     if (!ok) {
-      if (in.op != Op::kStore) d[l] = 0;
+      if (!is_store(in.op)) d[l] = 0;
       continue;
     }
-    eval::buffer_word(in.op, in.space, b.data + a, val[l], cmp[l], d[l]);
+    if (is_narrow_access(in.op)) eval::buffer_narrow(in.op, b.data + a, val[l], d[l]);
+    else eval::buffer_word(in.op, in.space, b.data + a, val[l], cmp[l], d[l]);
   }
 }
 

@@ -50,6 +50,7 @@ set(COMPILER_TESTS
   compiler_dot_test dot_test.cpp
   compiler_subgroup_test subgroup_test.cpp
   compiler_int64_test int64_test.cpp
+  compiler_small_int_test small_int_test.cpp
   compiler_physical_test physical_test.cpp
   compiler_geometry_test geometry_test.cpp)
 # The harness is built once and shared by every test program.
