@@ -52,6 +52,7 @@ set(COMPILER_TESTS
   compiler_int64_test int64_test.cpp
   compiler_small_int_test small_int_test.cpp
   compiler_storage_small_test storage_small_test.cpp
+  compiler_float16_test float16_test.cpp
   compiler_physical_test physical_test.cpp
   compiler_geometry_test geometry_test.cpp)
 # The harness is built once and shared by every test program.
