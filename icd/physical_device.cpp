@@ -219,6 +219,19 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.v13.subgroupSizeControl = VK_TRUE;  // api_subgroup_test RequiredSubgroupSize
   c.v13.computeFullSubgroups = VK_TRUE;  // api_subgroup_test RequiredSubgroupSize
   c.features.shaderInt64 = VK_TRUE;  // compiler_int64_test (Int64 arithmetic, conversions; no 64-bit atomics)
+  // compiler/lower_small_int.cpp, lower_float16.cpp: compiler_small_int_test,
+  // compiler_float16_test (both backends); no 8/16-bit subgroup operations
+  // (shaderSubgroupExtendedTypes) and no 16-bit stage inputs/outputs.
+  c.features.shaderInt16 = VK_TRUE;
+  c.v12.shaderInt8 = VK_TRUE;
+  c.v12.shaderFloat16 = VK_TRUE;
+  // compiler_storage_small_test: byte- and halfword-exact loads and stores, bounds per access.
+  c.v11.storageBuffer16BitAccess = VK_TRUE;
+  c.v11.uniformAndStorageBuffer16BitAccess = VK_TRUE;
+  c.v11.storagePushConstant16 = VK_TRUE;
+  c.v12.storageBuffer8BitAccess = VK_TRUE;
+  c.v12.uniformAndStorageBuffer8BitAccess = VK_TRUE;
+  c.v12.storagePushConstant8 = VK_TRUE;
   c.v12.bufferDeviceAddress = VK_TRUE;  // api_buffer_device_address_test (capture/replay, multi-device: no)
   c.v12.timelineSemaphore = VK_TRUE;
   c.v12.separateDepthStencilLayouts = VK_TRUE;  // layouts are bookkeeping only on a CPU device

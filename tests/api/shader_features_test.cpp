@@ -3,8 +3,9 @@
 // (uniformBufferStandardLayout) and scalar blocks (scalarBlockLayout),
 // dynamically indexed arrays of buffer descriptors, and out-of-bounds buffer
 // accesses (robustBufferAccess), null-initialized workgroup memory
-// (shaderZeroInitializeWorkgroupMemory), and the Vulkan memory model
-// (vulkanMemoryModel, vulkanMemoryModelDeviceScope).
+// (shaderZeroInitializeWorkgroupMemory), the Vulkan memory model
+// (vulkanMemoryModel, vulkanMemoryModelDeviceScope), and 8/16-bit types and
+// storage (shaderInt8/16, shaderFloat16, 8/16-bit storage features).
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -31,6 +32,7 @@ struct Binding {
 
 class ShaderFeatures : public VkTest {
  protected:
+  VkPhysicalDeviceVulkan11Features f11_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
   VkPhysicalDeviceVulkan12Features f12_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
   VkPhysicalDeviceVulkan13Features f13_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   VkPhysicalDeviceFeatures2 f2_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
@@ -44,8 +46,18 @@ class ShaderFeatures : public VkTest {
   // The features these tests use are enabled (the validation layer checks the
   // shaders against them, so one the device does not report fails creation).
   ShaderFeatures() {
-    f2_.pNext = &f12_;
+    f2_.pNext = &f11_;
+    f11_.pNext = &f12_;
     f12_.pNext = &f13_;
+    f2_.features.shaderInt16 = VK_TRUE;
+    f11_.storageBuffer16BitAccess = VK_TRUE;
+    f11_.uniformAndStorageBuffer16BitAccess = VK_TRUE;
+    f11_.storagePushConstant16 = VK_TRUE;
+    f12_.shaderInt8 = VK_TRUE;
+    f12_.shaderFloat16 = VK_TRUE;
+    f12_.storageBuffer8BitAccess = VK_TRUE;
+    f12_.uniformAndStorageBuffer8BitAccess = VK_TRUE;
+    f12_.storagePushConstant8 = VK_TRUE;
     f2_.features.robustBufferAccess = VK_TRUE;
     f2_.features.shaderUniformBufferArrayDynamicIndexing = VK_TRUE;
     f2_.features.shaderStorageBufferArrayDynamicIndexing = VK_TRUE;
@@ -285,5 +297,44 @@ TEST_F(ShaderFeatures, VulkanMemoryModelMessagePassing) {
     }
     EXPECT_EQ(get_u(counter, 0), groups) << "arrivals";
     EXPECT_EQ(get_u(counter, 4), uint32_t(total)) << "round " << round;
+  }
+}
+
+// int16 wrap-around, float16 products rounded to half (ties to even, overflow to
+// infinity, denormal results: expected values from double products rounded
+// once by the compiler's _Float16), and byte stores that leave the even bytes
+// as they were.
+TEST_F(ShaderFeatures, SmallTypesAndStorage) {
+  TestBuffer s = make_buffer(128, kSsboUsage), u = make_buffer(16, kUboUsage);
+  const int16_t s_in[16] = {0, 1, -1, 1000, -1000, 32767, -32768, 12345, -12345, 300, -300, 7, -7, 16384, -16385, 99};
+  const double h_in[16] = {1.0, -1.5, 1.0 + 1.0 / 1024, 256.0, 255.875, 300.0, 0.00006103515625, 0.0078125,
+                           -0.000244140625, 3.140625, 0.1, 65504.0, -0.0, 181.0, 181.125, 2.0 + 3.0 / 1024};
+  auto half_bits = [](double d) { _Float16 v = static_cast<_Float16>(d); uint16_t b; std::memcpy(&b, &v, 2); return b; };
+  auto half_value = [](uint16_t b) { _Float16 v; std::memcpy(&v, &b, 2); return double(v); };
+  for (int i = 0; i < 16; ++i) {
+    std::memcpy(s.data + 2 * i, &s_in[i], 2);
+    uint16_t hb = half_bits(h_in[i]);
+    std::memcpy(s.data + 32 + 2 * i, &hb, 2);
+  }
+  for (int i = 0; i < 32; ++i) s.data[64 + i] = uint8_t(0xa0 + i);
+  const int8_t k = -3;
+  const uint16_t m = 0xbeef;
+  std::memset(u.data, 0, 16);
+  std::memcpy(u.data + 0, &k, 1);
+  std::memcpy(u.data + 2, &m, 2);  // std140: uint16_t m at offset 2
+  struct { int16_t add; uint8_t shift; uint8_t pad; } push{-20000, 4, 0};
+  build("small_types", {{kSsbo}, {kUbo}}, 4);
+  write_buffer(0, 0, kSsbo, s);
+  write_buffer(1, 0, kUbo, u);
+  dispatch(&push, 4);
+  for (int i = 0; i < 16; ++i) {
+    int16_t got;
+    std::memcpy(&got, s.data + 2 * i, 2);
+    EXPECT_EQ(got, int16_t(s_in[i] * k + push.add)) << "s[" << i << "]";
+    uint16_t hb = half_bits(h_in[i]), hgot;
+    std::memcpy(&hgot, s.data + 32 + 2 * i, 2);
+    EXPECT_EQ(hgot, half_bits(half_value(hb) * half_value(hb))) << "h[" << i << "]";
+    EXPECT_EQ(s.data[64 + 2 * i], uint8_t(0xa0 + 2 * i)) << "even byte " << 2 * i;
+    EXPECT_EQ(s.data[64 + 2 * i + 1], uint8_t((m >> 4) + i)) << "odd byte " << 2 * i + 1;
   }
 }

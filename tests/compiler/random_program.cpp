@@ -111,6 +111,10 @@ struct Gen {
         in.space = Space::kStorageBuffer;
         in.imm = 0;
         in.src[0] = chance(80) ? op(r, Op::kBitAnd, operand(), constant(0x3fc)) : operand();
+        if (chance(20)) {  // 8/16-bit loads at any byte, the last ones partly past the end
+          in.op = chance(50) ? Op::kLoad8 : Op::kLoad16;
+          in.src[0] = op(r, Op::kBitAnd, operand(), constant(0x3ff));
+        }
         if (chance(15)) in.src[1] = op(r, Op::kBitAnd, operand(), constant(1));
         in.imm2 = chance(20) ? pick(8) * 4 : 0;
         in.dst = p.new_reg(Type::kI32);
@@ -126,7 +130,11 @@ struct Gen {
         in.src[0] = chance(85) ? slot : op(r, Op::kIAdd, slot, constant(0x7ffffff0u));
         in.src[2] = operand();
         in.src[3] = operand();
-        if (in.op != Op::kStore) {
+        if (in.op == Op::kStore && chance(25)) {  // 8/16-bit stores into the own word's bytes
+          in.op = chance(50) ? Op::kStore8 : Op::kStore16;
+          in.imm2 = in.op == Op::kStore8 ? pick(4) : pick(2) * 2;
+        }
+        if (!is_store(in.op)) {
           in.dst = p.new_reg(Type::kI32);
           pool.push_back(in.dst);
         }

@@ -3,7 +3,8 @@
 // extension in conversions, signed division and modulo, arithmetic shifts,
 // compares of both signednesses, float conversions, the GLSL built-ins,
 // packing through bitcasts (pack32/unpack16/unpack8), vectors, dynamic
-// indexing, private arrays, loops and 64-bit conversions.
+// indexing, private arrays, loops, 64-bit conversions and bitcasts
+// between 64-bit integers and 16-bit vectors (pack64/unpack16).
 #include <bit>
 #include <cmath>
 #include <random>
@@ -23,7 +24,7 @@ struct In {
 };
 static_assert(sizeof(In) == 32);
 
-constexpr uint32_t kResults = 48;
+constexpr uint32_t kResults = 50;
 
 uint32_t fbits(float f) { uint32_t u; std::memcpy(&u, &f, 4); return u; }
 // Widening to 32 bits, as uint(int(x)) and uint(x) do in the shader.
@@ -112,12 +113,17 @@ std::vector<uint32_t> reference(const In& x) {
   r[45] = (zx(uint32_t(sa)) / 3) ^ sx8(ca / 3);
   r[46] = sx(sa * sb) ^ sx8(smod(int8_t(x.i), -7));
   r[47] = sx(int16_t(x.a >> 16) + int32_t(ub8));
+  const uint64_t p64 = uint64_t(ua) | (uint64_t(ub) << 16) | (uint64_t(zx(ua + 1)) << 32) | (uint64_t(ub ^ 0x8001) << 48);
+  r[48] = uint32_t(p64 >> 16) ^ uint32_t(p64 >> 48);
+  const uint64_t w64 = (uint64_t(x.a) << 32) | x.b;
+  const uint32_t q64[4] = {uint32_t(w64 & 0xffff), uint32_t((w64 >> 16) & 0xffff), uint32_t((w64 >> 32) & 0xffff), uint32_t(w64 >> 48)};
+  r[49] = q64[0] | (zx(q64[3] + q64[1] - q64[2]) << 16);
   return r;
 }
 
 std::vector<In> inputs() {
   const uint32_t edge[] = {0, 1, 2, 0x7f, 0x80, 0xff, 0x100, 0x7fff, 0x8000, 0xffff, 0x10000, 0xffff8000u,
-                           0xfffffffe, 0xffffffff, 0x12345678, 0x0000fff9};
+                           0xfffffffe, 0xffffffff, 0x12345678, 0x0000fff9, 0x10007};
   const float floats[] = {0.0f, 1.5f, -1.5f, 32767.0f, -32768.0f, 127.75f, -0.99f, 65535.0f};
   std::mt19937 rng(16);
   std::vector<In> v;
@@ -165,6 +171,32 @@ TEST_P(SmallInt, ArithmeticConversionsAndBuiltinsAgainstC) {
                     << std::dec << " s=" << in[g].s << " f=" << in[g].f << " i=" << in[g].i << std::hex << " got 0x"
                     << o[g * kResults + k] << " want 0x" << want[k];
     }
+  }
+}
+
+// 16-bit OpIAddCarry / OpISubBorrow / OpU/SMulExtended and a switch on a
+// signed 16-bit selector with negative case literals (SPIR-V assembly).
+TEST_P(SmallInt, ExtendedArithmeticAndSwitchOn16Bits) {
+  const std::vector<In> in = inputs();
+  const uint32_t n = uint32_t(in.size());
+  std::vector<uint32_t> words;
+  for (const In& x : in) words.insert(words.end(), {x.a, x.b});
+  std::vector<Buffer> bufs = {Buffer::of(words), Buffer::zeros(size_t(n) * 9 * 4)};
+  RunSpec rs;
+  rs.shader = "small_int_extended";
+  rs.config = GetParam();
+  rs.buffers = &bufs;
+  rs.groups[0] = n / 8;
+  ASSERT_OK(run(rs));
+  const std::vector<uint32_t> o = bufs[1].as<uint32_t>();
+  for (uint32_t g = 0; g < n; ++g) {
+    const uint32_t a = in[g].a & 0xffff, b = in[g].b & 0xffff;
+    const int32_t sa = int16_t(a), sb = int16_t(b);
+    const int32_t sp = sa * sb;
+    const uint32_t want[9] = {zx(a + b), (a + b) >> 16, zx(a - b), a < b ? 1u : 0u, zx(a * b), (a * b) >> 16,
+                              sx(sp), sx(sp >> 16), sa == -1 ? 11u : sa == -32768 ? 22u : sa == 7 ? 33u : 44u};
+    for (uint32_t k = 0; k < 9; ++k)
+      ASSERT_EQ(o[g * 9 + k], want[k]) << "invocation " << g << " word " << k << std::hex << " a=0x" << a << " b=0x" << b;
   }
 }
 

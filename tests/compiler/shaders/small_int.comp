@@ -1,6 +1,6 @@
 #version 450
 // 8- and 16-bit integer arithmetic (shaderInt16 / shaderInt8) on values made
-// from 32-bit inputs: 48 results per invocation, each widened to 32 bits,
+// from 32-bit inputs: 50 results per invocation, each widened to 32 bits,
 // compared with uint16_t / int8_t math in tests/compiler/small_int_test.cpp.
 #extension GL_EXT_shader_explicit_arithmetic_types_int16 : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int8 : require
@@ -25,7 +25,7 @@ void main() {
   int8_t ca = int8_t(x.a), cb = int8_t(x.b);
   uint8_t ua8 = uint8_t(x.a), ub8 = uint8_t(x.b);
   uint s = x.s;
-  uint o = g * 48u;
+  uint o = g * 50u;
   outp.r[o + 0] = uint(ua + ub);
   outp.r[o + 1] = uint(ua - ub);
   outp.r[o + 2] = uint(ua * ub);
@@ -85,4 +85,8 @@ void main() {
   outp.r[o + 45] = uint(uint16_t(sa) / uint16_t(3)) ^ uint(int(int8_t(ca / int8_t(3))));
   outp.r[o + 46] = uint(int(sa * sb)) ^ uint(int(int8_t(x.i) % int8_t(-7)));
   outp.r[o + 47] = uint(int(int16_t(x.a >> 16) + int16_t(ub8)));
+  uint64_t p64 = pack64(u16vec4(ua, ub, ua + uint16_t(1), ub ^ uint16_t(0x8001)));
+  outp.r[o + 48] = uint(p64 >> 16u) ^ uint(p64 >> 48u);
+  u16vec4 q64 = unpack16((uint64_t(x.a) << 32u) | uint64_t(x.b));
+  outp.r[o + 49] = uint(q64.x) | (uint(q64.w + q64.y - q64.z) << 16);
 }
