@@ -61,10 +61,30 @@ enum class Type : uint8_t { kBool, kI32, kF32 };
   X(UnpackSnorm4x8, 2) X(UnpackUnorm4x8, 2)                                                         \
   X(UDiv64Lo, 4) X(UDiv64Hi, 4) X(SDiv64Lo, 4) X(SDiv64Hi, 4) X(UMod64Lo, 4) X(UMod64Hi, 4)          \
   X(SRem64Lo, 4) X(SRem64Hi, 4) X(SMod64Lo, 4) X(SMod64Hi, 4) X(U64ToF, 2) X(S64ToF, 2)              \
-  X(FToU64Lo, 1) X(FToU64Hi, 1) X(FToS64Lo, 1) X(FToS64Hi, 1)
+  X(FToU64Lo, 1) X(FToU64Hi, 1) X(FToS64Lo, 1) X(FToS64Hi, 1)                                      \
+  MOSAIC_IR_F64_OPS(X)
 
 // 64-bit integers are (low, high) register pairs (lower_int64.cpp); the *64Lo /
 // *64Hi ops give one half of a 64-bit result from operands (a.lo, a.hi, b.lo, b.hi).
+
+// Doubles (shaderFloat64) are (low, high) register pairs as well
+// (lower_float64.cpp): D* ops take the operands' words (a.lo, a.hi, b.lo, b.hi)
+// and the *Lo / *Hi forms give one half of a double result (ir_eval_f64.h).
+#define MOSAIC_IR_F64_OPS(X)                                                                          \
+  X(DAddLo, 4) X(DAddHi, 4) X(DSubLo, 4) X(DSubHi, 4) X(DMulLo, 4) X(DMulHi, 4)                      \
+  X(DDivLo, 4) X(DDivHi, 4) X(DRemLo, 4) X(DRemHi, 4) X(DModLo, 4) X(DModHi, 4)                      \
+  X(DMinLo, 4) X(DMinHi, 4) X(DMaxLo, 4) X(DMaxHi, 4)                                                \
+  X(DOrdEq, 4) X(DOrdNe, 4) X(DOrdLt, 4) X(DOrdLe, 4) X(DOrdGt, 4) X(DOrdGe, 4)                      \
+  X(DUnordEq, 4) X(DUnordNe, 4) X(DUnordLt, 4) X(DUnordLe, 4) X(DUnordGt, 4) X(DUnordGe, 4)          \
+  X(DIsNan, 2) X(DIsInf, 2)                                                                          \
+  X(DFloorLo, 2) X(DFloorHi, 2) X(DCeilLo, 2) X(DCeilHi, 2) X(DTruncLo, 2) X(DTruncHi, 2)            \
+  X(DRoundLo, 2) X(DRoundHi, 2) X(DRoundEvenLo, 2) X(DRoundEvenHi, 2) X(DFractLo, 2) X(DFractHi, 2)  \
+  X(DSqrtLo, 2) X(DSqrtHi, 2) X(DInverseSqrtLo, 2) X(DInverseSqrtHi, 2) X(DSignLo, 2) X(DSignHi, 2)  \
+  X(DFrexpMantLo, 2) X(DFrexpMantHi, 2) X(DFrexpExp, 2) X(DLdexpLo, 3) X(DLdexpHi, 3)                \
+  X(DToF, 2) X(FToDLo, 1) X(FToDHi, 1) X(DToS, 2) X(DToU, 2)                                         \
+  X(SToDLo, 1) X(SToDHi, 1) X(UToDLo, 1) X(UToDHi, 1)                                                \
+  X(S64ToDLo, 2) X(S64ToDHi, 2) X(U64ToDLo, 2) X(U64ToDHi, 2)                                        \
+  X(DToS64Lo, 2) X(DToS64Hi, 2) X(DToU64Lo, 2) X(DToU64Hi, 2)
 
 // Operations with effects or inputs beyond their operands: X(name).
 //  Load      dst = mem[space, slot, src0 (byte offset) + imm]          src1: descriptor index

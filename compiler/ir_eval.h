@@ -289,6 +289,11 @@ E(FToU64Hi) { return hi32(ftou64(a)); }
 E(FToS64Lo) { return lo32(ftos64(a)); }
 E(FToS64Hi) { return hi32(ftos64(a)); }
 #undef E
+}  // namespace mosaic::ir::eval
+
+#include "compiler/ir_eval_f64.h"
+
+namespace mosaic::ir::eval {
 
 // Scalar evaluation for folding.
 inline u32 pure(Op op, u32 a, u32 b, u32 c, u32 d) {

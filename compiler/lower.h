@@ -69,7 +69,7 @@ struct Ptr {
   bool desc_array = false;      // the next index selects the descriptor
   uint32_t matrix_stride = 0;   // pointee is (an array of) a matrix: its layout
   bool row_major = false;
-  uint32_t vec_stride = 4;      // pointee is a vector: stride between components
+  uint32_t vec_stride = 0;      // pointee is a row-major matrix column: stride between components (0: packed)
   int32_t builtin = -1;         // ir::Builtin when pointing at a built-in input
   uint32_t builtin_members = 0; // builtin block: struct whose members are built-ins
   bool vertex_array = false;    // geometry input: the next index is the vertex (abi::kGeometryInputSlots)
@@ -167,6 +167,42 @@ bool lower_image_inst(Ctx& c, const spirv::Instruction& in);
 bool lower_int64_inst(Ctx& c, const spirv::Instruction& in);
 // 64-bit helpers shared with memory lowering: (lo, hi) + sign-extended 32-bit `add`.
 void add64_signed32(Ctx& c, Reg lo, Reg hi, Reg add, Reg& out_lo, Reg& out_hi);
+
+// lower_float64.cpp: doubles (shaderFloat64) as (low, high) word pairs:
+// arithmetic, compares, conversions, OpSelect and the per-component
+// GLSL.std.450 functions; the products and geometric functions are
+// lower_glsl.cpp's, written once over FArith for both widths.
+bool is_double(const Ctx& c, uint32_t type);  // a 64-bit float, or a vector/matrix of them
+bool lower_float64_inst(Ctx& c, const spirv::Instruction& in);
+
+// A float scalar of either width: `lo` alone for 32 bits, (lo, hi) for a double.
+struct FVal {
+  Reg lo = ir::kNoReg, hi = ir::kNoReg;
+};
+// Float arithmetic on FVals, 32-bit ops or the double ops of MOSAIC_IR_F64_OPS.
+struct FArith {
+  Ctx& c;
+  bool wide;
+  FVal add(FVal a, FVal b) { return bin(ir::Op::kFAdd, ir::Op::kDAddLo, ir::Op::kDAddHi, a, b); }
+  FVal sub(FVal a, FVal b) { return bin(ir::Op::kFSub, ir::Op::kDSubLo, ir::Op::kDSubHi, a, b); }
+  FVal mul(FVal a, FVal b) { return bin(ir::Op::kFMul, ir::Op::kDMulLo, ir::Op::kDMulHi, a, b); }
+  FVal div(FVal a, FVal b) { return bin(ir::Op::kFDiv, ir::Op::kDDivLo, ir::Op::kDDivHi, a, b); }
+  FVal min(FVal a, FVal b) { return bin(ir::Op::kFMin, ir::Op::kDMinLo, ir::Op::kDMinHi, a, b); }
+  FVal max(FVal a, FVal b) { return bin(ir::Op::kFMax, ir::Op::kDMaxLo, ir::Op::kDMaxHi, a, b); }
+  FVal sqrt(FVal a) { return un(ir::Op::kSqrt, ir::Op::kDSqrtLo, ir::Op::kDSqrtHi, a); }
+  FVal inverse_sqrt(FVal a) { return un(ir::Op::kInverseSqrt, ir::Op::kDInverseSqrtLo, ir::Op::kDInverseSqrtHi, a); }
+  FVal trunc(FVal a) { return un(ir::Op::kTrunc, ir::Op::kDTruncLo, ir::Op::kDTruncHi, a); }
+  FVal neg(FVal a);  // sign bit flipped
+  FVal abs(FVal a);  // sign bit cleared
+  Reg lt(FVal a, FVal b);  // ordered a < b
+  FVal select(Reg cond, FVal a, FVal b);
+  FVal k(double v);  // a constant (rounded to float for 32 bits)
+  FVal dot(const std::vector<FVal>& a, const std::vector<FVal>& b);  // ((a0*b0 + a1*b1) + a2*b2) + ...
+  std::vector<FVal> split(const std::vector<Reg>& words) const;  // flattened value -> scalars
+  static std::vector<Reg> join(const std::vector<FVal>& v);
+  FVal bin(ir::Op f32, ir::Op lo, ir::Op hi, FVal a, FVal b);
+  FVal un(ir::Op f32, ir::Op lo, ir::Op hi, FVal a);
+};
 
 // lower_arith.cpp: arithmetic, logic, conversions, composites.
 bool lower_arith_inst(Ctx& c, const spirv::Instruction& in);

@@ -127,7 +127,7 @@ struct Walker {
         emit(in);
         continue;
       }
-      if (lower_image_inst(c, in) || lower_int64_inst(c, in) || lower_memory_inst(c, in) || lower_arith_inst(c, in) ||
+      if (lower_image_inst(c, in) || lower_float64_inst(c, in) || lower_int64_inst(c, in) || lower_memory_inst(c, in) || lower_arith_inst(c, in) ||
           lower_glsl_inst(c, in) || lower_matrix_inst(c, in) || lower_dot_inst(c, in) || lower_subgroup_inst(c, in))
         continue;
       c.unsupported(std::string("instruction ") + spirv::opcode_name(in.opcode));

@@ -14,46 +14,34 @@ using ir::Type;
 
 namespace {
 
-struct F {
-  Ctx& c;
-  Reg add(Reg a, Reg b) { return c.emit(ir::Op::kFAdd, Type::kF32, a, b); }
-  Reg sub(Reg a, Reg b) { return c.emit(ir::Op::kFSub, Type::kF32, a, b); }
-  Reg mul(Reg a, Reg b) { return c.emit(ir::Op::kFMul, Type::kF32, a, b); }
-  Reg div(Reg a, Reg b) { return c.emit(ir::Op::kFDiv, Type::kF32, a, b); }
-  Reg k(float v) { return c.konst(Type::kF32, math::as_bits(v)); }
-  Reg dot(const std::vector<Reg>& a, const std::vector<Reg>& b) {
-    Reg r = mul(a[0], b[0]);
-    for (size_t i = 1; i < a.size() && i < b.size(); ++i) r = add(r, mul(a[i], b[i]));
-    return r;
+// Determinant of the n x n matrix m[col][row] by Laplace expansion along column 0.
+FVal det(FArith& f, const std::vector<std::vector<FVal>>& m);
+std::vector<std::vector<FVal>> minor(const std::vector<std::vector<FVal>>& m, size_t col, size_t row) {
+  std::vector<std::vector<FVal>> out;
+  for (size_t cc = 0; cc < m.size(); ++cc) {
+    if (cc == col) continue;
+    std::vector<FVal> column;
+    for (size_t r = 0; r < m.size(); ++r)
+      if (r != row) column.push_back(m[cc][r]);
+    out.push_back(column);
   }
-  // Determinant of the n x n matrix m[col][row] by Laplace expansion along column 0.
-  Reg det(const std::vector<std::vector<Reg>>& m) {
-    size_t n = m.size();
-    if (n == 1) return m[0][0];
-    if (n == 2) return sub(mul(m[0][0], m[1][1]), mul(m[1][0], m[0][1]));
-    Reg r = ir::kNoReg;
-    for (size_t row = 0; row < n; ++row) {
-      Reg term = mul(m[0][row], det(minor(m, 0, row)));
-      if (r == ir::kNoReg) r = term;
-      else r = (row & 1) ? sub(r, term) : add(r, term);
-    }
-    return r;
+  return out;
+}
+FVal det(FArith& f, const std::vector<std::vector<FVal>>& m) {
+  size_t n = m.size();
+  if (n == 1) return m[0][0];
+  if (n == 2) return f.sub(f.mul(m[0][0], m[1][1]), f.mul(m[1][0], m[0][1]));
+  FVal r;
+  for (size_t row = 0; row < n; ++row) {
+    FVal term = f.mul(m[0][row], det(f, minor(m, 0, row)));
+    if (row == 0) r = term;
+    else r = (row & 1) ? f.sub(r, term) : f.add(r, term);
   }
-  static std::vector<std::vector<Reg>> minor(const std::vector<std::vector<Reg>>& m, size_t col, size_t row) {
-    std::vector<std::vector<Reg>> out;
-    for (size_t cc = 0; cc < m.size(); ++cc) {
-      if (cc == col) continue;
-      std::vector<Reg> column;
-      for (size_t r = 0; r < m.size(); ++r)
-        if (r != row) column.push_back(m[cc][r]);
-      out.push_back(column);
-    }
-    return out;
-  }
-};
+  return r;
+}
 
-std::vector<std::vector<Reg>> columns(const std::vector<Reg>& flat, uint32_t cols) {
-  std::vector<std::vector<Reg>> m(cols);
+std::vector<std::vector<FVal>> columns(const std::vector<FVal>& flat, uint32_t cols) {
+  std::vector<std::vector<FVal>> m(cols);
   uint32_t rows = cols ? static_cast<uint32_t>(flat.size()) / cols : 0;
   for (uint32_t cc = 0; cc < cols; ++cc)
     for (uint32_t r = 0; r < rows; ++r) m[cc].push_back(flat[cc * rows + r]);
@@ -130,10 +118,15 @@ bool lower_glsl_inst(Ctx& c, const spirv::Instruction& in) {
     else a.push_back(c.val(id));
   }
   if (c.failed()) return true;
+  // Doubles come here from lower_float64.cpp for the geometric and matrix
+  // functions only, which are written once over FArith for both widths.
+  const bool wide = is_double(c, in.result_type);
   std::vector<Type> rt = flat_types(c, in.result_type);
-  F f{c};
+  FArith f{c, wide};
+  std::vector<std::vector<FVal>> v;  // the operands as float scalars
+  for (const auto& x : a) v.push_back(f.split(x));
   std::vector<Reg> out;
-  ir::Op simple = glsl_simple(e, rt.empty() ? Type::kF32 : rt[0]);
+  ir::Op simple = wide ? ir::Op::kCount_ : glsl_simple(e, rt.empty() ? Type::kF32 : rt[0]);
   if (simple != ir::Op::kCount_) {
     for (size_t k = 0; k < rt.size(); ++k) {
       Reg r[4] = {ir::kNoReg, ir::kNoReg, ir::kNoReg, ir::kNoReg};
@@ -151,62 +144,74 @@ bool lower_glsl_inst(Ctx& c, const spirv::Instruction& in) {
       if (i >= a.size() || a[i].empty()) { c.fail(StatusCode::kInvalidSpirv, "bad GLSL.std.450 operands"); return false; }
     return true;
   };
+  if (wide && e != GLSLstd450Length && e != GLSLstd450Distance && e != GLSLstd450Normalize && e != GLSLstd450Cross &&
+      e != GLSLstd450FaceForward && e != GLSLstd450Reflect && e != GLSLstd450Refract && e != GLSLstd450Determinant &&
+      e != GLSLstd450MatrixInverse) {
+    c.unsupported(std::string("GLSL.std.450 instruction ") + std::to_string(e) + " on doubles");
+    return true;
+  }
   switch (e) {
     case GLSLstd450Radians:
     case GLSLstd450Degrees: {
       if (!need(1)) return true;
-      Reg k = f.k(e == GLSLstd450Radians ? 0.017453292519943295f : 57.29577951308232f);
-      for (Reg x : a[0]) out.push_back(f.mul(x, k));
+      Reg k = c.konst(Type::kF32, math::as_bits(e == GLSLstd450Radians ? 0.017453292519943295f : 57.29577951308232f));
+      for (Reg x : a[0]) out.push_back(c.emit(ir::Op::kFMul, Type::kF32, x, k));
       break;
     }
     case GLSLstd450Length:
       if (!need(1)) return true;
-      out = {a[0].size() == 1 ? c.emit(ir::Op::kFAbs, Type::kF32, a[0][0]) : c.emit(ir::Op::kSqrt, Type::kF32, f.dot(a[0], a[0]))};
+      out = FArith::join({v[0].size() == 1 ? f.abs(v[0][0]) : f.sqrt(f.dot(v[0], v[0]))});
       break;
     case GLSLstd450Distance: {
       if (!need(2)) return true;
-      std::vector<Reg> d;
-      for (size_t i = 0; i < a[0].size(); ++i) d.push_back(f.sub(a[0][i], a[1][i]));
-      out = {d.size() == 1 ? c.emit(ir::Op::kFAbs, Type::kF32, d[0]) : c.emit(ir::Op::kSqrt, Type::kF32, f.dot(d, d))};
+      std::vector<FVal> d;
+      for (size_t i = 0; i < v[0].size() && i < v[1].size(); ++i) d.push_back(f.sub(v[0][i], v[1][i]));
+      if (d.empty()) return true;
+      out = FArith::join({d.size() == 1 ? f.abs(d[0]) : f.sqrt(f.dot(d, d))});
       break;
     }
     case GLSLstd450Normalize: {
       if (!need(1)) return true;
-      Reg inv = c.emit(ir::Op::kInverseSqrt, Type::kF32, f.dot(a[0], a[0]));
-      for (Reg x : a[0]) out.push_back(f.mul(x, inv));
+      FVal inv = f.inverse_sqrt(f.dot(v[0], v[0]));
+      std::vector<FVal> r;
+      for (FVal x : v[0]) r.push_back(f.mul(x, inv));
+      out = FArith::join(r);
       break;
     }
     case GLSLstd450Cross: {
-      if (!need(2) || a[0].size() != 3 || a[1].size() != 3) return true;
-      const auto &x = a[0], &y = a[1];
-      out = {f.sub(f.mul(x[1], y[2]), f.mul(y[1], x[2])), f.sub(f.mul(x[2], y[0]), f.mul(y[2], x[0])),
-             f.sub(f.mul(x[0], y[1]), f.mul(y[0], x[1]))};
+      if (!need(2) || v[0].size() != 3 || v[1].size() != 3) return true;
+      const auto &x = v[0], &y = v[1];
+      out = FArith::join({f.sub(f.mul(x[1], y[2]), f.mul(y[1], x[2])), f.sub(f.mul(x[2], y[0]), f.mul(y[2], x[0])),
+                          f.sub(f.mul(x[0], y[1]), f.mul(y[0], x[1]))});
       break;
     }
     case GLSLstd450FaceForward: {  // dot(Nref, I) < 0 ? N : -N
       if (!need(3)) return true;
-      Reg neg = c.emit(ir::Op::kFOrdLt, Type::kBool, f.dot(a[2], a[1]), f.k(0.0f));
-      for (Reg n : a[0]) out.push_back(c.emit(ir::Op::kSelect, Type::kF32, neg, n, c.emit(ir::Op::kFNegate, Type::kF32, n)));
+      Reg neg = f.lt(f.dot(v[2], v[1]), f.k(0.0));
+      std::vector<FVal> r;
+      for (FVal n : v[0]) r.push_back(f.select(neg, n, f.neg(n)));
+      out = FArith::join(r);
       break;
     }
     case GLSLstd450Reflect: {  // I - 2 * dot(N, I) * N
-      if (!need(2)) return true;
-      Reg d2 = f.mul(f.k(2.0f), f.dot(a[1], a[0]));
-      for (size_t i = 0; i < a[0].size(); ++i) out.push_back(f.sub(a[0][i], f.mul(d2, a[1][i])));
+      if (!need(2) || v[0].size() != v[1].size()) return true;
+      FVal d2 = f.mul(f.k(2.0), f.dot(v[1], v[0]));
+      std::vector<FVal> r;
+      for (size_t i = 0; i < v[0].size(); ++i) r.push_back(f.sub(v[0][i], f.mul(d2, v[1][i])));
+      out = FArith::join(r);
       break;
     }
     case GLSLstd450Refract: {
       // k = 1 - eta^2 (1 - dot(N,I)^2); k < 0 ? 0 : eta*I - (eta*dot(N,I) + sqrt(k)) * N
-      if (!need(3)) return true;
-      Reg eta = a[2][0];
-      Reg d = f.dot(a[1], a[0]);
-      Reg k = f.sub(f.k(1.0f), f.mul(f.mul(eta, eta), f.sub(f.k(1.0f), f.mul(d, d))));
-      Reg neg = c.emit(ir::Op::kFOrdLt, Type::kBool, k, f.k(0.0f));
-      Reg s = f.add(f.mul(eta, d), c.emit(ir::Op::kSqrt, Type::kF32, k));
-      for (size_t i = 0; i < a[0].size(); ++i) {
-        Reg v = f.sub(f.mul(eta, a[0][i]), f.mul(s, a[1][i]));
-        out.push_back(c.emit(ir::Op::kSelect, Type::kF32, neg, f.k(0.0f), v));
-      }
+      if (!need(3) || v[0].size() != v[1].size() || v[2].empty()) return true;
+      FVal eta = v[2][0];
+      FVal d = f.dot(v[1], v[0]);
+      FVal k = f.sub(f.k(1.0), f.mul(f.mul(eta, eta), f.sub(f.k(1.0), f.mul(d, d))));
+      Reg neg = f.lt(k, f.k(0.0));
+      FVal s = f.add(f.mul(eta, d), f.sqrt(k));
+      std::vector<FVal> r;
+      for (size_t i = 0; i < v[0].size(); ++i) r.push_back(f.select(neg, f.k(0.0), f.sub(f.mul(eta, v[0][i]), f.mul(s, v[1][i]))));
+      out = FArith::join(r);
       break;
     }
     case GLSLstd450Modf:
@@ -216,7 +221,7 @@ bool lower_glsl_inst(Ctx& c, const spirv::Instruction& in) {
       for (Reg x : a[0]) {
         Reg w = c.emit(ir::Op::kTrunc, Type::kF32, x);
         whole.push_back(w);
-        frac.push_back(f.sub(x, w));
+        frac.push_back(c.emit(ir::Op::kFSub, Type::kF32, x, w));
       }
       if (e == GLSLstd450Modf) { store_to(c, c.m.operand(in, 5), whole); out = frac; }
       else { out = frac; out.insert(out.end(), whole.begin(), whole.end()); }
@@ -261,23 +266,30 @@ bool lower_glsl_inst(Ctx& c, const spirv::Instruction& in) {
     }
     case GLSLstd450Determinant: {
       if (!need(1)) return true;
-      uint32_t cols = c.type(c.m.def_of(c.m.operand(in, 4))->result_type).count;
-      out = {f.det(columns(a[0], cols))};
+      // The operand's type, not the result's, says whether it is a dmat.
+      uint32_t mt = c.m.def_of(c.m.operand(in, 4))->result_type;
+      uint32_t cols = c.type(mt).count;
+      f.wide = is_double(c, mt);
+      auto m = columns(f.split(a[0]), cols);
+      if (m.empty() || m[0].size() != cols) return true;
+      out = FArith::join({det(f, m)});
       break;
     }
     case GLSLstd450MatrixInverse: {
       if (!need(1)) return true;
       uint32_t n = c.type(in.result_type).count;
-      auto m = columns(a[0], n);
-      Reg inv_det = f.div(f.k(1.0f), f.det(m));
-      out.resize(n * n);
+      auto m = columns(v[0], n);
+      if (m.empty() || m[0].size() != n) return true;
+      FVal inv_det = f.div(f.k(1.0), det(f, m));
+      std::vector<FVal> r(n * n);
       // inverse[col][row] = cofactor(row, col) / det (adjugate = transposed cofactors)
       for (uint32_t col = 0; col < n; ++col)
         for (uint32_t row = 0; row < n; ++row) {
-          Reg cof = n == 1 ? f.k(1.0f) : f.det(F::minor(m, row, col));
-          if ((row + col) & 1) cof = c.emit(ir::Op::kFNegate, Type::kF32, cof);
-          out[col * n + row] = f.mul(cof, inv_det);
+          FVal cof = n == 1 ? f.k(1.0) : det(f, minor(m, row, col));
+          if ((row + col) & 1) cof = f.neg(cof);
+          r[col * n + row] = f.mul(cof, inv_det);
         }
+      out = FArith::join(r);
       break;
     }
     default:
@@ -293,19 +305,20 @@ bool lower_matrix_inst(Ctx& c, const spirv::Instruction& in) {
   if (op != Op::OpDot && op != Op::OpMatrixTimesVector && op != Op::OpVectorTimesMatrix &&
       op != Op::OpMatrixTimesMatrix && op != Op::OpOuterProduct && op != Op::OpTranspose)
     return false;
-  F f{c};
-  const auto& a = c.val(c.m.operand(in, 2));
-  const std::vector<Reg>& b = op == Op::OpTranspose ? a : c.val(c.m.operand(in, 3));
+  FArith f{c, is_double(c, in.result_type)};
+  const std::vector<FVal> a = f.split(c.val(c.m.operand(in, 2)));
+  const std::vector<FVal> b = op == Op::OpTranspose ? a : f.split(c.val(c.m.operand(in, 3)));
   if (c.failed()) return true;
+  if (a.empty() || b.empty()) { c.fail(StatusCode::kInvalidSpirv, "empty matrix operand"); return true; }
   auto type_of = [&](uint32_t operand) { return c.type(c.m.def_of(c.m.operand(in, operand))->result_type); };
-  std::vector<Reg> out;
+  std::vector<FVal> out;
   switch (op) {
     case Op::OpDot: out = {f.dot(a, b)}; break;
     case Op::OpMatrixTimesVector: {  // (M * v)[r] = sum_c M[c][r] * v[c]
       uint32_t cols = type_of(2).count;
       auto m = columns(a, cols);
       for (size_t r = 0; r < m[0].size(); ++r) {
-        std::vector<Reg> row;
+        std::vector<FVal> row;
         for (uint32_t cc = 0; cc < cols; ++cc) row.push_back(m[cc][r]);
         out.push_back(f.dot(row, b));
       }
@@ -321,15 +334,15 @@ bool lower_matrix_inst(Ctx& c, const spirv::Instruction& in) {
       auto mb = columns(b, type_of(3).count);
       for (auto& colb : mb)
         for (size_t r = 0; r < ma[0].size(); ++r) {
-          std::vector<Reg> row;
+          std::vector<FVal> row;
           for (auto& cola : ma) row.push_back(cola[r]);
           out.push_back(f.dot(row, colb));
         }
       break;
     }
     case Op::OpOuterProduct:  // column c = a * b[c]
-      for (Reg y : b)
-        for (Reg x : a) out.push_back(f.mul(x, y));
+      for (FVal y : b)
+        for (FVal x : a) out.push_back(f.mul(x, y));
       break;
     case Op::OpTranspose: {
       auto m = columns(a, type_of(2).count);
@@ -339,7 +352,7 @@ bool lower_matrix_inst(Ctx& c, const spirv::Instruction& in) {
     }
     default: break;
   }
-  c.vals[in.result_id] = std::move(out);
+  c.vals[in.result_id] = FArith::join(out);
   return true;
 }
 

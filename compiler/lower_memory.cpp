@@ -134,9 +134,15 @@ void add_dynamic(Ctx& c, Ptr& p, Reg idx, uint32_t stride) {
 }
 
 // Byte stride between the components of a vector the pointer points at.
+// vec_stride is 0 unless a row-major matrix's MatrixStride sets it.
 uint32_t component_stride(const Ctx& c, const Ptr& p, const TypeInfo& vec) {
-  if (is_wide(c, vec.elem)) return 8;
-  return p.builtin >= 0 ? 4 : p.vec_stride;
+  if (p.builtin >= 0) return 4;
+  if (p.vec_stride) return p.vec_stride;
+  return is_wide(c, vec.elem) ? 8 : 4;
+}
+// Bytes of one component of a matrix's column vector: 8 for dmat.
+uint32_t column_scalar_size(const Ctx& c, const TypeInfo& matrix) {
+  return is_wide(c, c.type(matrix.elem).elem) ? 8 : 4;
 }
 
 void access_chain(Ctx& c, const spirv::Instruction& in) {
@@ -197,21 +203,20 @@ void access_chain(Ctx& c, const spirv::Instruction& in) {
         for (uint32_t j = 0; j < k; ++j) p.imm += implicit_size(c, p, t.members[j]);
         p.matrix_stride = 0;
       }
-      p.vec_stride = 4;
+      p.vec_stride = 0;
       p.type = t.members[k];
     } else if (op == Op::OpTypeArray || op == Op::OpTypeRuntimeArray) {
       uint32_t stride = p.explicit_layout ? t.array_stride : implicit_size(c, p, t.elem);
       add_dynamic(c, p, idx, stride);
       p.type = t.elem;
     } else if (op == Op::OpTypeMatrix) {
-      uint32_t rows = c.type(t.elem).count;
-      uint32_t mstride = p.explicit_layout ? p.matrix_stride : p.interface_layout ? 16 : 4 * rows;
+      uint32_t mstride = p.explicit_layout ? p.matrix_stride : p.interface_layout ? 16 : natural_size(c, t.elem);
       if (p.explicit_layout && p.row_major) {
-        add_dynamic(c, p, idx, 4);
+        add_dynamic(c, p, idx, column_scalar_size(c, t));
         p.vec_stride = mstride;
       } else {
         add_dynamic(c, p, idx, mstride);
-        p.vec_stride = 4;
+        p.vec_stride = 0;
       }
       p.type = t.elem;
     } else if (op == Op::OpTypeVector) {
@@ -260,13 +265,12 @@ void for_each_scalar(Ctx& c, const Ptr& p, Fn&& fn) {
       }
       return;
     case Op::OpTypeMatrix: {
-      uint32_t rows = c.type(t.elem).count;
-      uint32_t ms = p.explicit_layout ? p.matrix_stride : p.interface_layout ? 16 : 4 * rows;
+      uint32_t ms = p.explicit_layout ? p.matrix_stride : p.interface_layout ? 16 : natural_size(c, t.elem);
       for (uint32_t col = 0; col < t.count; ++col) {
         Ptr e = p;
         e.type = t.elem;
-        if (p.explicit_layout && p.row_major) { e.imm += 4 * col; e.vec_stride = ms; }
-        else { e.imm += ms * col; e.vec_stride = 4; }
+        if (p.explicit_layout && p.row_major) { e.imm += column_scalar_size(c, t) * col; e.vec_stride = ms; }
+        else { e.imm += ms * col; e.vec_stride = 0; }
         for_each_scalar(c, e, fn);
       }
       return;
@@ -286,7 +290,7 @@ void for_each_scalar(Ctx& c, const Ptr& p, Fn&& fn) {
       for (size_t k = 0; k < t.members.size() && !c.failed(); ++k) {
         Ptr e = p;
         e.type = t.members[k];
-        e.vec_stride = 4;
+        e.vec_stride = 0;
         if (p.builtin_members) {
           builtin_member(c, e, t, static_cast<uint32_t>(k));
         } else if (p.explicit_layout) {

@@ -118,7 +118,8 @@ bool is_physical_pointer(const Ctx& c, uint32_t type) {
 }
 bool is_wide(const Ctx& c, uint32_t type) {
   const TypeInfo& t = c.type(type);
-  return (t.op == static_cast<uint16_t>(Op::OpTypeInt) && t.width == 64) || is_physical_pointer(c, type);
+  return ((t.op == static_cast<uint16_t>(Op::OpTypeInt) || t.op == static_cast<uint16_t>(Op::OpTypeFloat)) && t.width == 64) ||
+         is_physical_pointer(c, type);
 }
 bool has_wide(const Ctx& c, uint32_t type) {
   const TypeInfo& t = c.type(type);
@@ -149,7 +150,11 @@ void lower_type(Ctx& c, const spirv::Instruction& in) {
       t.scalar = ir::Type::kI32;
       t.components = t.width == 64 ? 2 : 1;
       break;
-    case Op::OpTypeFloat: t.width = operand(1); t.scalar = ir::Type::kF32; t.components = 1; break;
+    case Op::OpTypeFloat:  // a double's two words are bits, not floats (lower_float64.cpp)
+      t.width = operand(1);
+      t.scalar = t.width == 64 ? ir::Type::kI32 : ir::Type::kF32;
+      t.components = t.width == 64 ? 2 : 1;
+      break;
     case Op::OpTypeVector:
     case Op::OpTypeMatrix: {
       t.elem = operand(1);
@@ -252,8 +257,9 @@ uint32_t explicit_size(const Ctx& c, uint32_t type, uint32_t matrix_stride, bool
     case Op::OpTypeVector: return explicit_size(c, t.elem, 0, false) * t.count;
     case Op::OpTypeMatrix: {
       uint32_t rows = c.type(t.elem).count;
-      if (row_major) return matrix_stride * (rows - 1) + 4 * t.count;
-      return matrix_stride * (t.count - 1) + 4 * rows;
+      uint32_t scalar = explicit_size(c, c.type(t.elem).elem, 0, false);  // 8 for dmat
+      if (row_major) return matrix_stride * (rows - 1) + scalar * t.count;
+      return matrix_stride * (t.count - 1) + scalar * rows;
     }
     case Op::OpTypeArray: return t.array_stride * t.count;
     case Op::OpTypeRuntimeArray: return 0;
@@ -281,7 +287,7 @@ void lower_constant(Ctx& c, const spirv::Instruction& in) {
     case Op::OpSpecConstantFalse: out = {c.konst(ir::Type::kBool, 0)}; break;
     case Op::OpConstant:
     case Op::OpSpecConstant:
-      if (t.width == 64 && t.op == static_cast<uint16_t>(Op::OpTypeInt) && c.m.operand_count(in) > 3) {
+      if (t.width == 64 && c.m.operand_count(in) > 3) {  // int64 or double
         out = {c.konst(t.scalar, c.m.operand(in, 2)), c.konst(t.scalar, c.m.operand(in, 3))};  // low word first
         break;
       }
