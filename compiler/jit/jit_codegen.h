@@ -70,6 +70,8 @@ struct Codegen {
 
   // jit_codegen_ops.cpp: the value of a pure op on all lanes (<W x i32>).
   llvm::Value* pure(const ir::Inst& in);
+  // jit_codegen_f64.cpp: an inlined double op, nullptr when it takes mosaic_jit_pure.
+  llvm::Value* pure_f64(const ir::Inst& in);
   // jit_codegen_memory.cpp
   void memory(uint32_t index, llvm::Value* mask);
   void image(const ir::Inst& in, llvm::Value* mask);

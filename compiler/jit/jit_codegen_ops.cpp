@@ -155,6 +155,7 @@ llvm::Value* Codegen::pure(const Inst& in) {
     case Op::kFma: return canonical_nan(b.CreateFAdd(b.CreateFMul(F(0), F(1)), F(2)));  // never fused, as ir_eval.h
     default: break;
   }
+  if (llvm::Value* v = pure_f64(in)) return v;
   // Everything else: ir_eval.h per lane, in the runtime.
   for (int k = 0; k < 4; ++k) b.CreateStore(I(k), scratch_slot(uint32_t(k) + 1));
   thunk("mosaic_jit_pure", reinterpret_cast<void*>(&mosaic_jit_pure), b.getVoidTy(),

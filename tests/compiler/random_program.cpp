@@ -15,7 +15,10 @@ const uint32_t kSpecial[] = {0u, 1u, 2u, 0xffffffffu, 0x80000000u, 0x7fffffffu, 
                              0xff800000u, 0x7fc00000u /*qNaN*/, 0x7f800001u /*sNaN*/, 0xffc00001u, 0x00000001u /*denorm*/,
                              0x807fffffu, 0x00800000u /*min normal*/, 0x7f7fffffu /*max*/, 0x3f000000u /*0.5*/,
                              0x4f000000u /*2^31*/, 0xcf000000u, 0x4f800000u /*2^32*/, 0x40490fdbu /*pi*/,
-                             0x3effffffu, 0x4b000001u, 0xc0200000u /*-2.5*/, 0x3fc00000u /*1.5*/};
+                             0x3effffffu, 0x4b000001u, 0xc0200000u /*-2.5*/, 0x3fc00000u /*1.5*/,
+                             // high words of doubles (the D* ops): 1.0, -2.5, inf, qNaN, 2^31, 2^63, 2^64, denormal
+                             0x3ff00000u, 0xc0040000u, 0x7ff00000u, 0x7ff80000u, 0x41e00000u, 0x43e00000u, 0x43f00000u,
+                             0x000fffffu};
 
 struct Gen {
   Program p;
