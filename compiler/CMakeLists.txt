@@ -23,6 +23,7 @@ add_library(mosaic_compiler STATIC
   lower_dot.cpp
   lower_int64.cpp
   lower_float64.cpp
+  atomic64.cpp
   lower_glsl.cpp
   lower_subgroup.cpp
   lower_cfg.cpp

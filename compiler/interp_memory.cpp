@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "compiler/atomic64.h"
 #include "compiler/geometry.h"
 #include "compiler/interp_state.h"
 #include "compiler/ir_eval.h"
@@ -65,6 +66,22 @@ void exec_memory(State& s, const Inst& in, const uint8_t* m) {
       }
       for (uint32_t k = 0; k < 4; ++k)
         if (m[q + k]) std::memcpy(&d[q + k], &r[k], 4);
+    }
+    return;
+  }
+  if (in.op == Op::kAtomic64) {  // lane order is the serialisation order, as below
+    const Atomic64& w = s.p.atomics64[in.imm2];
+    const uint32_t *off = s.reg(in.src[0]), *desc = s.reg(in.src[1]);
+    const uint32_t *v0 = s.reg(w.value[0]), *v1 = s.reg(w.value[1]), *c0 = s.reg(w.cmp[0]), *c1 = s.reg(w.cmp[1]);
+    const bool has_result = w.result[0] != kNoReg;
+    uint32_t* r0 = has_result ? s.reg(w.result[0]) : nullptr;
+    uint32_t* r1 = has_result ? s.reg(w.result[1]) : nullptr;
+    for (uint32_t l = 0; l < L; ++l) {
+      if (!m[l]) continue;
+      const uint32_t v[2] = {v0[l], v1[l]}, c[2] = {c0[l], c1[l]};
+      uint32_t r[2] = {0, 0};
+      atomic64_lane(s.p, in, s.res, s.shared, s.shared_size, s.helper[l] != 0, off[l], desc[l], v, c, r);
+      if (has_result) { r0[l] = r[0]; r1[l] = r[1]; }
     }
     return;
   }

@@ -106,10 +106,14 @@ enum class Type : uint8_t { kBool, kI32, kF32 };
 //            share a SIMD group); removable when unused.
 //  Emit      geometry: imm 0 EmitVertex, 1 EndPrimitive (stream 0) for the
 //            active lanes, through geometry_emit (compiler/geometry.h).
+//  Atomic64  a 64-bit integer atomic (compiler/atomic64.h): src0/src1 address as
+//            for Load (the static offset folded in), imm slot, imm2 indexes
+//            Program::atomics64 (kind, value/comparator/result pairs); src2/src3
+//            repeat the value pair, dst the result's low word.
 #define MOSAIC_IR_SPECIAL_OPS(X)                                                                   \
   X(Load) X(Store) X(AtomicAdd) X(AtomicSub) X(AtomicSMin) X(AtomicSMax) X(AtomicUMin) X(AtomicUMax) \
   X(AtomicAnd) X(AtomicOr) X(AtomicXor) X(AtomicExchange) X(AtomicCompareExchange)                 \
-  X(Builtin) X(ArrayLength) X(Barrier) X(Deriv) X(Image) X(Subgroup) X(Emit)
+  X(Builtin) X(ArrayLength) X(Barrier) X(Deriv) X(Image) X(Subgroup) X(Emit) X(Atomic64)
 
 enum class Op : uint16_t {
 #define MOSAIC_X(n, ...) k##n,
@@ -245,6 +249,13 @@ struct ImageInst {
   }
 };
 
+// Operands of an Atomic64 instruction: `op` is an Atomic* op, or kLoad /
+// kStore for OpAtomicLoad / OpAtomicStore (no result).
+struct Atomic64 {
+  Op op = Op::kAtomicAdd;
+  Reg value[2] = {kNoReg, kNoReg}, cmp[2] = {kNoReg, kNoReg}, result[2] = {kNoReg, kNoReg};
+};
+
 // A Location-decorated stage input or output (reflection and pipeline linking).
 struct InterfaceVar {
   uint32_t location = 0;
@@ -280,6 +291,7 @@ struct Program {
   Region body;
   std::vector<Binding> bindings;   // slot -> resource
   std::vector<ImageInst> images;   // operands of Image instructions
+  std::vector<Atomic64> atomics64; // operands of Atomic64 instructions
   uint32_t private_bytes = 0;      // per lane
   uint32_t shared_bytes = 0;       // per workgroup
   bool zero_shared = false;        // a Workgroup variable has a null initializer: shared memory starts zeroed

@@ -115,6 +115,13 @@ struct Dumper {
       if (subgroup_kind(in.imm) == SubgroupKind::kClusteredReduce) s += " cluster " + std::to_string(in.imm2);
     } else if (in.op == Op::kEmit) {
       s += in.imm ? " end_primitive" : " vertex";
+    } else if (in.op == Op::kAtomic64 && in.imm2 < p.atomics64.size()) {
+      // Atomic64 kind space#slot[desc] +offset, value pair [, comparator pair] -> result pair
+      const Atomic64& w = p.atomics64[in.imm2];
+      s += std::string(" ") + op_name(w.op) + " " + space_name(in.space) + "#" + std::to_string(in.imm) + "[" +
+           reg(in.src[1]) + "] +" + reg(in.src[0]) + ", " + reg(w.value[0]) + ":" + reg(w.value[1]);
+      if (w.op == Op::kAtomicCompareExchange) s += ", " + reg(w.cmp[0]) + ":" + reg(w.cmp[1]);
+      if (w.result[0] != kNoReg) s += " -> " + reg(w.result[0]) + ":" + reg(w.result[1]);
     } else if (!is_pure(in.op) && in.op != Op::kBarrier) {
       s += std::string(" ") + space_name(in.space) + "#" + std::to_string(in.imm) + "[" + reg(in.src[1]) + "] +" +
            reg(in.src[0]) + " +" + std::to_string(in.imm2);

@@ -35,6 +35,15 @@ struct Verifier {
       if ((in.space == Space::kStorageBuffer || in.space == Space::kUniform) && in.imm >= p.bindings.size())
         return fail("memory access to a missing binding");
       if (in.op == Op::kStore && in.src[2] == kNoReg) return fail("store without a value");
+    } else if (in.op == Op::kAtomic64) {
+      if (in.imm2 >= p.atomics64.size()) return fail("Atomic64 without operands");
+      const Atomic64& w = p.atomics64[in.imm2];
+      bool ok = in.space == Space::kStorageBuffer || in.space == Space::kWorkgroup || in.space == Space::kPhysical;
+      ok = ok && (in.space != Space::kStorageBuffer || in.imm < p.bindings.size());
+      for (int k = 0; k < 2; ++k) ok = ok && w.value[k] != kNoReg && reg_ok(w.value[k]) && w.cmp[k] != kNoReg && reg_ok(w.cmp[k]);
+      if (w.op != Op::kStore)
+        for (Reg r : w.result) ok = ok && r != kNoReg && r < p.regs.size() && !p.regs[r].is_const;
+      if (!ok) return fail("Atomic64 instruction " + std::to_string(i) + " has bad operands");
     } else if (in.op == Op::kImage) {
       if (in.imm >= p.images.size()) return fail("image instruction without operands");
       const ImageInst& ii = p.images[in.imm];

@@ -369,6 +369,53 @@ void store_ptr(Ctx& c, const Ptr& pointer, const std::vector<Reg>& v) {
 
 namespace {
 
+bool is_int64(const Ctx& c, uint32_t type) {
+  const TypeInfo& t = c.type(type);
+  return t.op == static_cast<uint16_t>(Op::OpTypeInt) && t.width == 64;
+}
+
+// A 64-bit atomic: one Atomic64 instruction whose operand and result pairs
+// are in Program::atomics64 (compiler/atomic64.h); its imm2 indexes them, so
+// the static offset moves into the address registers. `kind` is an Atomic*
+// op, or kLoad / kStore for OpAtomicLoad / OpAtomicStore.
+void atomic64(Ctx& c, uint32_t result_id, const Ptr& pointer, ir::Op kind, std::vector<Reg> value, std::vector<Reg> cmp) {
+  Ptr p = fold_physical(c, pointer);
+  if (p.space != ir::Space::kStorageBuffer && p.space != ir::Space::kWorkgroup && p.space != ir::Space::kPhysical) {
+    c.unsupported("64-bit atomics in this storage class");
+    return;
+  }
+  Reg zero = c.konst(Type::kI32, 0);
+  value.resize(2, zero);
+  cmp.resize(2, zero);
+  ir::Inst ai = mem_inst(ir::Op::kAtomic64, p, Type::kI32);
+  if (p.space == ir::Space::kPhysical) {
+    if (p.imm) add64_signed32(c, p.phys_lo, p.phys_hi, c.konst(Type::kI32, p.imm), ai.src[0], ai.src[1]);
+  } else {
+    Reg imm = c.konst(Type::kI32, p.imm);
+    ai.src[0] = p.offset == ir::kNoReg ? imm : p.imm ? c.emit(ir::Op::kIAdd, Type::kI32, p.offset, imm) : p.offset;
+    if (ai.src[1] == ir::kNoReg) ai.src[1] = zero;
+  }
+  ir::Atomic64 w;
+  w.op = kind;
+  w.value[0] = value[0], w.value[1] = value[1];
+  w.cmp[0] = cmp[0], w.cmp[1] = cmp[1];
+  if (kind != ir::Op::kStore) {
+    w.result[0] = c.p.new_reg(Type::kI32);
+    w.result[1] = c.p.new_reg(Type::kI32);
+    c.vals[result_id] = {w.result[0], w.result[1]};
+  }
+  ai.imm2 = static_cast<uint32_t>(c.p.atomics64.size());
+  ai.src[2] = value[0];
+  ai.src[3] = value[1];
+  ai.dst = w.result[0];
+  c.p.atomics64.push_back(w);
+  c.emit_inst(ai);
+  if (kind != ir::Op::kLoad) {
+    if (p.space == ir::Space::kStorageBuffer) c.p.bindings[p.slot].written = true;
+    c.p.has_side_effects = true;
+  }
+}
+
 ir::Op atomic_op(Op op) {
   switch (op) {
     case Op::OpAtomicIAdd: case Op::OpAtomicIIncrement: return ir::Op::kAtomicAdd;
@@ -611,12 +658,16 @@ bool lower_memory_inst(Ctx& c, const spirv::Instruction& in) {
     }
     case Op::OpAtomicLoad: {
       Ptr p = ptr_of(c, c.m.operand(in, 2));
-      if (!c.failed()) load(c, in.result_id, p);
+      if (c.failed()) return true;
+      if (is_int64(c, p.type)) atomic64(c, in.result_id, p, ir::Op::kLoad, {}, {});  // one 8-byte read: no tearing
+      else load(c, in.result_id, p);
       return true;
     }
     case Op::OpAtomicStore: {
       Ptr p = ptr_of(c, c.m.operand(in, 0));
-      if (!c.failed()) store_ptr(c, p, c.val(c.m.operand(in, 3)));
+      if (c.failed()) return true;
+      if (is_int64(c, p.type)) atomic64(c, 0, p, ir::Op::kStore, c.val(c.m.operand(in, 3)), {});
+      else store_ptr(c, p, c.val(c.m.operand(in, 3)));
       return true;
     }
     default: break;
@@ -625,6 +676,19 @@ bool lower_memory_inst(Ctx& c, const spirv::Instruction& in) {
   if (aop == ir::Op::kCount_) return false;
   Ptr p = ptr_of(c, c.m.operand(in, 2));
   if (c.failed()) return true;
+  if (is_int64(c, p.type)) {  // shaderBufferInt64Atomics / shaderSharedInt64Atomics
+    std::vector<Reg> value, cmp;
+    if (op == Op::OpAtomicIIncrement || op == Op::OpAtomicIDecrement) {
+      value = {c.konst(Type::kI32, 1), c.konst(Type::kI32, 0)};
+    } else if (op == Op::OpAtomicCompareExchange) {
+      value = c.val(c.m.operand(in, 6));
+      cmp = c.val(c.m.operand(in, 7));
+    } else {
+      value = c.val(c.m.operand(in, 5));
+    }
+    atomic64(c, in.result_id, p, aop, value, cmp);
+    return true;
+  }
   p = fold_physical(c, p);
   if (c.type(p.type).width != 32 || c.type(p.type).op != static_cast<uint16_t>(Op::OpTypeInt)) {
     c.unsupported("atomics on non-32-bit-integer types");

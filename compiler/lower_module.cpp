@@ -11,7 +11,7 @@ namespace {
 bool capability_supported(spv::Capability cap) {
   switch (cap) {
     case spv::Capability::Int16:
-    case spv::Capability::Float16: case spv::Capability::Int8: case spv::Capability::Int64Atomics:
+    case spv::Capability::Float16: case spv::Capability::Int8:
     case spv::Capability::VariablePointers: case spv::Capability::VariablePointersStorageBuffer:
     case spv::Capability::StorageBuffer16BitAccess:
     case spv::Capability::StorageBuffer8BitAccess: case spv::Capability::UniformAndStorageBuffer8BitAccess:

@@ -85,6 +85,9 @@ uint32_t eliminate_dead_code(Program& p) {
           if (s != kNoReg) live_reg[s] = 1;
         if (in.op == Op::kImage)
           p.images[in.imm].for_each_src([&](Reg s) { if (s != kNoReg) live_reg[s] = 1; });
+        if (in.op == Op::kAtomic64)  // the comparator pair lives in the side table (src2/src3: the value)
+          for (Reg s : p.atomics64[in.imm2].cmp)
+            if (s != kNoReg) live_reg[s] = 1;
       }
     }
   }

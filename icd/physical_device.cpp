@@ -218,7 +218,10 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.v12.subgroupBroadcastDynamicId = VK_TRUE;  // compiler_subgroup_test (word 70)
   c.v13.subgroupSizeControl = VK_TRUE;  // api_subgroup_test RequiredSubgroupSize
   c.v13.computeFullSubgroups = VK_TRUE;  // api_subgroup_test RequiredSubgroupSize
-  c.features.shaderInt64 = VK_TRUE;  // compiler_int64_test (Int64 arithmetic, conversions; no 64-bit atomics)
+  c.features.shaderInt64 = VK_TRUE;  // compiler_int64_test (arithmetic, conversions), compiler_atomic64_test (atomics)
+  c.features.shaderFloat64 = VK_TRUE;  // compiler_float64_test (every op class against C++ double, both backends)
+  c.v12.shaderBufferInt64Atomics = VK_TRUE;  // compiler_atomic64_test (4 threads on one buffer)
+  c.v12.shaderSharedInt64Atomics = VK_TRUE;  // compiler_atomic64_test (workgroup counter chain)
   c.v12.bufferDeviceAddress = VK_TRUE;  // api_buffer_device_address_test (capture/replay, multi-device: no)
   c.v12.timelineSemaphore = VK_TRUE;
   c.v12.separateDepthStencilLayouts = VK_TRUE;  // layouts are bookkeeping only on a CPU device

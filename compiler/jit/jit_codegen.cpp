@@ -199,7 +199,7 @@ bool Codegen::build(const std::string& name) {
   b.CreateStore(llvm::Constant::getNullValue(vi1), killed);
   steps = b.CreateAlloca(i64);
   b.CreateStore(frame_field(offsetof(Frame, steps_left), i64), steps);
-  scratch = b.CreateAlloca(llvm::ArrayType::get(i32, 5 * W));
+  scratch = b.CreateAlloca(llvm::ArrayType::get(i32, 8 * W));
   image_area = b.CreateAlloca(llvm::ArrayType::get(i32, kMaxImageRegs * W));
   scratch->setAlignment(llvm::Align(64));  // holds whole vectors
   image_area->setAlignment(llvm::Align(64));

@@ -46,7 +46,7 @@ struct Codegen {
   llvm::AllocaInst* helper = nullptr;    // <W x i1>: demoted / helper lanes
   llvm::AllocaInst* killed = nullptr;
   llvm::AllocaInst* steps = nullptr;     // i64 budget left
-  llvm::AllocaInst* scratch = nullptr;   // [5 x W x i32] thunk operands
+  llvm::AllocaInst* scratch = nullptr;   // [8 x W x i32] thunk operands
   llvm::AllocaInst* image_area = nullptr;
   llvm::Constant* zero_word = nullptr;   // what out-of-bounds scalar loads read
 

@@ -37,6 +37,16 @@ void Codegen::memory(uint32_t index, llvm::Value* m) {
     case Op::kImage: image(in, m); return;
     case Op::kDeriv: deriv(in, m); return;
     case Op::kSubgroup: subgroup(in, m); return;
+    case Op::kAtomic64: {  // the shared runtime (compiler/atomic64.cpp), operands in scratch slots 0..7
+      const Atomic64& w = p.atomics64[in.imm2];
+      const Reg ops[6] = {in.src[0], in.src[1], w.value[0], w.value[1], w.cmp[0], w.cmp[1]};
+      for (uint32_t k = 0; k < 6; ++k) b.CreateStore(read(ops[k]), scratch_slot(k));
+      thunk("mosaic_jit_atomic64", reinterpret_cast<void*>(&mosaic_jit_atomic64), b.getVoidTy(),
+            {frame, b.getInt32(W), b.getInt32(index), mask_bits(m), mask_bits(b.CreateLoad(vi1, helper)), scratch_slot(0)});
+      if (w.result[0] != kNoReg)
+        for (uint32_t k = 0; k < 2; ++k) write(w.result[k], b.CreateLoad(vi32, scratch_slot(6 + k)), m);
+      return;
+    }
     case Op::kEmit:  // the shared runtime (compiler/geometry.cpp) reads the output slots
       thunk("mosaic_jit_emit", reinterpret_cast<void*>(&mosaic_jit_emit), b.getVoidTy(),
             {frame, b.getInt32(in.imm), b.getInt32(W), mask_bits(m)});

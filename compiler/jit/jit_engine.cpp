@@ -109,6 +109,10 @@ std::string cache_key(const Program& p, uint32_t width) {
     }
   }
   region(p.body);
+  for (const Atomic64& w : p.atomics64) {
+    put(s, w.op);
+    for (int k = 0; k < 2; ++k) { put(s, w.value[k]); put(s, w.cmp[k]); put(s, w.result[k]); }
+  }
   for (const ImageInst& ii : p.images) {
     Reg names[kMaxImageRegs];
     uint32_t n = image_regs(ii, names);

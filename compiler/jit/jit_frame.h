@@ -65,6 +65,10 @@ void mosaic_jit_pure(uint32_t op, uint32_t width, uint32_t* d, const uint32_t* a
 // for lanes in `mask`; `helper` lanes do not write. d holds the old dst lanes.
 void mosaic_jit_memory(Frame* f, uint32_t width, uint32_t inst, uint32_t mask, uint32_t helper, uint32_t* d,
                        const uint32_t* off, const uint32_t* desc, const uint32_t* val, const uint32_t* cmp);
+// An Atomic64 instruction (compiler/atomic64.h) for the lanes in `mask`; `area`
+// holds 8 slots of W words: offset, descriptor, value lo/hi, comparator lo/hi
+// in, result lo/hi out.
+void mosaic_jit_atomic64(Frame* f, uint32_t width, uint32_t inst, uint32_t mask, uint32_t helper, uint32_t* area);
 // An Image instruction; `area` holds image_regs()' registers, W words each.
 void mosaic_jit_image(Frame* f, uint32_t width, uint32_t image, uint32_t mask, uint32_t* area);
 // A Subgroup instruction (compiler/subgroup.h) for the lanes in `mask`.

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <vector>
 
+#include "compiler/atomic64.h"
 #include "compiler/geometry.h"
 #include "compiler/image_call.h"
 #include "compiler/ir_eval.h"
@@ -104,6 +105,20 @@ extern "C" void mosaic_jit_memory(Frame* f, uint32_t width, uint32_t inst, uint3
       continue;
     }
     eval::buffer_word(in.op, in.space, b.data + a, val[l], cmp[l], d[l]);
+  }
+}
+
+extern "C" void mosaic_jit_atomic64(Frame* f, uint32_t width, uint32_t inst, uint32_t mask, uint32_t helper,
+                                    uint32_t* a) {
+  const Program& p = *f->program;
+  auto slot = [&](uint32_t k, uint32_t l) -> uint32_t& { return a[k * width + l]; };
+  for (uint32_t l = 0; l < width; ++l) {
+    if (!((mask >> l) & 1u)) continue;
+    const uint32_t v[2] = {slot(2, l), slot(3, l)}, c[2] = {slot(4, l), slot(5, l)};
+    uint32_t r[2] = {0, 0};
+    atomic64_lane(p, p.insts[inst], *f->res, f->shared, f->shared_size, (helper >> l) & 1u, slot(0, l), slot(1, l), v, c, r);
+    slot(6, l) = r[0];
+    slot(7, l) = r[1];
   }
 }
 

@@ -52,7 +52,7 @@ TEST_F(BufferDeviceAddress, FeatureAndAddresses) {
   EXPECT_FALSE(fb.bufferDeviceAddressCaptureReplay);
   EXPECT_FALSE(fb.bufferDeviceAddressMultiDevice);
   EXPECT_TRUE(f2.features.shaderInt64);
-  EXPECT_FALSE(f12.shaderBufferInt64Atomics);
+  EXPECT_TRUE(f12.shaderBufferInt64Atomics);  // compiler_atomic64_test
 
   TestBuffer a = make_buffer(256, kAddressable);
   TestBuffer b = make_buffer(256, kAddressable);
