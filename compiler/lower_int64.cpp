@@ -132,6 +132,10 @@ bool lower_int64_inst(Ctx& c, const spirv::Instruction& in) {
     case Op::OpCompositeExtract: case Op::OpCompositeInsert: case Op::OpUndef: case Op::OpLoad: case Op::OpStore:
     case Op::OpAccessChain: case Op::OpInBoundsAccessChain: case Op::OpPtrAccessChain: case Op::OpConvertUToPtr:
     case Op::OpConvertPtrToU: case Op::OpVariable: case Op::OpPhi:
+    // 64-bit atomics: lower_memory.cpp (Atomic64)
+    case Op::OpAtomicLoad: case Op::OpAtomicExchange: case Op::OpAtomicCompareExchange: case Op::OpAtomicIIncrement:
+    case Op::OpAtomicIDecrement: case Op::OpAtomicIAdd: case Op::OpAtomicISub: case Op::OpAtomicSMin: case Op::OpAtomicUMin:
+    case Op::OpAtomicSMax: case Op::OpAtomicUMax: case Op::OpAtomicAnd: case Op::OpAtomicOr: case Op::OpAtomicXor:
       return false;
     default: break;
   }
