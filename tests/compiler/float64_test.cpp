@@ -282,6 +282,37 @@ TEST_P(Float64, ArithmeticConversionsFunctionsAndLayoutsAgainstCppDouble) {
   EXPECT_EQ(after.rm[0][2], mem.rm[0][2]);
 }
 
+// Every ordered and unordered compare (float64_compare.spvasm) on pairs of
+// edge values: NaN, signed zeros, infinities, denormals, low-word-only differences.
+TEST_P(Float64, EveryCompareOrderedAndUnordered) {
+  std::vector<double> pairs;
+  for (const In& x : inputs()) {
+    pairs.push_back(x.a);
+    pairs.push_back(x.b);
+  }
+  const uint32_t n = uint32_t(pairs.size() / 2);
+  std::vector<Buffer> bufs = {Buffer::of(pairs), Buffer::zeros(size_t(n) * 4)};
+  RunSpec rs;
+  rs.shader = "float64_compare";
+  rs.config = GetParam();
+  rs.buffers = &bufs;
+  rs.groups[0] = n / 8;
+  ASSERT_OK(run(rs));
+  const std::vector<uint32_t> o = bufs[1].as<uint32_t>();
+  int failures = 0;
+  for (uint32_t g = 0; g < n && failures < 20; ++g) {
+    const double a = pairs[2 * g], b = pairs[2 * g + 1];
+    const bool u = std::isnan(a) || std::isnan(b);
+    const uint32_t want = (a == b ? 1u : 0u) | (a != b ? 2u : 0u) | (a < b ? 4u : 0u) | (a <= b ? 8u : 0u) |
+                          (a > b ? 16u : 0u) | (a >= b ? 32u : 0u) | (u || a == b ? 64u : 0u) |
+                          (!u && a != b ? 128u : 0u) | (u || a < b ? 256u : 0u) | (u || a <= b ? 512u : 0u) |
+                          (u || a > b ? 1024u : 0u) | (u || a >= b ? 2048u : 0u);
+    if (o[g] == want) continue;
+    ++failures;
+    ADD_FAILURE() << "a=" << a << " b=" << b << std::hex << " got 0x" << o[g] << " want 0x" << want;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(All, Float64, testing::ValuesIn(kConfigs), config_name);
 
 }  // namespace
