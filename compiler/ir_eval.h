@@ -291,6 +291,11 @@ E(FToS64Hi) { return hi32(ftos64(a)); }
 // float16 arithmetic: float32 results rounded to half (NaN canonical as for float32).
 E(RoundF16) { return canonical_nan(U(math::half_to_float(math::float_to_half(F(a))))); }
 #undef E
+}  // namespace mosaic::ir::eval
+
+#include "compiler/ir_eval_f64.h"
+
+namespace mosaic::ir::eval {
 
 // Scalar evaluation for folding.
 inline u32 pure(Op op, u32 a, u32 b, u32 c, u32 d) {

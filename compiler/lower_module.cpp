@@ -10,7 +10,6 @@ namespace {
 
 bool capability_supported(spv::Capability cap) {
   switch (cap) {
-    case spv::Capability::Float64: case spv::Capability::Int64Atomics:
     case spv::Capability::VariablePointers: case spv::Capability::VariablePointersStorageBuffer:
     case spv::Capability::StorageInputOutput16: case spv::Capability::GroupNonUniformPartitionedNV:
     case spv::Capability::GroupNonUniformRotateKHR:

@@ -46,7 +46,7 @@ struct Codegen {
   llvm::AllocaInst* helper = nullptr;    // <W x i1>: demoted / helper lanes
   llvm::AllocaInst* killed = nullptr;
   llvm::AllocaInst* steps = nullptr;     // i64 budget left
-  llvm::AllocaInst* scratch = nullptr;   // [5 x W x i32] thunk operands
+  llvm::AllocaInst* scratch = nullptr;   // [8 x W x i32] thunk operands
   llvm::AllocaInst* image_area = nullptr;
   llvm::Constant* zero_word = nullptr;   // what out-of-bounds scalar loads read
 
@@ -70,6 +70,8 @@ struct Codegen {
 
   // jit_codegen_ops.cpp: the value of a pure op on all lanes (<W x i32>).
   llvm::Value* pure(const ir::Inst& in);
+  // jit_codegen_f64.cpp: an inlined double op, nullptr when it takes mosaic_jit_pure.
+  llvm::Value* pure_f64(const ir::Inst& in);
   // jit_codegen_memory.cpp
   void memory(uint32_t index, llvm::Value* mask);
   void image(const ir::Inst& in, llvm::Value* mask);
