@@ -30,7 +30,8 @@ Status Module::create(std::span<const uint32_t> words, std::unique_ptr<Module>& 
     e.stage = static_cast<abi::Stage>(m.operand(in, 0));
     e.name = m.string_at(in, 2);
     e.supported = e.stage == abi::Stage::kCompute || e.stage == abi::Stage::kVertex || e.stage == abi::Stage::kFragment ||
-                  e.stage == abi::Stage::kGeometry;
+                  e.stage == abi::Stage::kGeometry || e.stage == abi::Stage::kTessellationControl ||
+                  e.stage == abi::Stage::kTessellationEvaluation;
     mod->entry_points_.push_back(e);
   }
   mod->words_ = std::move(m.words);
@@ -61,6 +62,7 @@ void reflect(const ir::Program& p, Reflection& r) {
   r.outputs = p.outputs;
   r.builtin_outputs = p.builtin_outputs;
   r.geometry = p.geometry;
+  r.tess = p.tess;
   r.reads_point_coord = p.reads_point_coord;
   r.discards = p.discards;
   r.early_fragment_tests = p.early_fragment_tests;

@@ -65,6 +65,7 @@ struct Reflection {
   std::vector<ir::InterfaceVar> inputs, outputs;  // Location variables
   uint32_t builtin_outputs = 0;  // ir::Program::builtin_outputs bits
   ir::GeometryInfo geometry;     // geometry stage: input primitive, output strips, limits
+  ir::TessInfo tess;             // tessellation stages: the execution modes this stage declares
   bool reads_point_coord = false;
   bool discards = false;
   bool early_fragment_tests = false;

@@ -1,5 +1,6 @@
 // Reference interpreter: construct tree execution with lane masks, and the
 // pure per-lane operations. See interp.h for the lockstep workgroup model.
+#include <algorithm>
 #include <cstring>
 
 #include "compiler/interp_state.h"
@@ -214,12 +215,17 @@ Status run_workgroup(const Program& p, uint32_t simd_width, const abi::Resources
 Status run_simd_group(const Program& p, const abi::Resources& res, abi::SimdGroup& g, const Limits& limits) {
   if (p.stage == abi::Stage::kCompute) return Status::error(StatusCode::kInvalidArgument, "compute programs run per workgroup");
   const uint32_t W = g.lane_count;
-  if (W == 0 || W > abi::kMaxSimdWidth) return Status::error(StatusCode::kInvalidArgument, "lane count must be 1..16");
+  // A tessellation control patch of more invocations than a SIMD group runs
+  // as one group of up to kMaxPatchVertices lockstep lanes (raster/tessellation_stage.cpp).
+  const uint32_t max_lanes = p.stage == abi::Stage::kTessellationControl ? abi::kMaxPatchVertices : abi::kMaxSimdWidth;
+  if (W == 0 || W > max_lanes) return Status::error(StatusCode::kInvalidArgument, "lane count must be 1..16 (32 for a patch)");
   State s(p, res);
-  s.init(W, W, limits.max_steps);
+  s.init(W, std::min(W, abi::kMaxSimdWidth), limits.max_steps);
   s.inputs = g.inputs;
   s.outputs = g.outputs;
   s.geometry = g.geometry;
+  s.shared = g.patch;
+  s.shared_size = g.patch_size;
   std::vector<uint8_t> mask(W, 0);
   for (uint32_t l = 0; l < W; ++l) {
     bool live = (g.exec_mask >> l) & 1u, helper = (g.helper_mask >> l) & 1u;
@@ -238,6 +244,9 @@ Status run_simd_group(const Program& p, const abi::Resources& res, abi::SimdGrou
     s.set_builtin(Builtin::kViewIndex, 0, l, g.view_index);
     s.set_builtin(Builtin::kPrimitiveId, 0, l, at(g.primitive_id));
     s.set_builtin(Builtin::kInvocationId, 0, l, at(g.invocation_id));
+    for (uint32_t k = 0; k < 3; ++k)
+      s.set_builtin(Builtin::kTessCoord, k, l, at(reinterpret_cast<const uint32_t*>(g.tess_coord[k])));
+    s.set_builtin(Builtin::kPatchVertices, 0, l, g.patch_vertices);
     s.set_builtin(Builtin::kSubgroupSize, 0, l, kSubgroupSize);
     s.set_builtin(Builtin::kSubgroupLocalInvocationId, 0, l, l % kSubgroupSize);
   }

@@ -109,7 +109,7 @@ enum class Space : uint8_t {
   kStorageBuffer,  // SSBO (incl. Uniform+BufferBlock)
   kUniform,        // UBO
   kPushConstant,
-  kWorkgroup,      // shared by the workgroup
+  kWorkgroup,      // shared by the workgroup (tessellation: the patch's memory, abi::kMaxPatchVertices)
   kPrivate,        // per lane: Private and Function variables
   kInput,          // per lane: stage inputs, byte offset = abi slot * 4
   kOutput,         // per lane: stage outputs, byte offset = abi slot * 4
@@ -124,7 +124,8 @@ enum class Builtin : uint8_t {
   kVertexIndex, kInstanceIndex, kFragCoord, kFrontFacing, kHelperInvocation,
   kBaseVertex, kBaseInstance, kDrawIndex,  // shaderDrawParameters: the same for every lane of a draw
   kViewIndex,                              // multiview: the view being drawn, the same for every lane
-  kPrimitiveId, kInvocationId,             // geometry: gl_PrimitiveIDIn, gl_InvocationID
+  kPrimitiveId, kInvocationId,             // geometry: gl_PrimitiveIDIn, gl_InvocationID (tessellation: gl_PrimitiveID too)
+  kTessCoord, kPatchVertices,              // tessellation: gl_TessCoord, gl_PatchVerticesIn
   kCount_
 };
 const char* builtin_name(Builtin b);
@@ -242,9 +243,23 @@ struct GeometryInfo {
   uint32_t invocations = 1;     // Invocations
 };
 
+// Tessellation execution modes; either stage may declare them, the pipeline
+// merges the two (0: not declared by this stage).
+enum class TessDomainKind : uint8_t { kNone, kTriangles, kQuads, kIsolines };
+enum class TessSpacingKind : uint8_t { kNone, kEqual, kFractionalEven, kFractionalOdd };
+enum class TessOrder : uint8_t { kNone, kCw, kCcw };
+struct TessInfo {
+  uint32_t output_vertices = 0;  // OutputVertices
+  TessDomainKind domain = TessDomainKind::kNone;
+  TessSpacingKind spacing = TessSpacingKind::kNone;
+  TessOrder order = TessOrder::kNone;
+  bool point_mode = false;
+};
+
 struct Program {
   abi::Stage stage = abi::Stage::kCompute;
   GeometryInfo geometry;  // stage kGeometry
+  TessInfo tess;          // tessellation stages
   std::vector<InterfaceVar> inputs, outputs;
   uint32_t builtin_outputs = 0;  // bit per abi output slot group: 1 Position, 2 PointSize, 4 FragDepth, 8 ClipDistance,
                                  // 16 SecondColor (Index 1), 32 CullDistance, 64 PrimitiveId

@@ -31,7 +31,7 @@ const char* builtin_name(Builtin b) {
                                       "NumWorkgroups", "WorkgroupSize", "SubgroupSize", "SubgroupLocalInvocationId",
                                       "VertexIndex", "InstanceIndex", "FragCoord", "FrontFacing", "HelperInvocation",
                                       "BaseVertex", "BaseInstance", "DrawIndex", "ViewIndex", "PrimitiveId",
-                                      "InvocationId"};
+                                      "InvocationId", "TessCoord", "PatchVertices"};
   auto i = static_cast<size_t>(b);
   return i < sizeof(names) / sizeof(names[0]) ? names[i] : "?";
 }

@@ -109,6 +109,7 @@ struct Ctx {
   std::unordered_map<uint32_t, int32_t> builtin_of;  // variable id -> SPIR-V BuiltIn
   std::unordered_map<uint32_t, uint32_t> set_of, binding_of, spec_id_of, location_of, component_of, index_of;
   std::unordered_map<uint32_t, uint8_t> interp_of;  // bit 0 Flat, 1 NoPerspective, 2 Centroid, 3 Sample
+  std::unordered_map<uint32_t, bool> patch_of;      // Patch-decorated (tessellation per-patch) variables
   std::unordered_map<uint64_t, Reg> const_cache;
   uint32_t glsl_set = 0;  // id of the GLSL.std.450 import
 

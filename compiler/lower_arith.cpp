@@ -278,6 +278,10 @@ bool lower_arith_inst(Ctx& c, const spirv::Instruction& in) {
       // A subgroup's lanes run in lockstep in every backend: nothing to wait for.
       uint32_t scope = 0;
       if (c.const_u32(c.m.operand(in, 0), scope) && scope == static_cast<uint32_t>(spv::Scope::Subgroup)) return true;
+      // Tessellation control: all invocations of a patch are the lanes of one
+      // SIMD group (raster/tessellation_stage.cpp), which every backend runs in
+      // lockstep, so each store before the barrier is done for every lane first.
+      if (c.p.stage == abi::Stage::kTessellationControl) return true;
       ir::Inst b;
       b.op = ir::Op::kBarrier;
       c.emit_inst(b);

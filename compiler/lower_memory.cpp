@@ -30,6 +30,8 @@ int32_t map_builtin(int32_t spv_builtin) {
     case spv::BuiltIn::DrawIndex: return static_cast<int32_t>(ir::Builtin::kDrawIndex);
     case spv::BuiltIn::ViewIndex: return static_cast<int32_t>(ir::Builtin::kViewIndex);
     case spv::BuiltIn::InvocationId: return static_cast<int32_t>(ir::Builtin::kInvocationId);
+    case spv::BuiltIn::TessCoord: return static_cast<int32_t>(ir::Builtin::kTessCoord);
+    case spv::BuiltIn::PatchVertices: return static_cast<int32_t>(ir::Builtin::kPatchVertices);
     default: return derived_builtin(spv_builtin);
   }
 }
@@ -73,6 +75,10 @@ void builtin_member(Ctx& c, Ptr& p, const TypeInfo& t, uint32_t k) {
     if (slot < 0) { p.space = ir::Space::kNone; return; }  // e.g. PrimitiveShadingRate: rejected if written
     p.imm = static_cast<uint32_t>(slot) * 4u;
     c.p.builtin_outputs |= output_bit(slot);
+  } else if (p.space == ir::Space::kWorkgroup) {  // tessellation: a vertex's slots in the patch memory
+    int32_t slot = output_slot(t.member_builtin[k]);
+    if (slot < 0 || slot == int32_t(abi::kSlotPrimitiveId)) { p.space = ir::Space::kNone; return; }
+    p.imm += static_cast<uint32_t>(slot) * 4u;
   } else {
     p.builtin = map_builtin(t.member_builtin[k]);
   }
@@ -450,13 +456,29 @@ void lower_global_variable(Ctx& c, const spirv::Instruction& in) {
       bool out = sc == spv::StorageClass::Output;
       auto b = c.builtin_of.find(id);
       auto loc = c.location_of.find(id);
-      // Geometry inputs other than PrimitiveIdIn / InvocationId are arrays over the input vertices.
-      const bool per_vertex = !out && c.p.stage == abi::Stage::kGeometry && b == c.builtin_of.end() &&
-                              t.op == static_cast<uint16_t>(Op::OpTypeArray);
+      const abi::Stage st = c.p.stage;
+      const bool tcs = st == abi::Stage::kTessellationControl, tes = st == abi::Stage::kTessellationEvaluation;
+      // Tessellation control outputs and evaluation inputs are the patch's
+      // memory (abi::kMaxPatchVertices): patch constants first, then the vertices.
+      const bool patch_mem = (tcs && out) || (tes && !out);
+      const bool patch_const = c.patch_of.count(id) != 0;
+      // Geometry and tessellation control inputs other than built-ins such as
+      // PrimitiveIdIn / InvocationId are arrays over the input vertices, and so
+      // are the patch memory's variables other than the patch constants.
+      const bool per_vertex = ((!out && (st == abi::Stage::kGeometry || tcs)) || (patch_mem && !patch_const)) &&
+                              b == c.builtin_of.end() && t.op == static_cast<uint16_t>(Op::OpTypeArray);
       const uint32_t vtype = per_vertex ? t.elem : p.type;
       const TypeInfo& vt = c.type(vtype);
+      const uint32_t base = patch_mem && per_vertex ? abi::kSlotCount * 4u : 0u;
       p.vertex_array = per_vertex;
-      if (b != c.builtin_of.end()) {
+      const bool tess_level = b != c.builtin_of.end() && (b->second == int32_t(spv::BuiltIn::TessLevelOuter) ||
+                                                          b->second == int32_t(spv::BuiltIn::TessLevelInner));
+      if (tess_level) {
+        if (!patch_mem) { p.space = ir::Space::kNone; break; }
+        p.space = ir::Space::kWorkgroup;
+        p.imm = 4u * (b->second == int32_t(spv::BuiltIn::TessLevelOuter) ? abi::kPatchSlotTessLevelOuter
+                                                                           : abi::kPatchSlotTessLevelInner);
+      } else if (b != c.builtin_of.end()) {
         if (out) {
           int32_t slot = output_slot(b->second);
           if (slot < 0) { p.space = ir::Space::kNone; break; }
@@ -464,8 +486,8 @@ void lower_global_variable(Ctx& c, const spirv::Instruction& in) {
           p.imm = static_cast<uint32_t>(slot) * 4u;
           c.p.builtin_outputs |= output_bit(slot);
         } else if (b->second == static_cast<int32_t>(spv::BuiltIn::PrimitiveId)) {
-          // gl_PrimitiveIDIn; the fragment stage's gl_PrimitiveID is not supported yet.
-          p.builtin = c.p.stage == abi::Stage::kGeometry ? static_cast<int32_t>(ir::Builtin::kPrimitiveId) : -1;
+          // gl_PrimitiveIDIn (tessellation: the patch); the fragment stage's gl_PrimitiveID is not supported yet.
+          p.builtin = st == abi::Stage::kGeometry || tcs || tes ? static_cast<int32_t>(ir::Builtin::kPrimitiveId) : -1;
           if (p.builtin < 0) p.space = ir::Space::kNone;
         } else if (b->second == int32_t(spv::BuiltIn::PointCoord)) {
           p.space = ir::Space::kInput;
@@ -473,13 +495,14 @@ void lower_global_variable(Ctx& c, const spirv::Instruction& in) {
           c.p.reads_point_coord = true;
         } else {
           p.builtin = map_builtin(b->second);
-          if (p.builtin == static_cast<int32_t>(ir::Builtin::kInvocationId) && c.p.stage != abi::Stage::kGeometry)
-            p.builtin = -1;  // tessellation control: not supported
+          if (p.builtin == static_cast<int32_t>(ir::Builtin::kInvocationId) && st != abi::Stage::kGeometry && !tcs)
+            p.builtin = -1;
           if (p.builtin < 0) p.space = ir::Space::kNone;  // unknown built-in: rejected at first use
         }
       } else if (vt.op == static_cast<uint16_t>(Op::OpTypeStruct) && !vt.member_builtin.empty() && vt.member_builtin[0] >= 0) {
         p.builtin_members = 1;
-        p.space = out ? ir::Space::kOutput : per_vertex ? ir::Space::kInput : ir::Space::kNone;
+        p.space = patch_mem ? ir::Space::kWorkgroup : out ? ir::Space::kOutput : per_vertex ? ir::Space::kInput : ir::Space::kNone;
+        p.imm = base;
       } else if (loc != c.location_of.end() && out && c.index_of.count(id) && c.index_of[id] == 1) {
         // Dual-source blending: one second source, at location 0 (maxFragmentDualSrcAttachments = 1).
         uint32_t comp = c.component_of.count(id) ? c.component_of[id] : 0;
@@ -494,9 +517,9 @@ void lower_global_variable(Ctx& c, const spirv::Instruction& in) {
       } else if (loc != c.location_of.end()) {
         uint32_t comp = c.component_of.count(id) ? c.component_of[id] : 0;
         if (loc->second + locations(c, vtype) > abi::kMaxLocations) { c.unsupported("location beyond 31"); return; }
-        p.space = out ? ir::Space::kOutput : ir::Space::kInput;
+        p.space = patch_mem ? ir::Space::kWorkgroup : out ? ir::Space::kOutput : ir::Space::kInput;
         p.interface_layout = true;
-        p.imm = (loc->second * 4 + comp) * 4;
+        p.imm = base + (loc->second * 4 + comp) * 4;
         ir::InterfaceVar v;
         v.location = loc->second;
         v.component = comp;

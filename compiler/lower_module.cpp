@@ -41,6 +41,28 @@ void geometry_mode(const spirv::SpirvModule& m, const spirv::Instruction& in, ir
   }
 }
 
+// Tessellation execution modes (either stage may declare them).
+void tess_mode(const spirv::SpirvModule& m, const spirv::Instruction& in, ir::TessInfo& t) {
+  using M = spv::ExecutionMode;
+  switch (static_cast<M>(m.operand(in, 1))) {
+    case M::OutputVertices: t.output_vertices = m.operand(in, 2); break;
+    case M::Triangles: t.domain = ir::TessDomainKind::kTriangles; break;
+    case M::Quads: t.domain = ir::TessDomainKind::kQuads; break;
+    case M::Isolines: t.domain = ir::TessDomainKind::kIsolines; break;
+    case M::SpacingEqual: t.spacing = ir::TessSpacingKind::kEqual; break;
+    case M::SpacingFractionalEven: t.spacing = ir::TessSpacingKind::kFractionalEven; break;
+    case M::SpacingFractionalOdd: t.spacing = ir::TessSpacingKind::kFractionalOdd; break;
+    case M::VertexOrderCw: t.order = ir::TessOrder::kCw; break;
+    case M::VertexOrderCcw: t.order = ir::TessOrder::kCcw; break;
+    case M::PointMode: t.point_mode = true; break;
+    default: break;
+  }
+}
+
+bool is_tessellation(abi::Stage s) {
+  return s == abi::Stage::kTessellationControl || s == abi::Stage::kTessellationEvaluation;
+}
+
 }  // namespace
 
 Status lower_entry_point(const spirv::SpirvModule& m, const std::string& name, abi::Stage stage, ir::Program& out) {
@@ -63,8 +85,8 @@ Status lower_entry_point(const spirv::SpirvModule& m, const std::string& name, a
   }
   if (!fn) return Status::error(StatusCode::kInvalidArgument, "no entry point '" + name + "' for this stage");
   if (stage != abi::Stage::kCompute && stage != abi::Stage::kVertex && stage != abi::Stage::kFragment &&
-      stage != abi::Stage::kGeometry)
-    return Status::error(StatusCode::kUnsupported, "only vertex, geometry, fragment and compute entry points are lowered");
+      stage != abi::Stage::kGeometry && !is_tessellation(stage))
+    return Status::error(StatusCode::kUnsupported, "only vertex, tessellation, geometry, fragment and compute entry points are lowered");
   out.stage = stage;
   out.entry_name = name;
   collect_decorations(c);
@@ -82,6 +104,7 @@ Status lower_entry_point(const spirv::SpirvModule& m, const std::string& name, a
           for (int i = 0; i < 3; ++i) out.local_size[i] = m.operand(in, 2 + static_cast<uint32_t>(i));
         if (m.operand(in, 1) == static_cast<uint32_t>(spv::ExecutionMode::EarlyFragmentTests)) out.early_fragment_tests = true;
         if (stage == abi::Stage::kGeometry) geometry_mode(m, in, out.geometry);
+        if (is_tessellation(stage)) tess_mode(m, in, out.tess);
         break;
       case Op::OpExecutionModeId:
         if (m.operand(in, 0) == fn && m.operand(in, 1) == static_cast<uint32_t>(spv::ExecutionMode::LocalSizeId))
@@ -124,6 +147,8 @@ Status lower_entry_point(const spirv::SpirvModule& m, const std::string& name, a
                                                          std::to_string(abi::kMaxGeometryOutputVertices) + " or Invocations over " +
                                                          std::to_string(abi::kMaxGeometryInvocations));
   }
+  if (out.tess.output_vertices > abi::kMaxPatchVertices)
+    return Status::error(StatusCode::kUnsupported, "tessellation OutputVertices over " + std::to_string(abi::kMaxPatchVertices));
   // Private variables with initialisers: stored before the entry function runs.
   for (const spirv::Instruction& in : m.insts) {
     if (in.opcode == static_cast<uint16_t>(Op::OpFunction)) break;

@@ -79,6 +79,7 @@ void collect_decorations(Ctx& c) {
         case spv::Decoration::Component: c.component_of[target] = arg; break;
         case spv::Decoration::Index: c.index_of[target] = arg; break;
         case spv::Decoration::Flat: c.interp_of[target] |= 1; break;
+        case spv::Decoration::Patch: c.patch_of[target] = true; break;
         case spv::Decoration::NoPerspective: c.interp_of[target] |= 2; break;
         case spv::Decoration::Centroid: c.interp_of[target] |= 4; break;
         case spv::Decoration::Sample: c.interp_of[target] |= 8; break;

@@ -149,7 +149,7 @@ void analyze_uniformity(Program& p) {
         auto b = static_cast<Builtin>(in.imm);
         u = b == Builtin::kWorkgroupId || b == Builtin::kNumWorkgroups || b == Builtin::kWorkgroupSize || b == Builtin::kSubgroupSize ||
             b == Builtin::kBaseVertex || b == Builtin::kBaseInstance || b == Builtin::kDrawIndex ||
-            b == Builtin::kViewIndex;
+            b == Builtin::kViewIndex || b == Builtin::kPatchVertices;
       } else if (in.op == Op::kLoad && (in.space == Space::kUniform || in.space == Space::kPushConstant)) {
         u = (in.src[0] == kNoReg || p.regs[in.src[0]].uniform) && (in.src[1] == kNoReg || p.regs[in.src[1]].uniform);
       }

@@ -13,7 +13,9 @@ constexpr uint32_t kMaxSimdWidth = 16;
 constexpr uint32_t kMaxWorkgroupInvocations = 1024;
 constexpr uint32_t kMaxLocations = 32;
 
-enum class Stage : uint32_t { kVertex = 0, kGeometry = 3, kFragment = 4, kCompute = 5 };  // SPIR-V ExecutionModel values
+enum class Stage : uint32_t {  // SPIR-V ExecutionModel values
+  kVertex = 0, kTessellationControl = 1, kTessellationEvaluation = 2, kGeometry = 3, kFragment = 4, kCompute = 5
+};
 
 // ---- Resources ---------------------------------------------------------------
 
@@ -163,7 +165,21 @@ constexpr uint32_t kMaxGeometryInputVertices = 6;  // triangles with adjacency
 constexpr uint32_t kMaxGeometryOutputVertices = 256;
 constexpr uint32_t kMaxGeometryInvocations = 32;
 constexpr uint32_t kGeometryInputSlots = kSlotCount * kMaxGeometryInputVertices;
-inline uint32_t input_slot_count(Stage s) { return s == Stage::kGeometry ? kGeometryInputSlots : kSlotCount; }
+// Tessellation. A tessellation control stage reads per-vertex input arrays
+// as a geometry stage does (vertex v's slot s is input slot v * kSlotCount + s,
+// up to kMaxPatchVertices vertices). Its outputs are the patch's memory,
+// shared by all invocations of the patch (Space kWorkgroup: SimdGroup::patch):
+// words [0, kSlotCount) are the patch constants (Patch-decorated locations,
+// TessLevelOuter / TessLevelInner at the slots below), then vertex v's slots at
+// (1 + v) * kSlotCount. The evaluation stage reads the same memory.
+constexpr uint32_t kMaxPatchVertices = 32;  // maxTessellationPatchSize
+constexpr uint32_t kTessInputSlots = kSlotCount * kMaxPatchVertices;
+constexpr uint32_t kPatchSlotTessLevelOuter = kSlotPosition;      // 4 words of the patch constants
+constexpr uint32_t kPatchSlotTessLevelInner = kSlotPosition + 4;  // 2 words
+constexpr uint32_t patch_memory_words(uint32_t vertices) { return (1 + vertices) * kSlotCount; }
+inline uint32_t input_slot_count(Stage s) {
+  return s == Stage::kGeometry ? kGeometryInputSlots : s == Stage::kTessellationControl ? kTessInputSlots : kSlotCount;
+}
 
 // What a geometry SIMD group emits (one lane = one input primitive x
 // invocation): EmitVertex appends the lane's current outputs[slots[k]] to its
@@ -206,6 +222,14 @@ struct SimdGroup {
   const uint32_t* primitive_id = nullptr;
   const uint32_t* invocation_id = nullptr;
   GeometryOutput* geometry = nullptr;
+  // Tessellation: the patch's memory (see kMaxPatchVertices; control: read and
+  // written by every lane of the patch, evaluation: read), gl_PatchVerticesIn,
+  // and gl_TessCoord per lane (evaluation). primitive_id is gl_PrimitiveID and
+  // invocation_id the control stage's gl_InvocationID.
+  uint8_t* patch = nullptr;
+  uint32_t patch_size = 0;  // bytes; accesses past it read 0 and drop writes
+  uint32_t patch_vertices = 0;
+  const float* tess_coord[3] = {nullptr, nullptr, nullptr};
 };
 
 // ---- Entry points ----------------------------------------------------------------

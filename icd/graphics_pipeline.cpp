@@ -26,25 +26,26 @@ VkResult compile_stage(const VkPipelineShaderStageCreateInfo& s, abi::Stage stag
   return check_subgroup_size(s, out->reflection(), kWhere);
 }
 
+uint32_t output_count(const Reflection& r) {
+  uint32_t n = 0;
+  for (const ir::InterfaceVar& o : r.outputs) n = std::max(n, o.location * 4 + o.component + o.slots);
+  return n;
+}
+
 // The varyings as the rasterizer interpolates them: the fragment stage's
 // inputs decide interpolation; every slot the last pre-rasterization stage
-// (geometry, else vertex) writes is carried.
-void fill_interface(const Shader& vs, const Shader* gs, const Shader* fs, raster::ShaderInterface& io) {
+// (geometry, else tessellation evaluation, else vertex) writes is carried.
+void fill_interface(const Shader& vs, const Shader* tes, const Shader* gs, const Shader* fs, raster::ShaderInterface& io) {
   io = raster::ShaderInterface{};
-  auto output_count = [](const Reflection& r) {
-    uint32_t n = 0;
-    for (const ir::InterfaceVar& o : r.outputs) n = std::max(n, o.location * 4 + o.component + o.slots);
-    return n;
-  };
   const Reflection& v = vs.reflection();
-  const Reflection& last = gs ? gs->reflection() : v;
+  const Reflection& last = gs ? gs->reflection() : tes ? tes->reflection() : v;
   io.varying_count = output_count(last);
   io.writes_point_size = last.builtin_outputs & 2;
   io.writes_clip_distance = last.builtin_outputs & 8;
   io.vertex_output_count = output_count(v);
   io.vertex_writes_point_size = v.builtin_outputs & 2;
   io.vertex_writes_clip_distance = v.builtin_outputs & 8;
-  io.writes_cull_distance = !gs && (v.builtin_outputs & 32);  // a geometry stage's are not carried yet
+  io.writes_cull_distance = !gs && !tes && (v.builtin_outputs & 32);  // a geometry or evaluation stage's are not carried yet
   if (!fs) return;
   const Reflection& f = fs->reflection();
   for (const ir::InterfaceVar& in : f.inputs) {
@@ -65,6 +66,40 @@ void fill_interface(const Shader& vs, const Shader* gs, const Shader* fs, raster
   io.reads_point_coord = f.reads_point_coord;
   io.fragment_has_side_effects = f.has_side_effects;
   io.early_fragment_tests = f.early_fragment_tests;
+}
+
+// Both tessellation stages' entries and their execution modes merged (either
+// may declare each; spacing and order default to equal and counter-clockwise).
+VkResult link_tessellation(const Shader& tcs, const Shader& tes, raster::TessellationState& ts) {
+  const ir::TessInfo& a = tcs.reflection().tess;
+  const ir::TessInfo& b = tes.reflection().tess;
+  ts.control = tcs.entry();
+  ts.evaluation = tes.entry();
+  ts.output_vertices = a.output_vertices ? a.output_vertices : b.output_vertices;
+  if (ts.output_vertices == 0 || ts.output_vertices > abi::kMaxPatchVertices)
+    MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: tessellation OutputVertices missing or over %u", kWhere, abi::kMaxPatchVertices);
+  if (ts.patch_control_points == 0 || ts.patch_control_points > abi::kMaxPatchVertices)
+    MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: patchControlPoints %u is not in [1, %u]", kWhere, ts.patch_control_points,
+                abi::kMaxPatchVertices);
+  const ir::TessDomainKind domain = a.domain != ir::TessDomainKind::kNone ? a.domain : b.domain;
+  if (domain == ir::TessDomainKind::kNone)
+    MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: no tessellation primitive mode (Triangles, Quads, Isolines)", kWhere);
+  const ir::TessSpacingKind spacing = a.spacing != ir::TessSpacingKind::kNone ? a.spacing : b.spacing;
+  const ir::TessOrder order = a.order != ir::TessOrder::kNone ? a.order : b.order;
+  raster::TessMode& m = ts.mode;
+  m.domain = domain == ir::TessDomainKind::kTriangles ? raster::TessDomain::Triangles
+             : domain == ir::TessDomainKind::kQuads   ? raster::TessDomain::Quads
+                                                      : raster::TessDomain::Isolines;
+  m.spacing = spacing == ir::TessSpacingKind::kFractionalEven  ? raster::TessSpacing::FractionalEven
+              : spacing == ir::TessSpacingKind::kFractionalOdd ? raster::TessSpacing::FractionalOdd
+                                                               : raster::TessSpacing::Equal;
+  m.ccw = order != ir::TessOrder::kCw;
+  m.point_mode = a.point_mode || b.point_mode;
+  const Reflection& e = tes.reflection();
+  ts.evaluation_output_count = output_count(e);
+  ts.evaluation_writes_clip_distance = e.builtin_outputs & 8;
+  ts.evaluation_writes_point_size = e.builtin_outputs & 2;
+  return VK_SUCCESS;
 }
 
 // The parts the create info gives itself: its VkGraphicsPipelineLibraryCreateInfoEXT's,
@@ -100,18 +135,26 @@ VkResult add_direct_parts(const VkGraphicsPipelineCreateInfo& ci, VkGraphicsPipe
       if (!(parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT)) continue;
       StageSource src;
       r = compile_stage(st, abi::Stage::kGeometry, src, p->geometry);
+    } else if (st.stage == VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT ||
+               st.stage == VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT) {
+      if (!(parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT)) continue;
+      StageSource src;
+      const bool control = st.stage == VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT;
+      r = compile_stage(st, control ? abi::Stage::kTessellationControl : abi::Stage::kTessellationEvaluation, src,
+                        control ? p->tess_control : p->tess_evaluation);
     } else if (st.stage == VK_SHADER_STAGE_FRAGMENT_BIT) {
       if (!(parts & VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT)) continue;
       StageSource src;
       r = compile_stage(st, abi::Stage::kFragment, src, p->fragment);
     } else {
-      // Tessellation stages are not reported.
       MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: shader stage 0x%x not supported", kWhere, unsigned(st.stage));
     }
     if (r != VK_SUCCESS) return r;
   }
   if ((parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT) && !p->vertex)
     MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: pre-rasterization shader state without a vertex shader", kWhere);
+  if (bool(p->tess_control) != bool(p->tess_evaluation))
+    MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: a tessellation control shader needs an evaluation shader and the reverse", kWhere);
   p->parts |= parts;
   return VK_SUCCESS;
 }
@@ -131,6 +174,8 @@ VkResult add_library_parts(const VkPipelineLibraryCreateInfoKHR& libs, Pipeline*
     if (lib->parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT) {
       p->vertex = lib->vertex;
       p->geometry = lib->geometry;
+      p->tess_control = lib->tess_control;
+      p->tess_evaluation = lib->tess_evaluation;
       p->vertex_source = lib->vertex_source;
     }
     if (lib->parts & VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT) p->fragment = lib->fragment;
@@ -154,10 +199,18 @@ VkResult link(const VkGraphicsPipelineCreateInfo& ci, bool vertex_compiled, Pipe
     MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: the pipeline lacks parts 0x%x (VkGraphicsPipelineLibraryFlagBitsEXT)", kWhere,
                 unsigned(needed & ~p->parts));
   const raster::Topology topo = p->state.topology;
-  if (!p->geometry && topo > raster::Topology::TriangleFan && !(p->dynamic_mask & kDynTopology))
-    MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: an adjacency topology without a geometry shader", kWhere);
-  // With a geometry stage the vertex outputs feed it, so none are removed.
-  if (p->fragment && !p->geometry) {
+  const bool tess = p->tess_control != nullptr;
+  if (!(p->dynamic_mask & kDynTopology)) {
+    if (tess != (topo == raster::Topology::PatchList))
+      MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: tessellation stages need the patch list topology and the reverse", kWhere);
+    if (!p->geometry && topo > raster::Topology::TriangleFan && topo != raster::Topology::PatchList)
+      MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: an adjacency topology without a geometry shader", kWhere);
+  }
+  if (tess) {
+    if (VkResult r = link_tessellation(*p->tess_control, *p->tess_evaluation, p->state.tessellation)) return r;
+  }
+  // With a geometry or tessellation stage the vertex outputs feed it, so none are removed.
+  if (p->fragment && !p->geometry && !tess) {
     if (!vertex_compiled && (ci.flags & VK_PIPELINE_CREATE_LINK_TIME_OPTIMIZATION_BIT_EXT)) {
       std::unique_ptr<Shader> own;
       Status st = compile(*p->vertex_source.module, p->vertex_source.options, own);
@@ -183,7 +236,7 @@ VkResult link(const VkGraphicsPipelineCreateInfo& ci, bool vertex_compiled, Pipe
     gs.max_vertices = g.max_vertices;
     gs.invocations = g.invocations;
   }
-  fill_interface(*p->vertex, p->geometry.get(), p->fragment.get(), p->state.interface);
+  fill_interface(*p->vertex, p->tess_evaluation.get(), p->geometry.get(), p->fragment.get(), p->state.interface);
   return VK_SUCCESS;
 }
 

@@ -47,9 +47,10 @@ VkResult fill_vertex_input(const VkGraphicsPipelineCreateInfo& ci, raster::DrawS
     }
   }
   if (const VkPipelineInputAssemblyStateCreateInfo* ia = ci.pInputAssemblyState) {
-    // Lists and line strips with adjacency feed a geometry stage (checked at link time).
-    if (ia->topology > VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST_WITH_ADJACENCY)
-      MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateGraphicsPipelines: triangle strips with adjacency and patch topologies are not supported");
+    // Lists and line strips with adjacency feed a geometry stage, patches
+    // tessellation stages (checked at link time).
+    if (ia->topology == VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP_WITH_ADJACENCY || ia->topology > VK_PRIMITIVE_TOPOLOGY_PATCH_LIST)
+      MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateGraphicsPipelines: triangle strips with adjacency are not supported");
     s.topology = raster::Topology(ia->topology);
     s.primitive_restart = ia->primitiveRestartEnable;
   }
@@ -97,6 +98,17 @@ void fill_pre_rasterization(const VkGraphicsPipelineCreateInfo& ci, const Device
         rs->pNext, VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_PROVOKING_VERTEX_STATE_CREATE_INFO_EXT);
     s.provoking_vertex_last = pv && pv->provokingVertexMode == VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT;
   }
+  // Tessellation: the patch size and the domain origin (the stages' modes are
+  // merged at link time). The structure is ignored without tessellation stages.
+  bool tess = false;
+  for (uint32_t i = 0; i < ci.stageCount && ci.pStages; ++i)
+    tess |= ci.pStages[i].stage == VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT;
+  if (const VkPipelineTessellationStateCreateInfo* ts = tess ? ci.pTessellationState : nullptr) {
+    s.tessellation.patch_control_points = ts->patchControlPoints;
+    auto* o = find_in_chain<VkPipelineTessellationDomainOriginStateCreateInfo>(
+        ts->pNext, VK_STRUCTURE_TYPE_PIPELINE_TESSELLATION_DOMAIN_ORIGIN_STATE_CREATE_INFO);
+    s.tessellation.mode.lower_left_origin = o && o->domainOrigin == VK_TESSELLATION_DOMAIN_ORIGIN_LOWER_LEFT;
+  }
 }
 
 void copy_pre_rasterization(const raster::DrawState& f, raster::DrawState& t) {
@@ -114,6 +126,7 @@ void copy_pre_rasterization(const raster::DrawState& f, raster::DrawState& t) {
   t.depth_bias_slope = f.depth_bias_slope;
   t.line_width = f.line_width;
   t.provoking_vertex_last = f.provoking_vertex_last;
+  t.tessellation = f.tessellation;
 }
 
 raster::StencilFace stencil_face(const VkStencilOpState& s) {

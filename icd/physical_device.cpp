@@ -54,7 +54,17 @@ void fill_limits(VkPhysicalDeviceLimits& l) {
   l.maxVertexInputAttributeOffset = 2047;
   l.maxVertexInputBindingStride = 2048;
   l.maxVertexOutputComponents = 128;
-  l.maxTessellationGenerationLevel = 0;
+  // Tessellation (compiler/shader_abi.h, raster/tessellator.h): every vertex of
+  // a patch and the patch constants carry all 32 locations (lavapipe: 64, 32,
+  // 128, 128, 128, 4096, 128, 128).
+  l.maxTessellationGenerationLevel = uint32_t(raster::kMaxTessLevel);
+  l.maxTessellationPatchSize = abi::kMaxPatchVertices;
+  l.maxTessellationControlPerVertexInputComponents = 128;
+  l.maxTessellationControlPerVertexOutputComponents = 128;
+  l.maxTessellationControlPerPatchOutputComponents = 128;
+  l.maxTessellationControlTotalOutputComponents = 4096;
+  l.maxTessellationEvaluationInputComponents = 128;
+  l.maxTessellationEvaluationOutputComponents = 128;
   // Geometry stage (compiler/shader_abi.h): OutputVertices and Invocations
   // are the spec's minimums; every output location (32) can be carried.
   l.maxGeometryShaderInvocations = abi::kMaxGeometryInvocations;

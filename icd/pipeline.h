@@ -31,6 +31,7 @@ struct Pipeline : Object {
   // Shaders are shared with the libraries a pipeline was linked from, so
   // destroying those leaves it whole.
   std::shared_ptr<Shader> vertex, geometry, fragment;  // geometry: optional, part of pre-rasterization
+  std::shared_ptr<Shader> tess_control, tess_evaluation;  // optional (both or neither), part of pre-rasterization
   StageSource vertex_source;  // for VK_PIPELINE_CREATE_LINK_TIME_OPTIMIZATION_BIT_EXT links
   raster::DrawState state;
   uint32_t dynamic_mask = 0;

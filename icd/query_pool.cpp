@@ -49,6 +49,8 @@ void QueryPool::add_counters(uint32_t query, const raster::QueryCounters& c) {
   v[5] += c.clip_invocations;  // CLIPPING_INVOCATIONS
   v[6] += c.clip_primitives;   // CLIPPING_PRIMITIVES
   v[7] += c.fs_invocations;    // FRAGMENT_SHADER_INVOCATIONS
+  v[8] += c.tcs_patches;       // TESSELLATION_CONTROL_SHADER_PATCHES
+  v[9] += c.tes_invocations;   // TESSELLATION_EVALUATION_SHADER_INVOCATIONS
 }
 
 void QueryPool::add_compute_invocations(uint32_t query, uint64_t n) {

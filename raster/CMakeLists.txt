@@ -33,6 +33,8 @@ target_sources(mosaic_raster PRIVATE
   vertex_fetch.cpp
   front_end.cpp
   geometry_stage.cpp
+  tessellator.cpp
+  tessellation_stage.cpp
   clip.cpp
   setup.cpp
   rasterize.cpp

@@ -82,6 +82,8 @@ inline bool primitive_at(Topology topo, bool last_provoking, uint32_t k, uint32_
       if (r % 6 != 5) return false;
       p = {{k - 5, k - 4, k - 3, k - 2, k - 1, k}, 6, uint8_t(last_provoking ? 4 : 0)};
       return true;
+    case Topology::PatchList:  // patches are gathered by the front end, not assembled
+      return false;
   }
   return false;
 }

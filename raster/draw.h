@@ -16,6 +16,7 @@
 #include "compiler/shader_abi.h"
 #include "raster/format.h"
 #include "raster/surface.h"
+#include "raster/tessellator.h"
 #include "raster/thread_pool.h"
 
 namespace mosaic::raster {
@@ -58,6 +59,8 @@ struct RenderTarget {
 enum class Topology : uint8_t {
   PointList, LineList, LineStrip, TriangleList, TriangleStrip, TriangleFan,
   LineListWithAdjacency, LineStripWithAdjacency, TriangleListWithAdjacency,  // only with a geometry stage
+  // Numbered as VkPrimitiveTopology (9, triangle strips with adjacency, is not supported).
+  PatchList = 10,  // only with tessellation stages
 };
 enum class CullMode : uint8_t { None = 0, Front = 1, Back = 2, FrontAndBack = 3 };
 enum class PolygonMode : uint8_t { Fill, Line, Point };
@@ -120,7 +123,7 @@ struct ShaderInterface {
   // Last pre-rasterization stage's outputs = fragment inputs, as 32-bit
   // components [location * 4 + component].
   uint32_t varying_count = 0;  // highest used component + 1
-  // With a geometry stage: the vertex stage's outputs (geometry inputs), as
+  // With a geometry or tessellation stage: the vertex stage's outputs (their inputs), as
   // varying_count, and whether it writes gl_ClipDistance / gl_PointSize.
   uint32_t vertex_output_count = 0;
   bool vertex_writes_clip_distance = false;
@@ -149,6 +152,20 @@ struct GeometryState {
   uint32_t invocations = 1;
 };
 
+// Tessellation stages: both entries, the patch size and the merged execution
+// modes of the two shaders (compiler reflection).
+struct TessellationState {
+  abi::StageEntry control, evaluation;  // control.run_simd_group == nullptr: no tessellation
+  uint32_t patch_control_points = 3;    // input vertices per patch (VkPipelineTessellationStateCreateInfo)
+  uint32_t output_vertices = 3;         // control invocations and output vertices per patch (OutputVertices)
+  TessMode mode;
+  // The evaluation stage's outputs when a geometry stage follows (else the
+  // ShaderInterface's varyings): user slots, gl_ClipDistance, gl_PointSize.
+  uint32_t evaluation_output_count = 0;
+  bool evaluation_writes_clip_distance = false;
+  bool evaluation_writes_point_size = false;
+};
+
 // Counters of the draws that share a query slot (DrawState::query_slot), for
 // the ICD's occlusion and pipeline-statistics queries. Each worker keeps its
 // own per slot; end() sums them.
@@ -162,6 +179,8 @@ struct QueryCounters {
   uint64_t fs_invocations = 0;                 // fragment shader lanes run that are not helpers
   uint64_t gs_invocations = 0;                 // geometry lanes run (input primitives x invocations)
   uint64_t gs_primitives = 0;                  // points, lines and triangles assembled from the geometry strips
+  uint64_t tcs_patches = 0;                    // patches the tessellation control stage ran for
+  uint64_t tes_invocations = 0;                // domain points the evaluation stage shaded
   void add(const QueryCounters& o);
 };
 
@@ -174,6 +193,7 @@ struct DrawState {
   abi::StageEntry vertex;
   abi::StageEntry fragment;
   GeometryState geometry;  // geometry.entry.run_simd_group == nullptr: no geometry stage
+  TessellationState tessellation;  // with topology PatchList
   const abi::Resources* resources = nullptr;  // descriptors and push constants of the draw
   ShaderInterface interface;
 

@@ -76,14 +76,28 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
   std::memset(cache.used, 0, table);
   uint32_t* ids = scratch.alloc_array<uint32_t>(max_verts + abi::kMaxSimdWidth);
   uint32_t vcount = 0;
-  assemble(s.topology, s.provoking_vertex_last, c, restart, seg, p0, p1, [&](const AssembledPrim& p) {
-    prims[prim_count] = p;
-    for (uint32_t i = 0; i < p.count; ++i) {
-      uint32_t id = indexed ? read_index(c, p.pos[i]) : c.first + p.pos[i];
-      prim_slots[prim_count * kMaxPrimVertices + i] = cache.lookup_or_add(id, vcount, ids);
+  // Patches: consecutive runs of patch_control_points positions (chunks hold
+  // whole patches; a last incomplete patch is dropped).
+  const bool tess = s.tessellation.control.run_simd_group != nullptr;
+  const uint32_t patch_n = std::max(s.tessellation.patch_control_points, 1u);
+  uint32_t* patch_slots = nullptr;
+  if (tess) {
+    prim_count = (p1 - p0) / patch_n;
+    patch_slots = scratch.alloc_array<uint32_t>(size_t(prim_count) * patch_n);
+    for (uint32_t k = 0; k < prim_count * patch_n; ++k) {
+      uint32_t id = indexed ? read_index(c, p0 + k) : c.first + p0 + k;
+      patch_slots[k] = cache.lookup_or_add(id, vcount, ids);
     }
-    ++prim_count;
-  });
+  } else {
+    assemble(s.topology, s.provoking_vertex_last, c, restart, seg, p0, p1, [&](const AssembledPrim& p) {
+      prims[prim_count] = p;
+      for (uint32_t i = 0; i < p.count; ++i) {
+        uint32_t id = indexed ? read_index(c, p.pos[i]) : c.first + p.pos[i];
+        prim_slots[prim_count * kMaxPrimVertices + i] = cache.lookup_or_add(id, vcount, ids);
+      }
+      ++prim_count;
+    });
+  }
   if (prim_count == 0) return;
 
   // 2. Vertex fetch and shading, SIMD group by SIMD group, into SoA arrays.
@@ -92,9 +106,10 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
   uint32_t in_comp = 0;
   for (uint32_t a = 0; a < s.attribute_count; ++a) in_comp = std::max(in_comp, (s.attributes[a].location + 1) * 4);
   in_comp = std::min<uint32_t>(in_comp, kMaxVaryingComponents);
-  // With a geometry stage the vertex outputs are its inputs, not the varyings.
+  // With a geometry or tessellation stage the vertex outputs are its inputs, not the varyings.
   const bool geometry = s.geometry.entry.run_simd_group != nullptr;
-  uint32_t vc = geometry ? std::min(s.interface.vertex_output_count, kMaxVaryingComponents) : ctx.varying_count;
+  const bool next_stage = geometry || tess;
+  uint32_t vc = next_stage ? std::min(s.interface.vertex_output_count, kMaxVaryingComponents) : ctx.varying_count;
   uint32_t* in_soa = scratch.alloc_array<uint32_t>(size_t(in_comp) * cap);
   uint32_t* out_soa = scratch.alloc_array<uint32_t>(size_t(vc) * cap);
   float* pos_soa = scratch.alloc_array<float>(size_t(4) * cap);
@@ -103,18 +118,18 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
   uint32_t* sink_lanes = scratch.alloc_array<uint32_t>(abi::kMaxSimdWidth);
   std::memset(out_soa, 0, size_t(vc) * cap * 4);
   // gl_ClipDistance outputs, when written; unwritten elements stay 0 (inside).
-  const bool clipd = geometry ? s.interface.vertex_writes_clip_distance : s.interface.writes_clip_distance;
+  const bool clipd = next_stage ? s.interface.vertex_writes_clip_distance : s.interface.writes_clip_distance;
   float* clip_soa = clipd ? scratch.alloc_array<float>(size_t(kMaxClipDistances) * cap) : nullptr;
   if (clipd) std::memset(clip_soa, 0, size_t(kMaxClipDistances) * cap * 4);
   // gl_CullDistance outputs, when written; unwritten elements stay 0 (kept).
   // With a geometry stage its outputs would decide: not carried yet.
-  const bool culld = !geometry && s.interface.writes_cull_distance;
+  const bool culld = !next_stage && s.interface.writes_cull_distance;
   float* cull_soa = culld ? scratch.alloc_array<float>(size_t(kMaxClipDistances) * cap) : nullptr;
   if (culld) std::memset(cull_soa, 0, size_t(kMaxClipDistances) * cap * 4);
   // gl_PointSize, when written: of point primitives, or as the geometry
   // stage's gl_in[].gl_PointSize (else every point has size 1).
-  const bool psized = geometry ? s.interface.vertex_writes_point_size
-                               : s.interface.writes_point_size && s.topology == Topology::PointList;
+  const bool psized = next_stage ? s.interface.vertex_writes_point_size
+                                 : s.interface.writes_point_size && s.topology == Topology::PointList;
   float* psize_soa = psized ? scratch.alloc_array<float>(cap) : nullptr;
   if (psized) std::fill(psize_soa, psize_soa + cap, 1.0f);
   std::memset(pos_soa, 0, size_t(4) * cap * 4);
@@ -178,9 +193,14 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
     qc->ia_vertices += positions;
     qc->ia_primitives += prim_count;
     qc->vs_invocations += vcount;
-    if (!s.rasterizer_discard && !geometry) qc->clip_invocations += prim_count;
+    if (!s.rasterizer_discard && !next_stage) qc->clip_invocations += prim_count;
   }
   BinSink sink{&pass.grid, pass.bins.data(), pass.workers, worker, job.first_task + task, &w.prims, &w.stats, qc};
+  if (tess) {
+    const VertexOutputs vo{out_soa, vc, pos_soa, clip_soa, psize_soa, cap};
+    run_tessellation_stage(pass, ctx, patch_slots, prim_count, p0 / patch_n, vo, worker, sink);
+    return;
+  }
   if (geometry) {
     const VertexOutputs vo{out_soa, vc, pos_soa, clip_soa, psize_soa, cap};
     const uint32_t first_primitive = job.primitive_bases ? job.primitive_bases[chunk] : 0;

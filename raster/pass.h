@@ -60,6 +60,8 @@ struct WorkerState {
   RenderStats stats;
   std::vector<QueryCounters> queries;  // per query slot of the pass
   TileBuffers tile;
+  Arena patch_scratch;  // tessellation: one patch's evaluation outputs, reset per patch
+  Tessellation tessellation;  // the tessellator's output, reused
 };
 
 struct PassState {
@@ -112,6 +114,14 @@ struct AssembledPrim;
 void run_geometry_stage(PassState& pass, const DrawContext& ctx, const AssembledPrim* prims, const uint32_t* prim_slots,
                         uint32_t prim_count, uint32_t first_primitive, const VertexOutputs& vo, Arena& scratch,
                         BinSink& sink);
+
+// Runs the tessellation stages over a task's patches (patch_slots:
+// patch_control_points vertex slots each; PrimitiveId first_patch + p): the
+// control stage per patch, the tessellator, the evaluation stage over the
+// domain points, then the geometry stage or clip, setup and bin of the
+// generated primitives, patch by patch in order (tessellation_stage.cpp).
+void run_tessellation_stage(PassState& pass, const DrawContext& ctx, const uint32_t* patch_slots, uint32_t patch_count,
+                            uint32_t first_patch, const VertexOutputs& vo, unsigned worker, BinSink& sink);
 
 // Back end of one tile.
 void run_tile(PassState& pass, uint32_t tile, unsigned worker);

@@ -17,6 +17,11 @@ namespace mosaic::raster {
 
 using namespace detail;
 
+namespace {
+// Patches per front-end task: each may make thousands of primitives.
+constexpr uint32_t kPatchesPerChunk = 8;
+}  // namespace
+
 void RenderStats::add(const RenderStats& o) {
   primitives_in += o.primitives_in;
   primitives_culled += o.primitives_culled;
@@ -44,6 +49,8 @@ void QueryCounters::add(const QueryCounters& o) {
   fs_invocations += o.fs_invocations;
   gs_invocations += o.gs_invocations;
   gs_primitives += o.gs_primitives;
+  tcs_patches += o.tcs_patches;
+  tes_invocations += o.tes_invocations;
 }
 
 struct Renderer::Impl {
@@ -187,8 +194,15 @@ void Renderer::draw(const DrawState& state, const DrawCall& call) {
   Impl& m = *impl_;
   PassState& p = m.pass;
   if (!m.active || call.count == 0 || call.instance_count == 0) return;
-  // Adjacency topologies exist only for a geometry stage (anything else: invalid usage, nothing drawn).
-  if (state.topology > Topology::TriangleFan && !state.geometry.entry.run_simd_group) return;
+  // Adjacency topologies exist only for a geometry stage, patches only and
+  // always with tessellation (anything else: invalid usage, nothing drawn).
+  const bool tess = state.tessellation.control.run_simd_group && state.tessellation.evaluation.run_simd_group;
+  if (state.topology > Topology::TriangleFan && state.topology != Topology::PatchList && !state.geometry.entry.run_simd_group)
+    return;
+  if (tess != (state.topology == Topology::PatchList)) return;
+  if (tess && (state.tessellation.patch_control_points == 0 || state.tessellation.patch_control_points > abi::kMaxPatchVertices ||
+               state.tessellation.output_vertices == 0 || state.tessellation.output_vertices > abi::kMaxPatchVertices))
+    return;
   double t0 = now_ms();
   if (state.query_slot != kNoQuerySlot)  // workers index their counters without checks
     for (auto& w : p.ws)
@@ -201,7 +215,9 @@ void Renderer::draw(const DrawState& state, const DrawCall& call) {
   DrawJob job;
   job.ctx = &ctx;
   job.call = &call;
-  job.chunk_positions = m.prims_per_chunk * positions_per_primitive(state.topology);
+  // A patch makes up to thousands of primitives: a few patches per task.
+  job.chunk_positions = tess ? kPatchesPerChunk * state.tessellation.patch_control_points
+                             : m.prims_per_chunk * positions_per_primitive(state.topology);
   job.chunks = (call.count + job.chunk_positions - 1) / job.chunk_positions;
   std::vector<uint32_t> seg;
   if (call.index_buffer && state.primitive_restart) {
@@ -217,7 +233,7 @@ void Renderer::draw(const DrawState& state, const DrawCall& call) {
     job.segment_starts = nullptr;
   }
   std::vector<uint32_t> bases;
-  if (state.geometry.entry.run_simd_group) {
+  if (state.geometry.entry.run_simd_group && !tess) {
     // gl_PrimitiveIDIn counts the instance's primitives from 0, across chunks and restarts.
     bases.resize(job.chunks);
     bool restart = call.index_buffer && state.primitive_restart;

@@ -236,6 +236,8 @@ Status run_simd_group(const Code& code, const Program& p, const abi::Resources& 
   f.inputs = g.inputs;
   f.outputs = g.outputs;
   f.geometry = g.geometry;
+  f.shared = g.patch;
+  f.shared_size = g.patch_size;
   const uint32_t all = W >= 32 ? ~0u : (1u << W) - 1;
   f.exec_mask = (g.exec_mask | g.helper_mask) & all;
   f.helper_mask = g.helper_mask & ~g.exec_mask & all;
@@ -258,6 +260,8 @@ Status run_simd_group(const Code& code, const Program& p, const abi::Resources& 
     set(Builtin::kViewIndex, 0, l, g.view_index);
     set(Builtin::kPrimitiveId, 0, l, at(g.primitive_id));
     set(Builtin::kInvocationId, 0, l, at(g.invocation_id));
+    for (uint32_t k = 0; k < 3; ++k) set(Builtin::kTessCoord, k, l, at(reinterpret_cast<const uint32_t*>(g.tess_coord[k])));
+    set(Builtin::kPatchVertices, 0, l, g.patch_vertices);
   }
   static uint32_t no_private[1];
   if (code.uses_private) {

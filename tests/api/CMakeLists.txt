@@ -33,7 +33,7 @@ set_tests_properties(install_manifest PROPERTIES LABELS no-sanitize)
 
 # Queries, conditional rendering and indirect-count draws: graphics shaders too.
 file(GLOB QUERY_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag
-     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.geom)
+     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.geom ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.tesc ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.tese)
 mosaic_glsl_shaders(TARGET mosaic_api_graphics_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders SOURCES ${QUERY_SHADERS})
 foreach(t api_query_test api_indirect_draw_test api_conditional_rendering_test)
   string(REPLACE "api_" "" src ${t})
@@ -107,3 +107,6 @@ target_compile_definitions(api_push_descriptor_test PRIVATE MOSAIC_API_SHADER_DI
 mosaic_add_test(NAME api_descriptor_indexing_test SOURCES descriptor_indexing_test.cpp graphics_util.cpp LIBS mosaic_vk_fixture)
 add_dependencies(api_descriptor_indexing_test mosaic_api_test_shaders mosaic_icd)
 target_compile_definitions(api_descriptor_indexing_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+mosaic_add_test(NAME api_tessellation_test SOURCES tessellation_test.cpp graphics_util.cpp LIBS mosaic_vk_fixture)
+add_dependencies(api_tessellation_test mosaic_api_graphics_shaders mosaic_icd)
+target_compile_definitions(api_tessellation_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
