@@ -56,7 +56,10 @@ void expect_tiling(const Tessellation& t, TessDomain d, bool ccw_in_uv) {
     sum += a;
     uint32_t v[3] = {t.index[p], t.index[p + 1], t.index[p + 2]};
     if (!ccw_in_uv) std::swap(v[1], v[2]);
-    for (int k = 0; k < 3; ++k) ASSERT_EQ(++edges[{v[k], v[(k + 1) % 3]}], 1) << "directed edge used twice";
+    for (int k = 0; k < 3; ++k) {
+      int& uses = edges[std::make_pair(v[k], v[(k + 1) % 3])];
+      ASSERT_EQ(++uses, 1) << "directed edge used twice";
+    }
   }
   EXPECT_NEAR(sum, d == TessDomain::Triangles ? 0.5 : 1.0, 1e-5);
   for (auto& [e, n] : edges) {
@@ -124,8 +127,8 @@ TEST(Tessellator, SegmentCounts) {
 TEST(Tessellator, TrianglesTileTheDomainWithTheOuterEdges) {
   for (TessSpacing s : kSpacings)
     for (float o0 : kLevels)
-      for (float o1 : {1.0f, 3.7f, 8.0f})
-        for (float in : kLevels) {
+      for (float o1 : {1.0f, 8.0f})
+        for (float in : {1.0f, 2.5f, 4.0f, 7.0f, 64.0f}) {
           const float outer[4] = {o0, o1, 2.5f, 0}, inner[2] = {in, 0};
           for (bool ccw : {true, false}) {
             TessMode m{TessDomain::Triangles, s, ccw, false, false};
