@@ -192,6 +192,7 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.features.textureCompressionBC = VK_TRUE;  // raster_bc_decode_tests, api_bc_image_test, render_bc_texture_test
   c.features.shaderClipDistance = VK_TRUE;  // render_fixed_function_test ClipDistances
   c.features.geometryShader = VK_TRUE;      // geometry_shader_test (no streams, no gl_Layer / gl_PrimitiveID in fragments)
+  c.features.tessellationShader = VK_TRUE;  // api_tessellation_test, raster_tessellator_tests (not shaderTessellationAndGeometryPointSize)
   c.features.shaderCullDistance = VK_TRUE;  // raster_ext_test CullDistance
   c.features.robustBufferAccess = VK_TRUE;  // api_shader_features_test RobustBufferAccess
   c.features.shaderUniformBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays

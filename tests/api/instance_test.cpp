@@ -101,8 +101,9 @@ TEST_F(VkTest, ReportedFeaturesMatchImplementation) {
   EXPECT_TRUE(f13.synchronization2);
   EXPECT_TRUE(f13.privateData);
   EXPECT_TRUE(f2.features.geometryShader);  // api_geometry_shader_test
+  EXPECT_TRUE(f2.features.tessellationShader);  // api_tessellation_test
   // Not implemented yet, so not reported.
-  EXPECT_FALSE(f2.features.tessellationShader);
+  EXPECT_FALSE(f2.features.shaderTessellationAndGeometryPointSize);
   EXPECT_TRUE(f2.features.fillModeNonSolid);
   EXPECT_TRUE(f13.dynamicRendering);
   EXPECT_TRUE(f2.features.shaderCullDistance);  // raster_ext_test CullDistance
@@ -122,7 +123,7 @@ TEST(DeviceCreation, UnsupportedFeatureIsRejected) {
   float prio = 1.0f;
   VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO, nullptr, 0, 0, 1, &prio};
   VkPhysicalDeviceFeatures f{};
-  f.tessellationShader = VK_TRUE;
+  f.wideLines = VK_TRUE;  // not implemented
   VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   dci.queueCreateInfoCount = 1;
   dci.pQueueCreateInfos = &qci;

@@ -469,7 +469,7 @@ TEST_F(Tessellation, QuadPatchesCoverTheirRectangleAndCount) {
   Image want(size_t(kSize) * kSize, Rgba{0, 0, 0, 0});
   fill(want, 2, 3, 14, 20, Rgba{unorm8(0.8), unorm8(0.2), 0, 4});
   fill(want, 16, 8, 30, 30, Rgba{unorm8(0.4), unorm8(0.6), 1, 4});
-  for (float level : {1.0f, 3.0f, 5.5f}) {
+  for (float level : {1.0f, 3.0f, 5.5f, 100.0f}) {  // 100: clamped to maxTessellationGenerationLevel
     Levels lv{{level, level, level, level}, {level, level}};
     uint64_t stats[5] = {};
     expect_image(draw(pipeline(Options{}), v, lv, stats), want);
@@ -480,6 +480,21 @@ TEST_F(Tessellation, QuadPatchesCoverTheirRectangleAndCount) {
     EXPECT_EQ(stats[3], 2u);              // control: one per patch
     EXPECT_EQ(stats[4], 2u * (n + 1) * (n + 1));  // evaluation: one per domain point
   }
+}
+
+TEST_F(Tessellation, LimitsAreWhatTheStagesCarry) {
+  VkPhysicalDeviceProperties props;
+  vkGetPhysicalDeviceProperties(physical_, &props);
+  const VkPhysicalDeviceLimits& l = props.limits;
+  EXPECT_EQ(l.maxTessellationGenerationLevel, 64u);  // QuadPatchesCoverTheirRectangleAndCount clamps 100 to it
+  EXPECT_EQ(l.maxTessellationPatchSize, 32u);
+  // The spec's minimums (Limit Requirements) or more.
+  EXPECT_GE(l.maxTessellationControlPerVertexInputComponents, 64u);
+  EXPECT_GE(l.maxTessellationControlPerVertexOutputComponents, 64u);
+  EXPECT_GE(l.maxTessellationControlPerPatchOutputComponents, 120u);
+  EXPECT_GE(l.maxTessellationControlTotalOutputComponents, 2048u);
+  EXPECT_GE(l.maxTessellationEvaluationInputComponents, 64u);
+  EXPECT_GE(l.maxTessellationEvaluationOutputComponents, 64u);
 }
 
 TEST_F(Tessellation, OuterLevelZeroCullsThePatch) {
@@ -507,7 +522,33 @@ TEST_F(Tessellation, TwentyInvocationsShareTheirOutputsAfterTheBarrier) {
   expect_image(draw(pipeline(o), v, Levels{}), want);
 }
 
-TEST_F(Tessellation, LibrariesCarryTheStages) {
+// The tessellation stages and state travel in the pre-rasterization library.
+class TessellationLibraries : public Tessellation {
+ protected:
+  VkPhysicalDeviceGraphicsPipelineLibraryFeaturesEXT gpl_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_GRAPHICS_PIPELINE_LIBRARY_FEATURES_EXT};
+  TessellationLibraries() {
+    device_extensions_.push_back(VK_KHR_PIPELINE_LIBRARY_EXTENSION_NAME);
+    device_extensions_.push_back(VK_EXT_GRAPHICS_PIPELINE_LIBRARY_EXTENSION_NAME);
+    gpl_.graphicsPipelineLibrary = VK_TRUE;
+    f13_.pNext = &gpl_;
+  }
+};
+
+TEST_F(Tessellation, ThirtyTwoControlPointsAndInvocations) {
+  Options o;
+  o.tesc = "tess_32.tesc";
+  o.tese = "tess_32.tese";
+  o.patch_points = 32;
+  std::vector<Vertex> v;
+  add_quad(v, 6, 2, 22, 31, 0, 0);
+  for (int i = 4; i < 32; ++i) v.push_back(at(0, 0, 0, i == 31 ? 0.6f : 0.0f));
+  for (auto& x : v) x.color[0] = 1.0f / 255.0f;
+  Image want(size_t(kSize) * kSize, Rgba{0, 0, 0, 0});
+  fill(want, 6, 2, 22, 31, Rgba{32, unorm8(0.6), 0, 255});
+  expect_image(draw(pipeline(o), v, Levels{}), want);
+}
+
+TEST_F(TessellationLibraries, CarryTheStages) {
   Options o;
   o.libraries = true;
   std::vector<Vertex> v;
