@@ -413,9 +413,12 @@ TEST_F(TessellationPoints, QuadDomainPointsForEverySpacing) {
         expect_edge(on_line(pts, 1, 0.0f, 0), b, sp);     // v = 0: outer[1]
         expect_edge(on_line(pts, 0, 1.0f, 1), 2.0f, sp);  // u = 1: outer[2]
         expect_edge(on_line(pts, 1, 1.0f, 0), a, sp);     // v = 1: outer[3]
-        if (sp == 0 && !all_one)
+        if (sp == 0 && !all_one) {
           for (uint32_t i = 1; i < nu; ++i)
-            for (uint32_t j = 1; j < nv; ++j) EXPECT_TRUE(near_point(pts, double(i) / nu, double(j) / nv, 0)) << i << "," << j;
+            for (uint32_t j = 1; j < nv; ++j) {
+              EXPECT_TRUE(near_point(pts, double(i) / nu, double(j) / nv, 0)) << i << "," << j;
+            }
+        }
         for (auto& p : pts) EXPECT_EQ(p[2], 0.0f);
       }
 }
