@@ -73,6 +73,11 @@ struct Options {
   bool lower_left = false;
   bool discard = false;
   bool libraries = false;
+  // SPIR-V given directly instead of the named files (mode-moving tests).
+  const std::vector<uint32_t>* tesc_words = nullptr;
+  const std::vector<uint32_t>* tese_words = nullptr;
+  VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_PATCH_LIST;
+  bool tessellation = true;  // false: vertex and fragment stages only
 };
 
 class Tessellation : public VkTest {
@@ -95,8 +100,8 @@ class Tessellation : public VkTest {
   std::vector<VkPipeline> pipelines_;
   TestBuffer points_;
 
-  VkShaderModule module(const char* name) {
-    std::vector<uint32_t> code = load_spirv(name);
+  VkShaderModule module(const char* name, const std::vector<uint32_t>* words = nullptr) {
+    std::vector<uint32_t> code = words ? *words : load_spirv(name);
     EXPECT_FALSE(code.empty()) << name;
     VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, code.size() * 4, code.data()};
     VkShaderModule m = VK_NULL_HANDLE;
@@ -138,14 +143,18 @@ class Tessellation : public VkTest {
     VkTest::TearDown();
   }
 
+  VkResult result_ = VK_SUCCESS;
+  bool expect_success_ = true;
   VkPipeline pipeline(const Options& o) {
     std::vector<VkPipelineShaderStageCreateInfo> stages;
-    auto add = [&](VkShaderStageFlagBits s, const char* name) {
-      stages.push_back({VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, s, module(name), "main"});
+    auto add = [&](VkShaderStageFlagBits s, const char* name, const std::vector<uint32_t>* words = nullptr) {
+      stages.push_back({VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, s, module(name, words), "main"});
     };
     add(VK_SHADER_STAGE_VERTEX_BIT, "tess.vert");
-    add(VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT, o.tesc);
-    add(VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT, o.tese);
+    if (o.tessellation) {
+      add(VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT, o.tesc, o.tesc_words);
+      add(VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT, o.tese, o.tese_words);
+    }
     if (o.geom) add(VK_SHADER_STAGE_GEOMETRY_BIT, o.geom);
     const uint32_t pre = uint32_t(stages.size());
     add(VK_SHADER_STAGE_FRAGMENT_BIT, "geom.frag");
@@ -155,7 +164,7 @@ class Tessellation : public VkTest {
     VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO, nullptr, 0, 1,
                                             &vb, 2, va};
     VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-    ia.topology = VK_PRIMITIVE_TOPOLOGY_PATCH_LIST;
+    ia.topology = o.topology;
     VkPipelineTessellationDomainOriginStateCreateInfo origin{
         VK_STRUCTURE_TYPE_PIPELINE_TESSELLATION_DOMAIN_ORIGIN_STATE_CREATE_INFO};
     origin.domainOrigin = VK_TESSELLATION_DOMAIN_ORIGIN_LOWER_LEFT;
@@ -220,7 +229,10 @@ class Tessellation : public VkTest {
       EXPECT_EQ(vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &link, nullptr, &p), VK_SUCCESS);
       pipelines_.insert(pipelines_.end(), libs, libs + 2);
     } else {
-      EXPECT_EQ(vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &p), VK_SUCCESS);
+      result_ = vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &p);
+      if (expect_success_) {
+        EXPECT_EQ(result_, VK_SUCCESS);
+      }
     }
     pipelines_.push_back(p);
     return p;
@@ -642,4 +654,84 @@ TEST_F(Tessellation, GeometryStageAfterTessellation) {
   EXPECT_EQ(stats[1], 32u);  // one geometry invocation per triangle of the 4 x 4 grid
   EXPECT_EQ(stats[2], 32u);
   EXPECT_EQ(stats[4], 25u);
+}
+
+namespace {
+// Moves the evaluation shader's domain, spacing and vertex order execution
+// modes into the control shader (which SPIR-V and Vulkan allow).
+void move_modes(std::vector<uint32_t>& tesc, std::vector<uint32_t>& tese) {
+  const std::set<uint32_t> moved = {22, 24, 25, 1, 2, 3, 4, 5, 10};  // Triangles, Quads, Isolines, Spacing*, VertexOrder*, PointMode
+  std::vector<uint32_t> modes, kept(tese.begin(), tese.begin() + 5);
+  for (size_t i = 5; i < tese.size();) {
+    const uint32_t n = tese[i] >> 16;
+    if ((tese[i] & 0xffffu) == 16 && moved.count(tese[i + 2])) modes.push_back(tese[i + 2]);
+    else kept.insert(kept.end(), tese.begin() + i, tese.begin() + i + n);
+    i += n;
+  }
+  tese = kept;
+  for (size_t i = 5; i < tesc.size(); i += tesc[i] >> 16)
+    if ((tesc[i] & 0xffffu) == 16) {
+      std::vector<uint32_t> add;
+      for (uint32_t m : modes) add.insert(add.end(), {3u << 16 | 16u, tesc[i + 1], m});
+      tesc.insert(tesc.begin() + i, add.begin(), add.end());
+      return;
+    }
+}
+}  // namespace
+
+TEST_F(Tessellation, ExecutionModesOnTheControlShader) {
+  std::vector<uint32_t> tesc = load_spirv("tess_quad.tesc"), tese = load_spirv("tess_quad.tese");
+  move_modes(tesc, tese);
+  Options o;
+  o.tesc_words = &tesc;
+  o.tese_words = &tese;
+  std::vector<Vertex> v;
+  add_quad(v, 2, 3, 14, 20, 0.8f, 0.2f);
+  Image want(size_t(kSize) * kSize, Rgba{0, 0, 0, 0});
+  fill(want, 2, 3, 14, 20, Rgba{unorm8(0.8), unorm8(0.2), 0, 4});
+  uint64_t stats[5] = {};
+  expect_image(draw(pipeline(o), v, Levels{{3, 3, 3, 3}, {3, 3}}, stats), want);
+  EXPECT_EQ(stats[2], 18u);  // still quads: 3 x 3 cells of two triangles
+}
+
+// Invalid usage the validation layer would report (so it is off here): an
+// error result and no pipeline, never a crash.
+class TessellationBadInput : public Tessellation {
+ protected:
+  TessellationBadInput() {
+    use_validation_ = false;
+    expect_success_ = false;
+  }
+  void expect_failure(const Options& o) {
+    VkPipeline p = pipeline(o);
+    EXPECT_NE(result_, VK_SUCCESS);
+    EXPECT_EQ(p, VK_NULL_HANDLE);
+  }
+};
+
+TEST_F(TessellationBadInput, TopologyAndStagesMustMatch) {
+  Options o;
+  o.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  expect_failure(o);  // tessellation without patches
+  Options n;
+  n.tessellation = false;
+  expect_failure(n);  // patches without tessellation
+}
+
+TEST_F(TessellationBadInput, PatchSizeOutOfRange) {
+  for (uint32_t points : {0u, 33u}) {
+    Options o;
+    o.patch_points = points;
+    expect_failure(o);
+  }
+}
+
+TEST_F(TessellationBadInput, NoDomainAnywhere) {
+  std::vector<uint32_t> tesc = load_spirv("tess_quad.tesc"), tese = load_spirv("tess_quad.tese");
+  std::vector<uint32_t> unused = tesc;
+  move_modes(unused, tese);  // the modes leave the evaluation shader for a copy not used
+  Options o;
+  o.tesc_words = &tesc;
+  o.tese_words = &tese;
+  expect_failure(o);
 }
