@@ -54,7 +54,17 @@ void fill_limits(VkPhysicalDeviceLimits& l) {
   l.maxVertexInputAttributeOffset = 2047;
   l.maxVertexInputBindingStride = 2048;
   l.maxVertexOutputComponents = 128;
-  l.maxTessellationGenerationLevel = 0;
+  // Tessellation (compiler/shader_abi.h, raster/tessellator.h): every vertex of
+  // a patch and the patch constants carry all 32 locations (lavapipe: 64, 32,
+  // 128, 128, 128, 4096, 128, 128).
+  l.maxTessellationGenerationLevel = uint32_t(raster::kMaxTessLevel);
+  l.maxTessellationPatchSize = abi::kMaxPatchVertices;
+  l.maxTessellationControlPerVertexInputComponents = 128;
+  l.maxTessellationControlPerVertexOutputComponents = 128;
+  l.maxTessellationControlPerPatchOutputComponents = 128;
+  l.maxTessellationControlTotalOutputComponents = 4096;
+  l.maxTessellationEvaluationInputComponents = 128;
+  l.maxTessellationEvaluationOutputComponents = 128;
   // Geometry stage (compiler/shader_abi.h): OutputVertices and Invocations
   // are the spec's minimums; every output location (32) can be carried.
   l.maxGeometryShaderInvocations = abi::kMaxGeometryInvocations;
@@ -182,6 +192,7 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.features.textureCompressionBC = VK_TRUE;  // raster_bc_decode_tests, api_bc_image_test, render_bc_texture_test
   c.features.shaderClipDistance = VK_TRUE;  // render_fixed_function_test ClipDistances
   c.features.geometryShader = VK_TRUE;      // geometry_shader_test (no streams, no gl_Layer / gl_PrimitiveID in fragments)
+  c.features.tessellationShader = VK_TRUE;  // api_tessellation_test, raster_tessellator_tests (not shaderTessellationAndGeometryPointSize)
   c.features.shaderCullDistance = VK_TRUE;  // raster_ext_test CullDistance
   c.features.robustBufferAccess = VK_TRUE;  // api_shader_features_test RobustBufferAccess
   c.features.shaderUniformBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays
