@@ -62,6 +62,7 @@ void reflect(const ir::Program& p, Reflection& r) {
   r.builtin_outputs = p.builtin_outputs;
   r.geometry = p.geometry;
   r.reads_point_coord = p.reads_point_coord;
+  r.reads_primitive_id = p.reads_primitive_id;
   r.discards = p.discards;
   r.early_fragment_tests = p.early_fragment_tests;
   r.has_side_effects = p.has_side_effects;

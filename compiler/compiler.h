@@ -66,6 +66,7 @@ struct Reflection {
   uint32_t builtin_outputs = 0;  // ir::Program::builtin_outputs bits
   ir::GeometryInfo geometry;     // geometry stage: input primitive, output strips, limits
   bool reads_point_coord = false;
+  bool reads_primitive_id = false;  // fragment stage: gl_PrimitiveID
   bool discards = false;
   bool early_fragment_tests = false;
   bool has_side_effects = false;  // stores/atomics to buffers: blocks skipping invocations

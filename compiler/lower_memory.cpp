@@ -45,13 +45,14 @@ int32_t output_slot(int32_t spv_builtin) {
     case spv::BuiltIn::ClipDistance: return abi::kSlotClipDistance;
     case spv::BuiltIn::PrimitiveId: return abi::kSlotPrimitiveId;
     case spv::BuiltIn::CullDistance: return abi::kSlotCullDistance;
+    case spv::BuiltIn::Layer: return abi::kSlotLayer;
     default: return -1;
   }
 }
 uint32_t output_bit(int32_t slot) {
   return slot == int32_t(abi::kSlotPosition) ? 1u : slot == int32_t(abi::kSlotPointSize) ? 2u
        : slot == int32_t(abi::kSlotFragDepth) ? 4u : slot == int32_t(abi::kSlotCullDistance) ? 32u
-       : slot == int32_t(abi::kSlotPrimitiveId) ? 64u : 8u;
+       : slot == int32_t(abi::kSlotPrimitiveId) ? 64u : slot == int32_t(abi::kSlotLayer) ? 128u : 8u;
 }
 
 // Byte size of `type` in the layout `p` uses when it is not explicit.
@@ -66,7 +67,10 @@ void builtin_member(Ctx& c, Ptr& p, const TypeInfo& t, uint32_t k) {
   p.type = t.members[k];
   if (p.space == ir::Space::kInput) {
     int32_t slot = output_slot(t.member_builtin[k]);
-    if (slot < 0 || slot == int32_t(abi::kSlotPrimitiveId)) { p.space = ir::Space::kNone; return; }
+    if (slot < 0 || slot == int32_t(abi::kSlotPrimitiveId) || slot == int32_t(abi::kSlotLayer)) {
+      p.space = ir::Space::kNone;
+      return;
+    }
     p.imm += static_cast<uint32_t>(slot) * 4u;
   } else if (p.space == ir::Space::kOutput) {
     int32_t slot = output_slot(t.member_builtin[k]);
@@ -463,10 +467,17 @@ void lower_global_variable(Ctx& c, const spirv::Instruction& in) {
           p.space = ir::Space::kOutput;
           p.imm = static_cast<uint32_t>(slot) * 4u;
           c.p.builtin_outputs |= output_bit(slot);
-        } else if (b->second == static_cast<int32_t>(spv::BuiltIn::PrimitiveId)) {
-          // gl_PrimitiveIDIn; the fragment stage's gl_PrimitiveID is not supported yet.
-          p.builtin = c.p.stage == abi::Stage::kGeometry ? static_cast<int32_t>(ir::Builtin::kPrimitiveId) : -1;
-          if (p.builtin < 0) p.space = ir::Space::kNone;
+        } else if (b->second == static_cast<int32_t>(spv::BuiltIn::PrimitiveId) &&
+                   c.p.stage == abi::Stage::kGeometry) {
+          p.builtin = static_cast<int32_t>(ir::Builtin::kPrimitiveId);  // gl_PrimitiveIDIn
+        } else if ((b->second == static_cast<int32_t>(spv::BuiltIn::PrimitiveId) ||
+                    b->second == static_cast<int32_t>(spv::BuiltIn::Layer)) &&
+                   c.p.stage == abi::Stage::kFragment) {
+          // Per-primitive values the rasterizer puts into input slots.
+          const bool prim = b->second == static_cast<int32_t>(spv::BuiltIn::PrimitiveId);
+          p.space = ir::Space::kInput;
+          p.imm = (prim ? abi::kSlotPrimitiveId : abi::kSlotLayer) * 4u;
+          if (prim) c.p.reads_primitive_id = true;
         } else if (b->second == int32_t(spv::BuiltIn::PointCoord)) {
           p.space = ir::Space::kInput;
           p.imm = abi::kSlotPointCoord * 4u;

@@ -153,8 +153,14 @@ constexpr uint32_t kSlotPointCoord = kSlotClipDistance + 8;  // 2 slots
 // blending (Src1 blend factors).
 constexpr uint32_t kSlotSecondColor = kSlotPointCoord + 2;  // 4 slots
 constexpr uint32_t kSlotCullDistance = kSlotSecondColor + 4;  // 8 slots: gl_CullDistance
-constexpr uint32_t kSlotPrimitiveId = kSlotCullDistance + 8;  // geometry output gl_PrimitiveID
-constexpr uint32_t kSlotCount = kSlotPrimitiveId + 1;
+// gl_PrimitiveID: a geometry output; in the fragment stage an input the
+// rasterizer fills per primitive (the geometry stage's value, else the
+// primitive's index in its instance).
+constexpr uint32_t kSlotPrimitiveId = kSlotCullDistance + 8;
+// gl_Layer: a vertex or geometry output (the framebuffer layer a primitive
+// goes to); in the fragment stage an input filled per primitive like gl_PrimitiveID.
+constexpr uint32_t kSlotLayer = kSlotPrimitiveId + 1;
+constexpr uint32_t kSlotCount = kSlotLayer + 1;
 
 // Geometry inputs are per-vertex arrays: vertex v's slot s is input slot
 // v * kSlotCount + s, so SimdGroup::inputs holds kGeometryInputSlots pointers.

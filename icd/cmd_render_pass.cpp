@@ -25,10 +25,11 @@ raster::StoreOp store_op(VkAttachmentStoreOp op) {
   return op == VK_ATTACHMENT_STORE_OP_DONT_CARE ? raster::StoreOp::DontCare : raster::StoreOp::Store;
 }
 
-// A surface over the view's first mip level and layer, in the view's format.
+// A surface over the view's first mip level and its layers, in the view's format.
 raster::Surface view_surface(const ImageView* v, VkImageAspectFlags aspect) {
   raster::Surface s = v->image->surface(aspect, v->range.baseMipLevel, v->range.baseArrayLayer);
   if (aspect == VK_IMAGE_ASPECT_COLOR_BIT) s.format = raster::FormatId(v->format);
+  s.layers = v->range.layerCount;
   return s;
 }
 
@@ -50,6 +51,7 @@ void subpass_target(const PassInstance& p, raster::RenderTarget& t) {
   const Subpass& sp = p.pass->subpasses[p.subpass];
   set_area(t, p.area);
   t.samples = uint32_t(sp.samples);
+  t.layer_count = sp.view_mask ? 1 : p.layers;  // begin_render_pass bounds it by the attachments' layers
   t.color_count = uint32_t(sp.color.size());
   for (uint32_t i = 0; i < sp.color.size(); ++i) {
     uint32_t a = sp.color[i];
@@ -97,10 +99,12 @@ struct CmdBeginRenderPass : Cmd {
   VkRect2D area;
   const VkClearValue* clears;
   uint32_t clear_count;
+  uint32_t layers;  // the framebuffer's
   void run(ExecContext& ctx) const {
     PassInstance& p = ctx.pass;
     p = PassInstance{};
     p.pass = pass;
+    p.layers = layers;
     p.attachment_count = std::min<uint32_t>(view_count, 16);
     for (uint32_t i = 0; i < p.attachment_count; ++i) p.views[i] = views[i];
     for (uint32_t i = 0; i < clear_count && i < 16; ++i) p.clears[i] = clears[i];
@@ -157,23 +161,25 @@ struct CmdClearAttachments : Cmd {
   uint32_t attachment_count;
   const VkClearRect* rects;
   uint32_t rect_count;
-  // Under multiview the clear applies to every view (the rectangles' layers are 0..1 then).
+  // Under multiview the clear applies to every view (the rectangles' layers are 0..1 then);
+  // else to the rectangles' layers of the (maybe layered) pass.
   void run(ExecContext& ctx) const {
     if (ctx.discarding) return;
-    for (uint32_t k = 0; k < ctx.view_count; ++k) clear_view(*ctx.renderers[k]);
+    for (uint32_t k = 0; k < ctx.view_count; ++k) clear_view(*ctx.renderers[k], ctx.pass.view_mask != 0);
   }
-  void clear_view(raster::Renderer& renderer) const {
+  void clear_view(raster::Renderer& renderer, bool multiview) const {
     for (uint32_t r = 0; r < rect_count; ++r) {
       const VkRect2D& rc = rects[r].rect;
       raster::Rect rect{rc.offset.x, rc.offset.y, rc.extent.width, rc.extent.height};
+      const uint32_t base = multiview ? 0 : rects[r].baseArrayLayer, count = multiview ? 1 : rects[r].layerCount;
       for (uint32_t i = 0; i < attachment_count; ++i) {
         const VkClearAttachment& a = attachments[i];
         if (a.aspectMask & VK_IMAGE_ASPECT_COLOR_BIT)
-          renderer.clear_color(a.colorAttachment, clear_color(a.clearValue), rect);
+          renderer.clear_color(a.colorAttachment, clear_color(a.clearValue), rect, base, count);
         bool d = a.aspectMask & VK_IMAGE_ASPECT_DEPTH_BIT, s = a.aspectMask & VK_IMAGE_ASPECT_STENCIL_BIT;
         if (d || s)
           renderer.clear_depth_stencil(d, a.clearValue.depthStencil.depth, s, a.clearValue.depthStencil.stencil,
-                                            rect);
+                                       rect, base, count);
       }
     }
   }
@@ -206,6 +212,7 @@ VKAPI_ATTR void VKAPI_CALL mosaic_CmdBeginRenderPass2(VkCommandBuffer commandBuf
   c->area = pBegin->renderArea;
   c->clears = clears;
   c->clear_count = pBegin->clearValueCount;
+  c->layers = fb ? fb->layers : 1;
 }
 
 VKAPI_ATTR void VKAPI_CALL mosaic_CmdBeginRenderPass(VkCommandBuffer cb, const VkRenderPassBeginInfo* pBegin,
@@ -233,6 +240,7 @@ VKAPI_ATTR void VKAPI_CALL mosaic_CmdBeginRendering(VkCommandBuffer commandBuffe
   raster::RenderTarget& t = c->target;
   t = raster::RenderTarget{};
   set_area(t, pInfo->renderArea);
+  t.layer_count = pInfo->viewMask ? 1 : pInfo->layerCount;
   t.color_count = std::min<uint32_t>(pInfo->colorAttachmentCount, raster::kMaxColorAttachments);
   for (uint32_t i = 0; i < t.color_count; ++i) {
     t.color[i] = rendering_attachment(pInfo->pColorAttachments[i], VK_IMAGE_ASPECT_COLOR_BIT, resuming);

@@ -43,8 +43,11 @@ uint32_t target_layers(const raster::RenderTarget& t) {
 
 void begin_render_pass(ExecContext& ctx, const raster::RenderTarget& target, uint32_t view_mask) {
   uint32_t n = 0;
+  uint32_t layer_count = 1;
   if (view_mask == 0) {
     ctx.view_index[n++] = 0;
+    // Layered rendering: no more layers than every attachment has.
+    layer_count = std::max(1u, std::min(target.layer_count, target_layers(target)));
   } else {
     uint32_t layers = target_layers(target);
     for (uint32_t v = 0; v < 32 && n < kMaxViews; ++v)
@@ -54,6 +57,7 @@ void begin_render_pass(ExecContext& ctx, const raster::RenderTarget& target, uin
   for (uint32_t k = 0; k < n; ++k) {
     ctx.targets[k] = target;
     ctx.targets[k].layer = ctx.view_index[k];
+    ctx.targets[k].layer_count = layer_count;
     if (!ctx.renderers[k]) ctx.renderers[k] = new raster::Renderer(*ctx.device->workers);
     ctx.renderers[k]->begin(ctx.targets[k]);
   }

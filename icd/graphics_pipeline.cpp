@@ -45,7 +45,10 @@ void fill_interface(const Shader& vs, const Shader* gs, const Shader* fs, raster
   io.vertex_writes_point_size = v.builtin_outputs & 2;
   io.vertex_writes_clip_distance = v.builtin_outputs & 8;
   io.writes_cull_distance = !gs && (v.builtin_outputs & 32);  // a geometry stage's are not carried yet
+  io.writes_layer = last.builtin_outputs & 128;
+  io.writes_primitive_id = gs && (last.builtin_outputs & 64);
   if (!fs) return;
+  io.reads_primitive_id = fs->reflection().reads_primitive_id;
   const Reflection& f = fs->reflection();
   for (const ir::InterfaceVar& in : f.inputs) {
     uint32_t first = in.location * 4 + in.component;

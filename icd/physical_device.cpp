@@ -203,6 +203,7 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.v11.shaderDrawParameters = VK_TRUE;  // render_fixed_function_test DrawParameters
   c.v11.multiview = VK_TRUE;  // api_multiview_test (no geometry or tessellation stages: those stay off)
   c.v12.imagelessFramebuffer = VK_TRUE;  // api_imageless_framebuffer_test
+  c.v12.shaderOutputLayer = VK_TRUE;  // api_layered_test (vertex-stage gl_Layer; geometry-stage gl_Layer too)
   c.v12.samplerMirrorClampToEdge = VK_TRUE;  // render_fixed_function_test SamplerMirrorClampToEdge
   c.v12.uniformBufferStandardLayout = VK_TRUE;  // api_shader_features_test Std430UniformAndScalarLayouts
   c.v12.scalarBlockLayout = VK_TRUE;  // api_shader_features_test Std430UniformAndScalarLayouts

@@ -212,6 +212,15 @@ float clamp_point_size(float size) {
   return size >= kMinPointSize ? (size <= kMaxPointSize ? size : kMaxPointSize) : kMinPointSize;
 }
 
+// A point is discarded whole when its vertex is outside the clip volume (or a
+// clip distance is negative).
+bool point_inside(const DrawContext& ctx, const float* pos, const float* clip) {
+  bool inside = finite4(pos) && pos[3] > 0 && pos[0] >= -pos[3] && pos[0] <= pos[3] && pos[1] >= -pos[3] &&
+                pos[1] <= pos[3] && (!ctx.state.depth_clip || (pos[2] >= 0 && pos[2] <= pos[3]));
+  for (uint32_t k = 0; clip && k < kMaxClipDistances; ++k) inside = inside && !(clip[k] < 0);
+  return inside;
+}
+
 }  // namespace
 
 void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink) {
@@ -254,9 +263,17 @@ void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink
     bool front = ctx.state.front_face_clockwise ? !ccw : ccw;
     uint8_t cm = uint8_t(ctx.state.cull_mode);
     if ((front && (cm & 1)) || (!front && (cm & 2))) { st.primitives_culled++; return; }
-    for (int i = 0; i < n; ++i) {
-      if (mode == PolygonMode::Line) any |= emit_line(ctx, sv[i], sv[(i + 1) % n], flat, front ? 1 : 0, true, sink);
-      else any |= emit_point(ctx, sv[i], flat, front ? 1 : 0, true, 1.0f, sink);
+    if (mode == PolygonMode::Line) {
+      for (int i = 0; i < n; ++i) any |= emit_line(ctx, sv[i], sv[(i + 1) % n], flat, front ? 1 : 0, true, sink);
+    } else {
+      // Polygon mode POINT: the triangle's own vertices, each clipped as a
+      // point (not the clipped polygon's), of their gl_PointSize.
+      for (int i = 0; i < 3; ++i) {
+        if (!point_inside(ctx, in.pos[i], in.clip[i])) continue;
+        Vert v;
+        load(v, in.pos[i], in.var[i], in.clip[i], vc);
+        any |= emit_point(ctx, project(ctx, v), flat, front ? 1 : 0, true, clamp_point_size(in.point_size[i]), sink);
+      }
     }
   }
   if (!any) st.primitives_culled++;
@@ -293,11 +310,7 @@ void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var
   RenderStats& st = *sink.stats;
   st.primitives_in++;
   uint32_t vc = ctx.varying_count;
-  // A point whose vertex is outside the clip volume is discarded whole.
-  bool inside = finite4(pos) && pos[3] > 0 && pos[0] >= -pos[3] && pos[0] <= pos[3] && pos[1] >= -pos[3] &&
-                pos[1] <= pos[3] && (!ctx.state.depth_clip || (pos[2] >= 0 && pos[2] <= pos[3]));
-  for (uint32_t k = 0; clip && k < kMaxClipDistances; ++k) inside = inside && !(clip[k] < 0);
-  if (!inside) { st.primitives_culled++; return; }
+  if (!point_inside(ctx, pos, clip)) { st.primitives_culled++; return; }
   if (sink.query) sink.query->clip_primitives++;
   Vert v;
   load(v, pos, var, clip, vc);

@@ -51,6 +51,10 @@ struct RenderTarget {
   uint32_t area_width = 0, area_height = 0;
   uint32_t samples = 1;                      // 1 or 4
   uint32_t layer = 0;                        // layer of every attachment (and resolve) drawn: the view of a multiview subpass
+  // Layered rendering (framebuffer layers / VkRenderingInfo::layerCount > 1
+  // without multiview): layers layer .. layer + layer_count - 1 are drawn,
+  // each primitive into the one its gl_Layer names (out of range: the first).
+  uint32_t layer_count = 1;
 };
 
 // ---- Fixed-function state of a draw (pipeline state with dynamic state applied)
@@ -130,6 +134,9 @@ struct ShaderInterface {
   bool reads_point_coord = false;    // the fragment stage reads gl_PointCoord
   bool writes_clip_distance = false;  // gl_ClipDistance: its 8 slots (unwritten ones stay 0: inside)
   bool writes_cull_distance = false;  // gl_CullDistance: its 8 slots (unwritten ones stay 0: kept)
+  bool writes_layer = false;          // gl_Layer (last pre-rasterization stage): the primitive's layer
+  bool writes_primitive_id = false;   // the geometry stage writes gl_PrimitiveID
+  bool reads_primitive_id = false;    // the fragment stage reads gl_PrimitiveID
   // Fragment shader properties that decide early tests and skipping.
   bool fragment_discards = false;     // OpKill / demote
   bool fragment_writes_depth = false;
@@ -265,9 +272,12 @@ class Renderer {
   // during this call) must stay valid until end(), which runs the fragment shaders.
   void draw(const DrawState& state, const DrawCall& call);
   // vkCmdClearAttachments: clears a rectangle of some attachments, in API order
-  // with the draws around it.
-  void clear_color(uint32_t attachment, const TexelValue& value, const Rect& rect);
-  void clear_depth_stencil(bool depth, float depth_value, bool stencil, uint32_t stencil_value, const Rect& rect);
+  // with the draws around it, in `layer_count` layers from `base_layer`
+  // (relative to RenderTarget::layer; layers past layer_count are ignored).
+  void clear_color(uint32_t attachment, const TexelValue& value, const Rect& rect, uint32_t base_layer = 0,
+                   uint32_t layer_count = 1);
+  void clear_depth_stencil(bool depth, float depth_value, bool stencil, uint32_t stencil_value, const Rect& rect,
+                           uint32_t base_layer = 0, uint32_t layer_count = 1);
   // Flushes: the back end over all tiles, then the store ops and resolves.
   void end();
 

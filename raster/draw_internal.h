@@ -91,6 +91,7 @@ struct TrianglePrim {
   int64_t edge_c[3];
   // Point sprites: centre (pixels) and 1 / size, for gl_PointCoord; 0 otherwise.
   float point_x, point_y, point_inv_size;
+  uint32_t layer, primitive_id;  // fragment inputs gl_Layer and gl_PrimitiveID
   uint32_t* varyings() { return reinterpret_cast<uint32_t*>(this + 1); }
   const uint32_t* varyings() const { return reinterpret_cast<const uint32_t*>(this + 1); }
 };
@@ -131,6 +132,7 @@ struct WorkerState;
 struct TileGrid {
   int32_t x0 = 0, y0 = 0;  // pixel of tile (0,0) (aligned down from the render area)
   uint32_t cols = 0, rows = 0;
+  uint32_t layers = 1;     // layered rendering: bins are [layer][row][col]
   int32_t area_x0 = 0, area_y0 = 0, area_x1 = 0, area_y1 = 0;
 };
 
@@ -144,7 +146,16 @@ struct BinSink {
   Arena* arena;
   RenderStats* stats;
   QueryCounters* query;  // the draw's query slot on this worker, or null
-  void append(uint32_t tile, const void* prim);
+  // The primitive being set up: its gl_Layer and gl_PrimitiveID, and the bin
+  // offset of its layer (set_primitive).
+  uint32_t layer = 0, primitive_id = 0;
+  uint32_t layer_tiles = 0;
+  void set_primitive(uint32_t layer_value, uint32_t id) {
+    layer = layer_value;
+    primitive_id = id;
+    layer_tiles = (layer_value < grid->layers ? layer_value : 0) * grid->cols * grid->rows;
+  }
+  void append(uint32_t tile, const void* prim);  // tile of the primitive's layer
 };
 
 // ---- Front end pieces
@@ -160,6 +171,7 @@ struct PrimInput {
   const uint32_t* var[3];
   const float* clip[3];  // kMaxClipDistances clip distances per vertex, or null
   uint32_t provoking;
+  float point_size[3] = {1.0f, 1.0f, 1.0f};  // gl_PointSize of each vertex: polygon mode POINT
 };
 constexpr uint32_t kMaxClipDistances = 8;
 // Clip, cull, project and set up (and bin) one primitive (clip.cpp).

@@ -303,7 +303,11 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
           fs.point_coord[1][l] = 0.5f + (py[l] - cy) * is;
         }
       }
-      for (uint32_t l = 0; l < WT; ++l) facing[l] = ff;
+      for (uint32_t l = 0; l < WT; ++l) {
+        facing[l] = ff;
+        fs.layer[l] = t.layer;
+        fs.primitive_id[l] = t.primitive_id;
+      }
       abi::SimdGroup g;
       g.lane_count = W;
       g.exec_mask = exec;

@@ -111,12 +111,18 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
   const bool culld = !geometry && s.interface.writes_cull_distance;
   float* cull_soa = culld ? scratch.alloc_array<float>(size_t(kMaxClipDistances) * cap) : nullptr;
   if (culld) std::memset(cull_soa, 0, size_t(kMaxClipDistances) * cap * 4);
-  // gl_PointSize, when written: of point primitives, or as the geometry
-  // stage's gl_in[].gl_PointSize (else every point has size 1).
+  // gl_PointSize, when written: of point primitives (and polygon-mode points),
+  // or as the geometry stage's gl_in[].gl_PointSize (else every point has size 1).
   const bool psized = geometry ? s.interface.vertex_writes_point_size
-                               : s.interface.writes_point_size && s.topology == Topology::PointList;
+                               : s.interface.writes_point_size &&
+                                     (s.topology == Topology::PointList || s.polygon_mode == PolygonMode::Point);
   float* psize_soa = psized ? scratch.alloc_array<float>(cap) : nullptr;
   if (psized) std::fill(psize_soa, psize_soa + cap, 1.0f);
+  // gl_Layer of the vertex stage (shaderOutputLayer), when it is the last
+  // pre-rasterization stage: each primitive takes its provoking vertex's.
+  const bool layered = !geometry && s.interface.writes_layer;
+  uint32_t* layer_soa = layered ? scratch.alloc_array<uint32_t>(cap) : nullptr;
+  if (layered) std::memset(layer_soa, 0, size_t(cap) * 4);
   std::memset(pos_soa, 0, size_t(4) * cap * 4);
   for (uint32_t i = 0; i < cap; ++i) {
     uint32_t id = i < vcount ? ids[i] : ids[0];
@@ -147,6 +153,7 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
       for (uint32_t k = 0; k < kMaxClipDistances; ++k)
         group_out[abi::kSlotCullDistance + k] = reinterpret_cast<uint32_t*>(cull_soa + size_t(k) * cap + g);
     if (psized) group_out[abi::kSlotPointSize] = reinterpret_cast<uint32_t*>(psize_soa + g);
+    if (layered) group_out[abi::kSlotLayer] = layer_soa + g;
     abi::SimdGroup grp;
     grp.lane_count = W;
     uint32_t live = std::min(W, vcount - std::min(vcount, g));
@@ -202,9 +209,11 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
   auto clip_of = [&](uint32_t slot) -> const float* { return clip ? clip + size_t(slot) * kMaxClipDistances : nullptr; };
 
   // 3. Clip, set up and bin, in API order.
+  const uint32_t first_primitive = job.primitive_bases ? job.primitive_bases[chunk] : 0;
   for (uint32_t p = 0; p < prim_count; ++p) {
     const AssembledPrim& ap = prims[p];
     const uint32_t* sl = prim_slots + p * kMaxPrimVertices;
+    sink.set_primitive(layered ? layer_soa[sl[ap.provoking]] : 0, first_primitive + p);
     if (culld && culled_by_distance(cull_soa, cap, sl, ap.count)) {
       w.stats.primitives_in++;
       w.stats.primitives_culled++;
@@ -216,6 +225,7 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
         in.pos[i] = pos + sl[i] * 4;
         in.var[i] = var + size_t(sl[i]) * vc;
         in.clip[i] = clip_of(sl[i]);
+        if (psized) in.point_size[i] = psize_soa[sl[i]];
       }
       in.provoking = ap.provoking;
       process_triangle(ctx, in, sink);

@@ -38,6 +38,8 @@ struct FragmentScratch {
   alignas(64) uint32_t facing[kW];
   alignas(64) float point_coord[2][kW];  // gl_PointCoord (input slots abi::kSlotPointCoord)
   alignas(64) uint32_t out1[4][kW];      // location 0, Index 1: dual-source blending's second colour
+  alignas(64) uint32_t layer[kW];        // gl_Layer, gl_PrimitiveID: the primitive's (abi::kSlotLayer, kSlotPrimitiveId)
+  alignas(64) uint32_t primitive_id[kW];
   // Indexed by the ABI's interface slots: user locations, then built-ins
   // (gl_FragDepth writes fdepth; other built-in inputs read varying 0).
   const uint32_t* in_ptr[abi::kSlotCount];
@@ -50,6 +52,8 @@ struct FragmentScratch {
     out_ptr[abi::kSlotFragDepth] = reinterpret_cast<uint32_t*>(fdepth);
     for (uint32_t k = 0; k < 2; ++k) in_ptr[abi::kSlotPointCoord + k] = reinterpret_cast<const uint32_t*>(point_coord[k]);
     for (uint32_t k = 0; k < 4; ++k) out_ptr[abi::kSlotSecondColor + k] = out1[k];
+    in_ptr[abi::kSlotLayer] = layer;
+    in_ptr[abi::kSlotPrimitiveId] = primitive_id;
   }
 };
 

@@ -117,7 +117,8 @@ void Renderer::begin(const RenderTarget& target) {
   g.y0 = g.area_y0 & ~(kTileSize - 1);
   g.cols = uint32_t((g.area_x1 - g.x0 + kTileSize - 1) / kTileSize);
   g.rows = uint32_t((g.area_y1 - g.y0 + kTileSize - 1) / kTileSize);
-  p.bins.assign(size_t(g.cols) * g.rows * p.workers, BinList{});
+  g.layers = std::max(1u, target.layer_count);
+  p.bins.assign(size_t(g.cols) * g.rows * g.layers * p.workers, BinList{});
 
   const uint32_t S = std::max(1u, target.samples);
   for (uint32_t a = 0; a < kMaxColorAttachments; ++a) {
@@ -217,8 +218,9 @@ void Renderer::draw(const DrawState& state, const DrawCall& call) {
     job.segment_starts = nullptr;
   }
   std::vector<uint32_t> bases;
-  if (state.geometry.entry.run_simd_group) {
-    // gl_PrimitiveIDIn counts the instance's primitives from 0, across chunks and restarts.
+  if (state.geometry.entry.run_simd_group || state.interface.reads_primitive_id) {
+    // gl_PrimitiveIDIn (and without a geometry stage the fragment stage's
+    // gl_PrimitiveID) counts the instance's primitives from 0, across chunks and restarts.
     bases.resize(job.chunks);
     bool restart = call.index_buffer && state.primitive_restart;
     uint32_t n = 0;
@@ -251,8 +253,9 @@ void Renderer::draw(const DrawState& state, const DrawCall& call) {
 }
 
 namespace {
-// Bins a clear over every tile its rectangle (within the render area) touches.
-void bin_clear(PassState& p, const ClearPrim& proto, const Rect& rect) {
+// Bins a clear over every tile its rectangle (within the render area) touches,
+// in each of its layers.
+void bin_clear(PassState& p, const ClearPrim& proto, const Rect& rect, uint32_t base_layer, uint32_t layer_count) {
   auto* c = p.ws[0]->prims.alloc_array<ClearPrim>(1);
   *c = proto;
   c->x0 = rect.x;
@@ -264,23 +267,28 @@ void bin_clear(PassState& p, const ClearPrim& proto, const Rect& rect) {
   int32_t x0 = std::max(c->x0, g.area_x0), x1 = std::min(c->x1, g.area_x1);
   int32_t y0 = std::max(c->y0, g.area_y0), y1 = std::min(c->y1, g.area_y1);
   if (x0 >= x1 || y0 >= y1) return;
-  for (int32_t ty = (y0 - g.y0) >> kTileShift; ty <= (y1 - 1 - g.y0) >> kTileShift; ++ty)
-    for (int32_t tx = (x0 - g.x0) >> kTileShift; tx <= (x1 - 1 - g.x0) >> kTileShift; ++tx)
-      sink.append(uint32_t(ty) * g.cols + uint32_t(tx), c);
+  for (uint32_t l = base_layer; l < g.layers && l - base_layer < layer_count; ++l) {
+    sink.set_primitive(l, 0);
+    for (int32_t ty = (y0 - g.y0) >> kTileShift; ty <= (y1 - 1 - g.y0) >> kTileShift; ++ty)
+      for (int32_t tx = (x0 - g.x0) >> kTileShift; tx <= (x1 - 1 - g.x0) >> kTileShift; ++tx)
+        sink.append(uint32_t(ty) * g.cols + uint32_t(tx), c);
+  }
 }
 }  // namespace
 
-void Renderer::clear_color(uint32_t attachment, const TexelValue& value, const Rect& rect) {
+void Renderer::clear_color(uint32_t attachment, const TexelValue& value, const Rect& rect, uint32_t base_layer,
+                           uint32_t layer_count) {
   Impl& m = *impl_;
   if (!m.active || attachment >= kMaxColorAttachments) return;
   ClearPrim c{};
   c.kind = PrimKind::ClearColor;
   c.attachment = attachment;
   c.value = value;
-  bin_clear(m.pass, c, rect);
+  bin_clear(m.pass, c, rect, base_layer, layer_count);
 }
 
-void Renderer::clear_depth_stencil(bool depth, float depth_value, bool stencil, uint32_t stencil_value, const Rect& rect) {
+void Renderer::clear_depth_stencil(bool depth, float depth_value, bool stencil, uint32_t stencil_value, const Rect& rect,
+                                   uint32_t base_layer, uint32_t layer_count) {
   Impl& m = *impl_;
   if (!m.active || (!depth && !stencil)) return;
   ClearPrim c{};
@@ -289,13 +297,13 @@ void Renderer::clear_depth_stencil(bool depth, float depth_value, bool stencil, 
   c.stencil = stencil;
   c.depth_value = depth_value;
   c.stencil_value = stencil_value;
-  bin_clear(m.pass, c, rect);
+  bin_clear(m.pass, c, rect, base_layer, layer_count);
 }
 
 void Renderer::Impl::flush(bool final_flush) {
   double t0 = now_ms();
   pass.final_flush = final_flush;
-  uint32_t tiles = pass.grid.cols * pass.grid.rows;
+  uint32_t tiles = pass.grid.cols * pass.grid.rows * pass.grid.layers;
   pool.parallel_for(tiles, [&](uint64_t i, unsigned worker) { run_tile(pass, uint32_t(i), worker); });
   for (auto& w : pass.ws) w->prims.reset();
   pass.bins.assign(pass.bins.size(), BinList{});

@@ -33,7 +33,7 @@ float float_depth_r(double zmax_abs) {
 }  // namespace
 
 void BinSink::append(uint32_t tile, const void* prim) {
-  BinList& l = lists[size_t(tile) * workers + worker];
+  BinList& l = lists[(size_t(tile) + layer_tiles) * workers + worker];
   BinBlock* b = l.tail;
   if (!b || b->count == BinBlock::kEntries) {
     BinBlock* nb = arena->alloc_array<BinBlock>(1);
@@ -105,6 +105,8 @@ bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uin
   t->point_x = point ? point[0] : 0.0f;
   t->point_y = point ? point[1] : 0.0f;
   t->point_inv_size = point ? point[2] : 0.0f;
+  t->layer = sink.layer;
+  t->primitive_id = sink.primitive_id;
   t->inv_area2 = float(1.0 / double(d));
   t->min_px = int32_t(px0);
   t->max_px = int32_t(px1);

@@ -60,6 +60,10 @@ void run_tile(PassState& pass, uint32_t tile, unsigned worker) {
   WorkerState& w = *pass.ws[worker];
   const RenderTarget& rt = *pass.target;
   const TileGrid& g = pass.grid;
+  // Layered rendering: tiles are numbered layer-major.
+  const uint32_t grid_tiles = g.cols * g.rows, layer_index = tile / grid_tiles;
+  const uint32_t bin_tile = tile;
+  tile %= grid_tiles;
   TileCtx tc;
   tc.pass = &pass;
   tc.w = &w;
@@ -76,7 +80,7 @@ void run_tile(PassState& pass, uint32_t tile, unsigned worker) {
   tc.depth_bytes = pass.depth_fmt == fmt::D16_UNORM ? 2 : 4;
   if (tc.x0 >= tc.x1 || tc.y0 >= tc.y1) return;
 
-  const BinList* lists = &pass.bins[size_t(tile) * pass.workers];
+  const BinList* lists = &pass.bins[size_t(bin_tile) * pass.workers];
   bool any = false;
   for (unsigned k = 0; k < pass.workers; ++k) any |= lists[k].head != nullptr;
   bool first = pass.flushes == 0;
@@ -98,7 +102,7 @@ void run_tile(PassState& pass, uint32_t tile, unsigned worker) {
   }
   w.stats.tiles_touched++;
 
-  const uint32_t layer = rt.layer;
+  const uint32_t layer = rt.layer + layer_index;
   const Offset3 tile_off{tc.x0 - tc.ox, tc.y0 - tc.oy, 0}, fb_off{tc.x0, tc.y0, 0};
   const Extent3 ext{uint32_t(tc.x1 - tc.x0), uint32_t(tc.y1 - tc.y0), 1};
   TileBuffers& tb = w.tile;

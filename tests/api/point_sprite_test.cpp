@@ -13,7 +13,10 @@ namespace {
 
 class PointSprite : public RasterExtTest {
  protected:
-  PointSprite() { features2_.features.largePoints = VK_TRUE; }
+  PointSprite() {
+    features2_.features.largePoints = VK_TRUE;
+    features2_.features.fillModeNonSolid = VK_TRUE;  // PolygonModePointSizes
+  }
 };
 
 struct Point {
@@ -110,4 +113,48 @@ TEST_F(PointSprite, Reported) {
   EXPECT_GE(props.limits.pointSizeRange[1], 64.0f);  // the spec's minimum with largePoints
   EXPECT_GT(props.limits.pointSizeGranularity, 0.0f);
   EXPECT_LE(props.limits.pointSizeGranularity, 1.0f);
+}
+
+// Polygon mode POINT: each vertex of a triangle is a point of its own
+// gl_PointSize, and is clipped as a point: a vertex behind the near plane is
+// dropped whole, and no points appear where the clipped polygon's edges
+// cross the plane.
+TEST_F(PointSprite, PolygonModePointSizes) {
+  struct V {
+    float x, y, z, size;
+  };
+  const V tris[2][3] = {{{6.5f, 6.5f, 0.5f, 3.0f}, {20.5f, 6.5f, 0.5f, 5.0f}, {6.0f, 20.0f, 0.5f, 4.0f}},
+                        {{26.5f, 26.5f, 0.5f, 3.0f}, {26.5f, 12.5f, -0.5f, 3.0f}, {12.5f, 26.5f, -0.5f, 3.0f}}};
+  const uint32_t red[2] = {60, 200};
+  std::vector<FlatVertex> v;
+  for (int t = 0; t < 2; ++t)
+    for (const V& p : tris[t]) {
+      FlatVertex fv = flat_vertex(p.x, p.y, kSize, red[t], p.z);
+      fv.pos[3] = p.size;
+      v.push_back(fv);
+    }
+  DrawSpec d;
+  d.vertex_data = {bytes_of(v)};
+  d.count = uint32_t(v.size());
+  PipelineSpec spec = point_pipeline("flat_color.frag");
+  spec.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  spec.polygon_mode = VK_POLYGON_MODE_POINT;
+  std::vector<uint32_t> img = render(spec, d);
+  ASSERT_EQ(img.size(), size_t(kSize * kSize));
+  int wrong = 0, drawn = 0;
+  for (int y = 0; y < int(kSize); ++y)
+    for (int x = 0; x < int(kSize); ++x) {
+      uint32_t want = 0;
+      for (int t = 0; t < 2; ++t)
+        for (const V& p : tris[t]) {
+          float h = p.size / 2;
+          if (p.z >= 0 && std::fabs(x + 0.5f - p.x) < h && std::fabs(y + 0.5f - p.y) < h)
+            want = rgba(uint8_t(red[t]), 255, 0, 255);
+        }
+      drawn += want != 0;
+      if (at(img, x, y) != want && wrong++ < 8)
+        ADD_FAILURE() << "pixel " << x << "," << y << " is " << std::hex << at(img, x, y) << ", expected " << want;
+    }
+  EXPECT_EQ(drawn, 9 + 25 + 16 + 9);
+  EXPECT_EQ(wrong, 0);
 }
