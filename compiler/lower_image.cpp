@@ -276,11 +276,16 @@ Reg builtin(Ctx& c, ir::Builtin b, uint32_t component, Type t) {
 
 // subpassLoad: a storage read of the input attachment's view at the
 // fragment's pixel (integer FragCoord plus the coordinate operand, an offset)
-// and layer ViewIndex (0 without multiview; a 2D view ignores it).
+// and layer ViewIndex (0 without multiview; a 2D view ignores it); of a
+// multisampled one (subpassInputMS), the Sample operand's sample.
 void subpass_read(Ctx& c, const spirv::Instruction& in, const ImageHandle& h) {
-  if (c.type(h.image_type).image_ms) { c.unsupported("multisampled input attachments (subpassInputMS)"); return; }
+  const bool ms = c.type(h.image_type).image_ms;
   if (c.p.stage != abi::Stage::kFragment) { c.fail(StatusCode::kInvalidSpirv, "subpass data outside a fragment shader"); return; }
-  if (4 < c.m.operand_count(in) && c.m.operand(in, 4) != 0) { c.unsupported("image operands on a subpass read"); return; }
+  const uint32_t mask = 4 < c.m.operand_count(in) ? c.m.operand(in, 4) : 0;
+  if (mask != (ms ? kSample : 0u) || (ms && c.m.operand_count(in) < 6)) {
+    c.unsupported("image operands on a subpass read other than a multisampled one's Sample");
+    return;
+  }
   ImageHandle copy = h;
   copy.sampler_slot = ~0u;
   copy.sampler_index = ir::kNoReg;
@@ -291,8 +296,11 @@ void subpass_read(Ctx& c, const spirv::Instruction& in, const ImageHandle& h) {
     if (k < offset.size()) coord[k] = c.emit(ir::Op::kIAdd, Type::kI32, coord[k], offset[k]);
   }
   coord[2] = builtin(c, ir::Builtin::kViewIndex, 0, Type::kI32);
+  const Reg sample = ms ? c.scalar(c.m.operand(in, 5)) : ir::kNoReg;
   ir::ImageInst& ii = new_image_inst(c, in.result_id, in.result_type, ir::ImageOpKind::kRead, copy);
   for (uint32_t k = 0; k < 3; ++k) ii.coord[k] = coord[k];
+  ii.coord[3] = sample;
+  ii.flags |= abi::kImageSubpass;
 }
 
 void storage_read(Ctx& c, const spirv::Instruction& in) {

@@ -63,6 +63,8 @@ enum ImageOpFlags : uint32_t {
   kImageOffset = 1u << 4,       // `offset` is an integer texel offset
   kImageDref = 1u << 5,         // depth compare against `dref`; one result component
   kImageGatherOffsets = 1u << 6,  // gather: texel i of the footprint at gather_offsets[i]
+  kImageSubpass = 1u << 7,        // read: an input attachment (subpassLoad): depth and stencil
+                                  // planes read too, coord[3] is the sample of a multisampled one
 };
 struct ImageOperands {
   uint32_t lane_count = 0;

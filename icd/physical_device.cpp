@@ -181,7 +181,7 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.features.shaderImageGatherExtended = VK_TRUE;  // compiler_gather_test (Offset and ConstOffsets gathers)
   c.features.textureCompressionBC = VK_TRUE;  // raster_bc_decode_tests, api_bc_image_test, render_bc_texture_test
   c.features.shaderClipDistance = VK_TRUE;  // render_fixed_function_test ClipDistances
-  c.features.geometryShader = VK_TRUE;      // geometry_shader_test (no streams, no gl_Layer / gl_PrimitiveID in fragments)
+  c.features.geometryShader = VK_TRUE;      // geometry_shader_test, layered_test (gl_Layer, gl_PrimitiveID); no streams
   c.features.shaderCullDistance = VK_TRUE;  // raster_ext_test CullDistance
   c.features.robustBufferAccess = VK_TRUE;  // api_shader_features_test RobustBufferAccess
   c.features.shaderUniformBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays
@@ -203,6 +203,10 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.v11.shaderDrawParameters = VK_TRUE;  // render_fixed_function_test DrawParameters
   c.v11.multiview = VK_TRUE;  // api_multiview_test (no geometry or tessellation stages: those stay off)
   c.v12.imagelessFramebuffer = VK_TRUE;  // api_imageless_framebuffer_test
+  // api_shader_stores_test: per-pixel atomic counts against the coverage, no
+  // helper or demoted lane writes, early fragment tests, vertex counts and stores.
+  c.features.fragmentStoresAndAtomics = VK_TRUE;
+  c.features.vertexPipelineStoresAndAtomics = VK_TRUE;
   c.v12.shaderOutputLayer = VK_TRUE;  // api_layered_test (vertex-stage gl_Layer; geometry-stage gl_Layer too)
   c.v12.samplerMirrorClampToEdge = VK_TRUE;  // render_fixed_function_test SamplerMirrorClampToEdge
   c.v12.uniformBufferStandardLayout = VK_TRUE;  // api_shader_features_test Std430UniformAndScalarLayouts

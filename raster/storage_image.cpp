@@ -11,16 +11,20 @@ namespace mosaic::raster {
 
 namespace {
 
-const SampledImage* storage_of(const abi::ImageDescriptor* d) {
+// `subpass`: an input attachment read, where the depth or stencil plane of a
+// depth/stencil attachment is read too (its view has one aspect).
+const SampledImage* storage_of(const abi::ImageDescriptor* d, bool subpass = false) {
   const auto* img = static_cast<const SampledImage*>(d->image);
   // Only plain colour formats are storage formats; anything else reads as unbound.
-  if (!img || !img->format || img->format->compression != Compression::None || img->format->has_depth ||
-      img->format->has_stencil || img->format->multi_planar)
+  if (!img || !img->format || img->format->compression != Compression::None || img->format->multi_planar ||
+      ((img->format->has_depth || img->format->has_stencil) && !subpass))
     return nullptr;
   return img;
 }
 
-// The texel lane l addresses, or nullptr when it is outside the view.
+// The texel lane l addresses, or nullptr when it is outside the view. Input
+// attachments of several samples read sample coord[3] (storage images are
+// single-sampled: shaderStorageImageMultisample is not reported).
 uint8_t* texel_of(const SampledImage& img, const abi::ImageOperands* op, uint32_t l) {
   const Surface& s = img.level[0];
   const uint32_t c0 = op->coord[0][l], c1 = op->coord[1][l], c2 = op->coord[2][l];
@@ -34,8 +38,10 @@ uint8_t* texel_of(const SampledImage& img, const abi::ImageOperands* op, uint32_
   }
   // Negative coordinates wrap to huge unsigned values, so one compare each.
   if (x >= s.width || y >= s.height || z >= s.depth || layer >= img.layers) return nullptr;
+  const uint32_t sample = s.samples > 1 && (op->flags & abi::kImageSubpass) ? op->coord[3][l] : 0;
+  if (sample >= s.samples) return nullptr;
   const FormatInfo& f = *img.format;
-  return texel_address(s, f.block_bytes, 1, 1, x, y, z, layer);
+  return texel_address(s, f.block_bytes, 1, 1, x, y, z, layer, sample);
 }
 
 bool active(const abi::ImageOperands* op, uint32_t l) { return (op->mask >> l) & 1u; }
@@ -65,7 +71,7 @@ uint32_t apply(abi::ImageAtomicOp a, uint32_t old, uint32_t v, uint32_t cmp) {
 bool storage_atomic_format(FormatId id) { return id == fmt::R32_UINT || id == fmt::R32_SINT; }
 
 void storage_read(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
-  const SampledImage* img = storage_of(d);
+  const SampledImage* img = storage_of(d, op->flags & abi::kImageSubpass);
   for (uint32_t l = 0; l < op->lane_count; ++l) {
     if (!active(op, l)) continue;
     const uint8_t* p = img ? texel_of(*img, op, l) : nullptr;

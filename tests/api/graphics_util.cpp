@@ -22,7 +22,8 @@ int overlap_area(const PixelRect& a, const PixelRect& b) {
 
 VkPipeline make_vertexless_pipeline(VkDevice device, VkShaderModule vs, VkShaderModule fs, VkPipelineLayout layout,
                                     uint32_t size, VkRenderPass pass, uint32_t subpass,
-                                    const VkPipelineRenderingCreateInfo* rendering, VkSampleCountFlagBits samples) {
+                                    const VkPipelineRenderingCreateInfo* rendering, VkSampleCountFlagBits samples,
+                                    const VkSampleMask* sample_mask) {
   VkPipelineShaderStageCreateInfo stages[2] = {
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main"},
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main"}};
@@ -37,6 +38,7 @@ VkPipeline make_vertexless_pipeline(VkDevice device, VkShaderModule vs, VkShader
   rs.lineWidth = 1.0f;
   VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   ms.rasterizationSamples = samples;
+  ms.pSampleMask = sample_mask;
   VkPipelineColorBlendAttachmentState cba{};
   cba.colorWriteMask = 0xf;
   VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};

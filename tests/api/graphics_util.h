@@ -25,7 +25,8 @@ int overlap_area(const PixelRect& a, const PixelRect& b);
 VkPipeline make_vertexless_pipeline(VkDevice device, VkShaderModule vs, VkShaderModule fs, VkPipelineLayout layout,
                                     uint32_t size, VkRenderPass pass, uint32_t subpass,
                                     const VkPipelineRenderingCreateInfo* rendering = nullptr,
-                                    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+                                    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
+                                    const VkSampleMask* sample_mask = nullptr);
 
 class GraphicsTest : public VkTest {
  protected:
