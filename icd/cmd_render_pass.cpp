@@ -26,9 +26,16 @@ raster::StoreOp store_op(VkAttachmentStoreOp op) {
 }
 
 // A surface over the view's first mip level and its layers, in the view's format.
+// A 2D-array view of a 3D image has the depth slices as its layers.
 raster::Surface view_surface(const ImageView* v, VkImageAspectFlags aspect) {
-  raster::Surface s = v->image->surface(aspect, v->range.baseMipLevel, v->range.baseArrayLayer);
+  const bool slices = v->image->type == VK_IMAGE_TYPE_3D && v->view_type != VK_IMAGE_VIEW_TYPE_3D;
+  raster::Surface s = v->image->surface(aspect, v->range.baseMipLevel, slices ? 0 : v->range.baseArrayLayer);
   if (aspect == VK_IMAGE_ASPECT_COLOR_BIT) s.format = raster::FormatId(v->format);
+  if (slices) {
+    s.base += v->range.baseArrayLayer * s.slice_pitch;
+    s.layer_pitch = s.slice_pitch;
+    s.depth = 1;
+  }
   s.layers = v->range.layerCount;
   return s;
 }

@@ -197,6 +197,8 @@ void build_sampled_image(ImageView* v) {
                                                                                           : VK_IMAGE_ASPECT_COLOR_BIT;
   const ImagePlane* plane = img->plane(aspect);
   if (!plane || !img->data) return;  // si.format stays null: sampling reads zeros
+  // 2D views of 3D images are attachments only (no VK_EXT_image_2d_view_of_3d).
+  if (img->type == VK_IMAGE_TYPE_3D && v->view_type != VK_IMAGE_VIEW_TYPE_3D) return;
   raster::FormatId f = aspect == VK_IMAGE_ASPECT_COLOR_BIT ? raster::FormatId(v->format) : plane->format;
   si.format = raster::format_info(f);
   si.depth = aspect == VK_IMAGE_ASPECT_DEPTH_BIT;
@@ -217,8 +219,12 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateImageView(VkDevice device, const VkI
   Image* img = from_handle<Image>(pCreateInfo->image);
   VkImageSubresourceRange r = pCreateInfo->subresourceRange;
   if (r.levelCount == VK_REMAINING_MIP_LEVELS) r.levelCount = img->mip_levels - r.baseMipLevel;
-  if (r.layerCount == VK_REMAINING_ARRAY_LAYERS) r.layerCount = img->array_layers - r.baseArrayLayer;
-  if (r.baseMipLevel + r.levelCount > img->mip_levels || r.baseArrayLayer + r.layerCount > img->array_layers)
+  // A 2D or 2D-array view of a 3D image (2D_ARRAY_COMPATIBLE): its layers are
+  // the depth slices of the view's one level (an attachment only).
+  const bool slices = img->type == VK_IMAGE_TYPE_3D && pCreateInfo->viewType != VK_IMAGE_VIEW_TYPE_3D;
+  const uint32_t layers = slices ? img->mip_extent(r.baseMipLevel).depth : img->array_layers;
+  if (r.layerCount == VK_REMAINING_ARRAY_LAYERS) r.layerCount = layers - r.baseArrayLayer;
+  if (r.baseMipLevel + r.levelCount > img->mip_levels || r.baseArrayLayer + r.layerCount > layers)
     MOSAIC_FAIL(VK_ERROR_INITIALIZATION_FAILED, "vkCreateImageView: subresource range outside the image");
   ImageView* v;
   if (VkResult res = create_object(device, pAllocator, &v)) return res;

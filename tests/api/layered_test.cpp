@@ -349,3 +349,36 @@ TEST_F(Layered, LayerOutOfRange) {
   for (VkFramebuffer f : fb) vkDestroyFramebuffer(device_, f, nullptr);
   vkDestroyRenderPass(device_, pass, nullptr);
 }
+
+// A 2D-array view of the 4 depth slices of a 3D image (2D_ARRAY_COMPATIBLE)
+// as a 4-layer framebuffer: slice r gets rectangle r.
+TEST_F(Layered, SlicesOf3DImage) {
+  const uint32_t kSlices = 4;
+  VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  ici.flags = VK_IMAGE_CREATE_2D_ARRAY_COMPATIBLE_BIT;
+  ici.imageType = VK_IMAGE_TYPE_3D;
+  ici.format = kFormat;
+  ici.extent = {kSize, kSize, kSlices};
+  ici.mipLevels = 1;
+  ici.arrayLayers = 1;
+  ici.samples = VK_SAMPLE_COUNT_1_BIT;
+  ici.tiling = VK_IMAGE_TILING_OPTIMAL;
+  ici.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  TestImage img = make_image(ici);
+  VkCommandBuffer cb = begin_commands();
+  barrier(cb, img, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
+          0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT);
+  VkRenderPass pass = make_pass();
+  VkFramebuffer fb = VK_NULL_HANDLE;
+  draw_pass(cb, pass, view(img, VK_IMAGE_VIEW_TYPE_2D_ARRAY, 0, kSlices), kSlices, 0, &fb);
+  vkCmdEndRenderPass(cb);
+  TestBuffer out = make_buffer(VkDeviceSize(kSlices) * kSize * kSize * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+  VkBufferImageCopy region{0, 0, 0, {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1}, {0, 0, 0}, {kSize, kSize, kSlices}};
+  vkCmdCopyImageToBuffer(cb, img.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, out.buffer, 1, &region);
+  submit_and_wait(cb);
+  check_layers(out, kSlices, [](uint32_t l, uint32_t x, uint32_t y) {
+    return covered(l, x, y) ? color(l, l, l) : kClear;
+  });
+  vkDestroyFramebuffer(device_, fb, nullptr);
+  vkDestroyRenderPass(device_, pass, nullptr);
+}
