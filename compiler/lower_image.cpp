@@ -281,7 +281,8 @@ Reg builtin(Ctx& c, ir::Builtin b, uint32_t component, Type t) {
 void subpass_read(Ctx& c, const spirv::Instruction& in, const ImageHandle& h) {
   const bool ms = c.type(h.image_type).image_ms;
   if (c.p.stage != abi::Stage::kFragment) { c.fail(StatusCode::kInvalidSpirv, "subpass data outside a fragment shader"); return; }
-  const uint32_t mask = 4 < c.m.operand_count(in) ? c.m.operand(in, 4) : 0;
+  // SignExtend / ZeroExtend (0x1000, 0x2000) change nothing for 32-bit texels.
+  const uint32_t mask = (4 < c.m.operand_count(in) ? c.m.operand(in, 4) : 0) & ~0x3000u;
   if (mask != (ms ? kSample : 0u) || (ms && c.m.operand_count(in) < 6)) {
     c.unsupported("image operands on a subpass read other than a multisampled one's Sample");
     return;

@@ -44,8 +44,9 @@ void ResolvedResources::build(const uint8_t* push_constants, const BoundDescript
     }
     res.sets = sets;
     res.set_count = BoundDescriptors::kMaxSets;
-    res.push_constants = push_constants;
-    res.push_constant_size = 256;
+    std::memcpy(this->push_constants, push_constants, sizeof(this->push_constants));
+    res.push_constants = this->push_constants;
+    res.push_constant_size = sizeof(this->push_constants);
     res.images = &raster::image_callbacks();
     addresses = registry.snapshot();
     res.address_ranges = addresses->data();

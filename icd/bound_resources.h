@@ -19,6 +19,9 @@ struct ResolvedResources {
   std::vector<abi::Descriptor> elements;
   abi::Resources res;
   std::shared_ptr<const AddressRanges> addresses;  // held while the command's shaders run
+  // The push constants as the command saw them: a draw's fragments are shaded
+  // when its pass flushes, after later vkCmdPushConstants.
+  uint8_t push_constants[256];
 
   void build(const uint8_t* push_constants, const BoundDescriptors& b, const DeviceAddressRegistry& registry);
 };

@@ -310,7 +310,9 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
       }
       abi::SimdGroup g;
       g.lane_count = W;
-      g.exec_mask = exec;
+      // The ABI's masks: exec the covered (live) lanes, helper the quads' other
+      // lanes, which run for derivatives only, so their stores and atomics are dropped.
+      g.exec_mask = exec & ~helper;
       g.helper_mask = helper;
       for (int k = 0; k < 4; ++k) g.frag_coord[k] = fc[k];
       g.front_facing = facing;

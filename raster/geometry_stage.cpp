@@ -57,6 +57,7 @@ void run_geometry_stage(PassState& pass, const DrawContext& ctx, const Assembled
   // Outputs: a lane array per slot; EmitVertex copies the varyings, the
   // position and the clip distances into records laid out as clip.cpp wants.
   uint32_t* gout = scratch.alloc_array<uint32_t>(size_t(abi::kSlotCount) * W);
+  std::memset(gout, 0, size_t(abi::kSlotCount) * W * 4);  // outputs a shader leaves unwritten read 0
   auto** out_tab = scratch.alloc_array<uint32_t*>(abi::kSlotCount);
   for (uint32_t k = 0; k < abi::kSlotCount; ++k) out_tab[k] = gout + size_t(k) * W;
   const uint32_t vc = ctx.varying_count;

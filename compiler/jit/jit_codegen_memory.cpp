@@ -212,7 +212,7 @@ void Codegen::image(const Inst& in, llvm::Value* m) {
   auto slot = [&](uint32_t i) { return b.CreateConstInBoundsGEP1_64(i32, image_area, uint64_t(i) * W); };
   for (uint32_t i = 0; i < n; ++i) b.CreateStore(read(names[i]), slot(i));
   thunk("mosaic_jit_image", reinterpret_cast<void*>(&mosaic_jit_image), b.getVoidTy(),
-        {frame, b.getInt32(W), b.getInt32(in.imm), mask_bits(m), image_area});
+        {frame, b.getInt32(W), b.getInt32(in.imm), mask_bits(m), mask_bits(b.CreateLoad(vi1, helper)), image_area});
   for (int k = 0; k < 4; ++k) {
     if (ii.result[k] == kNoReg) continue;
     for (uint32_t i = 0; i < n; ++i)

@@ -66,7 +66,8 @@ void mosaic_jit_pure(uint32_t op, uint32_t width, uint32_t* d, const uint32_t* a
 void mosaic_jit_memory(Frame* f, uint32_t width, uint32_t inst, uint32_t mask, uint32_t helper, uint32_t* d,
                        const uint32_t* off, const uint32_t* desc, const uint32_t* val, const uint32_t* cmp);
 // An Image instruction; `area` holds image_regs()' registers, W words each.
-void mosaic_jit_image(Frame* f, uint32_t width, uint32_t image, uint32_t mask, uint32_t* area);
+// `helpers`: fragment helper (and demoted) lanes, whose image writes and atomics call_image drops.
+void mosaic_jit_image(Frame* f, uint32_t width, uint32_t image, uint32_t mask, uint32_t helpers, uint32_t* area);
 // A Subgroup instruction (compiler/subgroup.h) for the lanes in `mask`.
 void mosaic_jit_subgroup(uint32_t imm, uint32_t imm2, uint32_t width, uint32_t mask, uint32_t* d, const uint32_t* a,
                          const uint32_t* b);

@@ -107,13 +107,14 @@ extern "C" void mosaic_jit_memory(Frame* f, uint32_t width, uint32_t inst, uint3
   }
 }
 
-extern "C" void mosaic_jit_image(Frame* f, uint32_t width, uint32_t image, uint32_t mask, uint32_t* area) {
+extern "C" void mosaic_jit_image(Frame* f, uint32_t width, uint32_t image, uint32_t mask, uint32_t helpers,
+                                 uint32_t* area) {
   const ImageInst& ii = f->program->images[image];
   Reg regs[kMaxImageRegs];
   const uint32_t n = image_regs(ii, regs);
   static const uint32_t kZero[abi::kMaxSimdWidth] = {};
   ImageArea a{regs, n, area, width, kZero};
-  call_image(*f->program, ii, *f->res, width, mask, RegLanes{image_reg, &a});
+  call_image(*f->program, ii, *f->res, width, mask, RegLanes{image_reg, &a}, helpers);
 }
 
 extern "C" void mosaic_jit_subgroup(uint32_t imm, uint32_t imm2, uint32_t width, uint32_t mask, uint32_t* d,

@@ -168,7 +168,8 @@ class Layered : public VkTest {
   }
 
   void barrier(VkCommandBuffer cb, const TestImage& img, VkImageLayout from, VkImageLayout to,
-               VkPipelineStageFlags src_stage, VkAccessFlags src, VkPipelineStageFlags dst_stage, VkAccessFlags dst) {
+               VkPipelineStageFlags src_stage, VkAccessFlags src, VkPipelineStageFlags dst_stage, VkAccessFlags dst,
+               uint32_t base_layer = 0, uint32_t layers = VK_REMAINING_ARRAY_LAYERS) {
     VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
     b.srcAccessMask = src;
     b.dstAccessMask = dst;
@@ -176,7 +177,7 @@ class Layered : public VkTest {
     b.newLayout = to;
     b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.image = img.image;
-    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, VK_REMAINING_ARRAY_LAYERS};
+    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, base_layer, layers};
     vkCmdPipelineBarrier(cb, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &b);
   }
 
@@ -257,6 +258,9 @@ TEST_F(Layered, RenderPassVertexShaderLayerAndClearRects) {
   VkClearRect rect{{{0, 10}, {kSize, 2}}, 1, 2};
   vkCmdClearAttachments(cb, 1, &ca, 1, &rect);
   vkCmdEndRenderPass(cb);
+  barrier(cb, img, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+          VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+          VK_ACCESS_TRANSFER_READ_BIT, 0, 1);  // layer 0 is outside the pass's view
   TestBuffer out = copy_layers(cb, img);
   submit_and_wait(cb);
   check_layers(out, kLayers + 1, [](uint32_t il, uint32_t x, uint32_t y) {

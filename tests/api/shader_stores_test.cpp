@@ -243,7 +243,8 @@ TEST_F(ShaderStores, DemotedLanesDoNotWrite) {
 // An occluder at depth 0.25 (counted in bucket 0), then a full-target
 // rectangle at 0.5 with depth test LESS: with early fragment tests (bucket 1)
 // the occluded fragments never run; without (bucket 2) every covered fragment
-// runs before its late depth test discards it.
+// runs before its late depth test discards it. Each draw has its own push
+// constants (bucket), although all three are shaded when the pass ends.
 TEST_F(ShaderStores, EarlyFragmentTestsSkipSideEffects) {
   Target& t = make_target(VK_SAMPLE_COUNT_1_BIT);
   std::swap(fs_, early_fs_);

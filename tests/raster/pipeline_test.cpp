@@ -516,8 +516,9 @@ TEST(Pipeline, QuadsCarryHelperLanes) {
   g_log = GroupLog{};
   render(pool, t, {&d});
   EXPECT_EQ(g_log.calls, 1u);
-  EXPECT_EQ(g_log.exec, 0xfu);    // the whole quad runs
-  EXPECT_EQ(g_log.helper, 0x7u);  // lanes 0..2 are helpers, lane 3 = pixel (3, 3) is live
+  EXPECT_EQ(g_log.exec | g_log.helper, 0xfu);  // the whole quad runs
+  EXPECT_EQ(g_log.exec, 0x8u);    // lane 3 = pixel (3, 3) is live
+  EXPECT_EQ(g_log.helper, 0x7u);  // lanes 0..2 are helpers
   EXPECT_EQ(t.color->at(3, 3)[0], 255);
   EXPECT_EQ(t.color->at(2, 2)[0], 0);  // helpers write nothing
   EXPECT_EQ(t.color->at(2, 3)[0], 0);
