@@ -67,6 +67,7 @@ struct Reflection {
   ir::GeometryInfo geometry;     // geometry stage: input primitive, output strips, limits
   ir::TessInfo tess;             // tessellation stages: the execution modes this stage declares
   bool reads_point_coord = false;
+  bool reads_primitive_id = false;  // fragment stage: gl_PrimitiveID
   bool discards = false;
   bool early_fragment_tests = false;
   bool has_side_effects = false;  // stores/atomics to buffers: blocks skipping invocations

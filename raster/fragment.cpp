@@ -328,10 +328,16 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
           fs.point_coord[1][l] = 0.5f + (py[l] - cy) * is;
         }
       }
-      for (uint32_t l = 0; l < WT; ++l) facing[l] = ff;
+      for (uint32_t l = 0; l < WT; ++l) {
+        facing[l] = ff;
+        fs.layer[l] = t.layer;
+        fs.primitive_id[l] = t.primitive_id;
+      }
       abi::SimdGroup g;
       g.lane_count = W;
-      g.exec_mask = exec;
+      // The ABI's masks: exec the covered (live) lanes, helper the quads' other
+      // lanes, which run for derivatives only, so their stores and atomics are dropped.
+      g.exec_mask = exec & ~helper;
       g.helper_mask = helper;
       for (int k = 0; k < 4; ++k) g.frag_coord[k] = fc[k];
       g.front_facing = facing;

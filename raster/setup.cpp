@@ -69,7 +69,7 @@ bool pair_covers(const TrianglePrim& p, const TrianglePrim& t, const SampleRect&
 }  // namespace
 
 void BinSink::append(uint32_t tile, const void* prim, uint8_t flags) {
-  BinList& l = lists[size_t(tile) * workers + worker];
+  BinList& l = lists[(size_t(tile) + layer_tiles) * workers + worker];
   BinBlock* b = l.tail;
   if (!b || b->count == BinBlock::kEntries) {
     BinBlock* nb = arena->alloc_array<BinBlock>(1);
@@ -83,7 +83,7 @@ void BinSink::append(uint32_t tile, const void* prim, uint8_t flags) {
 }
 
 const void* BinSink::last_prim(uint32_t tile) const {
-  const BinBlock* b = lists[size_t(tile) * workers + worker].tail;
+  const BinBlock* b = lists[(size_t(tile) + layer_tiles) * workers + worker].tail;
   return b && b->count ? b->entries[b->count - 1].prim : nullptr;
 }
 
@@ -146,6 +146,8 @@ bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uin
   t->point_x = point ? point[0] : 0.0f;
   t->point_y = point ? point[1] : 0.0f;
   t->point_inv_size = point ? point[2] : 0.0f;
+  t->layer = sink.layer;
+  t->primitive_id = sink.primitive_id;
   t->inv_area2 = float(1.0 / double(d));
   t->min_px = int32_t(px0);
   t->max_px = int32_t(px1);
