@@ -95,7 +95,8 @@ void Shader::select_backend() const {
   jit_.reset();
 #if MOSAIC_HAVE_JIT
   if (jit::enabled()) {
-    Status st = jit::compile(program_, options_.simd_width, jit_);
+    Status st = jit::compile(program_, options_.simd_width, jit_, std::move(offered_object_));
+    offered_object_.reset();
     const char* debug = std::getenv("MOSAIC_DEBUG");
     if (!st && debug && debug[0] == '1')
       std::fprintf(stderr, "mosaic: %s '%s' runs on the interpreter: %s\n",
@@ -104,6 +105,25 @@ void Shader::select_backend() const {
   }
 #endif
   jit_ready_.store(true, std::memory_order_release);
+}
+
+std::string Shader::machine_code_key() const {
+#if MOSAIC_HAVE_JIT
+  if (jit::enabled() && !program_.uses_barrier) return jit::code_key(program_, options_.simd_width);
+#endif
+  return {};
+}
+
+void Shader::offer_machine_code(std::shared_ptr<const std::string> object) const {
+  std::lock_guard<std::mutex> lock(jit_mu_);
+  if (!jit_ready_.load(std::memory_order_relaxed)) offered_object_ = std::move(object);
+}
+
+std::shared_ptr<const std::string> Shader::machine_code() const {
+#if MOSAIC_HAVE_JIT
+  if (const jit::Code* code = jit_code()) return code->object;
+#endif
+  return nullptr;
 }
 
 abi::StageEntry Shader::entry() const {
@@ -158,6 +178,7 @@ Status eliminate_unread_outputs(Shader& producer, const Shader& consumer) {
   {  // the program changed: code compiled for it before (if any) is stale
     std::lock_guard<std::mutex> lock(producer.jit_mu_);
     producer.jit_.reset();
+    producer.offered_object_.reset();
     producer.jit_ready_.store(false, std::memory_order_release);
   }
   return Status::ok();

@@ -101,6 +101,16 @@ class Shader {
     if (!jit_ready_.load(std::memory_order_acquire)) select_backend();
     return jit_.get();
   }
+  // Pipeline caches (icd/pipeline_cache.h). The key of this stage's machine
+  // code: its program, SIMD width, the host CPU and the build ("" when the JIT
+  // is not the backend). Thread-safe.
+  std::string machine_code_key() const;
+  // An object file of machine code for that key, loaded at the first use
+  // instead of compiling (ignored if it does not load).
+  void offer_machine_code(std::shared_ptr<const std::string> object) const;
+  // The object file of this stage's code; compiles it now if needed (nullptr:
+  // the interpreter runs it).
+  std::shared_ptr<const std::string> machine_code() const;
 
  private:
   friend Status compile(const Module&, const CompileOptions&, std::unique_ptr<Shader>&);
@@ -112,6 +122,7 @@ class Shader {
   mutable std::mutex jit_mu_;
   mutable std::atomic<bool> jit_ready_{false};
   mutable std::shared_ptr<const jit::Code> jit_;
+  mutable std::shared_ptr<const std::string> offered_object_;  // from a pipeline cache, until compiled
   abi::CompiledStage stage_{this};
 };
 

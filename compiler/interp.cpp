@@ -40,6 +40,11 @@ void exec_pure(State& s, const Inst& in, const uint8_t* m) {
 struct Runner {
   State& s;
 
+  // Polled once per loop iteration: the only way a program runs unbounded.
+  bool cancelled() const {
+    return s.res.cancel && s.res.cancel->load(std::memory_order_relaxed) != 0;
+  }
+
   void region(const Region& r, uint8_t* mask, size_t begin = 0, size_t end = ~size_t(0)) {
     const uint32_t L = s.lanes;
     if (end > r.size()) end = r.size();
@@ -89,7 +94,7 @@ struct Runner {
           for (uint32_t l = 0; l < L; ++l) mask[l] |= cont[l];
           region(n.regions[1], mask);
           s.steps += L / s.width;
-          if (s.steps > s.max_steps) s.over_budget = true;
+          if (s.steps > s.max_steps || cancelled()) s.over_budget = true;
         }
         std::memcpy(mask, brk, L);
         return;

@@ -25,7 +25,7 @@ struct State {
   uint32_t shared_size = 0;
   uint64_t steps = 0;
   uint64_t max_steps = 0;
-  bool over_budget = false;
+  bool over_budget = false;  // the budget ran out, or res.cancel was set
 
   State(const ir::Program& prog, const abi::Resources& r) : p(prog), res(r) {}
   uint32_t* reg(ir::Reg r) { return r == ir::kNoReg ? zero.data() : &regs[size_t(r) * lanes]; }

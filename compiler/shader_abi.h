@@ -3,6 +3,7 @@
 // reaches it through these structs; backends (interpreter, JIT) implement the
 // entry points below and must agree bit for bit.
 #pragma once
+#include <atomic>
 #include <cstdint>
 
 namespace mosaic::abi {
@@ -123,6 +124,10 @@ struct Resources {
   // Sorted by begin, disjoint: physical accesses outside them read 0 and drop writes.
   const AddressRange* address_ranges = nullptr;
   uint32_t address_range_count = 0;
+  // Watchdog (MOSAIC_WATCHDOG_MS): when the word is non-zero, stages stop at
+  // their next loop iteration with kRuntimeLimit (the JIT reads the word with
+  // a plain 32-bit load); nullptr: never cancelled.
+  const std::atomic<uint32_t>* cancel = nullptr;
 };
 
 // ---- Compute -------------------------------------------------------------------

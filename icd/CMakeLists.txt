@@ -49,11 +49,13 @@ add_library(mosaic_icd SHARED
   memory.cpp
   physical_device.cpp
   pipeline.cpp
+  pipeline_cache.cpp
   query_pool.cpp
   queue.cpp
   render_pass.cpp
   sampler.cpp
   sync.cpp
+  watchdog.cpp
   wsi_surface.cpp
   wsi_swapchain.cpp
   wsi_wayland.cpp

@@ -6,7 +6,7 @@
 
 namespace mosaic {
 
-void ResolvedResources::build(const uint8_t* push_constants, const BoundDescriptors& b, const DeviceAddressRegistry& registry) {
+void ResolvedResources::build(const uint8_t* push_constants, const BoundDescriptors& b, const Device& device) {
     size_t nb = 0, ne = 0;
     for (const DescriptorSet* s : b.sets)
       if (s && s->dynamic_count) {
@@ -47,7 +47,8 @@ void ResolvedResources::build(const uint8_t* push_constants, const BoundDescript
     res.push_constants = push_constants;
     res.push_constant_size = 256;
     res.images = &raster::image_callbacks();
-    addresses = registry.snapshot();
+    res.cancel = &device.lost;
+    addresses = device.addresses.snapshot();
     res.address_ranges = addresses->data();
     res.address_range_count = static_cast<uint32_t>(addresses->size());
 }

@@ -20,7 +20,8 @@ struct ResolvedResources {
   abi::Resources res;
   std::shared_ptr<const AddressRanges> addresses;  // held while the command's shaders run
 
-  void build(const uint8_t* push_constants, const BoundDescriptors& b, const DeviceAddressRegistry& registry);
+  // Also points res.cancel at the device's lost flag (the watchdog's).
+  void build(const uint8_t* push_constants, const BoundDescriptors& b, const Device& device);
 };
 
 }  // namespace mosaic

@@ -16,7 +16,7 @@ void run_dispatch(ExecContext& ctx, const uint32_t base[3], const uint32_t group
   const Pipeline* p = ctx.compute_pipeline;
   if (!p || !p->compute || ctx.discarding) return;
   ResolvedResources r;
-  r.build(ctx.push_constants, ctx.compute_descriptors, ctx.device->addresses);
+  r.build(ctx.push_constants, ctx.compute_descriptors, *ctx.device);
   raster::ComputeDispatch d;
   d.entry = p->compute->entry();
   d.resources = &r.res;

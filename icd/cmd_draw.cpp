@@ -23,7 +23,7 @@ struct DrawArgs {
 void run_draw(ExecContext& ctx, const DrawArgs& a, bool indexed) {
   if (ctx.view_count == 0 || !ctx.graphics_pipeline || ctx.discarding || a.count == 0 || a.instance_count == 0) return;
   auto res = std::make_unique<ResolvedResources>();
-  res->build(ctx.push_constants, ctx.graphics_descriptors, ctx.device->addresses);
+  res->build(ctx.push_constants, ctx.graphics_descriptors, *ctx.device);
   raster::DrawState& s = ctx.draw_state;
   s.resources = &res->res;
   s.query_slot = draw_query_slot(ctx);

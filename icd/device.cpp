@@ -2,6 +2,7 @@
 #include "icd/device.h"
 
 #include "icd/physical_device.h"
+#include "icd/watchdog.h"
 
 using namespace mosaic;
 
@@ -61,8 +62,10 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateDevice(VkPhysicalDevice physicalDevi
   try {
     dev->workers = std::make_unique<raster::ThreadPool>(pd->thread_count);
     for (uint32_t i = 0; i < dev->queue_count; ++i) dev->queues[i].start();
+    start_watchdog(dev);
   } catch (const std::exception&) {
     for (uint32_t i = 0; i < dev->queue_count; ++i) dev->queues[i].shut_down();
+    stop_watchdog(dev);
     host_delete(alloc, dev);
     MOSAIC_FAIL(VK_ERROR_INITIALIZATION_FAILED, "vkCreateDevice: cannot start queue threads");
   }
@@ -74,6 +77,7 @@ VKAPI_ATTR void VKAPI_CALL mosaic_DestroyDevice(VkDevice device, const VkAllocat
   Device* dev = from_handle<Device>(device);
   if (!dev) return;
   for (uint32_t i = 0; i < dev->queue_count; ++i) dev->queues[i].shut_down();
+  stop_watchdog(dev);  // after the queues: a worker stuck in a shader is stopped by it
   host_delete(choose_allocator(pAllocator, dev->allocator), dev);
 }
 
@@ -97,7 +101,7 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetDeviceQueue2(VkDevice device, const VkDevic
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_DeviceWaitIdle(VkDevice device) {
   Device* dev = from_handle<Device>(device);
   for (uint32_t i = 0; i < dev->queue_count; ++i) dev->queues[i].wait_idle();
-  return VK_SUCCESS;
+  return device_lost(dev) ? VK_ERROR_DEVICE_LOST : VK_SUCCESS;
 }
 
 // Private data: slots are plain ids; values live in a map on the device.

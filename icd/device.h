@@ -52,6 +52,8 @@ struct Queue : DispatchableObject {
   bool busy = false;
   bool stop = false;
   uint64_t submissions = 0;  // executed jobs, for MOSAIC_STATS
+  // Steady-clock nanoseconds when the command buffer now executing began; 0: none (the watchdog reads it).
+  std::atomic<uint64_t> running_since_ns{0};
   std::thread worker;
 
   void start();
@@ -91,6 +93,15 @@ struct Device : DispatchableObject {
   // VK_EXT_custom_border_color: samplers with a custom border colour that exist
   // now, against maxCustomBorderColorSamplers.
   std::atomic<uint32_t> custom_border_samplers{0};
+
+  // Lost device (icd/watchdog.h): non-zero once lost, for good. Shaders poll
+  // it through abi::Resources::cancel and stop at their next loop iteration.
+  std::atomic<uint32_t> lost{0};
+  uint32_t watchdog_ms = 0;  // MOSAIC_WATCHDOG_MS; 0: no watchdog thread
+  std::thread watchdog;
+  std::mutex watchdog_mutex;
+  std::condition_variable watchdog_cv;
+  bool watchdog_stop = false;
 
   // VK_EXT_private_data / Vulkan 1.3 private data: (slot, object handle) -> value.
   std::mutex private_mutex;

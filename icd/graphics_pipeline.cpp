@@ -9,6 +9,7 @@
 #include "icd/graphics_state.h"
 #include "icd/physical_device.h"
 #include "icd/pipeline.h"
+#include "icd/pipeline_cache.h"
 
 using namespace mosaic;
 
@@ -16,9 +17,9 @@ namespace {
 
 constexpr const char* kWhere = "vkCreateGraphicsPipelines";
 
-VkResult compile_stage(const VkPipelineShaderStageCreateInfo& s, abi::Stage stage, StageSource& src,
+VkResult compile_stage(const Device& dev, const VkPipelineShaderStageCreateInfo& s, abi::Stage stage, StageSource& src,
                        std::shared_ptr<Shader>& out) {
-  if (VkResult r = stage_source(s, stage, kWhere, src)) return r;
+  if (VkResult r = stage_source(dev, s, stage, kWhere, src)) return r;
   std::unique_ptr<Shader> shader;
   Status st = compile(*src.module, src.options, shader);
   if (!st.is_ok()) MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: %s: %s", kWhere, status_code_name(st.code), st.message.c_str());
@@ -81,7 +82,7 @@ VkGraphicsPipelineLibraryFlagsEXT direct_parts(const VkGraphicsPipelineCreateInf
 // The parts given in the create info itself: dynamic states, fixed-function
 // state and the shader stages that belong to them.
 VkResult add_direct_parts(const VkGraphicsPipelineCreateInfo& ci, VkGraphicsPipelineLibraryFlagsEXT parts,
-                          const DeviceCaps& caps, Pipeline* p, bool& vertex_compiled) {
+                          const Device& dev, const DeviceCaps& caps, Pipeline* p, bool& vertex_compiled) {
   if (const VkPipelineDynamicStateCreateInfo* d = ci.pDynamicState)
     for (uint32_t i = 0; i < d->dynamicStateCount; ++i) {
       uint32_t bit = dynamic_bit(d->pDynamicStates[i]);
@@ -94,16 +95,16 @@ VkResult add_direct_parts(const VkGraphicsPipelineCreateInfo& ci, VkGraphicsPipe
     VkResult r = VK_SUCCESS;
     if (st.stage == VK_SHADER_STAGE_VERTEX_BIT) {
       if (!(parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT)) continue;
-      r = compile_stage(st, abi::Stage::kVertex, p->vertex_source, p->vertex);
+      r = compile_stage(dev, st, abi::Stage::kVertex, p->vertex_source, p->vertex);
       vertex_compiled = r == VK_SUCCESS;
     } else if (st.stage == VK_SHADER_STAGE_GEOMETRY_BIT) {
       if (!(parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT)) continue;
       StageSource src;
-      r = compile_stage(st, abi::Stage::kGeometry, src, p->geometry);
+      r = compile_stage(dev, st, abi::Stage::kGeometry, src, p->geometry);
     } else if (st.stage == VK_SHADER_STAGE_FRAGMENT_BIT) {
       if (!(parts & VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT)) continue;
       StageSource src;
-      r = compile_stage(st, abi::Stage::kFragment, src, p->fragment);
+      r = compile_stage(dev, st, abi::Stage::kFragment, src, p->fragment);
     } else {
       // Tessellation stages are not reported.
       MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: shader stage 0x%x not supported", kWhere, unsigned(st.stage));
@@ -187,7 +188,7 @@ VkResult link(const VkGraphicsPipelineCreateInfo& ci, bool vertex_compiled, Pipe
   return VK_SUCCESS;
 }
 
-VkResult create_graphics_pipeline(VkDevice device, const VkGraphicsPipelineCreateInfo& ci,
+VkResult create_graphics_pipeline(VkDevice device, PipelineCache* cache, const VkGraphicsPipelineCreateInfo& ci,
                                   const VkAllocationCallbacks* pAllocator, VkPipeline* out) {
   const DeviceCaps& caps = device_caps(from_handle<Device>(device)->physical);
   const auto* libs = find_in_chain<VkPipelineLibraryCreateInfoKHR>(ci.pNext, VK_STRUCTURE_TYPE_PIPELINE_LIBRARY_CREATE_INFO_KHR);
@@ -198,9 +199,10 @@ VkResult create_graphics_pipeline(VkDevice device, const VkGraphicsPipelineCreat
   VkResult r = VK_SUCCESS;
   try {
     bool vertex_compiled = false;
-    r = add_direct_parts(ci, direct_parts(ci, libs), caps, p, vertex_compiled);
+    r = add_direct_parts(ci, direct_parts(ci, libs), *from_handle<Device>(device), caps, p, vertex_compiled);
     if (r == VK_SUCCESS && libs) r = add_library_parts(*libs, p);
     if (r == VK_SUCCESS && !p->is_library) r = link(ci, vertex_compiled, p);
+    if (r == VK_SUCCESS) r = use_pipeline_cache(cache, ci.flags, {p->vertex.get(), p->geometry.get(), p->fragment.get()});
   } catch (const std::bad_alloc&) {
     r = VK_ERROR_OUT_OF_HOST_MEMORY;
   }
@@ -214,11 +216,11 @@ VkResult create_graphics_pipeline(VkDevice device, const VkGraphicsPipelineCreat
 
 }  // namespace
 
-VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateGraphicsPipelines(VkDevice device, VkPipelineCache, uint32_t count,
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateGraphicsPipelines(VkDevice device, VkPipelineCache pipelineCache, uint32_t count,
                                                               const VkGraphicsPipelineCreateInfo* pCreateInfos,
                                                               const VkAllocationCallbacks* pAllocator,
                                                               VkPipeline* pPipelines) {
   return create_pipelines(count, pCreateInfos, pPipelines, [&](const auto& ci, VkPipeline* out) {
-    return create_graphics_pipeline(device, ci, pAllocator, out);
+    return create_graphics_pipeline(device, from_handle<PipelineCache>(pipelineCache), ci, pAllocator, out);
   });
 }

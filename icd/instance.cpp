@@ -27,6 +27,16 @@ uint32_t thread_count_setting() {
   return n ? n : 1;
 }
 
+// MOSAIC_SIMD=8|16. Images and results are identical at both widths (DESIGN
+// §2); 8 stays the default, as 16 measured no faster on AVX2 hosts.
+uint32_t simd_width_setting() {
+  if (const char* v = std::getenv("MOSAIC_SIMD")) {
+    long n = std::strtol(v, nullptr, 10);
+    if (n == 8 || n == 16) return uint32_t(n);
+  }
+  return 8;
+}
+
 }  // namespace
 
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateInstance(const VkInstanceCreateInfo* pCreateInfo,
@@ -48,6 +58,7 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateInstance(const VkInstanceCreateInfo*
   // leaves room for the application itself.
   inst->physical_device.heap_size = host_memory_bytes() / 4 * 3;
   inst->physical_device.thread_count = thread_count_setting();
+  inst->physical_device.simd_width = simd_width_setting();
   *pInstance = to_handle<VkInstance>(inst);
   return VK_SUCCESS;
 }

@@ -15,6 +15,7 @@ struct PhysicalDevice : DispatchableObject {
   Instance* instance = nullptr;
   uint64_t heap_size = 0;  // bytes of host memory Mosaic offers as its one heap
   uint32_t thread_count = 1;
+  uint32_t simd_width = 8;  // MOSAIC_SIMD: lanes of the vertex, geometry, fragment and compute SIMD groups
 };
 
 struct Instance : DispatchableObject {

@@ -233,7 +233,8 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   p.vendorID = 0;  // not a PCI device and no Khronos vendor id of its own
   p.deviceID = 0;
   p.deviceType = VK_PHYSICAL_DEVICE_TYPE_CPU;
-  std::snprintf(p.deviceName, sizeof(p.deviceName), "Mosaic (CPU, %u threads)", pd->thread_count);
+  std::snprintf(p.deviceName, sizeof(p.deviceName), "Mosaic (CPU, %u threads, SIMD %u)", pd->thread_count,
+                pd->simd_width);
   make_uuid(p.pipelineCacheUUID, "mosaic-pipeline-cache-" __DATE__ " " __TIME__);
   fill_limits(p.limits);
   p.sparseProperties = {};
@@ -315,15 +316,16 @@ namespace mosaic {
 
 const DeviceCaps& device_caps(const PhysicalDevice* pd) {
   // One physical device per instance, all with the same capabilities except the
-  // thread count in the name: built once per process per thread count.
+  // thread count and SIMD width in the name: built once per process per setting.
   static std::mutex m;
   static DeviceCaps caps;
-  static uint32_t built_for = 0;
+  static uint64_t built_for = 0;
   std::lock_guard<std::mutex> lock(m);
-  if (built_for != pd->thread_count + 1) {
+  const uint64_t key = (uint64_t(pd->thread_count) << 32 | pd->simd_width) + 1;
+  if (built_for != key) {
     caps = DeviceCaps{};
     build_caps(caps, pd);
-    built_for = pd->thread_count + 1;
+    built_for = key;
   }
   return caps;
 }

@@ -1,10 +1,11 @@
-// Shader modules, pipeline layouts, pipeline caches and compute pipelines.
+// Shader modules, pipeline layouts and compute pipelines.
 #include "icd/pipeline.h"
 
 #include <cstring>
 
 #include "compiler/subgroup.h"
 #include "icd/physical_device.h"
+#include "icd/pipeline_cache.h"
 
 using namespace mosaic;
 
@@ -40,8 +41,8 @@ VkResult create_module(const VkShaderModuleCreateInfo& ci, const char* where, st
 
 namespace mosaic {
 
-VkResult stage_source(const VkPipelineShaderStageCreateInfo& s, abi::Stage stage, const char* where,
-                      StageSource& out) {
+VkResult stage_source(const Device& device, const VkPipelineShaderStageCreateInfo& s, abi::Stage stage,
+                      const char* where, StageSource& out) {
   if (const ShaderModule* sm = from_handle<ShaderModule>(s.module)) {
     out.module = sm->module;
   } else {
@@ -53,6 +54,7 @@ VkResult stage_source(const VkPipelineShaderStageCreateInfo& s, abi::Stage stage
   out.options = CompileOptions{};
   out.options.entry_point = s.pName ? s.pName : "";
   out.options.stage = stage;
+  out.options.simd_width = device.physical->simd_width;
   apply_specialization(s.pSpecializationInfo, out.options);
   return VK_SUCCESS;
 }
@@ -138,56 +140,14 @@ VKAPI_ATTR void VKAPI_CALL mosaic_DestroyPipelineLayout(VkDevice, VkPipelineLayo
   destroy_object(from_handle<PipelineLayout>(layout), pAllocator);
 }
 
-// Pipeline caches are accepted; Mosaic keeps nothing in them yet, so their data
-// is the header the spec requires, which identifies the device.
-VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreatePipelineCache(VkDevice device, const VkPipelineCacheCreateInfo*,
-                                                          const VkAllocationCallbacks* pAllocator,
-                                                          VkPipelineCache* pCache) {
-  PipelineCache* c;
-  if (VkResult r = create_object(device, pAllocator, &c)) return r;
-  *pCache = to_handle<VkPipelineCache>(c);
-  return VK_SUCCESS;
-}
-
-VKAPI_ATTR void VKAPI_CALL mosaic_DestroyPipelineCache(VkDevice, VkPipelineCache cache,
-                                                       const VkAllocationCallbacks* pAllocator) {
-  destroy_object(from_handle<PipelineCache>(cache), pAllocator);
-}
-
-VKAPI_ATTR VkResult VKAPI_CALL mosaic_GetPipelineCacheData(VkDevice device, VkPipelineCache, size_t* pDataSize,
-                                                           void* pData) {
-  VkPipelineCacheHeaderVersionOne header{};
-  const VkPhysicalDeviceProperties& p = device_caps(from_handle<Device>(device)->physical).properties;
-  header.headerSize = sizeof(header);
-  header.headerVersion = VK_PIPELINE_CACHE_HEADER_VERSION_ONE;
-  header.vendorID = p.vendorID;
-  header.deviceID = p.deviceID;
-  std::memcpy(header.pipelineCacheUUID, p.pipelineCacheUUID, VK_UUID_SIZE);
-  if (!pData) {
-    *pDataSize = sizeof(header);
-    return VK_SUCCESS;
-  }
-  if (*pDataSize < sizeof(header)) {
-    *pDataSize = 0;
-    return VK_INCOMPLETE;
-  }
-  std::memcpy(pData, &header, sizeof(header));
-  *pDataSize = sizeof(header);
-  return VK_SUCCESS;
-}
-
-VKAPI_ATTR VkResult VKAPI_CALL mosaic_MergePipelineCaches(VkDevice, VkPipelineCache, uint32_t, const VkPipelineCache*) {
-  return VK_SUCCESS;
-}
-
-static VkResult create_compute_pipeline(VkDevice device, const VkComputePipelineCreateInfo& ci,
+static VkResult create_compute_pipeline(VkDevice device, PipelineCache* cache, const VkComputePipelineCreateInfo& ci,
                                         const VkAllocationCallbacks* pAllocator, VkPipeline* out) {
   Pipeline* p;
   if (VkResult r = create_object(device, pAllocator, &p)) return r;
   p->bind_point = VK_PIPELINE_BIND_POINT_COMPUTE;
   try {
     StageSource src;
-    VkResult r = stage_source(ci.stage, abi::Stage::kCompute, "vkCreateComputePipelines", src);
+    VkResult r = stage_source(*from_handle<Device>(device), ci.stage, abi::Stage::kCompute, "vkCreateComputePipelines", src);
     std::unique_ptr<Shader> shader;
     if (r == VK_SUCCESS) r = status_to_result(compile(*src.module, src.options, shader), "vkCreateComputePipelines");
     if (r != VK_SUCCESS) {
@@ -211,16 +171,26 @@ static VkResult create_compute_pipeline(VkDevice device, const VkComputePipeline
     return r;
   }
   p->shared_memory_size = refl.shared_memory_size;
+  VkResult r = VK_SUCCESS;
+  try {
+    r = use_pipeline_cache(cache, ci.flags, {p->compute.get()});
+  } catch (const std::bad_alloc&) {
+    r = VK_ERROR_OUT_OF_HOST_MEMORY;
+  }
+  if (r != VK_SUCCESS) {
+    destroy_object(p, pAllocator);
+    return r;
+  }
   *out = to_handle<VkPipeline>(p);
   return VK_SUCCESS;
 }
 
-VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateComputePipelines(VkDevice device, VkPipelineCache, uint32_t count,
+VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateComputePipelines(VkDevice device, VkPipelineCache pipelineCache, uint32_t count,
                                                              const VkComputePipelineCreateInfo* pCreateInfos,
                                                              const VkAllocationCallbacks* pAllocator,
                                                              VkPipeline* pPipelines) {
   return create_pipelines(count, pCreateInfos, pPipelines, [&](const auto& ci, VkPipeline* out) {
-    return create_compute_pipeline(device, ci, pAllocator, out);
+    return create_compute_pipeline(device, from_handle<PipelineCache>(pipelineCache), ci, pAllocator, out);
   });
 }
 

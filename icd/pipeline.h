@@ -42,23 +42,18 @@ struct Pipeline : Object {
   bool is_library = false;
 };
 
-struct PipelineCache : Object {
-  PipelineCache() : Object(VK_OBJECT_TYPE_PIPELINE_CACHE) {}
-};
+struct PipelineCache;
 
 // vkCreate*Pipelines: creates each, nulls the failed ones, returns the first
-// error. Mosaic keeps no compiled code in pipeline caches, so a pipeline that
-// may not be compiled (FAIL_ON_PIPELINE_COMPILE_REQUIRED, pipelineCreationCacheControl)
-// is never created: VK_PIPELINE_COMPILE_REQUIRED. EARLY_RETURN_ON_FAILURE stops
-// at the first pipeline that is not created; the rest stay VK_NULL_HANDLE.
+// error. EARLY_RETURN_ON_FAILURE stops at the first pipeline that is not
+// created; the rest stay VK_NULL_HANDLE. (A pipeline that may not be compiled,
+// FAIL_ON_PIPELINE_COMPILE_REQUIRED, is `create`'s business: use_pipeline_cache.)
 template <class Info, class Create>
 VkResult create_pipelines(uint32_t count, const Info* infos, VkPipeline* out, Create create) {
   VkResult result = VK_SUCCESS;
   for (uint32_t i = 0; i < count; ++i) out[i] = VK_NULL_HANDLE;
   for (uint32_t i = 0; i < count; ++i) {
-    VkResult r = (infos[i].flags & VK_PIPELINE_CREATE_FAIL_ON_PIPELINE_COMPILE_REQUIRED_BIT)
-                     ? VK_PIPELINE_COMPILE_REQUIRED
-                     : create(infos[i], &out[i]);
+    VkResult r = create(infos[i], &out[i]);
     if (r != VK_SUCCESS && result == VK_SUCCESS) result = r;
     if (r != VK_SUCCESS && (infos[i].flags & VK_PIPELINE_CREATE_EARLY_RETURN_ON_FAILURE_BIT)) break;
   }
@@ -74,8 +69,9 @@ VkResult check_subgroup_size(const VkPipelineShaderStageCreateInfo& s, const Ref
 
 // A stage's SPIR-V (its shader module, or the VkShaderModuleCreateInfo chained
 // to it when module is VK_NULL_HANDLE, as VK_EXT_graphics_pipeline_library
-// allows) and compile options (entry point, stage, specialization constants).
-// `where` names the command in MOSAIC_DEBUG messages.
-VkResult stage_source(const VkPipelineShaderStageCreateInfo& s, abi::Stage stage, const char* where, StageSource& out);
+// allows) and compile options (entry point, stage, specialization constants,
+// the device's SIMD width). `where` names the command in MOSAIC_DEBUG messages.
+VkResult stage_source(const Device& device, const VkPipelineShaderStageCreateInfo& s, abi::Stage stage,
+                      const char* where, StageSource& out);
 
 }  // namespace mosaic

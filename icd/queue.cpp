@@ -8,6 +8,7 @@
 
 #include "icd/command_buffer.h"
 #include "icd/sync.h"
+#include "icd/watchdog.h"
 
 using namespace mosaic;
 
@@ -95,7 +96,13 @@ void Queue::execute(QueueJob& job) {
   raster::RenderStats stats;
   for (SubmitBatch& b : job.batches) {
     for (const SemaphoreOp& w : b.waits) wait_semaphore(device, w);
-    for (CommandBuffer* cb : b.command_buffers) execute_command_buffer(this, cb, &stats);
+    // A lost device runs nothing more, but signals, so that no waiter hangs.
+    for (CommandBuffer* cb : b.command_buffers) {
+      if (device_lost(device)) break;
+      running_since_ns.store(watchdog_now_ns(), std::memory_order_relaxed);
+      execute_command_buffer(this, cb, &stats);
+      running_since_ns.store(0, std::memory_order_relaxed);
+    }
     for (const SemaphoreOp& s : b.signals) signal_semaphore(device, s);
   }
   if (stats_setting()) print_stats(this, ++submissions, stats);
@@ -114,6 +121,7 @@ static uint64_t timeline_value(const VkTimelineSemaphoreSubmitInfo* t, bool wait
 template <class Fill>
 static VkResult submit(VkQueue queue, uint32_t count, VkFence fence, Fill fill) {
   Queue* q = from_handle<Queue>(queue);
+  if (device_lost(q->device)) MOSAIC_FAIL(VK_ERROR_DEVICE_LOST, "vkQueueSubmit: the device is lost");
   QueueJob job;
   try {
     job.batches.resize(count);
@@ -157,8 +165,9 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_QueueSubmit2(VkQueue queue, uint32_t count
 }
 
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_QueueWaitIdle(VkQueue queue) {
-  from_handle<Queue>(queue)->wait_idle();
-  return VK_SUCCESS;
+  Queue* q = from_handle<Queue>(queue);
+  q->wait_idle();
+  return device_lost(q->device) ? VK_ERROR_DEVICE_LOST : VK_SUCCESS;
 }
 
 // No queue family reports VK_QUEUE_SPARSE_BINDING_BIT and sparseBinding is

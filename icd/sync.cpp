@@ -1,6 +1,8 @@
 // Host-side synchronization entry points and the helpers the queue workers use.
 #include "icd/sync.h"
 
+#include "icd/watchdog.h"
+
 using namespace mosaic;
 
 namespace mosaic {
@@ -25,10 +27,10 @@ void wait_semaphore(Device* d, const SemaphoreOp& op) {
   std::unique_lock<std::mutex> lock(d->sync_mutex);
   Semaphore* s = op.semaphore;
   if (s->type == VK_SEMAPHORE_TYPE_BINARY) {
-    d->sync_cv.wait(lock, [&] { return s->value != 0; });
+    d->sync_cv.wait(lock, [&] { return s->value != 0 || device_lost(d); });
     s->value = 0;  // a binary wait consumes the signal
   } else {
-    d->sync_cv.wait(lock, [&] { return s->value >= op.value; });
+    d->sync_cv.wait(lock, [&] { return s->value >= op.value || device_lost(d); });
   }
 }
 
@@ -40,7 +42,7 @@ void set_event(Device* d, Event* e, bool set) {
 
 void wait_event(Device* d, Event* e) {
   std::unique_lock<std::mutex> lock(d->sync_mutex);
-  d->sync_cv.wait(lock, [&] { return e->set; });
+  d->sync_cv.wait(lock, [&] { return e->set || device_lost(d); });
 }
 
 }  // namespace mosaic
@@ -72,6 +74,7 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_ResetFences(VkDevice device, uint32_t coun
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_GetFenceStatus(VkDevice device, VkFence fence) {
   Device* dev = dev_of(device);
   std::lock_guard<std::mutex> lock(dev->sync_mutex);
+  if (device_lost(dev)) return VK_ERROR_DEVICE_LOST;
   return from_handle<Fence>(fence)->signaled ? VK_SUCCESS : VK_NOT_READY;
 }
 
@@ -87,7 +90,9 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_WaitForFences(VkDevice device, uint32_t co
     }
     return bool(waitAll);
   };
-  return wait_until(dev, lock, timeout, done) ? VK_SUCCESS : VK_TIMEOUT;
+  bool ok = wait_until(dev, lock, timeout, [&] { return done() || device_lost(dev); });
+  if (device_lost(dev)) return VK_ERROR_DEVICE_LOST;
+  return ok ? VK_SUCCESS : VK_TIMEOUT;
 }
 
 // ---- Semaphores
@@ -116,7 +121,7 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_GetSemaphoreCounterValue(VkDevice device, 
   Device* dev = dev_of(device);
   std::lock_guard<std::mutex> lock(dev->sync_mutex);
   *pValue = from_handle<Semaphore>(semaphore)->value;
-  return VK_SUCCESS;
+  return device_lost(dev) ? VK_ERROR_DEVICE_LOST : VK_SUCCESS;
 }
 
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_SignalSemaphore(VkDevice device, const VkSemaphoreSignalInfo* pInfo) {
@@ -137,7 +142,9 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_WaitSemaphores(VkDevice device, const VkSe
     }
     return !any;
   };
-  return wait_until(dev, lock, timeout, done) ? VK_SUCCESS : VK_TIMEOUT;
+  bool ok = wait_until(dev, lock, timeout, [&] { return done() || device_lost(dev); });
+  if (device_lost(dev)) return VK_ERROR_DEVICE_LOST;
+  return ok ? VK_SUCCESS : VK_TIMEOUT;
 }
 
 // ---- Events

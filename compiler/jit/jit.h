@@ -6,6 +6,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include "compiler/ir.h"
 #include "compiler/shader_abi.h"
@@ -24,11 +25,22 @@ class Code {
   uint32_t width = 8;
   uint32_t builtins_used = 0;  // bit per ir::Builtin the program reads: the rest is not filled in
   bool uses_private = false;
+  // What a pipeline cache keeps: the relocatable object file the code was
+  // linked from, then its function's name and one byte of the name's length.
+  std::shared_ptr<const std::string> object;
 };
 
-// Compiles `p` for `simd_width` lanes (or returns cached code for an identical
-// program and width). kUnsupported: the caller keeps the interpreter.
-Status compile(const ir::Program& p, uint32_t simd_width, std::shared_ptr<const Code>& out);
+// Everything the machine code depends on, as bytes: the program, the width,
+// the host CPU and its features, the LLVM version and this build. Equal keys:
+// interchangeable object files (pipeline caches persist them by this key).
+std::string code_key(const ir::Program& p, uint32_t simd_width);
+
+// Compiles `p` for `simd_width` lanes, or returns live code of an identical
+// program and width, or links `object` (an object file a pipeline cache kept
+// for code_key(p, simd_width)) without compiling; an object that does not
+// link is ignored. kUnsupported: the caller keeps the interpreter.
+Status compile(const ir::Program& p, uint32_t simd_width, std::shared_ptr<const Code>& out,
+               std::shared_ptr<const std::string> object = nullptr);
 
 // Whether the JIT is the backend: MOSAIC_BACKEND=interp|jit (default jit).
 bool enabled();

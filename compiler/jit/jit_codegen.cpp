@@ -32,13 +32,14 @@ llvm::Value* Codegen::frame_field(size_t offset, llvm::Type* t) {
   return b.CreateLoad(t, b.CreateConstInBoundsGEP1_64(b.getInt8Ty(), frame, offset));
 }
 
-llvm::Value* Codegen::thunk(const char*, void* addr, llvm::Type* ret, std::vector<llvm::Value*> args) {
+llvm::Value* Codegen::thunk(const char* name, llvm::Type* ret, std::vector<llvm::Value*> args) {
   std::vector<llvm::Type*> types;
   for (llvm::Value* a : args) types.push_back(a->getType());
   auto* ft = llvm::FunctionType::get(ret, types, false);
-  // The runtime lives in this process: call it by address, no symbol lookup.
-  llvm::Value* callee = b.CreateIntToPtr(b.getInt64(reinterpret_cast<uint64_t>(addr)), ptr);
-  return b.CreateCall(ft, callee, args);
+  // By name, resolved when the object is linked (jit_engine.cpp defines the
+  // runtime's addresses): object files stay valid in another process, so
+  // pipeline caches can keep them.
+  return b.CreateCall(mod.getOrInsertFunction(name, ft), args);
 }
 
 llvm::Value* Codegen::scratch_slot(uint32_t k) { return b.CreateConstInBoundsGEP1_64(i32, scratch, uint64_t(k) * W); }
@@ -111,11 +112,15 @@ void Codegen::node(uint32_t idx, llvm::AllocaInst* mask) {
       region(n.regions[0], mask);
       b.CreateStore(b.CreateOr(b.CreateLoad(vi1, mask), b.CreateLoad(vi1, nm[3])), mask);
       if (n.regions.size() > 1) region(n.regions[1], mask);
-      // Watchdog: every iteration spends the instructions it ran directly.
+      // Every iteration spends the instructions it ran directly, and polls the
+      // watchdog's word (a monotonic load, so it is re-read each time).
       uint64_t cost = 1 + direct_insts(n.regions[0]) + (n.regions.size() > 1 ? direct_insts(n.regions[1]) : 0);
       llvm::Value* left = b.CreateLoad(i64, steps);
+      llvm::LoadInst* word = b.CreateAlignedLoad(i32, cancel, llvm::Align(4));
+      word->setAtomic(llvm::AtomicOrdering::Monotonic);
+      llvm::Value* stop = b.CreateOr(b.CreateICmpULT(left, b.getInt64(cost)), b.CreateICmpNE(word, b.getInt32(0)));
       auto* next = llvm::BasicBlock::Create(ctx, "loop_next", fn);
-      b.CreateCondBr(b.CreateICmpULT(left, b.getInt64(cost)), over_budget, next);
+      b.CreateCondBr(stop, over_budget, next);
       b.SetInsertPoint(next);
       b.CreateStore(b.CreateSub(left, b.getInt64(cost)), steps);
       b.CreateBr(header);
@@ -199,6 +204,7 @@ bool Codegen::build(const std::string& name) {
   b.CreateStore(llvm::Constant::getNullValue(vi1), killed);
   steps = b.CreateAlloca(i64);
   b.CreateStore(frame_field(offsetof(Frame, steps_left), i64), steps);
+  cancel = frame_field(offsetof(Frame, cancel), ptr);
   scratch = b.CreateAlloca(llvm::ArrayType::get(i32, 5 * W));
   image_area = b.CreateAlloca(llvm::ArrayType::get(i32, kMaxImageRegs * W));
   scratch->setAlignment(llvm::Align(64));  // holds whole vectors

@@ -46,6 +46,7 @@ struct Codegen {
   llvm::AllocaInst* helper = nullptr;    // <W x i1>: demoted / helper lanes
   llvm::AllocaInst* killed = nullptr;
   llvm::AllocaInst* steps = nullptr;     // i64 budget left
+  llvm::Value* cancel = nullptr;         // Frame::cancel: the watchdog's word
   llvm::AllocaInst* scratch = nullptr;   // [5 x W x i32] thunk operands
   llvm::AllocaInst* image_area = nullptr;
   llvm::Constant* zero_word = nullptr;   // what out-of-bounds scalar loads read
@@ -62,7 +63,7 @@ struct Codegen {
   llvm::Value* any(llvm::Value* mask);                            // i1
   llvm::Value* mask_bits(llvm::Value* mask);                      // i32 lane bits
   llvm::Value* frame_field(size_t offset, llvm::Type* t);         // load of a Frame member
-  llvm::Value* thunk(const char* name, void* addr, llvm::Type* ret, std::vector<llvm::Value*> args);
+  llvm::Value* thunk(const char* name, llvm::Type* ret, std::vector<llvm::Value*> args);  // a jit_frame.h runtime function
   llvm::Value* scratch_slot(uint32_t k);                          // ptr to W words
   void region(const ir::Region& r, llvm::AllocaInst* mask, size_t begin = 0, size_t end = ~size_t(0));
   void node(uint32_t idx, llvm::AllocaInst* mask);

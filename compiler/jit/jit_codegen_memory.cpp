@@ -38,7 +38,7 @@ void Codegen::memory(uint32_t index, llvm::Value* m) {
     case Op::kDeriv: deriv(in, m); return;
     case Op::kSubgroup: subgroup(in, m); return;
     case Op::kEmit:  // the shared runtime (compiler/geometry.cpp) reads the output slots
-      thunk("mosaic_jit_emit", reinterpret_cast<void*>(&mosaic_jit_emit), b.getVoidTy(),
+      thunk("mosaic_jit_emit", b.getVoidTy(),
             {frame, b.getInt32(in.imm), b.getInt32(W), mask_bits(m)});
       return;
     default: break;
@@ -171,7 +171,7 @@ void Codegen::memory(uint32_t index, llvm::Value* m) {
   // Everything else: the runtime, lane by lane.
   b.CreateStore(read(in.dst), scratch_slot(0));
   for (int k = 0; k < 4; ++k) b.CreateStore(read(in.src[k]), scratch_slot(uint32_t(k) + 1));
-  thunk("mosaic_jit_memory", reinterpret_cast<void*>(&mosaic_jit_memory), b.getVoidTy(),
+  thunk("mosaic_jit_memory", b.getVoidTy(),
         {frame, b.getInt32(W), b.getInt32(index), mask_bits(m), mask_bits(b.CreateLoad(vi1, helper)), scratch_slot(0),
          scratch_slot(1), scratch_slot(2), scratch_slot(3), scratch_slot(4)});
   if (in.op != Op::kStore) write(in.dst, b.CreateLoad(vi32, scratch_slot(0)), m);
@@ -198,7 +198,7 @@ void Codegen::subgroup(const Inst& in, llvm::Value* m) {
   // Cross-lane and rare: the shared runtime (compiler/subgroup.cpp) computes it.
   b.CreateStore(read(in.src[0]), scratch_slot(1));
   b.CreateStore(read(in.src[1]), scratch_slot(2));
-  thunk("mosaic_jit_subgroup", reinterpret_cast<void*>(&mosaic_jit_subgroup), b.getVoidTy(),
+  thunk("mosaic_jit_subgroup", b.getVoidTy(),
         {b.getInt32(in.imm), b.getInt32(in.imm2), b.getInt32(W), mask_bits(m), scratch_slot(0), scratch_slot(1),
          scratch_slot(2)});
   write(in.dst, b.CreateLoad(vi32, scratch_slot(0)), m);
@@ -211,7 +211,7 @@ void Codegen::image(const Inst& in, llvm::Value* m) {
   const uint32_t n = image_regs(ii, names);
   auto slot = [&](uint32_t i) { return b.CreateConstInBoundsGEP1_64(i32, image_area, uint64_t(i) * W); };
   for (uint32_t i = 0; i < n; ++i) b.CreateStore(read(names[i]), slot(i));
-  thunk("mosaic_jit_image", reinterpret_cast<void*>(&mosaic_jit_image), b.getVoidTy(),
+  thunk("mosaic_jit_image", b.getVoidTy(),
         {frame, b.getInt32(W), b.getInt32(in.imm), mask_bits(m), image_area});
   for (int k = 0; k < 4; ++k) {
     if (ii.result[k] == kNoReg) continue;

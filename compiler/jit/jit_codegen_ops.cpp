@@ -157,7 +157,7 @@ llvm::Value* Codegen::pure(const Inst& in) {
   }
   // Everything else: ir_eval.h per lane, in the runtime.
   for (int k = 0; k < 4; ++k) b.CreateStore(I(k), scratch_slot(uint32_t(k) + 1));
-  thunk("mosaic_jit_pure", reinterpret_cast<void*>(&mosaic_jit_pure), b.getVoidTy(),
+  thunk("mosaic_jit_pure", b.getVoidTy(),
         {b.getInt32(uint32_t(in.op)), b.getInt32(W), scratch_slot(0), scratch_slot(1), scratch_slot(2), scratch_slot(3),
          scratch_slot(4)});
   return b.CreateLoad(vi32, scratch_slot(0));

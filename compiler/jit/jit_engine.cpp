@@ -2,9 +2,16 @@
 // so AVX2 or AVX-512 as available), the -O2 pass pipeline, and the in-memory
 // cache of compiled programs keyed by the program's full serialisation and
 // the SIMD width (identical pipelines share code; it is freed with the last user).
+// Each program is compiled to a relocatable object file, which is linked into
+// the process and kept with the code, so that pipeline caches can store it and
+// link it again later, in this process or another, without compiling.
+#include <llvm/Config/llvm-config.h>
 #include <llvm/ExecutionEngine/Orc/JITTargetMachineBuilder.h>
 #include <llvm/ExecutionEngine/Orc/LLJIT.h>
+#include <llvm/IR/LegacyPassManager.h>
 #include <llvm/IR/Verifier.h>
+#include <llvm/MC/MCContext.h>
+#include <llvm/Support/MemoryBuffer.h>
 #include <llvm/Passes/PassBuilder.h>
 #include <llvm/Transforms/InstCombine/InstCombine.h>
 #include <llvm/Transforms/Scalar/ADCE.h>
@@ -16,10 +23,13 @@
 #include <llvm/TargetParser/Host.h>
 
 #include <chrono>
+#include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <mutex>
+#include <random>
 
 #include "compiler/jit/jit.h"
 #include "compiler/jit/jit_codegen.h"
@@ -37,6 +47,8 @@ struct Engine {
   std::string cpu, features, error;
   std::mutex mu;  // LLJIT is thread-safe; the cache and the counter are not
   uint64_t next_id = 0;
+  std::string name_prefix;  // unique per process: objects from other processes keep their own names
+  std::string key_prefix;   // the host CPU, its features, LLVM and this build: code_key()'s start
   std::map<std::string, std::weak_ptr<const Code>> cache;
 };
 
@@ -61,7 +73,25 @@ Engine* create_engine() {
                    .setSupportConcurrentCompilation(true)
                    .create();
   if (!lljit) { e->error = llvm::toString(lljit.takeError()); return e; }
+  // The runtime the generated code calls, by name (Codegen::thunk).
+  llvm::orc::SymbolMap runtime;
+  auto define = [&](const char* name, auto* fn) {
+    runtime[(*lljit)->mangleAndIntern(name)] = {llvm::orc::ExecutorAddr::fromPtr(fn),
+                                               llvm::JITSymbolFlags::Exported | llvm::JITSymbolFlags::Callable};
+  };
+  define("mosaic_jit_pure", &mosaic_jit_pure);
+  define("mosaic_jit_memory", &mosaic_jit_memory);
+  define("mosaic_jit_image", &mosaic_jit_image);
+  define("mosaic_jit_subgroup", &mosaic_jit_subgroup);
+  define("mosaic_jit_emit", &mosaic_jit_emit);
+  if (llvm::Error err = (*lljit)->getMainJITDylib().define(llvm::orc::absoluteSymbols(std::move(runtime)))) {
+    e->error = llvm::toString(std::move(err));
+    return e;
+  }
   e->lljit = std::move(*lljit);
+  std::random_device rd;
+  e->name_prefix = "mosaic_" + std::to_string((uint64_t(rd()) << 32) | rd()) + "_";
+  e->key_prefix = e->cpu + '|' + e->features + "|LLVM " LLVM_VERSION_STRING "|" __DATE__ " " __TIME__ "|";
   return e;
 }
 
@@ -73,6 +103,7 @@ Engine& engine() {
 class JitCode : public Code {
  public:
   llvm::orc::ResourceTrackerSP tracker;
+  std::string name;  // of the program's function
   ~JitCode() override {
     std::lock_guard<std::mutex> lock(engine().mu);
     if (tracker) llvm::consumeError(tracker->remove());
@@ -81,8 +112,8 @@ class JitCode : public Code {
 
 // Everything code generation reads, as bytes: equal keys generate equal code.
 template <class T> void put(std::string& s, const T& v) { s.append(reinterpret_cast<const char*>(&v), sizeof(T)); }
-std::string cache_key(const Program& p, uint32_t width) {
-  std::string s;
+std::string cache_key(const std::string& prefix, const Program& p, uint32_t width) {
+  std::string s = prefix;
   put(s, width);
   put(s, p.stage);
   put(s, p.private_bytes);
@@ -170,26 +201,109 @@ void optimize(Engine& e, llvm::Module& m) {
     if (!f.isDeclaration()) fpm.run(f, fam);
 }
 
+// MOSAIC_JIT_STATS=1 prints each compile and each link of a cached object to
+// stderr; any other value but 0 names a file the lines are appended to (tests
+// count them). Read at every compile, so tests can change it.
+void stats_line(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+void stats_line(const char* fmt, ...) {
+  const char* where = std::getenv("MOSAIC_JIT_STATS");
+  if (!where || !*where || std::strcmp(where, "0") == 0) return;
+  static std::mutex file_mutex;
+  std::lock_guard<std::mutex> lock(file_mutex);
+  const bool to_stderr = std::strcmp(where, "1") == 0;
+  FILE* f = to_stderr ? stderr : std::fopen(where, "a");
+  if (!f) return;
+  va_list ap;
+  va_start(ap, fmt);
+  std::vfprintf(f, fmt, ap);
+  va_end(ap);
+  if (!to_stderr) std::fclose(f);
+}
+
+// Links `object` and finds `name` (a program's function) in it; false (with
+// nothing left linked) when it does not link.
+bool link_object(Engine& e, JitCode& code, const std::string& object, std::string& error) {
+  code.tracker = e.lljit->getMainJITDylib().createResourceTracker();
+  auto buffer = llvm::MemoryBuffer::getMemBufferCopy(llvm::StringRef(object.data(), object.size()), "mosaic-stage");
+  llvm::Error err = e.lljit->addObjectFile(code.tracker, std::move(buffer));
+  llvm::Expected<llvm::orc::ExecutorAddr> sym = err ? llvm::Expected<llvm::orc::ExecutorAddr>(std::move(err))
+                                                    : e.lljit->lookup(code.name);
+  if (!sym) {
+    error = llvm::toString(sym.takeError());
+    std::lock_guard<std::mutex> lock(e.mu);
+    llvm::consumeError(code.tracker->remove());
+    code.tracker = nullptr;
+    return false;
+  }
+  code.fn = sym->toPtr<GroupFn>();
+  return true;
+}
+
+// The object file of an optimised module, from this thread's TargetMachine.
+bool emit_object(Engine& e, llvm::Module& m, std::string& out) {
+  llvm::TargetMachine* tm = thread_target_machine(e);
+  if (!tm) return false;
+  llvm::SmallVector<char, 0> buf;
+  llvm::raw_svector_ostream os(buf);
+  llvm::legacy::PassManager pm;
+  llvm::MCContext* mc = nullptr;
+  if (tm->addPassesToEmitMC(pm, mc, os)) return false;
+  pm.run(m);
+  out.assign(buf.data(), buf.size());
+  return true;
+}
+
 }  // namespace
 
-Status compile(const Program& p, uint32_t simd_width, std::shared_ptr<const Code>& out) {
+std::string code_key(const Program& p, uint32_t simd_width) {
+  Engine& e = engine();
+  return cache_key(e.key_prefix, p, simd_width);
+}
+
+Status compile(const Program& p, uint32_t simd_width, std::shared_ptr<const Code>& out,
+               std::shared_ptr<const std::string> object) {
   out.reset();
   if (simd_width == 0 || simd_width > abi::kMaxSimdWidth)
     return Status::error(StatusCode::kInvalidArgument, "SIMD width must be 1..16");
   if (p.uses_barrier) return Status::error(StatusCode::kUnsupported, "JIT: workgroup barriers run on the interpreter");
   Engine& e = engine();
   if (!e.lljit) return Status::error(StatusCode::kUnsupported, "JIT: no LLVM target for this host: " + e.error);
-  std::string key = cache_key(p, simd_width);
+  std::string key = cache_key(e.key_prefix, p, simd_width);
   std::string name;
   {
     std::lock_guard<std::mutex> lock(e.mu);
     auto it = e.cache.find(key);
     if (it != e.cache.end())
       if ((out = it->second.lock())) return Status::ok();
-    name = "mosaic_stage_" + std::to_string(e.next_id++);
+    name = e.name_prefix + std::to_string(e.next_id++);
   }
   using clock = std::chrono::steady_clock;
+  auto ms = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
   const auto t0 = clock::now();
+  auto code = std::make_shared<JitCode>();
+  code->width = simd_width;
+  for (const Inst& in : p.insts)
+    if (in.op == Op::kBuiltin && in.imm < 32) code->builtins_used |= 1u << in.imm;
+  code->uses_private = p.private_bytes > 0;
+  // A pipeline cache's object: its function's name is stored after the object bytes.
+  if (object && object->size() > 1) {
+    const size_t name_size = uint8_t(object->back());
+    std::string error = "truncated";
+    if (name_size + 1 < object->size()) {
+      code->name = object->substr(object->size() - 1 - name_size, name_size);
+      if (link_object(e, *code, object->substr(0, object->size() - 1 - name_size), error)) {
+        code->object = std::move(object);
+        stats_line("mosaic jit: %s W=%u linked from a pipeline cache (%zu bytes) in %.2f ms\n", p.entry_name.c_str(),
+                   simd_width, code->object->size(), ms(t0, clock::now()));
+        std::lock_guard<std::mutex> lock(e.mu);
+        e.cache[key] = code;
+        out = code;
+        return Status::ok();
+      }
+    }
+    stats_line("mosaic jit: %s W=%u: a pipeline cache's object does not link (%s); compiling\n", p.entry_name.c_str(),
+               simd_width, error.c_str());
+  }
   auto ctx = std::make_unique<llvm::LLVMContext>();
   auto mod = std::make_unique<llvm::Module>(name, *ctx);
   mod->setDataLayout(e.tm->createDataLayout());
@@ -206,22 +320,16 @@ Status compile(const Program& p, uint32_t simd_width, std::shared_ptr<const Code
   optimize(e, *mod);
   const auto t2 = clock::now();
   if (const char* dump = std::getenv("MOSAIC_DUMP_LLVM"); dump && dump[0] == '1') mod->print(llvm::errs(), nullptr);
-  auto code = std::make_shared<JitCode>();
-  code->width = simd_width;
-  for (const Inst& in : p.insts)
-    if (in.op == Op::kBuiltin && in.imm < 32) code->builtins_used |= 1u << in.imm;
-  code->uses_private = p.private_bytes > 0;
-  code->tracker = e.lljit->getMainJITDylib().createResourceTracker();
-  if (llvm::Error err = e.lljit->addIRModule(code->tracker, llvm::orc::ThreadSafeModule(std::move(mod), std::move(ctx))))
-    return Status::error(StatusCode::kUnsupported, "JIT: " + llvm::toString(std::move(err)));
-  auto sym = e.lljit->lookup(name);
-  if (!sym) return Status::error(StatusCode::kUnsupported, "JIT: " + llvm::toString(sym.takeError()));
-  code->fn = sym->toPtr<GroupFn>();
-  if (const char* stats = std::getenv("MOSAIC_JIT_STATS"); stats && stats[0] == '1') {
-    auto ms = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
-    std::fprintf(stderr, "mosaic jit: %s W=%u %zu insts: IR %.2f ms, passes %.2f ms, machine code %.2f ms\n",
-                 p.entry_name.c_str(), simd_width, p.insts.size(), ms(t0, t1), ms(t1, t2), ms(t2, clock::now()));
-  }
+  std::string obj;
+  if (name.size() > 255 || !emit_object(e, *mod, obj)) return Status::error(StatusCode::kUnsupported, "JIT: no object file");
+  code->name = name;
+  std::string error;
+  if (!link_object(e, *code, obj, error)) return Status::error(StatusCode::kUnsupported, "JIT: " + error);
+  obj += name;
+  obj += char(uint8_t(name.size()));
+  code->object = std::make_shared<const std::string>(std::move(obj));
+  stats_line("mosaic jit: %s W=%u %zu insts: IR %.2f ms, passes %.2f ms, machine code %.2f ms\n", p.entry_name.c_str(),
+             simd_width, p.insts.size(), ms(t0, t1), ms(t1, t2), ms(t2, clock::now()));
   {
     std::lock_guard<std::mutex> lock(e.mu);
     e.cache[key] = code;

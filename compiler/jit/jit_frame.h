@@ -30,7 +30,8 @@ struct Frame {
   uint32_t* priv = nullptr;                 // private memory [word * W + lane], zeroed
   const uint8_t* push = nullptr;
   uint64_t push_size = 0;
-  uint64_t steps_left = 0;  // watchdog budget, shared by the groups of a workgroup
+  uint64_t steps_left = 0;  // instruction budget, shared by the groups of a workgroup
+  const uint32_t* cancel = nullptr;  // abi::Resources::cancel's word (never null), polled per loop iteration
   uint32_t exec_mask = 0;   // in: lanes that run (live or helper)
   uint32_t helper_mask = 0; // in: helper lanes; out: helpers including demoted lanes
   uint32_t killed_mask = 0; // out: lanes that executed OpKill

@@ -156,6 +156,10 @@ Frame base_frame(const Program& p, const abi::Resources& res, const std::vector<
   f.push = res.push_constants;
   f.push_size = res.push_constant_size;
   f.steps_left = max_steps;
+  // The generated code loads the word itself: std::atomic<uint32_t> is a plain lock-free word.
+  static_assert(sizeof(std::atomic<uint32_t>) == sizeof(uint32_t) && std::atomic<uint32_t>::is_always_lock_free);
+  static const uint32_t never = 0;
+  f.cancel = res.cancel ? reinterpret_cast<const uint32_t*>(res.cancel) : &never;
   return f;
 }
 

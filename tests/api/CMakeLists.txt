@@ -107,3 +107,15 @@ target_compile_definitions(api_push_descriptor_test PRIVATE MOSAIC_API_SHADER_DI
 mosaic_add_test(NAME api_descriptor_indexing_test SOURCES descriptor_indexing_test.cpp graphics_util.cpp LIBS mosaic_vk_fixture)
 add_dependencies(api_descriptor_indexing_test mosaic_api_test_shaders mosaic_icd)
 target_compile_definitions(api_descriptor_indexing_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+mosaic_add_test(NAME api_watchdog_test SOURCES watchdog_test.cpp graphics_util.cpp LIBS mosaic_vk_fixture)
+add_dependencies(api_watchdog_test mosaic_api_graphics_shaders mosaic_api_test_shaders mosaic_icd)
+target_compile_definitions(api_watchdog_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
+# The subgroup and compute tests again with 16-lane SIMD groups (MOSAIC_SIMD):
+# subgroups stay 8 lanes, so every expectation holds unchanged.
+foreach(t api_subgroup_test api_compute_test)
+  add_test(NAME ${t}_simd16 COMMAND ${t})
+  set_tests_properties(${t}_simd16 PROPERTIES ENVIRONMENT "VK_ICD_FILENAMES=${MOSAIC_ICD_JSON};MOSAIC_SIMD=16")
+endforeach()
+mosaic_add_test(NAME api_pipeline_cache_test SOURCES pipeline_cache_test.cpp LIBS mosaic_vk_fixture)
+add_dependencies(api_pipeline_cache_test mosaic_api_test_shaders mosaic_icd)
+target_compile_definitions(api_pipeline_cache_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")

@@ -1,8 +1,11 @@
 // pipelineCreationCacheControl: VK_PIPELINE_CREATE_FAIL_ON_PIPELINE_COMPILE_REQUIRED_BIT
-// asks for a pipeline only if no compile is needed. Mosaic's pipeline caches
-// hold no compiled code, so such a pipeline is never created: the result is
+// asks for a pipeline only if no compile is needed. Without a pipeline cache
+// that holds its machine code, such a pipeline is never created: the result is
 // VK_PIPELINE_COMPILE_REQUIRED and its handle VK_NULL_HANDLE.
-// EARLY_RETURN_ON_FAILURE stops the batch there, leaving the rest null.
+// EARLY_RETURN_ON_FAILURE stops the batch there, leaving the rest null. Once
+// the cache holds the JIT's code for the shader, the pipeline is created
+// (with the interpreter as the backend there is no machine code to cache).
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 
@@ -87,7 +90,7 @@ TEST_F(PipelineCacheControl, CompileRequiredIsReportedAndTheOthersAreCreated) {
   VkComputePipelineCreateInfo ci[3] = {info(0), info(kFailOnCompile), info(0)};
   VkPipeline p[3];
   std::memset(p, 0xab, sizeof(p));  // every entry must be written
-  EXPECT_EQ(vkCreateComputePipelines(device_, cache_, 3, ci, nullptr, p), VK_PIPELINE_COMPILE_REQUIRED);
+  EXPECT_EQ(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 3, ci, nullptr, p), VK_PIPELINE_COMPILE_REQUIRED);
   EXPECT_NE(p[0], VK_NULL_HANDLE);
   EXPECT_EQ(p[1], VK_NULL_HANDLE);
   EXPECT_NE(p[2], VK_NULL_HANDLE);
@@ -98,7 +101,7 @@ TEST_F(PipelineCacheControl, EarlyReturnLeavesTheRestNull) {
   VkComputePipelineCreateInfo ci[3] = {info(0), info(kFailOnCompile | kEarlyReturn), info(0)};
   VkPipeline p[3];
   std::memset(p, 0xab, sizeof(p));
-  EXPECT_EQ(vkCreateComputePipelines(device_, cache_, 3, ci, nullptr, p), VK_PIPELINE_COMPILE_REQUIRED);
+  EXPECT_EQ(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 3, ci, nullptr, p), VK_PIPELINE_COMPILE_REQUIRED);
   EXPECT_NE(p[0], VK_NULL_HANDLE);
   EXPECT_EQ(p[1], VK_NULL_HANDLE);
   EXPECT_EQ(p[2], VK_NULL_HANDLE);
@@ -113,4 +116,21 @@ TEST_F(PipelineCacheControl, WithoutTheFlagThePipelineIsCompiled) {
   EXPECT_EQ(vkCreateComputePipelines(device_, cache_, 1, &ci, nullptr, &p), VK_SUCCESS);
   EXPECT_NE(p, VK_NULL_HANDLE);
   vkDestroyPipeline(device_, p, nullptr);
+}
+
+// An empty cache does not hold the code: compile required. After a pipeline
+// was created with the cache, it does, and the flagged pipeline is created.
+TEST_F(PipelineCacheControl, MachineCodeInTheCacheNeedsNoCompile) {
+  const char* backend = std::getenv("MOSAIC_BACKEND");
+  const bool jit = !(backend && std::string(backend) == "interp");
+  VkComputePipelineCreateInfo flagged = info(kFailOnCompile), plain = info(0);
+  VkPipeline p = VK_NULL_HANDLE, q = VK_NULL_HANDLE;
+  EXPECT_EQ(vkCreateComputePipelines(device_, cache_, 1, &flagged, nullptr, &p), VK_PIPELINE_COMPILE_REQUIRED);
+  EXPECT_EQ(p, VK_NULL_HANDLE);
+  EXPECT_EQ(vkCreateComputePipelines(device_, cache_, 1, &plain, nullptr, &q), VK_SUCCESS);
+  EXPECT_EQ(vkCreateComputePipelines(device_, cache_, 1, &flagged, nullptr, &p),
+            jit ? VK_SUCCESS : VK_PIPELINE_COMPILE_REQUIRED);
+  EXPECT_EQ(p != VK_NULL_HANDLE, jit);
+  vkDestroyPipeline(device_, p, nullptr);
+  vkDestroyPipeline(device_, q, nullptr);
 }
