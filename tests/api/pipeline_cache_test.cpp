@@ -155,7 +155,9 @@ class PipelineCacheData : public VkTest {
     // A second device on the same physical device: another VkDevice, as another process would have.
     float prio = 1.0f;
     VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO, nullptr, 0, 0, 1, &prio};
-    VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+    VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    f13.maintenance4 = VK_TRUE;  // glslang writes LocalSizeId
+    VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f13};
     dci.queueCreateInfoCount = 1;
     dci.pQueueCreateInfos = &qci;
     VK_CHECK(vkCreateDevice(physical_, &dci, nullptr, &second_));
@@ -222,7 +224,9 @@ TEST_F(PipelineCacheData, HeaderIdentifiesTheDevice) {
   EXPECT_EQ(h.vendorID, p.vendorID);
   EXPECT_EQ(h.deviceID, p.deviceID);
   EXPECT_EQ(std::memcmp(h.pipelineCacheUUID, p.pipelineCacheUUID, VK_UUID_SIZE), 0);
-  if (jit_backend()) EXPECT_GT(data.size(), sizeof(h) + 1024) << "no machine code in the data";
+  if (jit_backend()) {
+    EXPECT_GT(data.size(), sizeof(h) + 1024) << "no machine code in the data";
+  }
   // A buffer too small for the header gets nothing; a buffer too small for
   // the entries gets the header and VK_INCOMPLETE.
   VkPipelineCache c = cache_from(device_, data);

@@ -23,6 +23,9 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 
 class Watchdog : public GraphicsTest {
  protected:
+  // Without the validation layer where the device is lost: its bookkeeping
+  // retires a submitted fence only on a successful wait, which never comes.
+  Watchdog() { use_validation_ = false; }
   const char* setting_ = "100";  // MOSAIC_WATCHDOG_MS while the device is created; nullptr: unset
   VkShaderModule cmod_ = VK_NULL_HANDLE;
   VkDescriptorSetLayout dsl_ = VK_NULL_HANDLE;
@@ -47,7 +50,7 @@ class Watchdog : public GraphicsTest {
     VkPipelineLayoutCreateInfo plci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO, nullptr, 0, 0, nullptr, 1, &frag_range};
     VK_CHECK(vkCreatePipelineLayout(device_, &plci, nullptr, &layout_));
     // The compute pipeline: one storage buffer and a push constant.
-    cmod_ = module("watchdog_loop.comp");
+    cmod_ = module("watchdog_loop");
     VkDescriptorSetLayoutBinding bind{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
     VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO, nullptr, 0, 1, &bind};
     VK_CHECK(vkCreateDescriptorSetLayout(device_, &dci, nullptr, &dsl_));
@@ -92,13 +95,13 @@ class Watchdog : public GraphicsTest {
     return m;
   }
 
+  // Recording command buffers (still open) for expect_lost or submit_and_wait.
   VkCommandBuffer record_compute(uint32_t iterations) {
     VkCommandBuffer cb = begin_commands();
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, cpipe_loop_);
     vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, cpl_loop_, 0, 1, &set_, 0, nullptr);
     vkCmdPushConstants(cb, cpl_loop_, VK_SHADER_STAGE_COMPUTE_BIT, 0, 4, &iterations);
     vkCmdDispatch(cb, kInvocations / 8, 1, 1);
-    EXPECT_EQ(VK_SUCCESS, vkEndCommandBuffer(cb));
     return cb;
   }
 
@@ -110,13 +113,13 @@ class Watchdog : public GraphicsTest {
     vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, 4, &iterations);
     draw_rect(cb, {8, 8, 24, 24}, 0.5f);
     vkCmdEndRendering(cb);
-    EXPECT_EQ(VK_SUCCESS, vkEndCommandBuffer(cb));
     return cb;
   }
 
-  // Submits `cb` with a fence and expects the device to be lost within the
-  // 20-second wait; then checks what the spec requires of later calls.
+  // Ends and submits `cb` with a fence and expects the device to be lost within
+  // the 20-second wait; then checks what the spec requires of later calls.
   void expect_lost(VkCommandBuffer cb) {
+    ASSERT_EQ(VK_SUCCESS, vkEndCommandBuffer(cb));
     VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
     VkFence fence;
     VK_CHECK(vkCreateFence(device_, &fci, nullptr, &fence));
@@ -130,10 +133,14 @@ class Watchdog : public GraphicsTest {
     EXPECT_GE(ms, double(kLimitMs) * 0.9) << "lost before the limit";
     EXPECT_LT(ms, 15000.0) << "the watchdog took too long";
     std::printf("device lost %.1f ms after the submit (limit %u ms)\n", ms, kLimitMs);
-    // Later calls: waits return at once with DEVICE_LOST, submits are refused.
+    // The worker is idle soon after: the shader stopped at a loop iteration
+    // (the instruction budget alone would take far longer to end it).
     EXPECT_EQ(VK_ERROR_DEVICE_LOST, vkQueueWaitIdle(queue_));
+    EXPECT_LT(ms_since(t0), 2500.0) << "the shader did not stop when the device was lost";
+    // Later calls: waits return at once with DEVICE_LOST, submits are refused.
     EXPECT_EQ(VK_ERROR_DEVICE_LOST, vkDeviceWaitIdle(device_));
     EXPECT_EQ(VK_ERROR_DEVICE_LOST, vkGetFenceStatus(device_, fence));
+    EXPECT_EQ(VK_ERROR_DEVICE_LOST, vkWaitForFences(device_, 1, &fence, VK_TRUE, kTwentySeconds));
     VK_CHECK(vkResetFences(device_, 1, &fence));
     EXPECT_EQ(VK_ERROR_DEVICE_LOST, vkQueueSubmit(queue_, 0, nullptr, fence));
     EXPECT_EQ(VK_ERROR_DEVICE_LOST, vkWaitForFences(device_, 1, &fence, VK_TRUE, kTwentySeconds));
@@ -144,12 +151,18 @@ class Watchdog : public GraphicsTest {
 
 class NoWatchdog : public Watchdog {
  protected:
-  NoWatchdog() { setting_ = nullptr; }
+  NoWatchdog() {
+    setting_ = nullptr;
+    use_validation_ = true;
+  }
 };
 
 class GenerousWatchdog : public Watchdog {
  protected:
-  GenerousWatchdog() { setting_ = "5000"; }
+  GenerousWatchdog() {
+    setting_ = "5000";
+    use_validation_ = true;
+  }
 };
 
 }  // namespace
