@@ -23,7 +23,8 @@ struct ResolvedResources {
   // when its pass flushes, after later vkCmdPushConstants.
   uint8_t push_constants[256];
 
-  void build(const uint8_t* push_constants, const BoundDescriptors& b, const DeviceAddressRegistry& registry);
+  // Also points res.cancel at the device's lost flag (the watchdog's).
+  void build(const uint8_t* push_constants, const BoundDescriptors& b, const Device& device);
 };
 
 }  // namespace mosaic
