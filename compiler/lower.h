@@ -52,6 +52,7 @@ struct ImageHandle {
 struct TexelPointer {
   ImageHandle image;
   std::vector<Reg> coord;
+  Reg sample = ir::kNoReg;  // multisampled images: the sample index
 };
 
 // A pointer value. Pointers never become registers: in Vulkan's logical

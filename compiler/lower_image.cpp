@@ -238,18 +238,36 @@ void query(Ctx& c, const spirv::Instruction& in, ir::ImageOpKind kind, bool with
 
 // ---- Storage images and texel buffers -------------------------------------------
 
-// Storage accesses take no sampling operands; Sample needs multisampled storage
-// images, which Mosaic does not report (shaderStorageImageMultisample).
-bool storage_image_type(Ctx& c, const ImageHandle& h, uint32_t mask_operand, const spirv::Instruction& in) {
+// Storage images of every dimensionality with texel coordinates; multisampled
+// ones only in 2D (and 2D arrays), the ones Vulkan allows.
+bool storage_dims_ok(Ctx& c, const ImageHandle& h) {
   const TypeInfo& it = c.type(h.image_type);
-  if (!texel_coords(it) || it.image_ms) {
+  if (!texel_coords(it) || (it.image_ms && static_cast<spv::Dim>(it.image_dim) != spv::Dim::Dim2D)) {
     c.unsupported("storage access to this image dimensionality (multisampled or subpass)");
     return false;
   }
-  if (mask_operand < c.m.operand_count(in) &&
-      (c.m.operand(in, mask_operand) & (kBias | kLod | kGrad | kConstOffset | kOffset | kConstOffsets | kSample | kMinLod))) {
+  return true;
+}
+
+// Storage accesses take no sampling operands; multisampled images take the
+// Sample operand (shaderStorageImageMultisample), kept as the sample index in
+// `lod` with abi::kImageSample (ops->flags / ops->lod).
+bool storage_image_type(Ctx& c, const ImageHandle& h, uint32_t mask_operand, const spirv::Instruction& in,
+                        ir::ImageInst* ops) {
+  if (!storage_dims_ok(c, h)) return false;
+  const bool ms = c.type(h.image_type).image_ms;
+  const uint32_t mask = mask_operand < c.m.operand_count(in) ? c.m.operand(in, mask_operand) : 0u;
+  if (mask & (kBias | kLod | kGrad | kConstOffset | kOffset | kConstOffsets | kMinLod)) {
     c.unsupported("image operands on a storage image access");
     return false;
+  }
+  if (bool(mask & kSample) != ms) {
+    c.fail(StatusCode::kInvalidSpirv, "a multisampled storage access needs the Sample operand, others must not have it");
+    return false;
+  }
+  if (ms) {
+    ops->flags |= abi::kImageSample;
+    ops->lod = c.scalar(c.m.operand(in, mask_operand + 1));
   }
   return true;
 }
@@ -301,7 +319,8 @@ void storage_read(Ctx& c, const spirv::Instruction& in) {
     subpass_read(c, in, *h);
     return;
   }
-  if (!h || !storage_image_type(c, *h, 4, in)) return;
+  ir::ImageInst ops;
+  if (!h || !storage_image_type(c, *h, 4, in, &ops)) return;
   ImageHandle copy = *h;
   copy.sampler_slot = ~0u;
   copy.sampler_index = ir::kNoReg;
@@ -309,11 +328,14 @@ void storage_read(Ctx& c, const spirv::Instruction& in) {
   std::vector<Reg> coord = c.val(c.m.operand(in, 3));
   ir::ImageInst& ii = new_image_inst(c, in.result_id, in.result_type, ir::ImageOpKind::kRead, copy);
   set_coords(ii, coord, n);
+  ii.flags |= ops.flags;
+  ii.lod = ops.lod;
 }
 
 void storage_write(Ctx& c, const spirv::Instruction& in) {
   const ImageHandle* h = handle(c, c.m.operand(in, 0));
-  if (!h || !storage_image_type(c, *h, 3, in)) return;
+  ir::ImageInst ops;
+  if (!h || !storage_image_type(c, *h, 3, in, &ops)) return;
   ImageHandle copy = *h;
   copy.sampler_slot = ~0u;
   copy.sampler_index = ir::kNoReg;
@@ -323,6 +345,8 @@ void storage_write(Ctx& c, const spirv::Instruction& in) {
   ir::ImageInst& ii = new_image_inst(c, 0, 0, ir::ImageOpKind::kWrite, copy);
   set_coords(ii, coord, n);
   for (uint32_t k = 0; k < 4 && k < texel.size(); ++k) ii.texel[k] = texel[k];  // missing components: 0
+  ii.flags |= ops.flags;
+  ii.lod = ops.lod;
   mark_written(c, copy.image_slot);
 }
 
@@ -336,12 +360,9 @@ void texel_pointer(Ctx& c, const spirv::Instruction& in) {
   tp.image.image_slot = it->second.slot;
   tp.image.image_index = it->second.desc;
   tp.image.image_type = it->second.type;
-  if (!storage_image_type(c, tp.image, ~0u, in)) return;
-  uint32_t sample = 0;
-  if (!c.const_u32(c.m.operand(in, 4), sample) || sample != 0) {
-    c.unsupported("OpImageTexelPointer with a sample index");
-    return;
-  }
+  if (!storage_dims_ok(c, tp.image)) return;
+  // The Sample operand is always there; it must be 0 for single-sampled images.
+  if (c.type(tp.image.image_type).image_ms) tp.sample = c.scalar(c.m.operand(in, 4));
   tp.coord = c.val(c.m.operand(in, 3));
   c.texel_ptrs[in.result_id] = std::move(tp);
 }
@@ -391,6 +412,10 @@ bool image_atomic(Ctx& c, const spirv::Instruction& in) {
   set_coords(ii, tp.coord, n);
   ii.texel[0] = value;
   ii.texel[1] = comparator;
+  if (tp.sample != ir::kNoReg) {
+    ii.flags |= abi::kImageSample;
+    ii.lod = tp.sample;
+  }
   if (aop != A::kLoad) mark_written(c, tp.image.image_slot);
   return true;
 }

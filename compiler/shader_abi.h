@@ -63,6 +63,7 @@ enum ImageOpFlags : uint32_t {
   kImageOffset = 1u << 4,       // `offset` is an integer texel offset
   kImageDref = 1u << 5,         // depth compare against `dref`; one result component
   kImageGatherOffsets = 1u << 6,  // gather: texel i of the footprint at gather_offsets[i]
+  kImageSample = 1u << 7,       // storage read/write/atomic of a multisampled image: `lod` is the sample index (int)
 };
 struct ImageOperands {
   uint32_t lane_count = 0;

@@ -122,10 +122,12 @@ VkResult image_format_properties(const PhysicalDevice* pd, VkFormat format, VkIm
   while ((largest >> levels) > 0) ++levels;
   out->maxMipLevels = levels;
   out->maxArrayLayers = type == VK_IMAGE_TYPE_3D ? 1 : l.maxImageArrayLayers;
-  // Multisampled images exist only where rendering to them does.
+  // Multisampled images exist only where rendering to them or storage access
+  // (storageImageSampleCounts) does.
   out->sampleCounts = VK_SAMPLE_COUNT_1_BIT;
   if (type == VK_IMAGE_TYPE_2D && tiling == VK_IMAGE_TILING_OPTIMAL && !(flags & VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT) &&
-      (f & (VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_2_DEPTH_STENCIL_ATTACHMENT_BIT)))
+      (f & (VK_FORMAT_FEATURE_2_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_2_DEPTH_STENCIL_ATTACHMENT_BIT |
+            VK_FORMAT_FEATURE_2_STORAGE_IMAGE_BIT)))
     out->sampleCounts |= VK_SAMPLE_COUNT_4_BIT;
   out->maxResourceSize = pd->heap_size;
   return VK_SUCCESS;

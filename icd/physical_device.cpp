@@ -77,7 +77,7 @@ void fill_limits(VkPhysicalDeviceLimits& l) {
   l.maxDrawIndexedIndexValue = UINT32_MAX;
   l.maxDrawIndirectCount = UINT32_MAX;
   l.maxSamplerLodBias = 16.0f;
-  l.maxSamplerAnisotropy = 1.0f;
+  l.maxSamplerAnisotropy = raster::kMaxAnisotropy;  // raster/sampler.h: ceil(eta) probes at most
   l.maxViewports = 1;
   l.maxViewportDimensions[0] = l.maxViewportDimensions[1] = 16384;
   l.viewportBoundsRange[0] = -32768.0f;
@@ -106,7 +106,7 @@ void fill_limits(VkPhysicalDeviceLimits& l) {
   l.sampledImageIntegerSampleCounts = VK_SAMPLE_COUNT_1_BIT | VK_SAMPLE_COUNT_4_BIT;
   l.sampledImageDepthSampleCounts = VK_SAMPLE_COUNT_1_BIT | VK_SAMPLE_COUNT_4_BIT;
   l.sampledImageStencilSampleCounts = VK_SAMPLE_COUNT_1_BIT | VK_SAMPLE_COUNT_4_BIT;
-  l.storageImageSampleCounts = VK_SAMPLE_COUNT_1_BIT;
+  l.storageImageSampleCounts = VK_SAMPLE_COUNT_1_BIT | VK_SAMPLE_COUNT_4_BIT;  // raster/storage_image.h: per-sample access
   l.maxSampleMaskWords = 1;
   l.timestampComputeAndGraphics = VK_TRUE;
   l.timestampPeriod = 1.0f;  // nanoseconds
@@ -169,6 +169,7 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.features.shaderStorageImageExtendedFormats = VK_TRUE;
   c.features.shaderStorageImageReadWithoutFormat = VK_TRUE;
   c.features.shaderStorageImageWriteWithoutFormat = VK_TRUE;
+  c.features.shaderStorageImageMultisample = VK_TRUE;  // api_storage_image_test Multisampled*
   c.features.independentBlend = VK_TRUE;  // render_fixed_function_test IndependentBlend
   c.features.logicOp = VK_TRUE;  // render_fixed_function_test LogicOps
   c.features.depthClamp = VK_TRUE;  // render_fixed_function_test DepthClamp
@@ -180,6 +181,7 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.features.imageCubeArray = VK_TRUE;  // render_fixed_function_test CubeArray
   c.features.shaderImageGatherExtended = VK_TRUE;  // compiler_gather_test (Offset and ConstOffsets gathers)
   c.features.textureCompressionBC = VK_TRUE;  // raster_bc_decode_tests, api_bc_image_test, render_bc_texture_test
+  c.features.samplerAnisotropy = VK_TRUE;  // raster_sampler_tests SamplerAnisotropy.*, render_anisotropy_test
   c.features.shaderClipDistance = VK_TRUE;  // render_fixed_function_test ClipDistances
   c.features.geometryShader = VK_TRUE;      // geometry_shader_test (no streams, no gl_Layer / gl_PrimitiveID in fragments)
   c.features.shaderCullDistance = VK_TRUE;  // raster_ext_test CullDistance

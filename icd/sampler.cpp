@@ -47,6 +47,12 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateSampler(VkDevice device, const VkSam
   st.unnormalized = pCreateInfo->unnormalizedCoordinates != VK_FALSE;
   st.compare_enable = pCreateInfo->compareEnable != VK_FALSE;
   st.compare_op = static_cast<raster::DepthCompareOp>(pCreateInfo->compareOp);
+  // maxAnisotropy must lie in [1, maxSamplerAnisotropy]; clamped so that a
+  // bad value still bounds the probe count.
+  if (pCreateInfo->anisotropyEnable) {
+    const float a = pCreateInfo->maxAnisotropy;
+    st.max_anisotropy = a > raster::kMaxAnisotropy ? raster::kMaxAnisotropy : a > 1.0f ? a : 1.0f;
+  }
   // The six standard colours map directly; custom ones keep their four words
   // (VkClearColorValue: float32 / int32 share them). customBorderColorWithoutFormat:
   // the colour's format is not needed, the words are used as given.

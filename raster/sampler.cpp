@@ -9,6 +9,13 @@
 #include "raster/bc_decode.h"
 #include "raster/storage_image.h"
 
+// tools/layout_bench compiles this file a second time with a tiled address
+// function to measure the texel layout; the engine's images are linear
+// (raster/README.md, "Texel layout").
+#ifndef MOSAIC_SAMPLER_TEXEL_ADDRESS
+#define MOSAIC_SAMPLER_TEXEL_ADDRESS texel_address
+#endif
+
 namespace mosaic::raster {
 
 namespace {
@@ -168,7 +175,7 @@ TexelValue border_value(const SampledImage& img, const SamplerState& s) {
 // texel of the block (raster/bc_decode.h), the others decode_texel.
 void load_texel(const FormatInfo& f, const Surface& surf, uint32_t x, uint32_t y, uint32_t z, uint32_t layer,
                 TexelValue* v) {
-  const uint8_t* p = texel_address(surf, f.block_bytes, f.block_width, f.block_height, x, y, z, layer);
+  const uint8_t* p = MOSAIC_SAMPLER_TEXEL_ADDRESS(surf, f.block_bytes, f.block_width, f.block_height, x, y, z, layer);
   if (f.compression == Compression::BC) decode_bc_texel(f, p, x, y, v);
   else decode_texel(f, p, v);
 }
@@ -349,17 +356,46 @@ float compute_lambda(const SamplerState& s, float lambda_base, float shader_bias
   return l;
 }
 
-float lambda_from_gradients(const SampledImage& img, const float dx[3], const float dy[3]) {
+namespace {
+// Squared lengths of the derivative vectors scaled by level 0's size.
+void scaled_lengths(const SampledImage& img, const float dx[3], const float dy[3], float& rx, float& ry) {
   const uint32_t dims = spatial_dims(img.view_type);
   const float size[3] = {float(img.level[0].width), float(img.level[0].height), float(img.level[0].depth)};
-  float rx = 0.0f, ry = 0.0f;
+  rx = 0.0f;
+  ry = 0.0f;
   for (uint32_t k = 0; k < dims; ++k) {
     float a = dx[k] * size[k], b = dy[k] * size[k];
     rx += a * a;
     ry += b * b;
   }
+}
+}  // namespace
+
+float lambda_from_gradients(const SampledImage& img, const float dx[3], const float dy[3]) {
+  float rx, ry;
+  scaled_lengths(img, dx, dy, rx, ry);
   // log2(max(sqrt(rx), sqrt(ry))) = 0.5 * log2(max(rx, ry)): no square root needed.
   return 0.5f * lod_log2(rx > ry ? rx : ry);
+}
+
+AnisotropicLod anisotropic_lod(const SampledImage& img, const float dx[3], const float dy[3], float max_anisotropy) {
+  float rx, ry;
+  scaled_lengths(img, dx, dy, rx, ry);
+  AnisotropicLod a;
+  a.major_y = !(rx > ry);
+  const float rmax = a.major_y ? ry : rx, rmin = a.major_y ? rx : ry;
+  // eta from the squared lengths; a NaN ratio (infinite or NaN derivatives)
+  // takes the limit, so the probe count stays bounded.
+  float eta = 1.0f;
+  if (rmax > 0.0f) {
+    const float ratio = std::sqrt(rmax / rmin);  // rmin = 0: +inf
+    eta = ratio < max_anisotropy ? ratio : max_anisotropy;
+    if (!(eta >= 1.0f)) eta = 1.0f;
+  }
+  a.probes = static_cast<uint32_t>(std::ceil(eta));
+  // log2(rho_max / eta) = 0.5 * log2(rho_max^2 / eta^2).
+  a.lambda_base = 0.5f * lod_log2(rmax / (eta * eta));
+  return a;
 }
 
 namespace {
@@ -387,7 +423,9 @@ uint32_t lane_coords(const SampledImage& img, const SampleRequest& r, float st[3
 }
 }  // namespace
 
-void sample_lane(const SampledImage& img, const SamplerState& s, const SampleRequest& r, uint32_t out[4]) {
+namespace {
+// One isotropic sample at r.lod, before the swizzle.
+TexelValue filter_lane(const SampledImage& img, const SamplerState& s, const SampleRequest& r) {
   float st[3];
   const uint32_t layer = lane_coords(img, r, st);
   // Level selection ("Image Level(s) Selection"); level[0] is the view's base.
@@ -399,21 +437,43 @@ void sample_lane(const SampledImage& img, const SamplerState& s, const SampleReq
     float level = std::ceil(d + 0.5f) - 1.0f;
     uint32_t li = level < 0.0f ? 0u : static_cast<uint32_t>(level);
     if (li > img.levels - 1) li = img.levels - 1;
-    write_result(img, sample_level(img, s, r, st, layer, li, filter), out);
-    return;
+    return sample_level(img, s, r, st, layer, li, filter);
   }
   uint32_t hi = static_cast<uint32_t>(std::floor(d));
   uint32_t lo = hi + 1 < img.levels ? hi + 1 : img.levels - 1;
   float delta = quantise8(d - std::floor(d));
   TexelValue a = sample_level(img, s, r, st, layer, hi, filter);
-  if (delta == 0.0f || lo == hi || img.format->kind != ValueKind::Float) {
-    write_result(img, a, out);
-    return;
-  }
+  if (delta == 0.0f || lo == hi || img.format->kind != ValueKind::Float) return a;
   TexelValue b = sample_level(img, s, r, st, layer, lo, filter);
   TexelValue m;
   for (int j = 0; j < 4; ++j) m.f[j] = (1.0f - delta) * a.f[j] + delta * b.f[j];
-  write_result(img, m, out);
+  return m;
+}
+
+// The mean of r.probes isotropic samples along r.axis (sampler.h), summed in
+// probe order so every backend gets the same bits.
+TexelValue filter_anisotropic(const SampledImage& img, const SamplerState& s, const SampleRequest& r) {
+  const uint32_t dims = is_cube(img.view_type) ? 3 : spatial_dims(img.view_type);
+  const float n = static_cast<float>(r.probes);
+  TexelValue sum;
+  sum.f[0] = sum.f[1] = sum.f[2] = sum.f[3] = 0.0f;
+  SampleRequest p = r;
+  for (uint32_t i = 1; i <= r.probes; ++i) {
+    const float t = static_cast<float>(i) / (n + 1.0f) - 0.5f;
+    for (uint32_t k = 0; k < dims; ++k) p.coord[k] = r.coord[k] + r.axis[k] * t;
+    const TexelValue v = filter_lane(img, s, p);
+    for (int j = 0; j < 4; ++j) sum.f[j] += v.f[j];
+  }
+  for (int j = 0; j < 4; ++j) sum.f[j] = sum.f[j] / n;
+  return sum;
+}
+}  // namespace
+
+void sample_lane(const SampledImage& img, const SamplerState& s, const SampleRequest& r, uint32_t out[4]) {
+  if (r.probes > 1 && img.format->kind == ValueKind::Float && !s.unnormalized)
+    write_result(img, filter_anisotropic(img, s, r), out);
+  else
+    write_result(img, filter_lane(img, s, r), out);
 }
 
 void gather_lane(const SampledImage& img, const SamplerState& s, const SampleRequest& r, uint32_t component,
@@ -461,8 +521,16 @@ void zero_lanes(const abi::ImageOperands* op) {
       for (uint32_t k = 0; k < 4; ++k) op->result[k][l] = 0;
 }
 
-// lambda_base for lane l: from explicit gradients or from the quad's lanes.
-float lambda_base(const SampledImage& img, const abi::ImageOperands* op, uint32_t l) {
+// The LOD of lane l, from explicit gradients or from the quad's lanes, and
+// with anisotropy its probes and their axis (the coordinate derivative along
+// the major axis; cube maps: of the direction, LOD from the face's s, t).
+struct LaneLod {
+  float base = 0.0f;
+  uint32_t probes = 1;
+  float axis[3] = {0, 0, 0};
+};
+LaneLod lane_lod(const SampledImage& img, float max_anisotropy, const abi::ImageOperands* op, uint32_t l) {
+  LaneLod out;
   float dx[3] = {0, 0, 0}, dy[3] = {0, 0, 0}, c[3] = {0, 0, 0};
   uint32_t at = l;
   if (op->flags & abi::kImageGrad) {
@@ -473,32 +541,43 @@ float lambda_base(const SampledImage& img, const abi::ImageOperands* op, uint32_
   } else {
     // Coarse derivatives, once per quad: lanes 4q+1 - 4q (x) and 4q+2 - 4q (y).
     at = l & ~3u;
-    if (at + 2 >= op->lane_count) return 0.0f;
+    if (at + 2 >= op->lane_count) return out;
     for (uint32_t k = 0; k < 3; ++k) {
       dx[k] = lane_f(op->coord[k], at + 1) - lane_f(op->coord[k], at);
       dy[k] = lane_f(op->coord[k], at + 2) - lane_f(op->coord[k], at);
     }
   }
+  float px[3] = {dx[0], dx[1], dx[2]}, py[3] = {dy[0], dy[1], dy[2]};
   if (is_cube(img.view_type)) {
     for (uint32_t k = 0; k < 3; ++k) c[k] = lane_f(op->coord[k], at);
     Face f = select_face(c);
-    float px[3], py[3];
     project_gradient(f, dx, px);
     project_gradient(f, dy, py);
-    return lambda_from_gradients(img, px, py);
   }
-  return lambda_from_gradients(img, dx, dy);
+  if (!(max_anisotropy > 1.0f)) {
+    out.base = lambda_from_gradients(img, px, py);
+    return out;
+  }
+  const AnisotropicLod a = anisotropic_lod(img, px, py, max_anisotropy);
+  out.base = a.lambda_base;
+  out.probes = a.probes;
+  const float* d = a.major_y ? dy : dx;
+  // Only the coordinates that address texels move (not an array layer).
+  const uint32_t dims = is_cube(img.view_type) ? 3 : spatial_dims(img.view_type);
+  for (uint32_t k = 0; k < dims; ++k) out.axis[k] = d[k];
+  return out;
 }
 
 void cb_sample(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
   Pair p = unpack(d);
   if (!p.img || !p.smp || !p.img->format) return zero_lanes(op);
   // With one level and one filter for magnification and minification, lambda
-  // changes nothing: skip the derivatives.
-  const bool lod_matters = p.img->levels > 1 || p.smp->min_filter != p.smp->mag_filter;
+  // changes nothing: skip the derivatives (unless anisotropy needs them).
+  const float aniso = p.smp->unnormalized ? 1.0f : p.smp->max_anisotropy;
+  const bool lod_matters = p.img->levels > 1 || p.smp->min_filter != p.smp->mag_filter || aniso > 1.0f;
   const bool implicit = lod_matters && (op->flags & abi::kImageImplicitLod) != 0;
   uint32_t quad = ~0u;
-  float quad_base = 0.0f;
+  LaneLod quad_lod;
   for (uint32_t l = 0; l < op->lane_count; ++l) {
     if (!((op->mask >> l) & 1u)) continue;
     SampleRequest r;
@@ -509,15 +588,20 @@ void cb_sample(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
     r.dref = lane_f(op->dref, l);
     float base = 0.0f, bias = 0.0f;
     if (op->flags & abi::kImageLod) {
-      base = lane_f(op->lod, l);
+      base = lane_f(op->lod, l);  // explicit LOD: isotropic
     } else if (lod_matters && (op->flags & abi::kImageGrad) && !p.smp->unnormalized) {
-      base = lambda_base(*p.img, op, l);
+      const LaneLod ll = lane_lod(*p.img, aniso, op, l);
+      base = ll.base;
+      r.probes = ll.probes;
+      for (uint32_t k = 0; k < 3; ++k) r.axis[k] = ll.axis[k];
     } else if (implicit && !p.smp->unnormalized) {
       if ((l >> 2) != quad) {  // once per quad: the same value for its four lanes
         quad = l >> 2;
-        quad_base = lambda_base(*p.img, op, l);
+        quad_lod = lane_lod(*p.img, aniso, op, l);
       }
-      base = quad_base;
+      base = quad_lod.base;
+      r.probes = quad_lod.probes;
+      for (uint32_t k = 0; k < 3; ++k) r.axis[k] = quad_lod.axis[k];
     }
     if (op->flags & abi::kImageBias) bias = lane_f(op->lod, l);
     r.lod = compute_lambda(*p.smp, base, bias);

@@ -61,7 +61,10 @@ struct SamplerState {
   DepthCompareOp compare_op = DepthCompareOp::kNever;
   BorderColor border = BorderColor::kFloatTransparentBlack;
   uint32_t custom_border[4] = {0, 0, 0, 0};  // kFloatCustom: float bits, kIntCustom: int bits (RGBA)
+  float max_anisotropy = 1.0f;  // > 1: anisotropyEnable with this maxAnisotropy (at most kMaxAnisotropy)
 };
+
+constexpr float kMaxAnisotropy = 16.0f;  // maxSamplerAnisotropy
 
 // Mosaic's log2 for LOD: exact for powers of two, |error| < 1e-5 elsewhere.
 // x <= 0 gives -inf-like -1000 (so LOD clamps to min_lod), inf gives +1000.
@@ -74,6 +77,11 @@ struct SampleRequest {
   int32_t offset[3] = {0, 0, 0};
   float dref = 0.0f;
   bool compare = false;
+  // Anisotropic filtering (float-kind formats): the mean of `probes` samples
+  // at lod, at coord + axis * (i / (probes + 1) - 1/2) for i = 1..probes;
+  // axis is the derivative of coord (s, t, r) along the footprint's major axis.
+  uint32_t probes = 1;
+  float axis[3] = {0, 0, 0};
 };
 // Samples at r.lod: level selection, filtering, swizzle. Writes 4 words (float
 // bits, or int bits for integer formats).
@@ -90,6 +98,16 @@ float compute_lambda(const SamplerState& s, float lambda_base, float shader_bias
 // lambda_base from the derivatives of the normalized coordinates (cube: of the
 // face's s, t): log2(max(|d/dx|, |d/dy|)) with the vectors scaled by level 0's size.
 float lambda_from_gradients(const SampledImage& img, const float dx[3], const float dy[3]);
+// "Texel Anisotropic Filtering", the spec's example method: with rho_x, rho_y
+// the lengths of the texel-scaled derivative vectors, eta = min(rho_max /
+// rho_min, max_anisotropy) (rho_min = 0: max_anisotropy), lambda_base =
+// log2(rho_max / eta), and ceil(eta) probes along x when rho_x > rho_y, else y.
+struct AnisotropicLod {
+  float lambda_base = 0.0f;
+  uint32_t probes = 1;
+  bool major_y = false;
+};
+AnisotropicLod anisotropic_lod(const SampledImage& img, const float dx[3], const float dy[3], float max_anisotropy);
 
 // The callbacks compiled shaders call (see abi::ImageCallbacks); read / write /
 // atomic are raster/storage_image.h's.

@@ -32,10 +32,13 @@ uint8_t* texel_of(const SampledImage& img, const abi::ImageOperands* op, uint32_
     case ViewType::k3D: y = c1; z = c2; break;
     case ViewType::k2DArray: case ViewType::kCube: case ViewType::kCubeArray: y = c1; layer = c2; break;
   }
+  // Multisampled images (2D only): the sample index; an invalid one reads 0
+  // and drops writes, like coordinates outside the view.
+  const uint32_t sample = (op->flags & abi::kImageSample) ? op->lod[l] : 0u;
   // Negative coordinates wrap to huge unsigned values, so one compare each.
-  if (x >= s.width || y >= s.height || z >= s.depth || layer >= img.layers) return nullptr;
+  if (x >= s.width || y >= s.height || z >= s.depth || layer >= img.layers || sample >= s.samples) return nullptr;
   const FormatInfo& f = *img.format;
-  return texel_address(s, f.block_bytes, 1, 1, x, y, z, layer);
+  return texel_address(s, f.block_bytes, 1, 1, x, y, z, layer, sample);
 }
 
 bool active(const abi::ImageOperands* op, uint32_t l) { return (op->mask >> l) & 1u; }

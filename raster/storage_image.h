@@ -10,7 +10,9 @@
 // the view's format is the one to use. Out-of-range coordinates read 0 and
 // drop writes and atomics. Atomics are std::atomic_ref read-modify-writes on
 // the 32-bit texel (R32_UINT / R32_SINT only), since workgroups run on several
-// threads; within a SIMD group lanes apply in lane order.
+// threads; within a SIMD group lanes apply in lane order. Multisampled images
+// (shaderStorageImageMultisample) address one sample: abi::kImageSample with
+// the index in op->lod; an index >= the image's samples is out of range.
 #pragma once
 #include "compiler/shader_abi.h"
 #include "raster/format.h"

@@ -38,3 +38,19 @@ add_executable(mosaic-bench bench/bench_main.cpp bench/bench_child.cpp bench/ben
 target_link_libraries(mosaic-bench PRIVATE mosaic_scenes mosaic_imagediff)
 target_compile_definitions(mosaic-bench PRIVATE MOSAIC_BENCH_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/compute/shaders")
 add_dependencies(mosaic-bench mosaic_icd mosaic_bench_shaders)
+
+# mosaic-layout-bench-linear / -tiled: the texel layout measurement
+# (tools/layout_bench/layout_bench.cpp, raster/README.md "Texel layout"); the
+# tiled build compiles the sampler again with the tiled address function.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(mosaic-layout-bench-linear layout_bench/layout_bench.cpp)
+  target_link_libraries(mosaic-layout-bench-linear PRIVATE mosaic_raster benchmark::benchmark)
+  add_executable(mosaic-layout-bench-tiled layout_bench/layout_bench.cpp ${PROJECT_SOURCE_DIR}/raster/sampler.cpp)
+  target_link_libraries(mosaic-layout-bench-tiled PRIVATE mosaic_raster benchmark::benchmark)
+  target_compile_definitions(mosaic-layout-bench-tiled PRIVATE MOSAIC_LAYOUT_TILED
+    "MOSAIC_SAMPLER_TEXEL_ADDRESS=::mosaic::layout_bench::tiled_texel_address")
+  target_compile_options(mosaic-layout-bench-tiled PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/layout_bench/tiled_address.h)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/raster/sampler.cpp TARGET_DIRECTORY mosaic-layout-bench-tiled
+                              PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math")
+endif()

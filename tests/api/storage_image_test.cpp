@@ -159,6 +159,7 @@ class StorageImage : public VkTest {
     features_.features.shaderStorageImageExtendedFormats = VK_TRUE;
     features_.features.shaderStorageImageReadWithoutFormat = VK_TRUE;
     features_.features.shaderStorageImageWriteWithoutFormat = VK_TRUE;
+    features_.features.shaderStorageImageMultisample = VK_TRUE;
     device_features_chain_ = &features_;
   }
   struct Pipe {
@@ -317,7 +318,19 @@ TEST_F(StorageImage, ReportedFormatFeaturesAreTheTestedOnes) {
   vkGetPhysicalDeviceFeatures(physical_, &f);
   EXPECT_TRUE(f.shaderStorageImageExtendedFormats && f.shaderStorageImageReadWithoutFormat &&
               f.shaderStorageImageWriteWithoutFormat);
-  EXPECT_FALSE(f.shaderStorageImageMultisample);  // no Sample operand on storage access
+  EXPECT_TRUE(f.shaderStorageImageMultisample);
+  // Every storage format offers storageImageSampleCounts for 2D optimal storage images.
+  VkPhysicalDeviceProperties props;
+  vkGetPhysicalDeviceProperties(physical_, &props);
+  EXPECT_EQ(props.limits.storageImageSampleCounts, VkSampleCountFlags(VK_SAMPLE_COUNT_1_BIT | VK_SAMPLE_COUNT_4_BIT));
+  for (const Fmt& sf : storage_formats()) {
+    VkImageFormatProperties ifp;
+    ASSERT_EQ(VK_SUCCESS, vkGetPhysicalDeviceImageFormatProperties(physical_, sf.format, VK_IMAGE_TYPE_2D,
+                                                                   VK_IMAGE_TILING_OPTIMAL, VK_IMAGE_USAGE_STORAGE_BIT,
+                                                                   0, &ifp));
+    EXPECT_EQ(ifp.sampleCounts & props.limits.storageImageSampleCounts, props.limits.storageImageSampleCounts)
+        << sf.format;
+  }
 }
 
 TEST_F(StorageImage, EveryStorageFormatStoresAndLoadsWithoutAFormat) {
@@ -626,4 +639,89 @@ TEST_F(StorageImage, UniformTexelBuffersFetchEveryStorageFormat) {
       }
     }
   }
+}
+
+// shaderStorageImageMultisample: a compute shader stores every sample of an
+// 8x4 4-sample RGBA32F image and adds to every sample of an R32_UINT one from
+// 256 invocations, imageSamples gives 4; a second shader reads each sample
+// back with imageLoad, and vkCmdResolveImage averages the samples. Every value
+// is computed here and exact in float.
+TEST_F(StorageImage, MultisampledStoreAtomicLoadResolve) {
+  const std::vector<VkDescriptorType> types = {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                                               VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
+  Pipe& w = pipeline("storage_ms_write", types, 0, 1);
+  Pipe& rd = pipeline("storage_ms_read", types, 0, 1);
+  VkImageCreateInfo ci{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  ci.imageType = VK_IMAGE_TYPE_2D;
+  ci.format = VK_FORMAT_R32G32B32A32_SFLOAT;
+  ci.extent = {8, 4, 1};
+  ci.mipLevels = ci.arrayLayers = 1;
+  ci.samples = VK_SAMPLE_COUNT_4_BIT;
+  ci.tiling = VK_IMAGE_TILING_OPTIMAL;
+  ci.usage = kUsage;
+  TestImage img = make_image(ci);
+  ci.format = VK_FORMAT_R32_UINT;
+  TestImage counts = make_image(ci);
+  TestImage resolved = make_image_2d(VK_FORMAT_R32G32B32A32_SFLOAT, 8, 4, kUsage);
+  TestBuffer wout = make_buffer(8, kBufUsage), rout = make_buffer(128 * 16 + 128 * 4, kBufUsage),
+             down = make_buffer(32 * 16, kBufUsage);
+  VkDescriptorSet ws = allocate(w), rs = allocate(rd);
+  for (VkDescriptorSet set : {ws, rs}) {
+    write_image(set, 0, view(img, VK_IMAGE_VIEW_TYPE_2D));
+    write_image(set, 1, view(counts, VK_IMAGE_VIEW_TYPE_2D));
+  }
+  write_buffer(ws, 2, wout);
+  write_buffer(rs, 2, rout);
+  VkCommandBuffer cb = begin_commands();
+  to_general(cb, img.image);
+  to_general(cb, counts.image);
+  to_general(cb, resolved.image);
+  VkClearColorValue start{};
+  start.uint32[0] = 1000;
+  const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  vkCmdClearColorImage(cb, counts.image, VK_IMAGE_LAYOUT_GENERAL, &start, 1, &range);
+  barrier(cb);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, w.pipeline);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, w.layout, 0, 1, &ws, 0, nullptr);
+  vkCmdDispatch(cb, 4, 1, 1);
+  barrier(cb);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, rd.pipeline);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, rd.layout, 0, 1, &rs, 0, nullptr);
+  vkCmdDispatch(cb, 1, 1, 1);
+  barrier(cb);
+  VkImageResolve res{{VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1}, {0, 0, 0}, {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1}, {0, 0, 0},
+                     {8, 4, 1}};
+  vkCmdResolveImage(cb, img.image, VK_IMAGE_LAYOUT_GENERAL, resolved.image, VK_IMAGE_LAYOUT_GENERAL, 1, &res);
+  barrier(cb);
+  copy(cb, down, resolved, false);
+  barrier(cb);
+  submit_and_wait(cb);
+  int32_t samples[2];
+  std::memcpy(samples, wout.data, 8);
+  EXPECT_EQ(samples[0], 4);
+  EXPECT_EQ(samples[1], 4);
+  auto expected = [](int x, int y, int s, int k) {
+    const float v[4] = {float(x) * 0.25f + float(s), float(y) * 0.5f - float(s), float(s) * 0.125f, float(1 + x + 8 * y)};
+    return v[k];
+  };
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 8; ++x) {
+      const int p = x + 8 * y;
+      for (int s = 0; s < 4; ++s) {
+        float got[4];
+        uint32_t count;
+        std::memcpy(got, rout.data + size_t(p * 4 + s) * 16, 16);
+        std::memcpy(&count, rout.data + 128 * 16 + size_t(p * 4 + s) * 4, 4);
+        for (int k = 0; k < 4; ++k) EXPECT_EQ(got[k], expected(x, y, s, k)) << x << "," << y << " sample " << s;
+        // Invocations i = p + 32 s and i + 128 added i + 1 each.
+        const uint32_t i = uint32_t(p + 32 * s);
+        EXPECT_EQ(count, 1000u + (i + 1) + (i + 129)) << x << "," << y << " sample " << s;
+      }
+      float avg[4];
+      std::memcpy(avg, down.data + size_t(p) * 16, 16);
+      for (int k = 0; k < 4; ++k) {
+        const float want = (expected(x, y, 0, k) + expected(x, y, 1, k) + expected(x, y, 2, k) + expected(x, y, 3, k)) / 4;
+        EXPECT_EQ(avg[k], want) << x << "," << y << " component " << k;
+      }
+    }
 }

@@ -490,3 +490,233 @@ TEST(Sampler, Callbacks) {
   EXPECT_EQ(res[0][0], 4u);
   (void)lod;
 }
+
+// ---- anisotropic filtering ------------------------------------------------------
+// The method of sampler.h's anisotropic_lod (the spec's example in "Texel
+// Anisotropic Filtering"), written again here in double: rho from the
+// texel-scaled derivatives, eta = min(rho_max / rho_min, maxAnisotropy),
+// lambda = log2(rho_max / eta), ceil(eta) trilinear probes along the major axis.
+
+namespace {
+
+struct AnisoCase {
+  double u, v, dx[2], dy[2];
+};
+
+// Double-precision anisotropic sample of a 2D texture; `lambda_out` and
+// `n_out` report the reference's LOD and probe count.
+Ref ref_aniso(const Texture& t, const SamplerState& s, const AnisoCase& c, double shader_bias = 0,
+              double* lambda_out = nullptr, int* n_out = nullptr) {
+  const double w = t.img.level[0].width, h = t.img.level[0].height;
+  const double rx = std::hypot(c.dx[0] * w, c.dx[1] * h), ry = std::hypot(c.dy[0] * w, c.dy[1] * h);
+  const bool major_y = !(rx > ry);
+  const double rmax = std::max(rx, ry), rmin = std::min(rx, ry);
+  double eta = rmin == 0 ? s.max_anisotropy : std::min(rmax / rmin, double(s.max_anisotropy));
+  eta = std::max(eta, 1.0);
+  const int n = int(std::ceil(eta));
+  double lambda = std::log2(rmax / eta) + std::clamp(s.lod_bias + shader_bias, -16.0, 16.0);
+  lambda = std::min(std::max(lambda, double(s.min_lod)), double(s.max_lod));
+  if (lambda_out) *lambda_out = lambda;
+  if (n_out) *n_out = n;
+  const double* d = major_y ? c.dy : c.dx;
+  Ref sum{{0, 0, 0, 0}};
+  for (int i = 1; i <= n; ++i) {
+    const double k = double(i) / (n + 1) - 0.5;
+    Ref r = ref_sample(t, s, c.u + d[0] * k, c.v + d[1] * k, lambda);
+    for (int j = 0; j < 4; ++j) sum.v[j] += r.v[j] / n;
+  }
+  return sum;
+}
+
+// Random footprints: a major axis of 0.5..80 texels at a random angle, a minor
+// axis up to 24 times shorter, x and y swapped at random. Ratios within 1e-3
+// of an integer below the limit are skipped (float and double may ceil them
+// differently).
+std::vector<AnisoCase> aniso_cases(const Texture& t, float max_aniso, int count, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> pos(-1.0, 2.0), len(std::log(0.5), std::log(80.0)), ratio(1.0, 24.0),
+      ang(0.0, 6.283185307179586);
+  const double w = t.img.level[0].width, h = t.img.level[0].height;
+  std::vector<AnisoCase> out;
+  while (int(out.size()) < count) {
+    const double l = std::exp(len(rng)), q = ratio(rng), a = ang(rng);
+    if (q < max_aniso && std::fabs(q - std::round(q)) < 1e-3) continue;
+    AnisoCase c;
+    c.u = pos(rng);
+    c.v = pos(rng);
+    double major[2] = {l * std::cos(a) / w, l * std::sin(a) / h}, minor[2] = {-l / q * std::sin(a) / w, l / q * std::cos(a) / h};
+    const bool swap = rng() & 1u;
+    for (int k = 0; k < 2; ++k) {
+      // Rounded to float first: the device sees float gradients.
+      c.dx[k] = float(swap ? minor[k] : major[k]);
+      c.dy[k] = float(swap ? major[k] : minor[k]);
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+mosaic::abi::ImageOperands operands(uint32_t lanes, uint32_t flags, uint32_t* coord[2], uint32_t* zero,
+                                    uint32_t (*res)[8]) {
+  mosaic::abi::ImageOperands op;
+  op.lane_count = lanes;
+  op.mask = (1u << lanes) - 1;
+  op.flags = flags;
+  op.coord[0] = coord[0];
+  op.coord[1] = coord[1];
+  op.coord[2] = op.coord[3] = zero;
+  op.lod = zero;
+  for (int k = 0; k < 3; ++k) op.grad_x[k] = op.grad_y[k] = op.offset[k] = zero;
+  op.dref = zero;
+  for (int k = 0; k < 4; ++k) op.result[k] = res[k];
+  return op;
+}
+
+uint32_t bits(float f) { uint32_t u; std::memcpy(&u, &f, 4); return u; }
+
+}  // namespace
+
+// anisotropic_lod against the double formulas: probe count and LOD.
+TEST(SamplerAnisotropy, Lod) {
+  Texture t(ViewType::k2D, 64, 32, 1, 1, 30);
+  for (float max_aniso : {2.0f, 4.0f, 16.0f}) {
+    SamplerState s;
+    s.max_anisotropy = max_aniso;
+    int clamped = 0;
+    for (const AnisoCase& c : aniso_cases(t, max_aniso, 2000, 31)) {
+      const float dx[3] = {float(c.dx[0]), float(c.dx[1]), 0}, dy[3] = {float(c.dy[0]), float(c.dy[1]), 0};
+      const AnisotropicLod a = anisotropic_lod(t.img, dx, dy, max_aniso);
+      double lambda;
+      int n;
+      ref_aniso(t, s, c, 0, &lambda, &n);
+      EXPECT_EQ(int(a.probes), n) << c.dx[0] << " " << c.dx[1] << " " << c.dy[0] << " " << c.dy[1];
+      EXPECT_NEAR(a.lambda_base, lambda, 1e-4);
+      clamped += n == int(max_aniso);
+    }
+    EXPECT_GT(clamped, 100) << "the limit is reached by some footprints";
+  }
+  // Degenerate derivatives: zero (magnification), one axis zero (the limit).
+  const float z[3] = {0, 0, 0}, x[3] = {0.5f, 0, 0};
+  EXPECT_EQ(anisotropic_lod(t.img, z, z, 16.0f).probes, 1u);
+  EXPECT_LT(anisotropic_lod(t.img, z, z, 16.0f).lambda_base, -100.0f);
+  const AnisotropicLod one = anisotropic_lod(t.img, x, z, 16.0f);
+  EXPECT_EQ(one.probes, 16u);
+  EXPECT_FALSE(one.major_y);
+  EXPECT_NEAR(one.lambda_base, std::log2(32.0 / 16.0), 1e-5);
+  const float inf[3] = {INFINITY, 0, 0};
+  EXPECT_EQ(anisotropic_lod(t.img, inf, z, 16.0f).probes, 16u);  // bounded
+}
+
+// Explicit gradients through the SIMD-group callback against the double
+// reference, trilinear probes, maxAnisotropy 16 and 4 (the clamp), and the
+// anisotropic result must be far from the isotropic one for most footprints.
+TEST(SamplerAnisotropy, Gradients) {
+  Texture t(ViewType::k2D, 64, 64, 1, 7, 32);
+  const mosaic::abi::ImageCallbacks& cb = image_callbacks();
+  for (float max_aniso : {16.0f, 4.0f}) {
+    SamplerState s;
+    s.mag_filter = s.min_filter = FilterMode::kLinear;
+    s.mipmap_mode = MipmapMode::kLinear;
+    s.max_anisotropy = max_aniso;
+    SamplerState iso = s;
+    iso.max_anisotropy = 1.0f;
+    mosaic::abi::ImageDescriptor d{&t.img, &s};
+    const std::vector<AnisoCase> cases = aniso_cases(t, max_aniso, 1600, 33);
+    int far_from_iso = 0;
+    for (size_t i = 0; i < cases.size(); i += 8) {
+      uint32_t cu[8], cv[8], gx[2][8], gy[2][8], zero[8] = {}, res[4][8];
+      for (uint32_t l = 0; l < 8; ++l) {
+        const AnisoCase& c = cases[i + l];
+        cu[l] = bits(float(c.u));
+        cv[l] = bits(float(c.v));
+        for (int k = 0; k < 2; ++k) {
+          gx[k][l] = bits(float(c.dx[k]));
+          gy[k][l] = bits(float(c.dy[k]));
+        }
+      }
+      uint32_t* coord[2] = {cu, cv};
+      mosaic::abi::ImageOperands op = operands(8, mosaic::abi::kImageGrad, coord, zero, res);
+      for (int k = 0; k < 2; ++k) {
+        op.grad_x[k] = gx[k];
+        op.grad_y[k] = gy[k];
+      }
+      cb.sample(&d, &op);
+      for (uint32_t l = 0; l < 8; ++l) {
+        AnisoCase c = cases[i + l];
+        c.u = f32(cu[l]);
+        c.v = f32(cv[l]);
+        const Ref r = ref_aniso(t, s, c);
+        const uint32_t out[4] = {res[0][l], res[1][l], res[2][l], res[3][l]};
+        expect_near(out, r, kTrilinearTol + 1e-4, "aniso " + std::to_string(i + l));
+        const Ref ri = ref_aniso(t, iso, c);
+        double diff = 0;
+        for (int k = 0; k < 4; ++k) diff = std::max(diff, std::fabs(ri.v[k] - r.v[k]));
+        far_from_iso += diff > 3 * kTrilinearTol;
+      }
+    }
+    EXPECT_GT(far_from_iso, int(cases.size()) / 2) << "anisotropy changes most results";
+  }
+}
+
+// Implicit LOD: the quad's coarse differences are the derivatives, the same
+// probes for the four lanes; with an explicit LOD anisotropy is ignored; and a
+// maxAnisotropy of 1 is the isotropic sampler exactly.
+TEST(SamplerAnisotropy, ImplicitAndExplicitLod) {
+  Texture t(ViewType::k2D, 64, 64, 1, 7, 34);
+  SamplerState s;
+  s.mag_filter = s.min_filter = FilterMode::kLinear;
+  s.mipmap_mode = MipmapMode::kLinear;
+  s.max_anisotropy = 16.0f;
+  SamplerState iso = s;
+  iso.max_anisotropy = 1.0f;
+  const mosaic::abi::ImageCallbacks& cb = image_callbacks();
+  mosaic::abi::ImageDescriptor d{&t.img, &s}, di{&t.img, &iso};
+  const std::vector<AnisoCase> cases = aniso_cases(t, 16.0f, 400, 35);
+  for (size_t i = 0; i < cases.size(); i += 2) {
+    uint32_t cu[8], cv[8], zero[8] = {}, res[4][8], lod[8], res_iso[4][8];
+    for (uint32_t l = 0; l < 8; ++l) {
+      const AnisoCase& c = cases[i + l / 4];
+      const float x = float(l & 1), y = float((l >> 1) & 1);
+      cu[l] = bits(float(c.u + x * c.dx[0] + y * c.dy[0]));
+      cv[l] = bits(float(c.v + x * c.dx[1] + y * c.dy[1]));
+      lod[l] = bits(1.5f);
+    }
+    uint32_t* coord[2] = {cu, cv};
+    mosaic::abi::ImageOperands op = operands(8, mosaic::abi::kImageImplicitLod, coord, zero, res);
+    cb.sample(&d, &op);
+    for (uint32_t l = 0; l < 8; ++l) {
+      // The reference takes the derivatives the device sees: float differences.
+      AnisoCase c;
+      const uint32_t q = l & ~3u;
+      c.u = f32(cu[l]);
+      c.v = f32(cv[l]);
+      c.dx[0] = double(f32(cu[q + 1]) - f32(cu[q]));
+      c.dx[1] = double(f32(cv[q + 1]) - f32(cv[q]));
+      c.dy[0] = double(f32(cu[q + 2]) - f32(cu[q]));
+      c.dy[1] = double(f32(cv[q + 2]) - f32(cv[q]));
+      const uint32_t out[4] = {res[0][l], res[1][l], res[2][l], res[3][l]};
+      expect_near(out, ref_aniso(t, s, c), kTrilinearTol + 1e-4, "implicit " + std::to_string(i) + " lane " +
+                  std::to_string(l));
+    }
+    // Explicit LOD 1.5: the isotropic trilinear sample.
+    op.flags = mosaic::abi::kImageLod;
+    op.lod = lod;
+    cb.sample(&d, &op);
+    for (uint32_t l = 0; l < 8; ++l) {
+      const uint32_t out[4] = {res[0][l], res[1][l], res[2][l], res[3][l]};
+      expect_near(out, ref_sample(t, s, f32(cu[l]), f32(cv[l]), 1.5), kTrilinearTol, "explicit lod");
+    }
+    // maxAnisotropy 1 (anisotropyEnable off): bit-identical to the sampler without it.
+    op.flags = mosaic::abi::kImageImplicitLod;
+    op.lod = zero;
+    SamplerState plain;
+    plain.mag_filter = plain.min_filter = FilterMode::kLinear;
+    plain.mipmap_mode = MipmapMode::kLinear;
+    mosaic::abi::ImageDescriptor dp{&t.img, &plain};
+    cb.sample(&di, &op);
+    for (int k = 0; k < 4; ++k) std::memcpy(res_iso[k], res[k], sizeof(res[k]));
+    cb.sample(&dp, &op);
+    for (int k = 0; k < 4; ++k)
+      for (uint32_t l = 0; l < 8; ++l) EXPECT_EQ(res_iso[k][l], res[k][l]);
+  }
+}

@@ -11,3 +11,5 @@ mosaic_add_test(NAME render_bc_texture_test SOURCES bc_texture_test.cpp LIBS mos
 add_dependencies(render_bc_texture_test mosaic_icd)
 mosaic_add_test(NAME render_gather_test SOURCES gather_test.cpp LIBS mosaic_scenes mosaic_imagediff)
 add_dependencies(render_gather_test mosaic_icd)
+mosaic_add_test(NAME render_anisotropy_test SOURCES anisotropy_test.cpp LIBS mosaic_scenes mosaic_imagediff)
+add_dependencies(render_anisotropy_test mosaic_icd)

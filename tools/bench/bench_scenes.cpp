@@ -123,6 +123,17 @@ std::vector<BenchScene> bench_scenes(bool quick) {
   lit.height = quick ? 240 : 480;
   add("lit textured sphere " + std::to_string(lit.width) + "x" + std::to_string(lit.height), lit);
 
+  // Texturing at a grazing angle, trilinear and with anisotropy 16 (the same
+  // plane, so the difference is the anisotropic probes' cost).
+  for (float aniso : {0.0f, 16.0f}) {
+    Scene plane = anisotropic_ground_plane_scene(aniso);
+    plane.width = quick ? 320 : 640;
+    plane.height = quick ? 240 : 480;
+    add(std::string(aniso > 0 ? "anisotropic 16x" : "trilinear") + " ground plane " + std::to_string(plane.width) +
+            "x" + std::to_string(plane.height),
+        plane);
+  }
+
   std::vector<Vertex> full;
   const float white[4] = {0.2f, 0.6f, 0.9f, 1};
   quad(full, 0.5f, white);

@@ -171,6 +171,8 @@ SceneResult SceneRunner::render(const Scene& sc) {
     sci.mipmapMode = tx.mipmap;
     sci.addressModeU = sci.addressModeV = sci.addressModeW = tx.address;
     sci.maxLod = tx.max_lod;
+    sci.anisotropyEnable = tx.max_anisotropy > 1.0f;
+    sci.maxAnisotropy = tx.max_anisotropy > 1.0f ? tx.max_anisotropy : 1.0f;
     vkCreateSampler(d.device, &sci, nullptr, &sampler);
     staging = d.make_buffer(tx.rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
     std::memcpy(staging.map, tx.rgba.data(), tx.rgba.size());

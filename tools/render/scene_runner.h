@@ -24,6 +24,7 @@ struct SceneTexture {
   VkSamplerMipmapMode mipmap = VK_SAMPLER_MIPMAP_MODE_NEAREST;
   VkSamplerAddressMode address = VK_SAMPLER_ADDRESS_MODE_REPEAT;
   float max_lod = VK_LOD_CLAMP_NONE;
+  float max_anisotropy = 0;  // > 1: anisotropyEnable with this maxAnisotropy (samplerAnisotropy)
 };
 
 // An optional first pass (two-pass shadow mapping): the scene's vertices and

@@ -259,6 +259,17 @@ Scene ground_plane_scene() {
   return s;
 }
 
+Scene anisotropic_ground_plane_scene(float max_anisotropy) {
+  Scene s = ground_plane_scene();
+  s.width = 192;
+  s.height = 128;
+  s.texture = checker_texture(128, 4, true);
+  s.texture.mag = s.texture.min = VK_FILTER_LINEAR;
+  s.texture.mipmap = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+  s.texture.max_anisotropy = max_anisotropy;
+  return s;
+}
+
 Scene texture_ops_scene() {
   Scene s = ground_plane_scene();
   s.fragment_spirv = spirv("textured_ops.frag");

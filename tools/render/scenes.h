@@ -39,6 +39,11 @@ Scene textured_quad_scene(VkFilter filter);
 // a mip-mapped checker_texture(64, 4), trilinear filtering, 96x64.
 Scene ground_plane_scene();
 
+// The ground plane at a grazing angle, 192x128, textured with a mip-mapped
+// checker_texture(128, 4), trilinear, with anisotropic filtering up to
+// `max_anisotropy` (0: off).
+Scene anisotropic_ground_plane_scene(float max_anisotropy);
+
 // The ground plane drawn with textured_ops.frag: bias, gradients, explicit LOD
 // and a texel offset, one per screen quarter.
 Scene texture_ops_scene();
