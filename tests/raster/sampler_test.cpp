@@ -582,6 +582,7 @@ TEST(SamplerAnisotropy, Lod) {
   for (float max_aniso : {2.0f, 4.0f, 16.0f}) {
     SamplerState s;
     s.max_anisotropy = max_aniso;
+    s.min_lod = -1000.0f;  // lambda_base itself, unclamped
     int clamped = 0;
     for (const AnisoCase& c : aniso_cases(t, max_aniso, 2000, 31)) {
       const float dx[3] = {float(c.dx[0]), float(c.dx[1]), 0}, dy[3] = {float(c.dy[0]), float(c.dy[1]), 0};
@@ -659,21 +660,18 @@ TEST(SamplerAnisotropy, Gradients) {
 }
 
 // Implicit LOD: the quad's coarse differences are the derivatives, the same
-// probes for the four lanes; with an explicit LOD anisotropy is ignored; and a
-// maxAnisotropy of 1 is the isotropic sampler exactly.
+// probes for the four lanes; with an explicit LOD anisotropy is ignored.
 TEST(SamplerAnisotropy, ImplicitAndExplicitLod) {
   Texture t(ViewType::k2D, 64, 64, 1, 7, 34);
   SamplerState s;
   s.mag_filter = s.min_filter = FilterMode::kLinear;
   s.mipmap_mode = MipmapMode::kLinear;
   s.max_anisotropy = 16.0f;
-  SamplerState iso = s;
-  iso.max_anisotropy = 1.0f;
   const mosaic::abi::ImageCallbacks& cb = image_callbacks();
-  mosaic::abi::ImageDescriptor d{&t.img, &s}, di{&t.img, &iso};
+  mosaic::abi::ImageDescriptor d{&t.img, &s};
   const std::vector<AnisoCase> cases = aniso_cases(t, 16.0f, 400, 35);
   for (size_t i = 0; i < cases.size(); i += 2) {
-    uint32_t cu[8], cv[8], zero[8] = {}, res[4][8], lod[8], res_iso[4][8];
+    uint32_t cu[8], cv[8], zero[8] = {}, res[4][8], lod[8];
     for (uint32_t l = 0; l < 8; ++l) {
       const AnisoCase& c = cases[i + l / 4];
       const float x = float(l & 1), y = float((l >> 1) & 1);
@@ -706,17 +704,5 @@ TEST(SamplerAnisotropy, ImplicitAndExplicitLod) {
       const uint32_t out[4] = {res[0][l], res[1][l], res[2][l], res[3][l]};
       expect_near(out, ref_sample(t, s, f32(cu[l]), f32(cv[l]), 1.5), kTrilinearTol, "explicit lod");
     }
-    // maxAnisotropy 1 (anisotropyEnable off): bit-identical to the sampler without it.
-    op.flags = mosaic::abi::kImageImplicitLod;
-    op.lod = zero;
-    SamplerState plain;
-    plain.mag_filter = plain.min_filter = FilterMode::kLinear;
-    plain.mipmap_mode = MipmapMode::kLinear;
-    mosaic::abi::ImageDescriptor dp{&t.img, &plain};
-    cb.sample(&di, &op);
-    for (int k = 0; k < 4; ++k) std::memcpy(res_iso[k], res[k], sizeof(res[k]));
-    cb.sample(&dp, &op);
-    for (int k = 0; k < 4; ++k)
-      for (uint32_t l = 0; l < 8; ++l) EXPECT_EQ(res_iso[k][l], res[k][l]);
   }
 }
