@@ -263,7 +263,7 @@ Scene anisotropic_ground_plane_scene(float max_anisotropy) {
   Scene s = ground_plane_scene();
   s.width = 192;
   s.height = 128;
-  s.texture = checker_texture(128, 4, true);
+  s.texture = checker_texture(256, 16, true);
   s.texture.mag = s.texture.min = VK_FILTER_LINEAR;
   s.texture.mipmap = VK_SAMPLER_MIPMAP_MODE_LINEAR;
   s.texture.max_anisotropy = max_anisotropy;

@@ -40,7 +40,7 @@ Scene textured_quad_scene(VkFilter filter);
 Scene ground_plane_scene();
 
 // The ground plane at a grazing angle, 192x128, textured with a mip-mapped
-// checker_texture(128, 4), trilinear, with anisotropic filtering up to
+// checker_texture(256, 16), trilinear, with anisotropic filtering up to
 // `max_anisotropy` (0: off).
 Scene anisotropic_ground_plane_scene(float max_anisotropy);
 
