@@ -50,7 +50,14 @@ TEST_F(Render, AnisotropicGroundPlane) {
   ASSERT_TRUE(m.ok && mt.ok && l.ok) << m.error << mt.error << l.error;
   namespace diff = mosaic::imagediff;
   const diff::CompareResult r = compare_images("aniso_ground_plane", aniso, m.rgba, l.rgba, {11.0, 15.0}, 24);
-  const diff::CompareResult rt = compare_images("aniso_vs_trilinear", aniso, mt.rgba, l.rgba, {}, 24);
+  // Information only (no tolerance): Mosaic's trilinear image against lavapipe's anisotropic one.
+  diff::CompareResult rt;
+  diff::CompareOptions opt;
+  opt.threshold = 24;
+  std::string err;
+  EXPECT_TRUE(diff::compare_rgba8({mt.rgba.data(), aniso.width, aniso.height, size_t(aniso.width) * 4},
+                                  {l.rgba.data(), aniso.width, aniso.height, size_t(aniso.width) * 4}, opt, rt, err))
+      << err;
   const double box = box_rmse(m.rgba, l.rgba, aniso.width, aniso.height, 4);
   const double box_tri = box_rmse(mt.rgba, l.rgba, aniso.width, aniso.height, 4);
   std::printf("anisotropic vs lavapipe anisotropic: %s (Mosaic %.2f ms, lavapipe %.2f ms)\n",
