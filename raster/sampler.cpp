@@ -424,8 +424,10 @@ uint32_t lane_coords(const SampledImage& img, const SampleRequest& r, float st[3
 }  // namespace
 
 namespace {
-// One isotropic sample at r.lod, before the swizzle.
-TexelValue filter_lane(const SampledImage& img, const SamplerState& s, const SampleRequest& r) {
+// One isotropic sample at r.lod, before the swizzle. Inlined into both
+// callers so that the isotropic path's code stays what it was before
+// anisotropy existed (a shared call is one more frame per lane).
+[[gnu::always_inline]] inline TexelValue filter_lane(const SampledImage& img, const SamplerState& s, const SampleRequest& r) {
   float st[3];
   const uint32_t layer = lane_coords(img, r, st);
   // Level selection ("Image Level(s) Selection"); level[0] is the view's base.
