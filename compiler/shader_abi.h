@@ -68,6 +68,7 @@ enum ImageOpFlags : uint32_t {
   kImageGatherOffsets = 1u << 6,  // gather: texel i of the footprint at gather_offsets[i]
   kImageSubpass = 1u << 7,        // read: an input attachment (subpassLoad): depth and stencil
                                   // planes read too, coord[3] is the sample of a multisampled one
+  kImageSample = 1u << 8,       // storage read/write/atomic of a multisampled image: `lod` is the sample index (int)
 };
 struct ImageOperands {
   uint32_t lane_count = 0;

@@ -23,8 +23,8 @@ const SampledImage* storage_of(const abi::ImageDescriptor* d, bool subpass = fal
 }
 
 // The texel lane l addresses, or nullptr when it is outside the view. Input
-// attachments of several samples read sample coord[3] (storage images are
-// single-sampled: shaderStorageImageMultisample is not reported).
+// attachments of several samples read sample coord[3], multisampled storage
+// images the sample in `lod`.
 uint8_t* texel_of(const SampledImage& img, const abi::ImageOperands* op, uint32_t l) {
   const Surface& s = img.level[0];
   const uint32_t c0 = op->coord[0][l], c1 = op->coord[1][l], c2 = op->coord[2][l];
@@ -36,10 +36,13 @@ uint8_t* texel_of(const SampledImage& img, const abi::ImageOperands* op, uint32_
     case ViewType::k3D: y = c1; z = c2; break;
     case ViewType::k2DArray: case ViewType::kCube: case ViewType::kCubeArray: y = c1; layer = c2; break;
   }
+  // Multisampled images (2D only): the sample index; an invalid one reads 0
+  // and drops writes, like coordinates outside the view.
+  const uint32_t sample = (op->flags & abi::kImageSample)                         ? op->lod[l]
+                          : (op->flags & abi::kImageSubpass) && s.samples > 1 ? op->coord[3][l]
+                                                                               : 0u;
   // Negative coordinates wrap to huge unsigned values, so one compare each.
-  if (x >= s.width || y >= s.height || z >= s.depth || layer >= img.layers) return nullptr;
-  const uint32_t sample = s.samples > 1 && (op->flags & abi::kImageSubpass) ? op->coord[3][l] : 0;
-  if (sample >= s.samples) return nullptr;
+  if (x >= s.width || y >= s.height || z >= s.depth || layer >= img.layers || sample >= s.samples) return nullptr;
   const FormatInfo& f = *img.format;
   return texel_address(s, f.block_bytes, 1, 1, x, y, z, layer, sample);
 }

@@ -16,3 +16,5 @@ target_compile_definitions(render_simd_width_test PRIVATE
   MOSAIC_BENCH_SHADER_DIR="${PROJECT_BINARY_DIR}/tools/compute/shaders"
   MOSAIC_API_SHADER_DIR="${PROJECT_BINARY_DIR}/tests/api/shaders")
 add_dependencies(render_simd_width_test mosaic_icd mosaic_bench_shaders mosaic_api_test_shaders)
+mosaic_add_test(NAME render_anisotropy_test SOURCES anisotropy_test.cpp LIBS mosaic_scenes mosaic_imagediff)
+add_dependencies(render_anisotropy_test mosaic_icd)
