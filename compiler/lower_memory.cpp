@@ -146,9 +146,9 @@ void add_dynamic(Ctx& c, Ptr& p, Reg idx, uint32_t stride) {
 // Byte stride between the components of a vector the pointer points at.
 // vec_stride is 0 unless a row-major matrix's MatrixStride sets it.
 uint32_t component_stride(const Ctx& c, const Ptr& p, const TypeInfo& vec) {
-  if (is_wide(c, vec.elem)) return 8;
   if (p.builtin >= 0) return 4;
-  if (p.vec_stride) return p.vec_stride;  // a row-major matrix's column
+  if (p.vec_stride) return p.vec_stride;  // a row-major matrix's column (dmat too)
+  if (is_wide(c, vec.elem)) return 8;
   return p.explicit_layout ? scalar_bytes(c, vec.elem) : 4;  // 8/16-bit components are packed in buffers
 }
 

@@ -118,7 +118,7 @@ std::vector<In> inputs() {
   while (v.size() < 512) {
     uint32_t r = rng();
     float f = std::ldexp(float(rng() % 4096) + 0.5f * float(r & 1), int(rng() % 40) - 36) * ((r & 2) ? -1.0f : 1.0f);
-    v.push_back({rng() & 0xffff, rng() & 0xffff, f, int32_t(rng()) >> (rng() % 24)});
+    v.push_back({uint32_t(rng() & 0xffff), uint32_t(rng() & 0xffff), f, int32_t(rng()) >> (rng() % 24)});
   }
   return v;
 }
