@@ -204,7 +204,8 @@ void fetch(Ctx& c, const spirv::Instruction& in) {
   if (!h) return;
   const TypeInfo& it = c.type(h->image_type);
   const uint32_t dims = is_buffer(it) ? 1 : coord_dims(it);  // texel buffers: 1D
-  if (!dims || it.image_ms || static_cast<spv::Dim>(it.image_dim) == spv::Dim::Cube || it.image_sampled != 1) {
+  const bool ms = it.image_ms && static_cast<spv::Dim>(it.image_dim) == spv::Dim::Dim2D;
+  if (!dims || (it.image_ms && !ms) || static_cast<spv::Dim>(it.image_dim) == spv::Dim::Cube || it.image_sampled != 1) {
     c.unsupported("fetch from this image type");
     return;
   }
@@ -216,7 +217,17 @@ void fetch(Ctx& c, const spirv::Instruction& in) {
   size_t index = c.p.images.size() - 1;
   uint32_t n = dims + (it.image_arrayed ? 1u : 0u);
   for (uint32_t k = 0; k < n && k < coord.size() && k < 4; ++k) tmp.coord[k] = coord[k];
-  image_operands(c, in, 4, tmp, dims);
+  if (ms) {
+    // texelFetch(sampler2DMS[Array], P, sample): the Sample operand alone, kept in `lod`.
+    if (c.m.operand_count(in) < 6 || c.m.operand(in, 4) != kSample) {
+      c.fail(StatusCode::kInvalidSpirv, "a multisampled fetch needs the Sample operand and no other");
+      return;
+    }
+    tmp.lod = c.scalar(c.m.operand(in, 5));
+    tmp.flags |= abi::kImageSample;
+  } else {
+    image_operands(c, in, 4, tmp, dims);
+  }
   c.p.images[index] = tmp;
 }
 

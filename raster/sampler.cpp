@@ -174,8 +174,9 @@ TexelValue border_value(const SampledImage& img, const SamplerState& s) {
 // Texel (x, y, z) of a level, in range: block-compressed formats decode their
 // texel of the block (raster/bc_decode.h), the others decode_texel.
 void load_texel(const FormatInfo& f, const Surface& surf, uint32_t x, uint32_t y, uint32_t z, uint32_t layer,
-                TexelValue* v) {
-  const uint8_t* p = MOSAIC_SAMPLER_TEXEL_ADDRESS(surf, f.block_bytes, f.block_width, f.block_height, x, y, z, layer);
+                TexelValue* v, uint32_t sample = 0) {
+  const uint8_t* p =
+      MOSAIC_SAMPLER_TEXEL_ADDRESS(surf, f.block_bytes, f.block_width, f.block_height, x, y, z, layer, sample);
   if (f.compression == Compression::BC) decode_bc_texel(f, p, x, y, v);
   else decode_texel(f, p, v);
 }
@@ -640,8 +641,11 @@ void cb_fetch(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
   for (uint32_t l = 0; l < op->lane_count; ++l) {
     if (!((op->mask >> l) & 1u)) continue;
     int32_t c[3] = {0, 0, 0};
-    int32_t level = (op->flags & abi::kImageLod) ? static_cast<int32_t>(op->lod[l]) : 0;
-    bool ok = level >= 0 && uint32_t(level) < img->levels;
+    // Multisampled images (texelFetch of a sampler2DMS): `lod` is the sample, the level 0.
+    const bool ms = op->flags & abi::kImageSample;
+    int32_t level = !ms && (op->flags & abi::kImageLod) ? static_cast<int32_t>(op->lod[l]) : 0;
+    const uint32_t sample = ms ? op->lod[l] : 0u;
+    bool ok = level >= 0 && uint32_t(level) < img->levels && sample < img->level[0].samples;
     for (uint32_t k = 0; k < dims; ++k) {
       c[k] = static_cast<int32_t>(op->coord[k][l]);
       if (op->flags & abi::kImageOffset) c[k] += static_cast<int32_t>(op->offset[k][l]);
@@ -655,7 +659,7 @@ void cb_fetch(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
       for (uint32_t k = 0; k < dims; ++k) ok = ok && c[k] >= 0 && c[k] < size[k];
       ok = ok && layer >= 0 && uint32_t(layer) < img->layers;
       if (ok) {
-        load_texel(*img->format, s, uint32_t(c[0]), uint32_t(c[1]), uint32_t(c[2]), uint32_t(layer), &v);
+        load_texel(*img->format, s, uint32_t(c[0]), uint32_t(c[1]), uint32_t(c[2]), uint32_t(layer), &v, sample);
         if (img->depth) {
           v.f[1] = v.f[2] = 0.0f;
           v.f[3] = 1.0f;

@@ -658,13 +658,24 @@ TEST_F(StorageImage, MultisampledStoreAtomicLoadResolve) {
   ci.mipLevels = ci.arrayLayers = 1;
   ci.samples = VK_SAMPLE_COUNT_4_BIT;
   ci.tiling = VK_IMAGE_TILING_OPTIMAL;
-  ci.usage = kUsage;
+  ci.usage = kUsage | VK_IMAGE_USAGE_SAMPLED_BIT;
   TestImage img = make_image(ci);
+  ci.usage = kUsage;
   ci.format = VK_FORMAT_R32_UINT;
   TestImage counts = make_image(ci);
   TestImage resolved = make_image_2d(VK_FORMAT_R32G32B32A32_SFLOAT, 8, 4, kUsage);
   TestBuffer wout = make_buffer(8, kBufUsage), rout = make_buffer(128 * 16 + 128 * 4, kBufUsage),
-             down = make_buffer(32 * 16, kBufUsage);
+             down = make_buffer(32 * 16, kBufUsage), fout = make_buffer(160 * 16 + 4, kBufUsage);
+  // The same image read through a sampled-image descriptor (texelFetch of a texture2DMS).
+  Pipe& f = pipeline("sampled_ms_fetch", {VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, 0, 1);
+  VkDescriptorSet fs = allocate(f);
+  {
+    VkDescriptorImageInfo ii{VK_NULL_HANDLE, view(img, VK_IMAGE_VIEW_TYPE_2D), VK_IMAGE_LAYOUT_GENERAL};
+    VkWriteDescriptorSet wr{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, fs, 0, 0, 1,
+                            VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, &ii, nullptr, nullptr};
+    vkUpdateDescriptorSets(device_, 1, &wr, 0, nullptr);
+  }
+  write_buffer(fs, 1, fout);
   VkDescriptorSet ws = allocate(w), rs = allocate(rd);
   for (VkDescriptorSet set : {ws, rs}) {
     write_image(set, 0, view(img, VK_IMAGE_VIEW_TYPE_2D));
@@ -688,6 +699,9 @@ TEST_F(StorageImage, MultisampledStoreAtomicLoadResolve) {
   vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, rd.pipeline);
   vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, rd.layout, 0, 1, &rs, 0, nullptr);
   vkCmdDispatch(cb, 1, 1, 1);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, f.pipeline);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_COMPUTE, f.layout, 0, 1, &fs, 0, nullptr);
+  vkCmdDispatch(cb, 1, 1, 1);
   barrier(cb);
   VkImageResolve res{{VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1}, {0, 0, 0}, {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1}, {0, 0, 0},
                      {8, 4, 1}};
@@ -704,6 +718,9 @@ TEST_F(StorageImage, MultisampledStoreAtomicLoadResolve) {
     const float v[4] = {float(x) * 0.25f + float(s), float(y) * 0.5f - float(s), float(s) * 0.125f, float(1 + x + 8 * y)};
     return v[k];
   };
+  int32_t fetched_samples = 0;
+  std::memcpy(&fetched_samples, fout.data + 160 * 16, 4);
+  EXPECT_EQ(fetched_samples, 4);  // textureSamples
   for (int y = 0; y < 4; ++y)
     for (int x = 0; x < 8; ++x) {
       const int p = x + 8 * y;
@@ -713,10 +730,15 @@ TEST_F(StorageImage, MultisampledStoreAtomicLoadResolve) {
         std::memcpy(got, rout.data + size_t(p * 4 + s) * 16, 16);
         std::memcpy(&count, rout.data + 128 * 16 + size_t(p * 4 + s) * 4, 4);
         for (int k = 0; k < 4; ++k) EXPECT_EQ(got[k], expected(x, y, s, k)) << x << "," << y << " sample " << s;
+        std::memcpy(got, fout.data + size_t(p * 4 + s) * 16, 16);
+        for (int k = 0; k < 4; ++k) EXPECT_EQ(got[k], expected(x, y, s, k)) << x << "," << y << " texelFetch sample " << s;
         // Invocations i = p + 32 s and i + 128 added i + 1 each.
         const uint32_t i = uint32_t(p + 32 * s);
         EXPECT_EQ(count, 1000u + (i + 1) + (i + 129)) << x << "," << y << " sample " << s;
       }
+      float outside[4];
+      std::memcpy(outside, fout.data + (128 + size_t(p)) * 16, 16);
+      for (int k = 0; k < 4; ++k) EXPECT_EQ(outside[k], 0.0f) << x << "," << y << " sample " << 4 + p;
       float avg[4];
       std::memcpy(avg, down.data + size_t(p) * 16, 16);
       for (int k = 0; k < 4; ++k) {
