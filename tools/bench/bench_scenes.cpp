@@ -134,6 +134,30 @@ std::vector<BenchScene> bench_scenes(bool quick) {
         plane);
   }
 
+  // Bilinear magnification of a 256x256 texture over the whole target: RGBA8,
+  // then the same footprint from BC1 and BC7 blocks (decoded at sampling).
+  for (VkFormat f : {VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_BC1_RGB_UNORM_BLOCK, VK_FORMAT_BC7_UNORM_BLOCK}) {
+    Scene t = color_scene({V(-1, -1, 0.5f, 0, 0, 0), V(1, -1, 0.5f, 1, 0, 0), V(-1, 1, 0.5f, 0, 1, 0),
+                           V(1, -1, 0.5f, 1, 0, 0), V(1, 1, 0.5f, 1, 1, 0), V(-1, 1, 0.5f, 0, 1, 0)});
+    t.width = t.height = big;
+    t.fragment_spirv = spirv("textured.frag");
+    t.texture.width = t.texture.height = 256;
+    t.texture.format = f;
+    t.texture.mag = t.texture.min = VK_FILTER_LINEAR;
+    const bool bc = f != VK_FORMAT_R8G8B8A8_UNORM, bc7 = f == VK_FORMAT_BC7_UNORM_BLOCK;
+    const uint32_t blocks = 64 * 64, bytes = bc ? (bc7 ? 16 : 8) * blocks : 256 * 256 * 4;
+    std::mt19937 rng(5);
+    t.texture.rgba.resize(bytes);
+    for (uint8_t& b : t.texture.rgba) b = uint8_t(rng());
+    for (uint32_t i = 0; bc7 && i < blocks; ++i) {  // BC7 block i in mode i % 8 (none reserved)
+      uint8_t& first = t.texture.rgba[size_t(i) * 16];
+      first = uint8_t((first & ~((2u << (i % 8)) - 1u)) | (1u << (i % 8)));
+    }
+    add(std::string(f == VK_FORMAT_R8G8B8A8_UNORM ? "bilinear RGBA8" : bc7 ? "bilinear BC7" : "bilinear BC1") +
+            " texture 256 on " + bs,
+        t);
+  }
+
   std::vector<Vertex> full;
   const float white[4] = {0.2f, 0.6f, 0.9f, 1};
   quad(full, 0.5f, white);
