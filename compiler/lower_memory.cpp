@@ -253,7 +253,8 @@ void for_each_scalar(Ctx& c, const Ptr& p, Fn&& fn) {
     case Op::OpTypeFloat:
     case Op::OpTypePointer:
       if (is_wide(c, p.type)) {  // two words, low first (little endian)
-        if (p.interface_layout || p.builtin >= 0) { c.unsupported("64-bit stage inputs/outputs"); return; }
+        // Stage inputs/outputs: two components of the location (a dvec3/dvec4 runs into the next one).
+        if (p.builtin >= 0) { c.unsupported("64-bit built-in"); return; }
         Ptr hi = p;
         hi.imm += 4;
         fn(p, Type::kI32, Narrow::kNone);

@@ -272,13 +272,14 @@ uint32_t natural_size(const Ctx& c, uint32_t type) { return c.type(type).compone
 uint32_t locations(const Ctx& c, uint32_t type) {
   const TypeInfo& t = c.type(type);
   switch (static_cast<Op>(t.op)) {
-    case Op::OpTypeMatrix: return t.count;
+    case Op::OpTypeMatrix: return t.count * locations(c, t.elem);
     case Op::OpTypeArray: return t.count * locations(c, t.elem);
     case Op::OpTypeStruct: {
       uint32_t n = 0;
       for (uint32_t m : t.members) n += locations(c, m);
       return n;
     }
+    case Op::OpTypeVector: return is_wide(c, t.elem) && t.count > 2 ? 2 : 1;  // a dvec3/dvec4 takes two
     default: return 1;
   }
 }

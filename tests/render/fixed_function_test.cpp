@@ -245,6 +245,17 @@ TEST_F(Render, ClipDistances) {
 // gl_BaseVertex (vertexOffset of indexed draws, firstVertex otherwise),
 // gl_BaseInstance (firstInstance) and gl_DrawID (0: one draw per command
 // without multiDrawIndirect), direct and indirect.
+// Flat 64-bit varyings (a dvec3 over two locations, an int64_t) from the
+// vertex to the fragment stage, against lavapipe.
+TEST_F(Render, Flat64BitVaryings) {
+  Scene s = color_scene({{{-0.9f, -0.9f, 0.5f, 1}, {0.2f, 0.4f, 0.6f, 0.5f}},
+                         {{0.9f, -0.8f, 0.5f, 1}, {0.9f, 0.1f, 0.3f, 0.25f}},
+                         {{0.0f, 0.9f, 0.5f, 1}, {0.3f, 0.8f, 0.1f, 0.75f}}});
+  s.vertex_spirv = spirv("varyings64.vert");
+  s.fragment_spirv = spirv("varyings64.frag");
+  compare("flat-64-bit-varyings", s, {0.5, 1.0}, 1);
+}
+
 TEST_F(Render, DrawParameters) {
   Scene s = color_scene({{{0, 0, 0.5f, 1}, {0, 0, 0, 1}},
                          {{0, 0, 0.5f, 1}, {0, 0, 0, 1}},
