@@ -47,6 +47,8 @@ bool rounds(Op op) {
 }  // namespace
 
 bool lower_float16_inst(Ctx& c, const spirv::Instruction& in) {
+  if (static_cast<spv::Op>(in.opcode) >= spv::Op::OpGroupNonUniformElect && static_cast<spv::Op>(in.opcode) <= spv::Op::OpGroupNonUniformQuadSwap)
+    return false;  // subgroup operations on these types: lower_subgroup.cpp
   if (!in.result_type || !has_half(c, in.result_type)) return false;
   auto op = static_cast<Op>(in.opcode);
   if (op == Op::OpFConvert) {  // from float32 (float64 is not supported): round; from half: as it is

@@ -371,6 +371,8 @@ bool mentions_double(const Ctx& c, const spirv::Instruction& in) {
 }  // namespace
 
 bool lower_float64_inst(Ctx& c, const spirv::Instruction& in) {
+  if (static_cast<spv::Op>(in.opcode) >= spv::Op::OpGroupNonUniformElect && static_cast<spv::Op>(in.opcode) <= spv::Op::OpGroupNonUniformQuadSwap)
+    return false;  // subgroup operations on these types: lower_subgroup.cpp
   if (!mentions_double(c, in)) return false;
   Lowerer l{c, in};
   return l.run();

@@ -117,6 +117,8 @@ void add64_signed32(Ctx& c, Reg lo, Reg hi, Reg add, Reg& out_lo, Reg& out_hi) {
 }
 
 bool lower_int64_inst(Ctx& c, const spirv::Instruction& in) {
+  if (static_cast<spv::Op>(in.opcode) >= spv::Op::OpGroupNonUniformElect && static_cast<spv::Op>(in.opcode) <= spv::Op::OpGroupNonUniformQuadSwap)
+    return false;  // subgroup operations on these types: lower_subgroup.cpp
   auto op = static_cast<Op>(in.opcode);
   const bool wide_result = in.result_type && has_wide(c, in.result_type) && !is_physical_pointer(c, in.result_type);
   // Id operands only (words 1 and 2 are the result type and id): literals are not values.

@@ -209,6 +209,8 @@ void extended(Ctx& c, const spirv::Instruction& in, Op op) {
 }  // namespace
 
 bool lower_small_int_inst(Ctx& c, const spirv::Instruction& in) {
+  if (static_cast<spv::Op>(in.opcode) >= spv::Op::OpGroupNonUniformElect && static_cast<spv::Op>(in.opcode) <= spv::Op::OpGroupNonUniformQuadSwap)
+    return false;  // subgroup operations on these types: lower_subgroup.cpp
   if (!in.result_type) return false;
   auto op = static_cast<Op>(in.opcode);
   const bool small_result = is_small_int(c, in.result_type);

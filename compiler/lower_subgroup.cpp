@@ -26,17 +26,58 @@ Reg local_id(Ctx& c) {
   return in.dst;
 }
 
-Reg emit_subgroup(Ctx& c, SubgroupKind k, ir::Op op, Type t, Reg value, Reg lane = ir::kNoReg, uint32_t cluster = 0) {
+Reg emit_subgroup(Ctx& c, SubgroupKind k, ir::Op op, Type t, Reg value, Reg lane = ir::kNoReg, uint32_t cluster = 0,
+                  uint32_t flags = 0) {
   ir::Inst in;
   in.op = ir::Op::kSubgroup;
   in.type = t;
   in.dst = c.p.new_reg(t);
   in.src[0] = value;
   in.src[1] = lane;
-  in.imm = subgroup_imm(k, op);
+  in.imm = subgroup_imm(k, op) | flags;
   in.imm2 = cluster;
   c.emit_inst(in);
   return in.dst;
+}
+
+// The scalar type of a value's components: width and whether it is a float.
+struct ScalarOf {
+  uint32_t width = 32;
+  bool is_float = false;
+};
+ScalarOf scalar_of(const Ctx& c, uint32_t type) {
+  const TypeInfo* t = &c.type(type);
+  while (t->op == static_cast<uint16_t>(Op::OpTypeVector)) t = &c.type(t->elem);
+  ScalarOf r;
+  if (t->op == static_cast<uint16_t>(Op::OpTypeInt) || t->op == static_cast<uint16_t>(Op::OpTypeFloat)) r.width = t->width;
+  r.is_float = t->op == static_cast<uint16_t>(Op::OpTypeFloat);
+  return r;
+}
+
+// One component of a cross-lane arithmetic operation on any width
+// (shaderSubgroupExtendedTypes and doubles): 64-bit values as two instructions
+// on the (low, high) pair; 8/16-bit integers held zero-extended, signed
+// min/max on their sign-extended values, results clamped into the type (only
+// the identity of an empty exclusive scan lies outside it) and re-masked;
+// float16 rounded at every step by the runtime.
+std::vector<Reg> arith_component(Ctx& c, SubgroupKind k, ir::Op op, ScalarOf st, const Reg* v, uint32_t cluster) {
+  if (st.width == 64) {
+    Reg lo = emit_subgroup(c, k, op, Type::kI32, v[0], v[1], cluster, kSubgroupWide);
+    Reg hi = emit_subgroup(c, k, op, Type::kI32, v[0], v[1], cluster, kSubgroupWide | kSubgroupHigh);
+    return {lo, hi};
+  }
+  const Type t = st.is_float ? Type::kF32 : op == ir::Op::kLAnd || op == ir::Op::kLOr || op == ir::Op::kLNe ? Type::kBool : Type::kI32;
+  if (st.width == 32 || t == Type::kBool) return {emit_subgroup(c, k, op, t, v[0], ir::kNoReg, cluster)};
+  if (st.is_float) return {emit_subgroup(c, k, op, t, v[0], ir::kNoReg, cluster, kSubgroupHalf)};
+  const bool is_signed = op == ir::Op::kSMin || op == ir::Op::kSMax;
+  Reg x = is_signed ? sign_extend_from(c, v[0], st.width) : v[0];
+  Reg r = emit_subgroup(c, k, op, Type::kI32, x, ir::kNoReg, cluster);
+  if (is_signed) {
+    const uint32_t max = (1u << (st.width - 1)) - 1, min = ~max;
+    r = op == ir::Op::kSMin ? c.emit(ir::Op::kSMin, Type::kI32, r, c.konst(Type::kI32, max))
+                            : c.emit(ir::Op::kSMax, Type::kI32, r, c.konst(Type::kI32, min));
+  }
+  return {zero_extend_to(c, r, st.width)};
 }
 
 // Word 0 of the mask `which` (SubgroupEq/Ge/Gt/Le/LtMask) for this lane.
@@ -123,8 +164,11 @@ void lower_arith(Ctx& c, const spirv::Instruction& in, ir::Op op) {
   std::vector<Type> rt = flat_types(c, in.result_type);
   const std::vector<Reg>& v = c.val(c.m.operand(in, 4));
   if (c.failed() || v.size() != rt.size()) return c.fail(StatusCode::kInvalidSpirv, "group operation operand");
+  const ScalarOf st = scalar_of(c, in.result_type);
+  const size_t words = st.width == 64 ? 2 : 1;
   std::vector<Reg> out;
-  for (size_t i = 0; i < v.size(); ++i) out.push_back(emit_subgroup(c, k, op, rt[i], v[i], ir::kNoReg, cluster));
+  for (size_t i = 0; i + words <= v.size(); i += words)
+    for (Reg r : arith_component(c, k, op, st, &v[i], cluster)) out.push_back(r);
   c.vals[in.result_id] = std::move(out);
 }
 
@@ -238,10 +282,13 @@ bool lower_subgroup_inst(Ctx& c, const spirv::Instruction& in) {
         const uint32_t value = c.m.operand(in, 3);
         const std::vector<Reg>& v = c.val(value);
         const spirv::Instruction* def = c.m.def_of(value);
-        const bool is_float = def && scalar_type(c, def->result_type) == Type::kF32;
+        const ScalarOf st = def ? scalar_of(c, def->result_type) : ScalarOf{};
+        const bool wide = st.width == 64;
         Reg r = ir::kNoReg;
-        for (Reg comp : v) {
-          Reg e = emit_subgroup(c, SubgroupKind::kAllEqual, is_float ? ir::Op::kFOrdEq : ir::Op::kIEq, Type::kBool, comp);
+        for (size_t i = 0; i + (wide ? 2 : 1) <= v.size(); i += wide ? 2 : 1) {
+          const ir::Op eq = st.is_float ? ir::Op::kFOrdEq : ir::Op::kIEq;
+          Reg e = wide ? emit_subgroup(c, SubgroupKind::kAllEqual, eq, Type::kBool, v[i], v[i + 1], 0, kSubgroupWide)
+                       : emit_subgroup(c, SubgroupKind::kAllEqual, eq, Type::kBool, v[i]);
           r = r == ir::kNoReg ? e : c.emit(ir::Op::kLAnd, Type::kBool, r, e);
         }
         if (r == ir::kNoReg) return c.fail(StatusCode::kInvalidSpirv, "group operation operand"), true;

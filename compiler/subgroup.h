@@ -41,11 +41,20 @@ enum class SubgroupKind : uint8_t {
 
 // imm of an Op::kSubgroup instruction: the kind and, for the arithmetic kinds
 // and kAllEqual, the pure binary ir::Op that combines two lanes.
+// Flags of imm for the arithmetic kinds and kAllEqual on other widths
+// (shaderSubgroupExtendedTypes, doubles):
+//   kSubgroupWide: 64-bit values, src0 the low and src1 the high words; `op` is
+//     the 32-bit op naming the operation (kIAdd, kSMin, kFAdd, kFOrdEq, ...:
+//     kF* ops on doubles); the result is the low word, or the high word with
+//     kSubgroupHigh (two instructions per value).
+//   kSubgroupHalf: float16 values (held as float32): every combining step is
+//     rounded to half, as a sequence of float16 operations would be.
+constexpr uint32_t kSubgroupWide = 1u << 24, kSubgroupHigh = 1u << 25, kSubgroupHalf = 1u << 26;
 inline uint32_t subgroup_imm(SubgroupKind k, ir::Op op = ir::Op::kCopy) {
   return uint32_t(k) | (uint32_t(op) << 8);
 }
 inline SubgroupKind subgroup_kind(uint32_t imm) { return SubgroupKind(imm & 0xffu); }
-inline ir::Op subgroup_op(uint32_t imm) { return ir::Op(imm >> 8); }
+inline ir::Op subgroup_op(uint32_t imm) { return ir::Op((imm >> 8) & 0xffffu); }
 const char* subgroup_kind_name(SubgroupKind k);
 
 // The identity of a combining op (Vulkan spec, "Subgroup arithmetic"), or

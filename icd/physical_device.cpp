@@ -234,6 +234,7 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.v13.robustImageAccess = VK_TRUE;  // api_image_fetch_test (out-of-range texel fetches give zero)
   c.v13.inlineUniformBlock = VK_TRUE;  // api_inline_uniform_block_test
   c.v12.subgroupBroadcastDynamicId = VK_TRUE;  // compiler_subgroup_test (word 70)
+  c.v12.shaderSubgroupExtendedTypes = VK_TRUE;  // compiler_subgroup_types_test (8/16/64-bit integers, float16; doubles too)
   c.v13.subgroupSizeControl = VK_TRUE;  // api_subgroup_test RequiredSubgroupSize
   c.v13.computeFullSubgroups = VK_TRUE;  // api_subgroup_test RequiredSubgroupSize
   c.features.shaderInt64 = VK_TRUE;  // compiler_int64_test (arithmetic, conversions), compiler_atomic64_test (atomics)
@@ -241,8 +242,7 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.v12.shaderBufferInt64Atomics = VK_TRUE;  // compiler_atomic64_test (4 threads on one buffer)
   c.v12.shaderSharedInt64Atomics = VK_TRUE;  // compiler_atomic64_test (workgroup counter chain)
   // compiler/lower_small_int.cpp, lower_float16.cpp: compiler_small_int_test,
-  // compiler_float16_test (both backends); no 8/16-bit subgroup operations
-  // (shaderSubgroupExtendedTypes) and no 16-bit stage inputs/outputs.
+  // compiler_float16_test (both backends); no 16-bit stage inputs/outputs.
   c.features.shaderInt16 = VK_TRUE;
   c.v12.shaderInt8 = VK_TRUE;
   c.v12.shaderFloat16 = VK_TRUE;

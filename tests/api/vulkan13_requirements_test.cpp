@@ -157,7 +157,7 @@ std::vector<Requirement> feature_requirements(const Caps& c) {
 // Feature requirements Mosaic does not meet yet, and why. Remove a line when
 // its feature is implemented, tested and reported.
 const std::set<std::string> kKnownMissing = {
-    "shaderSubgroupExtendedTypes",     // needs 8/16-bit types (64-bit integers exist now)
+    // none at present: add a feature here only with the reason it is missing
 };
 
 // A limit and the bound the "Limit Requirements" table gives it.

@@ -49,6 +49,7 @@ set(COMPILER_TESTS
   compiler_composite_test composite_test.cpp
   compiler_dot_test dot_test.cpp
   compiler_subgroup_test subgroup_test.cpp
+  compiler_subgroup_types_test subgroup_types_test.cpp
   compiler_int64_test int64_test.cpp
   compiler_small_int_test small_int_test.cpp
   compiler_storage_small_test storage_small_test.cpp
