@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "raster/bc_decode.h"
 #include "raster/transfer.h"
 
 namespace mosaic::raster {
@@ -80,17 +81,28 @@ void blit(const Surface& src, const Offset3 src_box[2], uint32_t src_layer,
           const Surface& dst, const Offset3 dst_box[2], uint32_t dst_layer, Filter filter) {
   const FormatInfo* sf = format_info(src.format);
   const FormatInfo* df = format_info(dst.format);
-  if (!sf || !df || sf->compression != Compression::None || df->compression != Compression::None) return;
+  // Sources may be BC-compressed (BLIT_SRC, which textureCompressionBC requires):
+  // each texel decoded from its block as the sampler does; destinations are not.
+  const bool bc = sf && sf->compression == Compression::BC && bc_decodable(sf->id);
+  if (!sf || !df || (sf->compression != Compression::None && !bc) || df->compression != Compression::None) return;
   if (dst_box[0].x == dst_box[1].x || dst_box[0].y == dst_box[1].y || dst_box[0].z == dst_box[1].z) return;
   const Axis ax = make_axis(src_box[0].x, src_box[1].x, dst_box[0].x, dst_box[1].x, src.width);
   const Axis ay = make_axis(src_box[0].y, src_box[1].y, dst_box[0].y, dst_box[1].y, src.height);
   const Axis az = make_axis(src_box[0].z, src_box[1].z, dst_box[0].z, dst_box[1].z, src.depth);
   const uint32_t sb = sf->block_bytes, db = df->block_bytes;
-  const bool raw = filter == Filter::Nearest && sf->id == df->id;
+  const bool raw = filter == Filter::Nearest && sf->id == df->id && !bc;
   const bool linear = filter == Filter::Linear && sf->kind == ValueKind::Float;
 
   auto src_texel = [&](int32_t x, int32_t y, int32_t z) {
     return texel_address(src, sb, 1, 1, uint32_t(x), uint32_t(y), uint32_t(z), src_layer);
+  };
+  auto decode = [&](int32_t x, int32_t y, int32_t z, TexelValue* out) {
+    if (bc) {
+      const uint8_t* block = texel_address(src, sb, 4, 4, uint32_t(x), uint32_t(y), uint32_t(z), src_layer);
+      decode_bc_texel(*sf, block, uint32_t(x) & 3u, uint32_t(y) & 3u, out);
+    } else {
+      decode_texel(*sf, src_texel(x, y, z), out);
+    }
   };
 
   TexelValue buf[kChunk];
@@ -118,17 +130,17 @@ void blit(const Surface& src, const Offset3 src_box[2], uint32_t src_layer,
             }
             continue;
           }
-          for (int i = 0; i < n; ++i) decode_texel(*sf, src_texel(ix[i], j, k), &buf[i]);
+          for (int i = 0; i < n; ++i) decode(ix[i], j, k, &buf[i]);
         } else {
           const Taps ty = linear_taps(v, src.height), tz = linear_taps(w, src.depth);
           for (int i = 0; i < n; ++i) tx[i] = linear_taps(ax.map(x0 + i), src.width);
           for (int i = 0; i < n; ++i) {
             // Filter in x, then y, then z; a tap that clamps onto its neighbour is skipped.
             auto row = [&](int32_t yy, int32_t zz, TexelValue* out) {
-              decode_texel(*sf, src_texel(tx[i].i0, yy, zz), out);
+              decode(tx[i].i0, yy, zz, out);
               if (tx[i].i1 != tx[i].i0) {
                 TexelValue b;
-                decode_texel(*sf, src_texel(tx[i].i1, yy, zz), &b);
+                decode(tx[i].i1, yy, zz, &b);
                 lerp(out, b, tx[i].w);
               }
             };

@@ -95,6 +95,8 @@ FormatCaps format_caps(FormatId id, bool linear_tiling) {
   // covers (optimal tiling), with linear filtering (they decode to float).
   if (compressed) {
     caps.sampled = caps.sampled_linear = f->compression == Compression::BC && bc_decodable(id);
+    caps.blit_src = caps.sampled;  // raster/blit.cpp decodes BC sources (textureCompressionBC requires BLIT_SRC)
+    caps.blit_linear = caps.sampled;
     return caps;
   }
   // The renderer's tile buffers load and store depth/stencil planes directly.

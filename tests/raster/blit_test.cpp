@@ -267,3 +267,37 @@ TEST(Blit, SrgbSourceFiltersInLinear) {
   blit(src.s, sb, 0, dst.s, db, 0, Filter::Linear);
   check_blit(dst, sb, db, src, fetch, rd_f32, 4, true, 1e-5);
 }
+
+// BC sources (BLIT_SRC, required with textureCompressionBC): texels decoded
+// from their blocks. Two BC1 blocks of one colour each (4-colour mode, every
+// index 0: colour0 = pure red 0xF800, or colour1 = pure blue 0x001F), so the
+// decoded texels are exact and the reference is the spec's filter over them.
+TEST(Blit, Bc1SourceNearestAndLinear) {
+  TestImage src(fmt::BC1_RGBA_UNORM_BLOCK, 8, 4);
+  const uint8_t red_block[8] = {0x00, 0xF8, 0x1F, 0x00, 0, 0, 0, 0};          // indices 0: colour0
+  const uint8_t blue_block[8] = {0x00, 0xF8, 0x1F, 0x00, 0x55, 0x55, 0x55, 0x55};  // indices 1: colour1
+  std::memcpy(src.at(0, 0), red_block, 8);
+  std::memcpy(src.at(4, 0), blue_block, 8);
+  auto fetch = [&](int32_t i, int32_t, int32_t, int c) {
+    const double red[4] = {1, 0, 0, 1}, blue[4] = {0, 0, 1, 1};
+    return i < 4 ? red[c] : blue[c];
+  };
+  const Offset3 sb[2] = {{0, 0, 0}, {8, 4, 1}};
+  const Offset3 same[2] = {{0, 0, 0}, {8, 4, 1}}, wide[2] = {{1, 0, 0}, {17, 3, 1}}, flipped[2] = {{8, 4, 0}, {0, 0, 1}};
+  TestImage d1(fmt::R32G32B32A32_SFLOAT, 8, 4);
+  blit(src.s, sb, 0, d1.s, same, 0, Filter::Nearest);
+  check_blit(d1, sb, same, src, fetch, rd_f32, 4, false, 0.0);
+  TestImage d2(fmt::R32G32B32A32_SFLOAT, 18, 4);
+  blit(src.s, sb, 0, d2.s, wide, 0, Filter::Linear);
+  check_blit(d2, sb, wide, src, fetch, rd_f32, 4, true, 1e-6);
+  TestImage d3(fmt::R32G32B32A32_SFLOAT, 8, 4);
+  blit(src.s, sb, 0, d3.s, flipped, 0, Filter::Linear);
+  check_blit(d3, sb, flipped, src, fetch, rd_f32, 4, true, 1e-6);
+  // And into an 8-bit UNORM destination through the format's rounding.
+  TestImage d4(fmt::R8G8B8A8_UNORM, 8, 4);
+  blit(src.s, sb, 0, d4.s, same, 0, Filter::Nearest);
+  EXPECT_EQ(d4.at(1, 1)[0], 255);
+  EXPECT_EQ(d4.at(1, 1)[2], 0);
+  EXPECT_EQ(d4.at(6, 2)[0], 0);
+  EXPECT_EQ(d4.at(6, 2)[2], 255);
+}

@@ -192,7 +192,8 @@ TEST(FormatCaps, WhatIsImplemented) {
   EXPECT_FALSE(c.blit_linear);
   c = format_caps(fmt::BC1_RGBA_SRGB_BLOCK, false);
   EXPECT_TRUE(c.transfer);
-  EXPECT_FALSE(c.blit_src || c.blit_dst);
+  EXPECT_TRUE(c.blit_src && c.blit_linear);  // BC sources decode (Blit.Bc1SourceNearestAndLinear); never a destination
+  EXPECT_FALSE(c.blit_dst);
   EXPECT_FALSE(format_caps(fmt::BC1_RGBA_SRGB_BLOCK, true).transfer);
   c = format_caps(fmt::D24_UNORM_S8_UINT, false);
   EXPECT_TRUE(c.transfer && c.blit_src && c.blit_dst);
