@@ -11,9 +11,6 @@ namespace {
 
 // The blend equations on V = float (one sample) or F4 (four lanes at once):
 // the same operations either way. vmin/vmax pick like std::min/std::max.
-typedef float F4 __attribute__((vector_size(16)));
-typedef int32_t I4 __attribute__((vector_size(16)));
-typedef double D4 __attribute__((vector_size(32)));
 template <typename V>
 inline V vmin(V a, V b) { return b < a ? b : a; }
 template <typename V>
@@ -225,13 +222,7 @@ void blend_unorm8_x4(const DrawState& s, uint32_t att, bool bgra, const float* c
     d[c] = __builtin_convertvector((px >> (8 * byte)) & 0xff, F4) / 255.0f;  // unorm8_table's formula
   }
   blend_equations<F4>(s.blend[att], sc, s1, d, k, r);
-  I4 ch[4];
-  for (int c = 0; c < 4; ++c) {  // encode_unorm8
-    const F4 v = r[c] > zero ? r[c] : zero;
-    const D4 e = __builtin_convertvector(v < one ? v : one, D4) * 255.0 + 0.5;
-    ch[c] = __builtin_convertvector(e, I4);
-  }
-  const I4 out = (bgra ? ch[2] | ch[0] << 16 : ch[0] | ch[2] << 16) | ch[1] << 8 | ch[3] << 24;
+  const I4 out = encode_unorm8_x4(r, bgra);
   std::memcpy(dst, &out, sizeof out);
 }
 

@@ -44,6 +44,27 @@ inline uint8_t encode_unorm8(float x) {
   return uint8_t(int32_t(double(c) * 255.0 + 0.5));
 }
 
+// Four lanes (GCC/Clang vector extension), one SSE register: per-lane loops of
+// the fragment back end written as vector statements (the auto-vectorizer
+// leaves them mostly scalar, and wider generic vectors are split into scalars
+// for selects without AVX). Every lane does the same IEEE operations in the
+// same order as the scalar formulas (no FMA contraction).
+typedef float F4 __attribute__((vector_size(16)));
+typedef int32_t I4 __attribute__((vector_size(16)));
+typedef double D4 __attribute__((vector_size(32)));
+
+// encode_unorm8 of four lanes' R, G, B, A, packed into RGBA8 (or, `bgra`, BGRA8) texels.
+inline I4 encode_unorm8_x4(const F4 ch[4], bool bgra) {
+  const F4 zero = F4{} + 0.0f, one = F4{} + 1.0f;
+  I4 b[4];
+  for (int c = 0; c < 4; ++c) {
+    const F4 v = ch[c] > zero ? ch[c] : zero;  // NaN: 0
+    const D4 d = __builtin_convertvector(v < one ? v : one, D4) * 255.0 + 0.5;
+    b[c] = __builtin_convertvector(d, I4);
+  }
+  return (bgra ? b[2] | b[0] << 16 : b[0] | b[2] << 16) | b[1] << 8 | b[3] << 24;  // byte order of the block
+}
+
 // The formats with an inline conversion; false for the others.
 inline bool encode_color_fast(const ColorTarget& t, const uint32_t src[4], uint8_t* dst) {
   float f[4];

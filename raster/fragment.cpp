@@ -13,15 +13,7 @@ namespace mosaic::raster::detail {
 namespace {
 
 constexpr uint32_t kW = abi::kMaxSimdWidth;
-// Four lanes (GCC/Clang vector extension), one SSE register: the lane loops
-// are written as vector statements over blocks of four lanes, which the
-// auto-vectorizer otherwise leaves mostly scalar (wider generic vectors are
-// split into scalars for selects without AVX). Every lane does the same IEEE
-// operations in the same order as the scalar formulas (no FMA contraction), so
-// the results do not change.
-typedef float F4 __attribute__((vector_size(16)));
-typedef int32_t I4 __attribute__((vector_size(16)));
-typedef double D4 __attribute__((vector_size(32)));
+// The lane loops run over blocks of four lanes (F4, raster/blend.h).
 inline F4 load4(const void* p) {
   F4 v;
   std::memcpy(&v, p, sizeof v);
@@ -30,10 +22,12 @@ inline F4 load4(const void* p) {
 inline void store4(void* p, F4 v) { std::memcpy(p, &v, sizeof v); }
 inline F4 splat4(float x) { return F4{} + x; }
 
+// V: float for one position, F4 for four lanes.
+template <typename V>
 struct Bary {
-  float l0, l1, l2;     // screen-space barycentrics
-  float p1, p2;         // perspective-corrected barycentrics of vertices 1, 2
-  float inv_w;          // interpolated 1/w
+  V l0, l1, l2;     // screen-space barycentrics
+  V p1, p2;         // perspective-corrected barycentrics of vertices 1, 2
+  V inv_w;          // interpolated 1/w
 };
 
 // The triangle's constants the barycentrics need, held in locals: with
@@ -45,24 +39,26 @@ struct BaryConstants {
       : inv_area2(t.inv_area2), inv_w0(t.inv_w[0]), inv_w1(t.inv_w[1]), inv_w2(t.inv_w[2]) {}
 };
 
-// Barycentrics from the edge values at a position: the one formula for the
-// lane loops and for single positions (branch-free, so the loops vectorize).
-inline Bary barycentrics_from_edges(const BaryConstants& k, float e0, float e1, float e2) {
-  Bary b;
+// Barycentrics from the edge values at a position (V = float) or at four lanes
+// (V = F4): the one formula for both, branch-free.
+template <typename V>
+inline Bary<V> barycentrics_from_edges(const BaryConstants& k, V e0, V e1, V e2) {
+  const V zero = V{} + 0.0f, one = V{} + 1.0f;
+  Bary<V> b;
   b.l0 = e0 * k.inv_area2;
   b.l1 = e1 * k.inv_area2;
   b.l2 = e2 * k.inv_area2;
-  float q0 = b.l0 * k.inv_w0, q1 = b.l1 * k.inv_w1, q2 = b.l2 * k.inv_w2;
-  float sum = q0 + q1 + q2;
+  V q0 = b.l0 * k.inv_w0, q1 = b.l1 * k.inv_w1, q2 = b.l2 * k.inv_w2;
+  V sum = q0 + q1 + q2;
   b.inv_w = sum;
-  float r = 1.0f / (sum != 0 ? sum : 1.0f);
-  r = sum != 0 ? r : 0.0f;
+  V r = one / (sum != zero ? sum : one);
+  r = sum != zero ? r : zero;
   b.p1 = q1 * r;
   b.p2 = q2 * r;
   return b;
 }
 
-inline Bary barycentrics(const TrianglePrim& t, int64_t fx, int64_t fy) {
+inline Bary<float> barycentrics(const TrianglePrim& t, int64_t fx, int64_t fy) {
   int64_t e[3];
   for (int i = 0; i < 3; ++i) e[i] = int64_t(t.edge_a[i]) * fx + int64_t(t.edge_b[i]) * fy + t.edge_c[i];
   return barycentrics_from_edges(BaryConstants(t), float(e[0]), float(e[1]), float(e[2]));
@@ -247,19 +243,13 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
       {
         // barycentrics_from_edges for all lanes.
         const BaryConstants bk(t);
-        const F4 zero = splat4(0.0f), one = splat4(1.0f);
         for (uint32_t l = 0; l < WT; l += 4) {
-          const F4 b0 = load4(e[0] + l) * bk.inv_area2, b1 = load4(e[1] + l) * bk.inv_area2;
-          const F4 b2 = load4(e[2] + l) * bk.inv_area2;
-          const F4 q0 = b0 * bk.inv_w0, q1 = b1 * bk.inv_w1, q2 = b2 * bk.inv_w2;
-          const F4 sum = q0 + q1 + q2;
-          F4 r = one / (sum != zero ? sum : one);
-          r = sum != zero ? r : zero;
-          store4(l1 + l, b1);
-          store4(l2 + l, b2);
-          store4(p1 + l, q1 * r);
-          store4(p2 + l, q2 * r);
-          store4(iw + l, sum);
+          const Bary<F4> b = barycentrics_from_edges(bk, load4(e[0] + l), load4(e[1] + l), load4(e[2] + l));
+          store4(l1 + l, b.l1);
+          store4(l2 + l, b.l2);
+          store4(p1 + l, b.p1);
+          store4(p2 + l, b.p2);
+          store4(iw + l, b.inv_w);
         }
       }
       if (any_centroid) {
@@ -276,7 +266,7 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
               // Partly covered pixel: interpolate at its first covered sample.
               uint32_t first = uint32_t(__builtin_ctz(pc));
               int32_t x = qd.x + int32_t(p & 1), y = qd.y + int32_t(p >> 1);
-              Bary bc = barycentrics(t, int64_t(x) * kSubPixel + so[first].x, int64_t(y) * kSubPixel + so[first].y);
+              Bary<float> bc = barycentrics(t, int64_t(x) * kSubPixel + so[first].x, int64_t(y) * kSubPixel + so[first].y);
               cl1[lane] = bc.l1;
               cl2[lane] = bc.l2;
               cp1[lane] = bc.p1;
@@ -372,17 +362,10 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
         }
         if (!packed8[a]) continue;
         const bool bgra = tc.color[a].fast == ColorTarget::Fast::BGRA8Unorm;
-        // encode_unorm8 for all lanes: clamp (NaN to 0), then x * 255 + 1/2 in double, truncated.
-        const F4 zero = splat4(0.0f), one = splat4(1.0f);
         for (uint32_t l = 0; l < WT; l += 4) {
-          I4 ch[4];
-          for (uint32_t c = 0; c < 4; ++c) {
-            const F4 x = load4(&out[a * 4 + c][l]);
-            const F4 v = x > zero ? x : zero;  // NaN: 0
-            const D4 d = __builtin_convertvector(v < one ? v : one, D4) * 255.0 + 0.5;
-            ch[c] = __builtin_convertvector(d, I4);
-          }
-          const I4 packed = (bgra ? ch[2] | ch[0] << 16 : ch[0] | ch[2] << 16) | ch[1] << 8 | ch[3] << 24;  // byte order of the block
+          const F4 ch[4] = {load4(&out[a * 4][l]), load4(&out[a * 4 + 1][l]), load4(&out[a * 4 + 2][l]),
+                            load4(&out[a * 4 + 3][l])};
+          const I4 packed = encode_unorm8_x4(ch, bgra);
           std::memcpy(&enc[a][l], &packed, sizeof packed);
         }
       }
