@@ -28,6 +28,14 @@ VkPipeline make_vertexless_pipeline(VkDevice device, VkShaderModule vs, VkShader
                                     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
                                     const VkSampleMask* sample_mask = nullptr);
 
+// Moves `image` (one colour layer, contents undefined) to the attachment layout
+// and begins dynamic rendering into `view` over size x size, cleared to `clear`
+// and stored.
+void begin_color_rendering(VkCommandBuffer cb, VkImage image, VkImageView view, uint32_t size,
+                           const VkClearColorValue& clear = {});
+// Ends that rendering and moves `image` to TRANSFER_SRC for a read-back copy.
+void end_color_rendering(VkCommandBuffer cb, VkImage image);
+
 class GraphicsTest : public VkTest {
  protected:
   static constexpr uint32_t kSize = 64;
