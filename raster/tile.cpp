@@ -71,9 +71,9 @@ SkipPoint find_skip_point(const BinList* lists, unsigned nw) {
   uint32_t first_must_task[64], first_must_ord[64];
   for (unsigned k = 0; k < nw; ++k) {
     first_must_task[k] = first_must_ord[k] = UINT32_MAX;
-    uint32_t o = 0;
+    uint32_t o = 0, prev_task = 0;  // the previous entry's task
     for (const BinBlock* b = lists[k].head; b; b = b->next)
-      for (uint32_t i = 0; i < b->count; ++i, ++o) {
+      for (uint32_t i = 0; i < b->count; prev_task = b->entries[i].task, ++i, ++o) {
         const BinEntry& e = b->entries[i];
         if ((e.flags & kMustRun) && first_must_ord[k] == UINT32_MAX) {
           first_must_task[k] = e.task;
@@ -85,16 +85,14 @@ SkipPoint find_skip_point(const BinList* lists, unsigned nw) {
         sp.chain = k;
         cover_task = e.task;
         cover_ord = o;
-        sp.ordinal = (e.flags & kCoversTile) || o == 0 ? o : o - 1;
+        // The first entry drawn: this one, or the previous one of its chain
+        // (which may belong to an earlier task of the same draw).
+        const bool with_previous = !(e.flags & kCoversTile) && o > 0;
+        sp.ordinal = with_previous ? o - 1 : o;
+        sp.task = with_previous ? prev_task : e.task;
       }
   }
   if (!sp.valid) return sp;
-  // The task of the first entry drawn: the previous entry of the same chain may
-  // belong to an earlier task of the same draw.
-  uint32_t o = 0;
-  for (const BinBlock* b = lists[sp.chain].head; b; b = b->next)
-    for (uint32_t i = 0; i < b->count; ++i, ++o)
-      if (o == sp.ordinal) sp.task = b->entries[i].task;
   for (unsigned k = 0; k < nw; ++k) {
     const bool before = k == sp.chain ? first_must_ord[k] < cover_ord : first_must_task[k] < cover_task;
     if (before) sp.valid = false;
