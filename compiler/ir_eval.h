@@ -222,12 +222,15 @@ E(LEq) { return B((a != 0) == (b != 0)); }
 E(LNe) { return B((a != 0) != (b != 0)); }
 E(FAbs) { return a & 0x7fffffffu; }
 E(FSign) { return U(fsign(F(a))); }
-E(Floor) { return U(math::floor(F(a))); }
-E(Ceil) { return U(math::ceil(F(a))); }
-E(Trunc) { return U(math::trunc(F(a))); }
-E(Round) { return U(math::round_away(F(a))); }
-E(RoundEven) { return U(math::round_even(F(a))); }
-E(Fract) { return U(math::fract(F(a))); }
+// Rounding, square roots and the transcendentals give the canonical NaN, like
+// arithmetic: the JIT inlines them (LLVM intrinsics, compiler/lane_math.h as
+// vector code), and LLVM does not promise NaN payloads.
+E(Floor) { return canonical_nan(U(math::floor(F(a)))); }
+E(Ceil) { return canonical_nan(U(math::ceil(F(a)))); }
+E(Trunc) { return canonical_nan(U(math::trunc(F(a)))); }
+E(Round) { return canonical_nan(U(math::round_away(F(a)))); }
+E(RoundEven) { return canonical_nan(U(math::round_even(F(a)))); }
+E(Fract) { return canonical_nan(U(math::fract(F(a)))); }
 E(FMin) { return U(fmin(F(a), F(b))); }
 E(FMax) { return U(fmax(F(a), F(b))); }
 E(FClamp) { return U(fmin(fmax(F(a), F(b)), F(c))); }
@@ -235,26 +238,26 @@ E(FMix) { return canonical_nan(U(F(a) * (1.0f - F(c)) + F(b) * F(c))); }
 E(Step) { return U(F(b) < F(a) ? 0.0f : 1.0f); }  // step(edge=a, x=b)
 E(SmoothStep) { return U(smoothstep(F(a), F(b), F(c))); }
 E(Fma) { return canonical_nan(U(F(a) * F(b) + F(c))); }  // never fused: same bits with or without FMA hardware
-E(Sqrt) { return U(math::sqrt(F(a))); }
-E(InverseSqrt) { return U(math::inverse_sqrt(F(a))); }
-E(Exp) { return U(math::exp(F(a))); }
-E(Exp2) { return U(math::exp2(F(a))); }
-E(Log) { return U(math::log(F(a))); }
-E(Log2) { return U(math::log2(F(a))); }
-E(Pow) { return U(math::pow(F(a), F(b))); }
-E(Sin) { return U(math::sin(F(a))); }
-E(Cos) { return U(math::cos(F(a))); }
-E(Tan) { return U(math::tan(F(a))); }
-E(Asin) { return U(math::asin(F(a))); }
-E(Acos) { return U(math::acos(F(a))); }
-E(Atan) { return U(math::atan(F(a))); }
-E(Atan2) { return U(math::atan2(F(a), F(b))); }
-E(Sinh) { return U(math::sinh(F(a))); }
-E(Cosh) { return U(math::cosh(F(a))); }
-E(Tanh) { return U(math::tanh(F(a))); }
-E(Asinh) { return U(math::asinh(F(a))); }
-E(Acosh) { return U(math::acosh(F(a))); }
-E(Atanh) { return U(math::atanh(F(a))); }
+E(Sqrt) { return canonical_nan(U(math::sqrt(F(a)))); }
+E(InverseSqrt) { return canonical_nan(U(math::inverse_sqrt(F(a)))); }
+E(Exp) { return canonical_nan(U(math::exp(F(a)))); }
+E(Exp2) { return canonical_nan(U(math::exp2(F(a)))); }
+E(Log) { return canonical_nan(U(math::log(F(a)))); }
+E(Log2) { return canonical_nan(U(math::log2(F(a)))); }
+E(Pow) { return canonical_nan(U(math::pow(F(a), F(b)))); }
+E(Sin) { return canonical_nan(U(math::sin(F(a)))); }
+E(Cos) { return canonical_nan(U(math::cos(F(a)))); }
+E(Tan) { return canonical_nan(U(math::tan(F(a)))); }
+E(Asin) { return canonical_nan(U(math::asin(F(a)))); }
+E(Acos) { return canonical_nan(U(math::acos(F(a)))); }
+E(Atan) { return canonical_nan(U(math::atan(F(a)))); }
+E(Atan2) { return canonical_nan(U(math::atan2(F(a), F(b)))); }
+E(Sinh) { return canonical_nan(U(math::sinh(F(a)))); }
+E(Cosh) { return canonical_nan(U(math::cosh(F(a)))); }
+E(Tanh) { return canonical_nan(U(math::tanh(F(a)))); }
+E(Asinh) { return canonical_nan(U(math::asinh(F(a)))); }
+E(Acosh) { return canonical_nan(U(math::acosh(F(a)))); }
+E(Atanh) { return canonical_nan(U(math::atanh(F(a)))); }
 E(Ldexp) { return U(math::ldexp(F(a), S(b))); }
 E(FrexpMant) { return U(math::frexp_mantissa(F(a))); }
 E(FrexpExp) { return static_cast<u32>(math::frexp_exponent(F(a))); }

@@ -6,7 +6,7 @@
 // like the interpreter's per-construct masks (interp.cpp), so the generated
 // control flow is the interpreter's, with branches around regions whose mask
 // is empty. Split by concern: jit_codegen.cpp (function, registers, control
-// flow), jit_codegen_ops.cpp (pure ops), jit_codegen_memory.cpp (memory,
+// flow), jit_codegen_ops.cpp (pure ops), jit_codegen_math.cpp (transcendentals), jit_codegen_memory.cpp (memory,
 // built-ins, derivatives, images, subgroup operations).
 #pragma once
 #include <llvm/IR/IRBuilder.h>
@@ -73,6 +73,8 @@ struct Codegen {
   llvm::Value* pure(const ir::Inst& in);
   // jit_codegen_f64.cpp: an inlined double op, nullptr when it takes mosaic_jit_pure.
   llvm::Value* pure_f64(const ir::Inst& in);
+  // jit_codegen_math.cpp: an inlined transcendental (compiler/lane_math.h), nullptr for other ops.
+  llvm::Value* pure_math(const ir::Inst& in);
   // jit_codegen_memory.cpp
   void memory(uint32_t index, llvm::Value* mask);
   void image(const ir::Inst& in, llvm::Value* mask);

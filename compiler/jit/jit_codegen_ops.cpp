@@ -1,8 +1,9 @@
 // JIT code generation: pure operations. The ones below are inlined as vector
-// code whose result is provably the one ir_eval.h defines (IEEE + - * / and
-// compares, integer ops with their defined out-of-range cases as selects);
-// every other op calls ir_eval.h itself per lane through mosaic_jit_pure, so
-// transcendentals and rounding have the interpreter's bits by construction.
+// code whose result is provably the one ir_eval.h defines (IEEE + - * / sqrt
+// and roundings, compares, integer ops with their defined out-of-range cases
+// as selects); transcendentals are the interpreter's own templates
+// (jit_codegen_math.cpp); every other op calls ir_eval.h itself per lane
+// through mosaic_jit_pure, so it has the interpreter's bits by construction.
 #include <llvm/IR/Intrinsics.h>
 
 #include "compiler/jit/jit_codegen.h"
@@ -153,9 +154,26 @@ llvm::Value* Codegen::pure(const Inst& in) {
       return canonical_nan(b.CreateFAdd(b.CreateFMul(F(0), b.CreateFSub(fsplat(1.0f), F(2))), b.CreateFMul(F(1), F(2))));
     case Op::kStep: return sel(b.CreateFCmpOLT(F(1), F(0)), fsplat(0.0f), fsplat(1.0f));
     case Op::kFma: return canonical_nan(b.CreateFAdd(b.CreateFMul(F(0), F(1)), F(2)));  // never fused, as ir_eval.h
+    // Exact operations (ir_eval.h: math::floor etc. are the IEEE roundings),
+    // with the canonical NaN: LLVM's intrinsics give the same bits otherwise.
+    case Op::kFloor: return canonical_nan(intr(llvm::Intrinsic::floor, F(0)));
+    case Op::kCeil: return canonical_nan(intr(llvm::Intrinsic::ceil, F(0)));
+    case Op::kTrunc: return canonical_nan(intr(llvm::Intrinsic::trunc, F(0)));
+    case Op::kRoundEven: return canonical_nan(intr(llvm::Intrinsic::roundeven, F(0)));
+    case Op::kRound: {  // halves away from zero, as math::round_away: trunc, then a step of copysign(1, x)
+      llvm::Value* x = F(0);
+      llvm::Value* t = intr(llvm::Intrinsic::trunc, x);
+      llvm::Value* d = intr(llvm::Intrinsic::fabs, b.CreateFSub(x, t));
+      llvm::Value* one = b.CreateBitCast(b.CreateOr(b.CreateAnd(I(0), splat(0x80000000u)), splat(0x3f800000u)), vf32);
+      return canonical_nan(sel(b.CreateFCmpOGE(d, fsplat(0.5f)), b.CreateFAdd(t, one), t));
+    }
+    case Op::kFract: return canonical_nan(b.CreateFSub(F(0), intr(llvm::Intrinsic::floor, F(0))));
+    case Op::kSqrt: return canonical_nan(intr(llvm::Intrinsic::sqrt, F(0)));
+    case Op::kInverseSqrt: return canonical_nan(b.CreateFDiv(fsplat(1.0f), intr(llvm::Intrinsic::sqrt, F(0))));
     default: break;
   }
   if (llvm::Value* v = pure_f64(in)) return v;
+  if (llvm::Value* v = pure_math(in)) return v;
   // Everything else: ir_eval.h per lane, in the runtime.
   for (int k = 0; k < 4; ++k) b.CreateStore(I(k), scratch_slot(uint32_t(k) + 1));
   thunk("mosaic_jit_pure", b.getVoidTy(),

@@ -83,4 +83,5 @@ add_dependencies(compiler_storage_test mosaic_compiler_test_shaders)
 if(MOSAIC_HAVE_JIT)
   mosaic_add_test(NAME compiler_jit_diff_test SOURCES jit_diff_test.cpp random_program.cpp
     LIBS mosaic_compiler LABELS compiler)
+  mosaic_add_test(NAME compiler_jit_math_test SOURCES jit_math_test.cpp LIBS mosaic_compiler LABELS compiler)
 endif()
