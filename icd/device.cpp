@@ -24,12 +24,8 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateDevice(VkPhysicalDevice physicalDevi
       MOSAIC_FAIL(VK_ERROR_FEATURE_NOT_PRESENT, "vkCreateDevice: feature %s not supported", f);
   if (const char* f = unsupported_feature_in_chain(pCreateInfo->pNext, caps.v11, caps.v12, caps.v13))
     MOSAIC_FAIL(VK_ERROR_FEATURE_NOT_PRESENT, "vkCreateDevice: feature %s not supported", f);
-  // Extension features Mosaic reports false.
-  if (auto* pv = find_in_chain<VkPhysicalDeviceProvokingVertexFeaturesEXT>(
-          pCreateInfo->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_FEATURES_EXT))
-    if (pv->transformFeedbackPreservesProvokingVertex)
-      MOSAIC_FAIL(VK_ERROR_FEATURE_NOT_PRESENT,
-                  "vkCreateDevice: feature transformFeedbackPreservesProvokingVertex not supported");
+  if (const char* f = unsupported_extension_feature(pCreateInfo->pNext, physicalDevice))
+    MOSAIC_FAIL(VK_ERROR_FEATURE_NOT_PRESENT, "vkCreateDevice: feature %s not supported", f);
   for (uint32_t i = 0; i < pCreateInfo->queueCreateInfoCount; ++i) {
     const VkDeviceQueueCreateInfo& q = pCreateInfo->pQueueCreateInfos[i];
     if (q.queueFamilyIndex != 0 || q.queueCount > Device::kMaxQueues)

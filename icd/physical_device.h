@@ -29,6 +29,9 @@ const char* unsupported_feature_in_chain(const void* chain, const VkPhysicalDevi
                                          const VkPhysicalDeviceVulkan12Features& v12,
                                          const VkPhysicalDeviceVulkan13Features& v13);
 const char* unsupported_feature(const VkPhysicalDeviceFeatures& requested, const VkPhysicalDeviceFeatures& have);
+// Extension feature structures: compared with what vkGetPhysicalDeviceFeatures2
+// reports for the same structure type (nothing, for extensions Mosaic lacks).
+const char* unsupported_extension_feature(const void* chain, VkPhysicalDevice physical);
 
 // Memory: one heap and one memory type, host visible, coherent and cached.
 inline constexpr uint32_t kMemoryTypeCount = 1;

@@ -135,6 +135,32 @@ TEST(DeviceCreation, UnsupportedFeatureIsRejected) {
   dci.pEnabledFeatures = nullptr;
   dci.pNext = &f13;
   EXPECT_EQ(VK_ERROR_FEATURE_NOT_PRESENT, vkCreateDevice(pd, &dci, nullptr, &dev));
+  // Extension feature structures are checked against what
+  // vkGetPhysicalDeviceFeatures2 reports for the same structure type.
+  VkPhysicalDeviceProvokingVertexFeaturesEXT pv{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_FEATURES_EXT};
+  pv.transformFeedbackPreservesProvokingVertex = VK_TRUE;  // no transform feedback
+  dci.pNext = &pv;
+  EXPECT_EQ(VK_ERROR_FEATURE_NOT_PRESENT, vkCreateDevice(pd, &dci, nullptr, &dev));
+  VkPhysicalDevice4444FormatsFeaturesEXT f4444{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_4444_FORMATS_FEATURES_EXT};
+  f4444.formatA4R4G4B4 = VK_TRUE;  // VK_EXT_4444_formats is not offered
+  f13.textureCompressionASTC_HDR = VK_FALSE;
+  f13.pNext = &f4444;
+  dci.pNext = &f13;
+  EXPECT_EQ(VK_ERROR_FEATURE_NOT_PRESENT, vkCreateDevice(pd, &dci, nullptr, &dev));
+  // Supported extension features in the same chain create a device.
+  VkPhysicalDeviceRobustness2FeaturesEXT r2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_ROBUSTNESS_2_FEATURES_EXT};
+  r2.nullDescriptor = VK_TRUE;
+  pv.transformFeedbackPreservesProvokingVertex = VK_FALSE;
+  pv.provokingVertexLast = VK_TRUE;
+  pv.pNext = &r2;
+  f13.pNext = &pv;
+  f13.dynamicRendering = VK_TRUE;
+  const char* exts[] = {"VK_EXT_provoking_vertex", "VK_EXT_robustness2"};
+  dci.enabledExtensionCount = 2;
+  dci.ppEnabledExtensionNames = exts;
+  ASSERT_EQ(VK_SUCCESS, vkCreateDevice(pd, &dci, nullptr, &dev));
+  vkDestroyDevice(dev, nullptr);
+  dci.enabledExtensionCount = 0;
   const char* ext = "VK_KHR_no_such_extension";
   dci.pNext = nullptr;
   dci.enabledExtensionCount = 1;
