@@ -31,6 +31,27 @@ bool type_supported(VkDescriptorType t) {
   }
 }
 
+// Descriptors a layout holds (an inline uniform block is one), summed in 64
+// bits so that counts near 2^32 cannot wrap, and those of its variable-count
+// binding (0 without one).
+struct LayoutCounts {
+  uint64_t total = 0, variable = 0;
+};
+LayoutCounts count_descriptors(const VkDescriptorSetLayoutCreateInfo* ci) {
+  const auto* flags = find_in_chain<VkDescriptorSetLayoutBindingFlagsCreateInfo>(
+      ci->pNext, VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_BINDING_FLAGS_CREATE_INFO);
+  if (flags && flags->bindingCount != ci->bindingCount) flags = nullptr;
+  LayoutCounts c;
+  for (uint32_t i = 0; i < ci->bindingCount; ++i) {
+    const VkDescriptorSetLayoutBinding& b = ci->pBindings[i];
+    const uint64_t n = b.descriptorType == VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK ? (b.descriptorCount ? 1 : 0)
+                                                                                    : b.descriptorCount;
+    c.total += n;
+    if (flags && (flags->pBindingFlags[i] & VK_DESCRIPTOR_BINDING_VARIABLE_DESCRIPTOR_COUNT_BIT)) c.variable = n;
+  }
+  return c;
+}
+
 // Builds the binding table of a layout; false for a type Mosaic lacks.
 bool build_layout(DescriptorSetLayout* l, const VkDescriptorSetLayoutCreateInfo* ci) {
   uint32_t max_binding = 0;
@@ -298,6 +319,14 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateDescriptorSetLayout(VkDevice device,
                                                                 VkDescriptorSetLayout* pLayout) {
   DescriptorSetLayout* l;
   if (VkResult r = create_object(device, pAllocator, &l)) return r;
+  // Past maxPerSetDescriptors a layout is unsupported
+  // (vkGetDescriptorSetLayoutSupport says so); its element numbers would no
+  // longer fit the set's 32-bit indices.
+  if (count_descriptors(pCreateInfo).total > kMaxPerSetDescriptors) {
+    destroy_object(l, pAllocator);
+    MOSAIC_FAIL(VK_ERROR_OUT_OF_HOST_MEMORY, "vkCreateDescriptorSetLayout: more than maxPerSetDescriptors (%u) descriptors",
+                kMaxPerSetDescriptors);
+  }
   try {
     if (!build_layout(l, pCreateInfo)) {
       destroy_object(l, pAllocator);
@@ -320,11 +349,14 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetDescriptorSetLayoutSupport(VkDevice, const 
                                                                 VkDescriptorSetLayoutSupport* pSupport) {
   bool ok = true;
   for (uint32_t i = 0; i < ci->bindingCount; ++i) ok = ok && type_supported(ci->pBindings[i].descriptorType);
+  // The variable-count binding is judged at its requested (layout) count.
+  const LayoutCounts c = count_descriptors(ci);
+  ok = ok && c.total <= kMaxPerSetDescriptors;
   pSupport->supported = ok;
-  // A variable-count binding may have as many elements as a set may hold.
+  // A variable-count binding may have what the set's other bindings leave.
   if (auto* v = find_in_chain_mut<VkDescriptorSetVariableDescriptorCountLayoutSupport>(
           pSupport->pNext, VK_STRUCTURE_TYPE_DESCRIPTOR_SET_VARIABLE_DESCRIPTOR_COUNT_LAYOUT_SUPPORT))
-    v->maxVariableDescriptorCount = ok ? kMaxPerSetDescriptors : 0;
+    v->maxVariableDescriptorCount = ok ? uint32_t(kMaxPerSetDescriptors - (c.total - c.variable)) : 0;
 }
 
 VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateDescriptorPool(VkDevice device, const VkDescriptorPoolCreateInfo* pCreateInfo,

@@ -200,19 +200,37 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.features.shaderUniformBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays
   c.features.shaderStorageBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays
   c.features.shaderSampledImageArrayDynamicIndexing = VK_TRUE;  // api_image_fetch_test
-  // api_descriptor_indexing_test: every lane's own descriptor index (buffer
-  // accesses are bounds-checked per lane, image calls grouped per distinct
-  // descriptor: compiler/image_call.cpp); sets are read when commands execute,
-  // so updates after binding are seen; unwritten elements are null.
+  // Descriptor indexing, all of it (api_descriptor_indexing_test: buffers and
+  // sampled images; api_descriptor_indexing_images_test: storage images,
+  // texel buffers, input attachments, inline uniform blocks): every lane's own
+  // descriptor index (buffer accesses are bounds-checked per lane, image calls
+  // grouped per distinct descriptor: compiler/image_call.cpp); sets are read
+  // when commands execute, so updates after binding are seen, and a write only
+  // overwrites its own element in place, so unused elements may be written
+  // while a command buffer is pending; unwritten elements are null.
+  c.v12.descriptorIndexing = VK_TRUE;
+  c.features.shaderStorageImageArrayDynamicIndexing = VK_TRUE;
+  c.v12.shaderInputAttachmentArrayDynamicIndexing = VK_TRUE;
+  c.v12.shaderUniformTexelBufferArrayDynamicIndexing = VK_TRUE;
+  c.v12.shaderStorageTexelBufferArrayDynamicIndexing = VK_TRUE;
   c.v12.shaderUniformBufferArrayNonUniformIndexing = VK_TRUE;
   c.v12.shaderSampledImageArrayNonUniformIndexing = VK_TRUE;
   c.v12.shaderStorageBufferArrayNonUniformIndexing = VK_TRUE;
+  c.v12.shaderStorageImageArrayNonUniformIndexing = VK_TRUE;
+  c.v12.shaderInputAttachmentArrayNonUniformIndexing = VK_TRUE;
+  c.v12.shaderUniformTexelBufferArrayNonUniformIndexing = VK_TRUE;
+  c.v12.shaderStorageTexelBufferArrayNonUniformIndexing = VK_TRUE;
   c.v12.descriptorBindingUniformBufferUpdateAfterBind = VK_TRUE;
   c.v12.descriptorBindingSampledImageUpdateAfterBind = VK_TRUE;
+  c.v12.descriptorBindingStorageImageUpdateAfterBind = VK_TRUE;
   c.v12.descriptorBindingStorageBufferUpdateAfterBind = VK_TRUE;
+  c.v12.descriptorBindingUniformTexelBufferUpdateAfterBind = VK_TRUE;
+  c.v12.descriptorBindingStorageTexelBufferUpdateAfterBind = VK_TRUE;
+  c.v12.descriptorBindingUpdateUnusedWhilePending = VK_TRUE;
   c.v12.descriptorBindingPartiallyBound = VK_TRUE;
   c.v12.descriptorBindingVariableDescriptorCount = VK_TRUE;
   c.v12.runtimeDescriptorArray = VK_TRUE;
+  c.v13.descriptorBindingInlineUniformBlockUpdateAfterBind = VK_TRUE;  // the bytes live in the set
   c.v11.shaderDrawParameters = VK_TRUE;  // render_fixed_function_test DrawParameters
   c.v11.multiview = VK_TRUE;  // api_multiview_test (no geometry or tessellation stages: those stay off)
   c.v12.imagelessFramebuffer = VK_TRUE;  // api_imageless_framebuffer_test
@@ -300,8 +318,12 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.p12.denormBehaviorIndependence = VK_SHADER_FLOAT_CONTROLS_INDEPENDENCE_ALL;
   c.p12.roundingModeIndependence = VK_SHADER_FLOAT_CONTROLS_INDEPENDENCE_ALL;
   // Update-after-bind capacities are the ordinary ones: update-after-bind sets
-  // are ordinary sets (descriptorIndexing as a whole stays off: not every
-  // descriptor type's features are there).
+  // are ordinary sets. Buffer descriptors are looked up per lane in one pass
+  // (native); image-like ones are handled once per distinct descriptor of a
+  // SIMD group (compiler/image_call.cpp), so those are not native.
+  c.p12.shaderUniformBufferArrayNonUniformIndexingNative = VK_TRUE;
+  c.p12.shaderStorageBufferArrayNonUniformIndexingNative = VK_TRUE;
+  // quadDivergentImplicitLod stays off: not tested with a quad's lanes on different descriptors.
   c.p12.robustBufferAccessUpdateAfterBind = VK_TRUE;  // the bounds checks do not depend on how a set was updated
   c.p12.maxUpdateAfterBindDescriptorsInAllPools = 1u << 20;
   c.p12.maxPerStageDescriptorUpdateAfterBindSamplers = p.limits.maxPerStageDescriptorSamplers;

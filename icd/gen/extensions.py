@@ -36,6 +36,7 @@ DEVICE = [
     # programs written for 1.0/1.1 devices ask for these names. Their commands
     # alias the core ones; tests/api/extension_commands_test.cpp checks that
     # every command of every exposed extension resolves.
+    "VK_EXT_descriptor_indexing",
     "VK_EXT_host_query_reset",
     "VK_EXT_image_robustness",
     "VK_EXT_inline_uniform_block",
