@@ -323,7 +323,10 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   // SIMD group (compiler/image_call.cpp), so those are not native.
   c.p12.shaderUniformBufferArrayNonUniformIndexingNative = VK_TRUE;
   c.p12.shaderStorageBufferArrayNonUniformIndexingNative = VK_TRUE;
-  // quadDivergentImplicitLod stays off: not tested with a quad's lanes on different descriptors.
+  // Implicit LOD takes the derivatives from all four lanes of a quad whatever
+  // descriptor each uses (raster/sampler.cpp cb_sample), scaled by the
+  // lane's own image: api_descriptor_indexing_images_test QuadDivergentImplicitLod.
+  c.p12.quadDivergentImplicitLod = VK_TRUE;
   c.p12.robustBufferAccessUpdateAfterBind = VK_TRUE;  // the bounds checks do not depend on how a set was updated
   c.p12.maxUpdateAfterBindDescriptorsInAllPools = 1u << 20;
   c.p12.maxPerStageDescriptorUpdateAfterBindSamplers = p.limits.maxPerStageDescriptorSamplers;

@@ -51,6 +51,8 @@ class DescriptorIndexingTypes : public VkTest {
 
   DescriptorIndexingTypes() {
     f2_.features.shaderStorageImageArrayDynamicIndexing = VK_TRUE;
+    f2_.features.shaderSampledImageArrayDynamicIndexing = VK_TRUE;
+    f12_.shaderSampledImageArrayNonUniformIndexing = VK_TRUE;
     f12_.shaderInputAttachmentArrayDynamicIndexing = VK_TRUE;
     f12_.shaderUniformTexelBufferArrayDynamicIndexing = VK_TRUE;
     f12_.shaderStorageTexelBufferArrayDynamicIndexing = VK_TRUE;
@@ -70,6 +72,7 @@ class DescriptorIndexingTypes : public VkTest {
     f13_.inlineUniformBlock = VK_TRUE;
     f13_.descriptorBindingInlineUniformBlockUpdateAfterBind = VK_TRUE;
     f13_.maintenance4 = VK_TRUE;  // glslang's LocalSizeId
+    f13_.dynamicRendering = VK_TRUE;
     device_features_chain_ = &f2_;
   }
   void TearDown() override {
@@ -485,6 +488,7 @@ TEST_F(DescriptorIndexingTypes, InputAttachmentArrayNonUniformIndex) {
     VK_CHECK(vkCreateShaderModule(device_, &ci, nullptr, &modules[i]));
   }
   VkPipeline pipeline = mosaic_test::make_vertexless_pipeline(device_, modules[0], modules[1], layout, kSize, pass, 0);
+  ASSERT_NE(pipeline, VK_NULL_HANDLE);
   VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT, kInputs};
   VkDescriptorPoolCreateInfo dpci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO, nullptr, 0, 1, 1, &ps};
   VkDescriptorPool dp;
@@ -625,4 +629,123 @@ TEST_F(DescriptorIndexingBadInput, VariableCountOverTheBindingsCount) {
   vkDestroyBufferView(device_, view, nullptr);
   vkDestroyDescriptorPool(device_, dp, nullptr);
   vkDestroyDescriptorSetLayout(device_, dsl, nullptr);
+}
+
+// quadDivergentImplicitLod: on a 32x32 target, uv = FragCoord / 32 moves
+// 1/32 per pixel, so texture k (64 << k texels square, nearest filtering and
+// mip selection) is sampled at lambda = log2((64 << k) / 32) = 1 + k, whose
+// level holds its own colour. Pixels alternate between the two textures in a
+// checkerboard, so every quad's derivatives come from lanes of both.
+TEST_F(DescriptorIndexingTypes, QuadDivergentImplicitLod) {
+  constexpr uint32_t kSize = 32;
+  constexpr VkFormat kFormat = VK_FORMAT_R8G8B8A8_UNORM;
+  VkPhysicalDeviceVulkan12Properties p12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_PROPERTIES};
+  VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &p12};
+  vkGetPhysicalDeviceProperties2(physical_, &p2);
+  EXPECT_TRUE(p12.quadDivergentImplicitLod);
+  auto level_colour = [](uint32_t k, uint32_t level) {
+    return std::array<uint8_t, 4>{uint8_t(30 * level + 100 * k), uint8_t(10 + k), uint8_t(200 - 20 * level), 255};
+  };
+  VkImageView tex_views[2];
+  VkCommandBuffer cb = begin_commands();
+  for (uint32_t k = 0; k < 2; ++k) {
+    const uint32_t size = 64u << k, levels = 7 + k;
+    TestImage img = make_image_2d(kFormat, size, size, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                  levels);
+    VkImageMemoryBarrier ib{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+    ib.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    ib.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    ib.newLayout = VK_IMAGE_LAYOUT_GENERAL;
+    ib.srcQueueFamilyIndex = ib.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    ib.image = img.image;
+    ib.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1};
+    vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0,
+                         nullptr, 1, &ib);
+    for (uint32_t l = 0; l < levels; ++l) {
+      const std::array<uint8_t, 4> c = level_colour(k, l);
+      VkClearColorValue v{{c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f, c[3] / 255.0f}};
+      VkImageSubresourceRange r{VK_IMAGE_ASPECT_COLOR_BIT, l, 1, 0, 1};
+      vkCmdClearColorImage(cb, img.image, VK_IMAGE_LAYOUT_GENERAL, &v, 1, &r);
+    }
+    ib.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    ib.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
+    ib.oldLayout = ib.newLayout = VK_IMAGE_LAYOUT_GENERAL;
+    vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, 0, 0, nullptr, 0,
+                         nullptr, 1, &ib);
+    VkImageViewCreateInfo ci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    ci.image = img.image;
+    ci.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    ci.format = kFormat;
+    ci.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1};
+    VK_CHECK(vkCreateImageView(device_, &ci, nullptr, &tex_views[k]));
+    views_.push_back(tex_views[k]);
+  }
+  submit_and_wait(cb);
+  VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  sci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;  // NEAREST filters too (zero-initialised)
+  sci.maxLod = VK_LOD_CLAMP_NONE;
+  VkSampler sampler;
+  VK_CHECK(vkCreateSampler(device_, &sci, nullptr, &sampler));
+
+  VkDescriptorSetLayoutBinding b{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  VkDescriptorSetLayoutCreateInfo dslci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO, nullptr, 0, 1, &b};
+  VkDescriptorSetLayout dsl;
+  VK_CHECK(vkCreateDescriptorSetLayout(device_, &dslci, nullptr, &dsl));
+  VkPipelineLayoutCreateInfo plci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO, nullptr, 0, 1, &dsl, 0, nullptr};
+  VkPipelineLayout layout;
+  VK_CHECK(vkCreatePipelineLayout(device_, &plci, nullptr, &layout));
+  VkShaderModule modules[2];
+  const char* names[2] = {"fullscreen.vert", "quad_divergent_lod.frag"};
+  for (int i = 0; i < 2; ++i) {
+    std::vector<uint32_t> code = mosaic_test::load_spirv(names[i]);
+    ASSERT_FALSE(code.empty()) << names[i];
+    VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, code.size() * 4, code.data()};
+    VK_CHECK(vkCreateShaderModule(device_, &ci, nullptr, &modules[i]));
+  }
+  VkPipelineRenderingCreateInfo ri{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+  ri.colorAttachmentCount = 1;
+  ri.pColorAttachmentFormats = &kFormat;
+  VkPipeline pipeline =
+      mosaic_test::make_vertexless_pipeline(device_, modules[0], modules[1], layout, kSize, VK_NULL_HANDLE, 0, &ri);
+  ASSERT_NE(pipeline, VK_NULL_HANDLE);
+  VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2};
+  VkDescriptorPoolCreateInfo dpci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO, nullptr, 0, 1, 1, &ps};
+  VkDescriptorPool dp;
+  VK_CHECK(vkCreateDescriptorPool(device_, &dpci, nullptr, &dp));
+  VkDescriptorSetAllocateInfo dsai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO, nullptr, dp, 1, &dsl};
+  VkDescriptorSet set;
+  VK_CHECK(vkAllocateDescriptorSets(device_, &dsai, &set));
+  VkDescriptorImageInfo ii[2] = {{sampler, tex_views[0], VK_IMAGE_LAYOUT_GENERAL},
+                                 {sampler, tex_views[1], VK_IMAGE_LAYOUT_GENERAL}};
+  VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, set, 0, 0, 2,
+                         VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, ii, nullptr, nullptr};
+  vkUpdateDescriptorSets(device_, 1, &w, 0, nullptr);
+
+  TestImage target = make_image_2d(kFormat, kSize, kSize,
+                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+  VkImageView target_view = view_of(target, kFormat);
+  TestBuffer result = make_buffer(kSize * kSize * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+  cb = begin_commands();
+  mosaic_test::begin_color_rendering(cb, target.image, target_view, kSize);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+  vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
+  vkCmdDraw(cb, 3, 1, 0, 0);
+  mosaic_test::end_color_rendering(cb, target.image);
+  VkBufferImageCopy region{0, 0, 0, {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1}, {0, 0, 0}, {kSize, kSize, 1}};
+  vkCmdCopyImageToBuffer(cb, target.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, result.buffer, 1, &region);
+  submit_and_wait(cb);
+
+  for (uint32_t y = 0; y < kSize; ++y)
+    for (uint32_t x = 0; x < kSize; ++x) {
+      const uint32_t k = (x ^ y) & 1u;
+      const std::array<uint8_t, 4> want = level_colour(k, 1 + k);
+      const uint8_t* px = result.data + (y * kSize + x) * 4;
+      for (int c = 0; c < 4; ++c) ASSERT_EQ(px[c], want[c]) << "pixel " << x << "," << y << " channel " << c;
+    }
+  vkDestroyDescriptorPool(device_, dp, nullptr);
+  vkDestroyPipeline(device_, pipeline, nullptr);
+  for (VkShaderModule m : modules) vkDestroyShaderModule(device_, m, nullptr);
+  vkDestroyPipelineLayout(device_, layout, nullptr);
+  vkDestroyDescriptorSetLayout(device_, dsl, nullptr);
+  vkDestroySampler(device_, sampler, nullptr);
 }
