@@ -5,7 +5,8 @@
 // array allocated with a variable descriptor count and a partially bound image
 // array; the array descriptors are written after the set was bound in the
 // recorded command buffer (update-after-bind). Expected values are computed
-// here from the buffer and image contents.
+// here from the buffer and image contents. Also layouts over
+// maxPerSetDescriptors and variable counts over a binding's count (bad input).
 #include <vector>
 
 #include "api/graphics_util.h"
@@ -196,5 +197,109 @@ TEST_F(DescriptorIndexing, NonUniformIndicesIntoVariableAndPartiallyBoundArraysU
   vkDestroyPipeline(device_, pipeline, nullptr);
   vkDestroyShaderModule(device_, module, nullptr);
   vkDestroyPipelineLayout(device_, layout, nullptr);
+  vkDestroyDescriptorSetLayout(device_, dsl, nullptr);
+}
+
+namespace {
+
+// Invalid and over-limit input, without the validation layer (it would stop
+// the calls before they reach Mosaic).
+class DescriptorIndexingBadInput : public VkTest {
+ protected:
+  DescriptorIndexingBadInput() { use_validation_ = false; }
+  uint32_t max_per_set() {
+    VkPhysicalDeviceVulkan11Properties p11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_PROPERTIES};
+    VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &p11};
+    vkGetPhysicalDeviceProperties2(physical_, &p2);
+    return p11.maxPerSetDescriptors;
+  }
+};
+
+}  // namespace
+
+// maxPerSetDescriptors holds over all bindings: one more is unsupported, and
+// counts whose sum passes 2^32 are too (no wrap-around); creating such a
+// layout fails with a VkResult. A variable-count binding may have what the
+// other bindings leave.
+TEST_F(DescriptorIndexingBadInput, DescriptorCountsOverTheLimit) {
+  const uint32_t max = max_per_set();
+  ASSERT_GE(max, 1024u);
+  VkDescriptorSetLayoutBinding b[2] = {
+      {0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, max - 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+      {1, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
+  VkDescriptorSetLayoutCreateInfo ci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO, nullptr, 0, 2, b};
+  VkDescriptorSetLayoutSupport s{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_SUPPORT};
+  vkGetDescriptorSetLayoutSupport(device_, &ci, &s);
+  EXPECT_TRUE(s.supported);  // exactly max
+  b[1].descriptorCount = 2;
+  vkGetDescriptorSetLayoutSupport(device_, &ci, &s);
+  EXPECT_FALSE(s.supported);
+  VkDescriptorSetLayout dsl = VK_NULL_HANDLE;
+  b[0].descriptorCount = 0x80000000u;
+  b[1].descriptorCount = 0x80000000u;  // the sum is 2^32: 0 in 32 bits
+  vkGetDescriptorSetLayoutSupport(device_, &ci, &s);
+  EXPECT_FALSE(s.supported);
+  EXPECT_EQ(VK_ERROR_OUT_OF_HOST_MEMORY, vkCreateDescriptorSetLayout(device_, &ci, nullptr, &dsl));
+  b[0].descriptorCount = UINT32_MAX;
+  b[1].descriptorCount = 1;
+  EXPECT_EQ(VK_ERROR_OUT_OF_HOST_MEMORY, vkCreateDescriptorSetLayout(device_, &ci, nullptr, &dsl));
+
+  b[0].descriptorCount = 1000;
+  b[1].descriptorCount = 2000;
+  const VkDescriptorBindingFlags flags[2] = {0, VK_DESCRIPTOR_BINDING_VARIABLE_DESCRIPTOR_COUNT_BIT};
+  VkDescriptorSetLayoutBindingFlagsCreateInfo fci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_BINDING_FLAGS_CREATE_INFO,
+                                                  nullptr, 2, flags};
+  ci.pNext = &fci;
+  VkDescriptorSetVariableDescriptorCountLayoutSupport v{
+      VK_STRUCTURE_TYPE_DESCRIPTOR_SET_VARIABLE_DESCRIPTOR_COUNT_LAYOUT_SUPPORT};
+  s.pNext = &v;
+  vkGetDescriptorSetLayoutSupport(device_, &ci, &s);
+  EXPECT_TRUE(s.supported);
+  EXPECT_EQ(v.maxVariableDescriptorCount, max - 1000);
+  b[1].descriptorCount = max;  // requested over what is left
+  vkGetDescriptorSetLayoutSupport(device_, &ci, &s);
+  EXPECT_FALSE(s.supported);
+  EXPECT_EQ(v.maxVariableDescriptorCount, 0u);
+}
+
+// A variable count larger than the binding's descriptorCount (invalid) gives
+// the binding its full count, never more: its last element can be written and
+// copied, and the set is freed cleanly (ASan checks the bounds).
+TEST_F(DescriptorIndexingBadInput, VariableCountOverTheBindingsCount) {
+  VkDescriptorSetLayoutBinding b[2] = {
+      {0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+      {1, VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, 4, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
+  const VkDescriptorBindingFlags flags[2] = {0, VK_DESCRIPTOR_BINDING_VARIABLE_DESCRIPTOR_COUNT_BIT |
+                                                    VK_DESCRIPTOR_BINDING_PARTIALLY_BOUND_BIT};
+  VkDescriptorSetLayoutBindingFlagsCreateInfo fci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_BINDING_FLAGS_CREATE_INFO,
+                                                  nullptr, 2, flags};
+  VkDescriptorSetLayoutCreateInfo ci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO, &fci, 0, 2, b};
+  VkDescriptorSetLayout dsl;
+  VK_CHECK(vkCreateDescriptorSetLayout(device_, &ci, nullptr, &dsl));
+  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}, {VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, 8}};
+  VkDescriptorPoolCreateInfo dpci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO, nullptr,
+                                  VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT, 2, 2, sizes};
+  VkDescriptorPool dp;
+  VK_CHECK(vkCreateDescriptorPool(device_, &dpci, nullptr, &dp));
+  const uint32_t counts[2] = {1000000, UINT32_MAX};
+  VkDescriptorSetLayout layouts[2] = {dsl, dsl};
+  VkDescriptorSetVariableDescriptorCountAllocateInfo vai{
+      VK_STRUCTURE_TYPE_DESCRIPTOR_SET_VARIABLE_DESCRIPTOR_COUNT_ALLOCATE_INFO, nullptr, 2, counts};
+  VkDescriptorSetAllocateInfo dsai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO, &vai, dp, 2, layouts};
+  VkDescriptorSet sets[2];
+  ASSERT_EQ(VK_SUCCESS, vkAllocateDescriptorSets(device_, &dsai, sets));
+  TestBuffer tb = make_buffer(64, VK_BUFFER_USAGE_STORAGE_TEXEL_BUFFER_BIT);
+  VkBufferViewCreateInfo bvci{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO, nullptr, 0, tb.buffer, VK_FORMAT_R32_UINT, 0,
+                              VK_WHOLE_SIZE};
+  VkBufferView view;
+  VK_CHECK(vkCreateBufferView(device_, &bvci, nullptr, &view));
+  VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, sets[0], 1, 3, 1,
+                         VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER, nullptr, nullptr, &view};
+  vkUpdateDescriptorSets(device_, 1, &w, 0, nullptr);
+  VkCopyDescriptorSet c{VK_STRUCTURE_TYPE_COPY_DESCRIPTOR_SET, nullptr, sets[0], 1, 0, sets[1], 1, 0, 4};
+  vkUpdateDescriptorSets(device_, 0, nullptr, 1, &c);
+  EXPECT_EQ(VK_SUCCESS, vkFreeDescriptorSets(device_, dp, 2, sets));
+  vkDestroyBufferView(device_, view, nullptr);
+  vkDestroyDescriptorPool(device_, dp, nullptr);
   vkDestroyDescriptorSetLayout(device_, dsl, nullptr);
 }
