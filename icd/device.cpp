@@ -30,6 +30,10 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateDevice(VkPhysicalDevice physicalDevi
     if (pv->transformFeedbackPreservesProvokingVertex)
       MOSAIC_FAIL(VK_ERROR_FEATURE_NOT_PRESENT,
                   "vkCreateDevice: feature transformFeedbackPreservesProvokingVertex not supported");
+  if (auto* lr = find_in_chain<VkPhysicalDeviceLineRasterizationFeaturesEXT>(
+          pCreateInfo->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_LINE_RASTERIZATION_FEATURES_EXT))
+    if (lr->smoothLines || lr->stippledRectangularLines || lr->stippledBresenhamLines || lr->stippledSmoothLines)
+      MOSAIC_FAIL(VK_ERROR_FEATURE_NOT_PRESENT, "vkCreateDevice: smooth and stippled lines are not supported");
   for (uint32_t i = 0; i < pCreateInfo->queueCreateInfoCount; ++i) {
     const VkDeviceQueueCreateInfo& q = pCreateInfo->pQueueCreateInfos[i];
     if (q.queueFamilyIndex != 0 || q.queueCount > Device::kMaxQueues)

@@ -36,6 +36,7 @@ uint32_t dynamic_bit(VkDynamicState s) {
     case VK_DYNAMIC_STATE_RASTERIZER_DISCARD_ENABLE: return kDynRasterizerDiscard;
     case VK_DYNAMIC_STATE_DEPTH_BIAS_ENABLE: return kDynDepthBiasEnable;
     case VK_DYNAMIC_STATE_PRIMITIVE_RESTART_ENABLE: return kDynPrimitiveRestart;
+    case VK_DYNAMIC_STATE_LINE_STIPPLE_EXT: return kDynLineStipple;
     default: return 0;
   }
 }
@@ -43,7 +44,8 @@ uint32_t dynamic_bit(VkDynamicState s) {
 uint32_t dynamic_part_mask(VkGraphicsPipelineLibraryFlagsEXT parts) {
   constexpr uint32_t kVertexInput = kDynTopology | kDynVertexStride | kDynPrimitiveRestart;
   constexpr uint32_t kPreRasterization = kDynViewport | kDynScissor | kDynLineWidth | kDynDepthBias | kDynCullMode |
-                                         kDynFrontFace | kDynRasterizerDiscard | kDynDepthBiasEnable;
+                                         kDynFrontFace | kDynRasterizerDiscard | kDynDepthBiasEnable |
+                                         kDynLineStipple;
   constexpr uint32_t kFragmentShader = kDynDepthBounds | kDynStencilCompareMask | kDynStencilWriteMask |
                                        kDynStencilReference | kDynDepthTestEnable | kDynDepthWriteEnable |
                                        kDynDepthCompareOp | kDynDepthBoundsTestEnable | kDynStencilTestEnable |
@@ -51,7 +53,7 @@ uint32_t dynamic_part_mask(VkGraphicsPipelineLibraryFlagsEXT parts) {
   constexpr uint32_t kFragmentOutput = kDynBlendConstants;
   // Every group in exactly one part: a new DynamicBit must be placed here.
   constexpr uint32_t kAll = kVertexInput | kPreRasterization | kFragmentShader | kFragmentOutput;
-  static_assert(kAll == (kDynPrimitiveRestart << 1) - 1 &&
+  static_assert(kAll == (kDynLineStipple << 1) - 1 &&
                 std::popcount(kAll) == std::popcount(kVertexInput) + std::popcount(kPreRasterization) +
                                            std::popcount(kFragmentShader) + std::popcount(kFragmentOutput));
   uint32_t m = 0;
@@ -65,7 +67,11 @@ uint32_t dynamic_part_mask(VkGraphicsPipelineLibraryFlagsEXT parts) {
 void copy_dynamic(uint32_t m, const raster::DrawState& f, raster::DrawState& t) {
   if (m & kDynViewport) t.viewport = f.viewport;
   if (m & kDynScissor) t.scissor = f.scissor;
-  if (m & kDynLineWidth) t.line_width = f.line_width;
+  if (m & kDynLineWidth) t.line.width = f.line.width;
+  if (m & kDynLineStipple) {
+    t.line.stipple_factor = f.line.stipple_factor;
+    t.line.stipple_pattern = f.line.stipple_pattern;
+  }
   if (m & kDynDepthBias) {
     t.depth_bias_constant = f.depth_bias_constant;
     t.depth_bias_clamp = f.depth_bias_clamp;
@@ -144,7 +150,13 @@ VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetScissorWithCount(VkCommandBuffer cb, uin
   mosaic_CmdSetScissor(cb, 0, count, r);
 }
 VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetLineWidth(VkCommandBuffer cb, float w) {
-  record_set(cb, [w](raster::DrawState& s) { s.line_width = w; });
+  record_set(cb, [w](raster::DrawState& s) { s.line.width = w; });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetLineStippleEXT(VkCommandBuffer cb, uint32_t factor, uint16_t pattern) {
+  record_set(cb, [=](raster::DrawState& s) {
+    s.line.stipple_factor = factor;
+    s.line.stipple_pattern = pattern;
+  });
 }
 VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetDepthBias(VkCommandBuffer cb, float constant, float clamp, float slope) {
   record_set(cb, [=](raster::DrawState& s) {

@@ -33,6 +33,7 @@ enum DynamicBit : uint32_t {
   kDynRasterizerDiscard = 1u << 19,
   kDynDepthBiasEnable = 1u << 20,
   kDynPrimitiveRestart = 1u << 21,
+  kDynLineStipple = 1u << 22,
 };
 
 // The bit of a VkDynamicState, or 0 for one Mosaic does not support.

@@ -92,7 +92,18 @@ void fill_pre_rasterization(const VkGraphicsPipelineCreateInfo& ci, const Device
     s.depth_bias_constant = rs->depthBiasConstantFactor;
     s.depth_bias_clamp = rs->depthBiasClamp;
     s.depth_bias_slope = rs->depthBiasSlopeFactor;
-    s.line_width = rs->lineWidth;
+    s.line.width = rs->lineWidth;
+    // VK_EXT_line_rasterization: absent means the default (non-strict) lines.
+    if (auto* ls = find_in_chain<VkPipelineRasterizationLineStateCreateInfoEXT>(
+            rs->pNext, VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_LINE_STATE_CREATE_INFO_EXT)) {
+      switch (ls->lineRasterizationMode) {
+        case VK_LINE_RASTERIZATION_MODE_RECTANGULAR_EXT: s.line.mode = raster::LineMode::Rectangular; break;
+        case VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT: s.line.mode = raster::LineMode::Bresenham; break;
+        default: s.line.mode = raster::LineMode::Default; break;
+      }
+      s.line.stipple_factor = ls->lineStippleFactor;
+      s.line.stipple_pattern = ls->lineStipplePattern;
+    }
     // VK_EXT_provoking_vertex: absent means the first vertex.
     auto* pv = find_in_chain<VkPipelineRasterizationProvokingVertexStateCreateInfoEXT>(
         rs->pNext, VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_PROVOKING_VERTEX_STATE_CREATE_INFO_EXT);
@@ -124,7 +135,7 @@ void copy_pre_rasterization(const raster::DrawState& f, raster::DrawState& t) {
   t.depth_bias_constant = f.depth_bias_constant;
   t.depth_bias_clamp = f.depth_bias_clamp;
   t.depth_bias_slope = f.depth_bias_slope;
-  t.line_width = f.line_width;
+  t.line = f.line;
   t.provoking_vertex_last = f.provoking_vertex_last;
   t.tessellation = f.tessellation;
 }

@@ -129,12 +129,16 @@ void fill_limits(VkPhysicalDeviceLimits& l) {
   // gl_PointSize is clamped to this range (raster/clip.cpp clamp_point_size).
   l.pointSizeRange[0] = raster::kMinPointSize;
   l.pointSizeRange[1] = raster::kMaxPointSize;
-  l.lineWidthRange[0] = 1.0f;
-  l.lineWidthRange[1] = 1.0f;
+  // Line widths are clamped to this range (raster/line_setup.cpp); half
+  // widths snap to 1/256 pixel, hence the granularity.
+  l.lineWidthRange[0] = raster::kMinLineWidth;
+  l.lineWidthRange[1] = raster::kMaxLineWidth;
   // A point's corners snap to 1/256 pixel like any vertex, so every multiple of
   // 1/8 is drawn at its size (to the sub-pixel grid).
   l.pointSizeGranularity = 0.125f;
-  l.lineWidthGranularity = 0.0f;
+  l.lineWidthGranularity = raster::kLineWidthGranularity;
+  // Default lines are the non-strict parallelograms (rectangles only with
+  // VK_LINE_RASTERIZATION_MODE_RECTANGULAR_EXT).
   l.strictLines = VK_FALSE;
   l.standardSampleLocations = VK_TRUE;
   l.optimalBufferCopyOffsetAlignment = 16;
@@ -164,6 +168,7 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   // Features: implemented and tested ones only.
   c.features.fillModeNonSolid = VK_TRUE;
   c.features.largePoints = VK_TRUE;
+  c.features.wideLines = VK_TRUE;  // tests/render/line_test.cpp: widths 1, 2.5, 7 in every mode against lavapipe
   c.features.dualSrcBlend = VK_TRUE;  // raster_ext_test DualSourceBlend (every Src1 factor)  // raster_ext_test PointSizes, PointCoord (point sprites)  // tests/render: polygon mode LINE and POINT against lavapipe
   // tests/api/query_test.cpp: exact sample counts, every statistic, draws in secondaries.
   c.features.occlusionQueryPrecise = VK_TRUE;
@@ -422,6 +427,17 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceFeatures2(VkPhysicalDevice ph
     dv->vertexAttributeInstanceRateDivisor = VK_TRUE;
     dv->vertexAttributeInstanceRateZeroDivisor = VK_TRUE;
   }
+  // VK_EXT_line_rasterization (tests/render/line_test.cpp, tests/raster/line_test.cpp):
+  // rectangular and Bresenham lines; no smooth or stippled lines yet.
+  if (auto* lr = find_in_chain_mut<VkPhysicalDeviceLineRasterizationFeaturesEXT>(
+          pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_LINE_RASTERIZATION_FEATURES_EXT)) {
+    lr->rectangularLines = VK_TRUE;
+    lr->bresenhamLines = VK_TRUE;
+    lr->smoothLines = VK_FALSE;
+    lr->stippledRectangularLines = VK_FALSE;
+    lr->stippledBresenhamLines = VK_FALSE;
+    lr->stippledSmoothLines = VK_FALSE;
+  }
   // VK_EXT_depth_clip_enable (raster_ext_test DepthClipEnable: clipping and clamping apart).
   if (auto* dc = find_in_chain_mut<VkPhysicalDeviceDepthClipEnableFeaturesEXT>(
           pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_CLIP_ENABLE_FEATURES_EXT))
@@ -478,6 +494,9 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceProperties2(VkPhysicalDevice 
       pv->provokingVertexModePerPipeline = VK_TRUE;
       pv->transformFeedbackPreservesTriangleFanProvokingVertex = VK_FALSE;
     }
+    if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_LINE_RASTERIZATION_PROPERTIES_EXT)
+      // Line end points snap to 1/256 pixel like every vertex (raster/line_setup.cpp).
+      reinterpret_cast<VkPhysicalDeviceLineRasterizationPropertiesEXT*>(s)->lineSubPixelPrecisionBits = 8;
     if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VERTEX_ATTRIBUTE_DIVISOR_PROPERTIES_EXT)
       // The element index is first_instance + instance / divisor in 64 bits (raster/vertex_fetch.cpp).
       reinterpret_cast<VkPhysicalDeviceVertexAttributeDivisorPropertiesEXT*>(s)->maxVertexAttribDivisor = UINT32_MAX;

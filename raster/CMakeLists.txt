@@ -37,6 +37,7 @@ target_sources(mosaic_raster PRIVATE
   tessellation_stage.cpp
   clip.cpp
   setup.cpp
+  line_setup.cpp
   rasterize.cpp
   fragment.cpp
   blend.cpp

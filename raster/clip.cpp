@@ -4,7 +4,7 @@
 // x and y only against the guard band, which is as wide as the fixed-point
 // range allows, so most triangles are never clipped in x/y. A w > 0 plane
 // keeps w <= 0 from ever reaching setup. Then the viewport transform, and the
-// primitive goes to setup as triangles (lines as parallelograms, points as
+// primitive goes to setup as triangles (lines to line setup, points as
 // squares, polygon modes as their edges or vertices). Written clip distances
 // (gl_ClipDistance) are further planes: inside where the distance is >= 0,
 // interpolated linearly along clipped edges like the position.
@@ -170,23 +170,10 @@ void load(Vert& v, const float* pos, const uint32_t* var, const float* clip, uin
   std::memcpy(v.v, var, vc * 4);
 }
 
-// Line segment a-b in screen space as a parallelogram (non-strict lines): the
-// end points offset by half the width along the minor axis.
+// Line segment a-b in screen space, in the line state's mode (line_setup.cpp).
 bool emit_line(const DrawContext& ctx, const ScreenVertex& a, const ScreenVertex& b, const uint32_t* flat, int facing,
                bool polygon, BinSink& sink) {
-  double dx = b.x - a.x, dy = b.y - a.y;
-  double ox = 0, oy = 0;
-  if (std::fabs(dx) >= std::fabs(dy)) oy = 0.5; else ox = 0.5;
-  ScreenVertex q[4] = {a, a, b, b};
-  q[0].x -= ox; q[0].y -= oy;
-  q[1].x += ox; q[1].y += oy;
-  q[2].x -= ox; q[2].y -= oy;
-  q[3].x += ox; q[3].y += oy;
-  ScreenVertex t0[3] = {q[0], q[2], q[3]}, t1[3] = {q[0], q[3], q[1]};
-  int f = facing < 0 ? 1 : facing;
-  bool r0 = setup_triangle(ctx, t0, flat, f, false, polygon, sink);
-  bool r1 = setup_triangle(ctx, t1, flat, f, false, polygon, sink);
-  return r0 || r1;
+  return setup_line(ctx, a, b, flat, facing < 0 ? 1 : facing, polygon, sink);
 }
 
 // A point as the spec's square of side `size` centred on it: two triangles,

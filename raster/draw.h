@@ -27,6 +27,9 @@ inline constexpr uint32_t kMaxVertexBindings = 32;
 inline constexpr uint32_t kMaxVaryingComponents = 128;  // 32 locations x 4
 // gl_PointSize is clamped to [kMinPointSize, kMaxPointSize] (pointSizeRange).
 inline constexpr float kMinPointSize = 1.0f, kMaxPointSize = 256.0f;
+// Line widths are clamped to [kMinLineWidth, kMaxLineWidth] (lineWidthRange);
+// half widths snap to 1/256 pixel, so the granularity is 1/128.
+inline constexpr float kMinLineWidth = 1.0f, kMaxLineWidth = 255.0f, kLineWidthGranularity = 1.0f / 128.0f;
 
 // ---- Attachments of a pass
 
@@ -68,6 +71,20 @@ enum class Topology : uint8_t {
 };
 enum class CullMode : uint8_t { None = 0, Front = 1, Back = 2, FrontAndBack = 3 };
 enum class PolygonMode : uint8_t { Fill, Line, Point };
+// VkLineRasterizationModeEXT: Default is the non-strict parallelogram;
+// Rectangular the strict rectangle; Bresenham the diamond-exit rule.
+enum class LineMode : uint8_t { Default, Rectangular, Bresenham };
+// Line rasterization state, one struct so that it can become dynamic as a
+// whole (VK_EXT_line_rasterization, VK_EXT_extended_dynamic_state3).
+struct LineState {
+  LineMode mode = LineMode::Default;
+  float width = 1.0f;  // clamped to the line width range at setup
+  // Recorded (pipeline, vkCmdSetLineStippleEXT) but not applied: stippled
+  // lines are not implemented, so no stippled* feature is reported and
+  // stippledLineEnable cannot be VK_TRUE.
+  uint32_t stipple_factor = 1;
+  uint16_t stipple_pattern = 0xffff;
+};
 enum class CompareOp : uint8_t { Never, Less, Equal, LessOrEqual, Greater, NotEqual, GreaterOrEqual, Always };
 enum class StencilOp : uint8_t { Keep, Zero, Replace, IncrementClamp, DecrementClamp, Invert, IncrementWrap, DecrementWrap };
 // Numbered as VkBlendFactor / VkBlendOp / VkLogicOp so the ICD converts with a cast.
@@ -224,7 +241,7 @@ struct DrawState {
   bool front_face_clockwise = false;  // VK_FRONT_FACE_CLOCKWISE
   bool depth_bias_enable = false;
   float depth_bias_constant = 0, depth_bias_clamp = 0, depth_bias_slope = 0;
-  float line_width = 1.0f;
+  LineState line;
   bool provoking_vertex_last = false;
 
   // Multisampling.

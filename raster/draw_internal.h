@@ -77,6 +77,17 @@ struct DrawContext {
 
 enum class PrimKind : uint8_t { Triangle, ClearColor, ClearDepthStencil };
 
+// The coverage of a line primitive (clip.cpp, line_setup.cpp): a convex
+// quadrilateral as four edge functions E_i(p) = a*px + b*py + c, inside where
+// E_i > 0 and on the edge where bit i of `owns` is set (the top-left rule);
+// `center_only`: every sample takes the pixel centre's coverage (Bresenham).
+// The TrianglePrim it hangs off then only interpolates (line_setup.cpp).
+struct LineCoverage {
+  int64_t a[4], b[4], c[4];
+  uint8_t owns;
+  bool center_only;
+};
+
 // A set-up triangle as the back end needs it. Followed in memory by
 // varying_count * 3 words: per component v0 (bits), d1 = v1 - v0, d2 = v2 - v0
 // (floats; flat components keep the provoking vertex's bits in v0).
@@ -98,6 +109,10 @@ struct TrianglePrim {
   // Point sprites: centre (pixels) and 1 / size, for gl_PointCoord; 0 otherwise.
   float point_x, point_y, point_inv_size;
   uint32_t layer, primitive_id;  // fragment inputs gl_Layer and gl_PrimitiveID
+  // Lines: the coverage; the triangle's vertices are the segment's ends a, b
+  // and a + (b - a) turned by 90 degrees with a's values, so that its
+  // barycentrics give the spec's t = (p - a).(b - a) / |b - a|^2. Null for triangles.
+  const LineCoverage* line;
   uint32_t* varyings() { return reinterpret_cast<uint32_t*>(this + 1); }
   const uint32_t* varyings() const { return reinterpret_cast<const uint32_t*>(this + 1); }
 };
@@ -210,5 +225,19 @@ struct ScreenVertex {
 // of (TrianglePrim::point_*), or null.
 bool setup_triangle(const DrawContext& ctx, const ScreenVertex v[3], const uint32_t* flat_var, int facing,
                     bool cull_faces, bool polygon, BinSink& sink, const float* point = nullptr);
+// Snaps, sets up and bins the line segment a-b in ctx.state.line's mode and
+// width (line_setup.cpp). facing 0 back, 1 front (polygon-mode edges); false
+// when nothing was binned.
+bool setup_line(const DrawContext& ctx, const ScreenVertex& a, const ScreenVertex& b, const uint32_t* flat_var,
+                int facing, bool polygon, BinSink& sink);
+// The common part of triangle and line setup: the triangle x, y (fixed point,
+// area2 = d > 0 in this vertex order) with values v, its pixel bounds
+// (inclusive) and the line coverage or null.
+bool setup_prim(const DrawContext& ctx, const int32_t x[3], const int32_t y[3], int64_t d, const ScreenVertex* const v[3],
+                const uint32_t* flat_var, bool front, bool polygon, BinSink& sink, const float* point,
+                const int64_t bounds[4], const LineCoverage* line);
+// Fixed-point snapping of a framebuffer coordinate (1/256 pixel, nearest even,
+// clamped to the guard band).
+int32_t snap_coord(double v);
 
 }  // namespace mosaic::raster::detail

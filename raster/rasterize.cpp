@@ -13,29 +13,52 @@
 namespace mosaic::raster::detail {
 namespace {
 
+// The edges that bound a primitive's coverage: a triangle's three, or a
+// line's four (LineCoverage), with the top-left ownership bits.
+struct EdgeSet {
+  int n;
+  int64_t a[4], b[4], c[4];
+  uint8_t owns;
+  bool center_only;  // every sample takes the pixel centre's coverage
+  explicit EdgeSet(const TrianglePrim& t) {
+    const LineCoverage* l = t.line;
+    n = l ? 4 : 3;
+    owns = l ? l->owns : t.top_left;
+    center_only = l && l->center_only;
+    for (int i = 0; i < n; ++i) {
+      a[i] = l ? l->a[i] : t.edge_a[i];
+      b[i] = l ? l->b[i] : t.edge_b[i];
+      c[i] = l ? l->c[i] : t.edge_c[i];
+    }
+  }
+};
+
 // Coverage of the pixels of a partial block for the edges in `edges`, as
 // sample masks in cov[py][px]; T is the integer type the block's values fit in.
 template <class T>
-void block_coverage(const TrianglePrim& t, const int64_t base[3], uint32_t edges, int w, int h, uint32_t S,
+void block_coverage(const EdgeSet& es, const int64_t base[4], uint32_t edges, int w, int h, uint32_t S,
                     const SampleOffset* so, uint8_t cov[kBlockSize][kBlockSize]) {
-  T A[3], B[3], E[3];
+  T A[4], B[4], E[4];
   int n = 0;
-  for (int i = 0; i < 3; ++i)
+  for (int i = 0; i < es.n; ++i)
     if (edges & (1u << i)) {
-      A[n] = T(t.edge_a[i]);
-      B[n] = T(t.edge_b[i]);
+      A[n] = T(es.a[i]);
+      B[n] = T(es.b[i]);
       E[n] = T(base[i]);
       ++n;
     }
+  const uint32_t evaluated = es.center_only ? 1 : S;
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       uint8_t m = 0;
-      for (uint32_t s = 0; s < S; ++s) {
-        T dx = T(x * kSubPixel + so[s].x), dy = T(y * kSubPixel + so[s].y);
+      for (uint32_t s = 0; s < evaluated; ++s) {
+        const SampleOffset o = es.center_only ? kCenter : so[s];
+        T dx = T(x * kSubPixel + o.x), dy = T(y * kSubPixel + o.y);
         bool in = true;
         for (int i = 0; i < n; ++i) in &= E[i] + A[i] * dx + B[i] * dy >= 0;
         m |= uint8_t(in) << s;
       }
+      if (es.center_only && m) m = 0xff;
       cov[y][x] &= m;
     }
   }
@@ -90,8 +113,9 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
   const int32_t omin = S == 1 ? 128 : 32, omax = S == 1 ? 128 : 224;
   const uint8_t all = uint8_t((1u << S) - 1);
   const uint8_t smask = uint8_t(ctx.state.sample_mask & all);
-  int64_t bias[3];
-  for (int i = 0; i < 3; ++i) bias[i] = (t.top_left >> i) & 1 ? 0 : -1;
+  const EdgeSet es(t);
+  int64_t bias[4];
+  for (int i = 0; i < es.n; ++i) bias[i] = (es.owns >> i) & 1 ? 0 : -1;
   bool hiz = ctx.hiz_reject_ok && tc.depth_fmt != 0;
 
   Quad batch[kMaxShadeQuads];
@@ -106,10 +130,10 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
       int64_t syl = int64_t(by0) * kSubPixel + omin, syh = int64_t(by1) * kSubPixel + omax;
       uint32_t partial = 0;
       bool reject = false;
-      for (int i = 0; i < 3; ++i) {
-        int64_t A = t.edge_a[i], B = t.edge_b[i];
-        int64_t lo = A * (A > 0 ? sxl : sxh) + B * (B > 0 ? syl : syh) + t.edge_c[i] + bias[i];
-        int64_t hi = A * (A > 0 ? sxh : sxl) + B * (B > 0 ? syh : syl) + t.edge_c[i] + bias[i];
+      for (int i = 0; i < es.n; ++i) {
+        int64_t A = es.a[i], B = es.b[i];
+        int64_t lo = A * (A > 0 ? sxl : sxh) + B * (B > 0 ? syl : syh) + es.c[i] + bias[i];
+        int64_t hi = A * (A > 0 ? sxh : sxl) + B * (B > 0 ? syh : syl) + es.c[i] + bias[i];
         if (hi < 0) { reject = true; break; }
         if (lo < 0) partial |= 1u << i;
       }
@@ -125,17 +149,15 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) cov[y][x] = smask;
       if (partial) {
-        int64_t base[3];
+        int64_t base[4];
         bool fits32 = true;
-        for (int i = 0; i < 3; ++i) {
-          base[i] = int64_t(t.edge_a[i]) * (int64_t(bx0) * kSubPixel) + int64_t(t.edge_b[i]) * (int64_t(by0) * kSubPixel) +
-                    t.edge_c[i] + bias[i];
+        for (int i = 0; i < es.n; ++i) {
+          base[i] = es.a[i] * (int64_t(bx0) * kSubPixel) + es.b[i] * (int64_t(by0) * kSubPixel) + es.c[i] + bias[i];
           // A partial edge crosses the block, so |E| <= (|A| + |B|) * 2 * 8 * 256 there.
-          if ((partial >> i) & 1)
-            fits32 &= std::llabs(int64_t(t.edge_a[i])) + std::llabs(int64_t(t.edge_b[i])) < (int64_t(1) << 18);
+          if ((partial >> i) & 1) fits32 &= std::llabs(es.a[i]) + std::llabs(es.b[i]) < (int64_t(1) << 18);
         }
-        if (fits32) block_coverage<int32_t>(t, base, partial, w, h, S, so, cov);
-        else block_coverage<int64_t>(t, base, partial, w, h, S, so, cov);
+        if (fits32) block_coverage<int32_t>(es, base, partial, w, h, S, so, cov);
+        else block_coverage<int64_t>(es, base, partial, w, h, S, so, cov);
       }
       // Quads are aligned to even pixels (tile origins are multiples of 64).
       for (int32_t qy = by0 & ~1; qy <= by1; qy += 2) {

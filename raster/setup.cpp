@@ -87,6 +87,8 @@ const void* BinSink::last_prim(uint32_t tile) const {
   return b && b->count ? b->entries[b->count - 1].prim : nullptr;
 }
 
+int32_t snap_coord(double v) { return snap(v); }
+
 bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uint32_t* flat_var, int facing,
                     bool cull_faces, bool polygon, BinSink& sink, const float* point) {
   int32_t X[3], Y[3];
@@ -111,15 +113,21 @@ bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uin
     d = -d;
   }
   int32_t x[3] = {X[o[0]], X[o[1]], X[o[2]]}, y[3] = {Y[o[0]], Y[o[1]], Y[o[2]]};
+  const ScreenVertex* v[3] = {&vin[o[0]], &vin[o[1]], &vin[o[2]]};
+  const int64_t box[4] = {std::min({x[0], x[1], x[2]}), std::min({y[0], y[1], y[2]}), std::max({x[0], x[1], x[2]}),
+                          std::max({y[0], y[1], y[2]})};
+  return setup_prim(ctx, x, y, d, v, flat_var, front, polygon, sink, point, box, nullptr);
+}
 
+bool setup_prim(const DrawContext& ctx, const int32_t x[3], const int32_t y[3], int64_t d, const ScreenVertex* const v[3],
+                const uint32_t* flat_var, bool front, bool polygon, BinSink& sink, const float* point,
+                const int64_t box[4], const LineCoverage* line) {
   // Pixel bounds: pixels with a sample position inside the bounding box.
   int32_t omin = ctx.samples == 1 ? 128 : 32, omax = ctx.samples == 1 ? 128 : 224;
-  int64_t xmin = std::min({x[0], x[1], x[2]}), xmax = std::max({x[0], x[1], x[2]});
-  int64_t ymin = std::min({y[0], y[1], y[2]}), ymax = std::max({y[0], y[1], y[2]});
-  int64_t px0 = std::max<int64_t>(ceil_div256(xmin - omax), ctx.clip_x0);
-  int64_t px1 = std::min<int64_t>(floor_div256(xmax - omin), ctx.clip_x1 - 1);
-  int64_t py0 = std::max<int64_t>(ceil_div256(ymin - omax), ctx.clip_y0);
-  int64_t py1 = std::min<int64_t>(floor_div256(ymax - omin), ctx.clip_y1 - 1);
+  int64_t px0 = std::max<int64_t>(ceil_div256(box[0] - omax), ctx.clip_x0);
+  int64_t px1 = std::min<int64_t>(floor_div256(box[2] - omin), ctx.clip_x1 - 1);
+  int64_t py0 = std::max<int64_t>(ceil_div256(box[1] - omax), ctx.clip_y0);
+  int64_t py1 = std::min<int64_t>(floor_div256(box[3] - omin), ctx.clip_y1 - 1);
   if (px0 > px1 || py0 > py1) return false;
 
   uint32_t vc = ctx.varying_count;
@@ -148,13 +156,13 @@ bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uin
   t->point_inv_size = point ? point[2] : 0.0f;
   t->layer = sink.layer;
   t->primitive_id = sink.primitive_id;
+  t->line = line;
   t->inv_area2 = float(1.0 / double(d));
   t->min_px = int32_t(px0);
   t->max_px = int32_t(px1);
   t->min_py = int32_t(py0);
   t->max_py = int32_t(py1);
 
-  const ScreenVertex* v[3] = {&vin[o[0]], &vin[o[1]], &vin[o[2]]};
   // Depth plane and bias (Vulkan "Depth Bias"): m = max(|dz/dx|, |dz/dy|).
   double z0 = v[0]->z, z1 = v[1]->z, z2 = v[2]->z;
   double bias = 0;
@@ -177,6 +185,11 @@ bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uin
   float zlo = float(std::min({z0, z1, z2}) + bias), zhi = float(std::max({z0, z1, z2}) + bias);
   t->zmin = std::clamp(zlo, ctx.depth_min, ctx.depth_max);
   t->zmax = std::clamp(zhi, ctx.depth_min, ctx.depth_max);
+  if (line) {
+    // Line fragments may lie past the ends (t < 0 or > 1): no depth range.
+    t->zmin = ctx.depth_min;
+    t->zmax = ctx.depth_max;
+  }
   for (int i = 0; i < 3; ++i) t->inv_w[i] = float(v[i]->inv_w);
 
   uint32_t* out = t->varyings();
@@ -203,6 +216,15 @@ bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uin
   int32_t tx0 = (int32_t(px0) - g.x0) >> kTileShift, tx1 = (int32_t(px1) - g.x0) >> kTileShift;
   int32_t ty0 = (int32_t(py0) - g.y0) >> kTileShift, ty1 = (int32_t(py1) - g.y0) >> kTileShift;
   bool test_edges = tx1 > tx0 && ty1 > ty0;
+  // The edges that bound the coverage: a line's own, else the triangle's.
+  int64_t ea[4], eb[4], ec[4];
+  const int ne = line ? 4 : 3;
+  const uint8_t owns = line ? line->owns : t->top_left;
+  for (int i = 0; i < ne; ++i) {
+    ea[i] = line ? line->a[i] : t->edge_a[i];
+    eb[i] = line ? line->b[i] : t->edge_b[i];
+    ec[i] = line ? line->c[i] : t->edge_c[i];
+  }
   for (int32_t ty = ty0; ty <= ty1; ++ty) {
     for (int32_t tx = tx0; tx <= tx1; ++tx) {
       if (test_edges) {
@@ -211,16 +233,15 @@ bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uin
         int64_t sx1 = sx0 + (kTileSize - 1) * kSubPixel + (omax - omin);
         int64_t sy1 = sy0 + (kTileSize - 1) * kSubPixel + (omax - omin);
         bool out_of_tile = false;
-        for (int i = 0; i < 3 && !out_of_tile; ++i) {
-          int64_t e = int64_t(t->edge_a[i]) * (t->edge_a[i] > 0 ? sx1 : sx0) +
-                      int64_t(t->edge_b[i]) * (t->edge_b[i] > 0 ? sy1 : sy0) + t->edge_c[i];
-          if (e < 0 || (e == 0 && !(t->top_left & (1u << i)))) out_of_tile = true;
+        for (int i = 0; i < ne && !out_of_tile; ++i) {
+          int64_t e = ea[i] * (ea[i] > 0 ? sx1 : sx0) + eb[i] * (eb[i] > 0 ? sy1 : sy0) + ec[i];
+          if (e < 0 || (e == 0 && !(owns & (1u << i)))) out_of_tile = true;
         }
         if (out_of_tile) continue;
       }
       const uint32_t tile = uint32_t(ty) * g.cols + uint32_t(tx);
       uint8_t flags = ctx.must_run ? kMustRun : 0;
-      if (ctx.opaque) {
+      if (ctx.opaque && !line) {
         // The tile's pixels inside the render area; the draw's clip rectangle must hold them all.
         const int32_t rx0 = std::max(g.x0 + tx * kTileSize, g.area_x0), ry0 = std::max(g.y0 + ty * kTileSize, g.area_y0);
         const int32_t rx1 = std::min(g.x0 + (tx + 1) * kTileSize, g.area_x1) - 1;
@@ -230,7 +251,8 @@ bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uin
                              int64_t(rx1) * kSubPixel + omax, int64_t(ry1) * kSubPixel + omax};
           const auto* prev = static_cast<const TrianglePrim*>(sink.last_prim(tile));
           if (covers(*t, r)) flags |= kCoversTile;
-          else if (prev && prev->kind == PrimKind::Triangle && prev->ctx == &ctx && pair_covers(*prev, *t, r))
+          else if (prev && prev->kind == PrimKind::Triangle && prev->ctx == &ctx && !prev->line &&
+                   pair_covers(*prev, *t, r))
             flags |= kCoversTileWithPrevious;
         }
       }

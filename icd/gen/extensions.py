@@ -17,6 +17,7 @@ DEVICE = [
     "VK_EXT_depth_clip_enable",
     "VK_EXT_graphics_pipeline_library",
     "VK_EXT_index_type_uint8",
+    "VK_EXT_line_rasterization",
     "VK_EXT_memory_budget",
     "VK_EXT_provoking_vertex",
     "VK_EXT_robustness2",

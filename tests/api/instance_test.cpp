@@ -107,7 +107,7 @@ TEST_F(VkTest, ReportedFeaturesMatchImplementation) {
   EXPECT_TRUE(f2.features.fillModeNonSolid);
   EXPECT_TRUE(f13.dynamicRendering);
   EXPECT_TRUE(f2.features.shaderCullDistance);  // raster_ext_test CullDistance
-  EXPECT_FALSE(f2.features.wideLines);
+  EXPECT_TRUE(f2.features.wideLines);  // render_line_test
 }
 
 TEST(DeviceCreation, UnsupportedFeatureIsRejected) {
@@ -123,7 +123,7 @@ TEST(DeviceCreation, UnsupportedFeatureIsRejected) {
   float prio = 1.0f;
   VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO, nullptr, 0, 0, 1, &prio};
   VkPhysicalDeviceFeatures f{};
-  f.wideLines = VK_TRUE;  // not implemented
+  f.sparseBinding = VK_TRUE;  // not implemented
   VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   dci.queueCreateInfoCount = 1;
   dci.pQueueCreateInfos = &qci;

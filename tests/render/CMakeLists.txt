@@ -18,3 +18,5 @@ target_compile_definitions(render_simd_width_test PRIVATE
 add_dependencies(render_simd_width_test mosaic_icd mosaic_bench_shaders mosaic_api_test_shaders)
 mosaic_add_test(NAME render_anisotropy_test SOURCES anisotropy_test.cpp LIBS mosaic_scenes mosaic_imagediff)
 add_dependencies(render_anisotropy_test mosaic_icd)
+mosaic_add_test(NAME render_line_test SOURCES line_test.cpp LIBS mosaic_scenes mosaic_imagediff)
+add_dependencies(render_line_test mosaic_icd)

@@ -238,7 +238,16 @@ SceneResult SceneRunner::render(const Scene& sc) {
   rs.polygonMode = sc.polygon_mode;
   rs.cullMode = sc.cull;
   rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
-  rs.lineWidth = 1.0f;
+  rs.lineWidth = sc.dynamic_line_width ? 1.0f : sc.line_width;
+  VkPipelineRasterizationLineStateCreateInfoEXT line_state{
+      VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_LINE_STATE_CREATE_INFO_EXT};
+  if (sc.line_mode) {
+    line_state.lineRasterizationMode = *sc.line_mode;
+    rs.pNext = &line_state;
+  }
+  const VkDynamicState line_width_state = VK_DYNAMIC_STATE_LINE_WIDTH;
+  VkPipelineDynamicStateCreateInfo dyn{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO, nullptr, 0, 1,
+                                       &line_width_state};
   rs.depthClampEnable = sc.depth_clamp;
   rs.depthBiasEnable = sc.depth_bias;
   rs.depthBiasConstantFactor = sc.depth_bias_constant;
@@ -290,6 +299,7 @@ SceneResult SceneRunner::render(const Scene& sc) {
   gpci.pMultisampleState = &ms;
   gpci.pDepthStencilState = &ds;
   gpci.pColorBlendState = &cb_state;
+  gpci.pDynamicState = sc.dynamic_line_width ? &dyn : nullptr;
   gpci.layout = layout;
   gpci.renderPass = pass;
   VkPipeline pipeline = VK_NULL_HANDLE;
@@ -424,6 +434,7 @@ SceneResult SceneRunner::render(const Scene& sc) {
       vkCmdBeginRendering(cb, &ri);
     }
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    if (sc.dynamic_line_width) vkCmdSetLineWidth(cb, sc.line_width);
     if (set) vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
     draw(cb);
     if (!sc.dynamic_rendering) {

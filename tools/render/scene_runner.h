@@ -5,6 +5,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,10 @@ struct Scene {
   float clear_depth = 1.0f;
   float min_sample_shading = 0;       // > 0: sample shading on (sampleRateShading)
   bool alpha_to_one = false;          // alphaToOne
+  float line_width = 1.0f;            // != 1: wideLines
+  bool dynamic_line_width = false;    // VK_DYNAMIC_STATE_LINE_WIDTH, set to line_width before the draw
+  // VK_EXT_line_rasterization's mode (VkPipelineRasterizationLineStateCreateInfoEXT); nullopt: none chained.
+  std::optional<VkLineRasterizationModeEXT> line_mode;
   int32_t vertex_offset = 0;          // of indexed draws
   uint32_t first_instance = 0;
   std::vector<uint8_t> uniforms;      // set 0 binding 0 uniform buffer, vertex and fragment; empty: none

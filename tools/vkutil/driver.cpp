@@ -97,10 +97,23 @@ Driver::Driver(const std::string& icd_manifest, bool validation) {
   VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &f13};
   VkPhysicalDeviceVulkan11Features f11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES, &f12};
   VkPhysicalDeviceFeatures2 have{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f11};
+  // VK_EXT_line_rasterization where the driver has it, so scenes may pick a line mode.
+  const char* line_ext = VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME;
+  uint32_t ext_count = 0;
+  vkEnumerateDeviceExtensionProperties(physical, nullptr, &ext_count, nullptr);
+  std::vector<VkExtensionProperties> exts(ext_count);
+  vkEnumerateDeviceExtensionProperties(physical, nullptr, &ext_count, exts.data());
+  bool lines = false;
+  for (const VkExtensionProperties& e : exts) lines |= std::strcmp(e.extensionName, line_ext) == 0;
+  VkPhysicalDeviceLineRasterizationFeaturesEXT line_features{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_LINE_RASTERIZATION_FEATURES_EXT, f13.pNext};
+  if (lines) f13.pNext = &line_features;
   vkGetPhysicalDeviceFeatures2(physical, &have);
   VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &have};
   dci.queueCreateInfoCount = 1;
   dci.pQueueCreateInfos = &qci;
+  dci.enabledExtensionCount = lines ? 1 : 0;
+  dci.ppEnabledExtensionNames = &line_ext;
   if (vkCreateDevice(physical, &dci, nullptr, &device) != VK_SUCCESS) {
     error = "vkCreateDevice failed";
     device = VK_NULL_HANDLE;
