@@ -137,9 +137,9 @@ void fill_limits(VkPhysicalDeviceLimits& l) {
   // 1/8 is drawn at its size (to the sub-pixel grid).
   l.pointSizeGranularity = 0.125f;
   l.lineWidthGranularity = raster::kLineWidthGranularity;
-  // Default lines are the non-strict parallelograms (rectangles only with
-  // VK_LINE_RASTERIZATION_MODE_RECTANGULAR_EXT).
-  l.strictLines = VK_FALSE;
+  // Default lines are the rectangles of VK_LINE_RASTERIZATION_MODE_RECTANGULAR_EXT
+  // (raster/line_setup.cpp; tests/raster/line_test.cpp, tests/render/line_test.cpp).
+  l.strictLines = VK_TRUE;
   l.standardSampleLocations = VK_TRUE;
   l.optimalBufferCopyOffsetAlignment = 16;
   l.optimalBufferCopyRowPitchAlignment = 16;

@@ -71,8 +71,8 @@ enum class Topology : uint8_t {
 };
 enum class CullMode : uint8_t { None = 0, Front = 1, Back = 2, FrontAndBack = 3 };
 enum class PolygonMode : uint8_t { Fill, Line, Point };
-// VkLineRasterizationModeEXT: Default is the non-strict parallelogram;
-// Rectangular the strict rectangle; Bresenham the diamond-exit rule.
+// VkLineRasterizationModeEXT: Default and Rectangular are the strict
+// rectangle (strictLines); Bresenham the diamond-exit rule.
 enum class LineMode : uint8_t { Default, Rectangular, Bresenham };
 // Line rasterization state, one struct so that it can become dynamic as a
 // whole (VK_EXT_line_rasterization, VK_EXT_extended_dynamic_state3).

@@ -2,10 +2,9 @@
 // rasterization mode as four exact edge functions on the snapped end points,
 // and one interpolation triangle whose barycentrics give the spec's
 // t = (p - a).(b - a) / |b - a|^2 for every mode.
-//  - Default (non-strict): the parallelogram with the end points offset by
-//    w/2 along the minor axis (x-major when |dx| >= |dy|).
-//  - Rectangular: the rectangle of width w centred on the segment (the
-//    offset, normal to it, is snapped once, so the sides stay parallel).
+//  - Rectangular, and Default (strictLines): the rectangle of width w
+//    centred on the segment (the offset, normal to it, is snapped once, so
+//    the sides stay parallel).
 //  - Bresenham: the diamond-exit rule. Its fragments are those between the
 //    segment's two lines at +-w/2 along the minor axis (w rounded to an
 //    integer), where the top-left rule on those lines is exactly the spec's
@@ -116,14 +115,14 @@ bool setup_line(const DrawContext& ctx, const ScreenVertex& va, const ScreenVert
   const bool x_major = std::llabs(dx) >= std::llabs(dy);
   // The offset o of the sides: a - o -> b - o and b + o -> a + o.
   int64_t ox = 0, oy = 0;
-  if (ls.mode == LineMode::Rectangular) {
+  if (ls.mode != LineMode::Bresenham) {
     const double len = std::sqrt(double(dx) * double(dx) + double(dy) * double(dy));
     const double h = double(w) * 0.5 * double(kSubPixel) / len;
     ox = int64_t(std::nearbyint(-double(dy) * h));
     oy = int64_t(std::nearbyint(double(dx) * h));
   } else {
-    const double width = ls.mode == LineMode::Bresenham ? std::max(1.0, std::floor(double(w) + 0.5)) : double(w);
-    const int64_t h = int64_t(std::nearbyint(width * 0.5 * double(kSubPixel)));
+    // Bresenham: the integer width's half along the minor axis (x-major when |dx| >= |dy|).
+    const int64_t h = int64_t(std::max(1.0, std::floor(double(w) + 0.5))) * (kSubPixel / 2);
     (x_major ? oy : ox) = h;
   }
   const int64_t qx[4] = {ax - ox, bx - ox, bx + ox, ax + ox}, qy[4] = {ay - oy, by - oy, by + oy, ay + oy};

@@ -3,8 +3,8 @@
 // sample position, 1x and 4x), Bresenham lines against the spec's
 // diamond-exit rule (written here as a Liang-Barsky clip of the perturbed
 // segment against the open diamond, with a concrete eps = 2^-20 pixel, in
-// exact integers), default lines against the parallelogram, and the
-// interpolated t = (p - a).(b - a) / |b - a|^2 of every mode.
+// exact integers), default lines (strictLines) against rectangular ones, and
+// the interpolated t = (p - a).(b - a) / |b - a|^2 of every mode.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -104,32 +104,14 @@ TEST(Lines, RectangularCoverageIsTheRectangle) {
   EXPECT_GT(compared, 38u * 2 * 3 * 4096 * 9 / 10);
 }
 
-TEST(Lines, DefaultLinesAreParallelogramsOfTheWidth) {
+// strictLines: default lines are the rectangular ones, sample for sample.
+TEST(Lines, DefaultLinesAreRectangular) {
   ThreadPool pool(2);
-  size_t inside = 0;
-  for (float w : {1.0f, 2.5f, 7.0f})
-    for (const Seg& l : segments()) {
-      std::vector<float> got = draw_line(pool, l, LineMode::Default, w, 1);
-      const double dx = l.bx - l.ax, dy = l.by - l.ay;
-      const bool x_major = std::fabs(dx) >= std::fabs(dy);
-      for (uint32_t y = 0; y < kSize; ++y)
-        for (uint32_t x = 0; x < kSize; ++x) {
-          const double px = x + 0.5, py = y + 0.5;
-          // Along the major axis between the ends; along the minor axis
-          // within w/2 of the segment.
-          const double major = x_major ? px : py, ma = x_major ? l.ax : l.ay, mb = x_major ? l.bx : l.by;
-          const double minor = x_major ? py : px, na = x_major ? l.ay : l.ax, nb = x_major ? l.by : l.bx;
-          const double t = (major - ma) / (mb - ma);
-          const int a = classify(major, std::min(ma, mb), std::max(ma, mb), 0.01);
-          const int c = classify(minor - (na + t * (nb - na)), -w / 2.0, w / 2.0, 0.01);
-          const int want = a == 0 || c == 0 ? 0 : a == 1 && c == 1 ? 1 : -1;
-          if (want < 0) continue;
-          inside += want;
-          ASSERT_EQ(got[y * kSize + x], float(want)) << "line " << l.ax << "," << l.ay << " -> " << l.bx << ","
-                                                      << l.by << " width " << w << " pixel " << x << "," << y;
-        }
-    }
-  EXPECT_GT(inside, 5000u);
+  for (uint32_t samples : {1u, 4u})
+    for (float w : {1.0f, 2.5f, 7.0f})
+      for (const Seg& l : segments())
+        ASSERT_EQ(draw_line(pool, l, LineMode::Default, w, samples), draw_line(pool, l, LineMode::Rectangular, w, samples))
+            << "line " << l.ax << "," << l.ay << " -> " << l.bx << "," << l.by << " width " << w;
 }
 
 // The diamond-exit rule for fragment (px, py) and the segment a -> b, both

@@ -2,9 +2,11 @@
 // (wideLines; static and dynamic width) against lavapipe, one constant colour
 // so that a differing pixel is a coverage difference. Segments at many angles:
 // horizontal, vertical and 45 degrees on pixel centres and on pixel borders,
-// and a fan with sub-pixel end points. The budgets (differing pixels) are
-// measured and explained per mode below; tests/raster/line_test.cpp checks
-// the exact rules against expectations computed there.
+// and a fan with sub-pixel end points. Both drivers snap end points to 1/256
+// pixel and follow the same rules (rectangles with the offset snapped once;
+// the diamond-exit rule), so the images must be identical: no pixel budget.
+// tests/raster/line_test.cpp checks the rules themselves against
+// expectations computed there.
 #include <cmath>
 
 #include "render/render_fixture.h"
@@ -50,47 +52,40 @@ Scene line_scene(float width, std::optional<VkLineRasterizationModeEXT> mode) {
 
 }  // namespace
 
-// Rectangular lines: both drivers draw the rectangle centred on the segment
-// with its offset snapped once to 1/256 pixel.
 TEST_F(Render, RectangularLines) {
   for (float w : {1.0f, 2.5f, 7.0f}) {
     const std::string name = "lines-rectangular-" + std::to_string(w);
-    diff::CompareResult r = compare(name.c_str(), line_scene(w, VK_LINE_RASTERIZATION_MODE_RECTANGULAR_EXT), {});
-    std::printf("%s: %llu pixels differ\n", name.c_str(), (unsigned long long)r.differing_pixels);
+    compare(name.c_str(), line_scene(w, VK_LINE_RASTERIZATION_MODE_RECTANGULAR_EXT), {0.0, 0.0});
   }
 }
 
 TEST_F(Render, BresenhamLines) {
   for (float w : {1.0f, 2.5f, 7.0f}) {
     const std::string name = "lines-bresenham-" + std::to_string(w);
-    diff::CompareResult r = compare(name.c_str(), line_scene(w, VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT), {});
-    std::printf("%s: %llu pixels differ\n", name.c_str(), (unsigned long long)r.differing_pixels);
+    compare(name.c_str(), line_scene(w, VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT), {0.0, 0.0});
   }
 }
 
+// strictLines on both: default lines are the rectangular ones.
 TEST_F(Render, DefaultWideLines) {
   for (float w : {1.0f, 2.5f, 7.0f}) {
     const std::string name = "lines-default-" + std::to_string(w);
-    diff::CompareResult r = compare(name.c_str(), line_scene(w, std::nullopt), {});
-    std::printf("%s: %llu pixels differ\n", name.c_str(), (unsigned long long)r.differing_pixels);
+    compare(name.c_str(), line_scene(w, std::nullopt), {0.0, 0.0});
     Scene dyn = line_scene(w, std::nullopt);
     dyn.dynamic_line_width = true;
-    diff::CompareResult rd = compare((name + "-dynamic").c_str(), dyn, {});
-    std::printf("%s-dynamic: %llu pixels differ\n", name.c_str(), (unsigned long long)rd.differing_pixels);
+    compare((name + "-dynamic").c_str(), dyn, {0.0, 0.0});
   }
 }
 
 TEST_F(Render, MultisampledRectangularLines) {
   Scene s = line_scene(2.5f, VK_LINE_RASTERIZATION_MODE_RECTANGULAR_EXT);
   s.samples = VK_SAMPLE_COUNT_4_BIT;
-  diff::CompareResult r = compare("lines-rectangular-msaa", s, {});
-  std::printf("msaa: %llu pixels differ\n", (unsigned long long)r.differing_pixels);
+  compare("lines-rectangular-msaa", s, {0.0, 0.0});
 }
 
 TEST_F(Render, PolygonModeLineWide) {
   Scene s = lit_sphere_scene(VK_SAMPLE_COUNT_1_BIT);
   s.polygon_mode = VK_POLYGON_MODE_LINE;
   s.line_width = 2.5f;
-  diff::CompareResult r = compare("polygon-line-wide", s, {});
-  std::printf("polygon: %llu pixels differ\n", (unsigned long long)r.differing_pixels);
+  compare("polygon-line-wide", s, {});
 }
