@@ -246,9 +246,12 @@ TEST(Pipeline, PointsAndLines) {
   for (int x = 2; x < 12; ++x) EXPECT_EQ(h[4 * 16 + x], 1.0f) << x;
   for (int y = 6; y < 14; ++y) EXPECT_EQ(h[y * 16 + 9], 1.0f) << y;
 
-  // A diagonal line strip: one pixel per column it crosses (x-major), no gaps or doubles.
+  // A diagonal Bresenham line strip: one pixel per column it crosses
+  // (x-major), no gaps or doubles (default lines are rectangles, which may
+  // cover two pixels of a column: tests/raster/line_test.cpp).
   TestDraw s(32, 32);
   s.state.topology = Topology::LineStrip;
+  s.state.line.mode = LineMode::Bresenham;
   s.add(1.5, 1.5, 0.5f, 1); s.add(30.5, 10.5, 0.5f, 1); s.add(10.5, 30.5, 0.5f, 1);
   h = hits(pool, {&s}, 32, 32);
   for (float v : h) EXPECT_LE(v, 1.0f);
