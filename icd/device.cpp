@@ -1,6 +1,7 @@
 // vkCreateDevice / vkDestroyDevice, queues and private data.
 #include "icd/device.h"
 
+#include "icd/dynamic_state.h"
 #include "icd/physical_device.h"
 #include "icd/watchdog.h"
 
@@ -30,6 +31,10 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateDevice(VkPhysicalDevice physicalDevi
     if (pv->transformFeedbackPreservesProvokingVertex)
       MOSAIC_FAIL(VK_ERROR_FEATURE_NOT_PRESENT,
                   "vkCreateDevice: feature transformFeedbackPreservesProvokingVertex not supported");
+  if (auto* e3 = find_in_chain<VkPhysicalDeviceExtendedDynamicState3FeaturesEXT>(
+          pCreateInfo->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTENDED_DYNAMIC_STATE_3_FEATURES_EXT))
+    if (const char* f = unsupported_extended_dynamic_state3_feature(*e3))
+      MOSAIC_FAIL(VK_ERROR_FEATURE_NOT_PRESENT, "vkCreateDevice: feature %s not supported", f);
   for (uint32_t i = 0; i < pCreateInfo->queueCreateInfoCount; ++i) {
     const VkDeviceQueueCreateInfo& q = pCreateInfo->pQueueCreateInfos[i];
     if (q.queueFamilyIndex != 0 || q.queueCount > Device::kMaxQueues)

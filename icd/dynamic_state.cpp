@@ -1,8 +1,11 @@
-// vkCmdSet* for every dynamic state of Vulkan 1.3 core, and the mapping of
-// dynamic states to DrawState groups.
+// vkCmdSet* for every dynamic state of Vulkan 1.3 core and the implemented ones
+// of VK_EXT_extended_dynamic_state3, and the mapping of dynamic states to
+// DrawState groups.
 #include "icd/dynamic_state.h"
 
+#include <algorithm>
 #include <bit>
+#include <cstddef>
 
 #include "icd/command_buffer.h"
 
@@ -10,7 +13,7 @@ using namespace mosaic;
 
 namespace mosaic {
 
-uint32_t dynamic_bit(VkDynamicState s) {
+uint64_t dynamic_bit(VkDynamicState s) {
   switch (s) {
     case VK_DYNAMIC_STATE_VIEWPORT: return kDynViewport;
     case VK_DYNAMIC_STATE_VIEWPORT_WITH_COUNT: return kDynViewport;
@@ -36,25 +39,44 @@ uint32_t dynamic_bit(VkDynamicState s) {
     case VK_DYNAMIC_STATE_RASTERIZER_DISCARD_ENABLE: return kDynRasterizerDiscard;
     case VK_DYNAMIC_STATE_DEPTH_BIAS_ENABLE: return kDynDepthBiasEnable;
     case VK_DYNAMIC_STATE_PRIMITIVE_RESTART_ENABLE: return kDynPrimitiveRestart;
+    case VK_DYNAMIC_STATE_TESSELLATION_DOMAIN_ORIGIN_EXT: return kDynTessellationDomainOrigin;
+    case VK_DYNAMIC_STATE_DEPTH_CLAMP_ENABLE_EXT: return kDynDepthClampEnable;
+    case VK_DYNAMIC_STATE_POLYGON_MODE_EXT: return kDynPolygonMode;
+    case VK_DYNAMIC_STATE_RASTERIZATION_SAMPLES_EXT: return kDynRasterizationSamples;
+    case VK_DYNAMIC_STATE_SAMPLE_MASK_EXT: return kDynSampleMask;
+    case VK_DYNAMIC_STATE_ALPHA_TO_COVERAGE_ENABLE_EXT: return kDynAlphaToCoverageEnable;
+    case VK_DYNAMIC_STATE_ALPHA_TO_ONE_ENABLE_EXT: return kDynAlphaToOneEnable;
+    case VK_DYNAMIC_STATE_LOGIC_OP_ENABLE_EXT: return kDynLogicOpEnable;
+    case VK_DYNAMIC_STATE_COLOR_BLEND_ENABLE_EXT: return kDynColorBlendEnable;
+    case VK_DYNAMIC_STATE_COLOR_BLEND_EQUATION_EXT: return kDynColorBlendEquation;
+    case VK_DYNAMIC_STATE_COLOR_WRITE_MASK_EXT: return kDynColorWriteMask;
+    case VK_DYNAMIC_STATE_DEPTH_CLIP_ENABLE_EXT: return kDynDepthClipEnable;
+    case VK_DYNAMIC_STATE_PROVOKING_VERTEX_MODE_EXT: return kDynProvokingVertexMode;
     default: return 0;
   }
 }
 
-uint32_t dynamic_part_mask(VkGraphicsPipelineLibraryFlagsEXT parts) {
-  constexpr uint32_t kVertexInput = kDynTopology | kDynVertexStride | kDynPrimitiveRestart;
-  constexpr uint32_t kPreRasterization = kDynViewport | kDynScissor | kDynLineWidth | kDynDepthBias | kDynCullMode |
-                                         kDynFrontFace | kDynRasterizerDiscard | kDynDepthBiasEnable;
-  constexpr uint32_t kFragmentShader = kDynDepthBounds | kDynStencilCompareMask | kDynStencilWriteMask |
+uint64_t dynamic_part_mask(VkGraphicsPipelineLibraryFlagsEXT parts) {
+  constexpr uint64_t kVertexInput = kDynTopology | kDynVertexStride | kDynPrimitiveRestart;
+  constexpr uint64_t kPreRasterization = kDynViewport | kDynScissor | kDynLineWidth | kDynDepthBias | kDynCullMode |
+                                         kDynFrontFace | kDynRasterizerDiscard | kDynDepthBiasEnable |
+                                         kDynTessellationDomainOrigin | kDynDepthClampEnable | kDynPolygonMode |
+                                         kDynDepthClipEnable | kDynProvokingVertexMode;
+  constexpr uint64_t kFragmentShader = kDynDepthBounds | kDynStencilCompareMask | kDynStencilWriteMask |
                                        kDynStencilReference | kDynDepthTestEnable | kDynDepthWriteEnable |
                                        kDynDepthCompareOp | kDynDepthBoundsTestEnable | kDynStencilTestEnable |
                                        kDynStencilOp;
-  constexpr uint32_t kFragmentOutput = kDynBlendConstants;
+  // The multisample state's members are Mosaic's fragment output fields
+  // (icd/graphics_state.cpp), so their dynamic states are placed there too.
+  constexpr uint64_t kFragmentOutput = kDynBlendConstants | kDynRasterizationSamples | kDynSampleMask |
+                                       kDynAlphaToCoverageEnable | kDynAlphaToOneEnable | kDynLogicOpEnable |
+                                       kDynColorBlendEnable | kDynColorBlendEquation | kDynColorWriteMask;
   // Every group in exactly one part: a new DynamicBit must be placed here.
-  constexpr uint32_t kAll = kVertexInput | kPreRasterization | kFragmentShader | kFragmentOutput;
-  static_assert(kAll == (kDynPrimitiveRestart << 1) - 1 &&
+  constexpr uint64_t kAll = kVertexInput | kPreRasterization | kFragmentShader | kFragmentOutput;
+  static_assert(kAll == (kDynLast << 1) - 1 &&
                 std::popcount(kAll) == std::popcount(kVertexInput) + std::popcount(kPreRasterization) +
                                            std::popcount(kFragmentShader) + std::popcount(kFragmentOutput));
-  uint32_t m = 0;
+  uint64_t m = 0;
   if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_VERTEX_INPUT_INTERFACE_BIT_EXT) m |= kVertexInput;
   if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT) m |= kPreRasterization;
   if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT) m |= kFragmentShader;
@@ -62,7 +84,7 @@ uint32_t dynamic_part_mask(VkGraphicsPipelineLibraryFlagsEXT parts) {
   return m;
 }
 
-void copy_dynamic(uint32_t m, const raster::DrawState& f, raster::DrawState& t) {
+void copy_dynamic(uint64_t m, const raster::DrawState& f, raster::DrawState& t) {
   if (m & kDynViewport) t.viewport = f.viewport;
   if (m & kDynScissor) t.scissor = f.scissor;
   if (m & kDynLineWidth) t.line_width = f.line_width;
@@ -100,6 +122,66 @@ void copy_dynamic(uint32_t m, const raster::DrawState& f, raster::DrawState& t) 
   if (m & kDynRasterizerDiscard) t.rasterizer_discard = f.rasterizer_discard;
   if (m & kDynDepthBiasEnable) t.depth_bias_enable = f.depth_bias_enable;
   if (m & kDynPrimitiveRestart) t.primitive_restart = f.primitive_restart;
+  if (m & kDynTessellationDomainOrigin) t.tessellation.mode.lower_left_origin = f.tessellation.mode.lower_left_origin;
+  if (m & kDynDepthClampEnable) t.depth_clamp = f.depth_clamp;
+  if (m & kDynPolygonMode) t.polygon_mode = f.polygon_mode;
+  if (m & kDynRasterizationSamples) t.rasterization_samples = f.rasterization_samples;
+  if (m & kDynSampleMask) t.sample_mask = f.sample_mask;
+  if (m & kDynAlphaToCoverageEnable) t.alpha_to_coverage = f.alpha_to_coverage;
+  if (m & kDynAlphaToOneEnable) t.alpha_to_one = f.alpha_to_one;
+  if (m & kDynLogicOpEnable) t.logic_op_enable = f.logic_op_enable;
+  for (uint32_t a = 0; a < raster::kMaxColorAttachments; ++a) {
+    const raster::BlendAttachment& fb = f.blend[a];
+    raster::BlendAttachment& tb = t.blend[a];
+    if (m & kDynColorBlendEnable) tb.enable = fb.enable;
+    if (m & kDynColorBlendEquation) {
+      tb.src_color = fb.src_color, tb.dst_color = fb.dst_color, tb.color_op = fb.color_op;
+      tb.src_alpha = fb.src_alpha, tb.dst_alpha = fb.dst_alpha, tb.alpha_op = fb.alpha_op;
+    }
+    if (m & kDynColorWriteMask) tb.write_mask = fb.write_mask;
+  }
+  if (m & kDynDepthClipEnable) {
+    t.depth_clip = f.depth_clip;
+    t.depth_clip_follows_clamp = false;  // set by the command buffer, not derived from the clamp
+  }
+  if (m & kDynProvokingVertexMode) t.provoking_vertex_last = f.provoking_vertex_last;
+}
+
+void extended_dynamic_state3_features(VkPhysicalDeviceExtendedDynamicState3FeaturesEXT& f) {
+  // Each is a DrawState field the engine reads per draw (tests/api/dynamic_state3_test.cpp).
+  f.extendedDynamicState3TessellationDomainOrigin = VK_TRUE;
+  f.extendedDynamicState3DepthClampEnable = VK_TRUE;
+  f.extendedDynamicState3PolygonMode = VK_TRUE;
+  f.extendedDynamicState3RasterizationSamples = VK_TRUE;
+  f.extendedDynamicState3SampleMask = VK_TRUE;
+  f.extendedDynamicState3AlphaToCoverageEnable = VK_TRUE;
+  f.extendedDynamicState3AlphaToOneEnable = VK_TRUE;
+  f.extendedDynamicState3LogicOpEnable = VK_TRUE;
+  f.extendedDynamicState3ColorBlendEnable = VK_TRUE;
+  f.extendedDynamicState3ColorBlendEquation = VK_TRUE;
+  f.extendedDynamicState3ColorWriteMask = VK_TRUE;
+  f.extendedDynamicState3DepthClipEnable = VK_TRUE;
+  f.extendedDynamicState3ProvokingVertexMode = VK_TRUE;
+}
+
+const char* unsupported_extended_dynamic_state3_feature(const VkPhysicalDeviceExtendedDynamicState3FeaturesEXT& asked) {
+  VkPhysicalDeviceExtendedDynamicState3FeaturesEXT have{};
+  extended_dynamic_state3_features(have);
+#define MOSAIC_EDS3(m) \
+  if (asked.extendedDynamicState3##m && !have.extendedDynamicState3##m) return "extendedDynamicState3" #m;
+  MOSAIC_EDS3(TessellationDomainOrigin) MOSAIC_EDS3(DepthClampEnable) MOSAIC_EDS3(PolygonMode)
+  MOSAIC_EDS3(RasterizationSamples) MOSAIC_EDS3(SampleMask) MOSAIC_EDS3(AlphaToCoverageEnable)
+  MOSAIC_EDS3(AlphaToOneEnable) MOSAIC_EDS3(LogicOpEnable) MOSAIC_EDS3(ColorBlendEnable)
+  MOSAIC_EDS3(ColorBlendEquation) MOSAIC_EDS3(ColorWriteMask) MOSAIC_EDS3(ColorBlendAdvanced)
+  MOSAIC_EDS3(RasterizationStream) MOSAIC_EDS3(ConservativeRasterizationMode)
+  MOSAIC_EDS3(ExtraPrimitiveOverestimationSize) MOSAIC_EDS3(DepthClipEnable) MOSAIC_EDS3(SampleLocationsEnable)
+  MOSAIC_EDS3(ProvokingVertexMode) MOSAIC_EDS3(LineRasterizationMode) MOSAIC_EDS3(LineStippleEnable)
+  MOSAIC_EDS3(DepthClipNegativeOneToOne) MOSAIC_EDS3(ViewportWScalingEnable) MOSAIC_EDS3(ViewportSwizzle)
+  MOSAIC_EDS3(CoverageToColorEnable) MOSAIC_EDS3(CoverageToColorLocation) MOSAIC_EDS3(CoverageModulationMode)
+  MOSAIC_EDS3(CoverageModulationTableEnable) MOSAIC_EDS3(CoverageModulationTable) MOSAIC_EDS3(CoverageReductionMode)
+  MOSAIC_EDS3(RepresentativeFragmentTestEnable) MOSAIC_EDS3(ShadingRateImageEnable)
+#undef MOSAIC_EDS3
+  return nullptr;
 }
 
 }  // namespace mosaic
@@ -222,4 +304,79 @@ VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetDepthBiasEnable(VkCommandBuffer cb, VkBo
 }
 VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetPrimitiveRestartEnable(VkCommandBuffer cb, VkBool32 e) {
   record_set(cb, [e](raster::DrawState& s) { s.primitive_restart = e; });
+}
+
+// VK_EXT_extended_dynamic_state3.
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetTessellationDomainOriginEXT(VkCommandBuffer cb, VkTessellationDomainOrigin o) {
+  record_set(cb, [o](raster::DrawState& s) {
+    s.tessellation.mode.lower_left_origin = o == VK_TESSELLATION_DOMAIN_ORIGIN_LOWER_LEFT;
+  });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetDepthClampEnableEXT(VkCommandBuffer cb, VkBool32 e) {
+  record_set(cb, [e](raster::DrawState& s) { s.depth_clamp = e; });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetPolygonModeEXT(VkCommandBuffer cb, VkPolygonMode m) {
+  if (m > VK_POLYGON_MODE_POINT) return;  // FILL_RECTANGLE_NV is not supported
+  record_set(cb, [m](raster::DrawState& s) { s.polygon_mode = raster::PolygonMode(m); });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetRasterizationSamplesEXT(VkCommandBuffer cb, VkSampleCountFlagBits n) {
+  record_set(cb, [n](raster::DrawState& s) { s.rasterization_samples = uint32_t(n); });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetSampleMaskEXT(VkCommandBuffer cb, VkSampleCountFlagBits, const VkSampleMask* m) {
+  if (!m) return;
+  const uint32_t mask = m[0];  // at most 4 samples: the first word holds them all
+  record_set(cb, [mask](raster::DrawState& s) { s.sample_mask = mask; });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetAlphaToCoverageEnableEXT(VkCommandBuffer cb, VkBool32 e) {
+  record_set(cb, [e](raster::DrawState& s) { s.alpha_to_coverage = e; });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetAlphaToOneEnableEXT(VkCommandBuffer cb, VkBool32 e) {
+  record_set(cb, [e](raster::DrawState& s) { s.alpha_to_one = e; });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetLogicOpEnableEXT(VkCommandBuffer cb, VkBool32 e) {
+  record_set(cb, [e](raster::DrawState& s) { s.logic_op_enable = e; });
+}
+
+namespace {
+
+// The per-attachment blend commands: values for attachments first .. first +
+// count - 1, copied into the command (the caller's array need not outlive it).
+template <class T, class Apply>
+void record_per_attachment(VkCommandBuffer commandBuffer, uint32_t first, uint32_t count, const T* values, Apply apply) {
+  if (!values || first >= raster::kMaxColorAttachments) return;
+  count = std::min(count, raster::kMaxColorAttachments - first);
+  struct Values {
+    T v[raster::kMaxColorAttachments];
+  } copy{};
+  std::copy(values, values + count, copy.v);
+  record_set(commandBuffer, [first, count, copy, apply](raster::DrawState& s) {
+    for (uint32_t i = 0; i < count; ++i) apply(s.blend[first + i], copy.v[i]);
+  });
+}
+
+}  // namespace
+
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetColorBlendEnableEXT(VkCommandBuffer cb, uint32_t first, uint32_t count,
+                                                           const VkBool32* enables) {
+  record_per_attachment(cb, first, count, enables, [](raster::BlendAttachment& b, VkBool32 e) { b.enable = e; });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetColorBlendEquationEXT(VkCommandBuffer cb, uint32_t first, uint32_t count,
+                                                             const VkColorBlendEquationEXT* eq) {
+  record_per_attachment(cb, first, count, eq, [](raster::BlendAttachment& b, const VkColorBlendEquationEXT& e) {
+    b.src_color = raster::BlendFactor(e.srcColorBlendFactor), b.dst_color = raster::BlendFactor(e.dstColorBlendFactor);
+    b.color_op = raster::BlendOp(e.colorBlendOp);
+    b.src_alpha = raster::BlendFactor(e.srcAlphaBlendFactor), b.dst_alpha = raster::BlendFactor(e.dstAlphaBlendFactor);
+    b.alpha_op = raster::BlendOp(e.alphaBlendOp);
+  });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetColorWriteMaskEXT(VkCommandBuffer cb, uint32_t first, uint32_t count,
+                                                         const VkColorComponentFlags* masks) {
+  record_per_attachment(cb, first, count, masks,
+                        [](raster::BlendAttachment& b, VkColorComponentFlags m) { b.write_mask = uint8_t(m & 0xf); });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetDepthClipEnableEXT(VkCommandBuffer cb, VkBool32 e) {
+  record_set(cb, [e](raster::DrawState& s) { s.depth_clip = e; });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetProvokingVertexModeEXT(VkCommandBuffer cb, VkProvokingVertexModeEXT m) {
+  record_set(cb, [m](raster::DrawState& s) { s.provoking_vertex_last = m == VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT; });
 }

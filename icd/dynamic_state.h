@@ -1,4 +1,5 @@
-// Dynamic state (Vulkan 1.3 core, extended dynamic state 1 and 2 included).
+// Dynamic state (Vulkan 1.3 core, extended dynamic state 1 and 2 included, and
+// the states of VK_EXT_extended_dynamic_state3 the rasterizer has).
 // A pipeline lists which groups of raster::DrawState are dynamic; binding it
 // overwrites only the static ones, and vkCmdSet* writes the dynamic ones.
 #pragma once
@@ -10,7 +11,7 @@
 
 namespace mosaic {
 
-enum DynamicBit : uint32_t {
+enum DynamicBit : uint64_t {
   kDynViewport = 1u << 0,
   kDynScissor = 1u << 1,
   kDynLineWidth = 1u << 2,
@@ -33,18 +34,38 @@ enum DynamicBit : uint32_t {
   kDynRasterizerDiscard = 1u << 19,
   kDynDepthBiasEnable = 1u << 20,
   kDynPrimitiveRestart = 1u << 21,
+  // VK_EXT_extended_dynamic_state3.
+  kDynTessellationDomainOrigin = 1u << 22,
+  kDynDepthClampEnable = 1u << 23,
+  kDynPolygonMode = 1u << 24,
+  kDynRasterizationSamples = 1u << 25,
+  kDynSampleMask = 1u << 26,
+  kDynAlphaToCoverageEnable = 1u << 27,
+  kDynAlphaToOneEnable = 1u << 28,
+  kDynLogicOpEnable = 1u << 29,
+  kDynColorBlendEnable = 1u << 30,
+  kDynColorBlendEquation = 1u << 31,
+  kDynColorWriteMask = 1ull << 32,
+  kDynDepthClipEnable = 1ull << 33,
+  kDynProvokingVertexMode = 1ull << 34,
 };
+inline constexpr uint64_t kDynLast = kDynProvokingVertexMode;
+
+// VkPhysicalDeviceExtendedDynamicState3FeaturesEXT with the states above on.
+void extended_dynamic_state3_features(VkPhysicalDeviceExtendedDynamicState3FeaturesEXT& f);
+// The first member of `asked` that is on but not supported, or null.
+const char* unsupported_extended_dynamic_state3_feature(const VkPhysicalDeviceExtendedDynamicState3FeaturesEXT& asked);
 
 // The bit of a VkDynamicState, or 0 for one Mosaic does not support.
-uint32_t dynamic_bit(VkDynamicState s);
+uint64_t dynamic_bit(VkDynamicState s);
 
 // The groups that belong to the given parts of a graphics pipeline
 // (VkGraphicsPipelineLibraryFlagsEXT), as the spec's "Graphics Pipeline
 // Library" section assigns each dynamic state to one part: a library's
 // dynamic states apply only to the parts it holds.
-uint32_t dynamic_part_mask(VkGraphicsPipelineLibraryFlagsEXT parts);
+uint64_t dynamic_part_mask(VkGraphicsPipelineLibraryFlagsEXT parts);
 
 // Copies the groups named in `mask` from `from` into `to`.
-void copy_dynamic(uint32_t mask, const raster::DrawState& from, raster::DrawState& to);
+void copy_dynamic(uint64_t mask, const raster::DrawState& from, raster::DrawState& to);
 
 }  // namespace mosaic

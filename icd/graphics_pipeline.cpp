@@ -123,7 +123,7 @@ VkResult add_direct_parts(const VkGraphicsPipelineCreateInfo& ci, VkGraphicsPipe
                           const Device& dev, const DeviceCaps& caps, Pipeline* p, bool& vertex_compiled) {
   if (const VkPipelineDynamicStateCreateInfo* d = ci.pDynamicState)
     for (uint32_t i = 0; i < d->dynamicStateCount; ++i) {
-      uint32_t bit = dynamic_bit(d->pDynamicStates[i]);
+      uint64_t bit = dynamic_bit(d->pDynamicStates[i]);
       if (!bit) MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: dynamic state %d not supported", kWhere, int(d->pDynamicStates[i]));
       p->dynamic_mask |= bit & dynamic_part_mask(parts);
     }

@@ -85,6 +85,7 @@ void fill_pre_rasterization(const VkGraphicsPipelineCreateInfo& ci, const Device
     auto* dc = find_in_chain<VkPipelineRasterizationDepthClipStateCreateInfoEXT>(
         rs->pNext, VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_DEPTH_CLIP_STATE_CREATE_INFO_EXT);
     s.depth_clip = dc ? bool(dc->depthClipEnable) : !s.depth_clamp;
+    s.depth_clip_follows_clamp = !dc;  // a dynamic clamp decides clipping too (vkCmdSetDepthClampEnableEXT)
     s.polygon_mode = raster::PolygonMode(rs->polygonMode);
     s.cull_mode = raster::CullMode(rs->cullMode & 3);
     s.front_face_clockwise = rs->frontFace == VK_FRONT_FACE_CLOCKWISE;
@@ -117,6 +118,7 @@ void copy_pre_rasterization(const raster::DrawState& f, raster::DrawState& t) {
   t.rasterizer_discard = f.rasterizer_discard;
   t.depth_clamp = f.depth_clamp;
   t.depth_clip = f.depth_clip;
+  t.depth_clip_follows_clamp = f.depth_clip_follows_clamp;
   t.polygon_mode = f.polygon_mode;
   t.cull_mode = f.cull_mode;
   t.front_face_clockwise = f.front_face_clockwise;
@@ -168,6 +170,7 @@ void copy_fragment_shader(const raster::DrawState& f, raster::DrawState& t) {
 
 void fill_fragment_output(const VkGraphicsPipelineCreateInfo& ci, raster::DrawState& s) {
   if (const VkPipelineMultisampleStateCreateInfo* ms = ci.pMultisampleState) {
+    s.rasterization_samples = uint32_t(ms->rasterizationSamples);
     s.sample_mask = ms->pSampleMask ? ms->pSampleMask[0] : 0xffffffffu;
     s.alpha_to_coverage = ms->alphaToCoverageEnable;
     s.alpha_to_one = ms->alphaToOneEnable;
@@ -175,7 +178,8 @@ void fill_fragment_output(const VkGraphicsPipelineCreateInfo& ci, raster::DrawSt
   if (const VkPipelineColorBlendStateCreateInfo* cb = ci.pColorBlendState) {
     s.logic_op_enable = cb->logicOpEnable;
     s.logic_op = raster::LogicOp(cb->logicOp);
-    for (uint32_t i = 0; i < cb->attachmentCount && i < raster::kMaxColorAttachments; ++i) {
+    // pAttachments may be null when its members are all dynamic (VK_EXT_extended_dynamic_state3).
+    for (uint32_t i = 0; cb->pAttachments && i < cb->attachmentCount && i < raster::kMaxColorAttachments; ++i) {
       const VkPipelineColorBlendAttachmentState& a = cb->pAttachments[i];
       s.blend[i] = {bool(a.blendEnable), raster::BlendFactor(a.srcColorBlendFactor),
                     raster::BlendFactor(a.dstColorBlendFactor), raster::BlendOp(a.colorBlendOp),
@@ -187,6 +191,7 @@ void fill_fragment_output(const VkGraphicsPipelineCreateInfo& ci, raster::DrawSt
 }
 
 void copy_fragment_output(const raster::DrawState& f, raster::DrawState& t) {
+  t.rasterization_samples = f.rasterization_samples;
   t.sample_mask = f.sample_mask;
   t.alpha_to_coverage = f.alpha_to_coverage;
   t.alpha_to_one = f.alpha_to_one;

@@ -3,10 +3,12 @@
 // once implemented and tested (DESIGN §6). Subgroup and shader-related values
 // are the ones the compiler layer is built to.
 #include "icd/physical_device.h"
+
 #include "compiler/subgroup.h"
 
 #include "icd/command_buffer.h"
 #include "icd/descriptor.h"
+#include "icd/dynamic_state.h"
 #include "icd/memory.h"
 #include "icd/sampler.h"
 #include "raster/draw.h"
@@ -426,6 +428,13 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceFeatures2(VkPhysicalDevice ph
   if (auto* dc = find_in_chain_mut<VkPhysicalDeviceDepthClipEnableFeaturesEXT>(
           pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_CLIP_ENABLE_FEATURES_EXT))
     dc->depthClipEnable = VK_TRUE;
+  // VK_EXT_extended_dynamic_state3: the states icd/dynamic_state.cpp implements.
+  if (auto* e3 = find_in_chain_mut<VkPhysicalDeviceExtendedDynamicState3FeaturesEXT>(
+          pFeatures->pNext, VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTENDED_DYNAMIC_STATE_3_FEATURES_EXT)) {
+    void* next = e3->pNext;
+    *e3 = {VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTENDED_DYNAMIC_STATE_3_FEATURES_EXT, next};
+    extended_dynamic_state3_features(*e3);
+  }
 }
 
 VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceProperties(VkPhysicalDevice physicalDevice,
@@ -478,6 +487,11 @@ VKAPI_ATTR void VKAPI_CALL mosaic_GetPhysicalDeviceProperties2(VkPhysicalDevice 
       pv->provokingVertexModePerPipeline = VK_TRUE;
       pv->transformFeedbackPreservesTriangleFanProvokingVertex = VK_FALSE;
     }
+    if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTENDED_DYNAMIC_STATE_3_PROPERTIES_EXT)
+      // The topology is read per draw (raster::Renderer::draw), whatever class
+      // the pipeline was created with (ExtendedDynamicState3.TopologyOfAnotherClass).
+      reinterpret_cast<VkPhysicalDeviceExtendedDynamicState3PropertiesEXT*>(s)->dynamicPrimitiveTopologyUnrestricted =
+          VK_TRUE;
     if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VERTEX_ATTRIBUTE_DIVISOR_PROPERTIES_EXT)
       // The element index is first_instance + instance / divisor in 64 bits (raster/vertex_fetch.cpp).
       reinterpret_cast<VkPhysicalDeviceVertexAttributeDivisorPropertiesEXT*>(s)->maxVertexAttribDivisor = UINT32_MAX;

@@ -34,7 +34,7 @@ struct Pipeline : Object {
   std::shared_ptr<Shader> tess_control, tess_evaluation;  // optional (both or neither), part of pre-rasterization
   StageSource vertex_source;  // for VK_PIPELINE_CREATE_LINK_TIME_OPTIMIZATION_BIT_EXT links
   raster::DrawState state;
-  uint32_t dynamic_mask = 0;
+  uint64_t dynamic_mask = 0;
   // VK_EXT_graphics_pipeline_library: the parts of the graphics pipeline this
   // one holds (VkGraphicsPipelineLibraryFlagsEXT); only their fields of
   // `state` and bits of dynamic_mask mean anything in a library, which cannot

@@ -219,6 +219,9 @@ struct DrawState {
   bool rasterizer_discard = false;
   bool depth_clamp = false;
   bool depth_clip = true;   // near/far clipping (VK_EXT_depth_clip_enable; Vulkan's default is !depth_clamp)
+  // No VK_EXT_depth_clip_enable state: clipping is !depth_clamp of the draw
+  // (whose clamp may be dynamic), not depth_clip.
+  bool depth_clip_follows_clamp = false;
   PolygonMode polygon_mode = PolygonMode::Fill;
   CullMode cull_mode = CullMode::None;
   bool front_face_clockwise = false;  // VK_FRONT_FACE_CLOCKWISE
@@ -227,7 +230,10 @@ struct DrawState {
   float line_width = 1.0f;
   bool provoking_vertex_last = false;
 
-  // Multisampling.
+  // Multisampling. rasterization_samples is the pipeline's (or dynamic) count;
+  // the engine rasterizes at RenderTarget::samples, which the spec requires to
+  // equal it when the pass has attachments.
+  uint32_t rasterization_samples = 1;
   uint32_t sample_mask = 0xffffffffu;
   bool alpha_to_coverage = false, alpha_to_one = false;
   float min_sample_shading = 0;  // > 0 with sample_shading_enable: per-sample shading

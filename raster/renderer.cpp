@@ -150,6 +150,7 @@ void Renderer::begin(const RenderTarget& target) {
 void Renderer::Impl::setup_context(DrawContext& c, const DrawState& s) {
   const RenderTarget& rt = *pass.target;
   c.state = s;
+  if (s.depth_clip_follows_clamp) c.state.depth_clip = !s.depth_clamp;
   c.samples = std::max(1u, rt.samples);
   const TileGrid& g = pass.grid;
   // Fragments only inside scissor, viewport, render area and attachments.

@@ -15,6 +15,7 @@ DEVICE = [
     "VK_EXT_conditional_rendering",
     "VK_EXT_custom_border_color",
     "VK_EXT_depth_clip_enable",
+    "VK_EXT_extended_dynamic_state3",
     "VK_EXT_graphics_pipeline_library",
     "VK_EXT_index_type_uint8",
     "VK_EXT_memory_budget",
@@ -72,3 +73,28 @@ DEVICE = [
     "VK_KHR_vulkan_memory_model",
     "VK_KHR_zero_initialize_workgroup_memory",
 ]
+
+# Commands of a listed extension that set a state whose feature Mosaic does not
+# report: they stay undefined, so the proc-address queries return NULL for them,
+# and tests/api/extension_commands_test.cpp does not expect them.
+UNREPORTED_COMMANDS = {
+    # VK_EXT_extended_dynamic_state3 (icd/dynamic_state.cpp has the others).
+    "vkCmdSetRasterizationStreamEXT",
+    "vkCmdSetConservativeRasterizationModeEXT",
+    "vkCmdSetExtraPrimitiveOverestimationSizeEXT",
+    "vkCmdSetSampleLocationsEnableEXT",
+    "vkCmdSetColorBlendAdvancedEXT",
+    "vkCmdSetLineRasterizationModeEXT",
+    "vkCmdSetLineStippleEnableEXT",
+    "vkCmdSetDepthClipNegativeOneToOneEXT",
+    "vkCmdSetViewportWScalingEnableNV",
+    "vkCmdSetViewportSwizzleNV",
+    "vkCmdSetCoverageToColorEnableNV",
+    "vkCmdSetCoverageToColorLocationNV",
+    "vkCmdSetCoverageModulationModeNV",
+    "vkCmdSetCoverageModulationTableEnableNV",
+    "vkCmdSetCoverageModulationTableNV",
+    "vkCmdSetShadingRateImageEnableNV",
+    "vkCmdSetRepresentativeFragmentTestEnableNV",
+    "vkCmdSetCoverageReductionModeNV",
+}

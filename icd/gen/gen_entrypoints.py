@@ -107,7 +107,8 @@ def main():
                 origin.setdefault(c.get("name"), (None, ext))
                 # Commands the extension always brings (not those that need
                 # another extension or version too): tests check they resolve.
-                if req.get("extension") is None and req.get("depends") is None and req.get("feature") is None:
+                if req.get("extension") is None and req.get("depends") is None and req.get("feature") is None \
+                        and c.get("name") not in extensions.UNREPORTED_COMMANDS:
                     ext_commands.append((ext, kind, c.get("name")))
 
     def resolve(name):
