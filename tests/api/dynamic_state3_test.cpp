@@ -34,6 +34,9 @@ struct Spec {
   bool tessellation = false;
   bool lower_left = false;  // VK_TESSELLATION_DOMAIN_ORIGIN_LOWER_LEFT chained
   VkCullModeFlags cull = VK_CULL_MODE_NONE;
+  // Non-zero: a graphics pipeline library of these parts (VkGraphicsPipelineLibraryFlagsEXT).
+  VkGraphicsPipelineLibraryFlagsEXT library_parts = 0;
+  VkResult expect = VK_SUCCESS;  // of vkCreateGraphicsPipelines
 };
 
 // A vertex of point_size.vert at pixel (x, y), gl_PointSize 1, colour (red, 255, 0, alpha).
@@ -63,7 +66,8 @@ class ExtendedDynamicState3 : public VkTest {
  protected:
   ExtendedDynamicState3() {
     device_extensions_ = {VK_EXT_EXTENDED_DYNAMIC_STATE_3_EXTENSION_NAME, VK_EXT_DEPTH_CLIP_ENABLE_EXTENSION_NAME,
-                          VK_EXT_PROVOKING_VERTEX_EXTENSION_NAME};
+                          VK_EXT_PROVOKING_VERTEX_EXTENSION_NAME, VK_KHR_PIPELINE_LIBRARY_EXTENSION_NAME,
+                          VK_EXT_GRAPHICS_PIPELINE_LIBRARY_EXTENSION_NAME};
     features2_.pNext = &features13_;
     features13_.dynamicRendering = VK_TRUE;
     features13_.synchronization2 = VK_TRUE;
@@ -72,6 +76,8 @@ class ExtendedDynamicState3 : public VkTest {
     depth_clip_.depthClipEnable = VK_TRUE;
     depth_clip_.pNext = &provoking_;
     provoking_.provokingVertexLast = VK_TRUE;
+    provoking_.pNext = &gpl_;
+    gpl_.graphicsPipelineLibrary = VK_TRUE;
     eds3_.extendedDynamicState3TessellationDomainOrigin = VK_TRUE;
     eds3_.extendedDynamicState3DepthClampEnable = VK_TRUE;
     eds3_.extendedDynamicState3PolygonMode = VK_TRUE;
@@ -125,6 +131,11 @@ class ExtendedDynamicState3 : public VkTest {
   VkPipeline pipeline(const Spec& p) {
     std::vector<VkPipelineShaderStageCreateInfo> stages;
     auto stage = [&](VkShaderStageFlagBits s, int m) {
+      // A library holds the stages of its parts only.
+      const VkGraphicsPipelineLibraryFlagsEXT part = s == VK_SHADER_STAGE_FRAGMENT_BIT
+                                                         ? VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT
+                                                         : VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT;
+      if (p.library_parts && !(p.library_parts & part)) return;
       stages.push_back({VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, s, modules_[m], "main"});
     };
     if (p.tessellation) {
@@ -175,7 +186,14 @@ class ExtendedDynamicState3 : public VkTest {
     VkPipelineRenderingCreateInfo ri{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
     ri.colorAttachmentCount = 1;
     ri.pColorAttachmentFormats = &kFormat;
-    VkGraphicsPipelineCreateInfo gp{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &ri};
+    // The attachment formats go to the fragment parts only: the validation
+    // layer (1.3.239) misreads them in the other libraries.
+    constexpr VkGraphicsPipelineLibraryFlagsEXT kFragmentParts = VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT |
+                                                                 VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_OUTPUT_INTERFACE_BIT_EXT;
+    VkGraphicsPipelineLibraryCreateInfoEXT lib{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_LIBRARY_CREATE_INFO_EXT,
+                                               (p.library_parts & kFragmentParts) ? &ri : nullptr, p.library_parts};
+    VkGraphicsPipelineCreateInfo gp{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, p.library_parts ? &lib : (void*)&ri};
+    if (p.library_parts) gp.flags = VK_PIPELINE_CREATE_LIBRARY_BIT_KHR;
     gp.stageCount = uint32_t(stages.size());
     gp.pStages = stages.data();
     gp.pTessellationState = p.tessellation ? &ts : nullptr;
@@ -185,8 +203,32 @@ class ExtendedDynamicState3 : public VkTest {
     gp.pRasterizationState = &rs;
     gp.pMultisampleState = &ms;
     gp.pColorBlendState = &cb;
+    VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    gp.pDepthStencilState = &depth;  // tests off; the validation layer (1.3.239) wants it in a fragment shader library
     gp.pDynamicState = &ds;
     gp.layout = layout_;
+    VkPipeline out = VK_NULL_HANDLE;
+    EXPECT_EQ(p.expect, vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &out));
+    pipelines_.push_back(out);
+    return out;
+  }
+
+  // A pipeline linked from libraries.
+  VkPipeline link(const std::vector<VkPipeline>& libs) {
+    VkPipelineLibraryCreateInfoKHR li{VK_STRUCTURE_TYPE_PIPELINE_LIBRARY_CREATE_INFO_KHR, nullptr, uint32_t(libs.size()),
+                                      libs.data()};
+    VkGraphicsPipelineCreateInfo gp{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &li};
+    gp.layout = layout_;
+    // Ignored (the libraries give these parts), but the validation layer
+    // (1.3.239) wants them in a link too; they differ from the libraries' state.
+    VkPipelineDepthStencilStateCreateInfo ignored_ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    VkPipelineColorBlendAttachmentState ignored_cba{};
+    ignored_cba.colorWriteMask = 0x2;
+    VkPipelineColorBlendStateCreateInfo ignored_cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    ignored_cb.attachmentCount = 1;
+    ignored_cb.pAttachments = &ignored_cba;
+    gp.pDepthStencilState = &ignored_ds;
+    gp.pColorBlendState = &ignored_cb;
     VkPipeline out = VK_NULL_HANDLE;
     EXPECT_EQ(VK_SUCCESS, vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &out));
     pipelines_.push_back(out);
@@ -297,6 +339,8 @@ class ExtendedDynamicState3 : public VkTest {
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTENDED_DYNAMIC_STATE_3_FEATURES_EXT};
   VkPhysicalDeviceDepthClipEnableFeaturesEXT depth_clip_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_CLIP_ENABLE_FEATURES_EXT};
   VkPhysicalDeviceProvokingVertexFeaturesEXT provoking_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_FEATURES_EXT};
+  VkPhysicalDeviceGraphicsPipelineLibraryFeaturesEXT gpl_{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_GRAPHICS_PIPELINE_LIBRARY_FEATURES_EXT};
 #define MOSAIC_MEMBER(name) PFN_vk##name name = nullptr;
   MOSAIC_EDS3_COMMANDS(MOSAIC_MEMBER)
 #undef MOSAIC_MEMBER
@@ -491,14 +535,17 @@ TEST_F(ExtendedDynamicState3, LogicOpEnable) {
 }
 
 // At 4 samples, sample masks 0x1, 0x3 and 0xF resolve to 1/4, 1/2 and all of
-// the red 200 on black; the rasterization sample count comes from the command
-// buffer (the pipeline says 1).
+// the red 200 on black; the rasterization sample count comes from the command buffer.
 TEST_F(ExtendedDynamicState3, SampleMaskAndRasterizationSamples) {
   Spec st;
   st.samples = VK_SAMPLE_COUNT_4_BIT;
   st.sample_mask = 0x1;
   Spec dy;
   dy.dynamic = {VK_DYNAMIC_STATE_SAMPLE_MASK_EXT, VK_DYNAMIC_STATE_RASTERIZATION_SAMPLES_EXT};
+  // The pipeline's count is ignored, but the validation layer (1.3.239) checks
+  // it against the attachments all the same (VUID-vkCmdDraw-colorAttachmentCount-06188);
+  // ExtendedDynamicState3Unchecked.RasterizationSamplesFromTheCommandBuffer gives it 1.
+  dy.samples = VK_SAMPLE_COUNT_4_BIT;
   VkPipeline ps = pipeline(st), pd = pipeline(dy);
   const VkClearColorValue black{};
   const auto full = rect(0, 0, kSize, kSize, 200);
@@ -528,7 +575,9 @@ TEST_F(ExtendedDynamicState3, SampleMaskAndRasterizationSamples) {
     for (int x = 0; x < int(kSize); ++x) {
       const uint8_t want = x < 10 ? 50 : x < 20 ? 100 : x < 30 ? 200 : 0;
       EXPECT_EQ(channel(c[size_t(y) * kSize + x], 0), want) << x << "," << y;
-      if (y == 0) EXPECT_EQ(channel(a[size_t(y) * kSize + x], 0), 50) << x;
+      if (y == 0) {
+        EXPECT_EQ(channel(a[size_t(y) * kSize + x], 0), 50) << x;
+      }
     }
 }
 
@@ -745,7 +794,9 @@ TEST_F(ExtendedDynamicState3, ProvokingVertexMode) {
     for (int x0 : {0, 16}) {
       const int x = x0 + 2;
       EXPECT_EQ(c[size_t(y) * kSize + x], rgba(x0 ? 30 : 10, 255, 0, 255)) << x << "," << y;
-      if (!x0) EXPECT_EQ(b[size_t(y) * kSize + x], rgba(30, 255, 0, 255)) << x << "," << y;
+      if (!x0) {
+        EXPECT_EQ(b[size_t(y) * kSize + x], rgba(30, 255, 0, 255)) << x << "," << y;
+      }
     }
 }
 
@@ -782,9 +833,13 @@ TEST_F(ExtendedDynamicState3, TopologyOfAnotherClass) {
     for (int x = 0; x < int(kSize); ++x) {
       const uint32_t p = b[size_t(y) * kSize + x];
       const bool point = (x == 5 && y == 20) || (x == 9 && y == 24) || (x == 13 && y == 28);
-      if (point) EXPECT_EQ(p, rgba(200, 255, 0, 255)) << x << "," << y;
-      else if (y == 4 && x >= 4 && x <= 27) EXPECT_EQ(p, rgba(100, 255, 0, 255)) << x << "," << y;
-      else if (y != 4) EXPECT_EQ(p, kClearRgba) << x << "," << y;
+      if (point) {
+        EXPECT_EQ(p, rgba(200, 255, 0, 255)) << x << "," << y;
+      } else if (y == 4 && x >= 4 && x <= 27) {
+        EXPECT_EQ(p, rgba(100, 255, 0, 255)) << x << "," << y;
+      } else if (y != 4) {
+        EXPECT_EQ(p, kClearRgba) << x << "," << y;
+      }
       line_pixels += y == 4 && p == rgba(100, 255, 0, 255);
     }
   EXPECT_GE(line_pixels, 24);
@@ -833,4 +888,82 @@ TEST_F(ExtendedDynamicState3, TessellationDomainOrigin) {
     draw(cb, patch(100));
   });
   EXPECT_EQ(c, su);
+}
+
+// Graphics pipeline libraries carry their parts' dynamic states through a
+// link: the polygon mode (pre-rasterization) and the write mask (fragment
+// output) set on the linked pipeline give the monolithic static pipeline's image.
+TEST_F(ExtendedDynamicState3, LinkedLibrariesKeepDynamicStates) {
+  Spec st;
+  st.polygon_mode = VK_POLYGON_MODE_LINE;
+  st.blend.colorWriteMask = 0x5;
+  std::vector<VkPipeline> libs;
+  for (VkGraphicsPipelineLibraryFlagsEXT part :
+       {VK_GRAPHICS_PIPELINE_LIBRARY_VERTEX_INPUT_INTERFACE_BIT_EXT, VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT,
+        VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT, VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_OUTPUT_INTERFACE_BIT_EXT}) {
+    Spec l;
+    l.library_parts = part;
+    l.dynamic = {VK_DYNAMIC_STATE_POLYGON_MODE_EXT, VK_DYNAMIC_STATE_COLOR_WRITE_MASK_EXT};
+    libs.push_back(pipeline(l));
+  }
+  VkPipeline ps = pipeline(st), pl = link(libs);
+  const auto box = rect(4, 4, 28, 28, 200);
+  auto a = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, ps);
+    draw(cb, box);
+  });
+  auto b = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pl);
+    CmdSetPolygonModeEXT(cb, VK_POLYGON_MODE_LINE);
+    VkColorComponentFlags m = 0x5;
+    CmdSetColorWriteMaskEXT(cb, 0, 1, &m);
+    draw(cb, box);
+  });
+  EXPECT_EQ(a, b);
+  const auto n = std::count(b.begin(), b.end(), rgba(200, 20, 0, 40));
+  EXPECT_GT(n, 4 * 20);
+  EXPECT_LT(n, 6 * 26);
+  EXPECT_EQ(n + std::count(b.begin(), b.end(), kClearRgba), long(kSize * kSize));
+}
+
+// Without the validation layer (it rightly rejects them first): a dynamic
+// state whose feature is not reported makes pipeline creation fail cleanly.
+class ExtendedDynamicState3Unchecked : public ExtendedDynamicState3 {
+ protected:
+  ExtendedDynamicState3Unchecked() { use_validation_ = false; }
+};
+
+TEST_F(ExtendedDynamicState3Unchecked, UnreportedDynamicStateFailsPipelineCreation) {
+  for (VkDynamicState d : {VK_DYNAMIC_STATE_LINE_STIPPLE_ENABLE_EXT, VK_DYNAMIC_STATE_RASTERIZATION_STREAM_EXT,
+                           VK_DYNAMIC_STATE_DEPTH_CLIP_NEGATIVE_ONE_TO_ONE_EXT, VK_DYNAMIC_STATE_COLOR_BLEND_ADVANCED_EXT}) {
+    Spec s;
+    s.dynamic = {d};
+    s.expect = VK_ERROR_UNKNOWN;
+    EXPECT_EQ(pipeline(s), VK_NULL_HANDLE) << int(d);
+  }
+}
+
+// A pipeline that says 1 sample, with the count dynamic, draws into a 4-sample
+// target as a static 4-sample pipeline does (sample mask 0x3: half the red 200).
+TEST_F(ExtendedDynamicState3Unchecked, RasterizationSamplesFromTheCommandBuffer) {
+  Spec st;
+  st.samples = VK_SAMPLE_COUNT_4_BIT;
+  st.sample_mask = 0x3;
+  Spec dy = st;
+  dy.samples = VK_SAMPLE_COUNT_1_BIT;
+  dy.dynamic = {VK_DYNAMIC_STATE_RASTERIZATION_SAMPLES_EXT};
+  VkPipeline ps = pipeline(st), pd = pipeline(dy);
+  const auto full = rect(0, 0, kSize, kSize, 200);
+  auto a = render(VK_SAMPLE_COUNT_4_BIT, {}, [&](VkCommandBuffer cb) {
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, ps);
+    draw(cb, full);
+  });
+  auto b = render(VK_SAMPLE_COUNT_4_BIT, {}, [&](VkCommandBuffer cb) {
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
+    CmdSetRasterizationSamplesEXT(cb, VK_SAMPLE_COUNT_4_BIT);
+    draw(cb, full);
+  });
+  EXPECT_EQ(a, b);
+  ASSERT_EQ(b.size(), size_t(kSize * kSize));
+  for (uint32_t p : b) EXPECT_EQ(channel(p, 0), 100);
 }
