@@ -1,7 +1,8 @@
 // VK_EXT_extended_dynamic_state3 through the loader with the validation layer
 // on. For each reported state: the same value static in one pipeline and set
 // with vkCmdSet*EXT in another gives the same image, and values changed between
-// draws of one command buffer give the pixels worked out here from the spec's
+// draws of one command buffer (the first set before the pipeline is bound, so
+// binding must keep it) give the pixels worked out here from the spec's
 // rules (write masks, blend equations, sample counts, clipping, provoking
 // vertices). Flat colours (flat_color.vert/.frag) make every pixel exact.
 #include <algorithm>
@@ -446,9 +447,9 @@ TEST_F(ExtendedDynamicState3, ColorWriteMask) {
   EXPECT_EQ(a, b);
   expect_pixels(b, [](int, int) { return rgba(200, 20, 0, 40); }, "mask 0x5");
   auto c = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     VkColorComponentFlags m = 0x5;
     CmdSetColorWriteMaskEXT(cb, 0, 1, &m);
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     draw(cb, rect(0, 0, 16, kSize, 200));
     m = 0xA;
     CmdSetColorWriteMaskEXT(cb, 0, 1, &m);
@@ -487,10 +488,10 @@ TEST_F(ExtendedDynamicState3, ColorBlendEnableAndEquation) {
   // Source (100, 255, 0, 255) on the clear colour (10, 20, 30, 40).
   expect_pixels(b, [](int, int) { return rgba(110, 255, 30, 255); }, "static and dynamic ADD");
   auto c = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     VkBool32 on = VK_TRUE, off = VK_FALSE;
     CmdSetColorBlendEnableEXT(cb, 0, 1, &on);
     CmdSetColorBlendEquationEXT(cb, 0, 1, &add);
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     draw(cb, rect(0, 0, 10, kSize, 100));
     CmdSetColorBlendEquationEXT(cb, 0, 1, &rsub);
     draw(cb, rect(10, 0, 20, kSize, 100));
@@ -507,8 +508,7 @@ TEST_F(ExtendedDynamicState3, LogicOpEnable) {
   Spec st;
   st.logic_op_enable = true;
   st.logic_op = VK_LOGIC_OP_XOR;
-  Spec dy = st;
-  dy.logic_op_enable = false;
+  Spec dy = st;  // logic op enabled, ignored: the command buffer's value counts
   dy.dynamic = {VK_DYNAMIC_STATE_LOGIC_OP_ENABLE_EXT};
   VkPipeline ps = pipeline(st), pd = pipeline(dy);
   const auto full = rect(0, 0, kSize, kSize, 240);
@@ -525,8 +525,8 @@ TEST_F(ExtendedDynamicState3, LogicOpEnable) {
   const uint32_t xored = rgba(240 ^ 10, 255 ^ 20, 0 ^ 30, 255 ^ 40);
   expect_pixels(b, [&](int, int) { return xored; }, "XOR");
   auto c = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     CmdSetLogicOpEnableEXT(cb, VK_FALSE);
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     draw(cb, rect(0, 0, 16, kSize, 240));
     CmdSetLogicOpEnableEXT(cb, VK_TRUE);
     draw(cb, rect(16, 0, kSize, kSize, 240));
@@ -562,9 +562,9 @@ TEST_F(ExtendedDynamicState3, SampleMaskAndRasterizationSamples) {
   });
   EXPECT_EQ(a, b);
   auto c = render(VK_SAMPLE_COUNT_4_BIT, black, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     CmdSetRasterizationSamplesEXT(cb, VK_SAMPLE_COUNT_4_BIT);
     const VkSampleMask masks[3] = {0x1, 0x3, 0xf};
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     for (int i = 0; i < 3; ++i) {
       CmdSetSampleMaskEXT(cb, VK_SAMPLE_COUNT_4_BIT, &masks[i]);
       draw(cb, rect(10 * i, 0, 10 * i + 10, kSize, 200));
@@ -604,8 +604,8 @@ TEST_F(ExtendedDynamicState3, AlphaToCoverageEnable) {
   });
   EXPECT_EQ(a, b);
   auto c = render(VK_SAMPLE_COUNT_4_BIT, black, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     CmdSetAlphaToCoverageEnableEXT(cb, VK_TRUE);
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     draw(cb, rect(0, 0, 16, kSize, 200, 0.5f, 0.5f));
     CmdSetAlphaToCoverageEnableEXT(cb, VK_FALSE);
     draw(cb, rect(16, 0, kSize, kSize, 200, 0.5f, 0.5f));
@@ -622,7 +622,7 @@ TEST_F(ExtendedDynamicState3, AlphaToCoverageEnable) {
 TEST_F(ExtendedDynamicState3, AlphaToOneEnable) {
   Spec st;
   st.alpha_to_one = true;
-  Spec dy;
+  Spec dy = st;  // alpha to one on, ignored
   dy.dynamic = {VK_DYNAMIC_STATE_ALPHA_TO_ONE_ENABLE_EXT};
   VkPipeline ps = pipeline(st), pd = pipeline(dy);
   const float alpha = 51 / 255.0f;
@@ -639,8 +639,8 @@ TEST_F(ExtendedDynamicState3, AlphaToOneEnable) {
   EXPECT_EQ(a, b);
   expect_pixels(b, [](int, int) { return rgba(200, 255, 0, 255); }, "alpha to one");
   auto c = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     CmdSetAlphaToOneEnableEXT(cb, VK_FALSE);
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     draw(cb, rect(0, 0, 16, kSize, 200, 0.5f, alpha));
     CmdSetAlphaToOneEnableEXT(cb, VK_TRUE);
     draw(cb, rect(16, 0, kSize, kSize, 200, 0.5f, alpha));
@@ -653,7 +653,7 @@ TEST_F(ExtendedDynamicState3, AlphaToOneEnable) {
 TEST_F(ExtendedDynamicState3, PolygonMode) {
   Spec st;
   st.polygon_mode = VK_POLYGON_MODE_LINE;
-  Spec dy;
+  Spec dy = st;  // LINE, ignored
   dy.dynamic = {VK_DYNAMIC_STATE_POLYGON_MODE_EXT};
   VkPipeline ps = pipeline(st), pd = pipeline(dy);
   const auto box = rect(4, 4, 28, 28, 200);
@@ -682,8 +682,8 @@ TEST_F(ExtendedDynamicState3, PolygonMode) {
 
   auto pix = [](float x, float y, uint32_t red) { return vert(x, y, red); };
   auto c = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     CmdSetPolygonModeEXT(cb, VK_POLYGON_MODE_FILL);
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     draw(cb, rect(0, 0, 16, 16, 100));
     CmdSetPolygonModeEXT(cb, VK_POLYGON_MODE_POINT);
     draw(cb, {pix(20.5f, 4.5f, 200), pix(28.5f, 4.5f, 200), pix(20.5f, 12.5f, 200)});
@@ -701,7 +701,7 @@ TEST_F(ExtendedDynamicState3, PolygonMode) {
 TEST_F(ExtendedDynamicState3, DepthClampEnable) {
   Spec st;
   st.depth_clamp = true;
-  Spec dy;
+  Spec dy = st;  // clamp on, ignored
   dy.dynamic = {VK_DYNAMIC_STATE_DEPTH_CLAMP_ENABLE_EXT};
   VkPipeline ps = pipeline(st), pd = pipeline(dy);
   const auto far = rect(0, 0, kSize, kSize, 200, 1.5f);
@@ -717,8 +717,8 @@ TEST_F(ExtendedDynamicState3, DepthClampEnable) {
   EXPECT_EQ(a, b);
   expect_pixels(b, [](int, int) { return rgba(200, 255, 0, 255); }, "clamped");
   auto c = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     CmdSetDepthClampEnableEXT(cb, VK_FALSE);
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     draw(cb, rect(0, 0, 16, kSize, 200, 1.5f));
     CmdSetDepthClampEnableEXT(cb, VK_TRUE);
     draw(cb, rect(16, 0, kSize, kSize, 200, 1.5f));
@@ -734,7 +734,7 @@ TEST_F(ExtendedDynamicState3, DepthClipEnable) {
   off.depthClipEnable = VK_FALSE;
   Spec st;
   st.rasterization_next = &off;
-  Spec dy;
+  Spec dy = st;  // clipping off, ignored
   dy.dynamic = {VK_DYNAMIC_STATE_DEPTH_CLIP_ENABLE_EXT};
   VkPipeline ps = pipeline(st), pd = pipeline(dy);
   const auto far = rect(0, 0, kSize, kSize, 200, 1.5f);
@@ -750,8 +750,8 @@ TEST_F(ExtendedDynamicState3, DepthClipEnable) {
   EXPECT_EQ(a, b);
   expect_pixels(b, [](int, int) { return rgba(200, 255, 0, 255); }, "not clipped");
   auto c = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     CmdSetDepthClipEnableEXT(cb, VK_TRUE);
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     draw(cb, rect(0, 0, 16, kSize, 200, 1.5f));
     CmdSetDepthClipEnableEXT(cb, VK_FALSE);
     draw(cb, rect(16, 0, kSize, kSize, 200, 1.5f));
@@ -766,7 +766,7 @@ TEST_F(ExtendedDynamicState3, ProvokingVertexMode) {
   last.provokingVertexMode = VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT;
   Spec st;
   st.rasterization_next = &last;
-  Spec dy;
+  Spec dy = st;  // last vertex, ignored
   dy.dynamic = {VK_DYNAMIC_STATE_PROVOKING_VERTEX_MODE_EXT};
   VkPipeline ps = pipeline(st), pd = pipeline(dy);
   auto tri = [](int x0) {
@@ -783,8 +783,8 @@ TEST_F(ExtendedDynamicState3, ProvokingVertexMode) {
   });
   EXPECT_EQ(a, b);
   auto c = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     CmdSetProvokingVertexModeEXT(cb, VK_PROVOKING_VERTEX_MODE_FIRST_VERTEX_EXT);
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     draw(cb, tri(0));
     CmdSetProvokingVertexModeEXT(cb, VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT);
     draw(cb, tri(16));
@@ -880,9 +880,9 @@ TEST_F(ExtendedDynamicState3, TessellationDomainOrigin) {
   EXPECT_EQ(count(sl), 0);
   // Lower-left (culled, red 200) then upper-left (red 100) in one command buffer.
   auto c = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT, 0, sizeof(levels), levels);
     CmdSetTessellationDomainOriginEXT(cb, VK_TESSELLATION_DOMAIN_ORIGIN_LOWER_LEFT);
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
     draw(cb, patch(200));
     CmdSetTessellationDomainOriginEXT(cb, VK_TESSELLATION_DOMAIN_ORIGIN_UPPER_LEFT);
     draw(cb, patch(100));
