@@ -98,7 +98,8 @@ mosaic_add_test(NAME api_point_sprite_test SOURCES point_sprite_test.cpp raster_
                 LIBS mosaic_vk_fixture)
 add_dependencies(api_point_sprite_test mosaic_api_graphics_shaders mosaic_icd)
 target_compile_definitions(api_point_sprite_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")
-mosaic_add_test(NAME api_dynamic_state3_test SOURCES dynamic_state3_test.cpp raster_ext_util.cpp graphics_util.cpp
+mosaic_add_test(NAME api_dynamic_state3_test SOURCES dynamic_state3_test.cpp dynamic_state3_util.cpp raster_ext_util.cpp
+                graphics_util.cpp
                 LIBS mosaic_vk_fixture)
 add_dependencies(api_dynamic_state3_test mosaic_api_graphics_shaders mosaic_icd)
 target_compile_definitions(api_dynamic_state3_test PRIVATE MOSAIC_API_SHADER_DIR="${CMAKE_CURRENT_BINARY_DIR}/shaders")

@@ -4,392 +4,50 @@
 // draws of one command buffer (the first set before the pipeline is bound, so
 // binding must keep it) give the pixels worked out here from the spec's
 // rules (write masks, blend equations, sample counts, clipping, provoking
-// vertices). Flat colours (flat_color.vert/.frag) make every pixel exact.
+// vertices). Flat colours (point_size.vert, flat_color.frag) make every pixel exact.
 #include <algorithm>
-#include <functional>
 
-#include "api/graphics_util.h"
-#include "api/raster_ext_util.h"
+#include "api/dynamic_state3_util.h"
 
 using namespace mosaic_test;
-
-namespace {
-
-constexpr uint32_t kSize = 32;
-constexpr VkFormat kFormat = VK_FORMAT_R8G8B8A8_UNORM;
-
-struct Spec {
-  std::vector<VkDynamicState> dynamic;
-  VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
-  VkSampleMask sample_mask = ~0u;
-  bool alpha_to_coverage = false, alpha_to_one = false;
-  bool depth_clamp = false;
-  const void* rasterization_next = nullptr;
-  VkPolygonMode polygon_mode = VK_POLYGON_MODE_FILL;
-  bool logic_op_enable = false;
-  VkLogicOp logic_op = VK_LOGIC_OP_COPY;
-  VkPipelineColorBlendAttachmentState blend{VK_FALSE, VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ZERO, VK_BLEND_OP_ADD,
-                                            VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ZERO, VK_BLEND_OP_ADD, 0xf};
-  // Tessellation (tess.vert, tess_tri.tesc, tess_tri_ccw.tese, geom.frag): patches of 3.
-  bool tessellation = false;
-  bool lower_left = false;  // VK_TESSELLATION_DOMAIN_ORIGIN_LOWER_LEFT chained
-  VkCullModeFlags cull = VK_CULL_MODE_NONE;
-  // Non-zero: a graphics pipeline library of these parts (VkGraphicsPipelineLibraryFlagsEXT).
-  VkGraphicsPipelineLibraryFlagsEXT library_parts = 0;
-  VkResult expect = VK_SUCCESS;  // of vkCreateGraphicsPipelines
-};
-
-// A vertex of point_size.vert at pixel (x, y), gl_PointSize 1, colour (red, 255, 0, alpha).
-FlatVertex vert(float x, float y, uint32_t red, float z = 0.5f, float alpha = 1.0f) {
-  FlatVertex f = flat_vertex(x, y, kSize, red, z);
-  f.pos[3] = 1.0f;
-  f.color[3] = alpha;
-  return f;
-}
-
-// Two triangles covering pixels [x0, x1) x [y0, y1) (edges on pixel boundaries).
-std::vector<FlatVertex> rect(int x0, int y0, int x1, int y1, uint32_t red, float z = 0.5f, float alpha = 1.0f) {
-  auto v = [&](int x, int y) { return vert(float(x), float(y), red, z, alpha); };
-  return {v(x0, y0), v(x1, y0), v(x0, y1), v(x1, y0), v(x1, y1), v(x0, y1)};
-}
-
-uint8_t channel(uint32_t p, int c) { return uint8_t(p >> (8 * c)); }
-bool inside(int x, int y, int x0, int y0, int x1, int y1) { return x >= x0 && x < x1 && y >= y0 && y < y1; }
-
-#define MOSAIC_EDS3_COMMANDS(X)                                                                                 \
-  X(CmdSetTessellationDomainOriginEXT) X(CmdSetDepthClampEnableEXT) X(CmdSetPolygonModeEXT) X(CmdSetRasterizationSamplesEXT) X(CmdSetSampleMaskEXT)   \
-  X(CmdSetAlphaToCoverageEnableEXT) X(CmdSetAlphaToOneEnableEXT) X(CmdSetLogicOpEnableEXT)                     \
-  X(CmdSetColorBlendEnableEXT) X(CmdSetColorBlendEquationEXT) X(CmdSetColorWriteMaskEXT)                       \
-  X(CmdSetDepthClipEnableEXT) X(CmdSetProvokingVertexModeEXT)
-
-class ExtendedDynamicState3 : public VkTest {
- protected:
-  ExtendedDynamicState3() {
-    device_extensions_ = {VK_EXT_EXTENDED_DYNAMIC_STATE_3_EXTENSION_NAME, VK_EXT_DEPTH_CLIP_ENABLE_EXTENSION_NAME,
-                          VK_EXT_PROVOKING_VERTEX_EXTENSION_NAME, VK_KHR_PIPELINE_LIBRARY_EXTENSION_NAME,
-                          VK_EXT_GRAPHICS_PIPELINE_LIBRARY_EXTENSION_NAME};
-    features2_.pNext = &features13_;
-    features13_.dynamicRendering = VK_TRUE;
-    features13_.synchronization2 = VK_TRUE;
-    features13_.pNext = &eds3_;
-    eds3_.pNext = &depth_clip_;
-    depth_clip_.depthClipEnable = VK_TRUE;
-    depth_clip_.pNext = &provoking_;
-    provoking_.provokingVertexLast = VK_TRUE;
-    provoking_.pNext = &gpl_;
-    gpl_.graphicsPipelineLibrary = VK_TRUE;
-    eds3_.extendedDynamicState3TessellationDomainOrigin = VK_TRUE;
-    eds3_.extendedDynamicState3DepthClampEnable = VK_TRUE;
-    eds3_.extendedDynamicState3PolygonMode = VK_TRUE;
-    eds3_.extendedDynamicState3RasterizationSamples = VK_TRUE;
-    eds3_.extendedDynamicState3SampleMask = VK_TRUE;
-    eds3_.extendedDynamicState3AlphaToCoverageEnable = VK_TRUE;
-    eds3_.extendedDynamicState3AlphaToOneEnable = VK_TRUE;
-    eds3_.extendedDynamicState3LogicOpEnable = VK_TRUE;
-    eds3_.extendedDynamicState3ColorBlendEnable = VK_TRUE;
-    eds3_.extendedDynamicState3ColorBlendEquation = VK_TRUE;
-    eds3_.extendedDynamicState3ColorWriteMask = VK_TRUE;
-    eds3_.extendedDynamicState3DepthClipEnable = VK_TRUE;
-    eds3_.extendedDynamicState3ProvokingVertexMode = VK_TRUE;
-    features2_.features.depthClamp = VK_TRUE;
-    features2_.features.fillModeNonSolid = VK_TRUE;
-    features2_.features.alphaToOne = VK_TRUE;
-    features2_.features.logicOp = VK_TRUE;
-    features2_.features.tessellationShader = VK_TRUE;
-    device_features_chain_ = &features2_;
-  }
-  void SetUp() override {
-    VkTest::SetUp();
-    if (HasFatalFailure()) return;
-    const char* names[6] = {"point_size.vert", "flat_color.frag", "tess.vert", "tess_tri.tesc", "tess_tri_ccw.tese",
-                            "geom.frag"};
-    for (int i = 0; i < 6; ++i) {
-      std::vector<uint32_t> code = load_spirv(names[i]);
-      ASSERT_FALSE(code.empty()) << names[i];
-      VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, code.size() * 4, code.data()};
-      VK_CHECK(vkCreateShaderModule(device_, &ci, nullptr, &modules_[i]));
-    }
-    VkPushConstantRange levels{VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT, 0, 32};  // tess_tri.tesc's levels
-    VkPipelineLayoutCreateInfo plci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO, nullptr, 0, 0, nullptr, 1, &levels};
-    VK_CHECK(vkCreatePipelineLayout(device_, &plci, nullptr, &layout_));
-#define MOSAIC_LOAD(name)                                                             \
-  name = reinterpret_cast<PFN_vk##name>(vkGetDeviceProcAddr(device_, "vk" #name)); \
-  ASSERT_NE(name, nullptr) << #name;
-    MOSAIC_EDS3_COMMANDS(MOSAIC_LOAD)
-#undef MOSAIC_LOAD
-  }
-  void TearDown() override {
-    if (device_) {
-      for (VkPipeline p : pipelines_) vkDestroyPipeline(device_, p, nullptr);
-      for (VkImageView v : views_) vkDestroyImageView(device_, v, nullptr);
-      vkDestroyPipelineLayout(device_, layout_, nullptr);
-      for (VkShaderModule m : modules_) vkDestroyShaderModule(device_, m, nullptr);
-    }
-    VkTest::TearDown();
-  }
-
-  VkPipeline pipeline(const Spec& p) {
-    std::vector<VkPipelineShaderStageCreateInfo> stages;
-    auto stage = [&](VkShaderStageFlagBits s, int m) {
-      // A library holds the stages of its parts only.
-      const VkGraphicsPipelineLibraryFlagsEXT part = s == VK_SHADER_STAGE_FRAGMENT_BIT
-                                                         ? VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT
-                                                         : VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT;
-      if (p.library_parts && !(p.library_parts & part)) return;
-      stages.push_back({VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, s, modules_[m], "main"});
-    };
-    if (p.tessellation) {
-      stage(VK_SHADER_STAGE_VERTEX_BIT, 2);
-      stage(VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT, 3);
-      stage(VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT, 4);
-      stage(VK_SHADER_STAGE_FRAGMENT_BIT, 5);
-    } else {
-      stage(VK_SHADER_STAGE_VERTEX_BIT, 0);
-      stage(VK_SHADER_STAGE_FRAGMENT_BIT, 1);
-    }
-    VkPipelineTessellationDomainOriginStateCreateInfo origin{
-        VK_STRUCTURE_TYPE_PIPELINE_TESSELLATION_DOMAIN_ORIGIN_STATE_CREATE_INFO};
-    origin.domainOrigin = VK_TESSELLATION_DOMAIN_ORIGIN_LOWER_LEFT;
-    VkPipelineTessellationStateCreateInfo ts{VK_STRUCTURE_TYPE_PIPELINE_TESSELLATION_STATE_CREATE_INFO,
-                                             p.lower_left ? &origin : nullptr};
-    ts.patchControlPoints = 3;
-    VkVertexInputBindingDescription vb{0, sizeof(FlatVertex), VK_VERTEX_INPUT_RATE_VERTEX};
-    VkVertexInputAttributeDescription va[2] = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
-                                               {1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 16}};
-    VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO, nullptr, 0, 1,
-                                            &vb, 2, va};
-    VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-    ia.topology = p.tessellation ? VK_PRIMITIVE_TOPOLOGY_PATCH_LIST : p.topology;
-    VkViewport viewport{0, 0, float(kSize), float(kSize), 0, 1};
-    VkRect2D scissor{{0, 0}, {kSize, kSize}};
-    VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, nullptr, 0, 1,
-                                         &viewport, 1, &scissor};
-    VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
-                                              p.rasterization_next};
-    rs.depthClampEnable = p.depth_clamp;
-    rs.polygonMode = p.polygon_mode;
-    rs.cullMode = p.cull;
-    rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
-    rs.lineWidth = 1.0f;
-    VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-    ms.rasterizationSamples = p.samples;
-    ms.pSampleMask = &p.sample_mask;
-    ms.alphaToCoverageEnable = p.alpha_to_coverage;
-    ms.alphaToOneEnable = p.alpha_to_one;
-    VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    cb.logicOpEnable = p.logic_op_enable;
-    cb.logicOp = p.logic_op;
-    cb.attachmentCount = 1;
-    cb.pAttachments = &p.blend;
-    VkPipelineDynamicStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO, nullptr, 0,
-                                        uint32_t(p.dynamic.size()), p.dynamic.data()};
-    VkPipelineRenderingCreateInfo ri{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-    ri.colorAttachmentCount = 1;
-    ri.pColorAttachmentFormats = &kFormat;
-    // The attachment formats go to the fragment parts only: the validation
-    // layer (1.3.239) misreads them in the other libraries.
-    constexpr VkGraphicsPipelineLibraryFlagsEXT kFragmentParts = VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT |
-                                                                 VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_OUTPUT_INTERFACE_BIT_EXT;
-    VkGraphicsPipelineLibraryCreateInfoEXT lib{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_LIBRARY_CREATE_INFO_EXT,
-                                               (p.library_parts & kFragmentParts) ? &ri : nullptr, p.library_parts};
-    VkGraphicsPipelineCreateInfo gp{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, p.library_parts ? &lib : (void*)&ri};
-    if (p.library_parts) gp.flags = VK_PIPELINE_CREATE_LIBRARY_BIT_KHR;
-    gp.stageCount = uint32_t(stages.size());
-    gp.pStages = stages.data();
-    gp.pTessellationState = p.tessellation ? &ts : nullptr;
-    gp.pVertexInputState = &vi;
-    gp.pInputAssemblyState = &ia;
-    gp.pViewportState = &vp;
-    gp.pRasterizationState = &rs;
-    gp.pMultisampleState = &ms;
-    gp.pColorBlendState = &cb;
-    VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-    gp.pDepthStencilState = &depth;  // tests off; the validation layer (1.3.239) wants it in a fragment shader library
-    gp.pDynamicState = &ds;
-    gp.layout = layout_;
-    VkPipeline out = VK_NULL_HANDLE;
-    EXPECT_EQ(p.expect, vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &out));
-    pipelines_.push_back(out);
-    return out;
-  }
-
-  // A pipeline linked from libraries.
-  VkPipeline link(const std::vector<VkPipeline>& libs) {
-    VkPipelineLibraryCreateInfoKHR li{VK_STRUCTURE_TYPE_PIPELINE_LIBRARY_CREATE_INFO_KHR, nullptr, uint32_t(libs.size()),
-                                      libs.data()};
-    VkGraphicsPipelineCreateInfo gp{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &li};
-    gp.layout = layout_;
-    // Ignored (the libraries give these parts), but the validation layer
-    // (1.3.239) wants them in a link too; they differ from the libraries' state.
-    VkPipelineDepthStencilStateCreateInfo ignored_ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-    VkPipelineColorBlendAttachmentState ignored_cba{};
-    ignored_cba.colorWriteMask = 0x2;
-    VkPipelineColorBlendStateCreateInfo ignored_cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    ignored_cb.attachmentCount = 1;
-    ignored_cb.pAttachments = &ignored_cba;
-    gp.pDepthStencilState = &ignored_ds;
-    gp.pColorBlendState = &ignored_cb;
-    VkPipeline out = VK_NULL_HANDLE;
-    EXPECT_EQ(VK_SUCCESS, vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &out));
-    pipelines_.push_back(out);
-    return out;
-  }
-
-  VkImageView view_of(VkImage image) {
-    VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    vci.image = image;
-    vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    vci.format = kFormat;
-    vci.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    VkImageView v = VK_NULL_HANDLE;
-    EXPECT_EQ(VK_SUCCESS, vkCreateImageView(device_, &vci, nullptr, &v));
-    views_.push_back(v);
-    return v;
-  }
-
-  // Renders into a kSize x kSize RGBA8 target of `samples` samples (resolved
-  // into a single-sampled image) cleared to `clear`; `record` binds and draws.
-  // The (resolved) pixels, rows top to bottom.
-  std::vector<uint32_t> render(VkSampleCountFlagBits samples, const VkClearColorValue& clear,
-                               const std::function<void(VkCommandBuffer)>& record) {
-    const bool ms = samples != VK_SAMPLE_COUNT_1_BIT;
-    TestImage single = make_image_2d(kFormat, kSize, kSize,
-                                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
-    TestImage multi{};
-    if (ms) {
-      VkImageCreateInfo ici = single.info;
-      ici.samples = samples;
-      ici.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
-      multi = make_image(ici);
-    }
-    TestBuffer out = make_buffer(kSize * kSize * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-    VkCommandBuffer cmd = begin_commands();
-    VkImageMemoryBarrier b[2] = {{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER}, {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER}};
-    for (int i = 0; i < 2; ++i) {
-      b[i].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-      b[i].oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-      b[i].newLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-      b[i].srcQueueFamilyIndex = b[i].dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-      b[i].image = i ? multi.image : single.image;
-      b[i].subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    }
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, 0, 0,
-                         nullptr, 0, nullptr, ms ? 2 : 1, b);
-    VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    ca.imageView = view_of(ms ? multi.image : single.image);
-    ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    ca.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    ca.storeOp = ms ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
-    ca.clearValue.color = clear;
-    if (ms) {
-      ca.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
-      ca.resolveImageView = view_of(single.image);
-      ca.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    }
-    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    ri.renderArea = {{0, 0}, {kSize, kSize}};
-    ri.layerCount = 1;
-    ri.colorAttachmentCount = 1;
-    ri.pColorAttachments = &ca;
-    vkCmdBeginRendering(cmd, &ri);
-    record(cmd);
-    vkCmdEndRendering(cmd);
-    b[0].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-    b[0].dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-    b[0].oldLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    b[0].newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0,
-                         nullptr, 0, nullptr, 1, b);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {kSize, kSize, 1};
-    vkCmdCopyImageToBuffer(cmd, single.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, out.buffer, 1, &region);
-    submit_and_wait(cmd);
-    std::vector<uint32_t> pixels(kSize * kSize);
-    std::memcpy(pixels.data(), out.data, pixels.size() * 4);
-    return pixels;
-  }
-
-  // Binds a new vertex buffer holding `v` and draws it.
-  void draw(VkCommandBuffer cb, const std::vector<FlatVertex>& v) {
-    TestBuffer vb = make_buffer(v.size() * sizeof(FlatVertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-    std::memcpy(vb.data, v.data(), v.size() * sizeof(FlatVertex));
-    VkDeviceSize offset = 0;
-    vkCmdBindVertexBuffers(cb, 0, 1, &vb.buffer, &offset);
-    vkCmdDraw(cb, uint32_t(v.size()), 1, 0, 0);
-  }
-
-  // Every pixel against want(x, y); reports the first few that differ.
-  void expect_pixels(const std::vector<uint32_t>& img, const std::function<uint32_t(int, int)>& want,
-                     const char* what) {
-    ASSERT_EQ(img.size(), size_t(kSize * kSize));
-    int wrong = 0;
-    for (int y = 0; y < int(kSize); ++y)
-      for (int x = 0; x < int(kSize); ++x) {
-        uint32_t w = want(x, y), got = img[size_t(y) * kSize + size_t(x)];
-        if (got != w && wrong++ < 5)
-          ADD_FAILURE() << what << ": pixel " << x << "," << y << " is " << std::hex << got << ", expected " << w;
-      }
-    EXPECT_EQ(wrong, 0) << what;
-  }
-
-  VkPhysicalDeviceFeatures2 features2_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-  VkPhysicalDeviceVulkan13Features features13_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  VkPhysicalDeviceExtendedDynamicState3FeaturesEXT eds3_{
-      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTENDED_DYNAMIC_STATE_3_FEATURES_EXT};
-  VkPhysicalDeviceDepthClipEnableFeaturesEXT depth_clip_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_CLIP_ENABLE_FEATURES_EXT};
-  VkPhysicalDeviceProvokingVertexFeaturesEXT provoking_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_FEATURES_EXT};
-  VkPhysicalDeviceGraphicsPipelineLibraryFeaturesEXT gpl_{
-      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_GRAPHICS_PIPELINE_LIBRARY_FEATURES_EXT};
-#define MOSAIC_MEMBER(name) PFN_vk##name name = nullptr;
-  MOSAIC_EDS3_COMMANDS(MOSAIC_MEMBER)
-#undef MOSAIC_MEMBER
-  VkShaderModule modules_[6] = {};
-  VkPipelineLayout layout_ = VK_NULL_HANDLE;
-  std::vector<VkPipeline> pipelines_;
-  std::vector<VkImageView> views_;
-};
-
-const VkClearColorValue kClear = {{10 / 255.0f, 20 / 255.0f, 30 / 255.0f, 40 / 255.0f}};
-constexpr uint32_t kClearRgba = 10 | 20 << 8 | 30 << 16 | 40u << 24;
-
-}  // namespace
+using namespace mosaic_test::eds3;
 
 // Exactly the states with a DrawState field are reported; the others' commands
 // are not exposed, and a device that asks for one is refused.
 TEST_F(ExtendedDynamicState3, ReportedFeaturesCommandsAndProperty) {
-  VkPhysicalDeviceExtendedDynamicState3FeaturesEXT f{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTENDED_DYNAMIC_STATE_3_FEATURES_EXT};
+  VkPhysicalDeviceExtendedDynamicState3FeaturesEXT f{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTENDED_DYNAMIC_STATE_3_FEATURES_EXT};
   VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f};
   vkGetPhysicalDeviceFeatures2(physical_, &f2);
-  EXPECT_TRUE(f.extendedDynamicState3TessellationDomainOrigin && f.extendedDynamicState3DepthClampEnable && f.extendedDynamicState3PolygonMode &&
-              f.extendedDynamicState3RasterizationSamples && f.extendedDynamicState3SampleMask &&
-              f.extendedDynamicState3AlphaToCoverageEnable && f.extendedDynamicState3AlphaToOneEnable &&
-              f.extendedDynamicState3LogicOpEnable && f.extendedDynamicState3ColorBlendEnable &&
-              f.extendedDynamicState3ColorBlendEquation && f.extendedDynamicState3ColorWriteMask &&
-              f.extendedDynamicState3DepthClipEnable && f.extendedDynamicState3ProvokingVertexMode);
-  EXPECT_FALSE(f.extendedDynamicState3RasterizationStream || f.extendedDynamicState3ConservativeRasterizationMode ||
-               f.extendedDynamicState3ExtraPrimitiveOverestimationSize || f.extendedDynamicState3SampleLocationsEnable ||
-               f.extendedDynamicState3ColorBlendAdvanced || f.extendedDynamicState3LineRasterizationMode ||
-               f.extendedDynamicState3LineStippleEnable || f.extendedDynamicState3DepthClipNegativeOneToOne ||
-               f.extendedDynamicState3ViewportWScalingEnable || f.extendedDynamicState3ViewportSwizzle ||
-               f.extendedDynamicState3CoverageToColorEnable || f.extendedDynamicState3CoverageToColorLocation ||
-               f.extendedDynamicState3CoverageModulationMode || f.extendedDynamicState3CoverageModulationTableEnable ||
-               f.extendedDynamicState3CoverageModulationTable || f.extendedDynamicState3CoverageReductionMode ||
-               f.extendedDynamicState3RepresentativeFragmentTestEnable ||
-               f.extendedDynamicState3ShadingRateImageEnable);
+  EXPECT_TRUE(f.extendedDynamicState3TessellationDomainOrigin && f.extendedDynamicState3DepthClampEnable &&
+              f.extendedDynamicState3PolygonMode && f.extendedDynamicState3RasterizationSamples &&
+              f.extendedDynamicState3SampleMask && f.extendedDynamicState3AlphaToCoverageEnable &&
+              f.extendedDynamicState3AlphaToOneEnable && f.extendedDynamicState3LogicOpEnable &&
+              f.extendedDynamicState3ColorBlendEnable && f.extendedDynamicState3ColorBlendEquation &&
+              f.extendedDynamicState3ColorWriteMask && f.extendedDynamicState3DepthClipEnable &&
+              f.extendedDynamicState3ProvokingVertexMode);
+  EXPECT_FALSE(
+      f.extendedDynamicState3RasterizationStream || f.extendedDynamicState3ConservativeRasterizationMode ||
+      f.extendedDynamicState3ExtraPrimitiveOverestimationSize || f.extendedDynamicState3SampleLocationsEnable ||
+      f.extendedDynamicState3ColorBlendAdvanced || f.extendedDynamicState3LineRasterizationMode ||
+      f.extendedDynamicState3LineStippleEnable || f.extendedDynamicState3DepthClipNegativeOneToOne ||
+      f.extendedDynamicState3ViewportWScalingEnable || f.extendedDynamicState3ViewportSwizzle ||
+      f.extendedDynamicState3CoverageToColorEnable || f.extendedDynamicState3CoverageToColorLocation ||
+      f.extendedDynamicState3CoverageModulationMode || f.extendedDynamicState3CoverageModulationTableEnable ||
+      f.extendedDynamicState3CoverageModulationTable || f.extendedDynamicState3CoverageReductionMode ||
+      f.extendedDynamicState3RepresentativeFragmentTestEnable || f.extendedDynamicState3ShadingRateImageEnable);
   VkPhysicalDeviceExtendedDynamicState3PropertiesEXT p{
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTENDED_DYNAMIC_STATE_3_PROPERTIES_EXT};
   VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &p};
   vkGetPhysicalDeviceProperties2(physical_, &p2);
   EXPECT_TRUE(p.dynamicPrimitiveTopologyUnrestricted);
 
-  for (const char* name : {"vkCmdSetTessellationDomainOriginEXT", "vkCmdSetDepthClampEnableEXT", "vkCmdSetPolygonModeEXT", "vkCmdSetRasterizationSamplesEXT",
-                           "vkCmdSetSampleMaskEXT", "vkCmdSetAlphaToCoverageEnableEXT", "vkCmdSetAlphaToOneEnableEXT",
+  for (const char* name : {"vkCmdSetTessellationDomainOriginEXT", "vkCmdSetDepthClampEnableEXT",
+                           "vkCmdSetPolygonModeEXT", "vkCmdSetRasterizationSamplesEXT", "vkCmdSetSampleMaskEXT",
+                           "vkCmdSetAlphaToCoverageEnableEXT", "vkCmdSetAlphaToOneEnableEXT",
                            "vkCmdSetLogicOpEnableEXT", "vkCmdSetColorBlendEnableEXT", "vkCmdSetColorBlendEquationEXT",
                            "vkCmdSetColorWriteMaskEXT", "vkCmdSetDepthClipEnableEXT", "vkCmdSetProvokingVertexModeEXT"})
     EXPECT_NE(vkGetDeviceProcAddr(device_, name), nullptr) << name;
-
 }
 
 // Without the validation layer (which would rightly object to the asking):
@@ -418,9 +76,9 @@ TEST(ExtendedDynamicState3Device, UnreportedStatesRefusedAndNotExposed) {
   ask.extendedDynamicState3ColorWriteMask = VK_TRUE;
   ASSERT_EQ(VK_SUCCESS, vkCreateDevice(pd, &dci, nullptr, &dev));
   EXPECT_NE(vkGetDeviceProcAddr(dev, "vkCmdSetColorWriteMaskEXT"), nullptr);
-  for (const char* name : {"vkCmdSetLineStippleEnableEXT", "vkCmdSetRasterizationStreamEXT",
-                           "vkCmdSetDepthClipNegativeOneToOneEXT", "vkCmdSetColorBlendAdvancedEXT",
-                           "vkCmdSetViewportSwizzleNV"})
+  for (const char* name :
+       {"vkCmdSetLineStippleEnableEXT", "vkCmdSetRasterizationStreamEXT", "vkCmdSetDepthClipNegativeOneToOneEXT",
+        "vkCmdSetColorBlendAdvancedEXT", "vkCmdSetViewportSwizzleNV"})
     EXPECT_EQ(vkGetDeviceProcAddr(dev, name), nullptr) << name;
   vkDestroyDevice(dev, nullptr);
   vkDestroyInstance(inst, nullptr);
@@ -434,18 +92,12 @@ TEST_F(ExtendedDynamicState3, ColorWriteMask) {
   dy.dynamic = {VK_DYNAMIC_STATE_COLOR_WRITE_MASK_EXT};  // the pipeline's 0xf is ignored
   VkPipeline ps = pipeline(st), pd = pipeline(dy);
   const auto full = rect(0, 0, kSize, kSize, 200);
-  auto a = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, ps);
-    draw(cb, full);
-  });
-  auto b = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
+  auto b = same_as_static(ps, pd, VK_SAMPLE_COUNT_1_BIT, kClear, full, [&](VkCommandBuffer cb) {
     VkColorComponentFlags m = 0x5;
     CmdSetColorWriteMaskEXT(cb, 0, 1, &m);
-    draw(cb, full);
   });
-  EXPECT_EQ(a, b);
-  expect_pixels(b, [](int, int) { return rgba(200, 20, 0, 40); }, "mask 0x5");
+  expect_pixels(
+      b, [](int, int) { return rgba(200, 20, 0, 40); }, "mask 0x5");
   auto c = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
     VkColorComponentFlags m = 0x5;
     CmdSetColorWriteMaskEXT(cb, 0, 1, &m);
@@ -455,7 +107,8 @@ TEST_F(ExtendedDynamicState3, ColorWriteMask) {
     CmdSetColorWriteMaskEXT(cb, 0, 1, &m);
     draw(cb, rect(16, 0, kSize, kSize, 200));
   });
-  expect_pixels(c, [](int x, int) { return x < 16 ? rgba(200, 20, 0, 40) : rgba(10, 255, 30, 255); }, "0x5 then 0xA");
+  expect_pixels(
+      c, [](int x, int) { return x < 16 ? rgba(200, 20, 0, 40) : rgba(10, 255, 30, 255); }, "0x5 then 0xA");
 }
 
 // Blending toggled and its equation changed per draw: ONE + ONE adds to the
@@ -463,8 +116,14 @@ TEST_F(ExtendedDynamicState3, ColorWriteMask) {
 // (clamping at 0), blending off writes the source.
 TEST_F(ExtendedDynamicState3, ColorBlendEnableAndEquation) {
   Spec st;
-  st.blend = {VK_TRUE, VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ONE, VK_BLEND_OP_ADD,
-              VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ONE, VK_BLEND_OP_ADD, 0xf};
+  st.blend = {VK_TRUE,
+              VK_BLEND_FACTOR_ONE,
+              VK_BLEND_FACTOR_ONE,
+              VK_BLEND_OP_ADD,
+              VK_BLEND_FACTOR_ONE,
+              VK_BLEND_FACTOR_ONE,
+              VK_BLEND_OP_ADD,
+              0xf};
   Spec dy;
   dy.dynamic = {VK_DYNAMIC_STATE_COLOR_BLEND_ENABLE_EXT, VK_DYNAMIC_STATE_COLOR_BLEND_EQUATION_EXT};
   VkPipeline ps = pipeline(st), pd = pipeline(dy);
@@ -473,20 +132,14 @@ TEST_F(ExtendedDynamicState3, ColorBlendEnableAndEquation) {
   const VkColorBlendEquationEXT rsub{VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ONE, VK_BLEND_OP_REVERSE_SUBTRACT,
                                      VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ONE, VK_BLEND_OP_REVERSE_SUBTRACT};
   const auto full = rect(0, 0, kSize, kSize, 100);
-  auto a = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, ps);
-    draw(cb, full);
-  });
-  auto b = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
+  auto b = same_as_static(ps, pd, VK_SAMPLE_COUNT_1_BIT, kClear, full, [&](VkCommandBuffer cb) {
     VkBool32 on = VK_TRUE;
     CmdSetColorBlendEnableEXT(cb, 0, 1, &on);
     CmdSetColorBlendEquationEXT(cb, 0, 1, &add);
-    draw(cb, full);
   });
-  EXPECT_EQ(a, b);
   // Source (100, 255, 0, 255) on the clear colour (10, 20, 30, 40).
-  expect_pixels(b, [](int, int) { return rgba(110, 255, 30, 255); }, "static and dynamic ADD");
+  expect_pixels(
+      b, [](int, int) { return rgba(110, 255, 30, 255); }, "static and dynamic ADD");
   auto c = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
     VkBool32 on = VK_TRUE, off = VK_FALSE;
     CmdSetColorBlendEnableEXT(cb, 0, 1, &on);
@@ -498,9 +151,15 @@ TEST_F(ExtendedDynamicState3, ColorBlendEnableAndEquation) {
     CmdSetColorBlendEnableEXT(cb, 0, 1, &off);
     draw(cb, rect(20, 0, 30, kSize, 100));
   });
-  expect_pixels(c, [](int x, int) {
-    return x < 10 ? rgba(110, 255, 30, 255) : x < 20 ? rgba(0, 0, 30, 0) : x < 30 ? rgba(100, 255, 0, 255) : kClearRgba;
-  }, "ADD, REVERSE_SUBTRACT, off");
+  expect_pixels(
+      c,
+      [](int x, int) {
+        return x < 10   ? rgba(110, 255, 30, 255)
+               : x < 20 ? rgba(0, 0, 30, 0)
+               : x < 30 ? rgba(100, 255, 0, 255)
+                        : kClearRgba;
+      },
+      "ADD, REVERSE_SUBTRACT, off");
 }
 
 // Logic op XOR (static) switched on and off: 240 ^ 10, 255 ^ 20, 0 ^ 30, 255 ^ 40.
@@ -512,18 +171,11 @@ TEST_F(ExtendedDynamicState3, LogicOpEnable) {
   dy.dynamic = {VK_DYNAMIC_STATE_LOGIC_OP_ENABLE_EXT};
   VkPipeline ps = pipeline(st), pd = pipeline(dy);
   const auto full = rect(0, 0, kSize, kSize, 240);
-  auto a = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, ps);
-    draw(cb, full);
-  });
-  auto b = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
-    CmdSetLogicOpEnableEXT(cb, VK_TRUE);
-    draw(cb, full);
-  });
-  EXPECT_EQ(a, b);
+  auto b = same_as_static(ps, pd, VK_SAMPLE_COUNT_1_BIT, kClear, full,
+                          [&](VkCommandBuffer cb) { CmdSetLogicOpEnableEXT(cb, VK_TRUE); });
   const uint32_t xored = rgba(240 ^ 10, 255 ^ 20, 0 ^ 30, 255 ^ 40);
-  expect_pixels(b, [&](int, int) { return xored; }, "XOR");
+  expect_pixels(
+      b, [&](int, int) { return xored; }, "XOR");
   auto c = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
     CmdSetLogicOpEnableEXT(cb, VK_FALSE);
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
@@ -531,7 +183,8 @@ TEST_F(ExtendedDynamicState3, LogicOpEnable) {
     CmdSetLogicOpEnableEXT(cb, VK_TRUE);
     draw(cb, rect(16, 0, kSize, kSize, 240));
   });
-  expect_pixels(c, [&](int x, int) { return x < 16 ? rgba(240, 255, 0, 255) : xored; }, "off then XOR");
+  expect_pixels(
+      c, [&](int x, int) { return x < 16 ? rgba(240, 255, 0, 255) : xored; }, "off then XOR");
 }
 
 // At 4 samples, sample masks 0x1, 0x3 and 0xF resolve to 1/4, 1/2 and all of
@@ -549,18 +202,11 @@ TEST_F(ExtendedDynamicState3, SampleMaskAndRasterizationSamples) {
   VkPipeline ps = pipeline(st), pd = pipeline(dy);
   const VkClearColorValue black{};
   const auto full = rect(0, 0, kSize, kSize, 200);
-  auto a = render(VK_SAMPLE_COUNT_4_BIT, black, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, ps);
-    draw(cb, full);
-  });
-  auto b = render(VK_SAMPLE_COUNT_4_BIT, black, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
+  auto b = same_as_static(ps, pd, VK_SAMPLE_COUNT_4_BIT, black, full, [&](VkCommandBuffer cb) {
     CmdSetRasterizationSamplesEXT(cb, VK_SAMPLE_COUNT_4_BIT);
     VkSampleMask m = 0x1;
     CmdSetSampleMaskEXT(cb, VK_SAMPLE_COUNT_4_BIT, &m);
-    draw(cb, full);
   });
-  EXPECT_EQ(a, b);
   auto c = render(VK_SAMPLE_COUNT_4_BIT, black, [&](VkCommandBuffer cb) {
     CmdSetRasterizationSamplesEXT(cb, VK_SAMPLE_COUNT_4_BIT);
     const VkSampleMask masks[3] = {0x1, 0x3, 0xf};
@@ -576,7 +222,7 @@ TEST_F(ExtendedDynamicState3, SampleMaskAndRasterizationSamples) {
       const uint8_t want = x < 10 ? 50 : x < 20 ? 100 : x < 30 ? 200 : 0;
       EXPECT_EQ(channel(c[size_t(y) * kSize + x], 0), want) << x << "," << y;
       if (y == 0) {
-        EXPECT_EQ(channel(a[size_t(y) * kSize + x], 0), 50) << x;
+        EXPECT_EQ(channel(b[size_t(y) * kSize + x], 0), 50) << x;
       }
     }
 }
@@ -593,16 +239,8 @@ TEST_F(ExtendedDynamicState3, AlphaToCoverageEnable) {
   VkPipeline ps = pipeline(st), pd = pipeline(dy);
   const VkClearColorValue black{};
   const auto full = rect(0, 0, kSize, kSize, 200, 0.5f, 0.5f);
-  auto a = render(VK_SAMPLE_COUNT_4_BIT, black, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, ps);
-    draw(cb, full);
-  });
-  auto b = render(VK_SAMPLE_COUNT_4_BIT, black, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
-    CmdSetAlphaToCoverageEnableEXT(cb, VK_TRUE);
-    draw(cb, full);
-  });
-  EXPECT_EQ(a, b);
+  auto b = same_as_static(ps, pd, VK_SAMPLE_COUNT_4_BIT, black, full,
+                          [&](VkCommandBuffer cb) { CmdSetAlphaToCoverageEnableEXT(cb, VK_TRUE); });
   auto c = render(VK_SAMPLE_COUNT_4_BIT, black, [&](VkCommandBuffer cb) {
     CmdSetAlphaToCoverageEnableEXT(cb, VK_TRUE);
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
@@ -614,7 +252,7 @@ TEST_F(ExtendedDynamicState3, AlphaToCoverageEnable) {
   for (int y = 0; y < int(kSize); ++y)
     for (int x = 0; x < int(kSize); ++x) {
       EXPECT_EQ(channel(c[size_t(y) * kSize + x], 0), x < 16 ? 100 : 200) << x << "," << y;
-      EXPECT_EQ(channel(a[size_t(y) * kSize + x], 0), 100) << x << "," << y;
+      EXPECT_EQ(channel(b[size_t(y) * kSize + x], 0), 100) << x << "," << y;
     }
 }
 
@@ -627,17 +265,10 @@ TEST_F(ExtendedDynamicState3, AlphaToOneEnable) {
   VkPipeline ps = pipeline(st), pd = pipeline(dy);
   const float alpha = 51 / 255.0f;
   const auto full = rect(0, 0, kSize, kSize, 200, 0.5f, alpha);
-  auto a = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, ps);
-    draw(cb, full);
-  });
-  auto b = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
-    CmdSetAlphaToOneEnableEXT(cb, VK_TRUE);
-    draw(cb, full);
-  });
-  EXPECT_EQ(a, b);
-  expect_pixels(b, [](int, int) { return rgba(200, 255, 0, 255); }, "alpha to one");
+  auto b = same_as_static(ps, pd, VK_SAMPLE_COUNT_1_BIT, kClear, full,
+                          [&](VkCommandBuffer cb) { CmdSetAlphaToOneEnableEXT(cb, VK_TRUE); });
+  expect_pixels(
+      b, [](int, int) { return rgba(200, 255, 0, 255); }, "alpha to one");
   auto c = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
     CmdSetAlphaToOneEnableEXT(cb, VK_FALSE);
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
@@ -645,7 +276,8 @@ TEST_F(ExtendedDynamicState3, AlphaToOneEnable) {
     CmdSetAlphaToOneEnableEXT(cb, VK_TRUE);
     draw(cb, rect(16, 0, kSize, kSize, 200, 0.5f, alpha));
   });
-  expect_pixels(c, [](int x, int) { return x < 16 ? rgba(200, 255, 0, 51) : rgba(200, 255, 0, 255); }, "off then on");
+  expect_pixels(
+      c, [](int x, int) { return x < 16 ? rgba(200, 255, 0, 51) : rgba(200, 255, 0, 255); }, "off then on");
 }
 
 // FILL covers the rectangle; LINE only its edges (the same pixels as a static
@@ -657,16 +289,8 @@ TEST_F(ExtendedDynamicState3, PolygonMode) {
   dy.dynamic = {VK_DYNAMIC_STATE_POLYGON_MODE_EXT};
   VkPipeline ps = pipeline(st), pd = pipeline(dy);
   const auto box = rect(4, 4, 28, 28, 200);
-  auto a = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, ps);
-    draw(cb, box);
-  });
-  auto b = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
-    CmdSetPolygonModeEXT(cb, VK_POLYGON_MODE_LINE);
-    draw(cb, box);
-  });
-  EXPECT_EQ(a, b);
+  auto b = same_as_static(ps, pd, VK_SAMPLE_COUNT_1_BIT, kClear, box,
+                          [&](VkCommandBuffer cb) { CmdSetPolygonModeEXT(cb, VK_POLYGON_MODE_LINE); });
   const uint32_t drawn = rgba(200, 255, 0, 255);
   int lines = 0;
   for (int y = 0; y < int(kSize); ++y)
@@ -688,11 +312,14 @@ TEST_F(ExtendedDynamicState3, PolygonMode) {
     CmdSetPolygonModeEXT(cb, VK_POLYGON_MODE_POINT);
     draw(cb, {pix(20.5f, 4.5f, 200), pix(28.5f, 4.5f, 200), pix(20.5f, 12.5f, 200)});
   });
-  expect_pixels(c, [](int x, int y) {
-    if (x < 16 && y < 16) return rgba(100, 255, 0, 255);
-    if ((x == 20 && y == 4) || (x == 28 && y == 4) || (x == 20 && y == 12)) return rgba(200, 255, 0, 255);
-    return kClearRgba;
-  }, "FILL then POINT");
+  expect_pixels(
+      c,
+      [](int x, int y) {
+        if (x < 16 && y < 16) return rgba(100, 255, 0, 255);
+        if ((x == 20 && y == 4) || (x == 28 && y == 4) || (x == 20 && y == 12)) return rgba(200, 255, 0, 255);
+        return kClearRgba;
+      },
+      "FILL then POINT");
 }
 
 // A rectangle at z = 1.5, beyond the far plane: clipped without depth clamp,
@@ -705,17 +332,10 @@ TEST_F(ExtendedDynamicState3, DepthClampEnable) {
   dy.dynamic = {VK_DYNAMIC_STATE_DEPTH_CLAMP_ENABLE_EXT};
   VkPipeline ps = pipeline(st), pd = pipeline(dy);
   const auto far = rect(0, 0, kSize, kSize, 200, 1.5f);
-  auto a = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, ps);
-    draw(cb, far);
-  });
-  auto b = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
-    CmdSetDepthClampEnableEXT(cb, VK_TRUE);
-    draw(cb, far);
-  });
-  EXPECT_EQ(a, b);
-  expect_pixels(b, [](int, int) { return rgba(200, 255, 0, 255); }, "clamped");
+  auto b = same_as_static(ps, pd, VK_SAMPLE_COUNT_1_BIT, kClear, far,
+                          [&](VkCommandBuffer cb) { CmdSetDepthClampEnableEXT(cb, VK_TRUE); });
+  expect_pixels(
+      b, [](int, int) { return rgba(200, 255, 0, 255); }, "clamped");
   auto c = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
     CmdSetDepthClampEnableEXT(cb, VK_FALSE);
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
@@ -723,7 +343,8 @@ TEST_F(ExtendedDynamicState3, DepthClampEnable) {
     CmdSetDepthClampEnableEXT(cb, VK_TRUE);
     draw(cb, rect(16, 0, kSize, kSize, 200, 1.5f));
   });
-  expect_pixels(c, [](int x, int) { return x < 16 ? kClearRgba : rgba(200, 255, 0, 255); }, "clipped then clamped");
+  expect_pixels(
+      c, [](int x, int) { return x < 16 ? kClearRgba : rgba(200, 255, 0, 255); }, "clipped then clamped");
 }
 
 // Depth clipping set apart from clamping (off): the far rectangle is clipped
@@ -738,17 +359,10 @@ TEST_F(ExtendedDynamicState3, DepthClipEnable) {
   dy.dynamic = {VK_DYNAMIC_STATE_DEPTH_CLIP_ENABLE_EXT};
   VkPipeline ps = pipeline(st), pd = pipeline(dy);
   const auto far = rect(0, 0, kSize, kSize, 200, 1.5f);
-  auto a = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, ps);
-    draw(cb, far);
-  });
-  auto b = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
-    CmdSetDepthClipEnableEXT(cb, VK_FALSE);
-    draw(cb, far);
-  });
-  EXPECT_EQ(a, b);
-  expect_pixels(b, [](int, int) { return rgba(200, 255, 0, 255); }, "not clipped");
+  auto b = same_as_static(ps, pd, VK_SAMPLE_COUNT_1_BIT, kClear, far,
+                          [&](VkCommandBuffer cb) { CmdSetDepthClipEnableEXT(cb, VK_FALSE); });
+  expect_pixels(
+      b, [](int, int) { return rgba(200, 255, 0, 255); }, "not clipped");
   auto c = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
     CmdSetDepthClipEnableEXT(cb, VK_TRUE);
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
@@ -756,7 +370,8 @@ TEST_F(ExtendedDynamicState3, DepthClipEnable) {
     CmdSetDepthClipEnableEXT(cb, VK_FALSE);
     draw(cb, rect(16, 0, kSize, kSize, 200, 1.5f));
   });
-  expect_pixels(c, [](int x, int) { return x < 16 ? kClearRgba : rgba(200, 255, 0, 255); }, "clipped then not");
+  expect_pixels(
+      c, [](int x, int) { return x < 16 ? kClearRgba : rgba(200, 255, 0, 255); }, "clipped then not");
 }
 
 // Flat colour from the first vertex (red 10) or the last (red 30).
@@ -770,7 +385,8 @@ TEST_F(ExtendedDynamicState3, ProvokingVertexMode) {
   dy.dynamic = {VK_DYNAMIC_STATE_PROVOKING_VERTEX_MODE_EXT};
   VkPipeline ps = pipeline(st), pd = pipeline(dy);
   auto tri = [](int x0) {
-    return std::vector<FlatVertex>{vert(float(x0), 0, 10), vert(float(x0 + 16), 0, 20), vert(float(x0), float(kSize), 30)};
+    return std::vector<FlatVertex>{vert(float(x0), 0, 10), vert(float(x0 + 16), 0, 20),
+                                   vert(float(x0), float(kSize), 30)};
   };
   auto a = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, ps);
@@ -898,9 +514,10 @@ TEST_F(ExtendedDynamicState3, LinkedLibrariesKeepDynamicStates) {
   st.polygon_mode = VK_POLYGON_MODE_LINE;
   st.blend.colorWriteMask = 0x5;
   std::vector<VkPipeline> libs;
-  for (VkGraphicsPipelineLibraryFlagsEXT part :
-       {VK_GRAPHICS_PIPELINE_LIBRARY_VERTEX_INPUT_INTERFACE_BIT_EXT, VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT,
-        VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT, VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_OUTPUT_INTERFACE_BIT_EXT}) {
+  for (VkGraphicsPipelineLibraryFlagsEXT part : {VK_GRAPHICS_PIPELINE_LIBRARY_VERTEX_INPUT_INTERFACE_BIT_EXT,
+                                                 VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT,
+                                                 VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT,
+                                                 VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_OUTPUT_INTERFACE_BIT_EXT}) {
     Spec l;
     l.library_parts = part;
     l.dynamic = {VK_DYNAMIC_STATE_POLYGON_MODE_EXT, VK_DYNAMIC_STATE_COLOR_WRITE_MASK_EXT};
@@ -908,18 +525,11 @@ TEST_F(ExtendedDynamicState3, LinkedLibrariesKeepDynamicStates) {
   }
   VkPipeline ps = pipeline(st), pl = link(libs);
   const auto box = rect(4, 4, 28, 28, 200);
-  auto a = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, ps);
-    draw(cb, box);
-  });
-  auto b = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pl);
+  auto b = same_as_static(ps, pl, VK_SAMPLE_COUNT_1_BIT, kClear, box, [&](VkCommandBuffer cb) {
     CmdSetPolygonModeEXT(cb, VK_POLYGON_MODE_LINE);
     VkColorComponentFlags m = 0x5;
     CmdSetColorWriteMaskEXT(cb, 0, 1, &m);
-    draw(cb, box);
   });
-  EXPECT_EQ(a, b);
   const auto n = std::count(b.begin(), b.end(), rgba(200, 20, 0, 40));
   EXPECT_GT(n, 4 * 20);
   EXPECT_LT(n, 6 * 26);
@@ -934,8 +544,9 @@ class ExtendedDynamicState3Unchecked : public ExtendedDynamicState3 {
 };
 
 TEST_F(ExtendedDynamicState3Unchecked, UnreportedDynamicStateFailsPipelineCreation) {
-  for (VkDynamicState d : {VK_DYNAMIC_STATE_LINE_STIPPLE_ENABLE_EXT, VK_DYNAMIC_STATE_RASTERIZATION_STREAM_EXT,
-                           VK_DYNAMIC_STATE_DEPTH_CLIP_NEGATIVE_ONE_TO_ONE_EXT, VK_DYNAMIC_STATE_COLOR_BLEND_ADVANCED_EXT}) {
+  for (VkDynamicState d :
+       {VK_DYNAMIC_STATE_LINE_STIPPLE_ENABLE_EXT, VK_DYNAMIC_STATE_RASTERIZATION_STREAM_EXT,
+        VK_DYNAMIC_STATE_DEPTH_CLIP_NEGATIVE_ONE_TO_ONE_EXT, VK_DYNAMIC_STATE_COLOR_BLEND_ADVANCED_EXT}) {
     Spec s;
     s.dynamic = {d};
     s.expect = VK_ERROR_UNKNOWN;
@@ -954,16 +565,8 @@ TEST_F(ExtendedDynamicState3Unchecked, RasterizationSamplesFromTheCommandBuffer)
   dy.dynamic = {VK_DYNAMIC_STATE_RASTERIZATION_SAMPLES_EXT};
   VkPipeline ps = pipeline(st), pd = pipeline(dy);
   const auto full = rect(0, 0, kSize, kSize, 200);
-  auto a = render(VK_SAMPLE_COUNT_4_BIT, {}, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, ps);
-    draw(cb, full);
-  });
-  auto b = render(VK_SAMPLE_COUNT_4_BIT, {}, [&](VkCommandBuffer cb) {
-    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
-    CmdSetRasterizationSamplesEXT(cb, VK_SAMPLE_COUNT_4_BIT);
-    draw(cb, full);
-  });
-  EXPECT_EQ(a, b);
+  auto b = same_as_static(ps, pd, VK_SAMPLE_COUNT_4_BIT, {}, full,
+                          [&](VkCommandBuffer cb) { CmdSetRasterizationSamplesEXT(cb, VK_SAMPLE_COUNT_4_BIT); });
   ASSERT_EQ(b.size(), size_t(kSize * kSize));
   for (uint32_t p : b) EXPECT_EQ(channel(p, 0), 100);
 }
