@@ -1,6 +1,7 @@
 // vkCreateDevice / vkDestroyDevice, queues and private data.
 #include "icd/device.h"
 
+#include "icd/dynamic_state.h"
 #include "icd/physical_device.h"
 #include "icd/watchdog.h"
 
