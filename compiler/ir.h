@@ -310,7 +310,8 @@ struct Program {
   TessInfo tess;          // tessellation stages
   std::vector<InterfaceVar> inputs, outputs;
   uint32_t builtin_outputs = 0;  // bit per abi output slot group: 1 Position, 2 PointSize, 4 FragDepth, 8 ClipDistance,
-                                 // 16 SecondColor (Index 1), 32 CullDistance, 64 PrimitiveId, 128 Layer
+                                 // 16 SecondColor (Index 1), 32 CullDistance, 64 PrimitiveId, 128 Layer,
+                                 // 256 ViewportIndex
   bool discards = false;         // OpKill / OpTerminateInvocation / OpDemoteToHelperInvocation
   bool reads_point_coord = false;  // gl_PointCoord (input slots abi::kSlotPointCoord)
   bool reads_primitive_id = false;  // fragment gl_PrimitiveID (input slot abi::kSlotPrimitiveId)

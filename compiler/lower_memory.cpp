@@ -48,13 +48,15 @@ int32_t output_slot(int32_t spv_builtin) {
     case spv::BuiltIn::PrimitiveId: return abi::kSlotPrimitiveId;
     case spv::BuiltIn::CullDistance: return abi::kSlotCullDistance;
     case spv::BuiltIn::Layer: return abi::kSlotLayer;
+    case spv::BuiltIn::ViewportIndex: return abi::kSlotViewportIndex;
     default: return -1;
   }
 }
 uint32_t output_bit(int32_t slot) {
   return slot == int32_t(abi::kSlotPosition) ? 1u : slot == int32_t(abi::kSlotPointSize) ? 2u
        : slot == int32_t(abi::kSlotFragDepth) ? 4u : slot == int32_t(abi::kSlotCullDistance) ? 32u
-       : slot == int32_t(abi::kSlotPrimitiveId) ? 64u : slot == int32_t(abi::kSlotLayer) ? 128u : 8u;
+       : slot == int32_t(abi::kSlotPrimitiveId) ? 64u : slot == int32_t(abi::kSlotLayer) ? 128u
+       : slot == int32_t(abi::kSlotViewportIndex) ? 256u : 8u;
 }
 
 // Byte size of `type` in the layout `p` uses when it is not explicit.
@@ -69,7 +71,8 @@ void builtin_member(Ctx& c, Ptr& p, const TypeInfo& t, uint32_t k) {
   p.type = t.members[k];
   if (p.space == ir::Space::kInput) {
     int32_t slot = output_slot(t.member_builtin[k]);
-    if (slot < 0 || slot == int32_t(abi::kSlotPrimitiveId) || slot == int32_t(abi::kSlotLayer)) {
+    if (slot < 0 || slot == int32_t(abi::kSlotPrimitiveId) || slot == int32_t(abi::kSlotLayer) ||
+        slot == int32_t(abi::kSlotViewportIndex)) {
       p.space = ir::Space::kNone;
       return;
     }
@@ -560,12 +563,13 @@ void lower_global_variable(Ctx& c, const spirv::Instruction& in) {
                    (st == abi::Stage::kGeometry || tcs || tes)) {
           p.builtin = static_cast<int32_t>(ir::Builtin::kPrimitiveId);  // gl_PrimitiveIDIn (tessellation: the patch)
         } else if ((b->second == static_cast<int32_t>(spv::BuiltIn::PrimitiveId) ||
-                    b->second == static_cast<int32_t>(spv::BuiltIn::Layer)) &&
+                    b->second == static_cast<int32_t>(spv::BuiltIn::Layer) ||
+                    b->second == static_cast<int32_t>(spv::BuiltIn::ViewportIndex)) &&
                    c.p.stage == abi::Stage::kFragment) {
           // Per-primitive values the rasterizer puts into input slots.
           const bool prim = b->second == static_cast<int32_t>(spv::BuiltIn::PrimitiveId);
           p.space = ir::Space::kInput;
-          p.imm = (prim ? abi::kSlotPrimitiveId : abi::kSlotLayer) * 4u;
+          p.imm = uint32_t(prim ? abi::kSlotPrimitiveId : output_slot(b->second)) * 4u;
           if (prim) c.p.reads_primitive_id = true;
         } else if (b->second == static_cast<int32_t>(spv::BuiltIn::PrimitiveId)) {
           p.space = ir::Space::kNone;  // not an input of the vertex stage

@@ -170,7 +170,10 @@ constexpr uint32_t kSlotPrimitiveId = kSlotCullDistance + 8;
 // gl_Layer: a vertex or geometry output (the framebuffer layer a primitive
 // goes to); in the fragment stage an input filled per primitive like gl_PrimitiveID.
 constexpr uint32_t kSlotLayer = kSlotPrimitiveId + 1;
-constexpr uint32_t kSlotCount = kSlotLayer + 1;
+// gl_ViewportIndex: a vertex, evaluation or geometry output (the viewport and
+// scissor of a primitive); in the fragment stage an input filled per primitive.
+constexpr uint32_t kSlotViewportIndex = kSlotLayer + 1;
+constexpr uint32_t kSlotCount = kSlotViewportIndex + 1;
 
 // Geometry inputs are per-vertex arrays: vertex v's slot s is input slot
 // v * kSlotCount + s, so SimdGroup::inputs holds kGeometryInputSlots pointers.

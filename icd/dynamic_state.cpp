@@ -2,6 +2,8 @@
 // dynamic states to DrawState groups.
 #include "icd/dynamic_state.h"
 
+#include <algorithm>
+#include <array>
 #include <bit>
 
 #include "icd/command_buffer.h"
@@ -13,9 +15,9 @@ namespace mosaic {
 uint32_t dynamic_bit(VkDynamicState s) {
   switch (s) {
     case VK_DYNAMIC_STATE_VIEWPORT: return kDynViewport;
-    case VK_DYNAMIC_STATE_VIEWPORT_WITH_COUNT: return kDynViewport;
+    case VK_DYNAMIC_STATE_VIEWPORT_WITH_COUNT: return kDynViewport | kDynViewportCount;
     case VK_DYNAMIC_STATE_SCISSOR: return kDynScissor;
-    case VK_DYNAMIC_STATE_SCISSOR_WITH_COUNT: return kDynScissor;
+    case VK_DYNAMIC_STATE_SCISSOR_WITH_COUNT: return kDynScissor | kDynScissorCount;
     case VK_DYNAMIC_STATE_LINE_WIDTH: return kDynLineWidth;
     case VK_DYNAMIC_STATE_DEPTH_BIAS: return kDynDepthBias;
     case VK_DYNAMIC_STATE_BLEND_CONSTANTS: return kDynBlendConstants;
@@ -43,7 +45,8 @@ uint32_t dynamic_bit(VkDynamicState s) {
 uint32_t dynamic_part_mask(VkGraphicsPipelineLibraryFlagsEXT parts) {
   constexpr uint32_t kVertexInput = kDynTopology | kDynVertexStride | kDynPrimitiveRestart;
   constexpr uint32_t kPreRasterization = kDynViewport | kDynScissor | kDynLineWidth | kDynDepthBias | kDynCullMode |
-                                         kDynFrontFace | kDynRasterizerDiscard | kDynDepthBiasEnable;
+                                         kDynFrontFace | kDynRasterizerDiscard | kDynDepthBiasEnable |
+                                         kDynViewportCount | kDynScissorCount;
   constexpr uint32_t kFragmentShader = kDynDepthBounds | kDynStencilCompareMask | kDynStencilWriteMask |
                                        kDynStencilReference | kDynDepthTestEnable | kDynDepthWriteEnable |
                                        kDynDepthCompareOp | kDynDepthBoundsTestEnable | kDynStencilTestEnable |
@@ -51,7 +54,7 @@ uint32_t dynamic_part_mask(VkGraphicsPipelineLibraryFlagsEXT parts) {
   constexpr uint32_t kFragmentOutput = kDynBlendConstants;
   // Every group in exactly one part: a new DynamicBit must be placed here.
   constexpr uint32_t kAll = kVertexInput | kPreRasterization | kFragmentShader | kFragmentOutput;
-  static_assert(kAll == (kDynPrimitiveRestart << 1) - 1 &&
+  static_assert(kAll == (kDynScissorCount << 1) - 1 &&
                 std::popcount(kAll) == std::popcount(kVertexInput) + std::popcount(kPreRasterization) +
                                            std::popcount(kFragmentShader) + std::popcount(kFragmentOutput));
   uint32_t m = 0;
@@ -63,8 +66,10 @@ uint32_t dynamic_part_mask(VkGraphicsPipelineLibraryFlagsEXT parts) {
 }
 
 void copy_dynamic(uint32_t m, const raster::DrawState& f, raster::DrawState& t) {
-  if (m & kDynViewport) t.viewport = f.viewport;
-  if (m & kDynScissor) t.scissor = f.scissor;
+  if (m & kDynViewport) std::copy(std::begin(f.viewports), std::end(f.viewports), t.viewports);
+  if (m & kDynScissor) std::copy(std::begin(f.scissors), std::end(f.scissors), t.scissors);
+  if (m & kDynViewportCount) t.viewport_count = f.viewport_count;
+  if (m & kDynScissorCount) t.scissor_count = f.scissor_count;
   if (m & kDynLineWidth) t.line_width = f.line_width;
   if (m & kDynDepthBias) {
     t.depth_bias_constant = f.depth_bias_constant;
@@ -119,6 +124,24 @@ void record_set(VkCommandBuffer commandBuffer, F edit) {
   record<CmdSetState<F>>(cmd_buffer(commandBuffer), edit);
 }
 
+// Viewports (or scissors) first .. first + count - 1, and with `with_count`
+// the count too; those past maxViewports (invalid usage) are dropped.
+template <class T, class V, class Convert>
+void set_range(VkCommandBuffer cb, uint32_t first, uint32_t count, const V* v, bool with_count, Convert convert,
+               T (raster::DrawState::*array)[raster::kMaxViewports], uint32_t raster::DrawState::*count_member) {
+  first = std::min(first, raster::kMaxViewports);
+  count = std::min(count, raster::kMaxViewports - first);
+  std::array<T, raster::kMaxViewports> values{};
+  for (uint32_t i = 0; i < count; ++i) values[i] = convert(v[i]);
+  record_set(cb, [=](raster::DrawState& s) {
+    for (uint32_t i = 0; i < count; ++i) (s.*array)[first + i] = values[i];
+    if (with_count) s.*count_member = count;
+  });
+}
+
+raster::Viewport to_viewport(const VkViewport& v) { return {v.x, v.y, v.width, v.height, v.minDepth, v.maxDepth}; }
+raster::Rect to_rect(const VkRect2D& r) { return {r.offset.x, r.offset.y, r.extent.width, r.extent.height}; }
+
 raster::StencilFace* faces(raster::DrawState& s, VkStencilFaceFlags f, int i) {
   if (i == 0) return (f & VK_STENCIL_FACE_FRONT_BIT) ? &s.front : nullptr;
   return (f & VK_STENCIL_FACE_BACK_BIT) ? &s.back : nullptr;
@@ -128,20 +151,16 @@ raster::StencilFace* faces(raster::DrawState& s, VkStencilFaceFlags f, int i) {
 
 VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetViewport(VkCommandBuffer cb, uint32_t first, uint32_t count,
                                                  const VkViewport* v) {
-  if (first != 0 || count == 0) return;  // one viewport (multiViewport is not reported)
-  raster::Viewport vp{v->x, v->y, v->width, v->height, v->minDepth, v->maxDepth};
-  record_set(cb, [vp](raster::DrawState& s) { s.viewport = vp; });
+  set_range(cb, first, count, v, false, to_viewport, &raster::DrawState::viewports, &raster::DrawState::viewport_count);
 }
 VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetViewportWithCount(VkCommandBuffer cb, uint32_t count, const VkViewport* v) {
-  mosaic_CmdSetViewport(cb, 0, count, v);
+  set_range(cb, 0, count, v, true, to_viewport, &raster::DrawState::viewports, &raster::DrawState::viewport_count);
 }
 VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetScissor(VkCommandBuffer cb, uint32_t first, uint32_t count, const VkRect2D* r) {
-  if (first != 0 || count == 0) return;
-  raster::Rect rect{r->offset.x, r->offset.y, r->extent.width, r->extent.height};
-  record_set(cb, [rect](raster::DrawState& s) { s.scissor = rect; });
+  set_range(cb, first, count, r, false, to_rect, &raster::DrawState::scissors, &raster::DrawState::scissor_count);
 }
 VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetScissorWithCount(VkCommandBuffer cb, uint32_t count, const VkRect2D* r) {
-  mosaic_CmdSetScissor(cb, 0, count, r);
+  set_range(cb, 0, count, r, true, to_rect, &raster::DrawState::scissors, &raster::DrawState::scissor_count);
 }
 VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetLineWidth(VkCommandBuffer cb, float w) {
   record_set(cb, [w](raster::DrawState& s) { s.line_width = w; });

@@ -33,9 +33,11 @@ enum DynamicBit : uint32_t {
   kDynRasterizerDiscard = 1u << 19,
   kDynDepthBiasEnable = 1u << 20,
   kDynPrimitiveRestart = 1u << 21,
+  kDynViewportCount = 1u << 22,  // VIEWPORT_WITH_COUNT: the count besides the viewports (kDynViewport)
+  kDynScissorCount = 1u << 23,   // SCISSOR_WITH_COUNT: the count besides the scissors (kDynScissor)
 };
 
-// The bit of a VkDynamicState, or 0 for one Mosaic does not support.
+// The bits of a VkDynamicState, or 0 for one Mosaic does not support.
 uint32_t dynamic_bit(VkDynamicState s);
 
 // The groups that belong to the given parts of a graphics pipeline

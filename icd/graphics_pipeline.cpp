@@ -48,6 +48,7 @@ void fill_interface(const Shader& vs, const Shader* tes, const Shader* gs, const
   io.vertex_writes_clip_distance = v.builtin_outputs & 8;
   io.writes_cull_distance = !gs && !tes && (v.builtin_outputs & 32);  // a geometry or evaluation stage's are not carried yet
   io.writes_layer = last.builtin_outputs & 128;
+  io.writes_viewport_index = last.builtin_outputs & 256;
   io.writes_primitive_id = gs && (last.builtin_outputs & 64);
   if (!fs) return;
   io.reads_primitive_id = fs->reflection().reads_primitive_id;

@@ -66,16 +66,35 @@ void copy_vertex_input(const raster::DrawState& f, raster::DrawState& t) {
   t.primitive_restart = f.primitive_restart;
 }
 
-void fill_pre_rasterization(const VkGraphicsPipelineCreateInfo& ci, const DeviceCaps& caps, raster::DrawState& s) {
+// Whether the create info makes `d` dynamic (its static values are then
+// ignored and their pointers may be anything).
+bool is_dynamic(const VkGraphicsPipelineCreateInfo& ci, VkDynamicState d) {
+  if (const VkPipelineDynamicStateCreateInfo* ds = ci.pDynamicState)
+    for (uint32_t i = 0; i < ds->dynamicStateCount; ++i)
+      if (ds->pDynamicStates[i] == d) return true;
+  return false;
+}
+
+VkResult fill_pre_rasterization(const VkGraphicsPipelineCreateInfo& ci, const DeviceCaps& caps, raster::DrawState& s) {
   if (const VkPipelineViewportStateCreateInfo* vp = ci.pViewportState) {
-    if (vp->pViewports && vp->viewportCount) {
-      const VkViewport& v = vp->pViewports[0];
-      s.viewport = {v.x, v.y, v.width, v.height, v.minDepth, v.maxDepth};
-    }
-    if (vp->pScissors && vp->scissorCount) {
-      const VkRect2D& r = vp->pScissors[0];
-      s.scissor = {r.offset.x, r.offset.y, r.extent.width, r.extent.height};
-    }
+    // Counts made dynamic by VIEWPORT_WITH_COUNT / SCISSOR_WITH_COUNT come from vkCmdSet* instead.
+    const bool vp_count = !is_dynamic(ci, VK_DYNAMIC_STATE_VIEWPORT_WITH_COUNT);
+    const bool sc_count = !is_dynamic(ci, VK_DYNAMIC_STATE_SCISSOR_WITH_COUNT);
+    if ((vp_count && vp->viewportCount > raster::kMaxViewports) || (sc_count && vp->scissorCount > raster::kMaxViewports))
+      MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateGraphicsPipelines: %u viewports and %u scissors, maxViewports is %u",
+                  vp->viewportCount, vp->scissorCount, raster::kMaxViewports);
+    if (vp_count) s.viewport_count = vp->viewportCount;
+    if (sc_count) s.scissor_count = vp->scissorCount;
+    if (vp_count && vp->pViewports && !is_dynamic(ci, VK_DYNAMIC_STATE_VIEWPORT))
+      for (uint32_t i = 0; i < s.viewport_count; ++i) {
+        const VkViewport& v = vp->pViewports[i];
+        s.viewports[i] = {v.x, v.y, v.width, v.height, v.minDepth, v.maxDepth};
+      }
+    if (sc_count && vp->pScissors && !is_dynamic(ci, VK_DYNAMIC_STATE_SCISSOR))
+      for (uint32_t i = 0; i < s.scissor_count; ++i) {
+        const VkRect2D& r = vp->pScissors[i];
+        s.scissors[i] = {r.offset.x, r.offset.y, r.extent.width, r.extent.height};
+      }
   }
   if (const VkPipelineRasterizationStateCreateInfo* rs = ci.pRasterizationState) {
     s.rasterizer_discard = rs->rasterizerDiscardEnable;
@@ -109,11 +128,14 @@ void fill_pre_rasterization(const VkGraphicsPipelineCreateInfo& ci, const Device
         ts->pNext, VK_STRUCTURE_TYPE_PIPELINE_TESSELLATION_DOMAIN_ORIGIN_STATE_CREATE_INFO);
     s.tessellation.mode.lower_left_origin = o && o->domainOrigin == VK_TESSELLATION_DOMAIN_ORIGIN_LOWER_LEFT;
   }
+  return VK_SUCCESS;
 }
 
 void copy_pre_rasterization(const raster::DrawState& f, raster::DrawState& t) {
-  t.viewport = f.viewport;
-  t.scissor = f.scissor;
+  std::copy(std::begin(f.viewports), std::end(f.viewports), t.viewports);
+  std::copy(std::begin(f.scissors), std::end(f.scissors), t.scissors);
+  t.viewport_count = f.viewport_count;
+  t.scissor_count = f.scissor_count;
   t.rasterizer_discard = f.rasterizer_discard;
   t.depth_clamp = f.depth_clamp;
   t.depth_clip = f.depth_clip;
@@ -202,7 +224,8 @@ VkResult fill_part_state(VkGraphicsPipelineLibraryFlagsEXT parts, const VkGraphi
                          const DeviceCaps& caps, raster::DrawState& s) {
   if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_VERTEX_INPUT_INTERFACE_BIT_EXT)
     if (VkResult r = fill_vertex_input(ci, s)) return r;
-  if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT) fill_pre_rasterization(ci, caps, s);
+  if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT)
+    if (VkResult r = fill_pre_rasterization(ci, caps, s)) return r;
   if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT) fill_fragment_shader(ci, s);
   if (parts & VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_OUTPUT_INTERFACE_BIT_EXT) fill_fragment_output(ci, s);
   return VK_SUCCESS;

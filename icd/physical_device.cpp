@@ -88,7 +88,7 @@ void fill_limits(VkPhysicalDeviceLimits& l) {
   l.maxDrawIndirectCount = UINT32_MAX;
   l.maxSamplerLodBias = 16.0f;
   l.maxSamplerAnisotropy = raster::kMaxAnisotropy;  // raster/sampler.h: ceil(eta) probes at most
-  l.maxViewports = 1;
+  l.maxViewports = raster::kMaxViewports;  // api_viewport_test (multiViewport)
   l.maxViewportDimensions[0] = l.maxViewportDimensions[1] = 16384;
   l.viewportBoundsRange[0] = -32768.0f;
   l.viewportBoundsRange[1] = 32767.0f;
@@ -221,6 +221,10 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.features.fragmentStoresAndAtomics = VK_TRUE;
   c.features.vertexPipelineStoresAndAtomics = VK_TRUE;
   c.v12.shaderOutputLayer = VK_TRUE;  // api_layered_test (vertex-stage gl_Layer; geometry-stage gl_Layer too)
+  // api_viewport_test: 16 viewports and scissors, gl_ViewportIndex of the
+  // vertex, evaluation and geometry stages, read by the fragment stage.
+  c.features.multiViewport = VK_TRUE;
+  c.v12.shaderOutputViewportIndex = VK_TRUE;
   c.v12.samplerMirrorClampToEdge = VK_TRUE;  // render_fixed_function_test SamplerMirrorClampToEdge
   c.v12.uniformBufferStandardLayout = VK_TRUE;  // api_shader_features_test Std430UniformAndScalarLayouts
   c.v12.scalarBlockLayout = VK_TRUE;  // api_shader_features_test Std430UniformAndScalarLayouts

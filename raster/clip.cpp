@@ -3,8 +3,8 @@
 // (DrawState::depth_clip: depth clamp, or VK_EXT_depth_clip_enable);
 // x and y only against the guard band, which is as wide as the fixed-point
 // range allows, so most triangles are never clipped in x/y. A w > 0 plane
-// keeps w <= 0 from ever reaching setup. Then the viewport transform, and the
-// primitive goes to setup as triangles (lines as parallelograms, points as
+// keeps w <= 0 from ever reaching setup. Then the transform of the primitive's
+// viewport (BinSink::viewport, which also gave the guard band), and the primitive goes to setup as triangles (lines as parallelograms, points as
 // squares, polygon modes as their edges or vertices). Written clip distances
 // (gl_ClipDistance) are further planes: inside where the distance is >= 0,
 // interpolated linearly along clipped edges like the position.
@@ -38,8 +38,9 @@ struct ClipSetup {
 };
 
 // The planes a primitive with vertices `p` (clip distances `clip`, or null)
-// needs; false when it is trivially outside.
-bool choose_planes(const DrawContext& ctx, const double (*p)[4], const float* const* clip, int n, ClipSetup& cs) {
+// needs in viewport `vp` (its guard band); false when it is trivially outside.
+bool choose_planes(const DrawContext& ctx, const Viewport& vp, const double (*p)[4], const float* const* clip, int n,
+                   ClipSetup& cs) {
   const bool clip_z = ctx.state.depth_clip;
   // Trivial reject against the view volume.
   auto all_out = [&](auto f) {
@@ -74,7 +75,6 @@ bool choose_planes(const DrawContext& ctx, const double (*p)[4], const float* co
     add(0, 0, -1, 1);  // far: z <= w
   }
   // Guard band in NDC: the screen position must stay within +-2^kGuardBits pixels.
-  const Viewport& vp = ctx.state.viewport;
   double g = double(1 << kGuardBits);
   auto band = [&](double o, double half, int axis) {
     if (half == 0) return;
@@ -146,8 +146,7 @@ int clip_polygon(const ClipSetup& cs, Vert* a, Vert* b, int n, uint32_t vc, Vert
   return n;
 }
 
-ScreenVertex project(const DrawContext& ctx, const Vert& v) {
-  const Viewport& vp = ctx.state.viewport;
+ScreenVertex project(const Viewport& vp, const Vert& v) {
   double iw = 1.0 / v.p[3];
   ScreenVertex s;
   s.x = double(vp.x) + double(vp.width) * 0.5 + double(vp.width) * 0.5 * (v.p[0] * iw);
@@ -233,8 +232,9 @@ void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink
   double p[3][4];
   for (int i = 0; i < 3; ++i)
     for (int k = 0; k < 4; ++k) p[i][k] = in.pos[i][k];
+  const Viewport& vp = ctx.viewports[sink.viewport].vp;
   ClipSetup cs;
-  if (!choose_planes(ctx, p, in.clip[0] ? in.clip : nullptr, 3, cs)) { st.primitives_culled++; return; }
+  if (!choose_planes(ctx, vp, p, in.clip[0] ? in.clip : nullptr, 3, cs)) { st.primitives_culled++; return; }
   const uint32_t* flat = in.var[in.provoking];
   ScreenVertex sv[kMaxPolygon];
   int n = 3;
@@ -246,7 +246,7 @@ void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink
   }
   if (n < 3) { st.primitives_culled++; return; }
   if (sink.query) sink.query->clip_primitives++;
-  for (int i = 0; i < n; ++i) sv[i] = project(ctx, poly[i]);
+  for (int i = 0; i < n; ++i) sv[i] = project(vp, poly[i]);
   bool any = false;
   PolygonMode mode = ctx.state.polygon_mode;
   if (mode == PolygonMode::Fill) {
@@ -272,7 +272,7 @@ void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink
         if (!point_inside(ctx, in.pos[i], in.clip[i])) continue;
         Vert v;
         load(v, in.pos[i], in.var[i], in.clip[i], vc);
-        any |= emit_point(ctx, project(ctx, v), flat, front ? 1 : 0, true, clamp_point_size(in.point_size[i]), sink);
+        any |= emit_point(ctx, project(vp, v), flat, front ? 1 : 0, true, clamp_point_size(in.point_size[i]), sink);
       }
     }
   }
@@ -288,8 +288,9 @@ void process_line(const DrawContext& ctx, const float* const pos[2], const uint3
   double p[2][4];
   for (int i = 0; i < 2; ++i)
     for (int k = 0; k < 4; ++k) p[i][k] = pos[i][k];
+  const Viewport& vp = ctx.viewports[sink.viewport].vp;
   ClipSetup cs;
-  if (!choose_planes(ctx, p, clip[0] ? clip : nullptr, 2, cs)) { st.primitives_culled++; return; }
+  if (!choose_planes(ctx, vp, p, clip[0] ? clip : nullptr, 2, cs)) { st.primitives_culled++; return; }
   Vert v[2];
   load(v[0], pos[0], var[0], clip[0], vc);
   load(v[1], pos[1], var[1], clip[1], vc);
@@ -301,7 +302,7 @@ void process_line(const DrawContext& ctx, const float* const pos[2], const uint3
     else if (d1 < 0) { Vert r; intersect(v[0], d0, v[1], d1, vc, r); v[1] = r; }
   }
   if (sink.query) sink.query->clip_primitives++;
-  ScreenVertex a = project(ctx, v[0]), b = project(ctx, v[1]);
+  ScreenVertex a = project(vp, v[0]), b = project(vp, v[1]);
   if (!emit_line(ctx, a, b, var[provoking], 1, false, sink)) st.primitives_culled++;
 }
 
@@ -314,7 +315,7 @@ void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var
   if (sink.query) sink.query->clip_primitives++;
   Vert v;
   load(v, pos, var, clip, vc);
-  ScreenVertex s = project(ctx, v);
+  ScreenVertex s = project(ctx.viewports[sink.viewport].vp, v);
   if (!emit_point(ctx, s, var, 1, false, clamp_point_size(size), sink)) st.primitives_culled++;
 }
 

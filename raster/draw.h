@@ -25,6 +25,7 @@ inline constexpr uint32_t kMaxColorAttachments = 8;
 inline constexpr uint32_t kMaxVertexAttributes = 32;
 inline constexpr uint32_t kMaxVertexBindings = 32;
 inline constexpr uint32_t kMaxVaryingComponents = 128;  // 32 locations x 4
+inline constexpr uint32_t kMaxViewports = 16;  // maxViewports (multiViewport)
 // gl_PointSize is clamped to [kMinPointSize, kMaxPointSize] (pointSizeRange).
 inline constexpr float kMinPointSize = 1.0f, kMaxPointSize = 256.0f;
 
@@ -138,6 +139,7 @@ struct ShaderInterface {
   bool writes_clip_distance = false;  // gl_ClipDistance: its 8 slots (unwritten ones stay 0: inside)
   bool writes_cull_distance = false;  // gl_CullDistance: its 8 slots (unwritten ones stay 0: kept)
   bool writes_layer = false;          // gl_Layer (last pre-rasterization stage): the primitive's layer
+  bool writes_viewport_index = false;  // gl_ViewportIndex (last pre-rasterization stage): its viewport and scissor
   bool writes_primitive_id = false;   // the geometry stage writes gl_PrimitiveID
   bool reads_primitive_id = false;    // the fragment stage reads gl_PrimitiveID
   // Fragment shader properties that decide early tests and skipping.
@@ -213,9 +215,14 @@ struct DrawState {
   Topology topology = Topology::TriangleList;
   bool primitive_restart = false;
 
-  // Viewport and rasterization.
-  Viewport viewport;
-  Rect scissor;
+  // Viewports and scissors: a primitive uses viewport and scissor i, i its
+  // provoking vertex's gl_ViewportIndex (0 when not written; out of range,
+  // which the spec leaves undefined, also 0). min(viewport_count,
+  // scissor_count) of them are used (the spec requires the two to match).
+  Viewport viewports[kMaxViewports];
+  Rect scissors[kMaxViewports];
+  uint32_t viewport_count = 1, scissor_count = 1;
+  // Rasterization.
   bool rasterizer_discard = false;
   bool depth_clamp = false;
   bool depth_clip = true;   // near/far clipping (VK_EXT_depth_clip_enable; Vulkan's default is !depth_clamp)

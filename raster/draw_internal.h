@@ -50,12 +50,21 @@ class Arena {
   size_t used_ = 0;
 };
 
+// One viewport of a draw as clipping, setup and the fragment stage use it.
+struct ViewportContext {
+  Viewport vp;  // the viewport transform
+  // Pixels a fragment may be produced in: scissor ∩ viewport ∩ render area ∩ attachments (inclusive-exclusive).
+  int32_t clip_x0 = 0, clip_y0 = 0, clip_x1 = 0, clip_y1 = 0;
+  float depth_min = 0, depth_max = 1;  // clamp range of fragment depth
+};
+
 // Per-draw derived state, immutable after draw() set it up; primitives point at it.
 struct DrawContext {
   DrawState state;
   uint32_t samples = 1;
-  // Pixels a fragment may be produced in: scissor ∩ viewport ∩ render area ∩ attachments (inclusive-exclusive).
-  int32_t clip_x0 = 0, clip_y0 = 0, clip_x1 = 0, clip_y1 = 0;
+  // The viewports a primitive may pick (gl_ViewportIndex), at least one.
+  ViewportContext viewports[kMaxViewports];
+  uint32_t viewport_count = 1;
   bool has_fragment_shader = false;
   bool run_fragment_shader = false;  // something observable would come out of it
   bool early_tests = false;          // depth/stencil before shading
@@ -63,7 +72,6 @@ struct DrawContext {
   bool depth_test = false, depth_write = false, stencil_test = false;
   uint32_t varying_count = 0;
   uint32_t color_write[kMaxColorAttachments] = {};  // effective write mask per attachment (0: untouched)
-  float depth_min = 0, depth_max = 1;  // clamp range of fragment depth
   float depth_r = 0;                   // minimum resolvable difference of the depth format (fixed point)
   bool depth_float = false;
   float vp_min_x = 0, vp_min_y = 0, vp_max_x = 0, vp_max_y = 0;
@@ -84,7 +92,7 @@ struct TrianglePrim {
   PrimKind kind;
   bool front_facing;
   uint8_t top_left;      // bit i: edge i is a top or left edge (owns samples on it)
-  uint8_t pad;
+  uint8_t viewport;      // its ctx->viewports entry: gl_ViewportIndex, the depth clamp range
   const DrawContext* ctx;
   int32_t x[3], y[3];    // fixed point, 8 sub-pixel bits, oriented so that area2 > 0
   int64_t area2;         // twice the area in fixed point units
@@ -162,11 +170,14 @@ struct BinSink {
   // offset of its layer (set_primitive).
   uint32_t layer = 0, primitive_id = 0;
   uint32_t layer_tiles = 0;
+  uint32_t viewport = 0;  // its viewport (set_viewport), always < the draw's viewport_count
   void set_primitive(uint32_t layer_value, uint32_t id) {
     layer = layer_value;
     primitive_id = id;
     layer_tiles = (layer_value < grid->layers ? layer_value : 0) * grid->cols * grid->rows;
   }
+  // gl_ViewportIndex of the primitive; out of range (undefined in the spec) picks viewport 0.
+  void set_viewport(const DrawContext& ctx, uint32_t index) { viewport = index < ctx.viewport_count ? index : 0; }
   void append(uint32_t tile, const void* prim, uint8_t flags = 0);  // tile of the primitive's layer
   // The prim of the tile's (in the primitive's layer) last entry from this worker, or null.
   const void* last_prim(uint32_t tile) const;

@@ -64,9 +64,9 @@ inline Bary<float> barycentrics(const TrianglePrim& t, int64_t fx, int64_t fy) {
   return barycentrics_from_edges(BaryConstants(t), float(e[0]), float(e[1]), float(e[2]));
 }
 
-inline float depth_at(const TrianglePrim& t, const DrawContext& ctx, float l1, float l2) {
+inline float depth_at(const TrianglePrim& t, const ViewportContext& vp, float l1, float l2) {
   float z = t.z0 + l1 * t.dz1 + l2 * t.dz2;
-  return std::clamp(z, ctx.depth_min, ctx.depth_max);
+  return std::clamp(z, vp.depth_min, vp.depth_max);
 }
 
 inline uint32_t pixel_bits(uint32_t S) { return (1u << S) - 1; }
@@ -77,6 +77,7 @@ template <uint32_t WT>
 void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count) {
   const DrawContext& ctx = *t.ctx;
   const DrawState& s = ctx.state;
+  const ViewportContext& vpc = ctx.viewports[t.viewport];  // the primitive's: its depth clamp range
   const uint32_t S = tc.samples;
   const SampleOffset* so = sample_offsets(S);
   RenderStats& st = tc.w->stats;
@@ -96,7 +97,7 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
           int64_t fy = int64_t(quads[q].y + int32_t(p >> 1)) * kSubPixel + so[smp].y;
           float l1 = float(int64_t(t.edge_a[1]) * fx + int64_t(t.edge_b[1]) * fy + t.edge_c[1]) * t.inv_area2;
           float l2 = float(int64_t(t.edge_a[2]) * fx + int64_t(t.edge_b[2]) * fy + t.edge_c[2]) * t.inv_area2;
-          z[q][p * S + smp] = depth_at(t, ctx, l1, l2);
+          z[q][p * S + smp] = depth_at(t, vpc, l1, l2);
         }
   }
 
@@ -294,7 +295,7 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
       }
       const float ox = float(pos.x) / 256.0f, oy = float(pos.y) / 256.0f;
       const uint32_t ff = t.front_facing ? 1u : 0u;
-      const float z0 = t.z0, dz1 = t.dz1, dz2 = t.dz2, zlo = ctx.depth_min, zhi = ctx.depth_max;
+      const float z0 = t.z0, dz1 = t.dz1, dz2 = t.dz2, zlo = vpc.depth_min, zhi = vpc.depth_max;
       alignas(64) float fz[WT];
       {
         const F4 lo = splat4(zlo), hi = splat4(zhi);
@@ -322,6 +323,7 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
         facing[l] = ff;
         fs.layer[l] = t.layer;
         fs.primitive_id[l] = t.primitive_id;
+        fs.viewport_index[l] = t.viewport;
       }
       abi::SimdGroup g;
       g.lane_count = W;
@@ -388,7 +390,7 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
           uint32_t pm = ((sample_set & pixel_bits(S)) << (p * S));
           if ((g.killed_mask >> lane) & 1) qd.coverage &= ~pm;
           if (s.interface.fragment_writes_depth && has_depth) {
-            float fd = std::clamp(fdepth[lane], ctx.depth_min, ctx.depth_max);
+            float fd = std::clamp(fdepth[lane], vpc.depth_min, vpc.depth_max);
             for (uint32_t smp = 0; smp < S; ++smp) z[q][p * S + smp] = fd;
           }
           if (s.alpha_to_coverage) {

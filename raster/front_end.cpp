@@ -138,6 +138,11 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
   const bool layered = !geometry && s.interface.writes_layer;
   uint32_t* layer_soa = layered ? scratch.alloc_array<uint32_t>(cap) : nullptr;
   if (layered) std::memset(layer_soa, 0, size_t(cap) * 4);
+  // gl_ViewportIndex of the vertex stage (shaderOutputViewportIndex), when it
+  // is the last pre-rasterization stage: the provoking vertex's again.
+  const bool viewported = !next_stage && s.interface.writes_viewport_index;
+  uint32_t* viewport_soa = viewported ? scratch.alloc_array<uint32_t>(cap) : nullptr;
+  if (viewported) std::memset(viewport_soa, 0, size_t(cap) * 4);
   std::memset(pos_soa, 0, size_t(4) * cap * 4);
   for (uint32_t i = 0; i < cap; ++i) {
     uint32_t id = i < vcount ? ids[i] : ids[0];
@@ -169,6 +174,7 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
         group_out[abi::kSlotCullDistance + k] = reinterpret_cast<uint32_t*>(cull_soa + size_t(k) * cap + g);
     if (psized) group_out[abi::kSlotPointSize] = reinterpret_cast<uint32_t*>(psize_soa + g);
     if (layered) group_out[abi::kSlotLayer] = layer_soa + g;
+    if (viewported) group_out[abi::kSlotViewportIndex] = viewport_soa + g;
     abi::SimdGroup grp;
     grp.lane_count = W;
     uint32_t live = std::min(W, vcount - std::min(vcount, g));
@@ -234,6 +240,7 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
     const AssembledPrim& ap = prims[p];
     const uint32_t* sl = prim_slots + p * kMaxPrimVertices;
     sink.set_primitive(layered ? layer_soa[sl[ap.provoking]] : 0, first_primitive + p);
+    if (viewported) sink.set_viewport(ctx, viewport_soa[sl[ap.provoking]]);
     if (culld && culled_by_distance(cull_soa, cap, sl, ap.count)) {
       w.stats.primitives_in++;
       w.stats.primitives_culled++;

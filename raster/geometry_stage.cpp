@@ -62,15 +62,16 @@ void run_geometry_stage(PassState& pass, const DrawContext& ctx, const Assembled
   for (uint32_t k = 0; k < abi::kSlotCount; ++k) out_tab[k] = gout + size_t(k) * W;
   const uint32_t vc = ctx.varying_count;
   const bool clipd = s.interface.writes_clip_distance;
-  // Then gl_Layer and gl_PrimitiveID, per vertex (a primitive takes its provoking vertex's).
+  // Then gl_Layer, gl_PrimitiveID and gl_ViewportIndex, per vertex (a primitive takes its provoking vertex's).
   const uint32_t ids_at = vc + 4 + (clipd ? kMaxClipDistances : 0);
-  const uint32_t rec = ids_at + 2;
+  const uint32_t rec = ids_at + 3;
   uint32_t* capture = scratch.alloc_array<uint32_t>(rec);
   for (uint32_t k = 0; k < vc; ++k) capture[k] = k;
   for (uint32_t k = 0; k < 4; ++k) capture[vc + k] = abi::kSlotPosition + k;
   for (uint32_t k = 0; clipd && k < kMaxClipDistances; ++k) capture[vc + 4 + k] = abi::kSlotClipDistance + k;
   capture[ids_at] = abi::kSlotLayer;
   capture[ids_at + 1] = abi::kSlotPrimitiveId;
+  capture[ids_at + 2] = abi::kSlotViewportIndex;
   abi::GeometryOutput go;
   go.max_vertices = maxv;
   go.slot_count = rec;
@@ -129,6 +130,7 @@ void run_geometry_stage(PassState& pass, const DrawContext& ctx, const Assembled
         if (qc) qc->clip_invocations += 1;
         const uint32_t* ids = verts + size_t(ap.pos[ap.provoking]) * rec + ids_at;
         sink.set_primitive(s.interface.writes_layer ? ids[0] : 0, s.interface.writes_primitive_id ? ids[1] : 0);
+        sink.set_viewport(ctx, s.interface.writes_viewport_index ? ids[2] : 0);
         if (ap.count == 3) {
           PrimInput pi;
           for (int i = 0; i < 3; ++i) {

@@ -40,6 +40,7 @@ struct FragmentScratch {
   alignas(64) uint32_t out1[4][kW];      // location 0, Index 1: dual-source blending's second colour
   alignas(64) uint32_t layer[kW];        // gl_Layer, gl_PrimitiveID: the primitive's (abi::kSlotLayer, kSlotPrimitiveId)
   alignas(64) uint32_t primitive_id[kW];
+  alignas(64) uint32_t viewport_index[kW];  // gl_ViewportIndex: the primitive's viewport (abi::kSlotViewportIndex)
   // Indexed by the ABI's interface slots: user locations, then built-ins
   // (gl_FragDepth writes fdepth; other built-in inputs read varying 0).
   const uint32_t* in_ptr[abi::kSlotCount];
@@ -54,6 +55,7 @@ struct FragmentScratch {
     for (uint32_t k = 0; k < 4; ++k) out_ptr[abi::kSlotSecondColor + k] = out1[k];
     in_ptr[abi::kSlotLayer] = layer;
     in_ptr[abi::kSlotPrimitiveId] = primitive_id;
+    in_ptr[abi::kSlotViewportIndex] = viewport_index;
   }
 };
 

@@ -152,15 +152,24 @@ void Renderer::Impl::setup_context(DrawContext& c, const DrawState& s) {
   c.state = s;
   c.samples = std::max(1u, rt.samples);
   const TileGrid& g = pass.grid;
-  // Fragments only inside scissor, viewport, render area and attachments.
-  const Viewport& vp = s.viewport;
-  double vx0 = std::min(double(vp.x), double(vp.x) + vp.width), vx1 = std::max(double(vp.x), double(vp.x) + vp.width);
-  double vy0 = std::min(double(vp.y), double(vp.y) + vp.height), vy1 = std::max(double(vp.y), double(vp.y) + vp.height);
+  // Per viewport: fragments only inside its scissor, itself, the render area
+  // and the attachments; depth clamped to its range with depth clamping.
+  c.viewport_count = std::clamp(std::min(s.viewport_count, s.scissor_count), 1u, kMaxViewports);
   auto clampi = [](double v) { return int32_t(std::clamp(v, -1e9, 1e9)); };
-  c.clip_x0 = std::max({g.area_x0, s.scissor.x, clampi(std::floor(vx0))});
-  c.clip_y0 = std::max({g.area_y0, s.scissor.y, clampi(std::floor(vy0))});
-  c.clip_x1 = int32_t(std::min<int64_t>({g.area_x1, int64_t(s.scissor.x) + s.scissor.width, clampi(std::ceil(vx1))}));
-  c.clip_y1 = int32_t(std::min<int64_t>({g.area_y1, int64_t(s.scissor.y) + s.scissor.height, clampi(std::ceil(vy1))}));
+  for (uint32_t i = 0; i < c.viewport_count; ++i) {
+    ViewportContext& v = c.viewports[i];
+    const Viewport& vp = s.viewports[i];
+    const Rect& sc = s.scissors[i];
+    v.vp = vp;
+    double vx0 = std::min(double(vp.x), double(vp.x) + vp.width), vx1 = std::max(double(vp.x), double(vp.x) + vp.width);
+    double vy0 = std::min(double(vp.y), double(vp.y) + vp.height), vy1 = std::max(double(vp.y), double(vp.y) + vp.height);
+    v.clip_x0 = std::max({g.area_x0, sc.x, clampi(std::floor(vx0))});
+    v.clip_y0 = std::max({g.area_y0, sc.y, clampi(std::floor(vy0))});
+    v.clip_x1 = int32_t(std::min<int64_t>({g.area_x1, int64_t(sc.x) + sc.width, clampi(std::ceil(vx1))}));
+    v.clip_y1 = int32_t(std::min<int64_t>({g.area_y1, int64_t(sc.y) + sc.height, clampi(std::ceil(vy1))}));
+    v.depth_min = s.depth_clamp ? std::min(vp.min_depth, vp.max_depth) : 0.0f;
+    v.depth_max = s.depth_clamp ? std::max(vp.min_depth, vp.max_depth) : 1.0f;
+  }
   const ShaderInterface& in = s.interface;
   c.varying_count = std::min<uint32_t>(in.varying_count, kMaxVaryingComponents);
   c.has_fragment_shader = s.fragment.run_simd_group != nullptr;
@@ -187,13 +196,6 @@ void Renderer::Impl::setup_context(DrawContext& c, const DrawState& s) {
   c.must_run = s.query_slot != kNoQuerySlot || in.fragment_has_side_effects;
   c.hiz_reject_ok = c.depth_test && c.early_tests && !(in.fragment_writes_depth && !in.early_fragment_tests) &&
                     (!c.stencil_test || (keeps(s.front) && keeps(s.back)));
-  if (s.depth_clamp) {
-    c.depth_min = std::min(vp.min_depth, vp.max_depth);
-    c.depth_max = std::max(vp.min_depth, vp.max_depth);
-  } else {
-    c.depth_min = 0;
-    c.depth_max = 1;
-  }
   c.depth_float = pass.depth_fmt == fmt::D32_SFLOAT;
   c.depth_r = pass.depth_fmt == fmt::D16_UNORM ? 1.0f / 65536.0f : 1.0f / 16777216.0f;
 }
@@ -217,7 +219,11 @@ void Renderer::draw(const DrawState& state, const DrawCall& call) {
       if (w->queries.size() <= state.query_slot) w->queries.resize(size_t(state.query_slot) + 1);
   DrawContext& ctx = p.contexts.emplace_back();
   m.setup_context(ctx, state);
-  bool empty_clip = ctx.clip_x0 >= ctx.clip_x1 || ctx.clip_y0 >= ctx.clip_y1;
+  bool empty_clip = true;  // no viewport has a pixel to draw
+  for (uint32_t i = 0; i < ctx.viewport_count; ++i) {
+    const ViewportContext& v = ctx.viewports[i];
+    empty_clip &= v.clip_x0 >= v.clip_x1 || v.clip_y0 >= v.clip_y1;
+  }
   if (empty_clip && !state.rasterizer_discard) ctx.state.rasterizer_discard = true;  // vertex side effects still run
 
   DrawJob job;

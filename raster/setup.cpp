@@ -112,14 +112,16 @@ bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uin
   }
   int32_t x[3] = {X[o[0]], X[o[1]], X[o[2]]}, y[3] = {Y[o[0]], Y[o[1]], Y[o[2]]};
 
-  // Pixel bounds: pixels with a sample position inside the bounding box.
+  // Pixel bounds: pixels with a sample position inside the bounding box,
+  // within the primitive's viewport and scissor.
+  const ViewportContext& vpc = ctx.viewports[sink.viewport];
   int32_t omin = ctx.samples == 1 ? 128 : 32, omax = ctx.samples == 1 ? 128 : 224;
   int64_t xmin = std::min({x[0], x[1], x[2]}), xmax = std::max({x[0], x[1], x[2]});
   int64_t ymin = std::min({y[0], y[1], y[2]}), ymax = std::max({y[0], y[1], y[2]});
-  int64_t px0 = std::max<int64_t>(ceil_div256(xmin - omax), ctx.clip_x0);
-  int64_t px1 = std::min<int64_t>(floor_div256(xmax - omin), ctx.clip_x1 - 1);
-  int64_t py0 = std::max<int64_t>(ceil_div256(ymin - omax), ctx.clip_y0);
-  int64_t py1 = std::min<int64_t>(floor_div256(ymax - omin), ctx.clip_y1 - 1);
+  int64_t px0 = std::max<int64_t>(ceil_div256(xmin - omax), vpc.clip_x0);
+  int64_t px1 = std::min<int64_t>(floor_div256(xmax - omin), vpc.clip_x1 - 1);
+  int64_t py0 = std::max<int64_t>(ceil_div256(ymin - omax), vpc.clip_y0);
+  int64_t py1 = std::min<int64_t>(floor_div256(ymax - omin), vpc.clip_y1 - 1);
   if (px0 > px1 || py0 > py1) return false;
 
   uint32_t vc = ctx.varying_count;
@@ -128,7 +130,7 @@ bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uin
   t->front_facing = front;
   t->ctx = &ctx;
   t->top_left = 0;
-  t->pad = 0;
+  t->viewport = uint8_t(sink.viewport);
   for (int i = 0; i < 3; ++i) {
     t->x[i] = x[i];
     t->y[i] = y[i];
@@ -175,8 +177,8 @@ bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uin
   t->dz1 = float(z1 - z0);
   t->dz2 = float(z2 - z0);
   float zlo = float(std::min({z0, z1, z2}) + bias), zhi = float(std::max({z0, z1, z2}) + bias);
-  t->zmin = std::clamp(zlo, ctx.depth_min, ctx.depth_max);
-  t->zmax = std::clamp(zhi, ctx.depth_min, ctx.depth_max);
+  t->zmin = std::clamp(zlo, vpc.depth_min, vpc.depth_max);
+  t->zmax = std::clamp(zhi, vpc.depth_min, vpc.depth_max);
   for (int i = 0; i < 3; ++i) t->inv_w[i] = float(v[i]->inv_w);
 
   uint32_t* out = t->varyings();
@@ -221,16 +223,17 @@ bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uin
       const uint32_t tile = uint32_t(ty) * g.cols + uint32_t(tx);
       uint8_t flags = ctx.must_run ? kMustRun : 0;
       if (ctx.opaque) {
-        // The tile's pixels inside the render area; the draw's clip rectangle must hold them all.
+        // The tile's pixels inside the render area; the primitive's clip rectangle must hold them all.
         const int32_t rx0 = std::max(g.x0 + tx * kTileSize, g.area_x0), ry0 = std::max(g.y0 + ty * kTileSize, g.area_y0);
         const int32_t rx1 = std::min(g.x0 + (tx + 1) * kTileSize, g.area_x1) - 1;
         const int32_t ry1 = std::min(g.y0 + (ty + 1) * kTileSize, g.area_y1) - 1;
-        if (ctx.clip_x0 <= rx0 && ctx.clip_y0 <= ry0 && ctx.clip_x1 > rx1 && ctx.clip_y1 > ry1) {
+        if (vpc.clip_x0 <= rx0 && vpc.clip_y0 <= ry0 && vpc.clip_x1 > rx1 && vpc.clip_y1 > ry1) {
           const SampleRect r{int64_t(rx0) * kSubPixel + omin, int64_t(ry0) * kSubPixel + omin,
                              int64_t(rx1) * kSubPixel + omax, int64_t(ry1) * kSubPixel + omax};
           const auto* prev = static_cast<const TrianglePrim*>(sink.last_prim(tile));
           if (covers(*t, r)) flags |= kCoversTile;
-          else if (prev && prev->kind == PrimKind::Triangle && prev->ctx == &ctx && pair_covers(*prev, *t, r))
+          else if (prev && prev->kind == PrimKind::Triangle && prev->ctx == &ctx && prev->viewport == t->viewport &&
+                   pair_covers(*prev, *t, r))
             flags |= kCoversTileWithPrevious;
         }
       }

@@ -78,7 +78,7 @@ int64_t check_triangle(ThreadPool& pool, const Case& c, uint32_t vw, uint32_t vh
   TestDraw d(vw, vh);
   d.fs.kind = TestStage::kConstant;
   d.fs.color[0] = 1;
-  d.state.scissor = Rect{0, 0, iw, ih};
+  d.state.scissors[0] = Rect{0, 0, iw, ih};
   for (int i = 0; i < 3; ++i) d.add(double(c.X[i]) / 256.0, double(c.Y[i]) / 256.0, 0.5f, 1.0f);
   render(pool, t, {&d});
   static const int64_t off1[1][2] = {{128, 128}};

@@ -96,13 +96,13 @@ struct TestDraw {
     state.attribute_count = 2;
     state.attributes[0] = VertexAttribute{0, 0, fmt::R32G32B32A32_SFLOAT, 0};
     state.attributes[1] = VertexAttribute{1, 0, fmt::R32G32B32A32_SFLOAT, 16};
-    state.viewport = Viewport{0, 0, float(width), float(height), 0, 1};
-    state.scissor = Rect{0, 0, width, height};
+    state.viewports[0] = Viewport{0, 0, float(width), float(height), 0, 1};
+    state.scissors[0] = Rect{0, 0, width, height};
   }
   // Vertex at framebuffer position (x, y) in pixels (exact when x*256 is an
   // integer and the viewport width/height are powers of two), depth z, w.
   void add(double x, double y, float z, float w, float a0 = 0, float a1 = 0, float a2 = 0, float a3 = 1) {
-    const Viewport& vp = state.viewport;
+    const Viewport& vp = state.viewports[0];
     float nx = float((x - vp.x) / vp.width * 2.0 - 1.0), ny = float((y - vp.y) / vp.height * 2.0 - 1.0);
     verts.push_back(Vtx{{nx * w, ny * w, z * w, w}, {a0, a1, a2, a3}});
   }

@@ -116,7 +116,7 @@ TEST(FragmentOps, DepthClampKeepsWhatClippingWouldDrop) {
     d.state.depth_test = true;
     d.state.depth_write = true;
     d.state.depth_compare = CompareOp::LessOrEqual;
-    d.state.viewport.max_depth = 0.9f;
+    d.state.viewports[0].max_depth = 0.9f;
     add_rect(d, 0, 0, 16, 16, 1.5f);  // beyond the far plane
     render(pool, t, {&d});
     EXPECT_EQ(t.color->at(8, 8)[0], clamp ? 255 : 0);

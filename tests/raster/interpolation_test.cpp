@@ -144,8 +144,8 @@ TEST(Interpolation, FragCoordIsThePixelCentre) {
   d.add(0, 0, 0.25f, 1.0f);
   d.add(32, 0, 0.25f, 1.0f);
   d.add(0, 32, 0.25f, 1.0f);
-  d.state.viewport.min_depth = 0.2f;
-  d.state.viewport.max_depth = 0.6f;
+  d.state.viewports[0].min_depth = 0.2f;
+  d.state.viewports[0].max_depth = 0.6f;
   render(pool, t, {&d});
   for (uint32_t y = 0; y < 16; y += 5)
     for (uint32_t x = 0; x < 16; x += 3) {

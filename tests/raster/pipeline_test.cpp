@@ -203,16 +203,16 @@ TEST(Pipeline, ZeroScissorAndEmptyDraws) {
   ThreadPool pool(2);
   TestDraw d(16, 16);
   d.add(0, 0, 0.5f, 1); d.add(32, 0, 0.5f, 1); d.add(0, 32, 0.5f, 1);
-  d.state.scissor = Rect{4, 4, 0, 5};
+  d.state.scissors[0] = Rect{4, 4, 0, 5};
   EXPECT_EQ(total(hits(pool, {&d}, 16, 16)), 0.0f);
-  d.state.scissor = Rect{4, 4, 3, 2};
+  d.state.scissors[0] = Rect{4, 4, 3, 2};
   EXPECT_EQ(total(hits(pool, {&d}, 16, 16)), 6.0f);
   TestDraw e(16, 16);
   e.add(0, 0, 0.5f, 1); e.add(32, 0, 0.5f, 1);  // not a whole triangle
   EXPECT_EQ(total(hits(pool, {&e}, 16, 16)), 0.0f);
   TestDraw z(16, 16);  // no vertices at all; instance count 0
   EXPECT_EQ(total(hits(pool, {&z}, 16, 16)), 0.0f);
-  d.state.scissor = Rect{0, 0, 16, 16};
+  d.state.scissors[0] = Rect{0, 0, 16, 16};
   d.call.instance_count = 0;
   TestTarget t(fmt::R32_SFLOAT, 16, 16);
   count_hits(d);

@@ -34,11 +34,11 @@ void random_state(TestDraw& d, std::mt19937& rng, uint32_t N) {
   s.depth_bias_constant = U(-100, 100);
   s.depth_bias_slope = U(-2, 2);
   s.depth_bias_clamp = B(50) ? U(-0.01f, 0.01f) : 0;
-  s.viewport = Viewport{U(-20, 20), U(-20, 20), U(10, float(N) + 40) * (B(20) ? -1 : 1), U(10, float(N) + 40) * (B(30) ? -1 : 1),
+  s.viewports[0] = Viewport{U(-20, 20), U(-20, 20), U(10, float(N) + 40) * (B(20) ? -1 : 1), U(10, float(N) + 40) * (B(30) ? -1 : 1),
                         U(0, 1), U(0, 1)};
-  s.scissor = Rect{int32_t(rng() % N) - 10, int32_t(rng() % N) - 10, uint32_t(rng() % (N + 20)), uint32_t(rng() % (N + 20))};
-  if (s.scissor.x < 0) s.scissor.x = 0;
-  if (s.scissor.y < 0) s.scissor.y = 0;
+  s.scissors[0] = Rect{int32_t(rng() % N) - 10, int32_t(rng() % N) - 10, uint32_t(rng() % (N + 20)), uint32_t(rng() % (N + 20))};
+  if (s.scissors[0].x < 0) s.scissors[0].x = 0;
+  if (s.scissors[0].y < 0) s.scissors[0].y = 0;
   s.depth_test = B(70);
   s.depth_write = B(70);
   s.depth_compare = CompareOp(rng() % 8);

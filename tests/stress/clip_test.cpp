@@ -61,7 +61,7 @@ ClipResult draw_and_check(ThreadPool& pool, const ClipVertex v[3], const Viewpor
   TestTarget t(fmt::R32G32B32A32_SFLOAT, kW, kH, fmt::D32_SFLOAT);
   t.rt.color[0].load = LoadOp::Clear;
   TestDraw d(kW, kH);
-  d.state.viewport = vp;
+  d.state.viewports[0] = vp;
   d.state.depth_test = true;
   d.state.depth_write = true;
   d.state.depth_compare = CompareOp::Always;
