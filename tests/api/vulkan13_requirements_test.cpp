@@ -4,6 +4,7 @@
 // reports. What Mosaic does not meet yet is listed in kKnownMissing, one line
 // each with the reason: a requirement outside the set that is not met fails,
 // and so does one inside the set that is now met, so the set only shrinks.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -316,10 +317,18 @@ TEST_F(Vulkan13Requirements, ConsistentProperties) {
   EXPECT_LE(c.p11.subgroupSize, c.p13.maxSubgroupSize);
   EXPECT_TRUE(c.p11.subgroupSupportedStages & VK_SHADER_STAGE_COMPUTE_BIT);
   EXPECT_TRUE(c.p11.subgroupSupportedOperations & VK_SUBGROUP_FEATURE_BASIC_BIT);
-  // One viewport without multiViewport; the attachment counts agree.
+  // One viewport without multiViewport, else the engine's count; the bounds
+  // range holds viewports of the largest size anywhere within twice it (the
+  // limits' table: [-2 x maxViewportDimensions, 2 x maxViewportDimensions - 1]);
+  // the attachment counts agree.
   if (!c.f.features.multiViewport) {
     EXPECT_EQ(l.maxViewports, 1u);
+  } else {
+    EXPECT_EQ(l.maxViewports, mosaic::raster::kMaxViewports);
   }
+  const double max_dim = std::max(l.maxViewportDimensions[0], l.maxViewportDimensions[1]);
+  EXPECT_LE(l.viewportBoundsRange[0], -2.0 * max_dim);
+  EXPECT_GE(l.viewportBoundsRange[1], 2.0 * max_dim - 1.0);
   EXPECT_LE(l.maxColorAttachments, l.maxFragmentOutputAttachments);
   if (!c.f.features.dualSrcBlend) {
     EXPECT_EQ(l.maxFragmentDualSrcAttachments, 0u);
