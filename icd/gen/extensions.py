@@ -43,6 +43,7 @@ DEVICE = [
     "VK_EXT_private_data",
     "VK_EXT_scalar_block_layout",
     "VK_EXT_shader_demote_to_helper_invocation",
+    "VK_EXT_shader_viewport_index_layer",  # api_viewport_test, api_layered_test (vertex and evaluation stages)
     "VK_EXT_tooling_info",
     "VK_KHR_16bit_storage",
     "VK_KHR_8bit_storage",
