@@ -37,6 +37,7 @@ struct DomainOutputs {
   float* clip;   // or null
   float* psize;  // or null
   uint32_t cap;
+  uint32_t* layer = nullptr;     // gl_Layer, or null
   uint32_t* viewport = nullptr;  // gl_ViewportIndex, or null
 };
 
@@ -89,7 +90,9 @@ void run_tessellation_stage(PassState& pass, const DrawContext& ctx, const uint3
   const uint32_t evc = geometry ? std::min(ts.evaluation_output_count, kMaxVaryingComponents) : ctx.varying_count;
   const bool clipd = geometry ? ts.evaluation_writes_clip_distance : s.interface.writes_clip_distance;
   const bool psized = geometry ? ts.evaluation_writes_point_size : s.interface.writes_point_size && ts.mode.point_mode;
-  // gl_ViewportIndex (shaderOutputViewportIndex) when the evaluation stage is the last one.
+  // gl_Layer and gl_ViewportIndex (shaderOutputLayer, shaderOutputViewportIndex)
+  // when the evaluation stage is the last one: the provoking vertex's.
+  const bool layered = !geometry && s.interface.writes_layer;
   const bool viewported = !geometry && s.interface.writes_viewport_index;
   const uint32_t We = std::clamp<uint32_t>(ts.evaluation.simd_width, 1, abi::kMaxSimdWidth);
   Tessellation& tess = w.tessellation;
@@ -137,6 +140,10 @@ void run_tessellation_stage(PassState& pass, const DrawContext& ctx, const uint3
     std::memset(d.pos, 0, size_t(4) * cap * 4);
     if (d.clip) std::memset(d.clip, 0, size_t(kMaxClipDistances) * cap * 4);
     if (d.psize) std::fill(d.psize, d.psize + cap, 1.0f);
+    if (layered) {
+      d.layer = ps.alloc_array<uint32_t>(cap);
+      std::memset(d.layer, 0, size_t(cap) * 4);
+    }
     if (viewported) {
       d.viewport = ps.alloc_array<uint32_t>(cap);
       std::memset(d.viewport, 0, size_t(cap) * 4);
@@ -152,6 +159,7 @@ void run_tessellation_stage(PassState& pass, const DrawContext& ctx, const uint3
         for (uint32_t k = 0; k < kMaxClipDistances; ++k)
           eout[abi::kSlotClipDistance + k] = reinterpret_cast<uint32_t*>(d.clip + size_t(k) * cap + g);
       if (d.psize) eout[abi::kSlotPointSize] = reinterpret_cast<uint32_t*>(d.psize + g);
+      if (d.layer) eout[abi::kSlotLayer] = d.layer + g;
       if (d.viewport) eout[abi::kSlotViewportIndex] = d.viewport + g;
       abi::SimdGroup eg;
       eg.lane_count = We;
@@ -202,6 +210,8 @@ void run_tessellation_stage(PassState& pass, const DrawContext& ctx, const uint3
     const uint32_t prov = s.provoking_vertex_last ? pv - 1 : 0;
     for (uint32_t i = 0; i < prims; ++i) {
       const uint32_t* ix = tess.index.data() + size_t(i) * pv;
+      // The fragment stage's gl_PrimitiveID is the patch's (the evaluation stage's input).
+      sink.set_primitive(d.layer ? d.layer[ix[prov]] : 0, first_patch + p);
       if (d.viewport) sink.set_viewport(ctx, d.viewport[ix[prov]]);
       if (pv == 3) {
         PrimInput in;

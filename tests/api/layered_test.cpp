@@ -48,12 +48,14 @@ class Layered : public VkTest {
   VkPhysicalDeviceVulkan12Features f12_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
   VkPhysicalDeviceVulkan13Features f13_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   VkShaderModule vs_ = VK_NULL_HANDLE, gs_ = VK_NULL_HANDLE, fs_ = VK_NULL_HANDLE;
+  VkShaderModule tcs_ = VK_NULL_HANDLE, tes_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   std::vector<VkPipeline> pipelines_;
   std::vector<VkImageView> views_;
 
   Layered() {
     f2_.features.geometryShader = VK_TRUE;
+    f2_.features.tessellationShader = VK_TRUE;
     f2_.pNext = &f12_;
     f12_.shaderOutputLayer = VK_TRUE;
     f12_.pNext = &f13_;
@@ -77,6 +79,8 @@ class Layered : public VkTest {
     module("layered.vert", &vs_);
     module("layered.geom", &gs_);
     module("layered.frag", &fs_);
+    module("layered.tesc", &tcs_);
+    module("layered.tese", &tes_);
     // One int at offset 0: the vertex stage's layer offset, the geometry stage's layer count.
     VkPushConstantRange pcr{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT, 0, 4};
     VkPipelineLayoutCreateInfo plci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO, nullptr, 0, 0, nullptr, 1, &pcr};
@@ -89,7 +93,7 @@ class Layered : public VkTest {
       for (VkPipeline p : pipelines_) vkDestroyPipeline(device_, p, nullptr);
       for (VkImageView v : views_) vkDestroyImageView(device_, v, nullptr);
       vkDestroyPipelineLayout(device_, layout_, nullptr);
-      for (VkShaderModule m : {vs_, gs_, fs_}) vkDestroyShaderModule(device_, m, nullptr);
+      for (VkShaderModule m : {vs_, gs_, fs_, tcs_, tes_}) vkDestroyShaderModule(device_, m, nullptr);
     }
     VkTest::TearDown();
   }
@@ -106,15 +110,25 @@ class Layered : public VkTest {
     return v;
   }
 
-  // Vertex and fragment stages, with the geometry stage when `geometry`.
-  VkPipeline make_pipeline(VkRenderPass pass, bool geometry) {
-    VkPipelineShaderStageCreateInfo stages[3] = {
+  // Vertex and fragment stages, with the geometry stage when `geometry`, the
+  // tessellation stages (triangle patches) when `tessellation`.
+  VkPipeline make_pipeline(VkRenderPass pass, bool geometry, bool tessellation = false) {
+    VkPipelineShaderStageCreateInfo stages[4] = {
         {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs_, "main"},
         {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs_, "main"},
-        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_GEOMETRY_BIT, gs_, "main"}};
+        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_GEOMETRY_BIT, gs_, "main"},
+        {}};
+    if (tessellation) {
+      stages[2] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
+                   VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT, tcs_, "main"};
+      stages[3] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
+                   VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT, tes_, "main"};
+    }
+    VkPipelineTessellationStateCreateInfo ts{VK_STRUCTURE_TYPE_PIPELINE_TESSELLATION_STATE_CREATE_INFO};
+    ts.patchControlPoints = 3;
     VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-    ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    ia.topology = tessellation ? VK_PRIMITIVE_TOPOLOGY_PATCH_LIST : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     VkViewport viewport{0, 0, float(kSize), float(kSize), 0, 1};
     VkRect2D scissor{{0, 0}, {kSize, kSize}};
     VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, nullptr, 0, 1,
@@ -132,8 +146,9 @@ class Layered : public VkTest {
     ri.colorAttachmentCount = 1;
     ri.pColorAttachmentFormats = &kFormat;
     VkGraphicsPipelineCreateInfo gp{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, pass ? nullptr : &ri};
-    gp.stageCount = geometry ? 3 : 2;
+    gp.stageCount = tessellation ? 4 : geometry ? 3 : 2;
     gp.pStages = stages;
+    gp.pTessellationState = tessellation ? &ts : nullptr;
     gp.pVertexInputState = &vi;
     gp.pInputAssemblyState = &ia;
     gp.pViewportState = &vp;
@@ -309,6 +324,39 @@ TEST_F(Layered, DynamicRenderingGeometryShaderLayerAndPrimitiveId) {
     const uint32_t r = kLayers - 1 - l;
     return covered(r, x, y) ? color(l, r + 1, r) : kClear;
   });
+}
+
+// The tessellation evaluation stage writes gl_Layer (shaderOutputLayer):
+// rectangle r's two triangle patches go to layer 3 - r, not the vertex
+// stage's layer r; the fragment stage's gl_PrimitiveID is the patch index
+// (2r, 2r + 1).
+TEST_F(Layered, TessellationEvaluationLayerAndPrimitiveId) {
+  const uint32_t kLayers = 4;
+  VkCommandBuffer cb = begin_commands();
+  TestImage img = filled_image(cb, kLayers);
+  VkRenderPass pass = make_pass();
+  VkFramebuffer fb = VK_NULL_HANDLE;
+  VkImageView v = view(img, VK_IMAGE_VIEW_TYPE_2D_ARRAY, 0, kLayers);
+  VkFramebufferCreateInfo fci{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO, nullptr, 0, pass, 1, &v, kSize, kSize,
+                              kLayers};
+  ASSERT_EQ(VK_SUCCESS, vkCreateFramebuffer(device_, &fci, nullptr, &fb));
+  VkClearValue cv = clear_value(kClear);
+  VkRenderPassBeginInfo bi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO, nullptr, pass, fb, {{0, 0}, {kSize, kSize}},
+                           1, &cv};
+  vkCmdBeginRenderPass(cb, &bi, VK_SUBPASS_CONTENTS_INLINE);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, make_pipeline(pass, false, true));
+  int32_t offset = 0;
+  vkCmdPushConstants(cb, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT, 0, 4, &offset);
+  vkCmdDraw(cb, 6 * kLayers, 1, 0, 0);
+  vkCmdEndRenderPass(cb);
+  TestBuffer out = copy_layers(cb, img);
+  submit_and_wait(cb);
+  check_layers(out, kLayers, [&](uint32_t l, uint32_t x, uint32_t y) {
+    const uint32_t r = kLayers - 1 - l;
+    return covered(r, x, y) ? color(l, r, r) : kClear;
+  });
+  vkDestroyFramebuffer(device_, fb, nullptr);
+  vkDestroyRenderPass(device_, pass, nullptr);
 }
 
 // A cube view as a 6-layer framebuffer: one rectangle per face.
