@@ -4,7 +4,8 @@
 // x and y only against the guard band, which is as wide as the fixed-point
 // range allows, so most triangles are never clipped in x/y. A w > 0 plane
 // keeps w <= 0 from ever reaching setup. Then the transform of the primitive's
-// viewport (BinSink::viewport, which also gave the guard band), and the primitive goes to setup as triangles (lines as parallelograms, points as
+// viewport (BinSink::viewport, which also gave the guard band), and the
+// primitive goes to setup as triangles (lines as parallelograms, points as
 // squares, polygon modes as their edges or vertices). Written clip distances
 // (gl_ClipDistance) are further planes: inside where the distance is >= 0,
 // interpolated linearly along clipped edges like the position.
