@@ -338,9 +338,9 @@ TEST_F(Viewports, GeometryShaderSixteenViewportsAndScissors) {
 
 // The vertex stage writes gl_ViewportIndex (quad q into viewport q); counts
 // and arrays are dynamic (VIEWPORT_WITH_COUNT, SCISSOR_WITH_COUNT): six
-// overlapping viewports, then vkCmdSetViewport / vkCmdSetScissor replace some
-// of them by first index, the quads land in API order; then two new
-// viewports with counts of 2 for a second draw over the first.
+// overlapping viewports (one flipped, its own scissors), the quads land in
+// API order; then two new viewports with counts of 2 for a second draw over
+// the first.
 TEST_F(Viewports, VertexShaderViewportIndexDynamicCounts) {
   PipelineDesc d;
   d.dynamic = {VK_DYNAMIC_STATE_VIEWPORT_WITH_COUNT, VK_DYNAMIC_STATE_SCISSOR_WITH_COUNT};
@@ -349,30 +349,20 @@ TEST_F(Viewports, VertexShaderViewportIndexDynamicCounts) {
   VkRect2D scs[6];
   for (uint32_t i = 0; i < 6; ++i) {
     vps[i] = {float(7 * i), float(4 * i), 24.0f, 20.0f, 0.0f, 1.0f};
-    scs[i] = {{0, 0}, {kSize, kSize}};
+    scs[i] = i >= 2 && i < 5 ? VkRect2D{{int32_t(7 * i + 2), int32_t(4 * i + 3)}, {15, 12}} : VkRect2D{{0, 0}, {kSize, kSize}};
   }
-  const VkViewport vp4{40.0f, 34.0f, 20.0f, -30.0f, 0.25f, 0.5f};
-  VkRect2D sc234[3];
-  for (uint32_t i = 2; i < 5; ++i) sc234[i - 2] = {{int32_t(7 * i + 2), int32_t(4 * i + 3)}, {15, 12}};
+  vps[4] = {40.0f, 34.0f, 20.0f, -30.0f, 0.25f, 0.5f};
   const VkViewport second[2] = {{2.0f, 40.0f, 20.0f, 20.0f, 0.5f, 1.0f}, {50.0f, 0.0f, 14.0f, 60.0f, 1.0f, 0.0f}};
   const VkRect2D second_sc[2] = {{{0, 44}, {64, 10}}, {{52, 10}, {64, 20}}};
   const float full[4] = {-1.0f, -1.0f, 1.0f, 1.0f}, half[4] = {-1.0f, -1.0f, 0.5f, 0.0f};
   Expected want;
-  VkViewport final_vps[6];
-  VkRect2D final_scs[6];
-  std::copy(vps, vps + 6, final_vps);
-  std::copy(scs, scs + 6, final_scs);
-  final_vps[4] = vp4;
-  std::copy(sc234, sc234 + 3, final_scs + 2);
-  for (uint32_t q = 0; q < 6; ++q) want.quad(final_vps[q], final_scs[q], full, 0.25f, q, q);
+  for (uint32_t q = 0; q < 6; ++q) want.quad(vps[q], scs[q], full, 0.25f, q, q);
   for (uint32_t q = 0; q < 2; ++q) want.quad(second[q], second_sc[q], half, 0.75f, q, q);
   render_and_check(
       [&](VkCommandBuffer cb) {
         vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, p);
         vkCmdSetViewportWithCount(cb, 6, vps);
         vkCmdSetScissorWithCount(cb, 6, scs);
-        vkCmdSetViewport(cb, 4, 1, &vp4);
-        vkCmdSetScissor(cb, 2, 3, sc234);
         push(cb, full, 0.25f, 0);
         vkCmdDraw(cb, 6 * 6, 1, 0, 0);
         vkCmdSetViewportWithCount(cb, 2, second);
@@ -384,10 +374,10 @@ TEST_F(Viewports, VertexShaderViewportIndexDynamicCounts) {
 }
 
 // Each viewport's depth range (VK_DYNAMIC_STATE_VIEWPORT / SCISSOR with the
-// pipeline's count of 4, a reversed range among them): the top half of each
-// quad at z = 0.25 without depth clamping, the bottom half at z = 1.5 with
-// depth clamping, which clamps to the viewport's own range. The dynamic
-// viewports stay set across the second pipeline's bind.
+// pipeline's count of 4, set in pieces by first index; a reversed range among
+// them): the top half of each quad at z = 0.25 without depth clamping, the
+// bottom half at z = 1.5 with depth clamping, which clamps to the viewport's
+// own range. The dynamic viewports stay set across the second pipeline's bind.
 TEST_F(Viewports, DepthRangePerViewportAndClamp) {
   const float ranges[4][2] = {{0.0f, 0.5f}, {0.25f, 0.75f}, {0.75f, 0.25f}, {0.5f, 0.5f}};
   VkViewport vps[4];
@@ -409,8 +399,10 @@ TEST_F(Viewports, DepthRangePerViewportAndClamp) {
   render_and_check(
       [&](VkCommandBuffer cb) {
         vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, plain);
-        vkCmdSetViewport(cb, 0, 4, vps);
-        vkCmdSetScissor(cb, 0, 4, scs);
+        vkCmdSetViewport(cb, 2, 2, vps + 2);
+        vkCmdSetViewport(cb, 0, 2, vps);
+        vkCmdSetScissor(cb, 1, 3, scs + 1);
+        vkCmdSetScissor(cb, 0, 1, scs);
         push(cb, top, 0.25f, 0);
         vkCmdDraw(cb, 4 * 6, 1, 0, 0);
         vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, clamped);
