@@ -159,6 +159,12 @@ class Viewports : public VkTest {
 
   // Depth test ALWAYS with writes, one colour attachment, dynamic rendering.
   VkPipeline make_pipeline(const PipelineDesc& d) {
+    VkPipeline p = VK_NULL_HANDLE;
+    EXPECT_EQ(VK_SUCCESS, create_pipeline(d, &p));
+    pipelines_.push_back(p);
+    return p;
+  }
+  VkResult create_pipeline(const PipelineDesc& d, VkPipeline* out) {
     auto stage = [&](VkShaderStageFlagBits s, Module m) {
       return VkPipelineShaderStageCreateInfo{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, s,
                                              modules_[m], "main"};
@@ -216,10 +222,7 @@ class Viewports : public VkTest {
     gp.pColorBlendState = &cb;
     gp.pDynamicState = &dyn;
     gp.layout = layout_;
-    VkPipeline p = VK_NULL_HANDLE;
-    EXPECT_EQ(VK_SUCCESS, vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, &p));
-    pipelines_.push_back(p);
-    return p;
+    return vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &gp, nullptr, out);
   }
 
   void push(VkCommandBuffer cb, const float rect[4], float z, int32_t first) {
@@ -297,6 +300,12 @@ class Viewports : public VkTest {
                     << int(w[1]) << " " << int(w[2]) << " " << int(w[3]) << ", depth " << want.depth[i];
     }
   }
+};
+
+// Invalid usage the validation layer would stop, checked without it.
+class ViewportsInvalid : public Viewports {
+ protected:
+  ViewportsInvalid() { use_validation_ = false; }
 };
 
 }  // namespace
@@ -463,6 +472,47 @@ TEST_F(Viewports, ViewportIndexOutOfRange) {
         vkCmdDraw(cb, 2 * 6, 1, 0, 0);  // indices 1 and 2
         push(cb, rect, 0.5f, 20);
         vkCmdDraw(cb, 6, 1, 0, 0);
+      },
+      want);
+}
+
+// More viewports than maxViewports fail pipeline creation with an error;
+// vkCmdSetViewport / vkCmdSetScissor past the last viewport drop what lies
+// beyond it, and the draw that follows still uses the valid ones.
+TEST_F(ViewportsInvalid, BeyondMaxViewports) {
+  VkViewport vps[17];
+  VkRect2D scs[17];
+  for (uint32_t i = 0; i < 17; ++i) {
+    vps[i] = cell(i % 16);
+    scs[i] = {{0, 0}, {kSize, kSize}};
+  }
+  PipelineDesc d;
+  d.viewport_count = d.scissor_count = 17;
+  d.viewports = vps;
+  d.scissors = scs;
+  VkPipeline bad = VK_NULL_HANDLE;
+  EXPECT_NE(VK_SUCCESS, create_pipeline(d, &bad));
+  EXPECT_EQ(bad, VK_NULL_HANDLE);
+  d.viewport_count = d.scissor_count = 2;
+  d.viewports = nullptr;
+  d.scissors = nullptr;
+  d.dynamic = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  VkPipeline p = make_pipeline(d);
+  const float rect[4] = {-1.0f, -1.0f, 1.0f, 1.0f};
+  Expected want;
+  want.quad(vps[3], scs[0], rect, 0.5f, 0, 0);
+  want.quad(vps[6], scs[0], rect, 0.5f, 1, 1);
+  render_and_check(
+      [&](VkCommandBuffer cb) {
+        vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, p);
+        vkCmdSetViewport(cb, 14, 5, vps);  // 14, 15 set; the rest dropped
+        vkCmdSetViewport(cb, 40, 2, vps);  // all dropped
+        vkCmdSetScissor(cb, 15, 3, scs);
+        vkCmdSetViewport(cb, 0, 1, &vps[3]);
+        vkCmdSetViewport(cb, 1, 1, &vps[6]);
+        vkCmdSetScissor(cb, 0, 2, scs);
+        push(cb, rect, 0.5f, 0);
+        vkCmdDraw(cb, 2 * 6, 1, 0, 0);
       },
       want);
 }
