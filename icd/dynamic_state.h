@@ -50,13 +50,15 @@ enum DynamicBit : uint64_t {
   kDynProvokingVertexMode = 1ull << 34,
   // VK_EXT_line_rasterization.
   kDynLineStipple = 1ull << 35,
+  kDynViewportCount = 1ull << 36,  // VIEWPORT_WITH_COUNT: the count besides the viewports (kDynViewport)
+  kDynScissorCount = 1ull << 37,  // SCISSOR_WITH_COUNT: the count besides the scissors (kDynScissor)
 };
-inline constexpr uint64_t kDynLast = kDynLineStipple;
+inline constexpr uint64_t kDynLast = kDynScissorCount;
 
 // VkPhysicalDeviceExtendedDynamicState3FeaturesEXT with the states above on.
 void extended_dynamic_state3_features(VkPhysicalDeviceExtendedDynamicState3FeaturesEXT& f);
 
-// The bit of a VkDynamicState, or 0 for one Mosaic does not support.
+// The bits of a VkDynamicState, or 0 for one Mosaic does not support.
 uint64_t dynamic_bit(VkDynamicState s);
 
 // The groups that belong to the given parts of a graphics pipeline
