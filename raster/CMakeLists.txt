@@ -16,6 +16,7 @@ add_library(mosaic_raster STATIC
   transfer.cpp
   blit.cpp
   sampler.cpp
+  sampler_quad.cpp
   bc_decode.cpp
   bc_decode_bptc.cpp
   storage_image.cpp
@@ -48,4 +49,4 @@ target_sources(mosaic_raster PRIVATE
 # contraction beyond the baseline ISA, so results are unchanged). -fno-trapping-math
 # lets selects around divisions vectorize; it changes no value, only which
 # floating-point exception flags may be raised.
-set_source_files_properties(rasterize.cpp fragment.cpp blend.cpp tile.cpp sampler.cpp bc_decode.cpp bc_decode_bptc.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math")
+set_source_files_properties(rasterize.cpp fragment.cpp blend.cpp tile.cpp sampler.cpp sampler_quad.cpp bc_decode.cpp bc_decode_bptc.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math")

@@ -7,13 +7,19 @@
 #include <cstring>
 
 #include "raster/bc_decode.h"
+#include "raster/sampler_lanes.h"
+#include "raster/sampler_quad.h"
 #include "raster/storage_image.h"
 
 // tools/layout_bench compiles this file a second time with a tiled address
 // function to measure the texel layout; the engine's images are linear
 // (raster/README.md, "Texel layout").
+// The 4-lane path addresses texels linearly, so that build takes none of it.
 #ifndef MOSAIC_SAMPLER_TEXEL_ADDRESS
 #define MOSAIC_SAMPLER_TEXEL_ADDRESS texel_address
+constexpr bool kQuadPath = true;
+#else
+constexpr bool kQuadPath = false;
 #endif
 
 namespace mosaic::raster {
@@ -33,22 +39,11 @@ uint32_t as_bits(float f) {
 
 // floor() is exact in IEEE arithmetic, so it is the same everywhere; the int
 // conversion is clamped so huge or NaN coordinates stay defined.
-int32_t floor_int(float x) {
-  if (!(x > -1073741824.0f)) return -1073741824;
-  if (x > 1073741824.0f) return 1073741824;
-  return static_cast<int32_t>(std::floor(x));
-}
+using lanes::floor_int;
+using lanes::quantise8;
+using lanes::wrap;
 
-// Round to nearest even (the spec's RNE for array layers), exact.
-int32_t round_even_int(float x) {
-  int32_t f = floor_int(x);
-  float diff = x - static_cast<float>(f);
-  if (diff > 0.5f || (diff == 0.5f && (f & 1))) ++f;
-  return f;
-}
-
-// Weights are quantised to 1/256 (subTexelPrecisionBits / mipmapPrecisionBits = 8).
-float quantise8(float w) { return std::floor(w * 256.0f + 0.5f) * (1.0f / 256.0f); }
+using lanes::round_even_int;
 
 bool is_array(ViewType v) { return v == ViewType::k1DArray || v == ViewType::k2DArray || v == ViewType::kCubeArray; }
 bool is_cube(ViewType v) { return v == ViewType::kCube || v == ViewType::kCubeArray; }
@@ -124,28 +119,6 @@ void project_gradient(const Face& f, const float d[3], float out[3]) {
   out[0] = face_deriv(f.sc, f.sign_sc * d[f.axis_sc], f.ma, d[f.axis_ma]);
   out[1] = face_deriv(f.tc, f.sign_tc * d[f.axis_tc], f.ma, d[f.axis_ma]);
   out[2] = 0.0f;
-}
-
-// Wrap an integer texel coordinate; -1 means "border texel".
-int32_t wrap(int32_t i, int32_t size, AddressMode m) {
-  switch (m) {
-    case AddressMode::kRepeat: {
-      int32_t r = i % size;
-      return r < 0 ? r + size : r;
-    }
-    case AddressMode::kMirroredRepeat: {
-      int32_t r = i % (2 * size);
-      if (r < 0) r += 2 * size;
-      return r >= size ? 2 * size - 1 - r : r;
-    }
-    case AddressMode::kClampToEdge: return i < 0 ? 0 : i >= size ? size - 1 : i;
-    case AddressMode::kClampToBorder: return i < 0 || i >= size ? -1 : i;
-    case AddressMode::kMirrorClampToEdge: {
-      int32_t m2 = i >= 0 ? i : -(1 + i);
-      return m2 >= size ? size - 1 : m2;
-    }
-  }
-  return 0;
 }
 
 TexelValue border_value(const SampledImage& img, const SamplerState& s) {
@@ -261,14 +234,8 @@ Footprint linear_footprint(const SampledImage& img, const SamplerState& s, const
   const int32_t size[3] = {int32_t(surf.width), int32_t(surf.height), int32_t(surf.depth)};
   const bool cube = is_cube(img.view_type);
   Footprint fp;
-  for (uint32_t k = 0; k < spatial_dims(img.view_type); ++k) {
-    float u = s.unnormalized ? st[k] : st[k] * static_cast<float>(size[k]);
-    float b = u + static_cast<float>(offset[k]) - 0.5f;
-    int32_t i = floor_int(b);
-    fp.w[k] = quantise8(b - std::floor(b));
-    fp.i0[k] = cube ? i : wrap(i, size[k], s.address[k]);
-    fp.i1[k] = cube ? i + 1 : wrap(i + 1, size[k], s.address[k]);
-  }
+  for (uint32_t k = 0; k < spatial_dims(img.view_type); ++k)
+    lanes::linear_texels(st[k], size[k], offset[k], s.unnormalized, s.address[k], !cube, fp.i0[k], fp.i1[k], fp.w[k]);
   return fp;
 }
 
@@ -289,41 +256,19 @@ TexelValue sample_level(const SampledImage& img, const SamplerState& s, const Sa
     AddressMode mode[3] = {s.address[0], s.address[1], s.address[2]};
     if (is_cube(img.view_type)) mode[0] = mode[1] = AddressMode::kClampToEdge;  // nearest stays on its face
     int32_t i[3] = {0, 0, 0};
-    for (uint32_t k = 0; k < dims; ++k) {
-      float u = s.unnormalized ? st[k] : st[k] * static_cast<float>(size[k]);
-      i[k] = wrap(floor_int(u + static_cast<float>(r.offset[k])), size[k], mode[k]);
-    }
+    for (uint32_t k = 0; k < dims; ++k) i[k] = lanes::nearest_texel(st[k], size[k], r.offset[k], s.unnormalized, mode[k]);
     return texel(img, s, r, level, i[0], i[1], i[2], layer);
   }
   const Footprint fp = linear_footprint(img, s, st, r.offset, level);
-  // Weighted sum in a fixed order: corner c has bit k set when it uses i1[k].
-  TexelValue out;
-  out.f[0] = out.f[1] = out.f[2] = out.f[3] = 0.0f;
-  for (uint32_t c = 0; c < (1u << dims); ++c) {
-    float weight = 1.0f;
+  return lanes::linear_sum<TexelValue>(dims, fp.w, [&](uint32_t c) {
     int32_t xyz[3] = {0, 0, 0};
-    for (uint32_t k = 0; k < dims; ++k) {
-      bool hi = (c >> k) & 1u;
-      weight *= hi ? fp.w[k] : 1.0f - fp.w[k];
-      xyz[k] = hi ? fp.i1[k] : fp.i0[k];
-    }
-    TexelValue t = footprint_texel(img, s, r, level, layer, xyz);
-    for (int j = 0; j < 4; ++j) out.f[j] += weight * t.f[j];
-  }
-  return out;
+    for (uint32_t k = 0; k < dims; ++k) xyz[k] = ((c >> k) & 1u) ? fp.i1[k] : fp.i0[k];
+    return footprint_texel(img, s, r, level, layer, xyz);
+  });
 }
 
-uint32_t swizzled(const SampledImage& img, const TexelValue& v, uint32_t k) {
-  Swizzle sw = img.swizzle[k];
-  if (sw == Swizzle::kIdentity) return v.u[k];
-  if (sw == Swizzle::kZero) return 0;
-  if (sw == Swizzle::kOne) return img.format->kind == ValueKind::Float ? as_bits(1.0f) : 1u;
-  return v.u[static_cast<uint32_t>(sw) - static_cast<uint32_t>(Swizzle::kR)];
-}
-
-void write_result(const SampledImage& img, const TexelValue& v, uint32_t out[4]) {
-  for (uint32_t k = 0; k < 4; ++k) out[k] = swizzled(img, v, k);
-}
+using lanes::swizzled;
+using lanes::write_result;
 
 }  // namespace
 
@@ -431,44 +376,20 @@ namespace {
 [[gnu::always_inline]] inline TexelValue filter_lane(const SampledImage& img, const SamplerState& s, const SampleRequest& r) {
   float st[3];
   const uint32_t layer = lane_coords(img, r, st);
-  // Level selection ("Image Level(s) Selection"); level[0] is the view's base.
-  float lambda = s.unnormalized ? 0.0f : r.lod;
-  FilterMode filter = lambda > 0.0f ? s.min_filter : s.mag_filter;
-  const float q = static_cast<float>(img.levels - 1);
-  float d = lambda < 0.0f ? 0.0f : lambda > q ? q : lambda;
-  if (s.mipmap_mode == MipmapMode::kNearest || s.unnormalized) {
-    float level = std::ceil(d + 0.5f) - 1.0f;
-    uint32_t li = level < 0.0f ? 0u : static_cast<uint32_t>(level);
-    if (li > img.levels - 1) li = img.levels - 1;
-    return sample_level(img, s, r, st, layer, li, filter);
-  }
-  uint32_t hi = static_cast<uint32_t>(std::floor(d));
-  uint32_t lo = hi + 1 < img.levels ? hi + 1 : img.levels - 1;
-  float delta = quantise8(d - std::floor(d));
-  TexelValue a = sample_level(img, s, r, st, layer, hi, filter);
-  if (delta == 0.0f || lo == hi || img.format->kind != ValueKind::Float) return a;
-  TexelValue b = sample_level(img, s, r, st, layer, lo, filter);
-  TexelValue m;
-  for (int j = 0; j < 4; ++j) m.f[j] = (1.0f - delta) * a.f[j] + delta * b.f[j];
-  return m;
+  const lanes::LevelPick pick = lanes::pick_levels(img, s, r.lod);
+  return lanes::filter_levels<TexelValue>(
+      pick, [&](uint32_t level) { return sample_level(img, s, r, st, layer, level, pick.filter); });
 }
 
 // The mean of r.probes isotropic samples along r.axis (sampler.h), summed in
 // probe order so every backend gets the same bits.
 TexelValue filter_anisotropic(const SampledImage& img, const SamplerState& s, const SampleRequest& r) {
   const uint32_t dims = is_cube(img.view_type) ? 3 : spatial_dims(img.view_type);
-  const float n = static_cast<float>(r.probes);
-  TexelValue sum;
-  sum.f[0] = sum.f[1] = sum.f[2] = sum.f[3] = 0.0f;
   SampleRequest p = r;
-  for (uint32_t i = 1; i <= r.probes; ++i) {
-    const float t = static_cast<float>(i) / (n + 1.0f) - 0.5f;
-    for (uint32_t k = 0; k < dims; ++k) p.coord[k] = r.coord[k] + r.axis[k] * t;
-    const TexelValue v = filter_lane(img, s, p);
-    for (int j = 0; j < 4; ++j) sum.f[j] += v.f[j];
-  }
-  for (int j = 0; j < 4; ++j) sum.f[j] = sum.f[j] / n;
-  return sum;
+  return lanes::anisotropic_mean<TexelValue>(r.probes, dims, r.coord, r.axis, [&](const float* c) {
+    for (uint32_t k = 0; k < dims; ++k) p.coord[k] = c[k];
+    return filter_lane(img, s, p);
+  });
 }
 }  // namespace
 
@@ -571,9 +492,11 @@ LaneLod lane_lod(const SampledImage& img, float max_anisotropy, const abi::Image
   return out;
 }
 
-void cb_sample(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
-  Pair p = unpack(d);
-  if (!p.img || !p.smp || !p.img->format) return zero_lanes(op);
+}  // namespace
+
+uint32_t sample_group(const SampledImage& img, const SamplerState& smp, const abi::ImageOperands& ops, bool quads) {
+  const abi::ImageOperands* op = &ops;
+  const Pair p{&img, &smp};
   // With one level and one filter for magnification and minification, lambda
   // changes nothing: skip the derivatives (unless anisotropy needs them).
   const float aniso = p.smp->unnormalized ? 1.0f : p.smp->max_anisotropy;
@@ -581,9 +504,12 @@ void cb_sample(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
   const bool implicit = lod_matters && (op->flags & abi::kImageImplicitLod) != 0;
   uint32_t quad = ~0u;
   LaneLod quad_lod;
-  for (uint32_t l = 0; l < op->lane_count; ++l) {
-    if (!((op->mask >> l) & 1u)) continue;
-    SampleRequest r;
+  const uint32_t n = op->lane_count < abi::kMaxSimdWidth ? op->lane_count : abi::kMaxSimdWidth;
+  const uint32_t lanes_mask = op->mask & (n >= 32 ? ~0u : (1u << n) - 1u);
+  SampleRequest req[abi::kMaxSimdWidth + 3];  // whole blocks of four
+  for (uint32_t l = 0; l < n; ++l) {
+    if (!((lanes_mask >> l) & 1u)) continue;
+    SampleRequest& r = req[l];
     for (uint32_t k = 0; k < 4; ++k) r.coord[k] = lane_f(op->coord[k], l);
     if (op->flags & abi::kImageOffset)
       for (uint32_t k = 0; k < 3; ++k) r.offset[k] = static_cast<int32_t>(op->offset[k][l]);
@@ -608,10 +534,40 @@ void cb_sample(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
     }
     if (op->flags & abi::kImageBias) bias = lane_f(op->lod, l);
     r.lod = compute_lambda(*p.smp, base, bias);
-    uint32_t out[4];
-    sample_lane(*p.img, *p.smp, r, out);
-    for (uint32_t k = 0; k < 4; ++k) op->result[k][l] = out[k];
   }
+  // Blocks of four lanes through the 4-lane path where it takes them, the
+  // other lanes one by one.
+  QuadSampler quad_path;
+  const bool use_quads = kQuadPath && quads && quad_path.init(img, smp, op->flags);
+  uint32_t taken = 0;
+  for (uint32_t b = 0; b < n; b += 4) {
+    const uint32_t active = (lanes_mask >> b) & 0xfu;
+    if (!active) continue;
+    if (use_quads && quad_path.sample(req + b, active, op->result, b)) {
+      taken += uint32_t(__builtin_popcount(active));
+      continue;
+    }
+    for (uint32_t l = b; l < b + 4; ++l) {
+      if (!((active >> (l - b)) & 1u)) continue;
+      uint32_t out[4];
+      sample_lane(img, smp, req[l], out);
+      for (uint32_t k = 0; k < 4; ++k) op->result[k][l] = out[k];
+    }
+  }
+  return taken;
+}
+
+bool quad_path_accepts(const SampledImage& img, const SamplerState& s, uint32_t flags) {
+  QuadSampler q;
+  return q.init(img, s, flags);
+}
+
+namespace {
+
+void cb_sample(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
+  Pair p = unpack(d);
+  if (!p.img || !p.smp || !p.img->format) return zero_lanes(op);
+  sample_group(*p.img, *p.smp, *op, true);
 }
 
 void cb_gather(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {

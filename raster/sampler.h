@@ -9,8 +9,7 @@
 // (subTexelPrecisionBits = 8), the mip fraction to 1/256 (mipmapPrecisionBits = 8).
 //
 // Cube maps are seamless: linear filtering and gathers read across face edges
-// (corners: the average of the three texels there). Not yet: anisotropy,
-// min/max reduction.
+// (corners: the average of the three texels there). Not yet: min/max reduction.
 #pragma once
 #include <cstdint>
 
@@ -108,6 +107,15 @@ struct AnisotropicLod {
   bool major_y = false;
 };
 AnisotropicLod anisotropic_lod(const SampledImage& img, const float dx[3], const float dy[3], float max_anisotropy);
+
+// The sample callback's work for one (image, sampler) pair and the lanes of
+// op.mask: LOD per quad or lane, then each block of four lanes through the
+// 4-lane path (raster/sampler_quad.h) where it takes it, else sample_lane per
+// lane. `quads` false: every lane through sample_lane (tests compare the two).
+// Returns the number of lanes the 4-lane path sampled.
+uint32_t sample_group(const SampledImage& img, const SamplerState& s, const abi::ImageOperands& op, bool quads);
+// Whether the 4-lane path takes (img, s) with these abi::ImageOperands flags.
+bool quad_path_accepts(const SampledImage& img, const SamplerState& s, uint32_t flags);
 
 // The callbacks compiled shaders call (see abi::ImageCallbacks); read / write /
 // atomic are raster/storage_image.h's.

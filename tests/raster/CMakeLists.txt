@@ -6,7 +6,7 @@ mosaic_add_test(NAME raster_transfer_tests
   SOURCES transfer_test.cpp blit_test.cpp
   LIBS mosaic_raster)
 mosaic_add_test(NAME raster_sampler_tests
-  SOURCES sampler_test.cpp
+  SOURCES sampler_test.cpp sampler_quad_test.cpp
   LIBS mosaic_raster)
 mosaic_add_test(NAME raster_bc_decode_tests
   SOURCES bc_decode_test.cpp bc_bptc_test.cpp

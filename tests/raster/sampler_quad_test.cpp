@@ -1,0 +1,195 @@
+// The sampler's 4-lane path (raster/sampler_quad.h) against its generic
+// per-lane path (sample_lane): the same SIMD groups sampled through both must
+// give the same bits, over random textures, samplers, LOD sources, offsets,
+// derivatives and coordinates (a few out of the 4-lane path's range, which it
+// must hand back). sample_lane itself is checked against an independent
+// reference in sampler_test.cpp.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "raster/format_ids.h"
+#include "raster/sampler.h"
+#include "raster/test_image.h"
+
+using namespace mosaic;
+using namespace mosaic::raster;
+using mosaic::raster::test::TestImage;
+
+namespace {
+
+constexpr uint32_t kW = mosaic::abi::kMaxSimdWidth;
+
+uint32_t bits(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, 4);
+  return u;
+}
+
+// A mip chain (sizes halving from w x h) of `layers` layers, random texels
+// (RGBA32F: finite values in [-2, 2], so that no NaN payloads are involved).
+struct Texture {
+  std::vector<std::unique_ptr<TestImage>> levels;
+  SampledImage img;
+  Texture(FormatId fmt, ViewType vt, uint32_t w, uint32_t h, uint32_t layers, uint32_t nlevels, std::mt19937& rng) {
+    img.format = format_info(fmt);
+    img.view_type = vt;
+    img.levels = nlevels;
+    img.layers = layers;
+    std::uniform_real_distribution<float> val(-2.0f, 2.0f);
+    for (uint32_t l = 0; l < nlevels; ++l) {
+      const uint32_t lw = std::max(w >> l, 1u), lh = std::max(h >> l, 1u);
+      levels.push_back(std::make_unique<TestImage>(fmt, lw, lh, 1, layers));
+      TestImage& t = *levels.back();
+      t.randomize(rng);
+      if (fmt == fmt::R32G32B32A32_SFLOAT)
+        for (uint32_t a = 0; a < layers; ++a)
+          for (uint32_t y = 0; y < lh; ++y)
+            for (uint32_t x = 0; x < lw; ++x) {
+              const float v[4] = {val(rng), val(rng), val(rng), val(rng)};
+              std::memcpy(t.at(x, y, 0, a), v, 16);
+            }
+      img.level[l] = t.s;
+    }
+  }
+};
+
+struct Group {
+  uint32_t c[4][kW] = {}, lod[kW] = {}, gx[3][kW] = {}, gy[3][kW] = {}, off[3][kW] = {}, dref[kW] = {};
+  uint32_t res[4][kW] = {};
+  mosaic::abi::ImageOperands op;
+  Group() {
+    op.lane_count = kW;
+    for (int k = 0; k < 4; ++k) {
+      op.coord[k] = c[k];
+      op.result[k] = res[k];
+    }
+    for (int k = 0; k < 3; ++k) {
+      op.grad_x[k] = gx[k];
+      op.grad_y[k] = gy[k];
+      op.offset[k] = off[k];
+    }
+    op.lod = lod;
+    op.dref = dref;
+  }
+};
+
+const FormatId kFormats[] = {fmt::R8G8B8A8_UNORM, fmt::B8G8R8A8_UNORM, fmt::R8G8B8A8_SRGB, fmt::B8G8R8A8_SRGB,
+                             fmt::R32G32B32A32_SFLOAT};
+const AddressMode kModes[] = {AddressMode::kRepeat, AddressMode::kMirroredRepeat, AddressMode::kClampToEdge};
+
+// Samples `cases` random SIMD groups through both paths; returns the lanes
+// the 4-lane path took and the lanes sampled in all.
+void compare_paths(uint32_t seed, uint32_t cases, uint64_t& quad_lanes, uint64_t& all_lanes) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+  auto pick = [&](uint32_t n) { return uint32_t(rng() % n); };
+  for (uint32_t t = 0; t < cases; ++t) {
+    const FormatId f = kFormats[pick(5)];
+    const bool array = pick(3) == 0;
+    // Power-of-two and other sizes (REPEAT by mask or by division).
+    const uint32_t w = pick(2) ? 1u << (1 + pick(7)) : 1 + pick(90), h = pick(2) ? 1u << pick(7) : 1 + pick(70);
+    uint32_t max_levels = 1;
+    while ((std::max(w, h) >> max_levels) > 0) ++max_levels;
+    const uint32_t layers = array ? 1 + pick(4) : 1;
+    Texture tex(f, array ? ViewType::k2DArray : ViewType::k2D, w, h, layers, 1 + pick(max_levels), rng);
+    if (pick(4) == 0)
+      for (int k = 0; k < 4; ++k) tex.img.swizzle[k] = Swizzle(pick(7));
+    SamplerState s;
+    s.mag_filter = FilterMode(pick(2));
+    s.min_filter = FilterMode(pick(2));
+    s.mipmap_mode = MipmapMode(pick(2));
+    for (int k = 0; k < 3; ++k) s.address[k] = kModes[pick(3)];
+    s.lod_bias = pick(3) == 0 ? u01(rng) * 4.0f - 2.0f : 0.0f;
+    s.min_lod = pick(4) == 0 ? u01(rng) * 2.0f : 0.0f;
+    s.max_lod = pick(4) == 0 ? s.min_lod + u01(rng) * 4.0f : 1000.0f;
+    s.max_anisotropy = pick(3) == 0 ? 1.0f + u01(rng) * 15.0f : 1.0f;
+    ASSERT_TRUE(quad_path_accepts(tex.img, s, mosaic::abi::kImageImplicitLod)) << "case " << t;
+
+    Group g;
+    const uint32_t source = pick(4);  // implicit, implicit + bias, explicit LOD, gradients
+    g.op.flags = source == 0 ? mosaic::abi::kImageImplicitLod
+                 : source == 1 ? mosaic::abi::kImageImplicitLod | mosaic::abi::kImageBias
+                 : source == 2 ? mosaic::abi::kImageLod : mosaic::abi::kImageGrad;
+    if (pick(4) == 0) g.op.flags |= mosaic::abi::kImageOffset;
+    g.op.mask = pick(3) == 0 ? uint32_t(rng()) & 0xffffu : 0xffffu;
+    const bool per_lane_lod = pick(3) == 0;  // explicit LOD or bias differing inside a quad
+    for (uint32_t q = 0; q < kW / 4; ++q) {
+      // A quad: a base coordinate (sometimes far outside [0, 1]) and derivatives
+      // from a fraction of a texel to many texels per pixel.
+      const float range = pick(4) == 0 ? 40.0f : 1.5f;
+      const float s0 = (u01(rng) * 2.0f - 1.0f) * range, t0 = (u01(rng) * 2.0f - 1.0f) * range;
+      const float scale = std::exp2(u01(rng) * 12.0f - 6.0f) / float(std::max(w, h));
+      const float dsx = (u01(rng) - 0.5f) * scale, dtx = (u01(rng) - 0.5f) * scale;
+      const float dsy = (u01(rng) - 0.5f) * scale * (pick(2) ? 8.0f : 1.0f), dty = (u01(rng) - 0.5f) * scale;
+      const float lod = u01(rng) * float(max_levels + 1) - 1.0f;
+      for (uint32_t i = 0; i < 4; ++i) {
+        const uint32_t l = q * 4 + i;
+        const float x = float(i & 1), y = float(i >> 1);
+        g.c[0][l] = bits(s0 + x * dsx + y * dsy);
+        g.c[1][l] = bits(t0 + x * dtx + y * dty);
+        g.c[2][l] = bits(u01(rng) * float(layers + 1) - 0.5f);  // layer, clamped
+        g.lod[l] = bits(per_lane_lod ? u01(rng) * 6.0f - 2.0f : lod);
+        const float gs = pick(8) == 0 ? 0.5f : 1.0f;  // gradients: sometimes differing per lane
+        g.gx[0][l] = bits(dsx * gs);
+        g.gx[1][l] = bits(dtx);
+        g.gy[0][l] = bits(dsy);
+        g.gy[1][l] = bits(dty * gs);
+        for (int k = 0; k < 2; ++k) g.off[k][l] = uint32_t(int32_t(pick(16)) - 8);
+      }
+      if (pick(16) == 0) g.c[0][q * 4 + pick(4)] = bits(pick(2) ? 3.0e9f : NAN);  // the 4-lane path declines
+    }
+    const uint32_t quads = sample_group(tex.img, s, g.op, true);
+    uint32_t fast[4][kW];
+    std::memcpy(fast, g.res, sizeof fast);
+    std::memset(g.res, 0xEE, sizeof g.res);
+    EXPECT_EQ(sample_group(tex.img, s, g.op, false), 0u);
+    for (uint32_t l = 0; l < kW; ++l) {
+      if (!((g.op.mask >> l) & 1u)) continue;
+      for (int k = 0; k < 4; ++k)
+        ASSERT_EQ(fast[k][l], g.res[k][l]) << "case " << t << " lane " << l << " component " << k << " format "
+                                           << f << " flags " << g.op.flags << " filters " << int(s.mag_filter)
+                                           << int(s.min_filter) << int(s.mipmap_mode) << " aniso "
+                                           << s.max_anisotropy;
+    }
+    quad_lanes += quads;
+    all_lanes += uint32_t(__builtin_popcount(g.op.mask));
+  }
+}
+
+}  // namespace
+
+TEST(SamplerQuadPath, BitIdenticalToPerLanePath) {
+  uint64_t quad_lanes = 0, all_lanes = 0;
+  compare_paths(1, 3000, quad_lanes, all_lanes);
+  // The comparison means something only if the 4-lane path did most of the work.
+  EXPECT_GT(quad_lanes, all_lanes / 2);
+  EXPECT_LT(quad_lanes, all_lanes);  // and declined some blocks (out of range, mixed LODs)
+  std::printf("4-lane path: %llu of %llu lanes\n", (unsigned long long)quad_lanes, (unsigned long long)all_lanes);
+}
+
+TEST(SamplerQuadPath, TakesOnlyItsCases) {
+  std::mt19937 rng(2);
+  Texture rgba(fmt::R8G8B8A8_UNORM, ViewType::k2D, 16, 16, 1, 1, rng);
+  SamplerState s;
+  EXPECT_TRUE(quad_path_accepts(rgba.img, s, mosaic::abi::kImageImplicitLod));
+  EXPECT_FALSE(quad_path_accepts(rgba.img, s, mosaic::abi::kImageImplicitLod | mosaic::abi::kImageDref));
+  SamplerState border = s;
+  border.address[1] = AddressMode::kClampToBorder;
+  EXPECT_FALSE(quad_path_accepts(rgba.img, border, mosaic::abi::kImageImplicitLod));
+  SamplerState mirror_clamp = s;
+  mirror_clamp.address[0] = AddressMode::kMirrorClampToEdge;
+  EXPECT_FALSE(quad_path_accepts(rgba.img, mirror_clamp, mosaic::abi::kImageImplicitLod));
+  SamplerState unnormalized = s;
+  unnormalized.unnormalized = true;
+  EXPECT_FALSE(quad_path_accepts(rgba.img, unnormalized, mosaic::abi::kImageImplicitLod));
+  Texture half(fmt::R16G16B16A16_SFLOAT, ViewType::k2D, 16, 16, 1, 1, rng);
+  EXPECT_FALSE(quad_path_accepts(half.img, s, mosaic::abi::kImageImplicitLod));
+  Texture cube(fmt::R8G8B8A8_UNORM, ViewType::kCube, 16, 16, 6, 1, rng);
+  EXPECT_FALSE(quad_path_accepts(cube.img, s, mosaic::abi::kImageImplicitLod));
+}
