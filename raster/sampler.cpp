@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <new>
 
 #include "raster/bc_decode.h"
 #include "raster/sampler_lanes.h"
@@ -506,10 +507,16 @@ uint32_t sample_group(const SampledImage& img, const SamplerState& smp, const ab
   LaneLod quad_lod;
   const uint32_t n = op->lane_count < abi::kMaxSimdWidth ? op->lane_count : abi::kMaxSimdWidth;
   const uint32_t lanes_mask = op->mask & (n >= 32 ? ~0u : (1u << n) - 1u);
-  SampleRequest req[abi::kMaxSimdWidth + 3];  // whole blocks of four
+  // Requests of the active lanes only (constructing all of them costs more
+  // than some of the sampling).
+  union Requests {
+    Requests() {}
+    SampleRequest lane[abi::kMaxSimdWidth];
+  } requests;
+  SampleRequest* const req = requests.lane;
   for (uint32_t l = 0; l < n; ++l) {
     if (!((lanes_mask >> l) & 1u)) continue;
-    SampleRequest& r = req[l];
+    SampleRequest& r = *new (&req[l]) SampleRequest();
     for (uint32_t k = 0; k < 4; ++k) r.coord[k] = lane_f(op->coord[k], l);
     if (op->flags & abi::kImageOffset)
       for (uint32_t k = 0; k < 3; ++k) r.offset[k] = static_cast<int32_t>(op->offset[k][l]);
@@ -539,12 +546,12 @@ uint32_t sample_group(const SampledImage& img, const SamplerState& smp, const ab
   // other lanes one by one.
   QuadSampler quad_path;
   const bool use_quads = kQuadPath && quads && quad_path.init(img, smp, op->flags);
-  uint32_t taken = 0;
+  uint32_t taken = 0;  // lanes of the 4-lane path
   for (uint32_t b = 0; b < n; b += 4) {
     const uint32_t active = (lanes_mask >> b) & 0xfu;
     if (!active) continue;
     if (use_quads && quad_path.sample(req + b, active, op->result, b)) {
-      taken += uint32_t(__builtin_popcount(active));
+      taken |= active << b;
       continue;
     }
     for (uint32_t l = b; l < b + 4; ++l) {
@@ -554,7 +561,7 @@ uint32_t sample_group(const SampledImage& img, const SamplerState& smp, const ab
       for (uint32_t k = 0; k < 4; ++k) op->result[k][l] = out[k];
     }
   }
-  return taken;
+  return uint32_t(__builtin_popcount(taken));
 }
 
 bool quad_path_accepts(const SampledImage& img, const SamplerState& s, uint32_t flags) {

@@ -15,6 +15,7 @@ namespace mosaic::raster {
 namespace {
 using lanes::F4;
 using lanes::I4;
+using Texels = QuadSampler::Texels;
 
 // Four lanes' filtered RGBA, channel-major (the shape linear_sum works on).
 struct Quad {
@@ -27,6 +28,44 @@ bool quad_address_mode(AddressMode m) {
 
 F4 abs4(F4 x) { return x < 0.0f ? -x : x; }
 bool all4(I4 m) { return (m[0] & m[1] & m[2] & m[3]) != 0; }
+
+// A level the 4-lane path addresses: byte offsets within a layer in 32 bits.
+bool level_ok(const Surface& sf) {
+  return sf.base && sf.samples == 1 && sf.width != 0 && sf.height != 0 && sf.width <= (1u << 24) &&
+         sf.height <= (1u << 24) && sf.row_pitch * sf.height <= 0x7fffffffu;
+}
+
+constexpr int32_t texel_bytes(Texels t) { return t == Texels::kRgba32f ? 16 : 4; }
+
+// The texels at byte offsets `at` from each lane's layer start, decoded as
+// decode_texel does (8-bit UNORM: float(i) / 255.0f, the table's values; sRGB
+// through srgb8_to_linear).
+template <Texels kT>
+Quad fetch(const uint8_t* const base[4], I4 at) {
+  Quad t;
+  if constexpr (kT == Texels::kRgba32f) {
+    for (uint32_t l = 0; l < 4; ++l) {
+      float v[4];
+      std::memcpy(v, base[l] + at[l], 16);
+      for (int j = 0; j < 4; ++j) t.f[j][l] = v[j];
+    }
+  } else {
+    constexpr bool bgra = kT == Texels::kBgra8 || kT == Texels::kBgra8Srgb;
+    constexpr bool srgb = kT == Texels::kRgba8Srgb || kT == Texels::kBgra8Srgb;
+    I4 w;
+    for (uint32_t l = 0; l < 4; ++l) std::memcpy(&w[l], base[l] + at[l], 4);
+    for (int c = 0; c < 4; ++c) {
+      const I4 byte = (w >> (8 * c)) & 0xff;
+      const int j = bgra && (c == 0 || c == 2) ? 2 - c : c;
+      if (srgb && c != 3) {
+        for (uint32_t l = 0; l < 4; ++l) t.f[j][l] = srgb8_to_linear(uint8_t(byte[l]));
+      } else {
+        t.f[j] = __builtin_convertvector(byte, F4) / 255.0f;
+      }
+    }
+  }
+  return t;
+}
 }  // namespace
 
 bool QuadSampler::init(const SampledImage& img, const SamplerState& s, uint32_t flags) {
@@ -42,15 +81,6 @@ bool QuadSampler::init(const SampledImage& img, const SamplerState& s, uint32_t 
     case fmt::R32G32B32A32_SFLOAT: texels_ = Texels::kRgba32f; break;
     default: return false;
   }
-  texel_bytes_ = texels_ == Texels::kRgba32f ? 16 : 4;
-  for (uint32_t l = 0; l < img.levels; ++l) {
-    const Surface& sf = img.level[l];
-    // Texel offsets within a layer in 32-bit lanes.
-    if (!sf.base || sf.samples != 1 || sf.width == 0 || sf.height == 0 || sf.width > (1u << 24) ||
-        sf.height > (1u << 24) || sf.row_pitch * sf.height > 0x7fffffffu)
-      return false;
-    level_[l] = Level{sf.base, int32_t(sf.width), int32_t(sf.height), int32_t(sf.row_pitch), sf.layer_pitch};
-  }
   img_ = &img;
   s_ = &s;
   identity_swizzle_ = true;
@@ -59,6 +89,18 @@ bool QuadSampler::init(const SampledImage& img, const SamplerState& s, uint32_t 
 }
 
 bool QuadSampler::sample(const SampleRequest* r, uint32_t active, uint32_t* const result[4], uint32_t lane) const {
+  switch (texels_) {
+    case Texels::kRgba8: return sample_as<Texels::kRgba8>(r, active, result, lane);
+    case Texels::kBgra8: return sample_as<Texels::kBgra8>(r, active, result, lane);
+    case Texels::kRgba8Srgb: return sample_as<Texels::kRgba8Srgb>(r, active, result, lane);
+    case Texels::kBgra8Srgb: return sample_as<Texels::kBgra8Srgb>(r, active, result, lane);
+    case Texels::kRgba32f: return sample_as<Texels::kRgba32f>(r, active, result, lane);
+  }
+  return false;
+}
+
+template <Texels kT>
+bool QuadSampler::sample_as(const SampleRequest* r, uint32_t active, uint32_t* const result[4], uint32_t lane) const {
   const SampledImage& img = *img_;
   const SamplerState& s = *s_;
   const uint32_t first = static_cast<uint32_t>(__builtin_ctz(active));
@@ -69,6 +111,10 @@ bool QuadSampler::sample(const SampleRequest* r, uint32_t active, uint32_t* cons
     if (std::memcmp(&r[l].lod, &f.lod, 4) != 0 || r[l].probes != f.probes) return false;
     if (f.probes > 1 && std::memcmp(r[l].axis, f.axis, sizeof f.axis) != 0) return false;
   }
+  const lanes::LevelPick pick = lanes::pick_levels(img, s, f.lod);
+  const Surface& big = img.level[pick.level];  // the larger of the two levels
+  if (!level_ok(big) || (pick.blend && !level_ok(img.level[pick.second]))) return false;
+
   // Inactive lanes sample lane `first`'s coordinates (their results are dropped).
   F4 coord[3] = {};
   I4 offset[2] = {};
@@ -86,62 +132,37 @@ bool QuadSampler::sample(const SampleRequest* r, uint32_t active, uint32_t* cons
       layer[l] = uint32_t(a);
     }
   }
-  // Texel-space coordinates of every probe stay below 2^24 (level 0 is the
-  // largest): lanes::floor_int's 4-lane form is exact there; NaN fails too.
+  // Texel-space coordinates of every probe stay below 2^24, where
+  // lanes::floor_int's 4-lane form is exact; NaN fails too.
   const bool probes = f.probes > 1;
   for (int k = 0; k < 2; ++k) {
     const F4 reach = abs4(coord[k]) + (probes ? std::fabs(f.axis[k]) : 0.0f);
-    const F4 u = reach * float(k == 0 ? level_[0].width : level_[0].height);
+    const F4 u = reach * float(k == 0 ? big.width : big.height);
     const I4 off = offset[k];
     if (!all4(u < 16777216.0f) || !all4(off < 65536) || !all4(off > -65536)) return false;
   }
 
-  // Texel (x, y) of level lv in each lane, decoded as decode_texel does.
-  auto fetch = [&](const Level& lv, I4 x, I4 y) {
-    const I4 at = y * lv.row_pitch + x * texel_bytes_;
-    const uint8_t* at_layer[4];
-    for (uint32_t l = 0; l < 4; ++l) at_layer[l] = lv.base + layer[l] * lv.layer_pitch + at[l];
-    Quad t;
-    if (texels_ == Texels::kRgba32f) {
-      for (uint32_t l = 0; l < 4; ++l) {
-        float v[4];
-        std::memcpy(v, at_layer[l], 16);
-        for (int j = 0; j < 4; ++j) t.f[j][l] = v[j];
-      }
-      return t;
-    }
-    I4 w;
-    for (uint32_t l = 0; l < 4; ++l) std::memcpy(&w[l], at_layer[l], 4);
-    const bool bgra = texels_ == Texels::kBgra8 || texels_ == Texels::kBgra8Srgb;
-    const bool srgb = texels_ == Texels::kRgba8Srgb || texels_ == Texels::kBgra8Srgb;
-    for (int c = 0; c < 4; ++c) {
-      const I4 byte = (w >> (8 * c)) & 0xff;
-      const int j = bgra && c != 1 && c != 3 ? 2 - c : c;
-      if (srgb && c != 3) {
-        for (uint32_t l = 0; l < 4; ++l) t.f[j][l] = srgb8_to_linear(uint8_t(byte[l]));
-      } else {
-        t.f[j] = __builtin_convertvector(byte, F4) / 255.0f;  // float(i) / 255.0f, as kUnorm8
-      }
-    }
-    return t;
-  };
   // One level, nearest or bilinear (sampler.cpp's sample_level for 2D views).
-  auto sample_level = [&](uint32_t level, FilterMode filter, const F4* st) {
-    const Level& lv = level_[level];
-    if (filter == FilterMode::kNearest) {
-      const I4 x = lanes::nearest_texel(st[0], lv.width, offset[0], false, s.address[0]);
-      const I4 y = lanes::nearest_texel(st[1], lv.height, offset[1], false, s.address[1]);
-      return fetch(lv, x, y);
+  auto sample_level = [&](uint32_t level, const F4* st) {
+    const Surface& sf = img.level[level];
+    const int32_t w = int32_t(sf.width), h = int32_t(sf.height), pitch = int32_t(sf.row_pitch);
+    const uint8_t* base[4];
+    for (uint32_t l = 0; l < 4; ++l) base[l] = sf.base + layer[l] * sf.layer_pitch;
+    constexpr int32_t bytes = texel_bytes(kT);
+    if (pick.filter == FilterMode::kNearest) {
+      const I4 x = lanes::nearest_texel(st[0], w, offset[0], false, s.address[0]);
+      const I4 y = lanes::nearest_texel(st[1], h, offset[1], false, s.address[1]);
+      return fetch<kT>(base, y * pitch + x * bytes);
     }
     I4 x0, x1, y0, y1;
-    F4 w[3] = {};
-    lanes::linear_texels(st[0], lv.width, offset[0], false, s.address[0], true, x0, x1, w[0]);
-    lanes::linear_texels(st[1], lv.height, offset[1], false, s.address[1], true, y0, y1, w[1]);
-    return lanes::linear_sum<Quad>(2, w, [&](uint32_t c) { return fetch(lv, c & 1u ? x1 : x0, c & 2u ? y1 : y0); });
+    F4 wt[3] = {};
+    lanes::linear_texels(st[0], w, offset[0], false, s.address[0], true, x0, x1, wt[0]);
+    lanes::linear_texels(st[1], h, offset[1], false, s.address[1], true, y0, y1, wt[1]);
+    const I4 col[2] = {x0 * bytes, x1 * bytes}, row[2] = {y0 * pitch, y1 * pitch};
+    return lanes::linear_sum<Quad>(2, wt, [&](uint32_t c) { return fetch<kT>(base, row[c >> 1] + col[c & 1u]); });
   };
-  const lanes::LevelPick pick = lanes::pick_levels(img, s, f.lod);
   auto isotropic = [&](const F4* st) {
-    return lanes::filter_levels<Quad>(pick, [&](uint32_t level) { return sample_level(level, pick.filter, st); });
+    return lanes::filter_levels<Quad>(pick, [&](uint32_t level) { return sample_level(level, st); });
   };
   const Quad v = probes ? lanes::anisotropic_mean<Quad>(f.probes, 2, coord, f.axis, isotropic) : isotropic(coord);
 

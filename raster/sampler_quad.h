@@ -15,28 +15,25 @@ namespace mosaic::raster {
 class QuadSampler {
  public:
   // Per call: whether (img, s) with these abi::ImageOperands flags is a case
-  // the 4-lane path takes, and the per-level constants it needs.
+  // the 4-lane path takes.
   bool init(const SampledImage& img, const SamplerState& s, uint32_t flags);
   // Samples the lanes set in `active` (bit i: r[i], result lane `lane + i`).
   // False (nothing written) when the block is not one it takes: lanes with
-  // different LODs or probe axes, or coordinates too large for its integer
-  // arithmetic; the caller then samples them one by one.
+  // different LODs or probe axes, coordinates too large for its integer
+  // arithmetic, or a level whose layout it does not address (multisampled,
+  // rows past 2^31 bytes); the caller then samples them one by one.
   bool sample(const SampleRequest* r, uint32_t active, uint32_t* const result[4], uint32_t lane) const;
 
   enum class Texels : uint8_t { kRgba8, kBgra8, kRgba8Srgb, kBgra8Srgb, kRgba32f };
 
  private:
-  struct Level {
-    const uint8_t* base = nullptr;
-    int32_t width = 0, height = 0, row_pitch = 0;
-    uint64_t layer_pitch = 0;
-  };
+  template <Texels kT>
+  bool sample_as(const SampleRequest* r, uint32_t active, uint32_t* const result[4], uint32_t lane) const;
+
   const SampledImage* img_ = nullptr;
   const SamplerState* s_ = nullptr;
   Texels texels_ = Texels::kRgba8;
-  int32_t texel_bytes_ = 4;
   bool identity_swizzle_ = false;
-  Level level_[kMaxSampledLevels];
 };
 
 }  // namespace mosaic::raster
