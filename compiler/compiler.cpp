@@ -112,7 +112,8 @@ void Shader::select_backend() const {
 
 std::string Shader::machine_code_key() const {
 #if MOSAIC_HAVE_JIT
-  if (jit::enabled() && !program_.uses_barrier) return jit::code_key(program_, options_.simd_width);
+  if (jit::enabled() && (!program_.uses_barrier || program_.stage == abi::Stage::kCompute))
+    return jit::code_key(program_, options_.simd_width);
 #endif
   return {};
 }

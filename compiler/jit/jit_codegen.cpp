@@ -181,11 +181,20 @@ bool Codegen::build(const std::string& name) {
   vi64 = llvm::FixedVectorType::get(i64, W);
   vptr = llvm::FixedVectorType::get(ptr, W);
   zero_word = new llvm::GlobalVariable(mod, i32, true, llvm::GlobalValue::InternalLinkage, b.getInt32(0), "zero_word");
-  auto* ft = llvm::FunctionType::get(i32, {ptr}, false);
-  fn = llvm::Function::Create(ft, llvm::Function::ExternalLinkage, name, mod);
+  // Barriers only exist in compute programs (jit::compile refuses the rest).
+  coroutine = p.uses_barrier;
+  if (coroutine) {
+    fn = llvm::Function::Create(llvm::FunctionType::get(ptr, {ptr}, false), llvm::Function::InternalLinkage,
+                                name + "_coro", mod);
+    fn->setPresplitCoroutine();
+  } else {
+    fn = llvm::Function::Create(llvm::FunctionType::get(i32, {ptr}, false), llvm::Function::ExternalLinkage, name, mod);
+    exported = fn;
+  }
   frame = fn->getArg(0);
   auto* entry = llvm::BasicBlock::Create(ctx, "entry", fn);
   b.SetInsertPoint(entry);
+  if (coroutine) begin_coroutine();
   regs.assign(p.regs.size(), nullptr);
   for (size_t r = 0; r < p.regs.size(); ++r) {
     if (p.regs[r].is_const) continue;
@@ -215,15 +224,26 @@ bool Codegen::build(const std::string& name) {
   over_budget = llvm::BasicBlock::Create(ctx, "over_budget", fn);
   region(p.body, run);
   if (!error.empty()) return false;
-  auto field_ptr = [&](size_t off) { return b.CreateConstInBoundsGEP1_64(b.getInt8Ty(), frame, off); };
   b.CreateStore(mask_bits(b.CreateLoad(vi1, killed)), field_ptr(offsetof(Frame, killed_mask)));
   b.CreateStore(mask_bits(b.CreateLoad(vi1, helper)), field_ptr(offsetof(Frame, helper_mask)));
   b.CreateStore(b.CreateLoad(i64, steps), field_ptr(offsetof(Frame, steps_left)));
-  b.CreateRet(b.getInt32(kGroupOk));
+  finish(kGroupOk);
   b.SetInsertPoint(over_budget);
   b.CreateStore(b.getInt64(0), field_ptr(offsetof(Frame, steps_left)));
-  b.CreateRet(b.getInt32(kGroupOverBudget));
+  finish(kGroupOverBudget);
+  if (coroutine) build_resume_entry(name);
   return true;
+}
+
+llvm::Value* Codegen::field_ptr(size_t offset) { return b.CreateConstInBoundsGEP1_64(b.getInt8Ty(), frame, offset); }
+
+void Codegen::finish(int32_t status) {
+  if (!coroutine) {
+    b.CreateRet(b.getInt32(status));
+    return;
+  }
+  b.CreateStore(b.getInt32(status), field_ptr(offsetof(Frame, status)));
+  b.CreateBr(coro_return);
 }
 
 }  // namespace mosaic::jit

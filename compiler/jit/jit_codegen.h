@@ -26,9 +26,15 @@ struct Codegen {
   llvm::LLVMContext& ctx;
   llvm::Module& mod;
   llvm::IRBuilder<> b;
-  llvm::Function* fn = nullptr;
+  llvm::Function* fn = nullptr;          // the program's code
+  llvm::Function* exported = nullptr;    // the GroupFn: fn itself unless fn is a coroutine
   llvm::Value* frame = nullptr;          // Frame*
   llvm::BasicBlock* over_budget = nullptr;
+  // Programs with workgroup barriers: `body` is a switched-resume coroutine
+  // that suspends at each Barrier; `fn` starts or resumes it.
+  bool coroutine = false;
+  llvm::Value* coro_handle = nullptr;
+  llvm::BasicBlock* coro_return = nullptr;  // coro.end, then return to the caller
   std::string error;                     // set when something cannot be compiled
 
   llvm::Type* i32 = nullptr;
@@ -56,6 +62,11 @@ struct Codegen {
 
   // jit_codegen.cpp
   bool build(const std::string& name);
+  void finish(int32_t status);   // the group's end: status into the Frame, then return
+  // jit_codegen_coro.cpp
+  void begin_coroutine();         // fn's frame: coro.id, its memory, coro.begin
+  void barrier();                 // suspends until every SIMD group of the workgroup got here
+  void build_resume_entry(const std::string& name);  // `exported`: starts or resumes fn
   llvm::Value* read(ir::Reg r);                                  // <W x i32>
   llvm::Value* read_f(ir::Reg r) { return b.CreateBitCast(read(r), vf32); }
   void write(ir::Reg r, llvm::Value* v, llvm::Value* mask);       // v: <W x i32> or <W x float>
@@ -63,6 +74,7 @@ struct Codegen {
   llvm::Value* any(llvm::Value* mask);                            // i1
   llvm::Value* mask_bits(llvm::Value* mask);                      // i32 lane bits
   llvm::Value* frame_field(size_t offset, llvm::Type* t);         // load of a Frame member
+  llvm::Value* field_ptr(size_t offset);                          // address of a Frame member
   llvm::Value* thunk(const char* name, llvm::Type* ret, std::vector<llvm::Value*> args);  // a jit_frame.h runtime function
   llvm::Value* scratch_slot(uint32_t k);                          // ptr to W words
   void region(const ir::Region& r, llvm::AllocaInst* mask, size_t begin = 0, size_t end = ~size_t(0));

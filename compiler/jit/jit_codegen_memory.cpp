@@ -33,7 +33,7 @@ void Codegen::memory(uint32_t index, llvm::Value* m) {
       write(in.dst, b.CreateAlignedLoad(vi32, gep8(base, row * W * 4), llvm::Align(4)), m);
       return;
     }
-    case Op::kBarrier: error = "barrier"; return;  // compile() keeps such programs on the interpreter
+    case Op::kBarrier: barrier(); return;  // a coroutine's suspension (jit_codegen_coro.cpp)
     case Op::kImage: image(in, m); return;
     case Op::kDeriv: deriv(in, m); return;
     case Op::kSubgroup: subgroup(in, m); return;

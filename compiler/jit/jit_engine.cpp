@@ -13,6 +13,9 @@
 #include <llvm/MC/MCContext.h>
 #include <llvm/Support/MemoryBuffer.h>
 #include <llvm/Passes/PassBuilder.h>
+#include <llvm/Transforms/Coroutines/CoroCleanup.h>
+#include <llvm/Transforms/Coroutines/CoroEarly.h>
+#include <llvm/Transforms/Coroutines/CoroSplit.h>
 #include <llvm/Transforms/InstCombine/InstCombine.h>
 #include <llvm/Transforms/Scalar/ADCE.h>
 #include <llvm/Transforms/Scalar/EarlyCSE.h>
@@ -85,6 +88,7 @@ Engine* create_engine() {
   define("mosaic_jit_subgroup", &mosaic_jit_subgroup);
   define("mosaic_jit_emit", &mosaic_jit_emit);
   define("mosaic_jit_atomic64", &mosaic_jit_atomic64);
+  define("mosaic_jit_coro_frame", &mosaic_jit_coro_frame);
   if (llvm::Error err = (*lljit)->getMainJITDylib().define(llvm::orc::absoluteSymbols(std::move(runtime)))) {
     e->error = llvm::toString(std::move(err));
     return e;
@@ -173,7 +177,7 @@ llvm::TargetMachine* thread_target_machine(Engine& e) {
   return tm.get();
 }
 
-void optimize(Engine& e, llvm::Module& m) {
+void optimize(Engine& e, llvm::Module& m, bool coroutine) {
   llvm::LoopAnalysisManager lam;
   llvm::FunctionAnalysisManager fam;
   llvm::CGSCCAnalysisManager cgam;
@@ -193,17 +197,34 @@ void optimize(Engine& e, llvm::Module& m) {
     mpm.run(m, mam);
     return;
   }
-  llvm::FunctionPassManager fpm;
-  fpm.addPass(llvm::SROAPass(llvm::SROAOptions::ModifyCFG));
-  fpm.addPass(llvm::EarlyCSEPass());
-  fpm.addPass(llvm::InstCombinePass());
-  fpm.addPass(llvm::SimplifyCFGPass());
-  fpm.addPass(llvm::EarlyCSEPass());
-  fpm.addPass(llvm::InstCombinePass());
-  fpm.addPass(llvm::ADCEPass());
-  fpm.addPass(llvm::SimplifyCFGPass());
-  for (llvm::Function& f : m)
-    if (!f.isDeclaration()) fpm.run(f, fam);
+  auto lean = [] {
+    llvm::FunctionPassManager fpm;
+    fpm.addPass(llvm::SROAPass(llvm::SROAOptions::ModifyCFG));
+    fpm.addPass(llvm::EarlyCSEPass());
+    fpm.addPass(llvm::InstCombinePass());
+    fpm.addPass(llvm::SimplifyCFGPass());
+    fpm.addPass(llvm::EarlyCSEPass());
+    fpm.addPass(llvm::InstCombinePass());
+    fpm.addPass(llvm::ADCEPass());
+    fpm.addPass(llvm::SimplifyCFGPass());
+    return fpm;
+  };
+  if (!coroutine) {
+    llvm::FunctionPassManager fpm = lean();
+    for (llvm::Function& f : m)
+      if (!f.isDeclaration()) fpm.run(f, fam);
+    return;
+  }
+  // A coroutine (barriers): promoted to SSA first, so that CoroSplit keeps only
+  // the values live across a suspension in its frame, then split into its
+  // start and resume functions, which the lean passes clean up again.
+  llvm::ModulePassManager mpm;
+  mpm.addPass(llvm::CoroEarlyPass());
+  mpm.addPass(llvm::createModuleToFunctionPassAdaptor(lean()));
+  mpm.addPass(llvm::createModuleToPostOrderCGSCCPassAdaptor(llvm::CoroSplitPass(true)));
+  mpm.addPass(llvm::createModuleToFunctionPassAdaptor(lean()));
+  mpm.addPass(llvm::CoroCleanupPass());
+  mpm.run(m, mam);
 }
 
 // MOSAIC_JIT_STATS=1 prints each compile and each link of a cached object to
@@ -270,7 +291,8 @@ Status compile(const Program& p, uint32_t simd_width, std::shared_ptr<const Code
   out.reset();
   if (simd_width == 0 || simd_width > abi::kMaxSimdWidth)
     return Status::error(StatusCode::kInvalidArgument, "SIMD width must be 1..16");
-  if (p.uses_barrier) return Status::error(StatusCode::kUnsupported, "JIT: workgroup barriers run on the interpreter");
+  if (p.uses_barrier && p.stage != abi::Stage::kCompute)
+    return Status::error(StatusCode::kUnsupported, "JIT: workgroup barriers outside compute run on the interpreter");
   Engine& e = engine();
   if (!e.lljit) return Status::error(StatusCode::kUnsupported, "JIT: no LLVM target for this host: " + e.error);
   std::string key = cache_key(e.key_prefix, p, simd_width);
@@ -317,12 +339,15 @@ Status compile(const Program& p, uint32_t simd_width, std::shared_ptr<const Code
   if (!cg.build(name)) return Status::error(StatusCode::kUnsupported, "JIT: cannot compile " + cg.error);
   std::string broken;
   llvm::raw_string_ostream os(broken);
-  if (llvm::verifyFunction(*cg.fn, &os)) return Status::error(StatusCode::kUnsupported, "JIT: invalid LLVM IR: " + os.str());
-  cg.fn->addFnAttr("target-cpu", e.cpu);
-  cg.fn->addFnAttr("target-features", e.features);
-  cg.fn->addFnAttr(llvm::Attribute::NoUnwind);
+  if (llvm::verifyModule(*mod, &os)) return Status::error(StatusCode::kUnsupported, "JIT: invalid LLVM IR: " + os.str());
+  for (llvm::Function& f : *mod) {
+    if (f.isDeclaration()) continue;
+    f.addFnAttr("target-cpu", e.cpu);
+    f.addFnAttr("target-features", e.features);
+    f.addFnAttr(llvm::Attribute::NoUnwind);
+  }
   const auto t1 = clock::now();
-  optimize(e, *mod);
+  optimize(e, *mod, cg.coroutine);
   const auto t2 = clock::now();
   if (const char* dump = std::getenv("MOSAIC_DUMP_LLVM"); dump && dump[0] == '1') mod->print(llvm::errs(), nullptr);
   std::string obj;

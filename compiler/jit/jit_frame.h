@@ -35,11 +35,16 @@ struct Frame {
   uint32_t exec_mask = 0;   // in: lanes that run (live or helper)
   uint32_t helper_mask = 0; // in: helper lanes; out: helpers including demoted lanes
   uint32_t killed_mask = 0; // out: lanes that executed OpKill
+  // Programs with workgroup barriers (a coroutine per SIMD group, jit_codegen.cpp):
+  void* coro = nullptr;       // the suspended coroutine's handle; nullptr: not started
+  void* coro_slot = nullptr;  // the runtime's memory for its coroutine frame (mosaic_jit_coro_frame)
+  int32_t status = 0;         // out: a kGroup* code, kGroupAtBarrier while suspended
 };
 
 // Return codes of a compiled group function.
 constexpr int32_t kGroupOk = 0;
 constexpr int32_t kGroupOverBudget = 1;
+constexpr int32_t kGroupAtBarrier = 2;  // suspended at a barrier: call again to resume
 
 // The distinct registers an Image instruction names, in the order the code
 // generator spills them and the runtime finds them (kNoReg excluded).
@@ -78,6 +83,9 @@ void mosaic_jit_subgroup(uint32_t imm, uint32_t imm2, uint32_t width, uint32_t m
                          const uint32_t* b);
 // An Emit instruction (compiler/geometry.h) for the lanes in `mask`.
 void mosaic_jit_emit(Frame* f, uint32_t kind, uint32_t width, uint32_t mask);
+// Memory for a SIMD group's coroutine frame: `size` bytes aligned to `align`,
+// from f->coro_slot, which the runtime reuses from workgroup to workgroup.
+void* mosaic_jit_coro_frame(Frame* f, uint64_t size, uint64_t align);
 }
 
 }  // namespace mosaic::jit

@@ -1,5 +1,7 @@
 // JIT runtime: the thunks generated code calls, and the ABI entry points that
 // set up a Frame per SIMD group and call the compiled function.
+#include <algorithm>
+#include <memory>
 #include <new>
 #include <cstdlib>
 #include <cstring>
@@ -144,6 +146,25 @@ extern "C" void mosaic_jit_emit(Frame* f, uint32_t kind, uint32_t width, uint32_
   geometry_emit(f->geometry, f->outputs, kind, width, mask);
 }
 
+namespace {
+// One SIMD group's coroutine frame memory, kept per thread and reused.
+struct CoroSlot {
+  std::unique_ptr<unsigned char[]> mem;
+  uint64_t capacity = 0;
+};
+}  // namespace
+
+extern "C" void* mosaic_jit_coro_frame(Frame* f, uint64_t size, uint64_t align) {
+  auto* s = static_cast<CoroSlot*>(f->coro_slot);
+  if (align < 16) align = 16;
+  if (s->capacity < size + align) {
+    s->capacity = size + align;
+    s->mem.reset(new unsigned char[s->capacity]);
+  }
+  const uintptr_t a = reinterpret_cast<uintptr_t>(s->mem.get());
+  return reinterpret_cast<void*>((a + align - 1) & ~uintptr_t(align - 1));
+}
+
 bool enabled() {
   static const bool on = [] {
     const char* b = std::getenv("MOSAIC_BACKEND");
@@ -191,54 +212,89 @@ Status run_workgroup(const Code& code, const Program& p, const abi::Resources& r
   const uint32_t W = code.width;
   const uint32_t* ls = p.local_size;
   const uint32_t n = ls[0] * ls[1] * ls[2];
+  // Without barriers the SIMD groups run one after the other in one Frame;
+  // with them each group is a coroutine with its own Frame, built-ins and
+  // private memory, all live until the workgroup ends.
+  const bool coroutines = p.uses_barrier;
+  const uint32_t groups = (n + W - 1) / W;
+  const uint32_t held = coroutines ? groups : 1;
+  const size_t builtin_words = size_t(Builtin::kCount_) * 4 * W;
+  const size_t priv_words = code.uses_private ? size_t(p.private_bytes / 4 + 1) * W : 0;
   thread_local std::vector<BufferSpan> buffers;
   buffers.resize(p.bindings.size());
   resolve_buffers(p, res, buffers.data());
   thread_local std::vector<uint32_t> builtins, priv;
-  builtins.assign(size_t(Builtin::kCount_) * 4 * W, 0);
-  Frame f = base_frame(p, res, buffers.data(), max_steps);
-  f.builtins = builtins.data();
-  f.shared = wg.shared_memory;
-  f.shared_size = wg.shared_memory_size;
-  auto set = [&](Builtin b, uint32_t comp, uint32_t lane, uint32_t v) { builtins[(size_t(b) * 4 + comp) * W + lane] = v; };
-  for (uint32_t l = 0; l < W; ++l)
-    for (uint32_t k = 0; k < 3; ++k) {
-      uint32_t group = wg.workgroup_id[k] + wg.base_workgroup[k];
-      set(Builtin::kWorkgroupId, k, l, group);
-      set(Builtin::kNumWorkgroups, k, l, wg.num_workgroups[k]);
-      set(Builtin::kWorkgroupSize, k, l, ls[k]);
-      set(Builtin::kSubgroupSize, 0, l, kSubgroupSize);
-      set(Builtin::kSubgroupLocalInvocationId, 0, l, l % kSubgroupSize);
-    }
-  // No barriers (compile() refuses them), so the SIMD groups run one after the other.
+  thread_local std::vector<Frame> frames;
+  thread_local std::vector<CoroSlot> slots;  // never shrinks: the frames' memory is reused
+  builtins.assign(builtin_words * held, 0);
+  if (priv_words) priv.assign(priv_words * held, 0);
+  if (coroutines && slots.size() < groups) slots.resize(groups);
+  frames.assign(held, base_frame(p, res, buffers.data(), max_steps));
+  static uint32_t no_private[1];
+  for (uint32_t g = 0; g < held; ++g) {
+    Frame& f = frames[g];
+    f.builtins = builtins.data() + builtin_words * g;
+    f.priv = priv_words ? priv.data() + priv_words * g : no_private;
+    f.shared = wg.shared_memory;
+    f.shared_size = wg.shared_memory_size;
+    f.helper_mask = 0;
+    f.status = kGroupAtBarrier;  // to be started
+    if (coroutines) f.coro_slot = &slots[g];
+  }
+  auto set = [&](uint32_t g, Builtin b, uint32_t comp, uint32_t lane, uint32_t v) {
+    builtins[builtin_words * g + (size_t(b) * 4 + comp) * W + lane] = v;
+  };
+  for (uint32_t g = 0; g < held; ++g)
+    for (uint32_t l = 0; l < W; ++l)
+      for (uint32_t k = 0; k < 3; ++k) {
+        set(g, Builtin::kWorkgroupId, k, l, wg.workgroup_id[k] + wg.base_workgroup[k]);
+        set(g, Builtin::kNumWorkgroups, k, l, wg.num_workgroups[k]);
+        set(g, Builtin::kWorkgroupSize, k, l, ls[k]);
+        set(g, Builtin::kSubgroupSize, 0, l, kSubgroupSize);
+        set(g, Builtin::kSubgroupLocalInvocationId, 0, l, l % kSubgroupSize);
+      }
   const uint32_t used = code.builtins_used;
   const bool per_lane = used & ((1u << uint32_t(Builtin::kLocalInvocationId)) | (1u << uint32_t(Builtin::kGlobalInvocationId)) |
                                 (1u << uint32_t(Builtin::kLocalInvocationIndex)));
   uint32_t lid[3] = {0, 0, 0};  // of the next lane, stepped without divisions
-  static uint32_t no_private[1];
-  for (uint32_t base = 0; base < n; base += W) {
+  for (uint32_t base = 0, g = 0; base < n; base += W, ++g) {
     const uint32_t count = n - base < W ? n - base : W;
+    const uint32_t slot = coroutines ? g : 0;
+    Frame& f = frames[slot];
     f.exec_mask = count >= 32 ? ~0u : (1u << count) - 1;
     for (uint32_t l = 0; per_lane && l < W; ++l) {
       for (uint32_t k = 0; k < 3; ++k) {
-        set(Builtin::kLocalInvocationId, k, l, lid[k]);
-        set(Builtin::kGlobalInvocationId, k, l, (wg.workgroup_id[k] + wg.base_workgroup[k]) * ls[k] + lid[k]);
+        set(slot, Builtin::kLocalInvocationId, k, l, lid[k]);
+        set(slot, Builtin::kGlobalInvocationId, k, l, (wg.workgroup_id[k] + wg.base_workgroup[k]) * ls[k] + lid[k]);
       }
-      set(Builtin::kLocalInvocationIndex, 0, l, base + l);
+      set(slot, Builtin::kLocalInvocationIndex, 0, l, base + l);
       if (++lid[0] == ls[0]) {
         lid[0] = 0;
         if (++lid[1] == ls[1]) { lid[1] = 0; ++lid[2]; }
       }
     }
-    if (code.uses_private) {
-      priv.assign(size_t(p.private_bytes / 4 + 1) * W, 0);
-      f.priv = priv.data();
-    } else {
-      f.priv = no_private;
-    }
-    f.helper_mask = 0;
+    if (coroutines) continue;
+    if (g && priv_words) std::fill(priv.begin(), priv.end(), 0u);
     if (code.fn(&f) != kGroupOk)
       return Status::error(StatusCode::kRuntimeLimit, "instruction budget exhausted (endless loop?)");
+  }
+  if (!coroutines) return Status::ok();
+  // Rounds: every group that is not done runs, in group order, to its next
+  // barrier or its end, with the budget handed from one to the next. A group
+  // that ends while others wait at a barrier (barriers in non-uniform control
+  // flow: an invalid shader) is simply not resumed again, so this ends too.
+  uint64_t steps = max_steps;
+  for (bool waiting = true; waiting;) {
+    waiting = false;
+    for (Frame& f : frames) {
+      if (f.status != kGroupAtBarrier) continue;
+      f.steps_left = steps;
+      const int32_t rc = code.fn(&f);
+      steps = f.steps_left;
+      if (rc == kGroupOverBudget)
+        return Status::error(StatusCode::kRuntimeLimit, "instruction budget exhausted (endless loop?)");
+      waiting |= rc == kGroupAtBarrier;
+    }
   }
   return Status::ok();
 }

@@ -83,4 +83,8 @@ add_dependencies(compiler_storage_test mosaic_compiler_test_shaders)
 if(MOSAIC_HAVE_JIT)
   mosaic_add_test(NAME compiler_jit_diff_test SOURCES jit_diff_test.cpp random_program.cpp
     LIBS mosaic_compiler LABELS compiler)
+  # Workgroup barriers on the JIT's coroutines (and the interpreter) against values computed in C++.
+  mosaic_add_test(NAME compiler_barrier_test SOURCES barrier_test.cpp
+    LIBS mosaic_compiler_harness mosaic_compiler LABELS compiler)
+  add_dependencies(compiler_barrier_test mosaic_compiler_test_shaders)
 endif()
