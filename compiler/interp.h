@@ -8,12 +8,12 @@
 // next one starts. Vulkan requires OpControlBarrier to be reached in
 // workgroup-uniform control flow, so when lockstep execution reaches a barrier
 // every invocation has finished everything before it: the barrier is a no-op,
-// and so are memory barriers (one thread, coherent memory). A JIT that keeps
-// one SIMD group per native call instead runs the groups as coroutines that
-// yield at each Barrier instruction (the IR marks them, Program::uses_barrier
-// says whether any exists) and resumes them in group order; with no barrier it
-// can run the groups one after the other. Both orders give the same results
-// for every race-free shader, which is all Vulkan defines.
+// and so are memory barriers (one thread, coherent memory). The JIT, which
+// keeps one SIMD group per native call, instead runs the groups as coroutines
+// that suspend at each Barrier instruction (Program::uses_barrier says whether
+// any exists) and resumes them in group order (jit/jit_codegen_coro.cpp);
+// with no barrier it runs the groups one after the other. Both orders give the
+// same results for every race-free shader, which is all Vulkan defines.
 #pragma once
 #include <cstdint>
 

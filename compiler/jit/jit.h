@@ -1,7 +1,8 @@
 // The LLVM JIT backend (DESIGN §4): Mosaic IR compiled to native SIMD code,
 // one SIMD group of W lanes per call, values as <W x i32>, execution masks as
 // <W x i1>. It reproduces the reference interpreter bit for bit; programs it
-// cannot compile (or workgroups with barriers) stay on the interpreter.
+// cannot compile stay on the interpreter. Compute programs with workgroup
+// barriers run one coroutine per SIMD group (jit_codegen_coro.cpp).
 // This header has no LLVM types, so the rest of the build does not see LLVM.
 #pragma once
 #include <cstdint>

@@ -24,7 +24,12 @@ struct Buffers {
   abi::DescriptorBinding b[2];
   abi::DescriptorSet set;
   abi::Resources res;
-  explicit Buffers(uint32_t invocations, uint32_t seed) : in(kInputWords), out(size_t(invocations) * kOutputSlots, 0) {
+  std::vector<uint8_t> shared;  // the workgroup memory of barrier exchanges (random_program.h)
+  abi::ComputeWorkgroup wg;
+  explicit Buffers(uint32_t invocations, uint32_t seed)
+      : in(kInputWords), out(size_t(invocations) * kOutputSlots, 0), shared(size_t(invocations) * 8, 0) {
+    wg.shared_memory = shared.data();
+    wg.shared_memory_size = static_cast<uint32_t>(shared.size());
     std::mt19937 rng(seed ^ 0x9e3779b9u);
     for (uint32_t& w : in) {
       switch (rng() % 4) {
@@ -49,10 +54,9 @@ constexpr uint64_t kSteps = uint64_t(1) << 24;
 
 std::vector<uint32_t> run_interp(const ir::Program& p, uint32_t width, uint32_t seed) {
   Buffers bufs(kInvocations, seed);
-  abi::ComputeWorkgroup wg;
   interp::Limits lim;
   lim.max_steps = kSteps;
-  Status st = interp::run_workgroup(p, width, bufs.res, wg, lim);
+  Status st = interp::run_workgroup(p, width, bufs.res, bufs.wg, lim);
   EXPECT_TRUE(st.is_ok()) << "seed " << seed << ": " << st.message;
   return bufs.out;
 }
@@ -63,8 +67,7 @@ std::vector<uint32_t> run_jit(const ir::Program& p, uint32_t width, uint32_t see
   EXPECT_TRUE(st.is_ok()) << "seed " << seed << ": " << st.message;
   if (!code) return {};
   Buffers bufs(kInvocations, seed);
-  abi::ComputeWorkgroup wg;
-  st = jit::run_workgroup(*code, p, bufs.res, wg, kSteps);
+  st = jit::run_workgroup(*code, p, bufs.res, bufs.wg, kSteps);
   EXPECT_TRUE(st.is_ok()) << "seed " << seed << ": " << st.message;
   return bufs.out;
 }
@@ -175,9 +178,29 @@ TEST(JitDiff, CompiledCodeIsCachedByProgramAndWidth) {
   EXPECT_EQ(c16->width, 16u);
 }
 
-// Programs the JIT does not take are refused with a status, not a crash.
-TEST(JitDiff, BarriersAreRefused) {
+// Random programs with barriers between shared-memory writes and reads of
+// other invocations' words: the JIT's coroutines (one per SIMD group) see
+// every group's writes after the barrier, as the interpreter's lockstep does.
+TEST(JitDiff, RandomProgramsWithBarriersMatch) {
+  uint32_t with_barriers = 0;
+  for (uint32_t seed = 3000; seed < 3200 && with_barriers < 12; ++seed) {
+    ir::Program p = random_program(seed, kInvocations);
+    if (!p.uses_barrier) continue;
+    ++with_barriers;
+    ASSERT_EQ(ir::verify(p), "") << "seed " << seed;
+    std::vector<uint32_t> ref = run_interp(p, 8, seed);
+    for (uint32_t width : {8u, 16u})
+      ASSERT_EQ(first_difference(ref, run_jit(p, width, seed)), "") << "seed " << seed << " W=" << width << "\n"
+                                                                    << ir::dump(p);
+  }
+  EXPECT_EQ(with_barriers, 12u);
+}
+
+// Programs the JIT does not take are refused with a status, not a crash:
+// barriers outside compute programs.
+TEST(JitDiff, BarriersOutsideComputeAreRefused) {
   ir::Program p = random_program(3, kInvocations);
+  p.stage = abi::Stage::kFragment;
   p.uses_barrier = true;
   std::shared_ptr<const jit::Code> code;
   Status st = jit::compile(p, 8, code);

@@ -100,6 +100,43 @@ struct Gen {
     emit(r, in);
     pool.push_back(in.dst);
   }
+  // Top level only (workgroup-uniform control flow, which barriers need):
+  // each invocation writes its word of one half of shared memory, a barrier,
+  // then it reads another invocation's word of that half. Halves alternate,
+  // so no read races with a write: both backends must read the same values.
+  uint32_t invocations = 0;
+  uint32_t exchanges = 0;
+  void exchange(Region& r) {
+    Inst bi;
+    bi.op = Op::kBuiltin;
+    bi.imm = static_cast<uint32_t>(Builtin::kLocalInvocationIndex);
+    bi.dst = p.new_reg(Type::kI32);
+    emit(r, bi);
+    const Reg lid = bi.dst;
+    const uint32_t half = (exchanges++ % 2) * invocations * 4;
+    Inst st;
+    st.op = Op::kStore;
+    st.space = Space::kWorkgroup;
+    st.src[0] = op(r, Op::kShl, lid, constant(2));
+    st.imm2 = half;
+    st.src[2] = operand();
+    emit(r, st);
+    Inst bar;
+    bar.op = Op::kBarrier;
+    emit(r, bar);
+    p.uses_barrier = true;
+    // another invocation: (lid * odd + k) mod invocations, invocations a power of two
+    Reg other = op(r, Op::kBitAnd, op(r, Op::kIAdd, op(r, Op::kIMul, lid, constant(pick(16) * 2 + 1)), constant(pick(64))),
+                   constant(invocations - 1));
+    Inst ld;
+    ld.op = Op::kLoad;
+    ld.space = Space::kWorkgroup;
+    ld.src[0] = op(r, Op::kShl, other, constant(2));
+    ld.imm2 = half;
+    ld.dst = p.new_reg(Type::kI32);
+    emit(r, ld);
+    pool.push_back(ld.dst);
+  }
   Reg own_slot(Region& r) {  // byte offset of one of this invocation's output words
     Reg base = op(r, Op::kIMul, gid, constant(kOutputSlots * 4));
     return op(r, Op::kIAdd, base, constant(pick(kOutputSlots) * 4));
@@ -197,6 +234,8 @@ struct Gen {
         conditional(r, node(NodeKind::kReturn), open);
       } else if (k < 98) {
         subgroup(r);
+      } else if (depth == 0) {
+        exchange(r);
       } else {
         pure(r);
       }
@@ -322,8 +361,11 @@ Program random_program(uint32_t seed, uint32_t invocations) {
   }
   std::vector<uint32_t> open, loops;
   g.insts_left = 160;
+  g.invocations = invocations;
+  p.shared_bytes = 2 * invocations * 4;
   Region main = g.region(0, open, loops);
   body.insert(body.end(), main.begin(), main.end());
+  if (g.chance(30)) g.exchange(body);
   // Every invocation stores every register an instruction wrote to its own
   // output words, so no wrong value can go unseen.
   std::vector<uint8_t> seen(p.regs.size(), 0);
