@@ -226,7 +226,8 @@ Status run_workgroup(const Code& code, const Program& p, const abi::Resources& r
   thread_local std::vector<uint32_t> builtins, priv;
   thread_local std::vector<Frame> frames;
   thread_local std::vector<CoroSlot> slots;  // never shrinks: the frames' memory is reused
-  builtins.assign(builtin_words * held, 0);
+  // Only the built-ins the program reads are written (the code reads no others): nothing is cleared.
+  if (builtins.size() < builtin_words * held) builtins.resize(builtin_words * held);
   if (priv_words) priv.assign(priv_words * held, 0);
   if (coroutines && slots.size() < groups) slots.resize(groups);
   frames.assign(held, base_frame(p, res, buffers.data(), max_steps));
@@ -241,10 +242,14 @@ Status run_workgroup(const Code& code, const Program& p, const abi::Resources& r
     f.status = kGroupAtBarrier;  // to be started
     if (coroutines) f.coro_slot = &slots[g];
   }
+  const uint32_t used = code.builtins_used;
   auto set = [&](uint32_t g, Builtin b, uint32_t comp, uint32_t lane, uint32_t v) {
-    builtins[builtin_words * g + (size_t(b) * 4 + comp) * W + lane] = v;
+    if (used & (1u << uint32_t(b))) builtins[builtin_words * g + (size_t(b) * 4 + comp) * W + lane] = v;
   };
-  for (uint32_t g = 0; g < held; ++g)
+  for (uint32_t g = 0; g < held; ++g) {
+    // Rows of the built-ins read, all four components: what is not set below reads 0.
+    for (uint32_t b = 0; b < uint32_t(Builtin::kCount_); ++b)
+      if (used & (1u << b)) std::fill_n(builtins.begin() + builtin_words * g + size_t(b) * 4 * W, 4 * W, 0u);
     for (uint32_t l = 0; l < W; ++l)
       for (uint32_t k = 0; k < 3; ++k) {
         set(g, Builtin::kWorkgroupId, k, l, wg.workgroup_id[k] + wg.base_workgroup[k]);
@@ -253,7 +258,7 @@ Status run_workgroup(const Code& code, const Program& p, const abi::Resources& r
         set(g, Builtin::kSubgroupSize, 0, l, kSubgroupSize);
         set(g, Builtin::kSubgroupLocalInvocationId, 0, l, l % kSubgroupSize);
       }
-  const uint32_t used = code.builtins_used;
+  }
   const bool per_lane = used & ((1u << uint32_t(Builtin::kLocalInvocationId)) | (1u << uint32_t(Builtin::kGlobalInvocationId)) |
                                 (1u << uint32_t(Builtin::kLocalInvocationIndex)));
   uint32_t lid[3] = {0, 0, 0};  // of the next lane, stepped without divisions

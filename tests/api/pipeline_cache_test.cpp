@@ -34,12 +34,13 @@ bool jit_backend() {
   return !(b && std::string(b) == "interp");
 }
 
-// saxpy.comp on one device: buffers, layouts and a command pool of its own.
+// saxpy.comp (or saxpy_shared.comp, the same with a barrier) on one device:
+// buffers, layouts and a command pool of its own.
 class Saxpy {
  public:
-  explicit Saxpy(VkDevice d) : dev_(d) {
+  explicit Saxpy(VkDevice d, const char* shader = "saxpy") : dev_(d) {
     vkGetDeviceQueue(dev_, 0, 0, &queue_);
-    std::vector<uint32_t> code = load_spirv("saxpy");
+    std::vector<uint32_t> code = load_spirv(shader);
     EXPECT_FALSE(code.empty());
     VkShaderModuleCreateInfo smci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, code.size() * 4, code.data()};
     EXPECT_EQ(VK_SUCCESS, vkCreateShaderModule(dev_, &smci, nullptr, &module_));
@@ -260,6 +261,26 @@ TEST_F(PipelineCacheData, RoundTripToAnotherDeviceNeedsNoCompile) {
   }
   std::printf("saxpy pipeline creation: empty cache %.2f ms (compiles), filled cache %.2f ms (links), "
               "no cache %.2f ms (compiles at the first dispatch)\n", cold, warm, none);
+}
+
+// A compute shader with a barrier has machine code too (a coroutine per SIMD
+// group): it is kept, and linked on another device without compiling.
+TEST_F(PipelineCacheData, BarrierShaderRoundTripNeedsNoCompile) {
+  std::vector<uint8_t> data;
+  {
+    Saxpy s(device_, "saxpy_shared");
+    VkPipelineCache c = cache_from(device_, {});
+    s.run(c);
+    data = data_of(device_, c);
+    vkDestroyPipelineCache(device_, c, nullptr);
+    EXPECT_EQ(take_counts(), std::make_pair(jit_backend() ? 1 : 0, 0)) << "{compiles, links}";
+  }
+  if (jit_backend()) EXPECT_GT(data.size(), sizeof(VkPipelineCacheHeaderVersionOne) + 1024) << "no machine code";
+  Saxpy s(second_, "saxpy_shared");
+  VkPipelineCache c = cache_from(second_, data);
+  s.run(c);  // the results are checked inside
+  EXPECT_EQ(take_counts(), std::make_pair(0, jit_backend() ? 1 : 0)) << "{compiles, links}";
+  vkDestroyPipelineCache(second_, c, nullptr);
 }
 
 TEST_F(PipelineCacheData, MergedCachesCarryTheCode) {

@@ -22,10 +22,10 @@ void main() {
     out_value = mirror[n - 1u - lid];
   }
   barrier();
-  // active words 0..active-1 fold into the first ceil(active/2)
-  for (uint active = n; active > 1u; active = (active + 1u) / 2u) {
-    uint half_count = (active + 1u) / 2u;
-    if (lid < active - half_count) tmp[lid] += tmp[lid + half_count];
+  // live words 0..live-1 fold into the first ceil(live/2)
+  for (uint live = n; live > 1u; live = (live + 1u) / 2u) {
+    uint half_count = (live + 1u) / 2u;
+    if (lid < live - half_count) tmp[lid] += tmp[lid + half_count];
     barrier();
   }
   if (lid == 0u) sums[gl_WorkGroupID.x] = tmp[0];
