@@ -275,7 +275,9 @@ TEST_F(PipelineCacheData, BarrierShaderRoundTripNeedsNoCompile) {
     vkDestroyPipelineCache(device_, c, nullptr);
     EXPECT_EQ(take_counts(), std::make_pair(jit_backend() ? 1 : 0, 0)) << "{compiles, links}";
   }
-  if (jit_backend()) EXPECT_GT(data.size(), sizeof(VkPipelineCacheHeaderVersionOne) + 1024) << "no machine code";
+  if (jit_backend()) {
+    EXPECT_GT(data.size(), sizeof(VkPipelineCacheHeaderVersionOne) + 1024) << "no machine code";
+  }
   Saxpy s(second_, "saxpy_shared");
   VkPipelineCache c = cache_from(second_, data);
   s.run(c);  // the results are checked inside
