@@ -226,7 +226,7 @@ Status run_workgroup(const Code& code, const Program& p, const abi::Resources& r
   thread_local std::vector<uint32_t> builtins, priv;
   thread_local std::vector<Frame> frames;
   thread_local std::vector<CoroSlot> slots;  // never shrinks: the frames' memory is reused
-  // Only the built-ins the program reads are written (the code reads no others): nothing is cleared.
+  // Only the rows of the built-ins the program reads are cleared and written (the code reads no others).
   if (builtins.size() < builtin_words * held) builtins.resize(builtin_words * held);
   if (priv_words) priv.assign(priv_words * held, 0);
   if (coroutines && slots.size() < groups) slots.resize(groups);
@@ -247,7 +247,7 @@ Status run_workgroup(const Code& code, const Program& p, const abi::Resources& r
     if (used & (1u << uint32_t(b))) builtins[builtin_words * g + (size_t(b) * 4 + comp) * W + lane] = v;
   };
   for (uint32_t g = 0; g < held; ++g) {
-    // Rows of the built-ins read, all four components: what is not set below reads 0.
+    // All four components: what is not set below (a scalar's others, a stale word of another width) reads 0.
     for (uint32_t b = 0; b < uint32_t(Builtin::kCount_); ++b)
       if (used & (1u << b)) std::fill_n(builtins.begin() + builtin_words * g + size_t(b) * 4 * W, 4 * W, 0u);
     for (uint32_t l = 0; l < W; ++l)
