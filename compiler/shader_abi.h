@@ -175,8 +175,11 @@ constexpr uint32_t kSlotCount = kSlotLayer + 1;
 // Geometry inputs are per-vertex arrays: vertex v's slot s is input slot
 // v * kSlotCount + s, so SimdGroup::inputs holds kGeometryInputSlots pointers.
 constexpr uint32_t kMaxGeometryInputVertices = 6;  // triangles with adjacency
-// Limits of a geometry stage (VkPhysicalDeviceLimits: the spec's minimums).
-constexpr uint32_t kMaxGeometryOutputVertices = 256;
+// Limits of a geometry stage (VkPhysicalDeviceLimits, lavapipe's): OutputVertices
+// x the declared output components (Location variables) may not pass
+// kMaxGeometryTotalOutputComponents.
+constexpr uint32_t kMaxGeometryOutputVertices = 1024;
+constexpr uint32_t kMaxGeometryTotalOutputComponents = 1024;
 constexpr uint32_t kMaxGeometryInvocations = 32;
 constexpr uint32_t kGeometryInputSlots = kSlotCount * kMaxGeometryInputVertices;
 // Tessellation. A tessellation control stage reads per-vertex input arrays

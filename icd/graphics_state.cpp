@@ -47,10 +47,10 @@ VkResult fill_vertex_input(const VkGraphicsPipelineCreateInfo& ci, raster::DrawS
     }
   }
   if (const VkPipelineInputAssemblyStateCreateInfo* ia = ci.pInputAssemblyState) {
-    // Lists and line strips with adjacency feed a geometry stage, patches
-    // tessellation stages (checked at link time).
-    if (ia->topology == VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP_WITH_ADJACENCY || ia->topology > VK_PRIMITIVE_TOPOLOGY_PATCH_LIST)
-      MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateGraphicsPipelines: triangle strips with adjacency are not supported");
+    // Adjacency topologies feed a geometry stage, patches tessellation stages
+    // (checked at link time).
+    if (ia->topology > VK_PRIMITIVE_TOPOLOGY_PATCH_LIST)
+      MOSAIC_FAIL(VK_ERROR_UNKNOWN, "vkCreateGraphicsPipelines: topology %d is not a VkPrimitiveTopology", int(ia->topology));
     s.topology = raster::Topology(ia->topology);
     s.primitive_restart = ia->primitiveRestartEnable;
   }

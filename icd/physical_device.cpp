@@ -71,7 +71,7 @@ void fill_limits(VkPhysicalDeviceLimits& l) {
   l.maxGeometryInputComponents = 64;
   l.maxGeometryOutputComponents = 128;
   l.maxGeometryOutputVertices = abi::kMaxGeometryOutputVertices;
-  l.maxGeometryTotalOutputComponents = 1024;
+  l.maxGeometryTotalOutputComponents = abi::kMaxGeometryTotalOutputComponents;
   l.maxFragmentInputComponents = 128;
   l.maxFragmentOutputAttachments = 8;
   l.maxFragmentDualSrcAttachments = 1;  // location 0 Index 1 (abi::kSlotSecondColor)
@@ -194,7 +194,9 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.features.samplerAnisotropy = VK_TRUE;  // raster_sampler_tests SamplerAnisotropy.*, render_anisotropy_test
   c.features.shaderClipDistance = VK_TRUE;  // render_fixed_function_test ClipDistances
   c.features.geometryShader = VK_TRUE;      // geometry_shader_test, layered_test (gl_Layer, gl_PrimitiveID); no streams
-  c.features.tessellationShader = VK_TRUE;  // api_tessellation_test, raster_tessellator_tests (not shaderTessellationAndGeometryPointSize)
+  c.features.tessellationShader = VK_TRUE;  // api_tessellation_test, raster_tessellator_tests
+  // api_geometry_shader_test PointSizesOfTheGeometryStage, api_tessellation_test PointSizesInPointMode
+  c.features.shaderTessellationAndGeometryPointSize = VK_TRUE;
   c.features.shaderCullDistance = VK_TRUE;  // raster_ext_test CullDistance
   c.features.robustBufferAccess = VK_TRUE;  // api_shader_features_test RobustBufferAccess
   c.features.shaderUniformBufferArrayDynamicIndexing = VK_TRUE;  // api_shader_features_test DynamicallyIndexedBufferArrays
@@ -214,7 +216,9 @@ void build_caps(DeviceCaps& c, const PhysicalDevice* pd) {
   c.v12.descriptorBindingVariableDescriptorCount = VK_TRUE;
   c.v12.runtimeDescriptorArray = VK_TRUE;
   c.v11.shaderDrawParameters = VK_TRUE;  // render_fixed_function_test DrawParameters
-  c.v11.multiview = VK_TRUE;  // api_multiview_test (no geometry or tessellation stages: those stay off)
+  c.v11.multiview = VK_TRUE;  // api_multiview_test
+  c.v11.multiviewGeometryShader = VK_TRUE;      // api_multiview_test GeometryStagePerView
+  c.v11.multiviewTessellationShader = VK_TRUE;  // api_multiview_test TessellationStagesPerView
   c.v12.imagelessFramebuffer = VK_TRUE;  // api_imageless_framebuffer_test
   // api_shader_stores_test: per-pixel atomic counts against the coverage, no
   // helper or demoted lane writes, early fragment tests, vertex counts and stores.

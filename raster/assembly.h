@@ -33,13 +33,36 @@ inline uint32_t positions_per_primitive(Topology t) {
     case Topology::LineList: return 2;
     case Topology::LineListWithAdjacency: return 4;
     case Topology::TriangleListWithAdjacency: return 6;
+    case Topology::TriangleStripWithAdjacency: return 2;
     default: return 1;
   }
 }
 
+// Triangle strips with adjacency (spec "Triangle Strips With Adjacency"):
+// primitive i of a strip is completed by relative position 2i + 5 and is the
+// last one unless position 2i + 7 exists (`more`: positions k + 1 and k + 2
+// are in the same segment). In the geometry stage's order (v0, adj 0-1, v1,
+// adj 1-2, v2, adj 2-0), relative to b = 2i, the spec's table reads
+//   even i: b, first ? 1 : b-2, b+2, last ? b+5 : b+6, b+4, b+3
+//   odd i:  b+2, b-2, b, b+3, b+4, last ? b+5 : b+6
+// (so a strip of 6 or 7 vertices is the "only" row: 0 1 2 5 4 3). The
+// provoking vertex is the first or last of v0, v1, v2.
+inline bool strip_adjacency_at(bool last_provoking, uint32_t k, uint32_t seg, bool more, AssembledPrim& p) {
+  const uint32_t r = k - seg;
+  if (r < 5 || r % 2 == 0) return false;
+  const uint32_t i = (r - 5) / 2, b = seg + 2 * i;
+  const bool first = i == 0, last = !more;
+  if (i % 2 == 0) p = {{b, first ? b + 1 : b - 2, b + 2, last ? b + 5 : b + 6, b + 4, b + 3}, 6, 0};
+  else p = {{b + 2, b - 2, b, b + 3, b + 4, last ? b + 5 : b + 6}, 6, 0};
+  p.provoking = uint8_t(last_provoking ? 4 : 0);
+  return true;
+}
+
 // The primitive that position k completes, in a restart segment (or geometry
 // output strip) that began at position seg; false when k completes none.
-inline bool primitive_at(Topology topo, bool last_provoking, uint32_t k, uint32_t seg, AssembledPrim& p) {
+// `more` only matters for triangle strips with adjacency (strip_adjacency_at).
+inline bool primitive_at(Topology topo, bool last_provoking, uint32_t k, uint32_t seg, AssembledPrim& p,
+                         bool more = false) {
   uint32_t r = k - seg;
   switch (topo) {
     case Topology::PointList:
@@ -82,25 +105,31 @@ inline bool primitive_at(Topology topo, bool last_provoking, uint32_t k, uint32_
       if (r % 6 != 5) return false;
       p = {{k - 5, k - 4, k - 3, k - 2, k - 1, k}, 6, uint8_t(last_provoking ? 4 : 0)};
       return true;
+    case Topology::TriangleStripWithAdjacency:
+      return strip_adjacency_at(last_provoking, k, seg, more, p);
     case Topology::PatchList:  // patches are gathered by the front end, not assembled
       return false;
   }
   return false;
 }
 
-// Calls emit(prim) for every primitive whose last vertex lies in [p0, p1),
-// given the position where the current restart segment starts (<= p0).
+// Calls emit(prim) for every primitive completed by a position in [p0, p1),
+// given the position where the current restart segment starts (<= p0). A
+// triangle strip with adjacency looks up to two positions past p1 (the
+// primitive's last vertex may be k + 1).
 template <class Emit>
 void assemble(Topology topo, bool last_provoking, const DrawCall& c, bool restart, uint32_t seg, uint32_t p0,
               uint32_t p1, Emit&& emit) {
   uint32_t rv = restart_value(c.index_size);
+  auto in_segment = [&](uint32_t k) { return k < c.count && !(restart && read_index(c, k) == rv); };
   for (uint32_t k = p0; k < p1; ++k) {
     if (restart && read_index(c, k) == rv) {
       seg = k + 1;
       continue;
     }
     AssembledPrim p{};
-    if (!primitive_at(topo, last_provoking, k, seg, p)) continue;
+    const bool more = topo == Topology::TriangleStripWithAdjacency && in_segment(k + 1) && in_segment(k + 2);
+    if (!primitive_at(topo, last_provoking, k, seg, p, more)) continue;
     emit(p);
   }
 }

@@ -62,9 +62,9 @@ struct RenderTarget {
 
 enum class Topology : uint8_t {
   PointList, LineList, LineStrip, TriangleList, TriangleStrip, TriangleFan,
-  LineListWithAdjacency, LineStripWithAdjacency, TriangleListWithAdjacency,  // only with a geometry stage
-  // Numbered as VkPrimitiveTopology (9, triangle strips with adjacency, is not supported).
-  PatchList = 10,  // only with tessellation stages
+  // Numbered as VkPrimitiveTopology.
+  LineListWithAdjacency, LineStripWithAdjacency, TriangleListWithAdjacency, TriangleStripWithAdjacency,  // only with a geometry stage
+  PatchList,  // only with tessellation stages
 };
 enum class CullMode : uint8_t { None = 0, Front = 1, Back = 2, FrontAndBack = 3 };
 enum class PolygonMode : uint8_t { Fill, Line, Point };
@@ -157,6 +157,10 @@ struct GeometryState {
   GeometryStrip output = GeometryStrip::Points;
   uint32_t max_vertices = 1;    // per invocation (OutputVertices)
   uint32_t invocations = 1;
+  // Bit per user output slot (location * 4 + component) the stage declares:
+  // only those are kept per emitted vertex, so the vertex lists are bounded
+  // by maxGeometryTotalOutputComponents, not OutputVertices x the highest slot.
+  uint32_t output_mask[kMaxVaryingComponents / 32] = {};
 };
 
 // Tessellation stages: both entries, the patch size and the merged execution

@@ -65,7 +65,9 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
 
   // 1. Assembly and the post-transform cache.
   uint32_t max_prims = p1 - p0;
-  uint32_t max_verts = (p1 - p0) + 3;
+  // Positions a chunk's primitives reference: from 7 before p0 (a triangle
+  // strip with adjacency's b - 2) to one after p1 (its b + 6).
+  uint32_t max_verts = (p1 - p0) + 8;
   auto* prims = scratch.alloc_array<AssembledPrim>(max_prims);
   auto* prim_slots = scratch.alloc_array<uint32_t>(size_t(max_prims) * kMaxPrimVertices);
   uint32_t prim_count = 0;

@@ -54,23 +54,37 @@ void run_geometry_stage(PassState& pass, const DrawContext& ctx, const Assembled
   for (uint32_t v = 0; v < nv; ++v)
     for (uint32_t j = 0; j < nused; ++j) in_tab[v * abi::kSlotCount + used[j].slot] = gin + (size_t(v) * nused + j) * W;
 
-  // Outputs: a lane array per slot; EmitVertex copies the varyings, the
-  // position and the clip distances into records laid out as clip.cpp wants.
+  // Outputs: a lane array per slot; EmitVertex copies the declared user
+  // slots (GeometryState::output_mask), the position, the clip distances, the
+  // point size, gl_Layer and gl_PrimitiveID into the lane's vertex list, so its
+  // size follows maxGeometryTotalOutputComponents.
   uint32_t* gout = scratch.alloc_array<uint32_t>(size_t(abi::kSlotCount) * W);
   std::memset(gout, 0, size_t(abi::kSlotCount) * W * 4);  // outputs a shader leaves unwritten read 0
   auto** out_tab = scratch.alloc_array<uint32_t*>(abi::kSlotCount);
   for (uint32_t k = 0; k < abi::kSlotCount; ++k) out_tab[k] = gout + size_t(k) * W;
   const uint32_t vc = ctx.varying_count;
   const bool clipd = s.interface.writes_clip_distance;
-  // Then gl_Layer and gl_PrimitiveID, per vertex (a primitive takes its provoking vertex's).
-  const uint32_t ids_at = vc + 4 + (clipd ? kMaxClipDistances : 0);
-  const uint32_t rec = ids_at + 2;
-  uint32_t* capture = scratch.alloc_array<uint32_t>(rec);
-  for (uint32_t k = 0; k < vc; ++k) capture[k] = k;
-  for (uint32_t k = 0; k < 4; ++k) capture[vc + k] = abi::kSlotPosition + k;
-  for (uint32_t k = 0; clipd && k < kMaxClipDistances; ++k) capture[vc + 4 + k] = abi::kSlotClipDistance + k;
-  capture[ids_at] = abi::kSlotLayer;
-  capture[ids_at + 1] = abi::kSlotPrimitiveId;
+  const bool psized = s.interface.writes_point_size;
+  uint32_t* capture = scratch.alloc_array<uint32_t>(vc + 4 + kMaxClipDistances + 3);
+  uint32_t user = 0;
+  for (uint32_t k = 0; k < vc; ++k)
+    if (gs.output_mask[k / 32] >> (k % 32) & 1u) capture[user++] = k;
+  uint32_t rec = user;
+  const uint32_t pos_at = rec;
+  for (uint32_t k = 0; k < 4; ++k) capture[rec++] = abi::kSlotPosition + k;
+  const uint32_t clip_at = rec;
+  for (uint32_t k = 0; clipd && k < kMaxClipDistances; ++k) capture[rec++] = abi::kSlotClipDistance + k;
+  const uint32_t psize_at = rec;
+  if (psized) capture[rec++] = abi::kSlotPointSize;
+  // Per vertex; a primitive takes its provoking vertex's.
+  const uint32_t ids_at = rec;
+  capture[rec++] = abi::kSlotLayer;
+  capture[rec++] = abi::kSlotPrimitiveId;
+  // Declared slots 0 .. vc-1 all: the records hold the varyings as clip.cpp
+  // reads them. Else each vertex is spread into vc words (zeros between) in a
+  // ring of three, enough for the strips' primitives (vertices v-2 .. v).
+  const bool dense = user == vc;
+  uint32_t* ring = dense ? nullptr : scratch.alloc_array<uint32_t>(size_t(3) * vc);
   abi::GeometryOutput go;
   go.max_vertices = maxv;
   go.slot_count = rec;
@@ -116,12 +130,22 @@ void run_geometry_stage(PassState& pass, const DrawContext& ctx, const Assembled
     for (uint32_t l = 0; l < n; ++l) {
       const uint32_t* verts = go.vertices + size_t(l) * maxv * rec;
       const uint8_t* starts = go.strip_start + size_t(l) * maxv;
-      auto pos_of = [&](uint32_t v) { return reinterpret_cast<const float*>(verts + size_t(v) * rec + vc); };
-      auto var_of = [&](uint32_t v) { return verts + size_t(v) * rec; };
-      auto clip_of = [&](uint32_t v) { return clipd ? reinterpret_cast<const float*>(verts + size_t(v) * rec + vc + 4) : nullptr; };
+      auto pos_of = [&](uint32_t v) { return reinterpret_cast<const float*>(verts + size_t(v) * rec + pos_at); };
+      auto var_of = [&](uint32_t v) { return dense ? verts + size_t(v) * rec : ring + size_t(v % 3) * vc; };
+      auto clip_of = [&](uint32_t v) { return clipd ? reinterpret_cast<const float*>(verts + size_t(v) * rec + clip_at) : nullptr; };
+      auto psize_of = [&](uint32_t v) {
+        float f = 1.0f;
+        if (psized) std::memcpy(&f, verts + size_t(v) * rec + psize_at, 4);
+        return f;
+      };
       uint32_t seg = 0;
       for (uint32_t v = 0; v < go.count[l]; ++v) {
         if (starts[v]) seg = v;
+        if (!dense) {
+          uint32_t* e = ring + size_t(v % 3) * vc;
+          std::memset(e, 0, size_t(vc) * 4);
+          for (uint32_t j = 0; j < user; ++j) e[capture[j]] = verts[size_t(v) * rec + j];
+        }
         AssembledPrim ap{};
         if (!primitive_at(topo, s.provoking_vertex_last, v, seg, ap)) continue;
         if (qc) qc->gs_primitives += 1;
@@ -137,6 +161,8 @@ void run_geometry_stage(PassState& pass, const DrawContext& ctx, const Assembled
             pi.clip[i] = clip_of(ap.pos[i]);
           }
           pi.provoking = ap.provoking;
+          if (psized)
+            for (int i = 0; i < 3; ++i) pi.point_size[i] = psize_of(ap.pos[i]);
           process_triangle(ctx, pi, sink);
         } else if (ap.count == 2) {
           const float* lp[2] = {pos_of(ap.pos[0]), pos_of(ap.pos[1])};
@@ -144,8 +170,7 @@ void run_geometry_stage(PassState& pass, const DrawContext& ctx, const Assembled
           const float* lc[2] = {clip_of(ap.pos[0]), clip_of(ap.pos[1])};
           process_line(ctx, lp, lv, lc, ap.provoking, sink);
         } else {
-          // Size 1: shaderTessellationAndGeometryPointSize is not reported.
-          process_point(ctx, pos_of(v), var_of(v), clip_of(v), 1.0f, sink);
+          process_point(ctx, pos_of(v), var_of(v), clip_of(v), psize_of(v), sink);  // shaderTessellationAndGeometryPointSize
         }
       }
     }

@@ -87,7 +87,9 @@ void run_tessellation_stage(PassState& pass, const DrawContext& ctx, const uint3
   // What the evaluation stage writes: the varyings, or a geometry stage's inputs.
   const uint32_t evc = geometry ? std::min(ts.evaluation_output_count, kMaxVaryingComponents) : ctx.varying_count;
   const bool clipd = geometry ? ts.evaluation_writes_clip_distance : s.interface.writes_clip_distance;
-  const bool psized = geometry ? ts.evaluation_writes_point_size : s.interface.writes_point_size && ts.mode.point_mode;
+  // gl_PointSize of point-mode points and polygon-mode points (shaderTessellationAndGeometryPointSize).
+  const bool psized = geometry ? ts.evaluation_writes_point_size
+                               : s.interface.writes_point_size && (ts.mode.point_mode || s.polygon_mode == PolygonMode::Point);
   const uint32_t We = std::clamp<uint32_t>(ts.evaluation.simd_width, 1, abi::kMaxSimdWidth);
   Tessellation& tess = w.tessellation;
   Arena& ps = w.patch_scratch;
@@ -180,6 +182,8 @@ void run_tessellation_stage(PassState& pass, const DrawContext& ctx, const uint3
     }
     if (s.rasterizer_discard) continue;
     if (qc) qc->clip_invocations += prims;
+    // Without a geometry stage the fragment stage's gl_PrimitiveID is the patch's index.
+    sink.set_primitive(0, first_patch + p);
     // Per-vertex records for clipping and setup.
     float* pos = ps.alloc_array<float>(size_t(P) * 4);
     uint32_t* var = ps.alloc_array<uint32_t>(size_t(P) * (evc ? evc : 1));
@@ -200,6 +204,7 @@ void run_tessellation_stage(PassState& pass, const DrawContext& ctx, const uint3
           in.pos[k] = pos + size_t(ix[k]) * 4;
           in.var[k] = var + size_t(ix[k]) * evc;
           in.clip[k] = clip_of(ix[k]);
+          if (d.psize) in.point_size[k] = d.psize[ix[k]];
         }
         in.provoking = prov;
         process_triangle(ctx, in, sink);

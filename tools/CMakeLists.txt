@@ -10,7 +10,7 @@ target_compile_definitions(mosaic_vkutil PRIVATE MOSAIC_DEFAULT_MANIFEST="${PROJ
 
 # The scene set of the rendering tests and the benchmark, with its shaders.
 file(GLOB SCENE_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/shaders/*.vert
-     ${CMAKE_CURRENT_SOURCE_DIR}/render/shaders/*.frag)
+     ${CMAKE_CURRENT_SOURCE_DIR}/render/shaders/*.frag ${CMAKE_CURRENT_SOURCE_DIR}/render/shaders/*.geom)
 mosaic_glsl_shaders(TARGET mosaic_scene_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/render/shaders
                     SOURCES ${SCENE_SHADERS})
 add_library(mosaic_scenes STATIC render/scenes.cpp)

@@ -6,8 +6,10 @@
 // strips cut by EndPrimitive, the strip winding rule under culling, the
 // adjacency topologies (and primitive restart with them), and the
 // pipeline-statistics counters of the geometry stage; through graphics
-// pipeline libraries; and bad input (over the OutputVertices limit, adjacency
-// without a geometry stage, triangle strips with adjacency) giving errors.
+// pipeline libraries; 1024 output vertices and 1024 output components;
+// gl_PointSize of the stage's points; and bad input (over the OutputVertices
+// and total output components limits, adjacency without a geometry stage)
+// giving errors. Triangle strips with adjacency: strip_adjacency_test.cpp.
 #include <array>
 #include <cmath>
 
@@ -53,6 +55,7 @@ class GeometryShader : public VkTest {
   GeometryShader() {
     f2_.features.geometryShader = VK_TRUE;
     f2_.features.pipelineStatisticsQuery = VK_TRUE;
+    f2_.features.shaderTessellationAndGeometryPointSize = VK_TRUE;
     f2_.pNext = &f13_;
     f13_.dynamicRendering = VK_TRUE;
     device_features_chain_ = &f2_;
@@ -410,20 +413,68 @@ TEST_F(GeometryShaderBadInput, OutputVerticesOverTheLimit) {
   VkPhysicalDeviceProperties props;
   vkGetPhysicalDeviceProperties(physical_, &props);
   const uint32_t limit = props.limits.maxGeometryOutputVertices;
-  VkPipeline p = pipeline("geom_quad.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST, VK_CULL_MODE_NONE, false, false, limit + 1);
+  EXPECT_EQ(limit, 1024u);  // lavapipe's
+  VkPipeline p = pipeline("geom_1024_points.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST, VK_CULL_MODE_NONE, false, false, limit + 1);
   EXPECT_NE(result_, VK_SUCCESS);
   EXPECT_EQ(p, VK_NULL_HANDLE);
-  p = pipeline("geom_quad.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST, VK_CULL_MODE_NONE, false, false, limit);
+  p = pipeline("geom_1024_points.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST, VK_CULL_MODE_NONE, false, false, limit);
   EXPECT_EQ(result_, VK_SUCCESS);  // the limit itself is fine
   EXPECT_NE(p, VK_NULL_HANDLE);
+}
+
+TEST_F(GeometryShaderBadInput, TotalOutputComponentsOverTheLimit) {
+  VkPhysicalDeviceProperties props;
+  vkGetPhysicalDeviceProperties(physical_, &props);
+  EXPECT_EQ(props.limits.maxGeometryTotalOutputComponents, 1024u);
+  // 129 vertices x 8 components; 128 x 8 is the limit itself.
+  VkPipeline p = pipeline("geom_total_components.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST, VK_CULL_MODE_NONE, false,
+                          false, 129);
+  EXPECT_NE(result_, VK_SUCCESS);
+  EXPECT_EQ(p, VK_NULL_HANDLE);
+  // geom_quad.geom's 4 components: 256 vertices fit, 257 do not.
+  p = pipeline("geom_quad.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST, VK_CULL_MODE_NONE, false, false, 257);
+  EXPECT_NE(result_, VK_SUCCESS);
+  p = pipeline("geom_quad.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST, VK_CULL_MODE_NONE, false, false, 256);
+  EXPECT_EQ(result_, VK_SUCCESS);
 }
 
 TEST_F(GeometryShaderBadInput, AdjacencyWithoutGeometryStage) {
   EXPECT_EQ(pipeline(nullptr, VK_PRIMITIVE_TOPOLOGY_LINE_LIST_WITH_ADJACENCY), VK_NULL_HANDLE);
   EXPECT_NE(result_, VK_SUCCESS);
+  EXPECT_EQ(pipeline(nullptr, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP_WITH_ADJACENCY), VK_NULL_HANDLE);
+  EXPECT_NE(result_, VK_SUCCESS);
 }
 
-TEST_F(GeometryShaderBadInput, TriangleStripWithAdjacencyIsNotSupported) {
-  EXPECT_EQ(pipeline("geom_adj_tri.geom", VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP_WITH_ADJACENCY), VK_NULL_HANDLE);
-  EXPECT_NE(result_, VK_SUCCESS);
+TEST_F(GeometryShader, ThousandTwentyFourOutputVertices) {
+  // One input point, 1024 points out: every pixel, its value from its index.
+  fs_ = module("geom_one_float.frag");
+  Image want(size_t(kSize) * kSize);
+  for (int i = 0; i < 1024; ++i) want[size_t(i)] = Rgba{uint8_t((i * 7) % 251 + 1), 255, 0, 255};
+  uint64_t stats[3] = {};
+  expect_image(draw(pipeline("geom_1024_points.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST), {at(0, 0)}, Push{}, {}, stats), want);
+  EXPECT_EQ(stats[0], 1u);
+  EXPECT_EQ(stats[1], 1024u);
+}
+
+TEST_F(GeometryShader, TotalOutputComponentsAtTheLimit) {
+  // 128 vertices of two vec4s: the first four rows, the rest untouched.
+  fs_ = module("geom_two_vec4.frag");
+  Image want(size_t(kSize) * kSize, Rgba{0, 0, 0, 0});
+  for (int i = 0; i < 128; ++i) want[size_t(i)] = Rgba{uint8_t(i), uint8_t(127 - i), unorm8(0.75), 255};
+  // Two input points: two lanes' vertex lists of 128 vertices (the second's points lie on the first's).
+  expect_image(draw(pipeline("geom_total_components.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST), {at(0, 0), at(1, 1)}),
+               want);
+}
+
+TEST_F(GeometryShader, PointSizesOfTheGeometryStage) {
+  // Sizes 1, 3, 8 (by primitive id): odd sizes centred on a pixel centre, the
+  // even one on a pixel corner, so every square's edges lie on pixel edges.
+  std::vector<Vertex> v = {at(10.5f, 6.5f, 1.0f), at(20.5f, 8.5f, 0.0f, 1.0f), at(12, 22, 0.0f, 0.0f, 1.0f),
+                           at(27.5f, 27.5f, 1.0f, 1.0f)};
+  Image want(size_t(kSize) * kSize, Rgba{0, 0, 0, 0});
+  fill(want, 10, 6, 11, 7, Rgba{255, 0, 0, 255});
+  fill(want, 19, 7, 22, 10, Rgba{0, 255, 0, 255});
+  fill(want, 8, 18, 16, 26, Rgba{0, 0, 255, 255});
+  fill(want, 27, 27, 28, 28, Rgba{255, 255, 0, 255});  // primitive 3: size 1 again
+  expect_image(draw(pipeline("geom_point_size.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST), v), want);
 }

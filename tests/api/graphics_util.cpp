@@ -62,13 +62,19 @@ void end_color_rendering(VkCommandBuffer cb, VkImage image) {
 VkPipeline make_vertexless_pipeline(VkDevice device, VkShaderModule vs, VkShaderModule fs, VkPipelineLayout layout,
                                     uint32_t size, VkRenderPass pass, uint32_t subpass,
                                     const VkPipelineRenderingCreateInfo* rendering, VkSampleCountFlagBits samples,
-                                    const VkSampleMask* sample_mask) {
-  VkPipelineShaderStageCreateInfo stages[2] = {
-      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main"},
-      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main"}};
+                                    const VkSampleMask* sample_mask,
+                                    const std::vector<VkPipelineShaderStageCreateInfo>& middle) {
+  std::vector<VkPipelineShaderStageCreateInfo> stages = {
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main"}};
+  stages.insert(stages.end(), middle.begin(), middle.end());
+  stages.push_back({VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main"});
+  bool tess = false;
+  for (const VkPipelineShaderStageCreateInfo& s : middle) tess |= s.stage == VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT;
   VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  ia.topology = tess ? VK_PRIMITIVE_TOPOLOGY_PATCH_LIST : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkPipelineTessellationStateCreateInfo ts{VK_STRUCTURE_TYPE_PIPELINE_TESSELLATION_STATE_CREATE_INFO};
+  ts.patchControlPoints = 3;
   VkViewport viewport{0, 0, float(size), float(size), 0, 1};
   VkRect2D scissor{{0, 0}, {size, size}};
   VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, nullptr, 0, 1,
@@ -86,10 +92,11 @@ VkPipeline make_vertexless_pipeline(VkDevice device, VkShaderModule vs, VkShader
   VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};  // tests off
   VkGraphicsPipelineCreateInfo gp{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, pass ? nullptr : rendering};
   gp.pDepthStencilState = &ds;  // for a rendering info with a depth format
-  gp.stageCount = 2;
-  gp.pStages = stages;
+  gp.stageCount = uint32_t(stages.size());
+  gp.pStages = stages.data();
   gp.pVertexInputState = &vi;
   gp.pInputAssemblyState = &ia;
+  gp.pTessellationState = tess ? &ts : nullptr;
   gp.pViewportState = &vp;
   gp.pRasterizationState = &rs;
   gp.pMultisampleState = &ms;
@@ -218,10 +225,11 @@ VkPipeline GraphicsTest::make_pipeline(VkSampleCountFlagBits samples, uint32_t c
   ri.pColorAttachmentFormats = &color_format;
   ri.depthAttachmentFormat = VK_FORMAT_D32_SFLOAT;
   VkGraphicsPipelineCreateInfo gp{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &ri};
-  gp.stageCount = 2;
-  gp.pStages = stages;
+  gp.stageCount = uint32_t(stages.size());
+  gp.pStages = stages.data();
   gp.pVertexInputState = &vi;
   gp.pInputAssemblyState = &ia;
+  gp.pTessellationState = tess ? &ts : nullptr;
   gp.pViewportState = &vp;
   gp.pRasterizationState = &rs;
   gp.pMultisampleState = &ms;

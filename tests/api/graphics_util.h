@@ -21,12 +21,15 @@ int overlap_area(const PixelRect& a, const PixelRect& b);
 // A pipeline without vertex input (shaders make their vertices from the vertex
 // index): triangle lists, a size x size viewport and scissor, one colour
 // attachment with every channel written. For `subpass` of `pass`, or for
-// dynamic rendering (`rendering` chained) when `pass` is null.
+// dynamic rendering (`rendering` chained) when `pass` is null. `middle`:
+// stages between the vertex and fragment stages; with a tessellation control
+// stage among them the triangles are patches of 3 control points.
 VkPipeline make_vertexless_pipeline(VkDevice device, VkShaderModule vs, VkShaderModule fs, VkPipelineLayout layout,
                                     uint32_t size, VkRenderPass pass, uint32_t subpass,
                                     const VkPipelineRenderingCreateInfo* rendering = nullptr,
                                     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT,
-                                    const VkSampleMask* sample_mask = nullptr);
+                                    const VkSampleMask* sample_mask = nullptr,
+                                    const std::vector<VkPipelineShaderStageCreateInfo>& middle = {});
 
 // Moves `image` (one colour layer, contents undefined) to the attachment layout
 // and begins dynamic rendering into `view` over size x size, cleared to `clear`

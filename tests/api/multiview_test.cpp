@@ -4,7 +4,9 @@
 // (shaders/multiview.*) move a rectangle 4 pixels per view and colour it by
 // view; every layer is read back and compared with what the test computes:
 // drawn layers hold the clear colour and their view's rectangle, layers
-// outside the mask keep what they held before.
+// outside the mask keep what they held before. With a geometry stage or
+// tessellation stages (multiviewGeometryShader, multiviewTessellationShader)
+// those stages move the rectangle by gl_ViewIndex instead of the vertex stage.
 #include <array>
 #include <cmath>
 
@@ -41,18 +43,35 @@ VkClearValue clear_value(const Rgba& c) {
 
 class Multiview : public VkTest {
  protected:
+  VkPhysicalDeviceFeatures2 f2_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
   VkPhysicalDeviceVulkan11Features f11_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
   VkPhysicalDeviceVulkan13Features f13_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   VkShaderModule vs_ = VK_NULL_HANDLE, fs_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   std::vector<VkPipeline> pipelines_;
   std::vector<VkImageView> views_;
+  std::vector<VkShaderModule> modules_;
 
   Multiview() {
+    f2_.features.geometryShader = VK_TRUE;
+    f2_.features.tessellationShader = VK_TRUE;
+    f2_.pNext = &f11_;
     f11_.multiview = VK_TRUE;
+    f11_.multiviewGeometryShader = VK_TRUE;
+    f11_.multiviewTessellationShader = VK_TRUE;
     f11_.pNext = &f13_;
     f13_.dynamicRendering = VK_TRUE;
-    device_features_chain_ = &f11_;
+    device_features_chain_ = &f2_;
+  }
+
+  VkShaderModule module(const char* name) {
+    std::vector<uint32_t> code = load_spirv(name);
+    EXPECT_FALSE(code.empty()) << name;
+    VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO, nullptr, 0, code.size() * 4, code.data()};
+    VkShaderModule m = VK_NULL_HANDLE;
+    EXPECT_EQ(VK_SUCCESS, vkCreateShaderModule(device_, &ci, nullptr, &m));
+    modules_.push_back(m);
+    return m;
   }
 
   void SetUp() override {
@@ -62,8 +81,8 @@ class Multiview : public VkTest {
     VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f};
     vkGetPhysicalDeviceFeatures2(physical_, &f2);
     ASSERT_TRUE(f.multiview);
-    EXPECT_FALSE(f.multiviewGeometryShader);      // no geometry stage
-    EXPECT_FALSE(f.multiviewTessellationShader);  // no tessellation stages
+    EXPECT_TRUE(f.multiviewGeometryShader);
+    EXPECT_TRUE(f.multiviewTessellationShader);
     VkPhysicalDeviceVulkan11Properties p{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_PROPERTIES};
     VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &p};
     vkGetPhysicalDeviceProperties2(physical_, &p2);
@@ -89,6 +108,7 @@ class Multiview : public VkTest {
       vkDestroyPipelineLayout(device_, layout_, nullptr);
       vkDestroyShaderModule(device_, vs_, nullptr);
       vkDestroyShaderModule(device_, fs_, nullptr);
+      for (VkShaderModule m : modules_) vkDestroyShaderModule(device_, m, nullptr);
     }
     VkTest::TearDown();
   }
@@ -106,13 +126,17 @@ class Multiview : public VkTest {
     return v;
   }
 
-  // For subpass 0 of `pass`, or for dynamic rendering with `view_mask` when `pass` is null.
-  VkPipeline make_pipeline(VkRenderPass pass, uint32_t view_mask) {
+  // For subpass 0 of `pass`, or for dynamic rendering with `view_mask` when
+  // `pass` is null; `middle`: a geometry or tessellation stages, `vs` replacing multiview.vert.
+  VkPipeline make_pipeline(VkRenderPass pass, uint32_t view_mask,
+                           const std::vector<VkPipelineShaderStageCreateInfo>& middle = {},
+                           VkShaderModule vs = VK_NULL_HANDLE) {
     VkPipelineRenderingCreateInfo ri{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
     ri.viewMask = view_mask;
     ri.colorAttachmentCount = 1;
     ri.pColorAttachmentFormats = &kFormat;
-    VkPipeline p = mosaic_test::make_vertexless_pipeline(device_, vs_, fs_, layout_, kSize, pass, 0, &ri);
+    VkPipeline p = mosaic_test::make_vertexless_pipeline(device_, vs ? vs : vs_, fs_, layout_, kSize, pass, 0, &ri,
+                                                         VK_SAMPLE_COUNT_1_BIT, nullptr, middle);
     pipelines_.push_back(p);
     return p;
   }
@@ -216,6 +240,39 @@ class Multiview : public VkTest {
         }
   }
 
+  // Dynamic rendering with `mask` into a `layers`-layer image that held
+  // kBefore (cleared per view), one draw of the rectangle with `pipeline`;
+  // returns every layer's contents.
+  TestBuffer render_dynamic(uint32_t layers, uint32_t mask, VkPipeline pipeline) {
+    VkCommandBuffer cb = begin_commands();
+    TestImage img = filled_image(cb, layers);
+    barrier(cb, img, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+            VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+            VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT);
+    VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    ca.imageView = array_view(img, 0, layers);
+    ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    ca.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    ca.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    ca.clearValue = clear_value(kClear);
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {kSize, kSize}};
+    ri.layerCount = 1;
+    ri.viewMask = mask;
+    ri.colorAttachmentCount = 1;
+    ri.pColorAttachments = &ca;
+    vkCmdBeginRendering(cb, &ri);
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdDraw(cb, 6, 1, 0, 0);
+    vkCmdEndRendering(cb);
+    barrier(cb, img, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+            VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
+            VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+    TestBuffer out = copy_layers(cb, img);
+    submit_and_wait(cb);
+    return out;
+  }
+
   // Begins a pass over `view` (framebuffer of one layer, as multiview requires)
   // and binds the pipeline.
   void begin_pass(VkCommandBuffer cb, VkRenderPass pass, VkImageView view, VkFramebuffer* fb) {
@@ -285,33 +342,30 @@ TEST_F(Multiview, RenderPass2MaskWithGapAndViewBaseLayer) {
 // cleared and drawn, layer 0 keeps its contents.
 TEST_F(Multiview, DynamicRenderingViewMask) {
   const uint32_t kLayers = 3, kMask = 0b110;
-  VkCommandBuffer cb = begin_commands();
-  TestImage img = filled_image(cb, kLayers);
-  barrier(cb, img, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-          VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
-          VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT);
-  VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  ca.imageView = array_view(img, 0, kLayers);
-  ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  ca.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  ca.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  ca.clearValue = clear_value(kClear);
-  VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  ri.renderArea = {{0, 0}, {kSize, kSize}};
-  ri.layerCount = 1;
-  ri.viewMask = kMask;
-  ri.colorAttachmentCount = 1;
-  ri.pColorAttachments = &ca;
-  vkCmdBeginRendering(cb, &ri);
-  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, make_pipeline(VK_NULL_HANDLE, kMask));
-  vkCmdDraw(cb, 6, 1, 0, 0);
-  vkCmdEndRendering(cb);
-  barrier(cb, img, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-          VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
-          VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
-  TestBuffer out = copy_layers(cb, img);
-  submit_and_wait(cb);
+  TestBuffer out = render_dynamic(kLayers, kMask, make_pipeline(VK_NULL_HANDLE, kMask));
   check_layers(out, kLayers, [](uint32_t l, uint32_t x, uint32_t y) { return l == 0 ? kBefore : drawn(l, x, y); });
+}
+
+// multiviewGeometryShader: the geometry stage moves the rectangle by gl_ViewIndex.
+TEST_F(Multiview, GeometryStagePerView) {
+  const uint32_t kLayers = 4, kMask = 0b1101;
+  std::vector<VkPipelineShaderStageCreateInfo> gs = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
+                                                      VK_SHADER_STAGE_GEOMETRY_BIT, module("multiview.geom"), "main"}};
+  TestBuffer out = render_dynamic(kLayers, kMask, make_pipeline(VK_NULL_HANDLE, kMask, gs, module("multiview_base.vert")));
+  check_layers(out, kLayers, [](uint32_t l, uint32_t x, uint32_t y) { return l == 1 ? kBefore : drawn(l, x, y); });
+}
+
+// multiviewTessellationShader: both tessellation stages read gl_ViewIndex
+// (the control stage's levels and patch constant, the evaluation stage's move).
+TEST_F(Multiview, TessellationStagesPerView) {
+  const uint32_t kLayers = 3, kMask = 0b111;
+  std::vector<VkPipelineShaderStageCreateInfo> ts = {
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT,
+       module("multiview.tesc"), "main"},
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT,
+       module("multiview.tese"), "main"}};
+  TestBuffer out = render_dynamic(kLayers, kMask, make_pipeline(VK_NULL_HANDLE, kMask, ts, module("multiview_base.vert")));
+  check_layers(out, kLayers, [](uint32_t l, uint32_t x, uint32_t y) { return drawn(l, x, y); });
 }
 
 // An occlusion query inside a 2-view subpass uses 2 consecutive queries

@@ -68,6 +68,7 @@ struct Options {
   const char* tesc = "tess_quad.tesc";
   const char* tese = "tess_quad.tese";
   const char* geom = nullptr;
+  const char* frag = "geom.frag";
   uint32_t patch_points = 4;
   VkCullModeFlags cull = VK_CULL_MODE_NONE;
   bool lower_left = false;
@@ -88,6 +89,7 @@ class Tessellation : public VkTest {
     f2_.features.tessellationShader = VK_TRUE;
     f2_.features.geometryShader = VK_TRUE;
     f2_.features.pipelineStatisticsQuery = VK_TRUE;
+    f2_.features.shaderTessellationAndGeometryPointSize = VK_TRUE;
     f2_.pNext = &f13_;
     f13_.dynamicRendering = VK_TRUE;
     device_features_chain_ = &f2_;
@@ -157,7 +159,7 @@ class Tessellation : public VkTest {
     }
     if (o.geom) add(VK_SHADER_STAGE_GEOMETRY_BIT, o.geom);
     const uint32_t pre = uint32_t(stages.size());
-    add(VK_SHADER_STAGE_FRAGMENT_BIT, "geom.frag");
+    add(VK_SHADER_STAGE_FRAGMENT_BIT, o.frag);
     VkVertexInputBindingDescription vb{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
     VkVertexInputAttributeDescription va[2] = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
                                                {1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 16}};
@@ -615,6 +617,37 @@ TEST_F(Tessellation, IsolinesInPointMode) {
   expect_image(draw(pipeline(o), v, Levels{{3, 4, 0, 0}, {0, 0}}, stats), want);
   EXPECT_EQ(stats[4], 15u);
   EXPECT_EQ(stats[2], 15u);  // one point per domain point
+}
+
+TEST_F(Tessellation, PointSizesInPointMode) {
+  // Sizes 1, 3, 8: odd ones centred on pixel centres, the even one on a pixel
+  // corner, so the squares' edges lie on pixel edges.
+  Options o;
+  o.tesc = "tess_tri.tesc";
+  o.tese = "tess_point_size.tese";
+  o.patch_points = 3;
+  std::vector<Vertex> v = {at(0, 0), at(0, 0), at(0, 0)};
+  Image want(size_t(kSize) * kSize, Rgba{0, 0, 0, 0});
+  fill(want, 6, 6, 7, 7, Rgba{255, 0, 0, 255});
+  fill(want, 15, 7, 18, 10, Rgba{0, 255, 0, 255});
+  fill(want, 8, 18, 16, 26, Rgba{0, 0, 255, 255});
+  expect_image(draw(pipeline(o), v, Levels{{1, 2, 0, 0}, {0, 0}}), want);
+}
+
+TEST_F(Tessellation, FragmentPrimitiveIdIsThePatchIndex) {
+  // Without a geometry stage the fragment stage's gl_PrimitiveID is the
+  // patch's (as the control stage's): blue = 0, 1, 2 for the three patches.
+  Options o;
+  o.frag = "primitive_id.frag";
+  std::vector<Vertex> v;
+  add_quad(v, 2, 3, 12, 14, 0.8f, 0.2f);
+  add_quad(v, 16, 2, 30, 12, 0.4f, 0.6f);
+  add_quad(v, 4, 18, 28, 30, 0.2f, 1.0f);
+  Image want(size_t(kSize) * kSize, Rgba{0, 0, 0, 0});
+  fill(want, 2, 3, 12, 14, Rgba{unorm8(0.8), unorm8(0.2), 0, 255});
+  fill(want, 16, 2, 30, 12, Rgba{unorm8(0.4), unorm8(0.6), 1, 255});
+  fill(want, 4, 18, 28, 30, Rgba{unorm8(0.2), 255, 2, 255});
+  expect_image(draw(pipeline(o), v, Levels{{3, 3, 3, 3}, {3, 3}}), want);
 }
 
 TEST_F(Tessellation, GeometryStageAfterTessellation) {

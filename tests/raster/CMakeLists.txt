@@ -17,6 +17,9 @@ mosaic_add_test(NAME raster_draw_tests
 mosaic_add_test(NAME raster_tessellator_tests
   SOURCES tessellator_test.cpp
   LIBS mosaic_raster)
+mosaic_add_test(NAME raster_assembly_tests
+  SOURCES assembly_test.cpp
+  LIBS mosaic_raster)
 # Timings by hand (not a ctest): raster_bench [triangles] [width] [height] | raster_bench huge
 add_executable(raster_bench raster_bench.cpp)
 target_link_libraries(raster_bench PRIVATE mosaic_raster Threads::Threads)

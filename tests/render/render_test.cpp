@@ -136,6 +136,34 @@ TEST_F(Render, LinesAndPoints) {
   compare("points", points, {0.0, 0.0});
 }
 
+// VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP_WITH_ADJACENCY through a geometry
+// stage that draws each triangle with corner colours mixed with those of its
+// adjacent vertices: three indexed strips (12, 7 and 9 vertices: the first,
+// middle, last and only rows of the spec's table) between primitive restarts.
+TEST_F(Render, TriangleStripWithAdjacency) {
+  std::vector<Vertex> v;
+  std::vector<uint32_t> idx;
+  const uint32_t lengths[3] = {12, 7, 9};
+  for (uint32_t s = 0; s < 3; ++s) {
+    if (s) idx.push_back(0xffffffffu);
+    const float base = -0.6f + 0.6f * float(s);
+    for (uint32_t k = 0; k < lengths[s]; ++k) {
+      const uint32_t j = k / 2, n = uint32_t(v.size());
+      const float x = -0.9f + 0.35f * float(j) + (k % 2 ? 0.1f : 0.0f);
+      const float y = base + (j % 2 ? 0.22f : -0.22f) + (k % 2 ? 0.05f : 0.0f);
+      v.push_back({{x, y, 0.5f, 1}, {float(n * 37 % 11) / 10.0f, float(n * 53 % 7) / 6.0f, float(n * 19 % 5) / 4.0f, 1}});
+      idx.push_back(n);
+    }
+  }
+  Scene strips = color_scene(v);
+  strips.geometry_spirv = spirv("strip_adjacency.geom");
+  strips.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP_WITH_ADJACENCY;
+  strips.indices = idx;
+  strips.primitive_restart = true;
+  // Interpolated colours may round differently by one step in a few pixels.
+  compare("triangle-strip-adjacency", strips, {0.5, 2.0}, 1);
+}
+
 // Texturing (raster/sampler.cpp) against lavapipe. Measured (Debian 12's
 // lavapipe): nearest identical; linear RMSE 0.36, max 1 step per channel;
 // trilinear ground plane RMSE 0.43, max 4 steps. Tolerances leave a little room:

@@ -220,16 +220,19 @@ SceneResult SceneRunner::render(const Scene& sc) {
 
   // The pipeline.
   VkShaderModule vs = make_module(d, sc.vertex_spirv), fs = make_module(d, sc.fragment_spirv);
-  VkPipelineShaderStageCreateInfo stages[2] = {
+  VkShaderModule gs = sc.geometry_spirv.empty() ? VK_NULL_HANDLE : make_module(d, sc.geometry_spirv);
+  VkPipelineShaderStageCreateInfo stages[3] = {
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main", nullptr},
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main",
+       nullptr},
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_GEOMETRY_BIT, gs, "main",
        nullptr}};
   VkVertexInputBindingDescription vb{0, sc.stride, VK_VERTEX_INPUT_RATE_VERTEX};
   VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO, nullptr, 0,
                                           sc.stride ? 1u : 0u, &vb, uint32_t(sc.attributes.size()),
                                           sc.attributes.data()};
   VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO, nullptr, 0,
-                                            sc.topology, VK_FALSE};
+                                            sc.topology, sc.primitive_restart};
   VkViewport viewport{0, 0, float(sc.width), float(sc.height), 0, 1};
   VkRect2D scissor{{0, 0}, {sc.width, sc.height}};
   VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO, nullptr, 0, 1, &viewport,
@@ -281,7 +284,7 @@ SceneResult SceneRunner::render(const Scene& sc) {
   prci.depthAttachmentFormat = sc.depth ? depth_format : VK_FORMAT_UNDEFINED;
   VkGraphicsPipelineCreateInfo gpci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
   gpci.pNext = sc.dynamic_rendering ? &prci : nullptr;
-  gpci.stageCount = 2;
+  gpci.stageCount = gs ? 3 : 2;
   gpci.pStages = stages;
   gpci.pVertexInputState = &vi;
   gpci.pInputAssemblyState = &ia;
@@ -475,6 +478,7 @@ SceneResult SceneRunner::render(const Scene& sc) {
   shadow.destroy(d);
   vkDestroyShaderModule(d.device, vs, nullptr);
   vkDestroyShaderModule(d.device, fs, nullptr);
+  if (gs) vkDestroyShaderModule(d.device, gs, nullptr);
   vkDestroyPipelineLayout(d.device, layout, nullptr);
   vkDestroyDescriptorPool(d.device, dpool, nullptr);
   vkDestroyDescriptorSetLayout(d.device, dsl, nullptr);

@@ -45,6 +45,7 @@ struct Scene {
   VkCompareOp depth_compare = VK_COMPARE_OP_LESS;
   bool dynamic_rendering = false;     // vkCmdBeginRendering instead of a render pass
   std::vector<uint32_t> vertex_spirv, fragment_spirv;
+  std::vector<uint32_t> geometry_spirv;  // empty: no geometry stage
   std::vector<uint8_t> vertices;      // binding 0
   uint32_t stride = 0;
   std::vector<VkVertexInputAttributeDescription> attributes;
@@ -52,6 +53,7 @@ struct Scene {
   uint32_t instances = 1;
   bool indirect = false;              // vkCmdDraw(Indexed)Indirect with the same parameters
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  bool primitive_restart = false;     // of indexed draws
   VkCullModeFlags cull = VK_CULL_MODE_NONE;
   VkPolygonMode polygon_mode = VK_POLYGON_MODE_FILL;
   bool blend = false;                 // src alpha / one minus src alpha

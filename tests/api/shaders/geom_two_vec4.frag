@@ -1,0 +1,5 @@
+#version 450
+layout(location = 0) flat in vec4 a;
+layout(location = 1) flat in vec4 b;
+layout(location = 0) out vec4 frag;
+void main() { frag = a + b; }
