@@ -279,6 +279,7 @@ struct InterfaceVar {
   uint32_t location = 0;
   uint32_t component = 0;
   uint32_t slots = 0;  // 32-bit words used from slot location*4+component on (4 per location)
+  uint32_t components = 0;  // 32-bit words of the variable's type (maxGeometryTotalOutputComponents counts these)
   bool flat = false, no_perspective = false, centroid = false, sample = false;
 };
 

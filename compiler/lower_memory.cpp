@@ -604,6 +604,7 @@ void lower_global_variable(Ctx& c, const spirv::Instruction& in) {
         v.location = loc->second;
         v.component = comp;
         v.slots = 4 * locations(c, vtype) - comp;
+        v.components = c.type(vtype).components;
         uint8_t f = c.interp_of.count(id) ? c.interp_of[id] : 0;
         v.flat = f & 1;
         v.no_perspective = f & 2;

@@ -239,14 +239,15 @@ VkResult link(const VkGraphicsPipelineCreateInfo& ci, bool vertex_compiled, Pipe
                                                                  : raster::GeometryStrip::TriangleStrip;
     gs.max_vertices = g.max_vertices;
     gs.invocations = g.invocations;
-    // maxGeometryTotalOutputComponents: the raster's vertex lists hold only the declared components.
+    // maxGeometryTotalOutputComponents (of the Location variables; built-ins
+    // are not counted): the raster's vertex lists hold only the declared slots.
     uint32_t components = 0;
     std::fill(std::begin(gs.output_mask), std::end(gs.output_mask), 0u);
-    for (const ir::InterfaceVar& o : p->geometry->reflection().outputs)
-      for (uint32_t k = o.location * 4 + o.component, e = k + o.slots; k < e && k < raster::kMaxVaryingComponents; ++k) {
-        components += (gs.output_mask[k / 32] >> (k % 32) & 1u) ^ 1u;
+    for (const ir::InterfaceVar& o : p->geometry->reflection().outputs) {
+      components += o.components;
+      for (uint32_t k = o.location * 4 + o.component, e = k + o.slots; k < e && k < raster::kMaxVaryingComponents; ++k)
         gs.output_mask[k / 32] |= 1u << (k % 32);
-      }
+    }
     if (uint64_t(components) * g.max_vertices > abi::kMaxGeometryTotalOutputComponents)
       MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: geometry OutputVertices %u x %u output components is over %u", kWhere,
                   g.max_vertices, components, abi::kMaxGeometryTotalOutputComponents);

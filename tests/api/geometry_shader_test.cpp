@@ -55,7 +55,6 @@ class GeometryShader : public VkTest {
   GeometryShader() {
     f2_.features.geometryShader = VK_TRUE;
     f2_.features.pipelineStatisticsQuery = VK_TRUE;
-    f2_.features.shaderTessellationAndGeometryPointSize = VK_TRUE;
     f2_.pNext = &f13_;
     f13_.dynamicRendering = VK_TRUE;
     device_features_chain_ = &f2_;
@@ -426,11 +425,14 @@ TEST_F(GeometryShaderBadInput, TotalOutputComponentsOverTheLimit) {
   VkPhysicalDeviceProperties props;
   vkGetPhysicalDeviceProperties(physical_, &props);
   EXPECT_EQ(props.limits.maxGeometryTotalOutputComponents, 1024u);
-  // 129 vertices x 8 components; 128 x 8 is the limit itself.
+  // Mosaic counts the Location variables' components (9 here), not the
+  // built-ins: 114 x 9 is over 1024, 113 x 9 is not.
   VkPipeline p = pipeline("geom_total_components.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST, VK_CULL_MODE_NONE, false,
-                          false, 129);
+                          false, 114);
   EXPECT_NE(result_, VK_SUCCESS);
   EXPECT_EQ(p, VK_NULL_HANDLE);
+  p = pipeline("geom_total_components.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST, VK_CULL_MODE_NONE, false, false, 113);
+  EXPECT_EQ(result_, VK_SUCCESS);
   // geom_quad.geom's 4 components: 256 vertices fit, 257 do not.
   p = pipeline("geom_quad.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST, VK_CULL_MODE_NONE, false, false, 257);
   EXPECT_NE(result_, VK_SUCCESS);
@@ -451,22 +453,30 @@ TEST_F(GeometryShader, ThousandTwentyFourOutputVertices) {
   Image want(size_t(kSize) * kSize);
   for (int i = 0; i < 1024; ++i) want[size_t(i)] = Rgba{uint8_t((i * 7) % 251 + 1), 255, 0, 255};
   uint64_t stats[3] = {};
-  expect_image(draw(pipeline("geom_1024_points.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST), {at(0, 0)}, Push{}, {}, stats), want);
+  VkPipeline p = pipeline("geom_1024_points.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST, VK_CULL_MODE_NONE, false, false, 1024);
+  expect_image(draw(p, {at(0, 0)}, Push{}, {}, stats), want);
   EXPECT_EQ(stats[0], 1u);
   EXPECT_EQ(stats[1], 1024u);
 }
 
 TEST_F(GeometryShader, TotalOutputComponentsAtTheLimit) {
-  // 128 vertices of two vec4s: the first four rows, the rest untouched.
+  // 64 vertices of two vec4s and a float: the first two rows, the rest untouched.
   fs_ = module("geom_two_vec4.frag");
   Image want(size_t(kSize) * kSize, Rgba{0, 0, 0, 0});
-  for (int i = 0; i < 128; ++i) want[size_t(i)] = Rgba{uint8_t(i), uint8_t(127 - i), unorm8(0.75), 255};
-  // Two input points: two lanes' vertex lists of 128 vertices (the second's points lie on the first's).
+  for (int i = 0; i < 64; ++i) want[size_t(i)] = Rgba{uint8_t(i), uint8_t(127 - i), unorm8(0.875), 255};
+  // Two input points: two lanes' vertex lists (the second's points lie on the first's).
   expect_image(draw(pipeline("geom_total_components.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST), {at(0, 0), at(1, 1)}),
                want);
 }
 
-TEST_F(GeometryShader, PointSizesOfTheGeometryStage) {
+// With shaderTessellationAndGeometryPointSize enabled a points stage must write
+// gl_PointSize (VUID-VkGraphicsPipelineCreateInfo-Geometry-07725), so only here.
+class GeometryShaderPointSize : public GeometryShader {
+ protected:
+  GeometryShaderPointSize() { f2_.features.shaderTessellationAndGeometryPointSize = VK_TRUE; }
+};
+
+TEST_F(GeometryShaderPointSize, PointSizesOfTheGeometryStage) {
   // Sizes 1, 3, 8 (by primitive id): odd sizes centred on a pixel centre, the
   // even one on a pixel corner, so every square's edges lie on pixel edges.
   std::vector<Vertex> v = {at(10.5f, 6.5f, 1.0f), at(20.5f, 8.5f, 0.0f, 1.0f), at(12, 22, 0.0f, 0.0f, 1.0f),

@@ -225,11 +225,10 @@ VkPipeline GraphicsTest::make_pipeline(VkSampleCountFlagBits samples, uint32_t c
   ri.pColorAttachmentFormats = &color_format;
   ri.depthAttachmentFormat = VK_FORMAT_D32_SFLOAT;
   VkGraphicsPipelineCreateInfo gp{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &ri};
-  gp.stageCount = uint32_t(stages.size());
-  gp.pStages = stages.data();
+  gp.stageCount = 2;
+  gp.pStages = stages;
   gp.pVertexInputState = &vi;
   gp.pInputAssemblyState = &ia;
-  gp.pTessellationState = tess ? &ts : nullptr;
   gp.pViewportState = &vp;
   gp.pRasterizationState = &rs;
   gp.pMultisampleState = &ms;

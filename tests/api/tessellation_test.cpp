@@ -89,7 +89,6 @@ class Tessellation : public VkTest {
     f2_.features.tessellationShader = VK_TRUE;
     f2_.features.geometryShader = VK_TRUE;
     f2_.features.pipelineStatisticsQuery = VK_TRUE;
-    f2_.features.shaderTessellationAndGeometryPointSize = VK_TRUE;
     f2_.pNext = &f13_;
     f13_.dynamicRendering = VK_TRUE;
     device_features_chain_ = &f2_;
@@ -619,7 +618,14 @@ TEST_F(Tessellation, IsolinesInPointMode) {
   EXPECT_EQ(stats[2], 15u);  // one point per domain point
 }
 
-TEST_F(Tessellation, PointSizesInPointMode) {
+// With shaderTessellationAndGeometryPointSize enabled a point-mode evaluation
+// stage must write gl_PointSize (VUID-VkGraphicsPipelineCreateInfo-TessellationEvaluation-07723).
+class TessellationPointSize : public Tessellation {
+ protected:
+  TessellationPointSize() { f2_.features.shaderTessellationAndGeometryPointSize = VK_TRUE; }
+};
+
+TEST_F(TessellationPointSize, PointSizesInPointMode) {
   // Sizes 1, 3, 8: odd ones centred on pixel centres, the even one on a pixel
   // corner, so the squares' edges lie on pixel edges.
   Options o;
