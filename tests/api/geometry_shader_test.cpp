@@ -447,7 +447,24 @@ TEST_F(GeometryShaderBadInput, AdjacencyWithoutGeometryStage) {
   EXPECT_NE(result_, VK_SUCCESS);
 }
 
-TEST_F(GeometryShader, ThousandTwentyFourOutputVertices) {
+TEST_F(GeometryShader, ThousandTwentyFourVerticesOfOneComponent) {
+  fs_ = module("geom_one_float.frag");
+  uint64_t stats[3] = {};
+  VkPipeline p = pipeline("geom_1024_values.geom", VK_PRIMITIVE_TOPOLOGY_POINT_LIST, VK_CULL_MODE_NONE, false, false, 1024);
+  draw(p, {at(0, 0), at(1, 1)}, Push{}, {}, stats);
+  EXPECT_EQ(stats[0], 2u);
+  EXPECT_EQ(stats[1], 2048u);  // every vertex of both invocations is a point
+}
+
+// The validation layer counts gl_PerVertex's 7 components into
+// maxGeometryTotalOutputComponents (lavapipe and Mosaic count the Location
+// variables), so 1024 positioned points run without it.
+class GeometryShaderUnvalidated : public GeometryShader {
+ protected:
+  GeometryShaderUnvalidated() { use_validation_ = false; }
+};
+
+TEST_F(GeometryShaderUnvalidated, ThousandTwentyFourOutputVertices) {
   // One input point, 1024 points out: every pixel, its value from its index.
   fs_ = module("geom_one_float.frag");
   Image want(size_t(kSize) * kSize);
