@@ -102,8 +102,7 @@ TEST_F(VkTest, ReportedFeaturesMatchImplementation) {
   EXPECT_TRUE(f13.privateData);
   EXPECT_TRUE(f2.features.geometryShader);  // api_geometry_shader_test
   EXPECT_TRUE(f2.features.tessellationShader);  // api_tessellation_test
-  // Not implemented yet, so not reported.
-  EXPECT_FALSE(f2.features.shaderTessellationAndGeometryPointSize);
+  EXPECT_TRUE(f2.features.shaderTessellationAndGeometryPointSize);  // api_geometry_shader_test, api_tessellation_test
   EXPECT_TRUE(f2.features.fillModeNonSolid);
   EXPECT_TRUE(f13.dynamicRendering);
   EXPECT_TRUE(f2.features.shaderCullDistance);  // raster_ext_test CullDistance
