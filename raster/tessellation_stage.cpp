@@ -89,7 +89,9 @@ void run_tessellation_stage(PassState& pass, const DrawContext& ctx, const uint3
   // What the evaluation stage writes: the varyings, or a geometry stage's inputs.
   const uint32_t evc = geometry ? std::min(ts.evaluation_output_count, kMaxVaryingComponents) : ctx.varying_count;
   const bool clipd = geometry ? ts.evaluation_writes_clip_distance : s.interface.writes_clip_distance;
-  const bool psized = geometry ? ts.evaluation_writes_point_size : s.interface.writes_point_size && ts.mode.point_mode;
+  // gl_PointSize of point-mode points and polygon-mode points (shaderTessellationAndGeometryPointSize).
+  const bool psized = geometry ? ts.evaluation_writes_point_size
+                               : s.interface.writes_point_size && (ts.mode.point_mode || s.polygon_mode == PolygonMode::Point);
   // gl_Layer and gl_ViewportIndex (shaderOutputLayer, shaderOutputViewportIndex)
   // when the evaluation stage is the last one: the provoking vertex's.
   const bool layered = !geometry && s.interface.writes_layer;
@@ -219,6 +221,7 @@ void run_tessellation_stage(PassState& pass, const DrawContext& ctx, const uint3
           in.pos[k] = pos + size_t(ix[k]) * 4;
           in.var[k] = var + size_t(ix[k]) * evc;
           in.clip[k] = clip_of(ix[k]);
+          if (d.psize) in.point_size[k] = d.psize[ix[k]];
         }
         in.provoking = prov;
         process_triangle(ctx, in, sink);
