@@ -208,8 +208,6 @@ VkResult link(const VkGraphicsPipelineCreateInfo& ci, bool vertex_compiled, Pipe
   if (!(p->dynamic_mask & kDynTopology)) {
     if (tess != (topo == raster::Topology::PatchList))
       MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: tessellation stages need the patch list topology and the reverse", kWhere);
-    if (!p->geometry && topo > raster::Topology::TriangleFan && topo != raster::Topology::PatchList)
-      MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: an adjacency topology without a geometry shader", kWhere);
   }
   if (tess) {
     if (VkResult r = link_tessellation(*p->tess_control, *p->tess_evaluation, p->state.tessellation)) return r;

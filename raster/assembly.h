@@ -113,6 +113,21 @@ inline bool primitive_at(Topology topo, bool last_provoking, uint32_t k, uint32_
   return false;
 }
 
+// Without a geometry stage an adjacency primitive is drawn as its main line
+// (v1, v2) or triangle (v0, v2, v4); the adjacent vertices are only a geometry
+// shader's inputs. Compacts `slots` (one per pos) the same way.
+inline AssembledPrim main_primitive(const AssembledPrim& a, uint32_t* slots) {
+  AssembledPrim m{};
+  const uint32_t step = a.count == 4 ? 1 : 2, first = a.count == 4 ? 1 : 0;
+  m.count = a.count == 4 ? 2 : 3;
+  for (uint32_t i = 0; i < m.count; ++i) {
+    m.pos[i] = a.pos[first + i * step];
+    slots[i] = slots[first + i * step];
+  }
+  m.provoking = uint8_t((a.provoking - first) / step);
+  return m;
+}
+
 // Calls emit(prim) for every primitive completed by a position in [p0, p1),
 // given the position where the current restart segment starts (<= p0). A
 // triangle strip with adjacency looks up to two positions past p1 (the

@@ -91,13 +91,14 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
       patch_slots[k] = cache.lookup_or_add(id, vcount, ids);
     }
   } else {
+    const bool main_only = !s.geometry.entry.run_simd_group;
     assemble(s.topology, s.provoking_vertex_last, c, restart, seg, p0, p1, [&](const AssembledPrim& p) {
-      prims[prim_count] = p;
+      uint32_t* slots = prim_slots + size_t(prim_count) * kMaxPrimVertices;
       for (uint32_t i = 0; i < p.count; ++i) {
         uint32_t id = indexed ? read_index(c, p.pos[i]) : c.first + p.pos[i];
-        prim_slots[prim_count * kMaxPrimVertices + i] = cache.lookup_or_add(id, vcount, ids);
+        slots[i] = cache.lookup_or_add(id, vcount, ids);
       }
-      ++prim_count;
+      prims[prim_count++] = main_only && p.count > 3 ? main_primitive(p, slots) : p;
     });
   }
   if (prim_count == 0) return;

@@ -205,11 +205,10 @@ void Renderer::draw(const DrawState& state, const DrawCall& call) {
   Impl& m = *impl_;
   PassState& p = m.pass;
   if (!m.active || call.count == 0 || call.instance_count == 0) return;
-  // Adjacency topologies exist only for a geometry stage, patches only and
-  // always with tessellation (anything else: invalid usage, nothing drawn).
+  // Patches only and always with tessellation (anything else: invalid usage,
+  // nothing drawn). Adjacency topologies without a geometry stage draw their
+  // main primitives (raster/front_end.cpp).
   const bool tess = state.tessellation.control.run_simd_group && state.tessellation.evaluation.run_simd_group;
-  if (state.topology > Topology::TriangleFan && state.topology != Topology::PatchList && !state.geometry.entry.run_simd_group)
-    return;
   if (tess != (state.topology == Topology::PatchList)) return;
   if (tess && (state.tessellation.patch_control_points == 0 || state.tessellation.patch_control_points > abi::kMaxPatchVertices ||
                state.tessellation.output_vertices == 0 || state.tessellation.output_vertices > abi::kMaxPatchVertices))

@@ -440,11 +440,13 @@ TEST_F(GeometryShaderBadInput, TotalOutputComponentsOverTheLimit) {
   EXPECT_EQ(result_, VK_SUCCESS);
 }
 
+// Adjacency topologies need the geometryShader feature, not a geometry stage:
+// without one the main primitives are drawn (Render.AdjacencyWithoutGeometryStage).
 TEST_F(GeometryShaderBadInput, AdjacencyWithoutGeometryStage) {
-  EXPECT_EQ(pipeline(nullptr, VK_PRIMITIVE_TOPOLOGY_LINE_LIST_WITH_ADJACENCY), VK_NULL_HANDLE);
-  EXPECT_NE(result_, VK_SUCCESS);
-  EXPECT_EQ(pipeline(nullptr, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP_WITH_ADJACENCY), VK_NULL_HANDLE);
-  EXPECT_NE(result_, VK_SUCCESS);
+  EXPECT_NE(pipeline(nullptr, VK_PRIMITIVE_TOPOLOGY_LINE_LIST_WITH_ADJACENCY), VK_NULL_HANDLE);
+  EXPECT_EQ(result_, VK_SUCCESS);
+  EXPECT_NE(pipeline(nullptr, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP_WITH_ADJACENCY), VK_NULL_HANDLE);
+  EXPECT_EQ(result_, VK_SUCCESS);
 }
 
 TEST_F(GeometryShader, ThousandTwentyFourVerticesOfOneComponent) {

@@ -164,6 +164,29 @@ TEST_F(Render, TriangleStripWithAdjacency) {
   compare("triangle-strip-adjacency", strips, {0.5, 2.0}, 1);
 }
 
+// The adjacency topologies without a geometry stage: only the main lines
+// (v1 v2 of each four) and triangles (v0 v2 v4 of each six, and the strip's
+// triangles in the spec's table) are drawn, with their provoking vertices.
+TEST_F(Render, AdjacencyWithoutGeometryStage) {
+  std::vector<Vertex> v;
+  for (uint32_t k = 0; k < 18; ++k) {
+    const uint32_t j = k / 2;
+    const float x = -0.9f + 0.2f * float(j) + (k % 2 ? 0.07f : 0.0f);
+    const float y = (j % 2 ? 0.3f : -0.3f) + (k % 2 ? 0.1f : 0.0f);
+    v.push_back({{x, y, 0.5f, 1}, {float(k * 37 % 11) / 10.0f, float(k * 53 % 7) / 6.0f, float(k * 19 % 5) / 4.0f, 1}});
+  }
+  const VkPrimitiveTopology topologies[4] = {
+      VK_PRIMITIVE_TOPOLOGY_LINE_LIST_WITH_ADJACENCY, VK_PRIMITIVE_TOPOLOGY_LINE_STRIP_WITH_ADJACENCY,
+      VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST_WITH_ADJACENCY, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP_WITH_ADJACENCY};
+  const char* names[4] = {"line-list-adjacency", "line-strip-adjacency", "triangle-list-adjacency",
+                          "triangle-strip-adjacency-no-gs"};
+  for (int t = 0; t < 4; ++t) {
+    Scene sc = color_scene(v);
+    sc.topology = topologies[t];
+    compare(names[t], sc, {0.5, 2.0}, 1);
+  }
+}
+
 // Texturing (raster/sampler.cpp) against lavapipe. Measured (Debian 12's
 // lavapipe): nearest identical; linear RMSE 0.36, max 1 step per channel;
 // trilinear ground plane RMSE 0.43, max 4 steps. Tolerances leave a little room:
