@@ -53,6 +53,7 @@ uint64_t dynamic_bit(VkDynamicState s) {
     case VK_DYNAMIC_STATE_COLOR_WRITE_MASK_EXT: return kDynColorWriteMask;
     case VK_DYNAMIC_STATE_DEPTH_CLIP_ENABLE_EXT: return kDynDepthClipEnable;
     case VK_DYNAMIC_STATE_PROVOKING_VERTEX_MODE_EXT: return kDynProvokingVertexMode;
+    case VK_DYNAMIC_STATE_LINE_RASTERIZATION_MODE_EXT: return kDynLineRasterizationMode;
     default: return 0;
   }
 }
@@ -63,7 +64,7 @@ uint64_t dynamic_part_mask(VkGraphicsPipelineLibraryFlagsEXT parts) {
                                          kDynFrontFace | kDynRasterizerDiscard | kDynDepthBiasEnable |
                                          kDynTessellationDomainOrigin | kDynDepthClampEnable | kDynPolygonMode |
                                          kDynDepthClipEnable | kDynProvokingVertexMode | kDynLineStipple |
-                                         kDynViewportCount | kDynScissorCount;
+                                         kDynViewportCount | kDynScissorCount | kDynLineRasterizationMode;
   constexpr uint64_t kFragmentShader = kDynDepthBounds | kDynStencilCompareMask | kDynStencilWriteMask |
                                        kDynStencilReference | kDynDepthTestEnable | kDynDepthWriteEnable |
                                        kDynDepthCompareOp | kDynDepthBoundsTestEnable | kDynStencilTestEnable |
@@ -92,6 +93,7 @@ void copy_dynamic(uint64_t m, const raster::DrawState& f, raster::DrawState& t) 
   if (m & kDynViewportCount) t.viewport_count = f.viewport_count;
   if (m & kDynScissorCount) t.scissor_count = f.scissor_count;
   if (m & kDynLineWidth) t.line.width = f.line.width;
+  if (m & kDynLineRasterizationMode) t.line.mode = f.line.mode;
   if (m & kDynLineStipple) {
     t.line.stipple_factor = f.line.stipple_factor;
     t.line.stipple_pattern = f.line.stipple_pattern;
@@ -170,6 +172,15 @@ void extended_dynamic_state3_features(VkPhysicalDeviceExtendedDynamicState3Featu
   f.extendedDynamicState3ColorWriteMask = VK_TRUE;
   f.extendedDynamicState3DepthClipEnable = VK_TRUE;
   f.extendedDynamicState3ProvokingVertexMode = VK_TRUE;
+  f.extendedDynamicState3LineRasterizationMode = VK_TRUE;
+}
+
+raster::LineMode line_mode(VkLineRasterizationModeEXT m) {
+  switch (m) {
+    case VK_LINE_RASTERIZATION_MODE_RECTANGULAR_EXT: return raster::LineMode::Rectangular;
+    case VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT: return raster::LineMode::Bresenham;
+    default: return raster::LineMode::Default;
+  }
 }
 
 }  // namespace mosaic
@@ -326,6 +337,9 @@ VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetDepthClampEnableEXT(VkCommandBuffer cb, 
 VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetPolygonModeEXT(VkCommandBuffer cb, VkPolygonMode m) {
   if (m > VK_POLYGON_MODE_POINT) return;  // FILL_RECTANGLE_NV is not supported
   record_set(cb, [m](raster::DrawState& s) { s.polygon_mode = raster::PolygonMode(m); });
+}
+VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetLineRasterizationModeEXT(VkCommandBuffer cb, VkLineRasterizationModeEXT m) {
+  record_set(cb, [m](raster::DrawState& s) { s.line.mode = line_mode(m); });
 }
 VKAPI_ATTR void VKAPI_CALL mosaic_CmdSetRasterizationSamplesEXT(VkCommandBuffer cb, VkSampleCountFlagBits n) {
   record_set(cb, [n](raster::DrawState& s) { s.rasterization_samples = uint32_t(n); });

@@ -51,12 +51,17 @@ enum DynamicBit : uint64_t {
   // VK_EXT_line_rasterization.
   kDynLineStipple = 1ull << 35,
   kDynViewportCount = 1ull << 36,  // VIEWPORT_WITH_COUNT: the count besides the viewports (kDynViewport)
-  kDynScissorCount = 1ull << 37,  // SCISSOR_WITH_COUNT: the count besides the scissors (kDynScissor)
+  kDynScissorCount = 1ull << 37,
+  kDynLineRasterizationMode = 1ull << 38,  // VK_EXT_extended_dynamic_state3 with VK_EXT_line_rasterization  // SCISSOR_WITH_COUNT: the count besides the scissors (kDynScissor)
 };
-inline constexpr uint64_t kDynLast = kDynScissorCount;
+inline constexpr uint64_t kDynLast = kDynLineRasterizationMode;
 
 // VkPhysicalDeviceExtendedDynamicState3FeaturesEXT with the states above on.
 void extended_dynamic_state3_features(VkPhysicalDeviceExtendedDynamicState3FeaturesEXT& f);
+
+// The rasterizer's line mode of a VkLineRasterizationModeEXT (smooth lines,
+// which are not reported, as the default ones).
+raster::LineMode line_mode(VkLineRasterizationModeEXT m);
 
 // The bits of a VkDynamicState, or 0 for one Mosaic does not support.
 uint64_t dynamic_bit(VkDynamicState s);

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 
+#include "icd/dynamic_state.h"
 #include "icd/object.h"
 #include "icd/physical_device.h"
 
@@ -116,11 +117,7 @@ VkResult fill_pre_rasterization(const VkGraphicsPipelineCreateInfo& ci, const De
     // VK_EXT_line_rasterization: absent means the default (non-strict) lines.
     if (auto* ls = find_in_chain<VkPipelineRasterizationLineStateCreateInfoEXT>(
             rs->pNext, VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_LINE_STATE_CREATE_INFO_EXT)) {
-      switch (ls->lineRasterizationMode) {
-        case VK_LINE_RASTERIZATION_MODE_RECTANGULAR_EXT: s.line.mode = raster::LineMode::Rectangular; break;
-        case VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT: s.line.mode = raster::LineMode::Bresenham; break;
-        default: s.line.mode = raster::LineMode::Default; break;
-      }
+      s.line.mode = line_mode(ls->lineRasterizationMode);
       s.line.stipple_factor = ls->lineStippleFactor;
       s.line.stipple_pattern = ls->lineStipplePattern;
     }

@@ -87,7 +87,6 @@ UNREPORTED_COMMANDS = {
     "vkCmdSetExtraPrimitiveOverestimationSizeEXT",
     "vkCmdSetSampleLocationsEnableEXT",
     "vkCmdSetColorBlendAdvancedEXT",
-    "vkCmdSetLineRasterizationModeEXT",
     "vkCmdSetLineStippleEnableEXT",
     "vkCmdSetDepthClipNegativeOneToOneEXT",
     "vkCmdSetViewportWScalingEnableNV",

@@ -25,12 +25,11 @@ TEST_F(ExtendedDynamicState3, ReportedFeaturesCommandsAndProperty) {
               f.extendedDynamicState3AlphaToOneEnable && f.extendedDynamicState3LogicOpEnable &&
               f.extendedDynamicState3ColorBlendEnable && f.extendedDynamicState3ColorBlendEquation &&
               f.extendedDynamicState3ColorWriteMask && f.extendedDynamicState3DepthClipEnable &&
-              f.extendedDynamicState3ProvokingVertexMode);
+              f.extendedDynamicState3ProvokingVertexMode && f.extendedDynamicState3LineRasterizationMode);
   EXPECT_FALSE(
       f.extendedDynamicState3RasterizationStream || f.extendedDynamicState3ConservativeRasterizationMode ||
       f.extendedDynamicState3ExtraPrimitiveOverestimationSize || f.extendedDynamicState3SampleLocationsEnable ||
-      f.extendedDynamicState3ColorBlendAdvanced || f.extendedDynamicState3LineRasterizationMode ||
-      f.extendedDynamicState3LineStippleEnable || f.extendedDynamicState3DepthClipNegativeOneToOne ||
+      f.extendedDynamicState3ColorBlendAdvanced || f.extendedDynamicState3LineStippleEnable || f.extendedDynamicState3DepthClipNegativeOneToOne ||
       f.extendedDynamicState3ViewportWScalingEnable || f.extendedDynamicState3ViewportSwizzle ||
       f.extendedDynamicState3CoverageToColorEnable || f.extendedDynamicState3CoverageToColorLocation ||
       f.extendedDynamicState3CoverageModulationMode || f.extendedDynamicState3CoverageModulationTableEnable ||
@@ -46,7 +45,8 @@ TEST_F(ExtendedDynamicState3, ReportedFeaturesCommandsAndProperty) {
                            "vkCmdSetPolygonModeEXT", "vkCmdSetRasterizationSamplesEXT", "vkCmdSetSampleMaskEXT",
                            "vkCmdSetAlphaToCoverageEnableEXT", "vkCmdSetAlphaToOneEnableEXT",
                            "vkCmdSetLogicOpEnableEXT", "vkCmdSetColorBlendEnableEXT", "vkCmdSetColorBlendEquationEXT",
-                           "vkCmdSetColorWriteMaskEXT", "vkCmdSetDepthClipEnableEXT", "vkCmdSetProvokingVertexModeEXT"})
+                           "vkCmdSetColorWriteMaskEXT", "vkCmdSetDepthClipEnableEXT", "vkCmdSetProvokingVertexModeEXT",
+                           "vkCmdSetLineRasterizationModeEXT"})
     EXPECT_NE(vkGetDeviceProcAddr(device_, name), nullptr) << name;
 }
 
@@ -320,6 +320,60 @@ TEST_F(ExtendedDynamicState3, PolygonMode) {
         return kClearRgba;
       },
       "FILL then POINT");
+}
+
+// Line rasterization mode (with VK_EXT_line_rasterization): a segment of slope
+// about 1/2 is one pixel per column in Bresenham mode (the diamond-exit rule)
+// and sometimes two in rectangular mode (a band one pixel wide). Dynamic gives
+// each static pipeline's image, and the mode switches between two draws.
+TEST_F(ExtendedDynamicState3, LineRasterizationMode) {
+  VkPipelineRasterizationLineStateCreateInfoEXT bres{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_LINE_STATE_CREATE_INFO_EXT};
+  bres.lineRasterizationMode = VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT;
+  VkPipelineRasterizationLineStateCreateInfoEXT rect = bres;
+  rect.lineRasterizationMode = VK_LINE_RASTERIZATION_MODE_RECTANGULAR_EXT;
+  Spec sb;
+  sb.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+  sb.rasterization_next = &bres;
+  Spec sr = sb;
+  sr.rasterization_next = &rect;
+  Spec dy = sr;  // rectangular, ignored
+  dy.dynamic = {VK_DYNAMIC_STATE_LINE_RASTERIZATION_MODE_EXT};
+  VkPipeline pb = pipeline(sb), pr = pipeline(sr), pd = pipeline(dy);
+  const std::vector<FlatVertex> upper = {vert(2.3f, 3.1f, 200), vert(29.6f, 17.4f, 200)};
+  const std::vector<FlatVertex> lower = {vert(2.3f, 15.1f, 100), vert(29.6f, 29.4f, 100)};
+  auto b = same_as_static(pb, pd, VK_SAMPLE_COUNT_1_BIT, kClear, upper, [&](VkCommandBuffer cb) {
+    CmdSetLineRasterizationModeEXT(cb, VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT);
+  });
+  auto r = same_as_static(pr, pd, VK_SAMPLE_COUNT_1_BIT, kClear, lower, [&](VkCommandBuffer cb) {
+    CmdSetLineRasterizationModeEXT(cb, VK_LINE_RASTERIZATION_MODE_RECTANGULAR_EXT);
+  });
+  int two = 0;
+  for (int x = 4; x < 28; ++x) {
+    int nb = 0, nr = 0;
+    for (int y = 0; y < int(kSize); ++y) {
+      nb += b[size_t(y) * kSize + x] == rgba(200, 255, 0, 255);
+      nr += r[size_t(y) * kSize + x] == rgba(100, 255, 0, 255);
+    }
+    EXPECT_EQ(nb, 1) << "Bresenham column " << x;
+    EXPECT_GE(nr, 1) << "rectangular column " << x;
+    two += nr == 2;
+  }
+  EXPECT_GT(two, 0) << "rectangular lines are a band, not one pixel per column";
+  // Both modes in one command buffer, the mode set between the draws.
+  auto both = render(VK_SAMPLE_COUNT_1_BIT, kClear, [&](VkCommandBuffer cb) {
+    CmdSetLineRasterizationModeEXT(cb, VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT);
+    vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pd);
+    draw(cb, upper);
+    CmdSetLineRasterizationModeEXT(cb, VK_LINE_RASTERIZATION_MODE_RECTANGULAR_EXT);
+    draw(cb, lower);
+  });
+  expect_pixels(
+      both,
+      [&](int x, int y) {
+        const uint32_t lo = r[size_t(y) * kSize + x];
+        return lo != kClearRgba ? lo : b[size_t(y) * kSize + x];
+      },
+      "Bresenham then rectangular");
 }
 
 // A rectangle at z = 1.5, beyond the far plane: clipped without depth clamp,

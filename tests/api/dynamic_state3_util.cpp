@@ -8,7 +8,7 @@ namespace mosaic_test::eds3 {
 ExtendedDynamicState3::ExtendedDynamicState3() {
   device_extensions_ = {VK_EXT_EXTENDED_DYNAMIC_STATE_3_EXTENSION_NAME, VK_EXT_DEPTH_CLIP_ENABLE_EXTENSION_NAME,
                         VK_EXT_PROVOKING_VERTEX_EXTENSION_NAME, VK_KHR_PIPELINE_LIBRARY_EXTENSION_NAME,
-                        VK_EXT_GRAPHICS_PIPELINE_LIBRARY_EXTENSION_NAME};
+                        VK_EXT_GRAPHICS_PIPELINE_LIBRARY_EXTENSION_NAME, VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME};
   features2_.pNext = &features13_;
   features13_.dynamicRendering = VK_TRUE;
   features13_.synchronization2 = VK_TRUE;
@@ -19,6 +19,9 @@ ExtendedDynamicState3::ExtendedDynamicState3() {
   provoking_.provokingVertexLast = VK_TRUE;
   provoking_.pNext = &gpl_;
   gpl_.graphicsPipelineLibrary = VK_TRUE;
+  gpl_.pNext = &lines_;
+  lines_.rectangularLines = VK_TRUE;
+  lines_.bresenhamLines = VK_TRUE;
   eds3_.extendedDynamicState3TessellationDomainOrigin = VK_TRUE;
   eds3_.extendedDynamicState3DepthClampEnable = VK_TRUE;
   eds3_.extendedDynamicState3PolygonMode = VK_TRUE;
@@ -32,6 +35,7 @@ ExtendedDynamicState3::ExtendedDynamicState3() {
   eds3_.extendedDynamicState3ColorWriteMask = VK_TRUE;
   eds3_.extendedDynamicState3DepthClipEnable = VK_TRUE;
   eds3_.extendedDynamicState3ProvokingVertexMode = VK_TRUE;
+  eds3_.extendedDynamicState3LineRasterizationMode = VK_TRUE;
   features2_.features.depthClamp = VK_TRUE;
   features2_.features.fillModeNonSolid = VK_TRUE;
   features2_.features.alphaToOne = VK_TRUE;

@@ -65,7 +65,7 @@ inline bool inside(int x, int y, int x0, int y0, int x1, int y1) { return x >= x
   X(CmdSetDepthClampEnableEXT) X(CmdSetPolygonModeEXT) X(CmdSetRasterizationSamplesEXT) X(CmdSetSampleMaskEXT) \
       X(CmdSetAlphaToCoverageEnableEXT) X(CmdSetAlphaToOneEnableEXT) X(CmdSetLogicOpEnableEXT)                 \
           X(CmdSetColorBlendEnableEXT) X(CmdSetColorBlendEquationEXT) X(CmdSetColorWriteMaskEXT)               \
-              X(CmdSetDepthClipEnableEXT) X(CmdSetProvokingVertexModeEXT)
+              X(CmdSetDepthClipEnableEXT) X(CmdSetProvokingVertexModeEXT) X(CmdSetLineRasterizationModeEXT)
 
 class ExtendedDynamicState3 : public VkTest {
  protected:
@@ -110,6 +110,8 @@ class ExtendedDynamicState3 : public VkTest {
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_FEATURES_EXT};
   VkPhysicalDeviceGraphicsPipelineLibraryFeaturesEXT gpl_{
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_GRAPHICS_PIPELINE_LIBRARY_FEATURES_EXT};
+  VkPhysicalDeviceLineRasterizationFeaturesEXT lines_{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_LINE_RASTERIZATION_FEATURES_EXT};
 #define MOSAIC_MEMBER(name) PFN_vk##name name = nullptr;
   MOSAIC_EDS3_COMMANDS(MOSAIC_MEMBER)
 #undef MOSAIC_MEMBER
