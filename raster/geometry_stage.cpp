@@ -13,20 +13,33 @@
 namespace mosaic::raster::detail {
 namespace {
 
-const uint32_t kZeroLanes[abi::kMaxSimdWidth] = {};
-
 Topology strip_topology(GeometryStrip s) {
   return s == GeometryStrip::Points ? Topology::PointList
          : s == GeometryStrip::LineStrip ? Topology::LineStrip : Topology::TriangleStrip;
 }
 
-// The vertex-stage output slots a geometry stage can read, and where they are.
-struct InputSlot {
-  uint32_t slot;
-  const uint32_t* soa;  // [vertex] of this slot
-};
-
 }  // namespace
+
+StageInputs stage_inputs(const VertexOutputs& vo, uint32_t vertices, uint32_t width, uint32_t table_slots, Arena& scratch) {
+  static const uint32_t kZeros[abi::kMaxSimdWidth > abi::kMaxPatchVertices ? abi::kMaxSimdWidth : abi::kMaxPatchVertices] = {};
+  StageInputs in;
+  in.used = scratch.alloc_array<StageInputs::Slot>(vo.count + 4 + 1 + kMaxClipDistances);
+  in.count = 0;
+  for (uint32_t k = 0; k < vo.count; ++k) in.used[in.count++] = {k, vo.var + size_t(k) * vo.cap};
+  for (uint32_t k = 0; k < 4; ++k)
+    in.used[in.count++] = {abi::kSlotPosition + k, reinterpret_cast<const uint32_t*>(vo.pos + size_t(k) * vo.cap)};
+  if (vo.point_size) in.used[in.count++] = {abi::kSlotPointSize, reinterpret_cast<const uint32_t*>(vo.point_size)};
+  if (vo.clip)
+    for (uint32_t k = 0; k < kMaxClipDistances; ++k)
+      in.used[in.count++] = {abi::kSlotClipDistance + k, reinterpret_cast<const uint32_t*>(vo.clip + size_t(k) * vo.cap)};
+  in.width = width;
+  in.lanes = scratch.alloc_array<uint32_t>(size_t(vertices) * in.count * width);
+  in.table = scratch.alloc_array<const uint32_t*>(table_slots);
+  for (uint32_t k = 0; k < table_slots; ++k) in.table[k] = kZeros;
+  for (uint32_t v = 0; v < vertices; ++v)
+    for (uint32_t j = 0; j < in.count; ++j) in.table[v * abi::kSlotCount + in.used[j].slot] = in.at(v, j);
+  return in;
+}
 
 void run_geometry_stage(PassState& pass, const DrawContext& ctx, const AssembledPrim* prims, const uint32_t* prim_slots,
                         uint32_t prim_count, uint32_t first_primitive, const VertexOutputs& vo, Arena& scratch,
@@ -39,20 +52,7 @@ void run_geometry_stage(PassState& pass, const DrawContext& ctx, const Assembled
   const uint32_t maxv = std::max(gs.max_vertices, 1u);
 
   // Inputs: slot tables per vertex, pointing at gathered lanes (zeros elsewhere).
-  InputSlot* used = scratch.alloc_array<InputSlot>(vo.count + 4 + 1 + kMaxClipDistances);
-  uint32_t nused = 0;
-  for (uint32_t k = 0; k < vo.count; ++k) used[nused++] = {k, vo.var + size_t(k) * vo.cap};
-  for (uint32_t k = 0; k < 4; ++k)
-    used[nused++] = {abi::kSlotPosition + k, reinterpret_cast<const uint32_t*>(vo.pos + size_t(k) * vo.cap)};
-  if (vo.point_size) used[nused++] = {abi::kSlotPointSize, reinterpret_cast<const uint32_t*>(vo.point_size)};
-  if (vo.clip)
-    for (uint32_t k = 0; k < kMaxClipDistances; ++k)
-      used[nused++] = {abi::kSlotClipDistance + k, reinterpret_cast<const uint32_t*>(vo.clip + size_t(k) * vo.cap)};
-  uint32_t* gin = scratch.alloc_array<uint32_t>(size_t(nv) * nused * W);
-  auto** in_tab = scratch.alloc_array<const uint32_t*>(abi::kGeometryInputSlots);
-  for (uint32_t k = 0; k < abi::kGeometryInputSlots; ++k) in_tab[k] = kZeroLanes;
-  for (uint32_t v = 0; v < nv; ++v)
-    for (uint32_t j = 0; j < nused; ++j) in_tab[v * abi::kSlotCount + used[j].slot] = gin + (size_t(v) * nused + j) * W;
+  const StageInputs in = stage_inputs(vo, nv, W, abi::kGeometryInputSlots, scratch);
 
   // Outputs: a lane array per slot; EmitVertex copies the declared user
   // slots (GeometryState::output_mask), the position, the clip distances, the
@@ -106,7 +106,7 @@ void run_geometry_stage(PassState& pass, const DrawContext& ctx, const Assembled
       for (uint32_t v = 0; v < nv; ++v) {
         // Fewer vertices than the shader declares (a mismatched topology) read vertex 0.
         const uint32_t vx = prim_slots[size_t(p) * kMaxPrimVertices + (v < prims[p].count ? v : 0)];
-        for (uint32_t j = 0; j < nused; ++j) gin[(size_t(v) * nused + j) * W + l] = used[j].soa[vx];
+        for (uint32_t j = 0; j < in.count; ++j) in.at(v, j)[l] = in.used[j].soa[vx];
       }
     }
     for (uint32_t l = n; l < W; ++l) prim_id[l] = inv_id[l] = 0;
@@ -115,7 +115,7 @@ void run_geometry_stage(PassState& pass, const DrawContext& ctx, const Assembled
     abi::SimdGroup grp;
     grp.lane_count = W;
     grp.exec_mask = n >= 32 ? ~0u : (1u << n) - 1;
-    grp.inputs = in_tab;
+    grp.inputs = in.table;
     grp.outputs = out_tab;
     grp.primitive_id = prim_id;
     grp.invocation_id = inv_id;

@@ -113,6 +113,24 @@ struct VertexOutputs {
   const float* point_size;  // cap, or null
   uint32_t cap;
 };
+// The previous stage's outputs as a later stage's per-vertex inputs (geometry
+// and tessellation control stages): each written slot of each of `vertices`
+// input vertices gets `width` lanes the caller fills, and `table` is the slot
+// table the shader reads (vertex * abi::kSlotCount + slot; unwritten: zeros).
+struct StageInputs {
+  struct Slot {
+    uint32_t slot;
+    const uint32_t* soa;  // [vertex] of this slot
+  };
+  Slot* used;
+  uint32_t count;
+  uint32_t width;
+  uint32_t* lanes;  // [vertex][used slot][lane]
+  const uint32_t** table;
+  uint32_t* at(uint32_t v, uint32_t j) const { return lanes + (size_t(v) * count + j) * width; }
+};
+// `table_slots` entries (at least vertices * abi::kSlotCount), width <= abi::kMaxPatchVertices (geometry_stage.cpp).
+StageInputs stage_inputs(const VertexOutputs& vo, uint32_t vertices, uint32_t width, uint32_t table_slots, Arena& scratch);
 struct AssembledPrim;
 // Runs the geometry stage over a task's input primitives (prim_slots:
 // kMaxPrimVertices vertex slots each) and clips, sets up and bins the points,

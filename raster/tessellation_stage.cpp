@@ -57,24 +57,7 @@ void run_tessellation_stage(PassState& pass, const DrawContext& ctx, const uint3
 
   // Control inputs: per-vertex slot tables (as the geometry stage's), every
   // lane of the patch reading the same values.
-  struct InputSlot {
-    uint32_t slot;
-    const uint32_t* soa;
-  };
-  InputSlot* used = scratch.alloc_array<InputSlot>(vo.count + 4 + 1 + kMaxClipDistances);
-  uint32_t nused = 0;
-  for (uint32_t k = 0; k < vo.count; ++k) used[nused++] = {k, vo.var + size_t(k) * vo.cap};
-  for (uint32_t k = 0; k < 4; ++k)
-    used[nused++] = {abi::kSlotPosition + k, reinterpret_cast<const uint32_t*>(vo.pos + size_t(k) * vo.cap)};
-  if (vo.point_size) used[nused++] = {abi::kSlotPointSize, reinterpret_cast<const uint32_t*>(vo.point_size)};
-  if (vo.clip)
-    for (uint32_t k = 0; k < kMaxClipDistances; ++k)
-      used[nused++] = {abi::kSlotClipDistance + k, reinterpret_cast<const uint32_t*>(vo.clip + size_t(k) * vo.cap)};
-  uint32_t* cin = scratch.alloc_array<uint32_t>(size_t(N) * nused * lanes);
-  auto** cin_tab = scratch.alloc_array<const uint32_t*>(abi::kTessInputSlots);
-  for (uint32_t k = 0; k < abi::kTessInputSlots; ++k) cin_tab[k] = kZeroLanes;
-  for (uint32_t v = 0; v < N; ++v)
-    for (uint32_t j = 0; j < nused; ++j) cin_tab[v * abi::kSlotCount + used[j].slot] = cin + (size_t(v) * nused + j) * lanes;
+  const StageInputs cin = stage_inputs(vo, N, lanes, abi::kTessInputSlots, scratch);
   // Neither stage writes Output-space slots but the evaluation's own; the control's go nowhere.
   uint32_t* sink_lanes = scratch.alloc_array<uint32_t>(abi::kMaxPatchVertices);
   auto** cout_tab = scratch.alloc_array<uint32_t*>(abi::kSlotCount);
@@ -103,10 +86,7 @@ void run_tessellation_stage(PassState& pass, const DrawContext& ctx, const uint3
   for (uint32_t p = 0; p < patch_count; ++p) {
     const uint32_t* slots = patch_slots + size_t(p) * N;
     for (uint32_t v = 0; v < N; ++v)
-      for (uint32_t j = 0; j < nused; ++j) {
-        uint32_t* dst = cin + (size_t(v) * nused + j) * lanes;
-        std::fill(dst, dst + lanes, used[j].soa[slots[v]]);
-      }
+      for (uint32_t j = 0; j < cin.count; ++j) std::fill(cin.at(v, j), cin.at(v, j) + lanes, cin.used[j].soa[slots[v]]);
     // Outputs the control stage does not write read as 0.
     std::memset(mem, 0, size_t(words) * 4);
     for (uint32_t l = 0; l < abi::kMaxPatchVertices; ++l) prim_id[l] = first_patch + p;
@@ -114,7 +94,7 @@ void run_tessellation_stage(PassState& pass, const DrawContext& ctx, const uint3
     abi::SimdGroup cg;
     cg.lane_count = lanes;
     cg.exec_mask = M >= 32 ? ~0u : (1u << M) - 1;
-    cg.inputs = cin_tab;
+    cg.inputs = cin.table;
     cg.outputs = cout_tab;
     cg.primitive_id = prim_id;
     cg.invocation_id = inv_id;
