@@ -85,7 +85,8 @@ struct Codegen {
   llvm::Value* pure(const ir::Inst& in);
   // jit_codegen_f64.cpp: an inlined double op, nullptr when it takes mosaic_jit_pure.
   llvm::Value* pure_f64(const ir::Inst& in);
-  // jit_codegen_math.cpp: an inlined transcendental (compiler/lane_math.h), nullptr for other ops.
+  // jit_codegen_math.cpp: an inlined transcendental (compiler/lane_math.h; <W x float>, NaNs
+  // not yet canonical), nullptr for other ops.
   llvm::Value* pure_math(const ir::Inst& in);
   // jit_codegen_memory.cpp
   void memory(uint32_t index, llvm::Value* mask);

@@ -2,7 +2,8 @@
 // by instantiating compiler/lane_math.h over LLVM values of the SIMD width.
 // The interpreter instantiates the same templates over float, so both run
 // the same IEEE operations in the same order (no fast-math flags, nothing
-// fused) and give the same bits; NaN results are made canonical as ir_eval.h.
+// fused) and give the same bits; the caller (Codegen::pure) makes NaN results
+// canonical as ir_eval.h does.
 #include <llvm/IR/Intrinsics.h>
 
 #include "compiler/jit/jit_codegen.h"
@@ -113,9 +114,7 @@ llvm::Value* Codegen::pure_math(const Inst& in) {
     case Op::kAtanh: r = lm::atanh(F(0)); break;
     default: return nullptr;
   }
-  llvm::Value* v = b.CreateBitCast(r.v, vi32);
-  llvm::Value* nan = b.CreateICmpUGT(b.CreateAnd(v, splat(0x7fffffffu)), splat(0x7f800000u));
-  return b.CreateSelect(nan, splat(0x7fc00000u), v);
+  return r.v;
 }
 
 }  // namespace mosaic::jit

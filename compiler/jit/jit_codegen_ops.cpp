@@ -173,7 +173,7 @@ llvm::Value* Codegen::pure(const Inst& in) {
     default: break;
   }
   if (llvm::Value* v = pure_f64(in)) return v;
-  if (llvm::Value* v = pure_math(in)) return v;
+  if (llvm::Value* v = pure_math(in)) return canonical_nan(v);
   // Everything else: ir_eval.h per lane, in the runtime.
   for (int k = 0; k < 4; ++k) b.CreateStore(I(k), scratch_slot(uint32_t(k) + 1));
   thunk("mosaic_jit_pure", b.getVoidTy(),
