@@ -57,6 +57,10 @@ int run_simd_group_entry(const abi::CompiledStage* stage, const abi::Resources* 
   return static_cast<int>(interp::run_simd_group(sh.program(), *res, *g, lim).code);
 }
 
+const abi::FusedFragment* fused_fragment_entry(const abi::CompiledStage* stage, const abi::FusedFragmentState* state) {
+  return stage->shader->fused_fragment(*state);
+}
+
 void reflect(const ir::Program& p, Reflection& r) {
   r.inputs = p.inputs;
   r.outputs = p.outputs;
@@ -130,12 +134,41 @@ std::shared_ptr<const std::string> Shader::machine_code() const {
   return nullptr;
 }
 
+const abi::FusedFragment* Shader::fused_fragment(const abi::FusedFragmentState& state) const {
+#if MOSAIC_HAVE_JIT
+  if (program_.stage != abi::Stage::kFragment || !jit_code()) return nullptr;
+  std::string key(reinterpret_cast<const char*>(&state), sizeof state);
+  std::lock_guard<std::mutex> lock(fused_mu_);
+  for (const auto& [k, r] : fused_)
+    if (k == key) return r.get();
+  constexpr size_t kMaxStates = 64;  // a pipeline's states are few; past that the rasterizer's path runs
+  if (fused_.size() >= kMaxStates) return nullptr;
+  std::shared_ptr<const jit::Code> code;
+  {
+    std::lock_guard<std::mutex> jit_lock(jit_mu_);
+    code = jit_;
+  }
+  std::shared_ptr<const abi::FusedFragment> r;
+  Status st = jit::compile_fused_fragment(std::move(code), program_, options_.max_steps, state, r);
+  const char* debug = std::getenv("MOSAIC_DEBUG");
+  if (!st && debug && debug[0] == '1')
+    std::fprintf(stderr, "mosaic: fragment shader '%s' runs without a fused routine: %s\n", program_.entry_name.c_str(),
+                 st.message.c_str());
+  fused_.emplace_back(std::move(key), r);  // a refusal is kept too: not asked again
+  return r.get();
+#else
+  (void)state;
+  return nullptr;
+#endif
+}
+
 abi::StageEntry Shader::entry() const {
   abi::StageEntry e;
   e.stage = &stage_;
   e.simd_width = options_.simd_width;
   e.run_workgroup = program_.stage == abi::Stage::kCompute ? &run_workgroup_entry : nullptr;
   e.run_simd_group = program_.stage == abi::Stage::kCompute ? nullptr : &run_simd_group_entry;
+  e.fused_fragment = program_.stage == abi::Stage::kFragment ? &fused_fragment_entry : nullptr;
   return e;
 }
 
@@ -184,6 +217,10 @@ Status eliminate_unread_outputs(Shader& producer, const Shader& consumer) {
     producer.jit_.reset();
     producer.offered_object_.reset();
     producer.jit_ready_.store(false, std::memory_order_release);
+  }
+  {
+    std::lock_guard<std::mutex> lock(producer.fused_mu_);
+    producer.fused_.clear();
   }
   return Status::ok();
 }

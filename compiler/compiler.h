@@ -113,6 +113,11 @@ class Shader {
   // The object file of this stage's code; compiles it now if needed (nullptr:
   // the interpreter runs it).
   std::shared_ptr<const std::string> machine_code() const;
+  // The fused fragment routine for `state` (shader_abi.h), compiled at the
+  // first request and kept with the shader; nullptr where the JIT does not run
+  // this shader or does not take the state (the rasterizer's own path runs then).
+  // Thread-safe.
+  const abi::FusedFragment* fused_fragment(const abi::FusedFragmentState& state) const;
 
  private:
   friend Status compile(const Module&, const CompileOptions&, std::unique_ptr<Shader>&);
@@ -125,6 +130,8 @@ class Shader {
   mutable std::atomic<bool> jit_ready_{false};
   mutable std::shared_ptr<const jit::Code> jit_;
   mutable std::shared_ptr<const std::string> offered_object_;  // from a pipeline cache, until compiled
+  mutable std::mutex fused_mu_;
+  mutable std::vector<std::pair<std::string, std::shared_ptr<const abi::FusedFragment>>> fused_;  // by state bytes
   abi::CompiledStage stage_{this};
 };
 

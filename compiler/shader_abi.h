@@ -261,11 +261,78 @@ struct CompiledStage;
 using ComputeWorkgroupFn = int (*)(const CompiledStage* stage, const Resources* res, const ComputeWorkgroup* wg);
 using SimdGroupFn = int (*)(const CompiledStage* stage, const Resources* res, SimdGroup* group);
 
+// ---- Fused fragment routines ---------------------------------------------------
+// A pipeline's fragment work for the quads of one primitive in one compiled
+// routine, specialised on the fixed-function state below: interpolation of
+// the inputs and gl_FragCoord, the shader over SIMD groups of W / 4 quads,
+// and the colour write (blended or not) into the tile buffer. It covers
+// single-sampled 8-bit RGBA/BGRA UNORM attachments with all four channels
+// written; depth and stencil tests have run before it (early tests). The
+// rasterizer keeps its own path as the reference and for everything else.
+constexpr uint32_t kMaxFusedInputs = kMaxLocations * 4;
+constexpr uint32_t kMaxFusedTargets = 8;
+enum class FusedInterpolation : uint8_t { kPerspective, kFlat, kNoPerspective };
+enum class FusedTarget : uint8_t { kNone, kRGBA8, kBGRA8 };
+// Vulkan's numbering of VkBlendFactor and VkBlendOp (Add .. Max); factors
+// with a second source (dual-source blending) are not taken.
+struct FusedBlend {
+  uint8_t enable = 0, src_color = 1, dst_color = 0, color_op = 0, src_alpha = 1, dst_alpha = 0, alpha_op = 0, pad = 0;
+};
+// Compared as bytes: no padding.
+struct FusedFragmentState {
+  uint32_t simd_width = 8;
+  uint32_t input_count = 0;  // input slots [0, input_count) are interpolated
+  FusedInterpolation interpolation[kMaxFusedInputs] = {};
+  FusedTarget target[kMaxFusedTargets] = {};
+  FusedBlend blend[kMaxFusedTargets] = {};
+};
+// A 2x2 quad: pixel i is (x + (i & 1), y + (i >> 1)), covered where bit i is set.
+struct FusedQuad {
+  int32_t x, y;
+  uint32_t coverage;
+};
+// One call: quads of one primitive. Edge functions E_i(p) = a_i px + b_i py + c_i
+// in fixed point (8 sub-pixel bits) at pixel centres; barycentrics
+// l_i = E_i * inv_area2, perspective-weighted by inv_w; inputs per slot as
+// v0 (bits) and the float differences d1 = v1 - v0, d2 = v2 - v0.
+struct FusedFragmentArgs {
+  const FusedQuad* quads = nullptr;
+  uint32_t quad_count = 0;
+  int32_t edge_a[3] = {}, edge_b[3] = {};
+  int64_t edge_c[3] = {};
+  float inv_area2 = 0, inv_w[3] = {};
+  float z0 = 0, dz1 = 0, dz2 = 0, depth_min = 0, depth_max = 1;  // z = clamp(z0 + l1 dz1 + l2 dz2)
+  const uint32_t* inputs = nullptr;  // [slot * 3 + k]
+  uint32_t edges_fit_53 = 0;  // every edge value of these quads is below 2^53 in magnitude (the fast path)
+  // The shader's interface, the caller's memory: the SimdGroup tables of
+  // input and output slots, and the rows of input slots [0, input_count)
+  // (slot c at input_rows + c * kMaxSimdWidth), which the routine writes, as
+  // it writes the colour outputs' rows and gl_FragDepth's (the caller fills
+  // gl_Layer's, gl_PrimitiveID's and gl_ViewportIndex's).
+  const uint32_t* const* input_slots = nullptr;
+  uint32_t* const* output_slots = nullptr;
+  uint32_t* input_rows = nullptr;
+  uint32_t front_facing = 0, layer = 0, primitive_id = 0, viewport_index = 0, view_index = 0;
+  // Tile buffers: the texel of pixel (x, y) is at color[a] + (y - origin_y) * pitch[a] + (x - origin_x) * 4.
+  uint8_t* color[kMaxFusedTargets] = {};
+  uint32_t color_pitch[kMaxFusedTargets] = {};
+  int32_t origin_x = 0, origin_y = 0;
+  float blend_constants[4] = {};  // clamped to [0, 1]
+};
+struct FusedFragment {
+  // Return value: 0, or a mosaic::StatusCode (runtime limit) of the first SIMD group that failed.
+  int (*run)(const FusedFragment* self, const Resources* res, const FusedFragmentArgs* args) = nullptr;
+};
+// The routine for `state`, owned by the stage and valid as long as it is; or
+// nullptr where the backend has none (the interpreter, a state it does not take).
+using FusedFragmentFn = const FusedFragment* (*)(const CompiledStage* stage, const FusedFragmentState* state);
+
 struct StageEntry {
   const CompiledStage* stage = nullptr;
   uint32_t simd_width = 8;
   ComputeWorkgroupFn run_workgroup = nullptr;  // compute
   SimdGroupFn run_simd_group = nullptr;        // vertex/geometry/fragment
+  FusedFragmentFn fused_fragment = nullptr;    // fragment
 };
 
 // ---- Reflection ------------------------------------------------------------------

@@ -38,6 +38,7 @@ target_sources(mosaic_raster PRIVATE
   tessellation_stage.cpp
   clip.cpp
   setup.cpp
+  fragment_fused.cpp
   line_setup.cpp
   rasterize.cpp
   fragment.cpp

@@ -301,6 +301,7 @@ struct RenderStats {
   uint64_t primitives_in = 0, primitives_culled = 0, primitives_clipped = 0;
   uint64_t tiles_touched = 0, tiles_skipped = 0;
   uint64_t quads_rasterized = 0, quads_early_killed = 0, quads_shaded = 0;
+  uint64_t quads_fused = 0;  // of quads_shaded: by the fused fragment routine
   uint64_t blocks_depth_rejected = 0;  // 8x8 blocks a primitive skipped by hierarchical depth
   uint64_t vertices_shaded = 0;
   // Attachment tiles copied from memory (LoadOp LOAD, or a later flush of the

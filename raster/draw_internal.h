@@ -81,6 +81,8 @@ struct DrawContext {
   bool opaque = false;
   // Effects beyond the attachments (query counts, fragment stores): never skipped.
   bool must_run = false;
+  // The fragment work as one compiled routine (raster/fragment_fused.cpp), or nullptr.
+  const abi::FusedFragment* fused = nullptr;
 };
 
 enum class PrimKind : uint8_t { Triangle, ClearColor, ClearDepthStencil };

@@ -12,6 +12,7 @@
 #include "raster/assembly.h"
 #include "raster/format_ids.h"
 #include "raster/pass.h"
+#include "raster/tile.h"
 
 namespace mosaic::raster {
 
@@ -31,6 +32,7 @@ void RenderStats::add(const RenderStats& o) {
   quads_rasterized += o.quads_rasterized;
   quads_early_killed += o.quads_early_killed;
   quads_shaded += o.quads_shaded;
+  quads_fused += o.quads_fused;
   blocks_depth_rejected += o.blocks_depth_rejected;
   vertices_shaded += o.vertices_shaded;
   tile_loads += o.tile_loads;
@@ -199,6 +201,7 @@ void Renderer::Impl::setup_context(DrawContext& c, const DrawState& s) {
                     (!c.stencil_test || (keeps(s.front) && keeps(s.back)));
   c.depth_float = pass.depth_fmt == fmt::D32_SFLOAT;
   c.depth_r = pass.depth_fmt == fmt::D16_UNORM ? 1.0f / 65536.0f : 1.0f / 16777216.0f;
+  c.fused = choose_fused_fragment(c, pass.color_targets, pass.depth_fmt, has_stencil);
 }
 
 void Renderer::draw(const DrawState& state, const DrawCall& call) {

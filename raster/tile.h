@@ -44,6 +44,11 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t);
 // per-call set-up is shared by several SIMD groups).
 inline constexpr uint32_t kMaxShadeQuads = 16;
 void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count);
+// fragment_fused.cpp: the draw's fused fragment routine, or nullptr (its
+// conditions), and the call that shades a primitive's live quads with it.
+const abi::FusedFragment* choose_fused_fragment(const DrawContext& c, const ColorTarget* targets, FormatId depth_fmt,
+                                                bool has_stencil);
+void shade_quads_fused(TileCtx& tc, const TrianglePrim& t, const Quad* quads, const uint32_t* live, uint32_t nlive);
 // Recomputes a block's hierarchical depth bounds if stale.
 void refresh_block_depth(TileCtx& tc, uint32_t block);
 

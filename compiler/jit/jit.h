@@ -43,6 +43,12 @@ std::string code_key(const ir::Program& p, uint32_t simd_width);
 Status compile(const ir::Program& p, uint32_t simd_width, std::shared_ptr<const Code>& out,
                std::shared_ptr<const std::string> object = nullptr);
 
+// A fused fragment routine (shader_abi.h) around `shader`, the code of the
+// fragment program `p` at state.simd_width; kUnsupported for a state it does
+// not take. The routine keeps the code alive; `p` must outlive it.
+Status compile_fused_fragment(std::shared_ptr<const Code> shader, const ir::Program& p, uint64_t max_steps,
+                              const abi::FusedFragmentState& state, std::shared_ptr<const abi::FusedFragment>& out);
+
 // Whether the JIT is the backend: MOSAIC_BACKEND=interp|jit (default jit).
 bool enabled();
 

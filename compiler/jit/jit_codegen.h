@@ -13,10 +13,13 @@
 #include <llvm/IR/LLVMContext.h>
 #include <llvm/IR/Module.h>
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "compiler/ir.h"
+#include "compiler/status.h"
 
 namespace mosaic::jit {
 
@@ -94,5 +97,12 @@ struct Codegen {
   void deriv(const ir::Inst& in, llvm::Value* mask);
   void subgroup(const ir::Inst& in, llvm::Value* mask);
 };
+
+// jit_engine.cpp: compiles a module of glue around compiled programs (no IR
+// program of its own; jit_fused.cpp), cached under `key`. `build` fills the
+// module and defines the function `name`, which Code::fn then points to.
+class Code;
+Status compile_glue(const std::string& key, const std::function<bool(llvm::Module&, const std::string&)>& build,
+                    std::shared_ptr<const Code>& out);
 
 }  // namespace mosaic::jit

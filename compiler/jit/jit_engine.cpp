@@ -370,4 +370,50 @@ Status compile(const Program& p, uint32_t simd_width, std::shared_ptr<const Code
   return Status::ok();
 }
 
+Status compile_glue(const std::string& key, const std::function<bool(llvm::Module&, const std::string&)>& build,
+                    std::shared_ptr<const Code>& out) {
+  out.reset();
+  Engine& e = engine();
+  if (!e.lljit) return Status::error(StatusCode::kUnsupported, "JIT: no LLVM target for this host: " + e.error);
+  const std::string full_key = e.key_prefix + "glue|" + key;
+  std::string name;
+  {
+    std::lock_guard<std::mutex> lock(e.mu);
+    auto it = e.cache.find(full_key);
+    if (it != e.cache.end())
+      if ((out = it->second.lock())) return Status::ok();
+    name = e.name_prefix + std::to_string(e.next_id++);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  auto code = std::make_shared<JitCode>();
+  auto ctx = std::make_unique<llvm::LLVMContext>();
+  auto mod = std::make_unique<llvm::Module>(name, *ctx);
+  mod->setDataLayout(e.tm->createDataLayout());
+  mod->setTargetTriple(e.tm->getTargetTriple().str());
+  if (!build(*mod, name)) return Status::error(StatusCode::kUnsupported, "JIT: glue not built");
+  std::string broken;
+  llvm::raw_string_ostream os(broken);
+  if (llvm::verifyModule(*mod, &os)) return Status::error(StatusCode::kUnsupported, "JIT: invalid LLVM IR: " + os.str());
+  for (llvm::Function& f : *mod) {
+    if (f.isDeclaration()) continue;
+    f.addFnAttr("target-cpu", e.cpu);
+    f.addFnAttr("target-features", e.features);
+    f.addFnAttr(llvm::Attribute::NoUnwind);
+  }
+  optimize(e, *mod, false);
+  if (const char* dump = std::getenv("MOSAIC_DUMP_LLVM"); dump && dump[0] == '1') mod->print(llvm::errs(), nullptr);
+  std::string obj, error;
+  if (!emit_object(e, *mod, obj)) return Status::error(StatusCode::kUnsupported, "JIT: no object file");
+  code->name = name;
+  if (!link_object(e, *code, obj, error)) return Status::error(StatusCode::kUnsupported, "JIT: " + error);
+  stats_line("mosaic jit: glue %s in %.2f ms\n", name.c_str(),
+             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  {
+    std::lock_guard<std::mutex> lock(e.mu);
+    e.cache[full_key] = code;
+  }
+  out = code;
+  return Status::ok();
+}
+
 }  // namespace mosaic::jit

@@ -41,6 +41,14 @@ struct Frame {
   int32_t status = 0;         // out: a kGroup* code, kGroupAtBarrier while suspended
 };
 
+class Code;
+// jit_runtime.cpp, also for the fused fragment routines (jit_fused.cpp):
+// element 0 of every buffer binding, a Frame before its lanes are set, and
+// the rows of the built-ins `code` reads for group `g` ([(builtin * 4 + component) * W + lane]).
+void resolve_buffers(const ir::Program& p, const abi::Resources& res, BufferSpan* out);
+Frame base_frame(const ir::Program& p, const abi::Resources& res, const BufferSpan* buffers, uint64_t max_steps);
+void set_group_builtins(const Code& code, const abi::SimdGroup& g, uint32_t helper_mask, uint32_t* builtins);
+
 // Return codes of a compiled group function.
 constexpr int32_t kGroupOk = 0;
 constexpr int32_t kGroupOverBudget = 1;

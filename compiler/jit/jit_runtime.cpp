@@ -173,8 +173,6 @@ bool enabled() {
   return on;
 }
 
-namespace {
-
 // Descriptor element 0 of every buffer binding, resolved once per call so
 // that loads and stores with a constant descriptor index need no lookup.
 void resolve_buffers(const Program& p, const abi::Resources& res, BufferSpan* out) {
@@ -201,8 +199,6 @@ Frame base_frame(const Program& p, const abi::Resources& res, const BufferSpan* 
   f.cancel = res.cancel ? reinterpret_cast<const uint32_t*>(res.cancel) : &never;
   return f;
 }
-
-}  // namespace
 
 Status run_workgroup(const Code& code, const Program& p, const abi::Resources& res, const abi::ComputeWorkgroup& wg,
                      uint64_t max_steps) {
@@ -333,28 +329,7 @@ Status run_simd_group(const Code& code, const Program& p, const abi::Resources& 
   const uint32_t all = W >= 32 ? ~0u : (1u << W) - 1;
   f.exec_mask = (g.exec_mask | g.helper_mask) & all;
   f.helper_mask = g.helper_mask & ~g.exec_mask & all;
-  const uint32_t used = code.builtins_used;
-  auto set = [&](Builtin b, uint32_t comp, uint32_t lane, uint32_t v) {
-    if (used & (1u << uint32_t(b))) builtins[(size_t(b) * 4 + comp) * W + lane] = v;
-  };
-  for (uint32_t l = 0; used && l < W; ++l) {
-    auto at = [&](const uint32_t* a) { return a ? a[l] : 0u; };
-    set(Builtin::kVertexIndex, 0, l, at(g.vertex_index));
-    set(Builtin::kInstanceIndex, 0, l, at(g.instance_index));
-    for (uint32_t k = 0; k < 4; ++k) set(Builtin::kFragCoord, k, l, at(reinterpret_cast<const uint32_t*>(g.frag_coord[k])));
-    set(Builtin::kFrontFacing, 0, l, at(g.front_facing) ? 1u : 0u);
-    set(Builtin::kHelperInvocation, 0, l, (f.helper_mask >> l) & 1u);
-    set(Builtin::kSubgroupSize, 0, l, kSubgroupSize);
-    set(Builtin::kSubgroupLocalInvocationId, 0, l, l % kSubgroupSize);
-    set(Builtin::kBaseVertex, 0, l, g.base_vertex);  // shaderDrawParameters: one value per draw
-    set(Builtin::kBaseInstance, 0, l, g.base_instance);
-    set(Builtin::kDrawIndex, 0, l, g.draw_index);
-    set(Builtin::kViewIndex, 0, l, g.view_index);
-    set(Builtin::kPrimitiveId, 0, l, at(g.primitive_id));
-    set(Builtin::kInvocationId, 0, l, at(g.invocation_id));
-    for (uint32_t k = 0; k < 3; ++k) set(Builtin::kTessCoord, k, l, at(reinterpret_cast<const uint32_t*>(g.tess_coord[k])));
-    set(Builtin::kPatchVertices, 0, l, g.patch_vertices);
-  }
+  set_group_builtins(code, g, f.helper_mask, builtins);
   static uint32_t no_private[1];
   if (code.uses_private) {
     thread_local std::vector<uint32_t> priv;
@@ -367,6 +342,32 @@ Status run_simd_group(const Code& code, const Program& p, const abi::Resources& 
   g.killed_mask = (f.killed_mask | (f.helper_mask & g.exec_mask)) & all;  // demoted lanes write nothing
   if (rc != kGroupOk) return Status::error(StatusCode::kRuntimeLimit, "instruction budget exhausted (endless loop?)");
   return Status::ok();
+}
+
+void set_group_builtins(const Code& code, const abi::SimdGroup& g, uint32_t helper_mask, uint32_t* builtins) {
+  const uint32_t W = code.width;
+  const uint32_t used = code.builtins_used;
+  auto set = [&](Builtin b, uint32_t comp, uint32_t lane, uint32_t v) {
+    if (used & (1u << uint32_t(b))) builtins[(size_t(b) * 4 + comp) * W + lane] = v;
+  };
+  for (uint32_t l = 0; used && l < W; ++l) {
+    auto at = [&](const uint32_t* a) { return a ? a[l] : 0u; };
+    set(Builtin::kVertexIndex, 0, l, at(g.vertex_index));
+    set(Builtin::kInstanceIndex, 0, l, at(g.instance_index));
+    for (uint32_t k = 0; k < 4; ++k) set(Builtin::kFragCoord, k, l, at(reinterpret_cast<const uint32_t*>(g.frag_coord[k])));
+    set(Builtin::kFrontFacing, 0, l, at(g.front_facing) ? 1u : 0u);
+    set(Builtin::kHelperInvocation, 0, l, (helper_mask >> l) & 1u);
+    set(Builtin::kSubgroupSize, 0, l, kSubgroupSize);
+    set(Builtin::kSubgroupLocalInvocationId, 0, l, l % kSubgroupSize);
+    set(Builtin::kBaseVertex, 0, l, g.base_vertex);  // shaderDrawParameters: one value per draw
+    set(Builtin::kBaseInstance, 0, l, g.base_instance);
+    set(Builtin::kDrawIndex, 0, l, g.draw_index);
+    set(Builtin::kViewIndex, 0, l, g.view_index);
+    set(Builtin::kPrimitiveId, 0, l, at(g.primitive_id));
+    set(Builtin::kInvocationId, 0, l, at(g.invocation_id));
+    for (uint32_t k = 0; k < 3; ++k) set(Builtin::kTessCoord, k, l, at(reinterpret_cast<const uint32_t*>(g.tess_coord[k])));
+    set(Builtin::kPatchVertices, 0, l, g.patch_vertices);
+  }
 }
 
 }  // namespace mosaic::jit

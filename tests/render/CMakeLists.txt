@@ -20,3 +20,5 @@ mosaic_add_test(NAME render_anisotropy_test SOURCES anisotropy_test.cpp LIBS mos
 add_dependencies(render_anisotropy_test mosaic_icd)
 mosaic_add_test(NAME render_line_test SOURCES line_test.cpp LIBS mosaic_scenes mosaic_imagediff)
 add_dependencies(render_line_test mosaic_icd)
+mosaic_add_test(NAME render_fused_test SOURCES fused_test.cpp LIBS mosaic_scenes)
+add_dependencies(render_fused_test mosaic_icd)

@@ -58,7 +58,7 @@ SceneResult SceneRunner::render(const Scene& sc) {
     res.error = d.error;
     return res;
   }
-  const VkFormat color_format = VK_FORMAT_R8G8B8A8_UNORM, depth_format = VK_FORMAT_D32_SFLOAT;
+  const VkFormat color_format = sc.color_format, depth_format = VK_FORMAT_D32_SFLOAT;
   const bool msaa = sc.samples != VK_SAMPLE_COUNT_1_BIT;
   Image color = make_image(d, color_format, sc.width, sc.height, sc.samples,
                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
@@ -470,6 +470,13 @@ SceneResult SceneRunner::render(const Scene& sc) {
     res.rgba.assign(rb, rb + image_bytes);
     for (size_t i = 0; i < extra.size(); ++i)
       res.extra.emplace_back(rb + image_bytes * (i + 1), rb + image_bytes * (i + 2));
+    if (color_format == VK_FORMAT_B8G8R8A8_UNORM) {  // results are RGBA
+      auto swap = [](std::vector<uint8_t>& px) {
+        for (size_t i = 0; i + 3 < px.size(); i += 4) std::swap(px[i], px[i + 2]);
+      };
+      swap(res.rgba);
+      for (auto& e : res.extra) swap(e);
+    }
     res.ok = true;
   } else {
     if (res.error.empty()) res.error = "vkCreateGraphicsPipelines failed";

@@ -42,6 +42,7 @@ struct SceneShadowMap {
 struct Scene {
   uint32_t width = 64, height = 64;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  VkFormat color_format = VK_FORMAT_R8G8B8A8_UNORM;  // or B8G8R8A8_UNORM (results are RGBA either way)
   bool depth = false;                 // a D32_SFLOAT depth attachment, cleared to 1
   VkCompareOp depth_compare = VK_COMPARE_OP_LESS;
   bool dynamic_rendering = false;     // vkCmdBeginRendering instead of a render pass

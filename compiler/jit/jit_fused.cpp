@@ -1,0 +1,480 @@
+// Fused fragment routines (shader_abi.h): one LLVM function per fixed-function
+// state that, for every SIMD group of W / 4 quads of a primitive, computes the
+// lanes' barycentrics from the exact edge values, interpolates the inputs and
+// gl_FragCoord, calls the fragment shader's group function, and blends and
+// writes the covered pixels into the tile buffer. The operations are the
+// rasterizer's (raster/fragment.cpp, raster/blend.cpp) one for one, in the
+// same order, so the images are bit-identical to its path; what that path
+// does per lane in C++ around the shader call is straight vector code here.
+// The shader itself stays its own compiled function (called, not inlined), so
+// a state costs only this small module to compile and shaders share it.
+#include <cstring>
+
+#include "compiler/jit/jit.h"
+#include "compiler/jit/jit_codegen.h"
+#include "compiler/jit/jit_frame.h"
+
+namespace mosaic::jit {
+using namespace ir;
+
+namespace {
+
+using FusedFn = int32_t (*)(Frame* f, const abi::FusedFragmentArgs* a, GroupFn shader);
+
+struct FusedGen {
+  const abi::FusedFragmentState& st;
+  uint32_t W, Q;              // lanes, quads per group
+  uint32_t builtins_used;
+  uint32_t priv_words;        // private memory per group (zeroed per group), words
+  llvm::LLVMContext& ctx;
+  llvm::Module& mod;
+  llvm::IRBuilder<> b;
+  llvm::Function* fn = nullptr;
+  llvm::Value *frame = nullptr, *args = nullptr, *shader = nullptr;
+  llvm::Type *i32 = nullptr, *i64 = nullptr, *f32 = nullptr, *f64 = nullptr, *ptr = nullptr;
+  llvm::VectorType *vi32 = nullptr, *vf32 = nullptr, *vi64 = nullptr, *vf64 = nullptr, *vi1 = nullptr;
+
+  FusedGen(const abi::FusedFragmentState& s, uint32_t bu, uint32_t pw, llvm::Module& m)
+      : st(s), W(s.simd_width), Q(s.simd_width / 4), builtins_used(bu), priv_words(pw), ctx(m.getContext()), mod(m),
+        b(m.getContext()) {}
+
+  llvm::Value* at(llvm::Value* base, size_t offset) { return b.CreateConstInBoundsGEP1_64(b.getInt8Ty(), base, offset); }
+  llvm::Value* arg(size_t offset, llvm::Type* t) { return b.CreateLoad(t, at(args, offset)); }
+  llvm::Value* farg(size_t offset) { return arg(offset, f32); }
+  void set_frame(size_t offset, llvm::Value* v) { b.CreateStore(v, at(frame, offset)); }
+  llvm::Value* splat_f(float v) { return llvm::ConstantFP::get(vf32, v); }
+  llvm::Value* splat_i(uint32_t v) { return llvm::ConstantInt::get(vi32, v); }
+  llvm::Value* vsplat(llvm::Value* s) { return b.CreateVectorSplat(W, s); }
+  llvm::Value* lane_const(uint32_t (*f)(uint32_t)) {
+    std::vector<llvm::Constant*> c;
+    for (uint32_t l = 0; l < W; ++l) c.push_back(b.getInt32(f(l)));
+    return llvm::ConstantVector::get(c);
+  }
+  llvm::Value* bits(llvm::Value* mask) { return b.CreateZExt(b.CreateBitCast(mask, b.getIntNTy(W)), i32); }
+  llvm::Value* mask_of(llvm::Value* bits32) { return b.CreateBitCast(b.CreateTrunc(bits32, b.getIntNTy(W)), vi1); }
+
+  // raster/blend.cpp's vmin / vmax / vclamp: the same comparisons, so NaNs pass the same way.
+  llvm::Value* vmin(llvm::Value* x, llvm::Value* y) { return b.CreateSelect(b.CreateFCmpOLT(y, x), y, x); }
+  llvm::Value* vmax(llvm::Value* x, llvm::Value* y) { return b.CreateSelect(b.CreateFCmpOLT(x, y), y, x); }
+  llvm::Value* vclamp(llvm::Value* v, llvm::Value* lo, llvm::Value* hi) {
+    return b.CreateSelect(b.CreateFCmpOLT(v, lo), lo, b.CreateSelect(b.CreateFCmpOLT(hi, v), hi, v));
+  }
+  llvm::Value* one_minus(llvm::Value* v) { return b.CreateFSub(splat_f(1.0f), v); }
+
+  // VkBlendFactor numbering (raster's BlendFactor); no Src1 factors here.
+  llvm::Value* factor(uint8_t f, int c, llvm::Value* const* s, llvm::Value* const* d, llvm::Value* const* k) {
+    switch (f) {
+      case 0: return splat_f(0.0f);
+      case 1: return splat_f(1.0f);
+      case 2: return s[c];
+      case 3: return one_minus(s[c]);
+      case 4: return d[c];
+      case 5: return one_minus(d[c]);
+      case 6: return s[3];
+      case 7: return one_minus(s[3]);
+      case 8: return d[3];
+      case 9: return one_minus(d[3]);
+      case 10: return k[c];
+      case 11: return one_minus(k[c]);
+      case 12: return k[3];
+      case 13: return one_minus(k[3]);
+      case 14: return c == 3 ? splat_f(1.0f) : vmin(s[3], one_minus(d[3]));
+      default: return splat_f(0.0f);
+    }
+  }
+  llvm::Value* apply(uint8_t op, llvm::Value* s, llvm::Value* fs, llvm::Value* d, llvm::Value* fd) {
+    switch (op) {
+      case 0: return b.CreateFAdd(b.CreateFMul(s, fs), b.CreateFMul(d, fd));
+      case 1: return b.CreateFSub(b.CreateFMul(s, fs), b.CreateFMul(d, fd));
+      case 2: return b.CreateFSub(b.CreateFMul(d, fd), b.CreateFMul(s, fs));
+      case 3: return vmin(s, d);
+      case 4: return vmax(s, d);
+      default: return s;
+    }
+  }
+  // encode_unorm8_x4 (raster/blend.h): clamp, * 255 + 0.5 in double, truncate, pack.
+  llvm::Value* encode(llvm::Value* const* ch, bool bgra) {
+    llvm::Value* byte[4];
+    for (int c = 0; c < 4; ++c) {
+      llvm::Value* v = b.CreateSelect(b.CreateFCmpOGT(ch[c], splat_f(0.0f)), ch[c], splat_f(0.0f));
+      v = b.CreateSelect(b.CreateFCmpOLT(v, splat_f(1.0f)), v, splat_f(1.0f));
+      llvm::Value* d = b.CreateFAdd(b.CreateFMul(b.CreateFPExt(v, vf64), llvm::ConstantFP::get(vf64, 255.0)),
+                                    llvm::ConstantFP::get(vf64, 0.5));
+      byte[c] = b.CreateFPToSI(d, vi32);
+    }
+    llvm::Value* rb = bgra ? b.CreateOr(byte[2], b.CreateShl(byte[0], 16)) : b.CreateOr(byte[0], b.CreateShl(byte[2], 16));
+    return b.CreateOr(b.CreateOr(rb, b.CreateShl(byte[1], 8)), b.CreateShl(byte[3], 24));
+  }
+  // blend_unorm8_x4 (raster/blend.cpp): clamped sources, decoded destination, the equations, encode.
+  llvm::Value* blend(const abi::FusedBlend& bl, llvm::Value* const* src, llvm::Value* dst, llvm::Value* const* k, bool bgra) {
+    llvm::Value *sc[4], *d[4], *r[4];
+    for (int c = 0; c < 4; ++c) {
+      sc[c] = vclamp(src[c], splat_f(0.0f), splat_f(1.0f));
+      const uint32_t byte = bgra && c != 1 && c != 3 ? 2 - c : c;
+      llvm::Value* u = b.CreateAnd(b.CreateAShr(dst, splat_i(8 * byte)), splat_i(0xff));
+      d[c] = b.CreateFDiv(b.CreateSIToFP(u, vf32), splat_f(255.0f));
+    }
+    for (int c = 0; c < 3; ++c)
+      r[c] = apply(bl.color_op, sc[c], factor(bl.src_color, c, sc, d, k), d[c], factor(bl.dst_color, c, sc, d, k));
+    r[3] = apply(bl.alpha_op, sc[3], factor(bl.src_alpha, 3, sc, d, k), d[3], factor(bl.dst_alpha, 3, sc, d, k));
+    return encode(r, bgra);
+  }
+
+  void store_to(llvm::Value* row, llvm::Value* v) { b.CreateAlignedStore(b.CreateBitCast(v, vi32), row, llvm::Align(4)); }
+  llvm::Value* input_rows = nullptr;
+  void store_in(uint32_t slot, llvm::Value* v) {
+    store_to(b.CreateConstInBoundsGEP1_64(i32, input_rows, uint64_t(slot) * abi::kMaxSimdWidth), v);
+  }
+  void set_builtin(llvm::Value* builtins, Builtin bi, uint32_t comp, llvm::Value* v) {
+    if (!(builtins_used & (1u << uint32_t(bi)))) return;
+    b.CreateAlignedStore(b.CreateBitCast(v, vi32), b.CreateConstInBoundsGEP1_64(i32, builtins, (uint64_t(bi) * 4 + comp) * W),
+                         llvm::Align(4));
+  }
+
+  bool build(const std::string& name);
+};
+
+bool FusedGen::build(const std::string& name) {
+  i32 = b.getInt32Ty();
+  i64 = b.getInt64Ty();
+  f32 = b.getFloatTy();
+  f64 = b.getDoubleTy();
+  ptr = b.getPtrTy();
+  vi32 = llvm::FixedVectorType::get(i32, W);
+  vf32 = llvm::FixedVectorType::get(f32, W);
+  vi64 = llvm::FixedVectorType::get(i64, W);
+  vf64 = llvm::FixedVectorType::get(f64, W);
+  vi1 = llvm::FixedVectorType::get(b.getInt1Ty(), W);
+  using A = abi::FusedFragmentArgs;
+  fn = llvm::Function::Create(llvm::FunctionType::get(i32, {ptr, ptr, ptr}, false), llvm::Function::ExternalLinkage, name,
+                              mod);
+  frame = fn->getArg(0);
+  args = fn->getArg(1);
+  shader = fn->getArg(2);
+  auto* entry = llvm::BasicBlock::Create(ctx, "entry", fn);
+  b.SetInsertPoint(entry);
+
+  // The shader's interface rows: inputs, gl_FragDepth, the colour outputs (the caller's memory).
+  const uint32_t n_in = st.input_count;
+  input_rows = arg(offsetof(A, input_rows), ptr);
+  llvm::Value* output_slots = arg(offsetof(A, output_slots), ptr);
+  auto out_row = [&](uint32_t slot) { return b.CreateLoad(ptr, b.CreateConstInBoundsGEP1_64(ptr, output_slots, slot)); };
+  llvm::Value* depth_row = out_row(abi::kSlotFragDepth);
+  llvm::Value* builtins = b.CreateLoad(ptr, at(frame, offsetof(Frame, builtins)));
+  llvm::Value* priv = b.CreateLoad(ptr, at(frame, offsetof(Frame, priv)));
+  llvm::Value* steps = b.CreateLoad(i64, at(frame, offsetof(Frame, steps_left)));
+  llvm::Value* quads = arg(offsetof(A, quads), ptr);
+  llvm::Value* count = arg(offsetof(A, quad_count), i32);
+  llvm::Value* inputs = arg(offsetof(A, inputs), ptr);
+  llvm::Value *ea[3], *eb[3], *ec[3];
+  llvm::Value *ea_s[3], *eb_s[3], *ec_s[3], *step[3];  // scalars, and each lane's step from its quad's first pixel
+  auto lane_f64 = [&](uint32_t (*f)(uint32_t)) {
+    std::vector<llvm::Constant*> c;
+    for (uint32_t l = 0; l < W; ++l) c.push_back(llvm::ConstantFP::get(f64, double(f(l))));
+    return llvm::ConstantVector::get(c);
+  };
+  for (int i = 0; i < 3; ++i) {
+    ea_s[i] = b.CreateSExt(arg(offsetof(A, edge_a) + 4 * i, i32), i64);
+    eb_s[i] = b.CreateSExt(arg(offsetof(A, edge_b) + 4 * i, i32), i64);
+    ec_s[i] = arg(offsetof(A, edge_c) + 8 * i, i64);
+    ea[i] = vsplat(ea_s[i]);
+    eb[i] = vsplat(eb_s[i]);
+    ec[i] = vsplat(ec_s[i]);
+    llvm::Value* ax = vsplat(b.CreateSIToFP(b.CreateMul(ea_s[i], b.getInt64(256)), f64));
+    llvm::Value* by = vsplat(b.CreateSIToFP(b.CreateMul(eb_s[i], b.getInt64(256)), f64));
+    step[i] = b.CreateFAdd(b.CreateFMul(ax, lane_f64([](uint32_t l) { return l & 1u; })),
+                           b.CreateFMul(by, lane_f64([](uint32_t l) { return (l >> 1) & 1u; })));
+  }
+  llvm::Value* fit53 = b.CreateICmpNE(arg(offsetof(A, edges_fit_53), i32), b.getInt32(0));
+  llvm::Value* inv_area2 = vsplat(farg(offsetof(A, inv_area2)));
+  llvm::Value* inv_w[3];
+  for (int i = 0; i < 3; ++i) inv_w[i] = vsplat(farg(offsetof(A, inv_w) + 4 * i));
+  llvm::Value* z0 = vsplat(farg(offsetof(A, z0)));
+  llvm::Value* dz1 = vsplat(farg(offsetof(A, dz1)));
+  llvm::Value* dz2 = vsplat(farg(offsetof(A, dz2)));
+  llvm::Value* zlo = vsplat(farg(offsetof(A, depth_min)));
+  llvm::Value* zhi = vsplat(farg(offsetof(A, depth_max)));
+  llvm::Value* origin_x = arg(offsetof(A, origin_x), i32);
+  llvm::Value* origin_y = arg(offsetof(A, origin_y), i32);
+  llvm::Value* k[4];
+  for (int c = 0; c < 4; ++c) k[c] = vsplat(farg(offsetof(A, blend_constants) + 4 * c));
+  llvm::Value *color[abi::kMaxFusedTargets] = {}, *pitch[abi::kMaxFusedTargets] = {};
+  for (uint32_t a = 0; a < abi::kMaxFusedTargets; ++a) {
+    if (st.target[a] == abi::FusedTarget::kNone) continue;
+    color[a] = arg(offsetof(A, color) + 8 * a, ptr);
+    pitch[a] = b.CreateZExt(arg(offsetof(A, color_pitch) + 4 * a, i32), i64);
+  }
+  const uint64_t priv_bytes = uint64_t(priv_words) * W * 4;
+
+  // for (g = 0; g * Q < count; ++g)
+  auto* loop = llvm::BasicBlock::Create(ctx, "group", fn);
+  auto* done = llvm::BasicBlock::Create(ctx, "done", fn);
+  auto* fail = llvm::BasicBlock::Create(ctx, "fail", fn);
+  b.CreateBr(loop);
+  b.SetInsertPoint(loop);
+  llvm::PHINode* first = b.CreatePHI(i32, 2);  // index of the group's first quad
+  first->addIncoming(b.getInt32(0), entry);
+
+  // The group's quads (the last group's missing ones repeat a real quad, without lanes).
+  llvm::Value* left = b.CreateSub(count, first);
+  std::vector<llvm::Value*> qx(Q), qy(Q), qcov(Q), qvalid(Q);
+  llvm::Type* quad_t = llvm::ArrayType::get(i32, 3);
+  for (uint32_t q = 0; q < Q; ++q) {
+    qvalid[q] = b.CreateICmpULT(b.getInt32(q), left);
+    llvm::Value* idx = b.CreateSelect(qvalid[q], b.CreateAdd(first, b.getInt32(q)), first);
+    llvm::Value* qp = b.CreateGEP(quad_t, quads, {idx});
+    qx[q] = b.CreateLoad(i32, qp);
+    qy[q] = b.CreateLoad(i32, at(qp, 4));
+    qcov[q] = b.CreateSelect(qvalid[q], b.CreateLoad(i32, at(qp, 8)), b.getInt32(0));
+  }
+  auto per_quad = [&](const std::vector<llvm::Value*>& v) {  // lane l: v[l / 4]
+    llvm::Value* r = llvm::PoisonValue::get(vi32);
+    for (uint32_t l = 0; l < W; ++l) r = b.CreateInsertElement(r, v[l / 4], uint64_t(l));
+    return r;
+  };
+  llvm::Value* X = b.CreateAdd(per_quad(qx), lane_const([](uint32_t l) { return l & 1u; }));
+  llvm::Value* Y = b.CreateAdd(per_quad(qy), lane_const([](uint32_t l) { return (l >> 1) & 1u; }));
+  llvm::Value* cov = b.CreateAnd(b.CreateLShr(per_quad(qcov), lane_const([](uint32_t l) { return l & 3u; })), splat_i(1));
+  llvm::Value* valid = b.CreateICmpULT(lane_const([](uint32_t l) { return l / 4; }), vsplat(left));
+  llvm::Value* covered = b.CreateICmpNE(cov, splat_i(0));  // invalid quads have no coverage
+  llvm::Value* helper = b.CreateAnd(valid, b.CreateNot(covered));
+
+  // Exact edge values at the pixel centres, then barycentrics
+  // (barycentrics_from_edges). Where every value is below 2^53 in magnitude
+  // (all but huge triangles), the integers are exact in double: each quad's
+  // value at its first pixel (scalar 64-bit), plus the lanes' steps, then one
+  // rounding to float, which is the rounding of the 64-bit integer to float;
+  // that avoids 64-bit vector multiplies and conversions, which AVX2 lacks.
+  auto* narrow_bb = llvm::BasicBlock::Create(ctx, "edges53", fn);
+  auto* wide_bb = llvm::BasicBlock::Create(ctx, "edges64", fn);
+  auto* edges_bb = llvm::BasicBlock::Create(ctx, "edges", fn);
+  b.CreateCondBr(fit53, narrow_bb, wide_bb);
+  llvm::Value *e32[3], *e64[3];
+  b.SetInsertPoint(narrow_bb);
+  {
+    std::vector<llvm::Value*> fx0(Q), fy0(Q);
+    for (uint32_t q = 0; q < Q; ++q) {
+      fx0[q] = b.CreateAdd(b.CreateMul(b.CreateSExt(qx[q], i64), b.getInt64(256)), b.getInt64(128));
+      fy0[q] = b.CreateAdd(b.CreateMul(b.CreateSExt(qy[q], i64), b.getInt64(256)), b.getInt64(128));
+    }
+    for (int i = 0; i < 3; ++i) {
+      llvm::Value* base = llvm::PoisonValue::get(vf64);
+      for (uint32_t q = 0; q < Q; ++q) {
+        llvm::Value* e00 = b.CreateAdd(b.CreateAdd(b.CreateMul(ea_s[i], fx0[q]), b.CreateMul(eb_s[i], fy0[q])), ec_s[i]);
+        llvm::Value* d = b.CreateSIToFP(e00, f64);
+        for (uint32_t p = 0; p < 4; ++p) base = b.CreateInsertElement(base, d, uint64_t(q * 4 + p));
+      }
+      e32[i] = b.CreateFPTrunc(b.CreateFAdd(base, step[i]), vf32);
+    }
+    b.CreateBr(edges_bb);
+  }
+  b.SetInsertPoint(wide_bb);
+  {
+    llvm::Value* sub = llvm::ConstantInt::get(vi64, 256);
+    llvm::Value* half = llvm::ConstantInt::get(vi64, 128);
+    llvm::Value* fx = b.CreateAdd(b.CreateMul(b.CreateSExt(X, vi64), sub), half);
+    llvm::Value* fy = b.CreateAdd(b.CreateMul(b.CreateSExt(Y, vi64), sub), half);
+    for (int i = 0; i < 3; ++i)
+      e64[i] = b.CreateSIToFP(b.CreateAdd(b.CreateAdd(b.CreateMul(ea[i], fx), b.CreateMul(eb[i], fy)), ec[i]), vf32);
+    b.CreateBr(edges_bb);
+  }
+  b.SetInsertPoint(edges_bb);
+  llvm::PHINode* e[3];
+  for (int i = 0; i < 3; ++i) {
+    e[i] = b.CreatePHI(vf32, 2);
+    e[i]->addIncoming(e32[i], narrow_bb);
+    e[i]->addIncoming(e64[i], wide_bb);
+  }
+  llvm::Value* l[3];
+  for (int i = 0; i < 3; ++i) l[i] = b.CreateFMul(e[i], inv_area2);
+  llvm::Value* q0 = b.CreateFMul(l[0], inv_w[0]);
+  llvm::Value* q1 = b.CreateFMul(l[1], inv_w[1]);
+  llvm::Value* q2 = b.CreateFMul(l[2], inv_w[2]);
+  llvm::Value* sum = b.CreateFAdd(b.CreateFAdd(q0, q1), q2);
+  llvm::Value* nz = b.CreateFCmpUNE(sum, splat_f(0.0f));
+  llvm::Value* rcp = b.CreateFDiv(splat_f(1.0f), b.CreateSelect(nz, sum, splat_f(1.0f)));
+  rcp = b.CreateSelect(nz, rcp, splat_f(0.0f));
+  llvm::Value* p1 = b.CreateFMul(q1, rcp);
+  llvm::Value* p2 = b.CreateFMul(q2, rcp);
+  for (uint32_t c = 0; c < n_in; ++c) {
+    llvm::Value* v0 = b.CreateLoad(i32, b.CreateConstInBoundsGEP1_64(i32, inputs, uint64_t(c) * 3));
+    if (st.interpolation[c] == abi::FusedInterpolation::kFlat) {
+      store_in(c, vsplat(v0));
+      continue;
+    }
+    const bool linear = st.interpolation[c] == abi::FusedInterpolation::kNoPerspective;
+    llvm::Value* d1 = b.CreateLoad(f32, b.CreateConstInBoundsGEP1_64(i32, inputs, uint64_t(c) * 3 + 1));
+    llvm::Value* d2 = b.CreateLoad(f32, b.CreateConstInBoundsGEP1_64(i32, inputs, uint64_t(c) * 3 + 2));
+    llvm::Value* v = b.CreateFAdd(vsplat(b.CreateBitCast(v0, f32)), b.CreateFMul(linear ? l[1] : p1, vsplat(d1)));
+    store_in(c, b.CreateFAdd(v, b.CreateFMul(linear ? l[2] : p2, vsplat(d2))));
+  }
+  llvm::Value* z = b.CreateFAdd(b.CreateFAdd(z0, b.CreateFMul(l[1], dz1)), b.CreateFMul(l[2], dz2));
+  z = b.CreateSelect(b.CreateFCmpOLT(z, zlo), zlo, b.CreateSelect(b.CreateFCmpOLT(zhi, z), zhi, z));
+  set_builtin(builtins, Builtin::kFragCoord, 0, b.CreateFAdd(b.CreateSIToFP(X, vf32), splat_f(0.5f)));
+  set_builtin(builtins, Builtin::kFragCoord, 1, b.CreateFAdd(b.CreateSIToFP(Y, vf32), splat_f(0.5f)));
+  set_builtin(builtins, Builtin::kFragCoord, 2, z);
+  set_builtin(builtins, Builtin::kFragCoord, 3, sum);
+  set_builtin(builtins, Builtin::kHelperInvocation, 0, b.CreateZExt(helper, vi32));
+  store_to(depth_row, z);
+  // Outputs a shader leaves unwritten read as 0 (the rasterizer's rule).
+  llvm::Value* color_rows[abi::kMaxFusedTargets][4] = {};
+  for (uint32_t a = 0; a < abi::kMaxFusedTargets; ++a)
+    if (color[a])
+      for (uint32_t c = 0; c < 4; ++c) {
+        color_rows[a][c] = out_row(a * 4 + c);
+        store_to(color_rows[a][c], splat_i(0));
+      }
+  if (priv_bytes) b.CreateMemSet(priv, b.getInt8(0), priv_bytes, llvm::Align(4));
+  const uint32_t all = W >= 32 ? ~0u : (1u << W) - 1;
+  llvm::Value* valid_bits = bits(valid);
+  llvm::Value* helper_bits = bits(helper);
+  set_frame(offsetof(Frame, exec_mask), valid_bits);
+  set_frame(offsetof(Frame, helper_mask), helper_bits);
+  set_frame(offsetof(Frame, killed_mask), b.getInt32(0));
+  set_frame(offsetof(Frame, steps_left), steps);
+  llvm::Value* rc = b.CreateCall(llvm::FunctionType::get(i32, {ptr}, false), shader, {frame});
+  auto* shaded = llvm::BasicBlock::Create(ctx, "shaded", fn);
+  b.CreateCondBr(b.CreateICmpEQ(rc, b.getInt32(0)), shaded, fail);
+  b.SetInsertPoint(shaded);
+  // run_simd_group's killed mask: OpKill, or demoted (helper) among the covered lanes.
+  llvm::Value* killed = b.CreateOr(b.CreateLoad(i32, at(frame, offsetof(Frame, killed_mask))),
+                                   b.CreateAnd(b.CreateLoad(i32, at(frame, offsetof(Frame, helper_mask))), bits(covered)));
+  llvm::Value* keep = b.CreateAnd(covered, b.CreateNot(mask_of(b.CreateAnd(killed, b.getInt32(all)))));
+
+  // Colour: the quads' texels (two rows of two), blended or replaced where kept.
+  llvm::VectorType* v2 = llvm::FixedVectorType::get(i32, 2);
+  for (uint32_t a = 0; a < abi::kMaxFusedTargets; ++a) {
+    if (!color[a]) continue;
+    const bool bgra = st.target[a] == abi::FusedTarget::kBGRA8;
+    std::vector<llvm::Value*> addr0(Q), addr1(Q);
+    std::vector<llvm::Value*> parts(Q);
+    for (uint32_t q = 0; q < Q; ++q) {
+      llvm::Value* off = b.CreateAdd(b.CreateMul(b.CreateSExt(b.CreateSub(qy[q], origin_y), i64), pitch[a]),
+                                     b.CreateMul(b.CreateSExt(b.CreateSub(qx[q], origin_x), i64), b.getInt64(4)));
+      addr0[q] = b.CreateGEP(b.getInt8Ty(), color[a], {off});
+      addr1[q] = b.CreateGEP(b.getInt8Ty(), addr0[q], {pitch[a]});
+      llvm::Value* r0 = b.CreateAlignedLoad(v2, addr0[q], llvm::Align(4));
+      llvm::Value* r1 = b.CreateAlignedLoad(v2, addr1[q], llvm::Align(4));
+      parts[q] = b.CreateShuffleVector(r0, r1, llvm::ArrayRef<int>{0, 1, 2, 3});
+    }
+    // Concatenate pairwise (Q is a power of two) into the W lanes.
+    while (parts.size() > 1) {
+      std::vector<llvm::Value*> next;
+      for (size_t i = 0; i < parts.size(); i += 2) {
+        const int n = int(llvm::cast<llvm::FixedVectorType>(parts[i]->getType())->getNumElements());
+        std::vector<int> cat(size_t(2 * n));
+        for (int j = 0; j < 2 * n; ++j) cat[size_t(j)] = j;
+        next.push_back(b.CreateShuffleVector(parts[i], parts[i + 1], cat));
+      }
+      parts = std::move(next);
+    }
+    llvm::Value* old = parts[0];
+    llvm::Value* src[4];
+    for (uint32_t c = 0; c < 4; ++c)
+      src[c] = b.CreateBitCast(b.CreateAlignedLoad(vi32, color_rows[a][c], llvm::Align(4)), vf32);
+    llvm::Value* texel = st.blend[a].enable ? blend(st.blend[a], src, old, k, bgra) : encode(src, bgra);
+    llvm::Value* result = b.CreateSelect(keep, texel, old);
+    for (uint32_t q = 0; q < Q; ++q) {
+      llvm::BasicBlock* next = nullptr;
+      if (q > 0) {  // the group's first quad always exists
+        auto* store = llvm::BasicBlock::Create(ctx, "store", fn);
+        next = llvm::BasicBlock::Create(ctx, "stored", fn);
+        b.CreateCondBr(qvalid[q], store, next);
+        b.SetInsertPoint(store);
+      }
+      const int o = int(q * 4);
+      b.CreateAlignedStore(b.CreateShuffleVector(result, llvm::ArrayRef<int>{o, o + 1}), addr0[q], llvm::Align(4));
+      b.CreateAlignedStore(b.CreateShuffleVector(result, llvm::ArrayRef<int>{o + 2, o + 3}), addr1[q], llvm::Align(4));
+      if (next) {
+        b.CreateBr(next);
+        b.SetInsertPoint(next);
+      }
+    }
+  }
+  llvm::Value* next_first = b.CreateAdd(first, b.getInt32(Q));
+  first->addIncoming(next_first, b.GetInsertBlock());
+  b.CreateCondBr(b.CreateICmpULT(next_first, count), loop, done);
+  b.SetInsertPoint(done);
+  b.CreateRet(b.getInt32(0));
+  b.SetInsertPoint(fail);
+  b.CreateRet(rc);
+  return true;
+}
+
+struct FusedRoutine : abi::FusedFragment {
+  std::shared_ptr<const Code> shader, glue;
+  const Program* program = nullptr;
+  uint64_t max_steps = 0;
+};
+
+int run_fused(const abi::FusedFragment* self, const abi::Resources* res, const abi::FusedFragmentArgs* a) {
+  const auto& r = *static_cast<const FusedRoutine*>(self);
+  const Program& p = *r.program;
+  const Code& code = *r.shader;
+  const uint32_t W = code.width;
+  if (a->quad_count == 0) return 0;
+  // run_simd_group's set-up, once for all the primitive's groups.
+  constexpr size_t kStackBindings = 32;
+  alignas(BufferSpan) unsigned char stack_buffers[sizeof(BufferSpan) * kStackBindings];
+  BufferSpan* buffers = reinterpret_cast<BufferSpan*>(stack_buffers);
+  if (p.bindings.size() > kStackBindings) {
+    thread_local std::vector<BufferSpan> heap_buffers;
+    heap_buffers.resize(p.bindings.size());
+    buffers = heap_buffers.data();
+  }
+  resolve_buffers(p, *res, buffers);
+  alignas(64) uint32_t builtins[size_t(Builtin::kCount_) * 4 * abi::kMaxSimdWidth];
+  Frame f = base_frame(p, *res, buffers, r.max_steps);
+  f.builtins = builtins;
+  f.inputs = a->input_slots;
+  f.outputs = a->output_slots;
+  uint32_t facing[abi::kMaxSimdWidth];
+  for (uint32_t l = 0; l < W; ++l) facing[l] = a->front_facing;
+  abi::SimdGroup g;  // what is the same for every group: the rest the routine writes per group
+  g.lane_count = W;
+  g.front_facing = facing;
+  g.view_index = a->view_index;
+  set_group_builtins(code, g, 0, builtins);
+  static uint32_t no_private[1];
+  thread_local std::vector<uint32_t> priv;
+  if (code.uses_private) {
+    priv.assign(size_t(p.private_bytes / 4 + 1) * W, 0);
+    f.priv = priv.data();
+  } else {
+    f.priv = no_private;
+  }
+  const int32_t rc = reinterpret_cast<FusedFn>(reinterpret_cast<void*>(r.glue->fn))(&f, a, code.fn);
+  return rc == kGroupOk ? 0 : int(StatusCode::kRuntimeLimit);
+}
+
+}  // namespace
+
+Status compile_fused_fragment(std::shared_ptr<const Code> shader, const Program& p, uint64_t max_steps,
+                              const abi::FusedFragmentState& state, std::shared_ptr<const abi::FusedFragment>& out) {
+  out.reset();
+  if (!shader || p.stage != abi::Stage::kFragment || shader->width != state.simd_width || shader->width < 4 ||
+      state.input_count > abi::kMaxFusedInputs)
+    return Status::error(StatusCode::kUnsupported, "not a fragment program at the state's width");
+  for (const abi::FusedBlend& bl : state.blend)
+    if (bl.enable && (bl.src_color > 14 || bl.dst_color > 14 || bl.src_alpha > 14 || bl.dst_alpha > 14 ||
+                      bl.color_op > 4 || bl.alpha_op > 4))
+      return Status::error(StatusCode::kUnsupported, "a blend factor or op outside the fused routine's");
+  const uint32_t priv_words = shader->uses_private ? p.private_bytes / 4 + 1 : 0;
+  std::string key(reinterpret_cast<const char*>(&state), sizeof state);
+  key.append(reinterpret_cast<const char*>(&shader->builtins_used), sizeof shader->builtins_used);
+  key.append(reinterpret_cast<const char*>(&priv_words), sizeof priv_words);
+  auto r = std::make_shared<FusedRoutine>();
+  Status st = compile_glue(key, [&](llvm::Module& m, const std::string& name) {
+    FusedGen gen(state, shader->builtins_used, priv_words, m);
+    return gen.build(name);
+  }, r->glue);
+  if (!st) return st;
+  r->run = &run_fused;
+  r->shader = std::move(shader);
+  r->program = &p;
+  r->max_steps = max_steps;
+  out = std::move(r);
+  return Status::ok();
+}
+
+}  // namespace mosaic::jit

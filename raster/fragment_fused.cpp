@@ -1,0 +1,122 @@
+// The fused fragment routine (compiler/shader_abi.h): which draws take it, and
+// the call for the live quads of one primitive. It replaces shade_quads'
+// per-group loop for the common case (one sample, RGBA8/BGRA8 UNORM
+// attachments written whole, blended or not, early or no depth tests) with one
+// compiled function per state; the results are bit-identical to that loop,
+// which stays the reference and runs everything else. MOSAIC_FUSED=0 turns it off.
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+
+#include "raster/tile.h"
+
+namespace mosaic::raster::detail {
+
+static_assert(abi::kMaxFusedTargets == kMaxColorAttachments && abi::kMaxFusedInputs == kMaxVaryingComponents);
+static_assert(uint8_t(Interpolation::Flat) == uint8_t(abi::FusedInterpolation::kFlat) &&
+              uint8_t(Interpolation::NoPerspective) == uint8_t(abi::FusedInterpolation::kNoPerspective));
+static_assert(kSubPixel == 256 && kCenter.x == 128 && kCenter.y == 128);  // the ABI's fixed point, at pixel centres
+static_assert(uint8_t(BlendFactor::SrcAlphaSaturate) == 14 && uint8_t(BlendOp::Max) == 4);  // Vulkan's numbering
+
+const abi::FusedFragment* choose_fused_fragment(const DrawContext& c, const ColorTarget* targets, FormatId depth_fmt,
+                                                bool has_stencil) {
+  const DrawState& s = c.state;
+  const ShaderInterface& in = s.interface;
+  if (!c.run_fragment_shader || !s.fragment.fused_fragment || c.samples != 1) return nullptr;
+  if (const char* e = std::getenv("MOSAIC_FUSED"); e && e[0] == '0') return nullptr;
+  // What only shade_quads' own loop does: per-sample shading, point coordinates,
+  // coverage from alpha, logic ops, queries, late tests, exported depth.
+  if (in.sample_shading || in.reads_point_coord || s.alpha_to_coverage || s.alpha_to_one || s.logic_op_enable ||
+      s.query_slot != kNoQuerySlot)
+    return nullptr;
+  const bool has_depth = depth_fmt != 0;
+  const bool tests = (has_depth && (c.depth_test || s.depth_bounds_test)) || (has_stencil && c.stencil_test);
+  if ((tests && !c.early_tests) || (in.fragment_writes_depth && has_depth)) return nullptr;
+  if (c.color_write[0] && uses_src1(s.blend[0])) return nullptr;
+  abi::FusedFragmentState st;
+  st.simd_width = std::clamp<uint32_t>(s.fragment.simd_width, 4, abi::kMaxSimdWidth);
+  st.input_count = c.varying_count;
+  for (uint32_t i = 0; i < c.varying_count; ++i)
+    st.interpolation[i] = abi::FusedInterpolation(uint8_t(in.varyings[i].interpolation));
+  for (uint32_t a = 0; a < kMaxColorAttachments; ++a) {
+    if (!c.color_write[a]) continue;
+    const ColorTarget::Fast f = targets[a].fast;
+    if (c.color_write[a] != 0xf || (f != ColorTarget::Fast::RGBA8Unorm && f != ColorTarget::Fast::BGRA8Unorm)) return nullptr;
+    st.target[a] = f == ColorTarget::Fast::RGBA8Unorm ? abi::FusedTarget::kRGBA8 : abi::FusedTarget::kBGRA8;
+    const BlendAttachment& b = s.blend[a];
+    if (b.enable)
+      st.blend[a] = abi::FusedBlend{1, uint8_t(b.src_color), uint8_t(b.dst_color), uint8_t(b.color_op),
+                                    uint8_t(b.src_alpha), uint8_t(b.dst_alpha), uint8_t(b.alpha_op), 0};
+  }
+  return s.fragment.fused_fragment(s.fragment.stage, &st);
+}
+
+void shade_quads_fused(TileCtx& tc, const TrianglePrim& t, const Quad* quads, const uint32_t* live, uint32_t nlive) {
+  const DrawContext& ctx = *t.ctx;
+  const DrawState& s = ctx.state;
+  const ViewportContext& vpc = ctx.viewports[t.viewport];
+  abi::FusedQuad fq[kMaxShadeQuads];
+  for (uint32_t i = 0; i < nlive; ++i) fq[i] = abi::FusedQuad{quads[live[i]].x, quads[live[i]].y, quads[live[i]].coverage};
+  abi::FusedFragmentArgs a;
+  a.quads = fq;
+  a.quad_count = nlive;
+  for (int i = 0; i < 3; ++i) {
+    a.edge_a[i] = t.edge_a[i];
+    a.edge_b[i] = t.edge_b[i];
+    a.edge_c[i] = t.edge_c[i];
+    a.inv_w[i] = t.inv_w[i];
+  }
+  a.inv_area2 = t.inv_area2;
+  a.z0 = t.z0;
+  a.dz1 = t.dz1;
+  a.dz2 = t.dz2;
+  a.depth_min = vpc.depth_min;
+  a.depth_max = vpc.depth_max;
+  a.inputs = t.varyings();
+  // Whether every edge value over the quads' bounding box (affine: extremes at its corners) is below 2^53.
+  int32_t x0 = fq[0].x, x1 = fq[0].x, y0 = fq[0].y, y1 = fq[0].y;
+  for (uint32_t i = 1; i < nlive; ++i) {
+    x0 = std::min(x0, fq[i].x), x1 = std::max(x1, fq[i].x);
+    y0 = std::min(y0, fq[i].y), y1 = std::max(y1, fq[i].y);
+  }
+  bool fit = true;
+  for (int i = 0; i < 3; ++i)
+    for (int64_t x : {int64_t(x0), int64_t(x1) + 1})
+      for (int64_t y : {int64_t(y0), int64_t(y1) + 1}) {
+        const int64_t e = int64_t(t.edge_a[i]) * (x * kSubPixel + kCenter.x) + int64_t(t.edge_b[i]) * (y * kSubPixel + kCenter.y) + t.edge_c[i];
+        fit &= e > -(int64_t(1) << 53) && e < (int64_t(1) << 53);
+      }
+  a.edges_fit_53 = fit;
+  FragmentScratch& fs = tc.w->frag;
+  a.input_slots = fs.in_ptr;
+  a.output_slots = fs.out_ptr;
+  a.input_rows = fs.in[0];
+  for (uint32_t l = 0; l < abi::kMaxSimdWidth; ++l) {
+    fs.layer[l] = t.layer;
+    fs.primitive_id[l] = t.primitive_id;
+    fs.viewport_index[l] = t.viewport;
+  }
+  a.front_facing = t.front_facing ? 1 : 0;
+  a.layer = t.layer;
+  a.primitive_id = t.primitive_id;
+  a.viewport_index = t.viewport;
+  a.view_index = s.view_index;
+  for (uint32_t i = 0; i < kMaxColorAttachments; ++i)
+    if (ctx.color_write[i]) {
+      a.color[i] = tc.tb->color[i].data();
+      a.color_pitch[i] = tc.tb->color_pitch[i];
+    }
+  a.origin_x = tc.ox;
+  a.origin_y = tc.oy;
+  for (int c = 0; c < 4; ++c) a.blend_constants[c] = std::clamp(s.blend_constants[c], 0.0f, 1.0f);
+  const int rc = ctx.fused->run(ctx.fused, s.resources, &a);
+  if (rc != 0) {
+    int expected = 0;
+    tc.pass->status.compare_exchange_strong(expected, rc);
+  }
+  tc.w->stats.quads_shaded += nlive;
+  tc.w->stats.quads_fused += nlive;
+}
+
+}  // namespace mosaic::raster::detail
