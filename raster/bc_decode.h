@@ -17,6 +17,9 @@ namespace mosaic::raster {
 // SNORM in [-1, 1], missing components 0 (alpha 1). false for formats it does
 // not decode (out: transparent black).
 bool decode_bc_texel(const FormatInfo& f, const uint8_t* block, uint32_t x, uint32_t y, TexelValue* out);
+// All 16 texels of the block, out[y * 4 + x]: the values decode_bc_texel
+// gives (the same code), with the block's palettes and BC7 header read once.
+bool decode_bc_block(const FormatInfo& f, const uint8_t* block, TexelValue out[16]);
 
 // Whether decode_bc_texel decodes format `id` (every BC format).
 bool bc_decodable(FormatId id);
@@ -26,5 +29,7 @@ bool bc_decodable(FormatId id);
 // BC7: RGBA 8-bit codes. Reserved modes decode to zeros.
 void decode_bc6h_texel(const uint8_t* block, bool is_signed, uint32_t t, float rgb[3]);
 void decode_bc7_texel(const uint8_t* block, uint32_t t, uint8_t rgba[4]);
+// Texels first .. first + count - 1 of a BC7 block into rgba[0 .. count - 1].
+void decode_bc7_texels(const uint8_t* block, uint32_t first, uint32_t count, uint8_t (*rgba)[4]);
 
 }  // namespace mosaic::raster

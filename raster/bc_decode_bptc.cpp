@@ -16,12 +16,13 @@ struct BlockBits {
       hi = (hi << 8) | b[8 + i];
     }
   }
-  uint32_t bit(uint32_t at) const { return uint32_t((at < 64 ? lo >> at : hi >> (at - 64)) & 1u); }
-  // `count` (<= 32) bits from `at`, the first the least significant.
+  uint32_t bit(uint32_t at) const { return field(at, 1); }
+  // `count` (<= 32) bits from `at`, the first the least significant (bits
+  // past the block read 0).
   uint32_t field(uint32_t at, uint32_t count) const {
-    uint32_t v = 0;
-    for (uint32_t i = 0; i < count; ++i) v |= bit(at + i) << i;
-    return v;
+    if (at >= 128) return 0;
+    const unsigned __int128 v = ((unsigned __int128)hi << 64 | lo) >> at;
+    return uint32_t(uint64_t(v) & ((uint64_t(1) << count) - 1u));
   }
 };
 
@@ -102,67 +103,89 @@ uint32_t widen8(uint32_t v, uint32_t n) { return n >= 8 ? v : (v << (8 - n)) | (
 
 }  // namespace
 
+namespace {
+// A BC7 block's mode, partition, rotation, index selector and every
+// endpoint (8-bit), read once for all the texels decoded from it.
+struct Bc7Block {
+  const Bc7Mode* m = nullptr;  // nullptr: reserved mode 8
+  uint32_t partition = 0, rotation = 0, selector = 0, index_at = 0;
+  uint32_t ep[6][4] = {};  // endpoint 2s, 2s + 1 of subset s
+  Bc7Block(const BlockBits& b, uint8_t first_byte) {
+    if (first_byte == 0) return;
+    const uint32_t mode = uint32_t(__builtin_ctz(first_byte));
+    m = &kBc7Modes[mode];
+    uint32_t at = mode + 1;
+    partition = b.field(at, m->partition_bits);
+    at += m->partition_bits;
+    rotation = b.field(at, m->rotation_bits);
+    at += m->rotation_bits;
+    selector = b.field(at, m->selector_bits);
+    at += m->selector_bits;
+    // Endpoints: all R, then all G, all B, all A; then the P-bits.
+    const uint32_t endpoints = 2u * m->subsets;
+    const uint32_t pbit_at = at + endpoints * (3u * m->color_bits + m->alpha_bits);
+    for (uint32_t c = 0; c < 4; ++c) {
+      const uint32_t bits = c < 3 ? m->color_bits : m->alpha_bits;
+      const uint32_t base = at + (c < 3 ? c * endpoints * m->color_bits : 3 * endpoints * m->color_bits);
+      for (uint32_t e = 0; e < endpoints; ++e) {
+        if (bits == 0) {
+          ep[e][c] = 255;
+          continue;
+        }
+        uint32_t v = b.field(base + e * bits, bits), n = bits;
+        if (m->endpoint_pbits) {
+          v = (v << 1) | b.bit(pbit_at + e);
+          ++n;
+        } else if (m->shared_pbits) {
+          v = (v << 1) | b.bit(pbit_at + e / 2);
+          ++n;
+        }
+        ep[e][c] = widen8(v, n);
+      }
+    }
+    index_at = pbit_at + (m->endpoint_pbits ? endpoints : 0u) + (m->shared_pbits ? m->subsets : 0u);
+  }
+  void texel(const BlockBits& b, uint32_t t, uint8_t rgba[4]) const {
+    rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0;
+    if (!m) return;  // reserved mode 8: zeros
+    const uint32_t s = subset_of(m->subsets, partition, t);
+    const uint32_t* e0 = ep[2 * s];
+    const uint32_t* e1 = ep[2 * s + 1];
+    const uint32_t i1 = texel_index(b, index_at, m->index_bits, m->subsets, partition, t);
+    uint32_t color_bits = m->index_bits, alpha_bits = m->index_bits, ci = i1, ai = i1;
+    if (m->index2_bits) {
+      const uint32_t i2 = texel_index(b, index_at + 16u * m->index_bits - 1u, m->index2_bits, 1, 0, t);
+      // Mode 4's selector swaps which index set drives colour and alpha.
+      if (selector) {
+        ci = i2;
+        color_bits = m->index2_bits;
+      } else {
+        ai = i2;
+        alpha_bits = m->index2_bits;
+      }
+    }
+    for (uint32_t c = 0; c < 4; ++c) {
+      const uint32_t w = c < 3 ? weight(color_bits, ci) : weight(alpha_bits, ai);
+      rgba[c] = uint8_t(((64 - w) * e0[c] + w * e1[c] + 32) >> 6);
+    }
+    if (rotation) {  // 1, 2, 3: alpha trades places with R, G, B
+      const uint8_t a = rgba[3];
+      rgba[3] = rgba[rotation - 1];
+      rgba[rotation - 1] = a;
+    }
+  }
+};
+}  // namespace
+
 void decode_bc7_texel(const uint8_t* block, uint32_t t, uint8_t rgba[4]) {
-  rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0;
-  if (block[0] == 0) return;  // reserved mode 8: zeros
-  const uint32_t mode = uint32_t(__builtin_ctz(block[0]));
-  const Bc7Mode& m = kBc7Modes[mode];
   const BlockBits b(block);
-  uint32_t at = mode + 1;
-  const uint32_t partition = b.field(at, m.partition_bits);
-  at += m.partition_bits;
-  const uint32_t rotation = b.field(at, m.rotation_bits);
-  at += m.rotation_bits;
-  const uint32_t selector = b.field(at, m.selector_bits);
-  at += m.selector_bits;
-  // Endpoints: all R, then all G, all B, all A; then the P-bits.
-  const uint32_t endpoints = 2u * m.subsets, s = subset_of(m.subsets, partition, t);
-  const uint32_t e0 = 2 * s, e1 = 2 * s + 1;
-  uint32_t ep[2][4];
-  const uint32_t pbit_at = at + endpoints * (3u * m.color_bits + m.alpha_bits);
-  for (uint32_t c = 0; c < 4; ++c) {
-    const uint32_t bits = c < 3 ? m.color_bits : m.alpha_bits;
-    const uint32_t base = at + (c < 3 ? c * endpoints * m.color_bits : 3 * endpoints * m.color_bits);
-    for (uint32_t k = 0; k < 2; ++k) {
-      const uint32_t e = k ? e1 : e0;
-      if (bits == 0) {
-        ep[k][c] = 255;
-        continue;
-      }
-      uint32_t v = b.field(base + e * bits, bits), n = bits;
-      if (m.endpoint_pbits) {
-        v = (v << 1) | b.bit(pbit_at + e);
-        ++n;
-      } else if (m.shared_pbits) {
-        v = (v << 1) | b.bit(pbit_at + e / 2);
-        ++n;
-      }
-      ep[k][c] = widen8(v, n);
-    }
-  }
-  const uint32_t index_at = pbit_at + (m.endpoint_pbits ? endpoints : 0u) + (m.shared_pbits ? m.subsets : 0u);
-  const uint32_t i1 = texel_index(b, index_at, m.index_bits, m.subsets, partition, t);
-  uint32_t color_bits = m.index_bits, alpha_bits = m.index_bits, ci = i1, ai = i1;
-  if (m.index2_bits) {
-    const uint32_t i2 = texel_index(b, index_at + 16u * m.index_bits - 1u, m.index2_bits, 1, 0, t);
-    // Mode 4's selector swaps which index set drives colour and alpha.
-    if (selector) {
-      ci = i2;
-      color_bits = m.index2_bits;
-    } else {
-      ai = i2;
-      alpha_bits = m.index2_bits;
-    }
-  }
-  for (uint32_t c = 0; c < 4; ++c) {
-    const uint32_t w = c < 3 ? weight(color_bits, ci) : weight(alpha_bits, ai);
-    rgba[c] = uint8_t(((64 - w) * ep[0][c] + w * ep[1][c] + 32) >> 6);
-  }
-  if (rotation) {  // 1, 2, 3: alpha trades places with R, G, B
-    const uint8_t a = rgba[3];
-    rgba[3] = rgba[rotation - 1];
-    rgba[rotation - 1] = a;
-  }
+  Bc7Block(b, block[0]).texel(b, t, rgba);
+}
+
+void decode_bc7_texels(const uint8_t* block, uint32_t first, uint32_t count, uint8_t (*rgba)[4]) {
+  const BlockBits b(block);
+  const Bc7Block parsed(b, block[0]);
+  for (uint32_t i = 0; i < count; ++i) parsed.texel(b, first + i, rgba[i]);
 }
 
 // ---- BC6H ---------------------------------------------------------------------

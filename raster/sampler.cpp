@@ -122,29 +122,6 @@ void project_gradient(const Face& f, const float d[3], float out[3]) {
   out[2] = 0.0f;
 }
 
-TexelValue border_value(const SampledImage& img, const SamplerState& s) {
-  TexelValue v;
-  const BorderColor b = s.border;
-  if (b == BorderColor::kFloatCustom || b == BorderColor::kIntCustom) {
-    // Used as given, like the standard colours: float bits for float-kind
-    // formats, integers for integer ones (the application pairs them).
-    for (int k = 0; k < 4; ++k) v.u[k] = s.custom_border[k];
-    return v;
-  }
-  bool opaque = b != BorderColor::kFloatTransparentBlack && b != BorderColor::kIntTransparentBlack;
-  bool white = b == BorderColor::kFloatOpaqueWhite || b == BorderColor::kIntOpaqueWhite;
-  if (img.format->kind == ValueKind::Float) {
-    float c = white ? 1.0f : 0.0f;
-    v.f[0] = v.f[1] = v.f[2] = c;
-    v.f[3] = opaque ? 1.0f : 0.0f;
-  } else {
-    uint32_t c = white ? 1u : 0u;
-    v.u[0] = v.u[1] = v.u[2] = c;
-    v.u[3] = opaque ? 1u : 0u;
-  }
-  return v;
-}
-
 // Texel (x, y, z) of a level, in range: block-compressed formats decode their
 // texel of the block (raster/bc_decode.h), the others decode_texel.
 void load_texel(const FormatInfo& f, const Surface& surf, uint32_t x, uint32_t y, uint32_t z, uint32_t layer,
@@ -155,27 +132,13 @@ void load_texel(const FormatInfo& f, const Surface& surf, uint32_t x, uint32_t y
   else decode_texel(f, p, v);
 }
 
-bool compare(DepthCompareOp op, float ref, float d) {
-  switch (op) {
-    case DepthCompareOp::kNever: return false;
-    case DepthCompareOp::kLess: return ref < d;
-    case DepthCompareOp::kEqual: return ref == d;
-    case DepthCompareOp::kLessOrEqual: return ref <= d;
-    case DepthCompareOp::kGreater: return ref > d;
-    case DepthCompareOp::kNotEqual: return ref != d;
-    case DepthCompareOp::kGreaterOrEqual: return ref >= d;
-    case DepthCompareOp::kAlways: return true;
-  }
-  return false;
-}
-
 // One texel of a level, after wrapping (coordinates < 0: border), with the
 // depth comparison applied per texel as the spec orders it.
 TexelValue texel(const SampledImage& img, const SamplerState& s, const SampleRequest& r, uint32_t level, int32_t x,
                  int32_t y, int32_t z, uint32_t layer) {
   TexelValue v;
   if (x < 0 || y < 0 || z < 0) {
-    v = border_value(img, s);
+    v = lanes::border_value(img, s);
   } else {
     load_texel(*img.format, img.level[level], uint32_t(x), uint32_t(y), uint32_t(z), layer, &v);
     if (img.depth) {
@@ -183,13 +146,7 @@ TexelValue texel(const SampledImage& img, const SamplerState& s, const SampleReq
       v.f[3] = 1.0f;
     }
   }
-  if (r.compare) {
-    float ref = r.dref;
-    if (img.format->components[0].type == NumericType::Unorm) ref = ref < 0.0f ? 0.0f : ref > 1.0f ? 1.0f : ref;
-    v.f[0] = compare(s.compare_op, ref, v.f[0]) ? 1.0f : 0.0f;
-    v.f[1] = v.f[2] = 0.0f;
-    v.f[3] = 1.0f;
-  }
+  if (r.compare) v = lanes::compare_texel(s.compare_op, lanes::depth_reference(img, r.dref), v);
   return v;
 }
 

@@ -178,6 +178,56 @@ inline T anisotropic_mean(uint32_t probes, uint32_t dims, const V coord[3], cons
   return sum;
 }
 
+// The border colour (CLAMP_TO_BORDER) of the sampler for the view's format.
+inline TexelValue border_value(const SampledImage& img, const SamplerState& s) {
+  TexelValue v;
+  const BorderColor b = s.border;
+  if (b == BorderColor::kFloatCustom || b == BorderColor::kIntCustom) {
+    // Used as given, like the standard colours: float bits for float-kind
+    // formats, integers for integer ones (the application pairs them).
+    for (int k = 0; k < 4; ++k) v.u[k] = s.custom_border[k];
+    return v;
+  }
+  const bool opaque = b != BorderColor::kFloatTransparentBlack && b != BorderColor::kIntTransparentBlack;
+  const bool white = b == BorderColor::kFloatOpaqueWhite || b == BorderColor::kIntOpaqueWhite;
+  if (img.format->kind == ValueKind::Float) {
+    const float c = white ? 1.0f : 0.0f;
+    v.f[0] = v.f[1] = v.f[2] = c;
+    v.f[3] = opaque ? 1.0f : 0.0f;
+  } else {
+    const uint32_t c = white ? 1u : 0u;
+    v.u[0] = v.u[1] = v.u[2] = c;
+    v.u[3] = opaque ? 1u : 0u;
+  }
+  return v;
+}
+
+// The depth compare's reference: clamped to [0, 1] for UNORM depth (NaN kept).
+template <class V>
+inline V depth_reference(const SampledImage& img, V ref) {
+  if (img.format->components[0].type != NumericType::Unorm) return ref;
+  return ref < 0.0f ? splat<V>(0.0f) : ref > 1.0f ? splat<V>(1.0f) : ref;
+}
+
+// A texel after the depth compare (spec "Depth Compare Operation"): (1 or 0, 0, 0, 1).
+template <class T, class V>
+inline T compare_texel(DepthCompareOp op, V ref, T v) {
+  const V d = v.f[0], one = splat<V>(1.0f), zero = splat<V>(0.0f);
+  switch (op) {
+    case DepthCompareOp::kNever: v.f[0] = zero; break;
+    case DepthCompareOp::kLess: v.f[0] = ref < d ? one : zero; break;
+    case DepthCompareOp::kEqual: v.f[0] = ref == d ? one : zero; break;
+    case DepthCompareOp::kLessOrEqual: v.f[0] = ref <= d ? one : zero; break;
+    case DepthCompareOp::kGreater: v.f[0] = ref > d ? one : zero; break;
+    case DepthCompareOp::kNotEqual: v.f[0] = ref != d ? one : zero; break;
+    case DepthCompareOp::kGreaterOrEqual: v.f[0] = ref >= d ? one : zero; break;
+    case DepthCompareOp::kAlways: v.f[0] = one; break;
+  }
+  v.f[1] = v.f[2] = zero;
+  v.f[3] = one;
+  return v;
+}
+
 // The view's swizzle of a filtered value: component k of the result.
 inline uint32_t swizzled(const SampledImage& img, const TexelValue& v, uint32_t k) {
   const Swizzle sw = img.swizzle[k];

@@ -1,11 +1,12 @@
 // The 4-lane sampler path (sampler_quad.h). Only the texel loads and their
 // decoding are its own; wrapping, footprints, weights, level selection, mip
-// blending and the anisotropic mean are sampler_lanes.h's templates, which
-// sample_lane instantiates for one lane.
+// blending, the border colour, the depth compare and the anisotropic mean are
+// sampler_lanes.h's templates, which sample_lane instantiates for one lane.
 #include "raster/sampler_quad.h"
 
 #include <cstring>
 
+#include "raster/bc_decode.h"
 #include "raster/format_ids.h"
 #include "raster/sampler_lanes.h"
 #include "raster/srgb.h"
@@ -22,10 +23,6 @@ struct Quad {
   F4 f[4];
 };
 
-bool quad_address_mode(AddressMode m) {
-  return m == AddressMode::kRepeat || m == AddressMode::kMirroredRepeat || m == AddressMode::kClampToEdge;
-}
-
 F4 abs4(F4 x) { return x < 0.0f ? -x : x; }
 bool all4(I4 m) { return (m[0] & m[1] & m[2] & m[3]) != 0; }
 
@@ -35,13 +32,11 @@ bool level_ok(const Surface& sf) {
          sf.height <= (1u << 24) && sf.row_pitch * sf.height <= 0x7fffffffu;
 }
 
-constexpr int32_t texel_bytes(Texels t) { return t == Texels::kRgba32f ? 16 : 4; }
+constexpr int32_t texel_bytes(Texels t) { return t == Texels::kRgba32f ? 16 : t == Texels::kD16 ? 2 : 4; }
 
-// The texels at byte offsets `at` from each lane's layer start, decoded as
-// decode_texel does (8-bit UNORM: float(i) / 255.0f, the table's values; sRGB
-// through srgb8_to_linear).
+// The uncompressed formats' texels at byte offsets `at` from each lane's base.
 template <Texels kT>
-Quad fetch(const uint8_t* const base[4], I4 at) {
+Quad load_texels(const uint8_t* const base[4], I4 at) {
   Quad t;
   if constexpr (kT == Texels::kRgba32f) {
     for (uint32_t l = 0; l < 4; ++l) {
@@ -49,6 +44,14 @@ Quad fetch(const uint8_t* const base[4], I4 at) {
       std::memcpy(v, base[l] + at[l], 16);
       for (int j = 0; j < 4; ++j) t.f[j][l] = v[j];
     }
+  } else if constexpr (kT == Texels::kD16 || kT == Texels::kD24 || kT == Texels::kD32) {
+    I4 w = {};
+    for (uint32_t l = 0; l < 4; ++l) std::memcpy(&w[l], base[l] + at[l], texel_bytes(kT));
+    if constexpr (kT == Texels::kD32) std::memcpy(&t.f[0], &w, 16);
+    else if constexpr (kT == Texels::kD16) t.f[0] = __builtin_convertvector(w, F4) / 65535.0f;
+    else t.f[0] = __builtin_convertvector(w & 0xffffff, F4) / 16777215.0f;
+    t.f[1] = t.f[2] = F4{};
+    t.f[3] = lanes::splat<F4>(1.0f);
   } else {
     constexpr bool bgra = kT == Texels::kBgra8 || kT == Texels::kBgra8Srgb;
     constexpr bool srgb = kT == Texels::kRgba8Srgb || kT == Texels::kBgra8Srgb;
@@ -66,41 +69,90 @@ Quad fetch(const uint8_t* const base[4], I4 at) {
   }
   return t;
 }
+
+// The texels (x, y) (in range) of each lane's layer `base`, decoded as
+// load_texel does: 8-bit UNORM as float(i) / 255.0f (decode_texel's table),
+// sRGB through srgb8_to_linear, BC through decode_bc_block (decode_bc_texel's
+// code), depth as decode_texel's (d, 0, 0, 1) with texel()'s fix-up.
+template <Texels kT>
+Quad load(const FormatInfo& f, const uint8_t* const base[4], int32_t pitch, I4 x, I4 y,
+          QuadSampler::BlockCache& cache) {
+  if constexpr (kT == Texels::kBc) {
+    Quad t;
+    const int32_t bytes = f.block_bytes;
+    for (uint32_t l = 0; l < 4; ++l) {
+      const TexelValue* b = cache.block(f, base[l] + (y[l] >> 2) * pitch + (x[l] >> 2) * bytes);
+      const TexelValue& v = b[(y[l] & 3) * 4 + (x[l] & 3)];
+      for (int j = 0; j < 4; ++j) t.f[j][l] = v.f[j];
+    }
+    return t;
+  } else {
+    return load_texels<kT>(base, y * pitch + x * texel_bytes(kT));
+  }
+}
+
 }  // namespace
+
+const TexelValue* QuadSampler::BlockCache::block(const FormatInfo& f, const uint8_t* p) {
+  if (tag[last] == p) return texel[last];
+  for (uint32_t i = 0; i < kEntries; ++i)
+    if (tag[i] == p) return texel[last = i];
+  last = next;
+  next = (next + 1) % kEntries;
+  tag[last] = p;
+  decode_bc_block(f, p, texel[last]);
+  return texel[last];
+}
 
 bool QuadSampler::init(const SampledImage& img, const SamplerState& s, uint32_t flags) {
   if (!img.format || (img.view_type != ViewType::k2D && img.view_type != ViewType::k2DArray)) return false;
-  if (s.unnormalized || (flags & abi::kImageDref) || img.depth) return false;
-  if (!quad_address_mode(s.address[0]) || !quad_address_mode(s.address[1])) return false;
+  if (s.unnormalized || img.format->kind != ValueKind::Float) return false;
   if (img.levels == 0 || img.levels > kMaxSampledLevels) return false;
-  switch (img.format->id) {
+  const FormatId id = img.format->id;
+  switch (id) {
     case fmt::R8G8B8A8_UNORM: texels_ = Texels::kRgba8; break;
     case fmt::B8G8R8A8_UNORM: texels_ = Texels::kBgra8; break;
     case fmt::R8G8B8A8_SRGB: texels_ = Texels::kRgba8Srgb; break;
     case fmt::B8G8R8A8_SRGB: texels_ = Texels::kBgra8Srgb; break;
     case fmt::R32G32B32A32_SFLOAT: texels_ = Texels::kRgba32f; break;
-    default: return false;
+    case fmt::D16_UNORM: texels_ = Texels::kD16; break;
+    case fmt::X8_D24_UNORM_PACK32: texels_ = Texels::kD24; break;
+    case fmt::D32_SFLOAT: texels_ = Texels::kD32; break;
+    default:
+      // BC6H decodes texel by texel (no block-wide work to share): per lane.
+      if (!bc_decodable(id) || id == fmt::BC6H_UFLOAT_BLOCK || id == fmt::BC6H_SFLOAT_BLOCK) return false;
+      texels_ = Texels::kBc;
+      break;
   }
+  // Depth formats only as depth views (d, 0, 0, 1), the others only as colour.
+  const bool depth_format = texels_ == Texels::kD16 || texels_ == Texels::kD24 || texels_ == Texels::kD32;
+  if (img.depth != depth_format) return false;
   img_ = &img;
   s_ = &s;
   identity_swizzle_ = true;
   for (int k = 0; k < 4; ++k) identity_swizzle_ &= img.swizzle[k] == Swizzle::kIdentity;
+  border_ = s.address[0] == AddressMode::kClampToBorder || s.address[1] == AddressMode::kClampToBorder;
+  compare_ = (flags & abi::kImageDref) != 0;
   return true;
 }
 
-bool QuadSampler::sample(const SampleRequest* r, uint32_t active, uint32_t* const result[4], uint32_t lane) const {
+bool QuadSampler::sample(const SampleRequest* r, uint32_t active, uint32_t* const result[4], uint32_t lane) {
   switch (texels_) {
     case Texels::kRgba8: return sample_as<Texels::kRgba8>(r, active, result, lane);
     case Texels::kBgra8: return sample_as<Texels::kBgra8>(r, active, result, lane);
     case Texels::kRgba8Srgb: return sample_as<Texels::kRgba8Srgb>(r, active, result, lane);
     case Texels::kBgra8Srgb: return sample_as<Texels::kBgra8Srgb>(r, active, result, lane);
     case Texels::kRgba32f: return sample_as<Texels::kRgba32f>(r, active, result, lane);
+    case Texels::kBc: return sample_as<Texels::kBc>(r, active, result, lane);
+    case Texels::kD16: return sample_as<Texels::kD16>(r, active, result, lane);
+    case Texels::kD24: return sample_as<Texels::kD24>(r, active, result, lane);
+    case Texels::kD32: return sample_as<Texels::kD32>(r, active, result, lane);
   }
   return false;
 }
 
 template <Texels kT>
-bool QuadSampler::sample_as(const SampleRequest* r, uint32_t active, uint32_t* const result[4], uint32_t lane) const {
+bool QuadSampler::sample_as(const SampleRequest* r, uint32_t active, uint32_t* const result[4], uint32_t lane) {
   const SampledImage& img = *img_;
   const SamplerState& s = *s_;
   const uint32_t first = static_cast<uint32_t>(__builtin_ctz(active));
@@ -118,6 +170,7 @@ bool QuadSampler::sample_as(const SampleRequest* r, uint32_t active, uint32_t* c
   // Inactive lanes sample lane `first`'s coordinates (their results are dropped).
   F4 coord[3] = {};
   I4 offset[2] = {};
+  F4 dref = {};
   uint32_t layer[4] = {0, 0, 0, 0};
   for (uint32_t l = 0; l < 4; ++l) {
     const SampleRequest& q = ((active >> l) & 1u) ? r[l] : f;
@@ -125,6 +178,7 @@ bool QuadSampler::sample_as(const SampleRequest* r, uint32_t active, uint32_t* c
       coord[k][l] = q.coord[k];
       offset[k][l] = q.offset[k];
     }
+    dref[l] = q.dref;
     if (img.view_type == ViewType::k2DArray) {
       int32_t a = lanes::round_even_int(q.coord[2]);
       const int32_t count = int32_t(img.layers);
@@ -141,25 +195,37 @@ bool QuadSampler::sample_as(const SampleRequest* r, uint32_t active, uint32_t* c
     const I4 off = offset[k];
     if (!all4(u < 16777216.0f) || !all4(off < 65536) || !all4(off > -65536)) return false;
   }
+  const TexelValue border = lanes::border_value(img, s);
+  const F4 ref = lanes::depth_reference(img, dref);
 
+  // The texels (x, y) of a level after wrapping, as sampler.cpp's texel():
+  // -1 (CLAMP_TO_BORDER) reads the border colour, then the depth compare.
+  auto texels = [&](const Surface& sf, const uint8_t* const base[4], I4 x, I4 y) {
+    if (!border_) {
+      const Quad t = load<kT>(*img.format, base, int32_t(sf.row_pitch), x, y, cache_);
+      return compare_ ? lanes::compare_texel<Quad>(s.compare_op, ref, t) : t;
+    }
+    const I4 inside = (x >= 0) & (y >= 0);
+    Quad t = load<kT>(*img.format, base, int32_t(sf.row_pitch), x & inside, y & inside, cache_);
+    for (int j = 0; j < 4; ++j) t.f[j] = inside ? t.f[j] : lanes::splat<F4>(border.f[j]);
+    return compare_ ? lanes::compare_texel<Quad>(s.compare_op, ref, t) : t;
+  };
   // One level, nearest or bilinear (sampler.cpp's sample_level for 2D views).
   auto sample_level = [&](uint32_t level, const F4* st) {
     const Surface& sf = img.level[level];
-    const int32_t w = int32_t(sf.width), h = int32_t(sf.height), pitch = int32_t(sf.row_pitch);
+    const int32_t w = int32_t(sf.width), h = int32_t(sf.height);
     const uint8_t* base[4];
     for (uint32_t l = 0; l < 4; ++l) base[l] = sf.base + layer[l] * sf.layer_pitch;
-    constexpr int32_t bytes = texel_bytes(kT);
     if (pick.filter == FilterMode::kNearest) {
       const I4 x = lanes::nearest_texel(st[0], w, offset[0], false, s.address[0]);
       const I4 y = lanes::nearest_texel(st[1], h, offset[1], false, s.address[1]);
-      return fetch<kT>(base, y * pitch + x * bytes);
+      return texels(sf, base, x, y);
     }
-    I4 x0, x1, y0, y1;
+    I4 x[2], y[2];
     F4 wt[3] = {};
-    lanes::linear_texels(st[0], w, offset[0], false, s.address[0], true, x0, x1, wt[0]);
-    lanes::linear_texels(st[1], h, offset[1], false, s.address[1], true, y0, y1, wt[1]);
-    const I4 col[2] = {x0 * bytes, x1 * bytes}, row[2] = {y0 * pitch, y1 * pitch};
-    return lanes::linear_sum<Quad>(2, wt, [&](uint32_t c) { return fetch<kT>(base, row[c >> 1] + col[c & 1u]); });
+    lanes::linear_texels(st[0], w, offset[0], false, s.address[0], true, x[0], x[1], wt[0]);
+    lanes::linear_texels(st[1], h, offset[1], false, s.address[1], true, y[0], y[1], wt[1]);
+    return lanes::linear_sum<Quad>(2, wt, [&](uint32_t c) { return texels(sf, base, x[c & 1u], y[c >> 1]); });
   };
   auto isotropic = [&](const F4* st) {
     return lanes::filter_levels<Quad>(pick, [&](uint32_t level) { return sample_level(level, st); });

@@ -1,10 +1,12 @@
-// The sampler's 4-lane path (raster/README.md, "the sampler"): the common case
-// of texturing — 2D and 2D-array views of RGBA8/BGRA8 UNORM/SRGB and RGBA32F,
-// normalized coordinates, REPEAT / MIRRORED_REPEAT / CLAMP_TO_EDGE, any filter,
-// mip mode, LOD source, offsets and anisotropy, no depth compare — four lanes
-// per call in F4 vectors, through the same formula templates as sample_lane
-// (sampler_lanes.h), so the results are bit-identical. Everything else, and
-// any block of lanes it declines, goes through sample_lane.
+// The sampler's 4-lane path (raster/README.md, "the sampler"): the common cases
+// of texturing — 2D and 2D-array views of RGBA8/BGRA8 UNORM/SRGB, RGBA32F,
+// BC1-BC5 and BC7, and depth (D16, X8_D24, D32F, with or without depth
+// compare), normalized coordinates, every address mode with the standard or
+// custom border colours, any filter, mip mode, LOD source, offsets and
+// anisotropy — four lanes per call in F4 vectors, through the same formula
+// templates as sample_lane (sampler_lanes.h), so the results are
+// bit-identical. Everything else, and any block of lanes it declines, goes
+// through sample_lane.
 #pragma once
 #include <cstdint>
 
@@ -22,18 +24,33 @@ class QuadSampler {
   // different LODs or probe axes, coordinates too large for its integer
   // arithmetic, or a level whose layout it does not address (multisampled,
   // rows past 2^31 bytes); the caller then samples them one by one.
-  bool sample(const SampleRequest* r, uint32_t active, uint32_t* const result[4], uint32_t lane) const;
+  bool sample(const SampleRequest* r, uint32_t active, uint32_t* const result[4], uint32_t lane);
 
-  enum class Texels : uint8_t { kRgba8, kBgra8, kRgba8Srgb, kBgra8Srgb, kRgba32f };
+  enum class Texels : uint8_t { kRgba8, kBgra8, kRgba8Srgb, kBgra8Srgb, kRgba32f, kBc, kD16, kD24, kD32 };
+
+  // Decoded BC blocks of this call (a block's palettes and header are read
+  // once, and the lanes of a quad mostly share blocks): the last kEntries
+  // blocks, replaced in turn. One call samples one image, whose memory does
+  // not change meanwhile, so the block's address is its key.
+  struct BlockCache {
+    static constexpr uint32_t kEntries = 8;
+    const uint8_t* tag[kEntries] = {};
+    uint32_t last = 0, next = 0;
+    TexelValue texel[kEntries][16];
+    const TexelValue* block(const FormatInfo& f, const uint8_t* p);
+  };
 
  private:
   template <Texels kT>
-  bool sample_as(const SampleRequest* r, uint32_t active, uint32_t* const result[4], uint32_t lane) const;
+  bool sample_as(const SampleRequest* r, uint32_t active, uint32_t* const result[4], uint32_t lane);
 
   const SampledImage* img_ = nullptr;
   const SamplerState* s_ = nullptr;
   Texels texels_ = Texels::kRgba8;
   bool identity_swizzle_ = false;
+  bool border_ = false;   // an address mode is CLAMP_TO_BORDER
+  bool compare_ = false;  // depth compare (Dref) per texel
+  BlockCache cache_;
 };
 
 }  // namespace mosaic::raster

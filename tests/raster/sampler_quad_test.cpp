@@ -1,8 +1,8 @@
 // The sampler's 4-lane path (raster/sampler_quad.h) against its generic
 // per-lane path (sample_lane): the same SIMD groups sampled through both must
 // give the same bits, over random textures, samplers, LOD sources, offsets,
-// derivatives and coordinates (a few out of the 4-lane path's range, which it
-// must hand back). sample_lane itself is checked against an independent
+// derivatives, coordinates (a few out of the 4-lane path's range, which it
+// must hand back), address modes, border colours and depth compares. sample_lane itself is checked against an independent
 // reference in sampler_test.cpp.
 #include <gtest/gtest.h>
 
@@ -13,6 +13,7 @@
 #include <random>
 #include <vector>
 
+#include "raster/bc_decode.h"
 #include "raster/format_ids.h"
 #include "raster/sampler.h"
 #include "raster/test_image.h"
@@ -38,6 +39,7 @@ struct Texture {
   SampledImage img;
   Texture(FormatId fmt, ViewType vt, uint32_t w, uint32_t h, uint32_t layers, uint32_t nlevels, std::mt19937& rng) {
     img.format = format_info(fmt);
+    img.depth = img.format->has_depth;
     img.view_type = vt;
     img.levels = nlevels;
     img.layers = layers;
@@ -80,8 +82,13 @@ struct Group {
 };
 
 const FormatId kFormats[] = {fmt::R8G8B8A8_UNORM, fmt::B8G8R8A8_UNORM, fmt::R8G8B8A8_SRGB, fmt::B8G8R8A8_SRGB,
-                             fmt::R32G32B32A32_SFLOAT};
-const AddressMode kModes[] = {AddressMode::kRepeat, AddressMode::kMirroredRepeat, AddressMode::kClampToEdge};
+                             fmt::R32G32B32A32_SFLOAT, fmt::BC1_RGB_UNORM_BLOCK, fmt::BC1_RGBA_SRGB_BLOCK,
+                             fmt::BC2_UNORM_BLOCK, fmt::BC3_SRGB_BLOCK, fmt::BC4_SNORM_BLOCK, fmt::BC5_UNORM_BLOCK,
+                             fmt::BC7_UNORM_BLOCK, fmt::BC7_SRGB_BLOCK, fmt::D16_UNORM, fmt::X8_D24_UNORM_PACK32,
+                             fmt::D32_SFLOAT};
+constexpr uint32_t kFormatCount = sizeof kFormats / sizeof kFormats[0];
+const AddressMode kModes[] = {AddressMode::kRepeat, AddressMode::kMirroredRepeat, AddressMode::kClampToEdge,
+                              AddressMode::kClampToBorder, AddressMode::kMirrorClampToEdge};
 
 // Samples `cases` random SIMD groups through both paths; returns the lanes
 // the 4-lane path took and the lanes sampled in all.
@@ -90,7 +97,7 @@ void compare_paths(uint32_t seed, uint32_t cases, uint64_t& quad_lanes, uint64_t
   std::uniform_real_distribution<float> u01(0.0f, 1.0f);
   auto pick = [&](uint32_t n) { return uint32_t(rng() % n); };
   for (uint32_t t = 0; t < cases; ++t) {
-    const FormatId f = kFormats[pick(5)];
+    const FormatId f = kFormats[pick(kFormatCount)];
     const bool array = pick(3) == 0;
     // Power-of-two and other sizes (REPEAT by mask or by division).
     const uint32_t w = pick(2) ? 1u << (1 + pick(7)) : 1 + pick(90), h = pick(2) ? 1u << pick(7) : 1 + pick(70);
@@ -104,7 +111,10 @@ void compare_paths(uint32_t seed, uint32_t cases, uint64_t& quad_lanes, uint64_t
     s.mag_filter = FilterMode(pick(2));
     s.min_filter = FilterMode(pick(2));
     s.mipmap_mode = MipmapMode(pick(2));
-    for (int k = 0; k < 3; ++k) s.address[k] = kModes[pick(3)];
+    for (int k = 0; k < 3; ++k) s.address[k] = kModes[pick(2) ? pick(3) : pick(5)];
+    s.border = BorderColor(pick(8));
+    for (int k = 0; k < 4; ++k) s.custom_border[k] = pick(8) == 0 ? uint32_t(rng()) : bits(u01(rng) * 4.0f - 2.0f);
+    s.compare_op = DepthCompareOp(pick(8));
     s.lod_bias = pick(3) == 0 ? u01(rng) * 4.0f - 2.0f : 0.0f;
     s.min_lod = pick(4) == 0 ? u01(rng) * 2.0f : 0.0f;
     s.max_lod = pick(4) == 0 ? s.min_lod + u01(rng) * 4.0f : 1000.0f;
@@ -117,6 +127,10 @@ void compare_paths(uint32_t seed, uint32_t cases, uint64_t& quad_lanes, uint64_t
                  : source == 1 ? mosaic::abi::kImageImplicitLod | mosaic::abi::kImageBias
                  : source == 2 ? mosaic::abi::kImageLod : mosaic::abi::kImageGrad;
     if (pick(4) == 0) g.op.flags |= mosaic::abi::kImageOffset;
+    // Depth compare: mostly on depth views; references around [0, 1] and
+    // sometimes exactly texel (0, 0)'s depth (so EQUAL and the bounds matter).
+    if (pick(tex.img.depth ? 2 : 8) == 0) g.op.flags |= mosaic::abi::kImageDref;
+    const float equal_ref = tex.img.depth ? decode_depth(f, tex.levels[0]->at(0, 0)) : 0.0f;
     g.op.mask = pick(3) == 0 ? uint32_t(rng()) & 0xffffu : 0xffffu;
     const bool per_lane_lod = pick(3) == 0;  // explicit LOD or bias differing inside a quad
     for (uint32_t q = 0; q < kW / 4; ++q) {
@@ -141,6 +155,7 @@ void compare_paths(uint32_t seed, uint32_t cases, uint64_t& quad_lanes, uint64_t
         g.gy[0][l] = bits(dsy);
         g.gy[1][l] = bits(dty * gs);
         for (int k = 0; k < 2; ++k) g.off[k][l] = uint32_t(int32_t(pick(16)) - 8);
+        g.dref[l] = bits(pick(4) == 0 ? equal_ref : u01(rng) * 1.4f - 0.2f);
       }
       if (pick(16) == 0) g.c[0][q * 4 + pick(4)] = bits(pick(2) ? 3.0e9f : NAN);  // the 4-lane path declines
     }
@@ -155,7 +170,9 @@ void compare_paths(uint32_t seed, uint32_t cases, uint64_t& quad_lanes, uint64_t
         ASSERT_EQ(fast[k][l], g.res[k][l]) << "case " << t << " lane " << l << " component " << k << " format "
                                            << f << " flags " << g.op.flags << " filters " << int(s.mag_filter)
                                            << int(s.min_filter) << int(s.mipmap_mode) << " aniso "
-                                           << s.max_anisotropy;
+                                           << s.max_anisotropy << " address " << int(s.address[0])
+                                           << int(s.address[1]) << " border " << int(s.border) << " compare "
+                                           << int(s.compare_op);
     }
     quad_lanes += quads;
     all_lanes += uint32_t(__builtin_popcount(g.op.mask));
@@ -178,13 +195,29 @@ TEST(SamplerQuadPath, TakesOnlyItsCases) {
   Texture rgba(fmt::R8G8B8A8_UNORM, ViewType::k2D, 16, 16, 1, 1, rng);
   SamplerState s;
   EXPECT_TRUE(quad_path_accepts(rgba.img, s, mosaic::abi::kImageImplicitLod));
-  EXPECT_FALSE(quad_path_accepts(rgba.img, s, mosaic::abi::kImageImplicitLod | mosaic::abi::kImageDref));
+  // Every address mode and border colour, and the depth compare (which the
+  // per-lane path applies to any format).
+  EXPECT_TRUE(quad_path_accepts(rgba.img, s, mosaic::abi::kImageImplicitLod | mosaic::abi::kImageDref));
   SamplerState border = s;
   border.address[1] = AddressMode::kClampToBorder;
-  EXPECT_FALSE(quad_path_accepts(rgba.img, border, mosaic::abi::kImageImplicitLod));
+  border.border = BorderColor::kFloatCustom;
+  EXPECT_TRUE(quad_path_accepts(rgba.img, border, mosaic::abi::kImageImplicitLod));
   SamplerState mirror_clamp = s;
   mirror_clamp.address[0] = AddressMode::kMirrorClampToEdge;
-  EXPECT_FALSE(quad_path_accepts(rgba.img, mirror_clamp, mosaic::abi::kImageImplicitLod));
+  EXPECT_TRUE(quad_path_accepts(rgba.img, mirror_clamp, mosaic::abi::kImageImplicitLod));
+  for (FormatId f : kFormats) {
+    Texture t(f, ViewType::k2DArray, 8, 8, 2, 1, rng);
+    EXPECT_TRUE(quad_path_accepts(t.img, s, mosaic::abi::kImageLod)) << f;
+  }
+  // BC6H decodes texel by texel (no block-wide work to share): per lane.
+  Texture bc6(fmt::BC6H_UFLOAT_BLOCK, ViewType::k2D, 16, 16, 1, 1, rng);
+  EXPECT_FALSE(quad_path_accepts(bc6.img, s, mosaic::abi::kImageImplicitLod));
+  // A depth format only as a depth view.
+  Texture d16(fmt::D16_UNORM, ViewType::k2D, 16, 16, 1, 1, rng);
+  d16.img.depth = false;
+  EXPECT_FALSE(quad_path_accepts(d16.img, s, mosaic::abi::kImageImplicitLod));
+  Texture integer(fmt::R8G8B8A8_UINT, ViewType::k2D, 16, 16, 1, 1, rng);
+  EXPECT_FALSE(quad_path_accepts(integer.img, s, mosaic::abi::kImageImplicitLod));
   SamplerState unnormalized = s;
   unnormalized.unnormalized = true;
   EXPECT_FALSE(quad_path_accepts(rgba.img, unnormalized, mosaic::abi::kImageImplicitLod));
@@ -192,4 +225,27 @@ TEST(SamplerQuadPath, TakesOnlyItsCases) {
   EXPECT_FALSE(quad_path_accepts(half.img, s, mosaic::abi::kImageImplicitLod));
   Texture cube(fmt::R8G8B8A8_UNORM, ViewType::kCube, 16, 16, 6, 1, rng);
   EXPECT_FALSE(quad_path_accepts(cube.img, s, mosaic::abi::kImageImplicitLod));
+}
+
+// The whole-block decode the 4-lane path caches gives, texel for texel, the
+// bits of decode_bc_texel (which bc_decode_test.cpp and bc_bptc_test.cpp
+// check against independent reference decoders), for every BC format.
+TEST(SamplerQuadPath, BlockDecodeMatchesTexelDecode) {
+  std::mt19937 rng(3);
+  for (FormatId id = fmt::BC1_RGB_UNORM_BLOCK; id <= fmt::BC7_SRGB_BLOCK; ++id) {
+    const FormatInfo& f = *format_info(id);
+    for (int n = 0; n < 400; ++n) {
+      uint8_t block[16];
+      for (uint8_t& b : block) b = uint8_t(rng());
+      // BC7: every mode as often (a random first byte is mostly mode 0).
+      if (id >= fmt::BC7_UNORM_BLOCK) block[0] = uint8_t((block[0] & ~((2u << (n % 8)) - 1u)) | (1u << (n % 8)));
+      TexelValue whole[16];
+      ASSERT_TRUE(decode_bc_block(f, block, whole));
+      for (uint32_t t = 0; t < 16; ++t) {
+        TexelValue one;
+        ASSERT_TRUE(decode_bc_texel(f, block, t % 4, t / 4, &one));
+        for (int k = 0; k < 4; ++k) ASSERT_EQ(whole[t].u[k], one.u[k]) << "format " << id << " texel " << t;
+      }
+    }
+  }
 }
