@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <new>
 
 #include "raster/bc_decode.h"
 #include "raster/sampler_lanes.h"
@@ -452,69 +451,132 @@ LaneLod lane_lod(const SampledImage& img, float max_anisotropy, const abi::Image
 
 }  // namespace
 
+namespace {
+// What a SIMD group's requests share: which LOD source applies.
+struct GroupLod {
+  float aniso = 1.0f;
+  bool lod_matters = false, implicit = false, grad = false, lod = false, bias = false;
+  GroupLod(const SampledImage& img, const SamplerState& s, uint32_t flags) {
+    // With one level and one filter for magnification and minification,
+    // lambda changes nothing: skip the derivatives (unless anisotropy needs them).
+    aniso = s.unnormalized ? 1.0f : s.max_anisotropy;
+    lod_matters = img.levels > 1 || s.min_filter != s.mag_filter || aniso > 1.0f;
+    implicit = lod_matters && (flags & abi::kImageImplicitLod) != 0 && !s.unnormalized;
+    lod = (flags & abi::kImageLod) != 0;
+    grad = !lod && lod_matters && (flags & abi::kImageGrad) && !s.unnormalized;
+    bias = (flags & abi::kImageBias) != 0;
+  }
+  // Whether every lane of a quad gets the same LOD (from the quad's coordinates).
+  bool per_quad() const { return !lod && !grad && !bias; }
+};
+
+// Lane l's lambda (bias and min/max LOD applied), probes and axis; `quad` is
+// lane_lod of l's quad, computed when implicit LOD needs it.
+struct LaneLambda {
+  float lod = 0.0f;
+  uint32_t probes = 1;
+  const float* axis = nullptr;  // 3 floats, or nullptr (0, 0, 0)
+};
+LaneLambda lane_lambda(const SampledImage& img, const SamplerState& s, const GroupLod& g, const abi::ImageOperands* op,
+                       uint32_t l, const LaneLod& quad, LaneLod& own) {
+  LaneLambda out;
+  float base = 0.0f;
+  if (g.lod) {
+    base = lane_f(op->lod, l);  // explicit LOD: isotropic
+  } else if (g.grad) {
+    own = lane_lod(img, g.aniso, op, l);
+    base = own.base;
+    out.probes = own.probes;
+    out.axis = own.axis;
+  } else if (g.implicit) {
+    base = quad.base;
+    out.probes = quad.probes;
+    out.axis = quad.axis;
+  }
+  out.lod = compute_lambda(s, base, g.bias ? lane_f(op->lod, l) : 0.0f);
+  return out;
+}
+
+// Lane l's request for sample_lane.
+void lane_request(const abi::ImageOperands* op, uint32_t l, const LaneLambda& lambda, SampleRequest& r) {
+  for (uint32_t k = 0; k < 4; ++k) r.coord[k] = lane_f(op->coord[k], l);
+  if (op->flags & abi::kImageOffset)
+    for (uint32_t k = 0; k < 3; ++k) r.offset[k] = static_cast<int32_t>(op->offset[k][l]);
+  r.compare = (op->flags & abi::kImageDref) != 0;
+  r.dref = lane_f(op->dref, l);
+  r.lod = lambda.lod;
+  r.probes = lambda.probes;
+  if (lambda.axis)
+    for (uint32_t k = 0; k < 3; ++k) r.axis[k] = lambda.axis[k];
+}
+
+// The 4-lane path's request for lanes b..b+3 (inactive lanes take the first
+// active lane's values); false when the lanes' LODs or probes differ.
+bool quad_request(const SampledImage& img, const SamplerState& s, const GroupLod& g, const abi::ImageOperands* op,
+                  uint32_t b, uint32_t active, const LaneLod& quad, QuadRequest& q) {
+  const uint32_t first = b + uint32_t(__builtin_ctz(active));
+  LaneLod own;
+  const LaneLambda f = lane_lambda(img, s, g, op, first, quad, own);
+  q.lod = f.lod;
+  q.probes = f.probes;
+  for (uint32_t k = 0; k < 3; ++k) q.axis[k] = f.axis ? f.axis[k] : 0.0f;
+  if (!g.per_quad()) {
+    for (uint32_t l = first + 1; l < b + 4; ++l) {
+      if (!((active >> (l - b)) & 1u)) continue;
+      LaneLod other;
+      const LaneLambda o = lane_lambda(img, s, g, op, l, quad, other);
+      if (std::memcmp(&o.lod, &f.lod, 4) != 0 || o.probes != f.probes) return false;
+      if (f.probes > 1 && std::memcmp(o.axis, f.axis, 3 * sizeof(float)) != 0) return false;
+    }
+  }
+  const bool offsets = (op->flags & abi::kImageOffset) != 0;
+  if (active == 0xfu) {  // the lanes' operands are contiguous
+    for (int k = 0; k < 3; ++k) std::memcpy(&q.coord[k], op->coord[k] + b, 16);
+    for (int k = 0; k < 2; ++k) {
+      if (offsets) std::memcpy(&q.offset[k], op->offset[k] + b, 16);
+      else q.offset[k] = lanes::I4{};
+    }
+    std::memcpy(&q.dref, op->dref + b, 16);
+    return true;
+  }
+  for (uint32_t i = 0; i < 4; ++i) {
+    const uint32_t l = ((active >> i) & 1u) ? b + i : first;
+    for (int k = 0; k < 3; ++k) q.coord[k][i] = lane_f(op->coord[k], l);
+    for (int k = 0; k < 2; ++k) q.offset[k][i] = offsets ? static_cast<int32_t>(op->offset[k][l]) : 0;
+    q.dref[i] = lane_f(op->dref, l);
+  }
+  return true;
+}
+}  // namespace
+
 uint32_t sample_group(const SampledImage& img, const SamplerState& smp, const abi::ImageOperands& ops, bool quads) {
   const abi::ImageOperands* op = &ops;
-  const Pair p{&img, &smp};
-  // With one level and one filter for magnification and minification, lambda
-  // changes nothing: skip the derivatives (unless anisotropy needs them).
-  const float aniso = p.smp->unnormalized ? 1.0f : p.smp->max_anisotropy;
-  const bool lod_matters = p.img->levels > 1 || p.smp->min_filter != p.smp->mag_filter || aniso > 1.0f;
-  const bool implicit = lod_matters && (op->flags & abi::kImageImplicitLod) != 0;
-  uint32_t quad = ~0u;
-  LaneLod quad_lod;
+  const GroupLod g(img, smp, op->flags);
   const uint32_t n = op->lane_count < abi::kMaxSimdWidth ? op->lane_count : abi::kMaxSimdWidth;
   const uint32_t lanes_mask = op->mask & (n >= 32 ? ~0u : (1u << n) - 1u);
-  // Requests of the active lanes only (constructing all of them costs more
-  // than some of the sampling).
-  union Requests {
-    Requests() {}
-    SampleRequest lane[abi::kMaxSimdWidth];
-  } requests;
-  SampleRequest* const req = requests.lane;
-  for (uint32_t l = 0; l < n; ++l) {
-    if (!((lanes_mask >> l) & 1u)) continue;
-    SampleRequest& r = *new (&req[l]) SampleRequest();
-    for (uint32_t k = 0; k < 4; ++k) r.coord[k] = lane_f(op->coord[k], l);
-    if (op->flags & abi::kImageOffset)
-      for (uint32_t k = 0; k < 3; ++k) r.offset[k] = static_cast<int32_t>(op->offset[k][l]);
-    r.compare = (op->flags & abi::kImageDref) != 0;
-    r.dref = lane_f(op->dref, l);
-    float base = 0.0f, bias = 0.0f;
-    if (op->flags & abi::kImageLod) {
-      base = lane_f(op->lod, l);  // explicit LOD: isotropic
-    } else if (lod_matters && (op->flags & abi::kImageGrad) && !p.smp->unnormalized) {
-      const LaneLod ll = lane_lod(*p.img, aniso, op, l);
-      base = ll.base;
-      r.probes = ll.probes;
-      for (uint32_t k = 0; k < 3; ++k) r.axis[k] = ll.axis[k];
-    } else if (implicit && !p.smp->unnormalized) {
-      if ((l >> 2) != quad) {  // once per quad: the same value for its four lanes
-        quad = l >> 2;
-        quad_lod = lane_lod(*p.img, aniso, op, l);
-      }
-      base = quad_lod.base;
-      r.probes = quad_lod.probes;
-      for (uint32_t k = 0; k < 3; ++k) r.axis[k] = quad_lod.axis[k];
-    }
-    if (op->flags & abi::kImageBias) bias = lane_f(op->lod, l);
-    r.lod = compute_lambda(*p.smp, base, bias);
-  }
-  // Blocks of four lanes through the 4-lane path where it takes them, the
-  // other lanes one by one.
+  // Blocks of four lanes (a quad) through the 4-lane path where it takes
+  // them, the other lanes one by one; implicit LOD once per quad.
   QuadSampler quad_path;
   const bool use_quads = kQuadPath && quads && quad_path.init(img, smp, op->flags);
   uint32_t taken = 0;  // lanes of the 4-lane path
   for (uint32_t b = 0; b < n; b += 4) {
     const uint32_t active = (lanes_mask >> b) & 0xfu;
     if (!active) continue;
-    if (use_quads && quad_path.sample(req + b, active, op->result, b)) {
+    LaneLod quad_lod;
+    if (g.implicit && !g.lod && !g.grad) quad_lod = lane_lod(img, g.aniso, op, b);
+    QuadRequest q;
+    if (use_quads && quad_request(img, smp, g, op, b, active, quad_lod, q) &&
+        quad_path.sample(q, active, op->result, b)) {
       taken |= active << b;
       continue;
     }
     for (uint32_t l = b; l < b + 4; ++l) {
       if (!((active >> (l - b)) & 1u)) continue;
+      LaneLod own;
+      SampleRequest r;
+      lane_request(op, l, lane_lambda(img, smp, g, op, l, quad_lod, own), r);
       uint32_t out[4];
-      sample_lane(img, smp, req[l], out);
+      sample_lane(img, smp, r, out);
       for (uint32_t k = 0; k < 4; ++k) op->result[k][l] = out[k];
     }
   }

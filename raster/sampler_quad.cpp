@@ -133,54 +133,39 @@ bool QuadSampler::init(const SampledImage& img, const SamplerState& s, uint32_t 
   for (int k = 0; k < 4; ++k) identity_swizzle_ &= img.swizzle[k] == Swizzle::kIdentity;
   border_ = s.address[0] == AddressMode::kClampToBorder || s.address[1] == AddressMode::kClampToBorder;
   compare_ = (flags & abi::kImageDref) != 0;
+  border_value_ = lanes::border_value(img, s);
   return true;
 }
 
-bool QuadSampler::sample(const SampleRequest* r, uint32_t active, uint32_t* const result[4], uint32_t lane) {
+bool QuadSampler::sample(const QuadRequest& q, uint32_t active, uint32_t* const result[4], uint32_t lane) {
   switch (texels_) {
-    case Texels::kRgba8: return sample_as<Texels::kRgba8>(r, active, result, lane);
-    case Texels::kBgra8: return sample_as<Texels::kBgra8>(r, active, result, lane);
-    case Texels::kRgba8Srgb: return sample_as<Texels::kRgba8Srgb>(r, active, result, lane);
-    case Texels::kBgra8Srgb: return sample_as<Texels::kBgra8Srgb>(r, active, result, lane);
-    case Texels::kRgba32f: return sample_as<Texels::kRgba32f>(r, active, result, lane);
-    case Texels::kBc: return sample_as<Texels::kBc>(r, active, result, lane);
-    case Texels::kD16: return sample_as<Texels::kD16>(r, active, result, lane);
-    case Texels::kD24: return sample_as<Texels::kD24>(r, active, result, lane);
-    case Texels::kD32: return sample_as<Texels::kD32>(r, active, result, lane);
+    case Texels::kRgba8: return sample_as<Texels::kRgba8>(q, active, result, lane);
+    case Texels::kBgra8: return sample_as<Texels::kBgra8>(q, active, result, lane);
+    case Texels::kRgba8Srgb: return sample_as<Texels::kRgba8Srgb>(q, active, result, lane);
+    case Texels::kBgra8Srgb: return sample_as<Texels::kBgra8Srgb>(q, active, result, lane);
+    case Texels::kRgba32f: return sample_as<Texels::kRgba32f>(q, active, result, lane);
+    case Texels::kBc: return sample_as<Texels::kBc>(q, active, result, lane);
+    case Texels::kD16: return sample_as<Texels::kD16>(q, active, result, lane);
+    case Texels::kD24: return sample_as<Texels::kD24>(q, active, result, lane);
+    case Texels::kD32: return sample_as<Texels::kD32>(q, active, result, lane);
   }
   return false;
 }
 
 template <Texels kT>
-bool QuadSampler::sample_as(const SampleRequest* r, uint32_t active, uint32_t* const result[4], uint32_t lane) {
+bool QuadSampler::sample_as(const QuadRequest& q, uint32_t active, uint32_t* const result[4], uint32_t lane) {
   const SampledImage& img = *img_;
   const SamplerState& s = *s_;
-  const uint32_t first = static_cast<uint32_t>(__builtin_ctz(active));
-  const SampleRequest& f = r[first];
-  // One LOD and one probe axis for the block (implicit LOD: the quad's).
-  for (uint32_t l = first + 1; l < 4; ++l) {
-    if (!((active >> l) & 1u)) continue;
-    if (std::memcmp(&r[l].lod, &f.lod, 4) != 0 || r[l].probes != f.probes) return false;
-    if (f.probes > 1 && std::memcmp(r[l].axis, f.axis, sizeof f.axis) != 0) return false;
-  }
-  const lanes::LevelPick pick = lanes::pick_levels(img, s, f.lod);
+  const lanes::LevelPick pick = lanes::pick_levels(img, s, q.lod);
   const Surface& big = img.level[pick.level];  // the larger of the two levels
   if (!level_ok(big) || (pick.blend && !level_ok(img.level[pick.second]))) return false;
 
-  // Inactive lanes sample lane `first`'s coordinates (their results are dropped).
-  F4 coord[3] = {};
-  I4 offset[2] = {};
-  F4 dref = {};
+  const F4* coord = q.coord;
+  const I4* offset = q.offset;
   uint32_t layer[4] = {0, 0, 0, 0};
-  for (uint32_t l = 0; l < 4; ++l) {
-    const SampleRequest& q = ((active >> l) & 1u) ? r[l] : f;
-    for (int k = 0; k < 2; ++k) {
-      coord[k][l] = q.coord[k];
-      offset[k][l] = q.offset[k];
-    }
-    dref[l] = q.dref;
-    if (img.view_type == ViewType::k2DArray) {
-      int32_t a = lanes::round_even_int(q.coord[2]);
+  if (img.view_type == ViewType::k2DArray) {
+    for (uint32_t l = 0; l < 4; ++l) {
+      int32_t a = lanes::round_even_int(coord[2][l]);
       const int32_t count = int32_t(img.layers);
       a = a < 0 ? 0 : a >= count ? count - 1 : a;
       layer[l] = uint32_t(a);
@@ -188,15 +173,14 @@ bool QuadSampler::sample_as(const SampleRequest* r, uint32_t active, uint32_t* c
   }
   // Texel-space coordinates of every probe stay below 2^24, where
   // lanes::floor_int's 4-lane form is exact; NaN fails too.
-  const bool probes = f.probes > 1;
+  const bool probes = q.probes > 1;
   for (int k = 0; k < 2; ++k) {
-    const F4 reach = abs4(coord[k]) + (probes ? std::fabs(f.axis[k]) : 0.0f);
+    const F4 reach = abs4(coord[k]) + (probes ? std::fabs(q.axis[k]) : 0.0f);
     const F4 u = reach * float(k == 0 ? big.width : big.height);
     const I4 off = offset[k];
     if (!all4(u < 16777216.0f) || !all4(off < 65536) || !all4(off > -65536)) return false;
   }
-  const TexelValue border = lanes::border_value(img, s);
-  const F4 ref = lanes::depth_reference(img, dref);
+  const F4 ref = lanes::depth_reference(img, q.dref);
 
   // The texels (x, y) of a level after wrapping, as sampler.cpp's texel():
   // -1 (CLAMP_TO_BORDER) reads the border colour, then the depth compare.
@@ -207,7 +191,7 @@ bool QuadSampler::sample_as(const SampleRequest* r, uint32_t active, uint32_t* c
     }
     const I4 inside = (x >= 0) & (y >= 0);
     Quad t = load<kT>(*img.format, base, int32_t(sf.row_pitch), x & inside, y & inside, cache_);
-    for (int j = 0; j < 4; ++j) t.f[j] = inside ? t.f[j] : lanes::splat<F4>(border.f[j]);
+    for (int j = 0; j < 4; ++j) t.f[j] = inside ? t.f[j] : lanes::splat<F4>(border_value_.f[j]);
     return compare_ ? lanes::compare_texel<Quad>(s.compare_op, ref, t) : t;
   };
   // One level, nearest or bilinear (sampler.cpp's sample_level for 2D views).
@@ -230,7 +214,7 @@ bool QuadSampler::sample_as(const SampleRequest* r, uint32_t active, uint32_t* c
   auto isotropic = [&](const F4* st) {
     return lanes::filter_levels<Quad>(pick, [&](uint32_t level) { return sample_level(level, st); });
   };
-  const Quad v = probes ? lanes::anisotropic_mean<Quad>(f.probes, 2, coord, f.axis, isotropic) : isotropic(coord);
+  const Quad v = probes ? lanes::anisotropic_mean<Quad>(q.probes, 2, coord, q.axis, isotropic) : isotropic(coord);
 
   if (identity_swizzle_ && active == 0xfu) {
     for (int k = 0; k < 4; ++k) std::memcpy(result[k] + lane, &v.f[k], 16);

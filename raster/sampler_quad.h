@@ -10,21 +10,33 @@
 #pragma once
 #include <cstdint>
 
+#include "raster/blend.h"  // F4, I4
 #include "raster/sampler.h"
 
 namespace mosaic::raster {
+
+// Four lanes' requests (SampleRequest's fields, one lane per element) with
+// the one LOD and probe axis they share.
+struct QuadRequest {
+  detail::F4 coord[3];  // s, t, array layer
+  detail::I4 offset[2];
+  detail::F4 dref;
+  float lod = 0.0f;
+  uint32_t probes = 1;
+  float axis[3] = {0, 0, 0};
+};
 
 class QuadSampler {
  public:
   // Per call: whether (img, s) with these abi::ImageOperands flags is a case
   // the 4-lane path takes.
   bool init(const SampledImage& img, const SamplerState& s, uint32_t flags);
-  // Samples the lanes set in `active` (bit i: r[i], result lane `lane + i`).
-  // False (nothing written) when the block is not one it takes: lanes with
-  // different LODs or probe axes, coordinates too large for its integer
-  // arithmetic, or a level whose layout it does not address (multisampled,
-  // rows past 2^31 bytes); the caller then samples them one by one.
-  bool sample(const SampleRequest* r, uint32_t active, uint32_t* const result[4], uint32_t lane);
+  // Samples the lanes set in `active` (bit i: element i of q, result lane
+  // `lane + i`). False (nothing written) when the block is not one it takes:
+  // coordinates too large for its integer arithmetic, or a level whose
+  // layout it does not address (multisampled, rows past 2^31 bytes); the
+  // caller then samples them one by one.
+  bool sample(const QuadRequest& q, uint32_t active, uint32_t* const result[4], uint32_t lane);
 
   enum class Texels : uint8_t { kRgba8, kBgra8, kRgba8Srgb, kBgra8Srgb, kRgba32f, kBc, kD16, kD24, kD32 };
 
@@ -42,7 +54,7 @@ class QuadSampler {
 
  private:
   template <Texels kT>
-  bool sample_as(const SampleRequest* r, uint32_t active, uint32_t* const result[4], uint32_t lane);
+  bool sample_as(const QuadRequest& q, uint32_t active, uint32_t* const result[4], uint32_t lane);
 
   const SampledImage* img_ = nullptr;
   const SamplerState* s_ = nullptr;
@@ -50,6 +62,7 @@ class QuadSampler {
   bool identity_swizzle_ = false;
   bool border_ = false;   // an address mode is CLAMP_TO_BORDER
   bool compare_ = false;  // depth compare (Dref) per texel
+  TexelValue border_value_;
   BlockCache cache_;
 };
 
