@@ -32,6 +32,16 @@ bool level_ok(const Surface& sf) {
          sf.height <= (1u << 24) && sf.row_pitch * sf.height <= 0x7fffffffu;
 }
 
+// Four lanes' RGBA float texels (16 bytes each) into channel-major form.
+Quad transpose(const void* const p[4]) {
+  F4 r[4];
+  for (int l = 0; l < 4; ++l) std::memcpy(&r[l], p[l], 16);
+  const F4 xy01 = __builtin_shufflevector(r[0], r[1], 0, 4, 1, 5), xy23 = __builtin_shufflevector(r[2], r[3], 0, 4, 1, 5);
+  const F4 zw01 = __builtin_shufflevector(r[0], r[1], 2, 6, 3, 7), zw23 = __builtin_shufflevector(r[2], r[3], 2, 6, 3, 7);
+  return {{__builtin_shufflevector(xy01, xy23, 0, 1, 4, 5), __builtin_shufflevector(xy01, xy23, 2, 3, 6, 7),
+           __builtin_shufflevector(zw01, zw23, 0, 1, 4, 5), __builtin_shufflevector(zw01, zw23, 2, 3, 6, 7)}};
+}
+
 constexpr int32_t texel_bytes(Texels t) { return t == Texels::kRgba32f ? 16 : t == Texels::kD16 ? 2 : 4; }
 
 // The uncompressed formats' texels at byte offsets `at` from each lane's base.
@@ -39,11 +49,8 @@ template <Texels kT>
 Quad load_texels(const uint8_t* const base[4], I4 at) {
   Quad t;
   if constexpr (kT == Texels::kRgba32f) {
-    for (uint32_t l = 0; l < 4; ++l) {
-      float v[4];
-      std::memcpy(v, base[l] + at[l], 16);
-      for (int j = 0; j < 4; ++j) t.f[j][l] = v[j];
-    }
+    const void* const p[4] = {base[0] + at[0], base[1] + at[1], base[2] + at[2], base[3] + at[3]};
+    t = transpose(p);
   } else if constexpr (kT == Texels::kD16 || kT == Texels::kD24 || kT == Texels::kD32) {
     I4 w = {};
     for (uint32_t l = 0; l < 4; ++l) std::memcpy(&w[l], base[l] + at[l], texel_bytes(kT));
@@ -78,14 +85,21 @@ template <Texels kT>
 Quad load(const FormatInfo& f, const uint8_t* const base[4], int32_t pitch, I4 x, I4 y,
           QuadSampler::BlockCache& cache) {
   if constexpr (kT == Texels::kBc) {
-    Quad t;
-    const int32_t bytes = f.block_bytes;
-    for (uint32_t l = 0; l < 4; ++l) {
-      const TexelValue* b = cache.block(f, base[l] + (y[l] >> 2) * pitch + (x[l] >> 2) * bytes);
-      const TexelValue& v = b[(y[l] & 3) * 4 + (x[l] & 3)];
-      for (int j = 0; j < 4; ++j) t.f[j][l] = v.f[j];
+    const I4 at = (y >> 2) * pitch + (x >> 2) * int32_t(f.block_bytes), t = (y & 3) * 4 + (x & 3);
+    const uint8_t* block[4];
+    for (uint32_t l = 0; l < 4; ++l) block[l] = base[l] + at[l];
+    const void* p[4];
+    if (block[0] == block[1] && block[0] == block[2] && block[0] == block[3]) {  // mostly: one block
+      const TexelValue* b = cache.block(f, block[0]);
+      for (uint32_t l = 0; l < 4; ++l) p[l] = &b[t[l]];
+      return transpose(p);
     }
-    return t;
+    TexelValue v[4];  // copied: a later lane's block may replace an earlier one's
+    for (uint32_t l = 0; l < 4; ++l) {
+      v[l] = cache.block(f, block[l])[t[l]];
+      p[l] = &v[l];
+    }
+    return transpose(p);
   } else {
     return load_texels<kT>(base, y * pitch + x * texel_bytes(kT));
   }
