@@ -81,9 +81,12 @@ bool is_anchor(uint32_t subsets, uint32_t partition, uint32_t t) {
   return false;
 }
 // Index of texel t in an index array at `at` of `bits` per texel (anchors one less).
+// The texels before t hold t * bits index bits, less one per anchor among them.
 uint32_t texel_index(const BlockBits& b, uint32_t at, uint32_t bits, uint32_t subsets, uint32_t partition, uint32_t t) {
-  for (uint32_t i = 0; i < t; ++i) at += bits - (is_anchor(subsets, partition, i) ? 1u : 0u);
-  return b.field(at, bits - (is_anchor(subsets, partition, t) ? 1u : 0u));
+  uint32_t anchors = t > 0 ? 1u : 0u;  // texel 0
+  if (subsets == 2) anchors += kAnchor2[partition] < t ? 1u : 0u;
+  if (subsets == 3) anchors += (kAnchor3a[partition] < t ? 1u : 0u) + (kAnchor3b[partition] < t ? 1u : 0u);
+  return b.field(at + t * bits - anchors, bits - (is_anchor(subsets, partition, t) ? 1u : 0u));
 }
 
 // ---- BC7 ----------------------------------------------------------------------
