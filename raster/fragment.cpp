@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "raster/depth_quad.h"
 #include "raster/depth_stencil.h"
 #include "raster/tile.h"
 
@@ -64,11 +65,6 @@ inline Bary<float> barycentrics(const TrianglePrim& t, int64_t fx, int64_t fy) {
   return barycentrics_from_edges(BaryConstants(t), float(e[0]), float(e[1]), float(e[2]));
 }
 
-inline float depth_at(const TrianglePrim& t, const ViewportContext& vp, float l1, float l2) {
-  float z = t.z0 + l1 * t.dz1 + l2 * t.dz2;
-  return std::clamp(z, vp.depth_min, vp.depth_max);
-}
-
 inline uint32_t pixel_bits(uint32_t S) { return (1u << S) - 1; }
 
 // WT: the lane count the per-lane loops run over, a constant so that they
@@ -87,51 +83,49 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
   QueryCounters* qc = s.query_slot != kNoQuerySlot ? &tc.w->queries[s.query_slot] : nullptr;
 
   // Depth of every sample of every quad.
-  float z[kMaxShadeQuads][4 * kMaxSamples];
+  alignas(16) float z[kMaxShadeQuads][4 * kMaxSamples];
   if (has_depth) {
-    for (uint32_t q = 0; q < count; ++q)
-      for (uint32_t p = 0; p < 4; ++p)
-        for (uint32_t smp = 0; smp < S; ++smp) {
-          if (!((quads[q].coverage >> (p * S + smp)) & 1)) continue;
-          int64_t fx = int64_t(quads[q].x + int32_t(p & 1)) * kSubPixel + so[smp].x;
-          int64_t fy = int64_t(quads[q].y + int32_t(p >> 1)) * kSubPixel + so[smp].y;
-          float l1 = float(int64_t(t.edge_a[1]) * fx + int64_t(t.edge_b[1]) * fy + t.edge_c[1]) * t.inv_area2;
-          float l2 = float(int64_t(t.edge_a[2]) * fx + int64_t(t.edge_b[2]) * fy + t.edge_c[2]) * t.inv_area2;
-          z[q][p * S + smp] = depth_at(t, vpc, l1, l2);
-        }
+    const QuadDepthPlane plane(t, vpc, S);
+    for (uint32_t q = 0; q < count; ++q) plane.eval(quads[q].x, quads[q].y, z[q]);
   }
 
+  // The depth test alone (the common case) runs four samples at a time: a
+  // quad's four pixels at one sample, or each pixel's four samples.
   const bool depth_only = has_depth && ctx.depth_test && !ctx.stencil_test && !s.depth_bounds_test;
   auto run_tests = [&](uint32_t q, uint32_t sample_set) {
     Quad& qd = quads[q];
     float lo = 3.4e38f, hi = -3.4e38f;
-    for (uint32_t p = 0; p < 4; ++p)
-      for (uint32_t smp = 0; smp < S; ++smp) {
-        uint32_t bit = p * S + smp;
-        if (!((qd.coverage >> bit) & 1) || !((sample_set >> smp) & 1)) continue;
-        int32_t x = qd.x + int32_t(p & 1), y = qd.y + int32_t(p >> 1);
-        uint8_t* d = has_depth ? tc.depth_at(x, y, smp) : nullptr;
-        if (depth_only) {  // the common case, without the general function's branches
-          float key = depth_key_of_fragment(tc.depth_fmt, z[q][bit]);
-          if (!compare(s.depth_compare, key, load_depth_key(tc.depth_fmt, d))) {
+    if (depth_only && S == 1) {
+      if (sample_set & 1)
+        qd.coverage = depth_test_x4(tc.depth_fmt, s.depth_compare, ctx.depth_write, z[q], tc.depth_at(qd.x, qd.y, 0),
+                                    tc.depth_at(qd.x, qd.y + 1, 0), qd.coverage, lo, hi);
+    } else if (depth_only) {
+      for (uint32_t p = 0; p < 4; ++p) {
+        const uint32_t tested = (qd.coverage >> (p * S)) & sample_set & 0xf;
+        if (!tested) continue;
+        uint8_t* d = tc.depth_at(qd.x + int32_t(p & 1), qd.y + int32_t(p >> 1), 0);
+        const uint32_t passed = depth_test_x4(tc.depth_fmt, s.depth_compare, ctx.depth_write, z[q] + p * S, d,
+                                              d + 2 * tc.depth_bytes, tested, lo, hi);
+        qd.coverage &= ~((tested & ~passed) << (p * S));
+      }
+    } else {
+      for (uint32_t p = 0; p < 4; ++p)
+        for (uint32_t smp = 0; smp < S; ++smp) {
+          uint32_t bit = p * S + smp;
+          if (!((qd.coverage >> bit) & 1) || !((sample_set >> smp) & 1)) continue;
+          int32_t x = qd.x + int32_t(p & 1), y = qd.y + int32_t(p >> 1);
+          uint8_t* d = has_depth ? tc.depth_at(x, y, smp) : nullptr;
+          uint8_t* sp = has_stencil ? tc.stencil_at(x, y, smp) : nullptr;
+          if (!depth_stencil_sample(s, tc.depth_fmt, t.front_facing, has_depth ? z[q][bit] : 0.0f, d, sp,
+                                    ctx.depth_test, ctx.depth_write, ctx.stencil_test)) {
             qd.coverage &= ~(1u << bit);
           } else if (ctx.depth_write) {
-            store_depth_key(tc.depth_fmt, key, d);
-            lo = std::min(lo, key);
-            hi = std::max(hi, key);
+            float k = load_depth_key(tc.depth_fmt, d);
+            lo = std::min(lo, k);
+            hi = std::max(hi, k);
           }
-          continue;
         }
-        uint8_t* sp = has_stencil ? tc.stencil_at(x, y, smp) : nullptr;
-        if (!depth_stencil_sample(s, tc.depth_fmt, t.front_facing, has_depth ? z[q][bit] : 0.0f, d, sp,
-                                  ctx.depth_test, ctx.depth_write, ctx.stencil_test)) {
-          qd.coverage &= ~(1u << bit);
-        } else if (ctx.depth_write) {
-          float k = load_depth_key(tc.depth_fmt, d);
-          lo = std::min(lo, k);
-          hi = std::max(hi, k);
-        }
-      }
+    }
     if (lo <= hi) {
       // Widen the block's depth bounds (still conservative); recompute them
       // exactly once enough writes may have made them loose.

@@ -5,6 +5,7 @@
 // edge functions per sample (32-bit when the block's values fit, else 64-bit).
 // Coverage leaves in 2x2 quads, batched for shading.
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "raster/depth_stencil.h"
@@ -86,12 +87,46 @@ void refresh_block_depth(TileCtx& tc, uint32_t block) {
 
 namespace {
 
-// True when no sample of the block can pass the depth test.
-bool block_occluded(TileCtx& tc, const TrianglePrim& t, uint32_t block) {
+// The range of the depths fragment.cpp computes for the samples of a
+// triangle inside the sample rectangle [sxl, sxh] x [syl, syh] (sub-pixels).
+// A covered sample has 0 <= E1, E2 <= area2 (all three edge values are >= 0
+// and they sum to area2), and the float evaluation clamp(z0 + (float(E1) *
+// inv_area2) * dz1 + (float(E2) * inv_area2) * dz2) is monotone in each edge
+// value (every rounding is), so evaluating it at the extreme edge values bounds
+// it without any rounding slack. False (no bounds) when a term is infinite or
+// NaN: a sample between the extremes could then have a NaN depth.
+bool block_depth_range(const TrianglePrim& t, const ViewportContext& vp, int64_t sxl, int64_t sxh, int64_t syl,
+                       int64_t syh, float& zlo, float& zhi) {
+  if (!std::isfinite(t.z0)) return false;
+  float u[2][2];  // per edge 1, 2: the smaller and the larger term l_i * dz_i
+  for (int i = 1; i < 3; ++i) {
+    const int64_t A = t.edge_a[i], B = t.edge_b[i];
+    const int64_t lo = std::max<int64_t>(0, A * (A > 0 ? sxl : sxh) + B * (B > 0 ? syl : syh) + t.edge_c[i]);
+    const int64_t hi = std::min(t.area2, A * (A > 0 ? sxh : sxl) + B * (B > 0 ? syh : syl) + t.edge_c[i]);
+    if (lo > hi) return false;
+    const float dz = i == 1 ? t.dz1 : t.dz2;
+    const float a = (float(lo) * t.inv_area2) * dz, b = (float(hi) * t.inv_area2) * dz;
+    if (!std::isfinite(a) || !std::isfinite(b)) return false;  // samples between may give NaN
+    u[i - 1][0] = std::min(a, b);
+    u[i - 1][1] = std::max(a, b);
+  }
+  zlo = std::clamp(t.z0 + u[0][0] + u[1][0], vp.depth_min, vp.depth_max);
+  zhi = std::clamp(t.z0 + u[0][1] + u[1][1], vp.depth_min, vp.depth_max);
+  return zlo <= zhi;
+}
+
+// True when no covered sample of the block (sample rectangle [sxl, sxh] x
+// [syl, syh]) can pass the depth test.
+bool block_occluded(TileCtx& tc, const TrianglePrim& t, uint32_t block, int64_t sxl, int64_t sxh, int64_t syl,
+                    int64_t syh) {
+  const CompareOp op = t.ctx->state.depth_compare;
+  if (op == CompareOp::Equal || op == CompareOp::NotEqual || op == CompareOp::Always) return false;
+  float zlo = t.zmin, zhi = t.zmax;  // lines: the depth range (setup)
+  if (!t.line && !block_depth_range(t, t.ctx->viewports[t.viewport], sxl, sxh, syl, syh, zlo, zhi)) return false;
   refresh_block_depth(tc, block);
   const TileBuffers& tb = *tc.tb;
-  float kmin = depth_key_of_fragment(tc.depth_fmt, t.zmin), kmax = depth_key_of_fragment(tc.depth_fmt, t.zmax);
-  switch (t.ctx->state.depth_compare) {
+  float kmin = depth_key_of_fragment(tc.depth_fmt, zlo), kmax = depth_key_of_fragment(tc.depth_fmt, zhi);
+  switch (op) {
     case CompareOp::Never: return true;
     case CompareOp::Less: return kmin >= tb.block_zmax[block];
     case CompareOp::LessOrEqual: return kmin > tb.block_zmax[block];
@@ -139,7 +174,7 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
       }
       if (reject) continue;
       uint32_t block = uint32_t(by) * kBlocksPerTile + uint32_t(bx);
-      if (hiz && block_occluded(tc, t, block)) {
+      if (hiz && block_occluded(tc, t, block, sxl, sxh, syl, syh)) {
         st.blocks_depth_rejected++;
         continue;
       }

@@ -14,6 +14,9 @@ mosaic_add_test(NAME raster_bc_decode_tests
 mosaic_add_test(NAME raster_draw_tests
   SOURCES coverage_test.cpp interpolation_test.cpp fragment_ops_test.cpp pipeline_test.cpp skipping_test.cpp random_state_test.cpp query_counter_test.cpp
   LIBS mosaic_raster)
+mosaic_add_test(NAME raster_depth_tests
+  SOURCES depth_test_test.cpp
+  LIBS mosaic_raster)
 mosaic_add_test(NAME raster_line_tests
   SOURCES line_test.cpp
   LIBS mosaic_raster)

@@ -94,9 +94,11 @@ TEST(Skipping, EarlyDepthKillsQuadsBeforeShading) {
   TestTarget t(fmt::R8G8B8A8_UNORM, 64, 64, fmt::D16_UNORM);
   TestDraw near_tri(64, 64), far_tri(64, 64);
   for (TestDraw* d : {&near_tri, &far_tri}) d->state.depth_test = d->state.depth_write = true;
-  // Equal depth ranges overlap block bounds, so hierarchical depth cannot reject; early depth must.
+  // The far triangle is 0.01 behind, less than the 0.075 either one's depth
+  // spans over a block's 8 rows: the depth ranges overlap in every block, so
+  // hierarchical depth cannot reject; early depth must.
   near_tri.add(0, 0, 0.2f, 1); near_tri.add(64, 0, 0.2f, 1); near_tri.add(0, 64, 0.8f, 1);
-  far_tri.add(0, 0, 0.3f, 1); far_tri.add(64, 0, 0.3f, 1); far_tri.add(0, 64, 0.9f, 1);
+  far_tri.add(0, 0, 0.21f, 1); far_tri.add(64, 0, 0.21f, 1); far_tri.add(0, 64, 0.81f, 1);
   RenderStats st = render(pool, t, {&near_tri, &far_tri});
   EXPECT_GT(st.quads_early_killed, 100u);
   EXPECT_EQ(st.quads_shaded + st.quads_early_killed, st.quads_rasterized);
