@@ -69,6 +69,27 @@ inline F4 depth_keys_x4(FormatId f, F4 z) {
   return __builtin_convertvector(__builtin_convertvector(k, I4), F4);
 }
 
+// The raw words of four stored depths, two by two at `p01` and `p23`.
+inline I4 load_depth_raw_x4(FormatId f, const uint8_t* p01, const uint8_t* p23) {
+  if (f == fmt::D16_UNORM) {
+    uint16_t v[4];
+    std::memcpy(v, p01, 4);
+    std::memcpy(v + 2, p23, 4);
+    return I4{v[0], v[1], v[2], v[3]};
+  }
+  I4 raw;
+  std::memcpy(&raw, p01, 8);
+  std::memcpy(reinterpret_cast<uint8_t*>(&raw) + 8, p23, 8);
+  return raw;
+}
+// load_depth_key of four raw words.
+inline F4 depth_keys_of_raw_x4(FormatId f, I4 raw) {
+  if (f != fmt::D32_SFLOAT) return __builtin_convertvector(f == fmt::D16_UNORM ? raw : raw & 0xffffff, F4);
+  F4 k;
+  std::memcpy(&k, &raw, sizeof k);
+  return k;
+}
+
 // The depth test of four samples whose stored values lie two by two at `p01`
 // and `p23` (a quad's two rows at one sample per pixel, or one pixel's four
 // samples). Bit k of `mask` says sample k is tested; returns the bits of the
@@ -76,19 +97,8 @@ inline F4 depth_keys_x4(FormatId f, F4 z) {
 // widen [lo, hi] in lane order, as depth_stencil_sample does per sample.
 inline uint32_t depth_test_x4(FormatId f, CompareOp op, bool write, const float* z, uint8_t* p01, uint8_t* p23,
                               uint32_t mask, float& lo, float& hi) {
-  I4 raw;
-  if (f == fmt::D16_UNORM) {
-    uint16_t v[4];
-    std::memcpy(v, p01, 4);
-    std::memcpy(v + 2, p23, 4);
-    raw = I4{v[0], v[1], v[2], v[3]};
-  } else {
-    std::memcpy(&raw, p01, 8);
-    std::memcpy(reinterpret_cast<uint8_t*>(&raw) + 8, p23, 8);
-  }
-  F4 stored;
-  if (f == fmt::D32_SFLOAT) std::memcpy(&stored, &raw, sizeof stored);
-  else stored = __builtin_convertvector(f == fmt::D16_UNORM ? raw : raw & 0xffffff, F4);
+  const I4 raw = load_depth_raw_x4(f, p01, p23);
+  const F4 stored = depth_keys_of_raw_x4(f, raw);
   F4 zv;
   std::memcpy(&zv, z, sizeof zv);
   const F4 key = depth_keys_x4(f, zv);

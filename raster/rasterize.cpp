@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "raster/depth_quad.h"
 #include "raster/depth_stencil.h"
 #include "raster/tile.h"
 
@@ -71,14 +72,31 @@ void refresh_block_depth(TileCtx& tc, uint32_t block) {
   TileBuffers& tb = *tc.tb;
   if (!tb.block_dirty[block]) return;
   int32_t bx = tc.ox + int32_t(block % kBlocksPerTile) * kBlockSize, by = tc.oy + int32_t(block / kBlocksPerTile) * kBlockSize;
+  // A row's samples inside the render area are contiguous: four keys at a
+  // time, the rest one by one (the same minimum and maximum in either order).
+  const uint32_t S = tc.samples;
+  const int32_t x0 = std::max(bx, tc.x0), n = (std::min(bx + kBlockSize, tc.x1) - x0) * int32_t(S);
+  F4 vlo = F4{} + 3.4e38f, vhi = F4{} - 3.4e38f;
   float lo = 3.4e38f, hi = -3.4e38f;
-  for (int32_t y = std::max(by, tc.y0); y < std::min(by + kBlockSize, tc.y1); ++y)
-    for (int32_t x = std::max(bx, tc.x0); x < std::min(bx + kBlockSize, tc.x1); ++x)
-      for (uint32_t s = 0; s < tc.samples; ++s) {
-        float k = load_depth_key(tc.depth_fmt, tc.depth_at(x, y, s));
-        lo = std::min(lo, k);
-        hi = std::max(hi, k);
-      }
+  for (int32_t y = std::max(by, tc.y0); y < std::min(by + kBlockSize, tc.y1); ++y) {
+    const uint8_t* row = tc.depth_at(x0, y, 0);
+    int32_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+      const uint8_t* p = row + size_t(i) * tc.depth_bytes;
+      const F4 k = depth_keys_of_raw_x4(tc.depth_fmt, load_depth_raw_x4(tc.depth_fmt, p, p + 2 * tc.depth_bytes));
+      vlo = k < vlo ? k : vlo;
+      vhi = vhi < k ? k : vhi;
+    }
+    for (; i < n; ++i) {
+      const float k = load_depth_key(tc.depth_fmt, row + size_t(i) * tc.depth_bytes);
+      lo = std::min(lo, k);
+      hi = std::max(hi, k);
+    }
+  }
+  for (int k = 0; k < 4; ++k) {
+    lo = std::min(lo, vlo[k]);
+    hi = std::max(hi, vhi[k]);
+  }
   tb.block_zmin[block] = lo;
   tb.block_zmax[block] = hi;
   tb.block_dirty[block] = false;
@@ -156,6 +174,14 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
   Quad batch[kMaxShadeQuads];
   uint32_t nq = 0;
   RenderStats& st = tc.w->stats;
+  auto emit = [&](int32_t qx, int32_t qy, uint32_t qc) {
+    st.quads_rasterized++;
+    batch[nq++] = Quad{qx, qy, qc};
+    if (nq == kMaxShadeQuads) {
+      shade_quads(tc, t, batch, nq);
+      nq = 0;
+    }
+  };
 
   for (int32_t by = (ry0 - tc.oy) / kBlockSize; by <= (ry1 - tc.oy) / kBlockSize; ++by) {
     for (int32_t bx = (rx0 - tc.ox) / kBlockSize; bx <= (rx1 - tc.ox) / kBlockSize; ++bx) {
@@ -180,6 +206,13 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
       }
 
       int w = bx1 - bx0 + 1, h = by1 - by0 + 1;
+      if (!partial && w == kBlockSize && h == kBlockSize) {
+        // Inside every edge: each of the 16 quads has the sample mask at all four pixels.
+        const uint32_t qc = uint32_t(smask) * (S == 1 ? 0xfu : 0x1111u);
+        for (int32_t qy = by0; qc && qy <= by1; qy += 2)
+          for (int32_t qx = bx0; qx <= bx1; qx += 2) emit(qx, qy, qc);
+        continue;
+      }
       uint8_t cov[kBlockSize][kBlockSize];
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) cov[y][x] = smask;
@@ -203,13 +236,7 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
             if (x < bx0 || x > bx1 || y < by0 || y > by1) continue;
             qc |= uint32_t(cov[y - by0][x - bx0]) << (p * S);
           }
-          if (!qc) continue;
-          st.quads_rasterized++;
-          batch[nq++] = Quad{qx, qy, qc};
-          if (nq == kMaxShadeQuads) {
-            shade_quads(tc, t, batch, nq);
-            nq = 0;
-          }
+          if (qc) emit(qx, qy, qc);
         }
       }
     }
