@@ -1,9 +1,9 @@
 // The depth test of the tile back end (raster/depth_quad.h, the hierarchical
 // depth of raster/rasterize.cpp) against a per-sample model written here:
 // random triangles over random stored depths, every compare op, D16 / X8D24 /
-// D32F, 1 and 4 samples, early and late tests and depth-only draws. The model
-// evaluates each sample on its own: exact edge functions with the top-left
-// rule, depth z0 + l1 * dz1 + l2 * dz2 from the edge values (Mosaic's
+// D32F, 1 and 4 samples, early and late tests (also one sample per shading
+// round) and depth-only draws. The model evaluates each sample on its own:
+// exact edge functions with the top-left rule, depth z0 + l1 * dz1 + l2 * dz2 from the edge values (Mosaic's
 // documented depth formula), the key as the attachment stores it, the compare.
 // Depth buffers and colours must match bit for bit, so neither the 4-sample
 // vector test nor block rejection may change a single sample.
@@ -100,7 +100,8 @@ bool model_sample(const Tri& tri, int64_t px, int64_t py, float& z) {
   return true;
 }
 
-enum class Mode { kEarly, kLate, kDepthOnly };
+// kLatePerSample: late tests one sample per shading round (sample shading).
+enum class Mode { kEarly, kLate, kLatePerSample, kDepthOnly };
 
 struct Case {
   FormatId format;
@@ -145,7 +146,12 @@ void run_case(ThreadPool& pool, const Case& c) {
     d->state.depth_compare = CompareOp(rng() % 8);
     d->fs.kind = TestStage::kConstant;
     d->fs.color[0] = uint32_t(i + 1);
-    if (c.mode == Mode::kLate) d->state.interface.fragment_discards = true;  // (kills nothing)
+    if (c.mode == Mode::kLate || c.mode == Mode::kLatePerSample)
+      d->state.interface.fragment_discards = true;  // (kills nothing)
+    if (c.mode == Mode::kLatePerSample) {
+      d->state.sample_shading_enable = true;
+      d->state.min_sample_shading = 1.0f;
+    }
     if (c.mode == Mode::kDepthOnly) d->state.interface.color_outputs = 0;
     Tri tri;
     const uint32_t kind = rng() % 4;  // 0: flat, 1: flat at 0 or 1, else sloped
@@ -196,7 +202,7 @@ TEST(DepthTest, RandomTrianglesMatchPerSampleModel) {
   uint32_t seed = 1;
   for (FormatId f : {fmt::D16_UNORM, fmt::X8_D24_UNORM_PACK32, fmt::D32_SFLOAT})
     for (uint32_t samples : {1u, 4u})
-      for (Mode m : {Mode::kEarly, Mode::kLate, Mode::kDepthOnly})
+      for (Mode m : {Mode::kEarly, Mode::kLate, Mode::kLatePerSample, Mode::kDepthOnly})
         for (int k = 0; k < 3; ++k) run_case(pool, Case{f, samples, m, seed++});
 }
 
