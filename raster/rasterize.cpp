@@ -5,8 +5,10 @@
 // edge functions per sample (32-bit when the block's values fit, else 64-bit).
 // Coverage leaves in 2x2 quads, batched for shading.
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
+#include "raster/depth_quad.h"
 #include "raster/depth_stencil.h"
 #include "raster/tile.h"
 
@@ -70,14 +72,31 @@ void refresh_block_depth(TileCtx& tc, uint32_t block) {
   TileBuffers& tb = *tc.tb;
   if (!tb.block_dirty[block]) return;
   int32_t bx = tc.ox + int32_t(block % kBlocksPerTile) * kBlockSize, by = tc.oy + int32_t(block / kBlocksPerTile) * kBlockSize;
+  // A row's samples inside the render area are contiguous: four keys at a
+  // time, the rest one by one (the same minimum and maximum in either order).
+  const uint32_t S = tc.samples;
+  const int32_t x0 = std::max(bx, tc.x0), n = (std::min(bx + kBlockSize, tc.x1) - x0) * int32_t(S);
+  F4 vlo = F4{} + 3.4e38f, vhi = F4{} - 3.4e38f;
   float lo = 3.4e38f, hi = -3.4e38f;
-  for (int32_t y = std::max(by, tc.y0); y < std::min(by + kBlockSize, tc.y1); ++y)
-    for (int32_t x = std::max(bx, tc.x0); x < std::min(bx + kBlockSize, tc.x1); ++x)
-      for (uint32_t s = 0; s < tc.samples; ++s) {
-        float k = load_depth_key(tc.depth_fmt, tc.depth_at(x, y, s));
-        lo = std::min(lo, k);
-        hi = std::max(hi, k);
-      }
+  for (int32_t y = std::max(by, tc.y0); y < std::min(by + kBlockSize, tc.y1); ++y) {
+    const uint8_t* row = tc.depth_at(x0, y, 0);
+    int32_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+      const uint8_t* p = row + size_t(i) * tc.depth_bytes;
+      const F4 k = depth_keys_of_raw_x4(tc.depth_fmt, load_depth_raw_x4(tc.depth_fmt, p, p + 2 * tc.depth_bytes));
+      vlo = k < vlo ? k : vlo;
+      vhi = vhi < k ? k : vhi;
+    }
+    for (; i < n; ++i) {
+      const float k = load_depth_key(tc.depth_fmt, row + size_t(i) * tc.depth_bytes);
+      lo = std::min(lo, k);
+      hi = std::max(hi, k);
+    }
+  }
+  for (int k = 0; k < 4; ++k) {
+    lo = std::min(lo, vlo[k]);
+    hi = std::max(hi, vhi[k]);
+  }
   tb.block_zmin[block] = lo;
   tb.block_zmax[block] = hi;
   tb.block_dirty[block] = false;
@@ -86,12 +105,46 @@ void refresh_block_depth(TileCtx& tc, uint32_t block) {
 
 namespace {
 
-// True when no sample of the block can pass the depth test.
-bool block_occluded(TileCtx& tc, const TrianglePrim& t, uint32_t block) {
+// The range of the depths fragment.cpp computes for the samples of a
+// triangle inside the sample rectangle [sxl, sxh] x [syl, syh] (sub-pixels).
+// A covered sample has 0 <= E1, E2 <= area2 (all three edge values are >= 0
+// and they sum to area2), and the float evaluation clamp(z0 + (float(E1) *
+// inv_area2) * dz1 + (float(E2) * inv_area2) * dz2) is monotone in each edge
+// value (every rounding is), so evaluating it at the extreme edge values bounds
+// it without any rounding slack. False (no bounds) when a term is infinite or
+// NaN: a sample between the extremes could then have a NaN depth.
+bool block_depth_range(const TrianglePrim& t, const ViewportContext& vp, int64_t sxl, int64_t sxh, int64_t syl,
+                       int64_t syh, float& zlo, float& zhi) {
+  if (!std::isfinite(t.z0)) return false;
+  float u[2][2];  // per edge 1, 2: the smaller and the larger term l_i * dz_i
+  for (int i = 1; i < 3; ++i) {
+    const int64_t A = t.edge_a[i], B = t.edge_b[i];
+    const int64_t lo = std::max<int64_t>(0, A * (A > 0 ? sxl : sxh) + B * (B > 0 ? syl : syh) + t.edge_c[i]);
+    const int64_t hi = std::min(t.area2, A * (A > 0 ? sxh : sxl) + B * (B > 0 ? syh : syl) + t.edge_c[i]);
+    if (lo > hi) return false;
+    const float dz = i == 1 ? t.dz1 : t.dz2;
+    const float a = (float(lo) * t.inv_area2) * dz, b = (float(hi) * t.inv_area2) * dz;
+    if (!std::isfinite(a) || !std::isfinite(b)) return false;  // samples between may give NaN
+    u[i - 1][0] = std::min(a, b);
+    u[i - 1][1] = std::max(a, b);
+  }
+  zlo = std::clamp(t.z0 + u[0][0] + u[1][0], vp.depth_min, vp.depth_max);
+  zhi = std::clamp(t.z0 + u[0][1] + u[1][1], vp.depth_min, vp.depth_max);
+  return zlo <= zhi;
+}
+
+// True when no covered sample of the block (sample rectangle [sxl, sxh] x
+// [syl, syh]) can pass the depth test.
+bool block_occluded(TileCtx& tc, const TrianglePrim& t, uint32_t block, int64_t sxl, int64_t sxh, int64_t syl,
+                    int64_t syh) {
+  const CompareOp op = t.ctx->state.depth_compare;
+  if (op == CompareOp::Equal || op == CompareOp::NotEqual || op == CompareOp::Always) return false;
+  float zlo = t.zmin, zhi = t.zmax;  // lines: the depth range (setup)
+  if (!t.line && !block_depth_range(t, t.ctx->viewports[t.viewport], sxl, sxh, syl, syh, zlo, zhi)) return false;
   refresh_block_depth(tc, block);
   const TileBuffers& tb = *tc.tb;
-  float kmin = depth_key_of_fragment(tc.depth_fmt, t.zmin), kmax = depth_key_of_fragment(tc.depth_fmt, t.zmax);
-  switch (t.ctx->state.depth_compare) {
+  float kmin = depth_key_of_fragment(tc.depth_fmt, zlo), kmax = depth_key_of_fragment(tc.depth_fmt, zhi);
+  switch (op) {
     case CompareOp::Never: return true;
     case CompareOp::Less: return kmin >= tb.block_zmax[block];
     case CompareOp::LessOrEqual: return kmin > tb.block_zmax[block];
@@ -121,6 +174,14 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
   Quad batch[kMaxShadeQuads];
   uint32_t nq = 0;
   RenderStats& st = tc.w->stats;
+  auto emit = [&](int32_t qx, int32_t qy, uint32_t qc) {
+    st.quads_rasterized++;
+    batch[nq++] = Quad{qx, qy, qc};
+    if (nq == kMaxShadeQuads) {
+      shade_quads(tc, t, batch, nq);
+      nq = 0;
+    }
+  };
 
   for (int32_t by = (ry0 - tc.oy) / kBlockSize; by <= (ry1 - tc.oy) / kBlockSize; ++by) {
     for (int32_t bx = (rx0 - tc.ox) / kBlockSize; bx <= (rx1 - tc.ox) / kBlockSize; ++bx) {
@@ -139,12 +200,19 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
       }
       if (reject) continue;
       uint32_t block = uint32_t(by) * kBlocksPerTile + uint32_t(bx);
-      if (hiz && block_occluded(tc, t, block)) {
+      if (hiz && block_occluded(tc, t, block, sxl, sxh, syl, syh)) {
         st.blocks_depth_rejected++;
         continue;
       }
 
       int w = bx1 - bx0 + 1, h = by1 - by0 + 1;
+      if (!partial && w == kBlockSize && h == kBlockSize) {
+        // Inside every edge: each of the 16 quads has the sample mask at all four pixels.
+        const uint32_t qc = uint32_t(smask) * (S == 1 ? 0xfu : 0x1111u);
+        for (int32_t qy = by0; qc && qy <= by1; qy += 2)
+          for (int32_t qx = bx0; qx <= bx1; qx += 2) emit(qx, qy, qc);
+        continue;
+      }
       uint8_t cov[kBlockSize][kBlockSize];
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) cov[y][x] = smask;
@@ -168,13 +236,7 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
             if (x < bx0 || x > bx1 || y < by0 || y > by1) continue;
             qc |= uint32_t(cov[y - by0][x - bx0]) << (p * S);
           }
-          if (!qc) continue;
-          st.quads_rasterized++;
-          batch[nq++] = Quad{qx, qy, qc};
-          if (nq == kMaxShadeQuads) {
-            shade_quads(tc, t, batch, nq);
-            nq = 0;
-          }
+          if (qc) emit(qx, qy, qc);
         }
       }
     }
