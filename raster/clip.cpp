@@ -147,15 +147,35 @@ int clip_polygon(const ClipSetup& cs, Vert* a, Vert* b, int n, uint32_t vc, Vert
   return n;
 }
 
-ScreenVertex project(const Viewport& vp, const Vert& v) {
-  double iw = 1.0 / v.p[3];
+ScreenVertex project(const Viewport& vp, const double p[4], const uint32_t* var) {
+  double iw = 1.0 / p[3];
   ScreenVertex s;
-  s.x = double(vp.x) + double(vp.width) * 0.5 + double(vp.width) * 0.5 * (v.p[0] * iw);
-  s.y = double(vp.y) + double(vp.height) * 0.5 + double(vp.height) * 0.5 * (v.p[1] * iw);
-  s.z = double(vp.min_depth) + (double(vp.max_depth) - double(vp.min_depth)) * (v.p[2] * iw);
+  s.x = double(vp.x) + double(vp.width) * 0.5 + double(vp.width) * 0.5 * (p[0] * iw);
+  s.y = double(vp.y) + double(vp.height) * 0.5 + double(vp.height) * 0.5 * (p[1] * iw);
+  s.z = double(vp.min_depth) + (double(vp.max_depth) - double(vp.min_depth)) * (p[2] * iw);
   s.inv_w = iw;
-  s.var = reinterpret_cast<const uint32_t*>(v.v);
+  s.var = var;
   return s;
+}
+
+ScreenVertex project(const Viewport& vp, const Vert& v) { return project(vp, v.p, reinterpret_cast<const uint32_t*>(v.v)); }
+
+// Every vertex inside the view volume (and w >= kMinW), with a viewport well
+// inside the guard band: choose_planes would then choose no plane, so the
+// primitive needs neither clipping nor its vertices' copies (most triangles
+// of a scene take this path).
+bool inside_view_volume(const DrawContext& ctx, const Viewport& vp, const double (*p)[4], int n) {
+  const double g = double(1 << (kGuardBits - 1));
+  if (!(std::fabs(double(vp.x)) + std::fabs(double(vp.width)) <= g &&
+        std::fabs(double(vp.y)) + std::fabs(double(vp.height)) <= g))
+    return false;
+  const bool clip_z = ctx.state.depth_clip;
+  for (int i = 0; i < n; ++i) {
+    const double* q = p[i];
+    if (!(q[3] >= kMinW && q[0] <= q[3] && -q[0] <= q[3] && q[1] <= q[3] && -q[1] <= q[3])) return false;
+    if (clip_z && !(q[2] >= 0 && q[2] <= q[3])) return false;
+  }
+  return true;
 }
 
 bool finite4(const float* p) {
@@ -221,20 +241,25 @@ void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink
   for (int i = 0; i < 3; ++i)
     for (int k = 0; k < 4; ++k) p[i][k] = in.pos[i][k];
   const Viewport& vp = ctx.viewports[sink.viewport].vp;
-  ClipSetup cs;
-  if (!choose_planes(ctx, vp, p, in.clip[0] ? in.clip : nullptr, 3, cs)) { st.primitives_culled++; return; }
   const uint32_t* flat = in.var[in.provoking];
   ScreenVertex sv[kMaxPolygon];
   int n = 3;
-  Vert* poly = bufa;
-  for (int i = 0; i < 3; ++i) load(bufa[i], in.pos[i], in.var[i], in.clip[i], vc);
-  if (cs.count) {
-    st.primitives_clipped++;
-    n = clip_polygon(cs, bufa, bufb, 3, vc, poly);
+  if (!in.clip[0] && inside_view_volume(ctx, vp, p, 3)) {
+    if (sink.query) sink.query->clip_primitives++;
+    for (int i = 0; i < 3; ++i) sv[i] = project(vp, p[i], in.var[i]);
+  } else {
+    ClipSetup cs;
+    if (!choose_planes(ctx, vp, p, in.clip[0] ? in.clip : nullptr, 3, cs)) { st.primitives_culled++; return; }
+    Vert* poly = bufa;
+    for (int i = 0; i < 3; ++i) load(bufa[i], in.pos[i], in.var[i], in.clip[i], vc);
+    if (cs.count) {
+      st.primitives_clipped++;
+      n = clip_polygon(cs, bufa, bufb, 3, vc, poly);
+    }
+    if (n < 3) { st.primitives_culled++; return; }
+    if (sink.query) sink.query->clip_primitives++;
+    for (int i = 0; i < n; ++i) sv[i] = project(vp, poly[i]);
   }
-  if (n < 3) { st.primitives_culled++; return; }
-  if (sink.query) sink.query->clip_primitives++;
-  for (int i = 0; i < n; ++i) sv[i] = project(vp, poly[i]);
   bool any = false;
   PolygonMode mode = ctx.state.polygon_mode;
   if (mode == PolygonMode::Fill) {

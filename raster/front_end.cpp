@@ -160,13 +160,17 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
 
   // The ABI's interface slots: user locations, then gl_Position and the other
   // built-in outputs (compiler/shader_abi.h).
+  // The slots the stage does not use point at constant lanes, set once; the
+  // group loop moves only the used ones.
   const uint32_t* group_in[abi::kSlotCount];
   uint32_t* group_out[abi::kSlotCount];
+  for (uint32_t k = 0; k < abi::kSlotCount; ++k) {
+    group_in[k] = kZeroLanes;
+    group_out[k] = sink_lanes;
+  }
   for (uint32_t g = 0; g < cap; g += W) {
-    for (uint32_t k = 0; k < abi::kSlotCount; ++k) {
-      group_in[k] = k < in_comp ? in_ptr[k] + g : kZeroLanes;
-      group_out[k] = k < vc ? out_soa + size_t(k) * cap + g : sink_lanes;
-    }
+    for (uint32_t k = 0; k < in_comp; ++k) group_in[k] = in_ptr[k] + g;
+    for (uint32_t k = 0; k < vc; ++k) group_out[k] = out_soa + size_t(k) * cap + g;
     for (uint32_t k = 0; k < 4; ++k)
       group_out[abi::kSlotPosition + k] = reinterpret_cast<uint32_t*>(pos_soa + size_t(k) * cap + g);
     if (clipd)

@@ -43,8 +43,21 @@ bool edge_holds(const TrianglePrim& t, int i, const SampleRect& r) {
   return e > 0 || (e == 0 && (t.top_left >> i & 1));
 }
 
+// The rectangle lies within the bounding box of the vertices x, y (n of
+// them): else no triangle on those vertices can hold all its samples.
+bool box_holds(const int32_t* x, const int32_t* y, int n, const SampleRect& r) {
+  int64_t x0 = x[0], x1 = x[0], y0 = y[0], y1 = y[0];
+  for (int i = 1; i < n; ++i) {
+    x0 = std::min<int64_t>(x0, x[i]);
+    x1 = std::max<int64_t>(x1, x[i]);
+    y0 = std::min<int64_t>(y0, y[i]);
+    y1 = std::max<int64_t>(y1, y[i]);
+  }
+  return x0 <= r.x0 && r.x1 <= x1 && y0 <= r.y0 && r.y1 <= y1;
+}
+
 bool covers(const TrianglePrim& t, const SampleRect& r) {
-  return edge_holds(t, 0, r) && edge_holds(t, 1, r) && edge_holds(t, 2, r);
+  return box_holds(t.x, t.y, 3, r) && edge_holds(t, 0, r) && edge_holds(t, 1, r) && edge_holds(t, 2, r);
 }
 
 // Two triangles sharing an edge (the same two snapped vertices, opposite
@@ -52,6 +65,9 @@ bool covers(const TrianglePrim& t, const SampleRect& r) {
 // edges: their intersection lies in the union (samples on the shared edge
 // belong to exactly one of them by the top-left rule).
 bool pair_covers(const TrianglePrim& p, const TrianglePrim& t, const SampleRect& r) {
+  const int32_t x[6] = {p.x[0], p.x[1], p.x[2], t.x[0], t.x[1], t.x[2]};
+  const int32_t y[6] = {p.y[0], p.y[1], p.y[2], t.y[0], t.y[1], t.y[2]};
+  if (!box_holds(x, y, 6, r)) return false;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
       // Edge i runs from vertex i+1 to vertex i+2.
@@ -63,6 +79,27 @@ bool pair_covers(const TrianglePrim& p, const TrianglePrim& t, const SampleRect&
       }
       return true;
     }
+  return false;
+}
+
+constexpr int kNext[3] = {1, 2, 0};
+
+// Whether edge functions E_i = a*x + b*y + c hold a sample of the pixels
+// [px0, px1] x [py0, py1] (inside, or on an edge that owns it).
+bool covers_a_sample(const int32_t a[3], const int32_t b[3], const int64_t c[3], uint8_t owns, int64_t px0,
+                     int64_t px1, int64_t py0, int64_t py1, uint32_t samples) {
+  const SampleOffset* so = samples == 1 ? &kCenter : kSamples4;
+  for (int64_t py = py0; py <= py1; ++py)
+    for (int64_t px = px0; px <= px1; ++px)
+      for (uint32_t s = 0; s < samples; ++s) {
+        const int64_t sx = px * kSubPixel + so[s].x, sy = py * kSubPixel + so[s].y;
+        bool in = true;
+        for (int i = 0; i < 3; ++i) {
+          const int64_t e = a[i] * sx + b[i] * sy + c[i];
+          in &= e > 0 || (e == 0 && (owns >> i & 1));
+        }
+        if (in) return true;
+      }
   return false;
 }
 
@@ -132,25 +169,40 @@ bool setup_prim(const DrawContext& ctx, const int32_t x[3], const int32_t y[3], 
   int64_t py1 = std::min<int64_t>(floor_div256(box[3] - omin), vpc.clip_y1 - 1);
   if (px0 > px1 || py0 > py1) return false;
 
+  int32_t edge_a[3], edge_b[3];
+  int64_t edge_c[3];
+  uint8_t top_left = 0;
+  for (int i = 0; i < 3; ++i) {
+    // Edge i runs from vertex i+1 to vertex i+2; E_i(vertex i) = area2 > 0.
+    const int a = kNext[i], b = kNext[a];
+    const int32_t A = -(y[b] - y[a]), B = x[b] - x[a];
+    edge_a[i] = A;
+    edge_b[i] = B;
+    edge_c[i] = -int64_t(A) * x[a] - int64_t(B) * y[a];
+    // Top-left rule (y down): a left edge has the interior at +x (A > 0), a top
+    // edge is horizontal with the interior at +y (A == 0, B > 0).
+    if (A > 0 || (A == 0 && B > 0)) top_left |= uint8_t(1u << i);
+  }
+  // A triangle whose pixel bounds hold at most 4 samples (most of a dense
+  // mesh's) has them tested here, by the rasterizer's rule: one covering none
+  // needs no prim, bin entries or tile work.
+  if (!line && (px1 - px0 + 1) * (py1 - py0 + 1) * ctx.samples <= 4 &&
+      !covers_a_sample(edge_a, edge_b, edge_c, top_left, px0, px1, py0, py1, ctx.samples))
+    return false;
+
   uint32_t vc = ctx.varying_count;
   auto* t = static_cast<TrianglePrim*>(sink.arena->alloc(sizeof(TrianglePrim) + size_t(vc) * 12, 16));
   t->kind = PrimKind::Triangle;
   t->front_facing = front;
   t->ctx = &ctx;
-  t->top_left = 0;
+  t->top_left = top_left;
   t->viewport = uint8_t(sink.viewport);
   for (int i = 0; i < 3; ++i) {
     t->x[i] = x[i];
     t->y[i] = y[i];
-    // Edge i runs from vertex i+1 to vertex i+2; E_i(vertex i) = area2 > 0.
-    const int a = (i + 1) % 3, b = (i + 2) % 3;
-    int32_t A = -(y[b] - y[a]), B = x[b] - x[a];
-    t->edge_a[i] = A;
-    t->edge_b[i] = B;
-    t->edge_c[i] = -int64_t(A) * x[a] - int64_t(B) * y[a];
-    // Top-left rule (y down): a left edge has the interior at +x (A > 0), a top
-    // edge is horizontal with the interior at +y (A == 0, B > 0).
-    if (A > 0 || (A == 0 && B > 0)) t->top_left |= uint8_t(1u << i);
+    t->edge_a[i] = edge_a[i];
+    t->edge_b[i] = edge_b[i];
+    t->edge_c[i] = edge_c[i];
   }
   t->area2 = d;
   t->point_x = point ? point[0] : 0.0f;
