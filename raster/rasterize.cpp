@@ -101,6 +101,50 @@ bool block_occluded(TileCtx& tc, const TrianglePrim& t, uint32_t block) {
   }
 }
 
+// A triangle (not a line) whose pixels in the tile, [rx0, rx1] x [ry0, ry1],
+// lie in one 2x2 quad: the general path's steps for its single block (the
+// same edge test of the rectangle, hierarchical depth, the edge functions at
+// each sample, exact in 64 bits) without the block loop and coverage array.
+// Most triangles of a dense mesh take it.
+void rasterize_quad(TileCtx& tc, const TrianglePrim& t, int32_t rx0, int32_t rx1, int32_t ry0, int32_t ry1) {
+  const uint32_t S = tc.samples;
+  const SampleOffset* so = sample_offsets(S);
+  const int64_t omin = S == 1 ? 128 : 32, omax = S == 1 ? 128 : 224;
+  const int64_t sxl = int64_t(rx0) * kSubPixel + omin, sxh = int64_t(rx1) * kSubPixel + omax;
+  const int64_t syl = int64_t(ry0) * kSubPixel + omin, syh = int64_t(ry1) * kSubPixel + omax;
+  int64_t bias[3];
+  for (int i = 0; i < 3; ++i) {
+    const int64_t A = t.edge_a[i], B = t.edge_b[i];
+    bias[i] = (t.top_left >> i) & 1 ? 0 : -1;
+    if (A * (A > 0 ? sxh : sxl) + B * (B > 0 ? syh : syl) + t.edge_c[i] + bias[i] < 0) return;
+  }
+  const int32_t qx = rx0 & ~1, qy = ry0 & ~1;
+  const uint32_t block = uint32_t((qy - tc.oy) / kBlockSize) * kBlocksPerTile + uint32_t((qx - tc.ox) / kBlockSize);
+  RenderStats& st = tc.w->stats;
+  if (t.ctx->hiz_reject_ok && tc.depth_fmt != 0 && block_occluded(tc, t, block)) {
+    st.blocks_depth_rejected++;
+    return;
+  }
+  const uint32_t smask = t.ctx->state.sample_mask & ((1u << S) - 1);
+  uint32_t qc = 0;
+  for (int p = 0; p < 4; ++p) {
+    const int32_t x = qx + (p & 1), y = qy + (p >> 1);
+    if (x < rx0 || x > rx1 || y < ry0 || y > ry1) continue;
+    uint32_t m = 0;
+    for (uint32_t s = 0; s < S; ++s) {
+      const int64_t sx = int64_t(x) * kSubPixel + so[s].x, sy = int64_t(y) * kSubPixel + so[s].y;
+      bool in = true;
+      for (int i = 0; i < 3; ++i) in &= int64_t(t.edge_a[i]) * sx + int64_t(t.edge_b[i]) * sy + t.edge_c[i] + bias[i] >= 0;
+      m |= uint32_t(in) << s;
+    }
+    qc |= (m & smask) << (p * S);
+  }
+  if (!qc) return;
+  st.quads_rasterized++;
+  Quad q{qx, qy, qc};
+  shade_quads(tc, t, &q, 1);
+}
+
 }  // namespace
 
 void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
@@ -108,6 +152,8 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
   int32_t rx0 = std::max(t.min_px, tc.x0), rx1 = std::min(t.max_px, tc.x1 - 1);
   int32_t ry0 = std::max(t.min_py, tc.y0), ry1 = std::min(t.max_py, tc.y1 - 1);
   if (rx0 > rx1 || ry0 > ry1) return;
+  if (!t.line && (rx0 & ~1) == (rx1 & ~1) && (ry0 & ~1) == (ry1 & ~1))
+    return rasterize_quad(tc, t, rx0, rx1, ry0, ry1);
   const uint32_t S = tc.samples;
   const SampleOffset* so = sample_offsets(S);
   const int32_t omin = S == 1 ? 128 : 32, omax = S == 1 ? 128 : 224;

@@ -13,10 +13,14 @@ namespace {
 
 inline int32_t snap(double v) {
   constexpr double lim = double(int64_t(1) << (kGuardBits + kSubPixelBits));
-  double s = std::nearbyint(v * double(kSubPixel));  // round to nearest even (default mode)
+  double s = v * double(kSubPixel);
   if (!(s > -lim)) s = -lim;  // also catches NaN
   if (s > lim) s = lim;
-  return int32_t(s);
+  // Round to nearest even (the default mode) without a libm call: adding
+  // 1.5 * 2^52 leaves no fraction bits for |s| < 2^51. Clamping first is the
+  // same as after, as lim is an integer and rounding is monotonic.
+  constexpr double magic = 6755399441055744.0;
+  return int32_t((s + magic) - magic);
 }
 
 inline int64_t floor_div256(int64_t a) { return a >> kSubPixelBits; }

@@ -23,6 +23,9 @@ mosaic_add_test(NAME raster_tessellator_tests
 mosaic_add_test(NAME raster_assembly_tests
   SOURCES assembly_test.cpp
   LIBS mosaic_raster)
+mosaic_add_test(NAME raster_small_triangle_tests
+  SOURCES small_triangle_test.cpp
+  LIBS mosaic_raster)
 # Timings by hand (not a ctest): raster_bench [triangles] [width] [height] | raster_bench huge
 add_executable(raster_bench raster_bench.cpp)
 target_link_libraries(raster_bench PRIVATE mosaic_raster Threads::Threads)
