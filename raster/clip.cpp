@@ -230,9 +230,33 @@ bool point_inside(const DrawContext& ctx, const float* pos, const float* clip) {
 
 }  // namespace
 
+void project_vertices(const DrawContext& ctx, const Viewport& vp, const float* pos, const uint32_t* var, uint32_t vc,
+                      uint32_t count, ProjectedVertex* out) {
+  for (uint32_t i = 0; i < count; ++i) {
+    const float* q = pos + size_t(i) * 4;
+    const double p[1][4] = {{q[0], q[1], q[2], q[3]}};
+    ProjectedVertex& o = out[i];
+    o.inside = finite4(q) && inside_view_volume(ctx, vp, p, 1);
+    if (!o.inside) continue;
+    o.sv = project(vp, p[0], var + size_t(i) * vc);
+    o.x = snap_coord(o.sv.x);
+    o.y = snap_coord(o.sv.y);
+  }
+}
+
 void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink) {
   RenderStats& st = *sink.stats;
   st.primitives_in++;
+  const ProjectedVertex* const* pv = in.projected;
+  if (pv[0] && pv[0]->inside && pv[1]->inside && pv[2]->inside && ctx.state.polygon_mode == PolygonMode::Fill &&
+      !in.clip[0]) {
+    // What the path below does for such a triangle, from the per-vertex results.
+    if (sink.query) sink.query->clip_primitives++;
+    const ScreenVertex* sv[3] = {&pv[0]->sv, &pv[1]->sv, &pv[2]->sv};
+    const int32_t x[3] = {pv[0]->x, pv[1]->x, pv[2]->x}, y[3] = {pv[0]->y, pv[1]->y, pv[2]->y};
+    if (!setup_snapped_triangle(ctx, sv, x, y, in.var[in.provoking], -1, true, true, sink)) st.primitives_culled++;
+    return;
+  }
   uint32_t vc = ctx.varying_count;
   for (int i = 0; i < 3; ++i)
     if (!finite4(in.pos[i])) { st.primitives_culled++; return; }

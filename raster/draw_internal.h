@@ -204,6 +204,20 @@ struct BinSink {
 void fetch_vertices(const DrawState& s, const DrawCall& c, const uint32_t* vertex_ids, uint32_t instance,
                     uint32_t count, uint32_t* const* inputs, uint32_t input_components);
 
+// A vertex in framebuffer space: x, y in pixels, z in depth units, 1/w.
+struct ScreenVertex {
+  double x, y, z, inv_w;
+  const uint32_t* var;  // varying words (floats for interpolated components)
+};
+// The per-vertex part of clipping and setup, done once per vertex of a task
+// (project_vertices): `inside` when the vertex needs no clipping (finite,
+// inside the view volume of a viewport well inside the guard band), then its
+// projection and snapped x, y (fixed point).
+struct ProjectedVertex {
+  ScreenVertex sv;
+  int32_t x, y;
+  bool inside;
+};
 // A primitive's vertices as the vertex stage left them: clip-space position
 // (x, y, z, w) and varying words, API order; `provoking` indexes them.
 struct PrimInput {
@@ -212,8 +226,14 @@ struct PrimInput {
   const float* clip[3];  // kMaxClipDistances clip distances per vertex, or null
   uint32_t provoking;
   float point_size[3] = {1.0f, 1.0f, 1.0f};  // gl_PointSize of each vertex: polygon mode POINT
+  // The vertices' project_vertices results in the primitive's viewport, or null.
+  const ProjectedVertex* projected[3] = {nullptr, nullptr, nullptr};
 };
 constexpr uint32_t kMaxClipDistances = 8;
+// Projects `count` vertices (positions pos[4 * i], varyings var + i * vc)
+// for viewport `vp`; the result is what process_triangle computes for them.
+void project_vertices(const DrawContext& ctx, const Viewport& vp, const float* pos, const uint32_t* var, uint32_t vc,
+                      uint32_t count, ProjectedVertex* out);
 // Clip, cull, project and set up (and bin) one primitive (clip.cpp).
 void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink);
 void process_line(const DrawContext& ctx, const float* const pos[2], const uint32_t* const var[2],
@@ -222,11 +242,6 @@ void process_line(const DrawContext& ctx, const float* const pos[2], const uint3
 void process_point(const DrawContext& ctx, const float* pos, const uint32_t* var, const float* clip, float size,
                    BinSink& sink);
 
-// A vertex in framebuffer space: x, y in pixels, z in depth units, 1/w.
-struct ScreenVertex {
-  double x, y, z, inv_w;
-  const uint32_t* var;  // varying words (floats for interpolated components)
-};
 // Snaps, culls (zero area; faces when cull_faces), sets up and bins a triangle.
 // facing: -1 from the winding, 0 back, 1 front. Flat components come from
 // flat_var (the provoking vertex). Returns false when nothing was binned.
@@ -236,6 +251,10 @@ struct ScreenVertex {
 // of (TrianglePrim::point_*), or null.
 bool setup_triangle(const DrawContext& ctx, const ScreenVertex v[3], const uint32_t* flat_var, int facing,
                     bool cull_faces, bool polygon, BinSink& sink, const float* point = nullptr);
+// setup_triangle of vertices already snapped to x, y.
+bool setup_snapped_triangle(const DrawContext& ctx, const ScreenVertex* const v[3], const int32_t x[3],
+                            const int32_t y[3], const uint32_t* flat_var, int facing, bool cull_faces, bool polygon,
+                            BinSink& sink, const float* point = nullptr);
 // Snaps, sets up and bins the line segment a-b in ctx.state.line's mode and
 // width (line_setup.cpp). facing 0 back, 1 front (polygon-mode edges); false
 // when nothing was binned.

@@ -47,6 +47,12 @@ bool culled_by_distance(const float* cull_soa, uint32_t cap, const uint32_t* slo
   return false;
 }
 
+// Topologies whose primitives (without a geometry stage) are triangles.
+bool makes_triangles(Topology t) {
+  return t == Topology::TriangleList || t == Topology::TriangleStrip || t == Topology::TriangleFan ||
+         t == Topology::TriangleListWithAdjacency || t == Topology::TriangleStripWithAdjacency;
+}
+
 }  // namespace
 
 void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsigned worker) {
@@ -240,6 +246,12 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
       for (uint32_t k = 0; k < kMaxClipDistances; ++k) clip[i * kMaxClipDistances + k] = clip_soa[size_t(k) * cap + i];
   }
   auto clip_of = [&](uint32_t slot) -> const float* { return clip ? clip + size_t(slot) * kMaxClipDistances : nullptr; };
+  // Triangles in one viewport without clip distances: projection and snapping once per vertex.
+  ProjectedVertex* projected = nullptr;
+  if (!clipd && !viewported && makes_triangles(s.topology) && s.polygon_mode == PolygonMode::Fill) {
+    projected = scratch.alloc_array<ProjectedVertex>(vcount);
+    project_vertices(ctx, ctx.viewports[0].vp, pos, var, vc, vcount, projected);
+  }
 
   // 3. Clip, set up and bin, in API order.
   const uint32_t first_primitive = job.primitive_bases ? job.primitive_bases[chunk] : 0;
@@ -260,6 +272,7 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
         in.var[i] = var + size_t(sl[i]) * vc;
         in.clip[i] = clip_of(sl[i]);
         if (psized) in.point_size[i] = psize_soa[sl[i]];
+        if (projected) in.projected[i] = projected + sl[i];
       }
       in.provoking = ap.provoking;
       process_triangle(ctx, in, sink);

@@ -137,6 +137,13 @@ bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uin
     X[i] = snap(vin[i].x);
     Y[i] = snap(vin[i].y);
   }
+  const ScreenVertex* v[3] = {&vin[0], &vin[1], &vin[2]};
+  return setup_snapped_triangle(ctx, v, X, Y, flat_var, facing, cull_faces, polygon, sink, point);
+}
+
+bool setup_snapped_triangle(const DrawContext& ctx, const ScreenVertex* const vin[3], const int32_t X[3],
+                            const int32_t Y[3], const uint32_t* flat_var, int facing, bool cull_faces, bool polygon,
+                            BinSink& sink, const float* point) {
   int64_t d = (int64_t(X[1]) - X[0]) * (int64_t(Y[2]) - Y[0]) - (int64_t(Y[1]) - Y[0]) * (int64_t(X[2]) - X[0]);
   if (d == 0) return false;
   // Vulkan: a = -1/2 sum(x_i y_i+1 - x_i+1 y_i) > 0 is counter-clockwise; d = -2a here.
@@ -154,7 +161,7 @@ bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uin
     d = -d;
   }
   int32_t x[3] = {X[o[0]], X[o[1]], X[o[2]]}, y[3] = {Y[o[0]], Y[o[1]], Y[o[2]]};
-  const ScreenVertex* v[3] = {&vin[o[0]], &vin[o[1]], &vin[o[2]]};
+  const ScreenVertex* v[3] = {vin[o[0]], vin[o[1]], vin[o[2]]};
   const int64_t box[4] = {std::min({x[0], x[1], x[2]}), std::min({y[0], y[1], y[2]}), std::max({x[0], x[1], x[2]}),
                           std::max({y[0], y[1], y[2]})};
   return setup_prim(ctx, x, y, d, v, flat_var, front, polygon, sink, point, box, nullptr);
