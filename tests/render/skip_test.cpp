@@ -142,8 +142,8 @@ TEST_F(Skipping, OccludedMeshShadesNoFragments) {
 // Triangles of `s` (positions: vec3 at offset 0 of each vertex, the MVP in the
 // first 64 bytes of its uniforms) that Vulkan's rules cull with cull mode BACK
 // and counter-clockwise front faces, that have zero area once snapped, or
-// whose bounding box holds no pixel centre: computed here from the scene's
-// own data.
+// whose bounding box holds no pixel centre, or at most 4 of them and covers
+// none (top-left rule): computed here from the scene's own data.
 uint64_t expected_culled(const Scene& s) {
   float m[16];
   std::memcpy(m, s.uniforms.data(), 64);  // column-major
@@ -174,7 +174,26 @@ uint64_t expected_culled(const Scene& s) {
       const int64_t first = std::max<int64_t>(0, (lo - 128 + 255) >> 8), last = std::min<int64_t>(size - 1, (hi - 128) >> 8);
       return first > last;
     };
-    const bool empty = no_centre(x0, x1, s.width) || no_centre(y0, y1, s.height);
+    bool empty = no_centre(x0, x1, s.width) || no_centre(y0, y1, s.height);
+    const int64_t fx = std::max<int64_t>(0, (x0 - 128 + 255) >> 8), lx = std::min<int64_t>(s.width - 1, (x1 - 128) >> 8);
+    const int64_t fy = std::max<int64_t>(0, (y0 - 128 + 255) >> 8), ly = std::min<int64_t>(s.height - 1, (y1 - 128) >> 8);
+    if (!empty && twice_a > 0 && (lx - fx + 1) * (ly - fy + 1) <= 4) {
+      // Counter-clockwise (a > 0): walked in reverse, the interior is where
+      // every edge function (b - a) x (p - a) is positive; on an edge, a top
+      // edge (horizontal, interior below) or a left one owns the centre.
+      auto inside = [&](int64_t px, int64_t py) {
+        for (int k = 0; k < 3; ++k) {
+          const int a = (k + 1) % 3, b = k;  // edges reversed to clockwise order
+          const int64_t e = (X[b] - X[a]) * (py - Y[a]) - (Y[b] - Y[a]) * (px - X[a]);
+          const int64_t gx = -(Y[b] - Y[a]), gy = X[b] - X[a];
+          if (e < 0 || (e == 0 && !(gx > 0 || (gx == 0 && gy > 0)))) return false;
+        }
+        return true;
+      };
+      empty = true;
+      for (int64_t py = fy; py <= ly; ++py)
+        for (int64_t px = fx; px <= lx; ++px) empty = empty && !inside(px * 256 + 128, py * 256 + 128);
+    }
     if (w[0] > 0 && w[1] > 0 && w[2] > 0 && (twice_a <= 0 || empty)) ++culled;
   }
   return culled;
