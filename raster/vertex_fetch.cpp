@@ -2,11 +2,12 @@
 // structure-of-arrays input words. Each attribute is planned once per call
 // (not per vertex): formats whose components are 32-bit words in R, G, B, A
 // order (R32..R32G32B32A32 SFLOAT / UINT / SINT, the common vertex formats)
-// are plain word copies, one loop per component over the vertices, since
-// decode_texel leaves their bits as they are; every other format goes through
-// decode_texel (the format table covers them all). Reads past a binding's
-// buffer (or from a null one) give zero_texel: zero with the format's missing
-// G, B, A filled with (0, 0, 1), as robustBufferAccess2 and nullDescriptor require.
+// are plain word copies (decode_texel leaves their bits as they are), with
+// the defaults of the components they lack filled in a loop of their own;
+// every other format goes through decode_texel (the format table covers them
+// all). Reads past a binding's buffer (or from a null one) give zero_texel:
+// zero with the format's missing G, B, A filled with (0, 0, 1), as
+// robustBufferAccess2 and nullDescriptor require.
 #include <cstring>
 
 #include "raster/draw_internal.h"
@@ -64,18 +65,13 @@ void fetch_vertices(const DrawState& s, const DrawCall& c, const uint32_t* verte
     // its defaults, which zero_texel holds too (it zeroes only a present A).
     for (uint32_t k = n; k < 4; ++k)
       for (uint32_t i = 0; i < count; ++i) out[k][i] = zero.u[k];
-    bool all_in = true;
-    for (uint32_t i = 0; i < count && all_in; ++i) all_in = in_range(offset_of(i));
-    for (uint32_t k = 0; k < n; ++k) {
-      uint32_t* o = out[k];
-      if (all_in) {
-        for (uint32_t i = 0; i < count; ++i) std::memcpy(&o[i], buf + offset_of(i) + 4 * k, 4);
+    for (uint32_t i = 0; i < count; ++i) {
+      const uint64_t off = offset_of(i);
+      if (in_range(off)) {
+        const uint8_t* src = buf + off;
+        for (uint32_t k = 0; k < n; ++k) std::memcpy(&out[k][i], src + 4 * k, 4);
       } else {
-        for (uint32_t i = 0; i < count; ++i) {
-          const uint64_t off = offset_of(i);
-          if (in_range(off)) std::memcpy(&o[i], buf + off + 4 * k, 4);
-          else o[i] = zero.u[k];
-        }
+        for (uint32_t k = 0; k < n; ++k) out[k][i] = zero.u[k];
       }
     }
   }
