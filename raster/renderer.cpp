@@ -20,6 +20,7 @@ using namespace detail;
 namespace {
 // Patches per front-end task: each may make thousands of primitives.
 constexpr uint32_t kPatchesPerChunk = 8;
+constexpr uint32_t kBigChunkPrimitives = 4096;  // per chunk of big draws (Renderer::draw)
 }  // namespace
 
 void RenderStats::add(const RenderStats& o) {
@@ -230,8 +231,16 @@ void Renderer::draw(const DrawState& state, const DrawCall& call) {
   job.ctx = &ctx;
   job.call = &call;
   // A patch makes up to thousands of primitives: a few patches per task.
+  // Draws of at least 64 big chunks take big ones: a vertex a chunk shares
+  // with its neighbours is shaded once per chunk, and bigger chunks share
+  // fewer (a 708-cell-wide grid: 0.67 vertices shaded per triangle instead of
+  // 1.0). Smaller draws keep small chunks to spread over the workers. The
+  // choice depends on the draw alone, not on the thread count.
+  const uint64_t ppp = positions_per_primitive(state.topology);
+  const uint32_t prims_per_chunk =
+      uint64_t(call.count) >= 64 * kBigChunkPrimitives * ppp ? kBigChunkPrimitives : m.prims_per_chunk;
   job.chunk_positions = tess ? kPatchesPerChunk * state.tessellation.patch_control_points
-                             : m.prims_per_chunk * positions_per_primitive(state.topology);
+                             : prims_per_chunk * uint32_t(ppp);
   job.chunks = (call.count + job.chunk_positions - 1) / job.chunk_positions;
   std::vector<uint32_t> seg;
   if (call.index_buffer && state.primitive_restart) {

@@ -1,6 +1,6 @@
 // The front end's and rasterizer's paths for small primitives: dense draws of
 // tiny triangles (setup's early sample test, the one-quad rasterization path,
-// hierarchical depth in it) against an independent __int128 evaluation of
+// hierarchical depth in it, a draw big enough for big chunks) against an independent __int128 evaluation of
 // every sample; snapping against a reference rounding; and the word-format
 // vertex fetch against the words and defaults computed here.
 #include <gtest/gtest.h>
@@ -144,6 +144,17 @@ TEST(SmallTriangles, DepthTestedDenseDrawMatchesExactEvaluation) {
     std::shuffle(z.begin() + half, z.end(), rng);
     check_small(pool, tris, z, w, h, samples, true);
   }
+}
+
+// A draw of more than 64 x 4096 triangles, which the renderer cuts into
+// chunks of 4096 (fewer vertices shaded twice): the same exact coverage.
+TEST(SmallTriangles, BigDrawMatchesExactEvaluation) {
+  std::mt19937 rng(2024);
+  ThreadPool pool(2);
+  const uint32_t w = 256, h = 200;
+  std::vector<Tri> tris = small_triangles(rng, 64 * 4096 + 3001, w, h);
+  std::vector<float> z(tris.size(), 0.5f);
+  check_small(pool, tris, z, w, h, 1, false);
 }
 
 // Round half to even of v * 256, clamped to the guard band (NaN: its low end).
