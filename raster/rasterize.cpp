@@ -174,7 +174,7 @@ void rasterize_quad(TileCtx& tc, const TrianglePrim& t, int32_t rx0, int32_t rx1
   const int32_t qx = rx0 & ~1, qy = ry0 & ~1;
   const uint32_t block = uint32_t((qy - tc.oy) / kBlockSize) * kBlocksPerTile + uint32_t((qx - tc.ox) / kBlockSize);
   RenderStats& st = tc.w->stats;
-  if (t.ctx->hiz_reject_ok && tc.depth_fmt != 0 && block_occluded(tc, t, block)) {
+  if (t.ctx->hiz_reject_ok && tc.depth_fmt != 0 && block_occluded(tc, t, block, sxl, sxh, syl, syh)) {
     st.blocks_depth_rejected++;
     return;
   }
