@@ -292,7 +292,8 @@ struct FusedQuad {
   uint32_t coverage;
 };
 // One call: quads of one primitive. Edge functions E_i(p) = a_i px + b_i py + c_i
-// in fixed point (8 sub-pixel bits) at pixel centres; barycentrics
+// in fixed point (8 sub-pixel bits) at pixel centres, every value at these
+// quads' pixels below 2^53 in magnitude (exact in double); barycentrics
 // l_i = E_i * inv_area2, perspective-weighted by inv_w; inputs per slot as
 // v0 (bits) and the float differences d1 = v1 - v0, d2 = v2 - v0.
 struct FusedFragmentArgs {
@@ -303,7 +304,6 @@ struct FusedFragmentArgs {
   float inv_area2 = 0, inv_w[3] = {};
   float z0 = 0, dz1 = 0, dz2 = 0, depth_min = 0, depth_max = 1;  // z = clamp(z0 + l1 dz1 + l2 dz2)
   const uint32_t* inputs = nullptr;  // [slot * 3 + k]
-  uint32_t edges_fit_53 = 0;  // every edge value of these quads is below 2^53 in magnitude (the fast path)
   // The shader's interface, the caller's memory: the SimdGroup tables of
   // input and output slots, and the rows of input slots [0, input_count)
   // (slot c at input_rows + c * kMaxSimdWidth), which the routine writes, as

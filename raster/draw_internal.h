@@ -2,6 +2,7 @@
 // (vertex_fetch, assembly, clip, setup, bin) and the back end (tile, rasterize,
 // fragment, depth_stencil, blend). Not part of the engine's interface.
 #pragma once
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -81,8 +82,14 @@ struct DrawContext {
   bool opaque = false;
   // Effects beyond the attachments (query counts, fragment stores): never skipped.
   bool must_run = false;
-  // The fragment work as one compiled routine (raster/fragment_fused.cpp), or nullptr.
-  const abi::FusedFragment* fused = nullptr;
+  // The fragment work as one compiled routine (raster/fragment_fused.cpp):
+  // the draw meets its conditions, for this state; the routine is asked for
+  // when the first quad is shaded (a draw whose fragments never run compiles
+  // nothing), by whichever worker gets there (the stage's cache makes them agree).
+  bool fused_possible = false;
+  abi::FusedFragmentState fused_state;
+  mutable std::atomic<const abi::FusedFragment*> fused{nullptr};
+  mutable std::atomic<bool> fused_asked{false};
 };
 
 enum class PrimKind : uint8_t { Triangle, ClearColor, ClearDepthStencil };

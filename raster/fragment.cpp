@@ -159,10 +159,9 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
   for (uint32_t q = 0; q < count; ++q)
     if (quads[q].coverage) live[nlive++] = q;
   if (!nlive) return;
-  if (ctx.fused) {
-    shade_quads_fused(tc, t, quads, live, nlive);
-    return;
-  }
+  if (ctx.fused_possible)
+    if (const abi::FusedFragment* routine = fused_fragment(ctx))
+      if (shade_quads_fused(tc, t, quads, live, nlive, *routine)) return;
 
   const uint32_t W = std::clamp<uint32_t>(s.fragment.simd_width, 4, kW);
   const uint32_t vc = ctx.varying_count;

@@ -19,22 +19,22 @@ static_assert(uint8_t(Interpolation::Flat) == uint8_t(abi::FusedInterpolation::k
 static_assert(kSubPixel == 256 && kCenter.x == 128 && kCenter.y == 128);  // the ABI's fixed point, at pixel centres
 static_assert(uint8_t(BlendFactor::SrcAlphaSaturate) == 14 && uint8_t(BlendOp::Max) == 4);  // Vulkan's numbering
 
-const abi::FusedFragment* choose_fused_fragment(const DrawContext& c, const ColorTarget* targets, FormatId depth_fmt,
-                                                bool has_stencil) {
+bool fused_fragment_state(DrawContext& c, const ColorTarget* targets, FormatId depth_fmt, bool has_stencil) {
   const DrawState& s = c.state;
   const ShaderInterface& in = s.interface;
-  if (!c.run_fragment_shader || !s.fragment.fused_fragment || c.samples != 1) return nullptr;
-  if (const char* e = std::getenv("MOSAIC_FUSED"); e && e[0] == '0') return nullptr;
+  if (!c.run_fragment_shader || !s.fragment.fused_fragment || c.samples != 1) return false;
+  if (const char* e = std::getenv("MOSAIC_FUSED"); e && e[0] == '0') return false;
   // What only shade_quads' own loop does: per-sample shading, point coordinates,
   // coverage from alpha, logic ops, queries, late tests, exported depth.
   if (in.sample_shading || in.reads_point_coord || s.alpha_to_coverage || s.alpha_to_one || s.logic_op_enable ||
       s.query_slot != kNoQuerySlot)
-    return nullptr;
+    return false;
   const bool has_depth = depth_fmt != 0;
   const bool tests = (has_depth && (c.depth_test || s.depth_bounds_test)) || (has_stencil && c.stencil_test);
-  if ((tests && !c.early_tests) || (in.fragment_writes_depth && has_depth)) return nullptr;
-  if (c.color_write[0] && uses_src1(s.blend[0])) return nullptr;
-  abi::FusedFragmentState st;
+  if ((tests && !c.early_tests) || (in.fragment_writes_depth && has_depth)) return false;
+  if (c.color_write[0] && uses_src1(s.blend[0])) return false;
+  abi::FusedFragmentState& st = c.fused_state;
+  st = abi::FusedFragmentState{};
   st.simd_width = std::clamp<uint32_t>(s.fragment.simd_width, 4, abi::kMaxSimdWidth);
   st.input_count = c.varying_count;
   for (uint32_t i = 0; i < c.varying_count; ++i)
@@ -42,17 +42,26 @@ const abi::FusedFragment* choose_fused_fragment(const DrawContext& c, const Colo
   for (uint32_t a = 0; a < kMaxColorAttachments; ++a) {
     if (!c.color_write[a]) continue;
     const ColorTarget::Fast f = targets[a].fast;
-    if (c.color_write[a] != 0xf || (f != ColorTarget::Fast::RGBA8Unorm && f != ColorTarget::Fast::BGRA8Unorm)) return nullptr;
+    if (c.color_write[a] != 0xf || (f != ColorTarget::Fast::RGBA8Unorm && f != ColorTarget::Fast::BGRA8Unorm)) return false;
     st.target[a] = f == ColorTarget::Fast::RGBA8Unorm ? abi::FusedTarget::kRGBA8 : abi::FusedTarget::kBGRA8;
     const BlendAttachment& b = s.blend[a];
     if (b.enable)
       st.blend[a] = abi::FusedBlend{1, uint8_t(b.src_color), uint8_t(b.dst_color), uint8_t(b.color_op),
                                     uint8_t(b.src_alpha), uint8_t(b.dst_alpha), uint8_t(b.alpha_op), 0};
   }
-  return s.fragment.fused_fragment(s.fragment.stage, &st);
+  return true;
 }
 
-void shade_quads_fused(TileCtx& tc, const TrianglePrim& t, const Quad* quads, const uint32_t* live, uint32_t nlive) {
+const abi::FusedFragment* fused_fragment(const DrawContext& c) {
+  if (!c.fused_asked.load(std::memory_order_acquire)) {
+    c.fused.store(c.state.fragment.fused_fragment(c.state.fragment.stage, &c.fused_state), std::memory_order_relaxed);
+    c.fused_asked.store(true, std::memory_order_release);
+  }
+  return c.fused.load(std::memory_order_relaxed);
+}
+
+bool shade_quads_fused(TileCtx& tc, const TrianglePrim& t, const Quad* quads, const uint32_t* live, uint32_t nlive,
+                       const abi::FusedFragment& routine) {
   const DrawContext& ctx = *t.ctx;
   const DrawState& s = ctx.state;
   const ViewportContext& vpc = ctx.viewports[t.viewport];
@@ -74,7 +83,7 @@ void shade_quads_fused(TileCtx& tc, const TrianglePrim& t, const Quad* quads, co
   a.depth_min = vpc.depth_min;
   a.depth_max = vpc.depth_max;
   a.inputs = t.varyings();
-  // Whether every edge value over the quads' bounding box (affine: extremes at its corners) is below 2^53.
+  // Every edge value over the quads' bounding box (affine: extremes at its corners) must be below 2^53.
   int32_t x0 = fq[0].x, x1 = fq[0].x, y0 = fq[0].y, y1 = fq[0].y;
   for (uint32_t i = 1; i < nlive; ++i) {
     x0 = std::min(x0, fq[i].x), x1 = std::max(x1, fq[i].x);
@@ -87,7 +96,7 @@ void shade_quads_fused(TileCtx& tc, const TrianglePrim& t, const Quad* quads, co
         const int64_t e = int64_t(t.edge_a[i]) * (x * kSubPixel + kCenter.x) + int64_t(t.edge_b[i]) * (y * kSubPixel + kCenter.y) + t.edge_c[i];
         fit &= e > -(int64_t(1) << 53) && e < (int64_t(1) << 53);
       }
-  a.edges_fit_53 = fit;
+  if (!fit) return false;  // a huge triangle: the routine's double arithmetic would not be exact
   FragmentScratch& fs = tc.w->frag;
   a.input_slots = fs.in_ptr;
   a.output_slots = fs.out_ptr;
@@ -110,13 +119,14 @@ void shade_quads_fused(TileCtx& tc, const TrianglePrim& t, const Quad* quads, co
   a.origin_x = tc.ox;
   a.origin_y = tc.oy;
   for (int c = 0; c < 4; ++c) a.blend_constants[c] = std::clamp(s.blend_constants[c], 0.0f, 1.0f);
-  const int rc = ctx.fused->run(ctx.fused, s.resources, &a);
+  const int rc = routine.run(&routine, s.resources, &a);
   if (rc != 0) {
     int expected = 0;
     tc.pass->status.compare_exchange_strong(expected, rc);
   }
   tc.w->stats.quads_shaded += nlive;
   tc.w->stats.quads_fused += nlive;
+  return true;
 }
 
 }  // namespace mosaic::raster::detail

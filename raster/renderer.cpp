@@ -202,7 +202,7 @@ void Renderer::Impl::setup_context(DrawContext& c, const DrawState& s) {
                     (!c.stencil_test || (keeps(s.front) && keeps(s.back)));
   c.depth_float = pass.depth_fmt == fmt::D32_SFLOAT;
   c.depth_r = pass.depth_fmt == fmt::D16_UNORM ? 1.0f / 65536.0f : 1.0f / 16777216.0f;
-  c.fused = choose_fused_fragment(c, pass.color_targets, pass.depth_fmt, has_stencil);
+  c.fused_possible = fused_fragment_state(c, pass.color_targets, pass.depth_fmt, has_stencil);
 }
 
 void Renderer::draw(const DrawState& state, const DrawCall& call) {

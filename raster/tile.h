@@ -44,11 +44,14 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t);
 // per-call set-up is shared by several SIMD groups).
 inline constexpr uint32_t kMaxShadeQuads = 16;
 void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count);
-// fragment_fused.cpp: the draw's fused fragment routine, or nullptr (its
-// conditions), and the call that shades a primitive's live quads with it.
-const abi::FusedFragment* choose_fused_fragment(const DrawContext& c, const ColorTarget* targets, FormatId depth_fmt,
-                                                bool has_stencil);
-void shade_quads_fused(TileCtx& tc, const TrianglePrim& t, const Quad* quads, const uint32_t* live, uint32_t nlive);
+// fragment_fused.cpp: whether a draw can take a fused fragment routine (its
+// conditions; fills c.fused_state), the routine (asked for once per draw),
+// and the call that shades a primitive's live quads with it (false: it
+// cannot, for a triangle too big for its arithmetic; nothing was done).
+bool fused_fragment_state(DrawContext& c, const ColorTarget* targets, FormatId depth_fmt, bool has_stencil);
+const abi::FusedFragment* fused_fragment(const DrawContext& c);
+bool shade_quads_fused(TileCtx& tc, const TrianglePrim& t, const Quad* quads, const uint32_t* live, uint32_t nlive,
+                       const abi::FusedFragment& routine);
 // Recomputes a block's hierarchical depth bounds if stale.
 void refresh_block_depth(TileCtx& tc, uint32_t block);
 

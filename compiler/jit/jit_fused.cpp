@@ -166,7 +166,6 @@ bool FusedGen::build(const std::string& name) {
   llvm::Value* quads = arg(offsetof(A, quads), ptr);
   llvm::Value* count = arg(offsetof(A, quad_count), i32);
   llvm::Value* inputs = arg(offsetof(A, inputs), ptr);
-  llvm::Value *ea[3], *eb[3], *ec[3];
   llvm::Value *ea_s[3], *eb_s[3], *ec_s[3], *step[3];  // scalars, and each lane's step from its quad's first pixel
   auto lane_f64 = [&](uint32_t (*f)(uint32_t)) {
     std::vector<llvm::Constant*> c;
@@ -177,15 +176,11 @@ bool FusedGen::build(const std::string& name) {
     ea_s[i] = b.CreateSExt(arg(offsetof(A, edge_a) + 4 * i, i32), i64);
     eb_s[i] = b.CreateSExt(arg(offsetof(A, edge_b) + 4 * i, i32), i64);
     ec_s[i] = arg(offsetof(A, edge_c) + 8 * i, i64);
-    ea[i] = vsplat(ea_s[i]);
-    eb[i] = vsplat(eb_s[i]);
-    ec[i] = vsplat(ec_s[i]);
     llvm::Value* ax = vsplat(b.CreateSIToFP(b.CreateMul(ea_s[i], b.getInt64(256)), f64));
     llvm::Value* by = vsplat(b.CreateSIToFP(b.CreateMul(eb_s[i], b.getInt64(256)), f64));
     step[i] = b.CreateFAdd(b.CreateFMul(ax, lane_f64([](uint32_t l) { return l & 1u; })),
                            b.CreateFMul(by, lane_f64([](uint32_t l) { return (l >> 1) & 1u; })));
   }
-  llvm::Value* fit53 = b.CreateICmpNE(arg(offsetof(A, edges_fit_53), i32), b.getInt32(0));
   llvm::Value* inv_area2 = vsplat(farg(offsetof(A, inv_area2)));
   llvm::Value* inv_w[3];
   for (int i = 0; i < 3; ++i) inv_w[i] = vsplat(farg(offsetof(A, inv_w) + 4 * i));
@@ -240,50 +235,26 @@ bool FusedGen::build(const std::string& name) {
   llvm::Value* helper = b.CreateAnd(valid, b.CreateNot(covered));
 
   // Exact edge values at the pixel centres, then barycentrics
-  // (barycentrics_from_edges). Where every value is below 2^53 in magnitude
-  // (all but huge triangles), the integers are exact in double: each quad's
-  // value at its first pixel (scalar 64-bit), plus the lanes' steps, then one
-  // rounding to float, which is the rounding of the 64-bit integer to float;
-  // that avoids 64-bit vector multiplies and conversions, which AVX2 lacks.
-  auto* narrow_bb = llvm::BasicBlock::Create(ctx, "edges53", fn);
-  auto* wide_bb = llvm::BasicBlock::Create(ctx, "edges64", fn);
-  auto* edges_bb = llvm::BasicBlock::Create(ctx, "edges", fn);
-  b.CreateCondBr(fit53, narrow_bb, wide_bb);
-  llvm::Value *e32[3], *e64[3];
-  b.SetInsertPoint(narrow_bb);
-  {
-    std::vector<llvm::Value*> fx0(Q), fy0(Q);
-    for (uint32_t q = 0; q < Q; ++q) {
-      fx0[q] = b.CreateAdd(b.CreateMul(b.CreateSExt(qx[q], i64), b.getInt64(256)), b.getInt64(128));
-      fy0[q] = b.CreateAdd(b.CreateMul(b.CreateSExt(qy[q], i64), b.getInt64(256)), b.getInt64(128));
-    }
-    for (int i = 0; i < 3; ++i) {
-      llvm::Value* base = llvm::PoisonValue::get(vf64);
-      for (uint32_t q = 0; q < Q; ++q) {
-        llvm::Value* e00 = b.CreateAdd(b.CreateAdd(b.CreateMul(ea_s[i], fx0[q]), b.CreateMul(eb_s[i], fy0[q])), ec_s[i]);
-        llvm::Value* d = b.CreateSIToFP(e00, f64);
-        for (uint32_t p = 0; p < 4; ++p) base = b.CreateInsertElement(base, d, uint64_t(q * 4 + p));
-      }
-      e32[i] = b.CreateFPTrunc(b.CreateFAdd(base, step[i]), vf32);
-    }
-    b.CreateBr(edges_bb);
+  // (barycentrics_from_edges). The caller guarantees every value is below
+  // 2^53 in magnitude (else it shades the quads itself), so the integers are
+  // exact in double: each quad's value at its first pixel (scalar 64-bit),
+  // plus the lanes' steps, then one rounding to float, which is the rounding
+  // of the 64-bit integer to float; that avoids 64-bit vector multiplies and
+  // conversions, which AVX2 lacks.
+  std::vector<llvm::Value*> fx0(Q), fy0(Q);
+  for (uint32_t q = 0; q < Q; ++q) {
+    fx0[q] = b.CreateAdd(b.CreateMul(b.CreateSExt(qx[q], i64), b.getInt64(256)), b.getInt64(128));
+    fy0[q] = b.CreateAdd(b.CreateMul(b.CreateSExt(qy[q], i64), b.getInt64(256)), b.getInt64(128));
   }
-  b.SetInsertPoint(wide_bb);
-  {
-    llvm::Value* sub = llvm::ConstantInt::get(vi64, 256);
-    llvm::Value* half = llvm::ConstantInt::get(vi64, 128);
-    llvm::Value* fx = b.CreateAdd(b.CreateMul(b.CreateSExt(X, vi64), sub), half);
-    llvm::Value* fy = b.CreateAdd(b.CreateMul(b.CreateSExt(Y, vi64), sub), half);
-    for (int i = 0; i < 3; ++i)
-      e64[i] = b.CreateSIToFP(b.CreateAdd(b.CreateAdd(b.CreateMul(ea[i], fx), b.CreateMul(eb[i], fy)), ec[i]), vf32);
-    b.CreateBr(edges_bb);
-  }
-  b.SetInsertPoint(edges_bb);
-  llvm::PHINode* e[3];
+  llvm::Value* e[3];
   for (int i = 0; i < 3; ++i) {
-    e[i] = b.CreatePHI(vf32, 2);
-    e[i]->addIncoming(e32[i], narrow_bb);
-    e[i]->addIncoming(e64[i], wide_bb);
+    llvm::Value* base = llvm::PoisonValue::get(vf64);
+    for (uint32_t q = 0; q < Q; ++q) {
+      llvm::Value* e00 = b.CreateAdd(b.CreateAdd(b.CreateMul(ea_s[i], fx0[q]), b.CreateMul(eb_s[i], fy0[q])), ec_s[i]);
+      llvm::Value* d = b.CreateSIToFP(e00, f64);
+      for (uint32_t p = 0; p < 4; ++p) base = b.CreateInsertElement(base, d, uint64_t(q * 4 + p));
+    }
+    e[i] = b.CreateFPTrunc(b.CreateFAdd(base, step[i]), vf32);
   }
   llvm::Value* l[3];
   for (int i = 0; i < 3; ++i) l[i] = b.CreateFMul(e[i], inv_area2);
