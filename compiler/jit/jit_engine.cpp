@@ -265,6 +265,29 @@ bool link_object(Engine& e, JitCode& code, const std::string& object, std::strin
   return true;
 }
 
+// An empty module with the host's data layout and triple.
+std::unique_ptr<llvm::Module> new_module(Engine& e, llvm::LLVMContext& ctx, const std::string& name) {
+  auto m = std::make_unique<llvm::Module>(name, ctx);
+  m->setDataLayout(e.tm->createDataLayout());
+  m->setTargetTriple(e.tm->getTargetTriple().str());
+  return m;
+}
+
+// Verifies a built module and gives its functions the host CPU's attributes;
+// returns the verifier's complaint, or "".
+std::string finish_module(Engine& e, llvm::Module& m) {
+  std::string broken;
+  llvm::raw_string_ostream os(broken);
+  if (llvm::verifyModule(m, &os)) return os.str().empty() ? std::string("unknown") : os.str();
+  for (llvm::Function& f : m) {
+    if (f.isDeclaration()) continue;
+    f.addFnAttr("target-cpu", e.cpu);
+    f.addFnAttr("target-features", e.features);
+    f.addFnAttr(llvm::Attribute::NoUnwind);
+  }
+  return {};
+}
+
 // The object file of an optimised module, from this thread's TargetMachine.
 bool emit_object(Engine& e, llvm::Module& m, std::string& out) {
   llvm::TargetMachine* tm = thread_target_machine(e);
@@ -332,20 +355,11 @@ Status compile(const Program& p, uint32_t simd_width, std::shared_ptr<const Code
                simd_width, error.c_str());
   }
   auto ctx = std::make_unique<llvm::LLVMContext>();
-  auto mod = std::make_unique<llvm::Module>(name, *ctx);
-  mod->setDataLayout(e.tm->createDataLayout());
-  mod->setTargetTriple(e.tm->getTargetTriple().str());
+  auto mod = new_module(e, *ctx, name);
   Codegen cg(p, simd_width, *ctx, *mod);
   if (!cg.build(name)) return Status::error(StatusCode::kUnsupported, "JIT: cannot compile " + cg.error);
-  std::string broken;
-  llvm::raw_string_ostream os(broken);
-  if (llvm::verifyModule(*mod, &os)) return Status::error(StatusCode::kUnsupported, "JIT: invalid LLVM IR: " + os.str());
-  for (llvm::Function& f : *mod) {
-    if (f.isDeclaration()) continue;
-    f.addFnAttr("target-cpu", e.cpu);
-    f.addFnAttr("target-features", e.features);
-    f.addFnAttr(llvm::Attribute::NoUnwind);
-  }
+  if (std::string broken = finish_module(e, *mod); !broken.empty())
+    return Status::error(StatusCode::kUnsupported, "JIT: invalid LLVM IR: " + broken);
   const auto t1 = clock::now();
   optimize(e, *mod, cg.coroutine);
   const auto t2 = clock::now();
@@ -387,19 +401,10 @@ Status compile_glue(const std::string& key, const std::function<bool(llvm::Modul
   const auto t0 = std::chrono::steady_clock::now();
   auto code = std::make_shared<JitCode>();
   auto ctx = std::make_unique<llvm::LLVMContext>();
-  auto mod = std::make_unique<llvm::Module>(name, *ctx);
-  mod->setDataLayout(e.tm->createDataLayout());
-  mod->setTargetTriple(e.tm->getTargetTriple().str());
+  auto mod = new_module(e, *ctx, name);
   if (!build(*mod, name)) return Status::error(StatusCode::kUnsupported, "JIT: glue not built");
-  std::string broken;
-  llvm::raw_string_ostream os(broken);
-  if (llvm::verifyModule(*mod, &os)) return Status::error(StatusCode::kUnsupported, "JIT: invalid LLVM IR: " + os.str());
-  for (llvm::Function& f : *mod) {
-    if (f.isDeclaration()) continue;
-    f.addFnAttr("target-cpu", e.cpu);
-    f.addFnAttr("target-features", e.features);
-    f.addFnAttr(llvm::Attribute::NoUnwind);
-  }
+  if (std::string broken = finish_module(e, *mod); !broken.empty())
+    return Status::error(StatusCode::kUnsupported, "JIT: invalid LLVM IR: " + broken);
   optimize(e, *mod, false);
   if (const char* dump = std::getenv("MOSAIC_DUMP_LLVM"); dump && dump[0] == '1') mod->print(llvm::errs(), nullptr);
   std::string obj, error;
