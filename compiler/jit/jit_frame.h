@@ -49,6 +49,22 @@ void resolve_buffers(const ir::Program& p, const abi::Resources& res, BufferSpan
 Frame base_frame(const ir::Program& p, const abi::Resources& res, const BufferSpan* buffers, uint64_t max_steps);
 void set_group_builtins(const Code& code, const abi::SimdGroup& g, uint32_t helper_mask, uint32_t* builtins);
 
+// A graphics SIMD group call's Frame with what it points to, on the caller's
+// stack (thread-locals cost a __tls_get_addr each in a shared library): the
+// program's buffer spans (past 32 bindings a per-thread vector), the rows of
+// the built-ins (only those the code reads get written, nothing is cleared),
+// and zeroed private memory. Shared by run_simd_group and the fused fragment
+// routines; not copyable (the Frame points into it).
+struct GroupFrame {
+  static constexpr size_t kStackBindings = 32;
+  alignas(BufferSpan) unsigned char stack_buffers[sizeof(BufferSpan) * kStackBindings];  // resolve_buffers fills it
+  alignas(64) uint32_t builtins[size_t(ir::Builtin::kCount_) * 4 * abi::kMaxSimdWidth];
+  Frame frame;
+  GroupFrame(const Code& code, const ir::Program& p, const abi::Resources& res, uint64_t max_steps);
+  GroupFrame(const GroupFrame&) = delete;
+  GroupFrame& operator=(const GroupFrame&) = delete;
+};
+
 // Return codes of a compiled group function.
 constexpr int32_t kGroupOk = 0;
 constexpr int32_t kGroupOverBudget = 1;

@@ -384,19 +384,10 @@ int run_fused(const abi::FusedFragment* self, const abi::Resources* res, const a
   const Code& code = *r.shader;
   const uint32_t W = code.width;
   if (a->quad_count == 0) return 0;
-  // run_simd_group's set-up, once for all the primitive's groups.
-  constexpr size_t kStackBindings = 32;
-  alignas(BufferSpan) unsigned char stack_buffers[sizeof(BufferSpan) * kStackBindings];
-  BufferSpan* buffers = reinterpret_cast<BufferSpan*>(stack_buffers);
-  if (p.bindings.size() > kStackBindings) {
-    thread_local std::vector<BufferSpan> heap_buffers;
-    heap_buffers.resize(p.bindings.size());
-    buffers = heap_buffers.data();
-  }
-  resolve_buffers(p, *res, buffers);
-  alignas(64) uint32_t builtins[size_t(Builtin::kCount_) * 4 * abi::kMaxSimdWidth];
-  Frame f = base_frame(p, *res, buffers, r.max_steps);
-  f.builtins = builtins;
+  // run_simd_group's set-up, once for all the primitive's groups (the routine
+  // zeroes private memory per group itself).
+  GroupFrame gf(code, p, *res, r.max_steps);
+  Frame& f = gf.frame;
   f.inputs = a->input_slots;
   f.outputs = a->output_slots;
   uint32_t facing[abi::kMaxSimdWidth];
@@ -405,15 +396,7 @@ int run_fused(const abi::FusedFragment* self, const abi::Resources* res, const a
   g.lane_count = W;
   g.front_facing = facing;
   g.view_index = a->view_index;
-  set_group_builtins(code, g, 0, builtins);
-  static uint32_t no_private[1];
-  thread_local std::vector<uint32_t> priv;
-  if (code.uses_private) {
-    priv.assign(size_t(p.private_bytes / 4 + 1) * W, 0);
-    f.priv = priv.data();
-  } else {
-    f.priv = no_private;
-  }
+  set_group_builtins(code, g, 0, gf.builtins);
   const int32_t rc = reinterpret_cast<FusedFn>(reinterpret_cast<void*>(r.glue->fn))(&f, a, code.fn);
   return rc == kGroupOk ? 0 : int(StatusCode::kRuntimeLimit);
 }

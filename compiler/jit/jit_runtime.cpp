@@ -305,22 +305,8 @@ Status run_simd_group(const Code& code, const Program& p, const abi::Resources& 
   if (p.stage == abi::Stage::kCompute) return Status::error(StatusCode::kInvalidArgument, "compute programs run per workgroup");
   const uint32_t W = code.width;
   if (g.lane_count != W) return Status::error(StatusCode::kInvalidArgument, "lane count differs from the compiled width");
-  // Called per SIMD group of vertices or fragments: stack arrays, not
-  // thread-locals (each of those costs a __tls_get_addr call in a shared
-  // library); only the built-ins the program reads are written (the code reads
-  // no others), nothing is cleared.
-  constexpr size_t kStackBindings = 32;
-  alignas(BufferSpan) unsigned char stack_buffers[sizeof(BufferSpan) * kStackBindings];  // not cleared: resolve_buffers fills it
-  BufferSpan* buffers = reinterpret_cast<BufferSpan*>(stack_buffers);
-  if (p.bindings.size() > kStackBindings) {
-    thread_local std::vector<BufferSpan> heap_buffers;
-    heap_buffers.resize(p.bindings.size());
-    buffers = heap_buffers.data();
-  }
-  resolve_buffers(p, res, buffers);
-  alignas(64) uint32_t builtins[size_t(Builtin::kCount_) * 4 * abi::kMaxSimdWidth];
-  Frame f = base_frame(p, res, buffers, max_steps);
-  f.builtins = builtins;
+  GroupFrame gf(code, p, res, max_steps);
+  Frame& f = gf.frame;
   f.inputs = g.inputs;
   f.outputs = g.outputs;
   f.geometry = g.geometry;
@@ -329,19 +315,31 @@ Status run_simd_group(const Code& code, const Program& p, const abi::Resources& 
   const uint32_t all = W >= 32 ? ~0u : (1u << W) - 1;
   f.exec_mask = (g.exec_mask | g.helper_mask) & all;
   f.helper_mask = g.helper_mask & ~g.exec_mask & all;
-  set_group_builtins(code, g, f.helper_mask, builtins);
-  static uint32_t no_private[1];
-  if (code.uses_private) {
-    thread_local std::vector<uint32_t> priv;
-    priv.assign(size_t(p.private_bytes / 4 + 1) * W, 0);
-    f.priv = priv.data();
-  } else {
-    f.priv = no_private;
-  }
+  set_group_builtins(code, g, f.helper_mask, gf.builtins);
   int32_t rc = code.fn(&f);
   g.killed_mask = (f.killed_mask | (f.helper_mask & g.exec_mask)) & all;  // demoted lanes write nothing
   if (rc != kGroupOk) return Status::error(StatusCode::kRuntimeLimit, "instruction budget exhausted (endless loop?)");
   return Status::ok();
+}
+
+GroupFrame::GroupFrame(const Code& code, const Program& p, const abi::Resources& res, uint64_t max_steps) {
+  BufferSpan* buffers = reinterpret_cast<BufferSpan*>(stack_buffers);
+  if (p.bindings.size() > kStackBindings) {
+    thread_local std::vector<BufferSpan> heap_buffers;
+    heap_buffers.resize(p.bindings.size());
+    buffers = heap_buffers.data();
+  }
+  resolve_buffers(p, res, buffers);
+  frame = base_frame(p, res, buffers, max_steps);
+  frame.builtins = builtins;
+  static uint32_t no_private[1];
+  if (code.uses_private) {
+    thread_local std::vector<uint32_t> priv;
+    priv.assign(size_t(p.private_bytes / 4 + 1) * code.width, 0);
+    frame.priv = priv.data();
+  } else {
+    frame.priv = no_private;
+  }
 }
 
 void set_group_builtins(const Code& code, const abi::SimdGroup& g, uint32_t helper_mask, uint32_t* builtins) {
