@@ -8,19 +8,6 @@
 
 using namespace mosaic_tools;
 
-namespace {
-
-Scene gradient_scene(const char* fragment) {
-  Scene s = color_scene({{{-0.9f, -0.9f, 0.5f, 1}, {0, 0, 0, 1}},
-                         {{0.9f, -0.8f, 0.5f, 1}, {1, 0.2f, 0.5f, 1}},
-                         {{-0.2f, 0.9f, 0.5f, 1}, {0.3f, 1, 1, 1}}});
-  s.fragment_spirv = spirv(fragment);
-  s.clear[0] = 0.1f, s.clear[1] = 0.2f, s.clear[2] = 0.3f;
-  return s;
-}
-
-}  // namespace
-
 // Demoted pixels keep the clear colour; the others' derivatives (green) need
 // the demoted neighbours as helpers, so a wrong demote changes them too.
 TEST_F(Render, DemoteToHelperInvocation) {

@@ -95,15 +95,6 @@ Scene mix_scene(VkFormat format) {
   return s;
 }
 
-Scene gradient_scene(const char* fragment) {
-  Scene s = color_scene({{{-0.9f, -0.9f, 0.5f, 1}, {0, 0, 0, 1}},
-                         {{0.9f, -0.8f, 0.5f, 1}, {1, 0.2f, 0.5f, 1}},
-                         {{-0.2f, 0.9f, 0.5f, 1}, {0.3f, 1, 1, 1}}});
-  s.fragment_spirv = spirv(fragment);
-  s.clear[0] = 0.1f, s.clear[1] = 0.2f, s.clear[2] = 0.3f;
-  return s;
-}
-
 struct Case {
   std::string name;
   Scene scene;

@@ -18,6 +18,9 @@ struct Vertex {
 
 // Clip-space vertices with colours, drawn with color.vert / color.frag.
 Scene color_scene(const std::vector<Vertex>& verts);
+// One triangle with a colour gradient (color.vert) shaded by `fragment` (a
+// shader of tools/render/shaders reading location 0's colour), over a blue-grey clear.
+Scene gradient_scene(const char* fragment);
 
 // A lit UV sphere (24 x 32 quads) under perspective, depth-tested, 128x96.
 Scene lit_sphere_scene(VkSampleCountFlagBits samples);
