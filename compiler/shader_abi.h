@@ -312,7 +312,7 @@ struct FusedFragmentArgs {
   const uint32_t* const* input_slots = nullptr;
   uint32_t* const* output_slots = nullptr;
   uint32_t* input_rows = nullptr;
-  uint32_t front_facing = 0, layer = 0, primitive_id = 0, viewport_index = 0, view_index = 0;
+  uint32_t front_facing = 0, view_index = 0;
   // Tile buffers: the texel of pixel (x, y) is at color[a] + (y - origin_y) * pitch[a] + (x - origin_x) * 4.
   uint8_t* color[kMaxFusedTargets] = {};
   uint32_t color_pitch[kMaxFusedTargets] = {};

@@ -107,9 +107,6 @@ bool shade_quads_fused(TileCtx& tc, const TrianglePrim& t, const Quad* quads, co
     fs.viewport_index[l] = t.viewport;
   }
   a.front_facing = t.front_facing ? 1 : 0;
-  a.layer = t.layer;
-  a.primitive_id = t.primitive_id;
-  a.viewport_index = t.viewport;
   a.view_index = s.view_index;
   for (uint32_t i = 0; i < kMaxColorAttachments; ++i)
     if (ctx.color_write[i]) {

@@ -32,7 +32,7 @@ struct FusedGen {
   llvm::Function* fn = nullptr;
   llvm::Value *frame = nullptr, *args = nullptr, *shader = nullptr;
   llvm::Type *i32 = nullptr, *i64 = nullptr, *f32 = nullptr, *f64 = nullptr, *ptr = nullptr;
-  llvm::VectorType *vi32 = nullptr, *vf32 = nullptr, *vi64 = nullptr, *vf64 = nullptr, *vi1 = nullptr;
+  llvm::VectorType *vi32 = nullptr, *vf32 = nullptr, *vf64 = nullptr, *vi1 = nullptr;
 
   FusedGen(const abi::FusedFragmentState& s, uint32_t bu, uint32_t pw, llvm::Module& m)
       : st(s), W(s.simd_width), Q(s.simd_width / 4), builtins_used(bu), priv_words(pw), ctx(m.getContext()), mod(m),
@@ -142,7 +142,6 @@ bool FusedGen::build(const std::string& name) {
   ptr = b.getPtrTy();
   vi32 = llvm::FixedVectorType::get(i32, W);
   vf32 = llvm::FixedVectorType::get(f32, W);
-  vi64 = llvm::FixedVectorType::get(i64, W);
   vf64 = llvm::FixedVectorType::get(f64, W);
   vi1 = llvm::FixedVectorType::get(b.getInt1Ty(), W);
   using A = abi::FusedFragmentArgs;
