@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cstring>
 
+#include "raster/format_ids.h"
+#include "raster/srgb.h"
+
 namespace mosaic::raster {
 namespace {
 
@@ -13,6 +16,34 @@ uint32_t div_up(uint32_t a, uint32_t b) { return (a + b - 1) / b; }
 uint8_t* block_address(const Surface& s, uint32_t bytes, uint32_t bx, uint32_t by, uint32_t z, uint32_t layer) {
   return s.base + layer * s.layer_pitch + z * s.slice_pitch + by * s.row_pitch +
          uint64_t(bx) * s.samples * bytes;
+}
+
+// One row of 8-bit RGBA/BGRA texels, UNORM or sRGB, resolved into the same
+// format: what the generic loop below computes (decode_texel's float(c) / 255
+// or sRGB table per channel, summed in sample order, scaled by 1/n, encoded
+// with encode_texel's rounding), four channels at a time without the per-texel
+// format dispatch. Byte order does not matter: source and destination share it.
+void resolve_row_8888(const uint8_t* s, uint8_t* d, uint32_t width, uint32_t n, uint32_t dst_step, bool srgb,
+                      float inv_n) {
+  typedef float F4 __attribute__((vector_size(16)));
+  typedef double D4 __attribute__((vector_size(32)));
+  typedef int32_t I4 __attribute__((vector_size(16)));
+  for (uint32_t x = 0; x < width; ++x, s += 4 * n, d += dst_step) {
+    F4 sum = F4{} + 0.0f;
+    for (uint32_t i = 0; i < n; ++i) {
+      const uint8_t* t = s + 4 * i;
+      F4 v;
+      if (srgb) v = F4{srgb8_to_linear(t[0]), srgb8_to_linear(t[1]), srgb8_to_linear(t[2]), float(t[3]) / 255.0f};
+      else v = F4{float(t[0]), float(t[1]), float(t[2]), float(t[3])} / 255.0f;
+      sum += v;
+    }
+    sum *= inv_n;
+    // UNORM: 0 below or at 0 (and NaN), 255 at 1 and above, else floor(x * 255 + 0.5) in double.
+    const F4 zero = F4{} + 0.0f, one = F4{} + 1.0f;
+    const F4 c = sum > zero ? (sum < one ? sum : one) : zero;
+    const I4 u = __builtin_convertvector(__builtin_convertvector(c, D4) * 255.0 + 0.5, I4);
+    for (int k = 0; k < 4; ++k) d[k] = srgb && k < 3 ? linear_to_srgb8(sum[k]) : uint8_t(u[k]);
+  }
 }
 
 }  // namespace
@@ -78,6 +109,9 @@ void resolve(const Surface& src, Offset3 src_offset, uint32_t src_layer,
   const uint32_t sb = sf->block_bytes, db = df->block_bytes, n = src.samples;
   const bool average = sf->kind == ValueKind::Float && n > 1;
   const float inv_n = 1.0f / float(n);
+  const bool srgb = sf->id == fmt::R8G8B8A8_SRGB || sf->id == fmt::B8G8R8A8_SRGB;
+  const bool fast_8888 = average && sf->id == df->id &&
+                         (srgb || sf->id == fmt::R8G8B8A8_UNORM || sf->id == fmt::B8G8R8A8_UNORM);
   for (uint32_t l = 0; l < layer_count; ++l)
     for (uint32_t z = 0; z < extent.depth; ++z)
       for (uint32_t y = 0; y < extent.height; ++y) {
@@ -85,6 +119,10 @@ void resolve(const Surface& src, Offset3 src_offset, uint32_t src_layer,
                                          uint32_t(src_offset.z) + z, src_layer + l);
         uint8_t* d = texel_address(dst, db, 1, 1, uint32_t(dst_offset.x), uint32_t(dst_offset.y) + y,
                                    uint32_t(dst_offset.z) + z, dst_layer + l);
+        if (fast_8888) {
+          resolve_row_8888(s, d, extent.width, n, db * dst.samples, srgb, inv_n);
+          continue;
+        }
         for (uint32_t x = 0; x < extent.width; ++x, s += uint64_t(sb) * n, d += uint64_t(db) * dst.samples) {
           if (!average) {
             // Integer formats take sample 0 (spec); so does a single-sample source.

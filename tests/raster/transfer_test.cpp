@@ -193,3 +193,32 @@ TEST(Resolve, FloatAndIntegerFormats) {
   EXPECT_EQ(idst.at(0, 0)[0], 10);  // sample 0
   EXPECT_EQ(idst.at(0, 0)[1], 20);
 }
+
+// The 8-bit RGBA/BGRA path (UNORM and sRGB into the same format) against the
+// per-texel conversion it replaces: decode every sample, sum in sample order,
+// scale by 1/n, encode. Bytes compared exactly, for 2, 4 and 8 samples, with
+// the extremes 0 and 255 mixed in.
+TEST(Resolve, Rgba8PathMatchesPerTexelConversion) {
+  std::mt19937 rng(9);
+  for (FormatId id : {fmt::R8G8B8A8_UNORM, fmt::B8G8R8A8_UNORM, fmt::R8G8B8A8_SRGB, fmt::B8G8R8A8_SRGB})
+    for (uint32_t n : {2u, 4u, 8u}) {
+      TestImage src(id, 7, 3, 1, 1, n), dst(id, 7, 3);
+      src.randomize(rng);
+      for (uint32_t y = 0; y < 3; ++y)
+        for (uint32_t smp = 0; smp < n; ++smp)
+          if ((y + smp) % 3 == 0) std::memset(src.at(1, y, 0, 0, smp), y == 0 ? 0 : 255, 4);
+      resolve(src.s, {}, 0, dst.s, {}, 0, {7, 3, 1}, 1);
+      for (uint32_t y = 0; y < 3; ++y)
+        for (uint32_t x = 0; x < 7; ++x) {
+          TexelValue sum{}, t;
+          for (uint32_t smp = 0; smp < n; ++smp) {
+            decode_texel(*src.f, src.at(x, y, 0, 0, smp), &t);
+            for (int c = 0; c < 4; ++c) sum.f[c] += t.f[c];
+          }
+          for (int c = 0; c < 4; ++c) sum.f[c] *= 1.0f / float(n);
+          uint8_t want[4];
+          encode_texel(*dst.f, sum, want);
+          EXPECT_EQ(std::memcmp(dst.at(x, y), want, 4), 0) << int(id) << " n=" << n << " at " << x << "," << y;
+        }
+    }
+}
