@@ -23,26 +23,29 @@ uint8_t* block_address(const Surface& s, uint32_t bytes, uint32_t bx, uint32_t b
 // or sRGB table per channel, summed in sample order, scaled by 1/n, encoded
 // with encode_texel's rounding), four channels at a time without the per-texel
 // format dispatch. Byte order does not matter: source and destination share it.
-void resolve_row_8888(const uint8_t* s, uint8_t* d, uint32_t width, uint32_t n, uint32_t dst_step, bool srgb,
-                      float inv_n) {
+template <bool kSrgb>
+void resolve_row_8888(const uint8_t* s, uint8_t* d, uint32_t width, uint32_t n, uint32_t dst_step, float inv_n) {
   typedef float F4 __attribute__((vector_size(16)));
   typedef double D4 __attribute__((vector_size(32)));
   typedef int32_t I4 __attribute__((vector_size(16)));
+  typedef uint8_t B4 __attribute__((vector_size(4)));
+  const F4 zero = F4{} + 0.0f, one = F4{} + 1.0f;
   for (uint32_t x = 0; x < width; ++x, s += 4 * n, d += dst_step) {
-    F4 sum = F4{} + 0.0f;
+    F4 sum = zero;
     for (uint32_t i = 0; i < n; ++i) {
-      const uint8_t* t = s + 4 * i;
-      F4 v;
-      if (srgb) v = F4{srgb8_to_linear(t[0]), srgb8_to_linear(t[1]), srgb8_to_linear(t[2]), float(t[3]) / 255.0f};
-      else v = F4{float(t[0]), float(t[1]), float(t[2]), float(t[3])} / 255.0f;
+      B4 t;
+      std::memcpy(&t, s + 4 * i, 4);
+      F4 v = __builtin_convertvector(__builtin_convertvector(t, I4), F4) / 255.0f;
+      if (kSrgb) v = F4{srgb8_to_linear(t[0]), srgb8_to_linear(t[1]), srgb8_to_linear(t[2]), v[3]};
       sum += v;
     }
     sum *= inv_n;
     // UNORM: 0 below or at 0 (and NaN), 255 at 1 and above, else floor(x * 255 + 0.5) in double.
-    const F4 zero = F4{} + 0.0f, one = F4{} + 1.0f;
     const F4 c = sum > zero ? (sum < one ? sum : one) : zero;
-    const I4 u = __builtin_convertvector(__builtin_convertvector(c, D4) * 255.0 + 0.5, I4);
-    for (int k = 0; k < 4; ++k) d[k] = srgb && k < 3 ? linear_to_srgb8(sum[k]) : uint8_t(u[k]);
+    B4 out = __builtin_convertvector(__builtin_convertvector(__builtin_convertvector(c, D4) * 255.0 + 0.5, I4), B4);
+    if (kSrgb)
+      for (int k = 0; k < 3; ++k) out[k] = linear_to_srgb8(sum[k]);
+    std::memcpy(d, &out, 4);
   }
 }
 
@@ -120,7 +123,8 @@ void resolve(const Surface& src, Offset3 src_offset, uint32_t src_layer,
         uint8_t* d = texel_address(dst, db, 1, 1, uint32_t(dst_offset.x), uint32_t(dst_offset.y) + y,
                                    uint32_t(dst_offset.z) + z, dst_layer + l);
         if (fast_8888) {
-          resolve_row_8888(s, d, extent.width, n, db * dst.samples, srgb, inv_n);
+          if (srgb) resolve_row_8888<true>(s, d, extent.width, n, db * dst.samples, inv_n);
+          else resolve_row_8888<false>(s, d, extent.width, n, db * dst.samples, inv_n);
           continue;
         }
         for (uint32_t x = 0; x < extent.width; ++x, s += uint64_t(sb) * n, d += uint64_t(db) * dst.samples) {
