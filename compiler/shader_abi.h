@@ -322,6 +322,9 @@ struct FusedFragmentArgs {
 struct FusedFragment {
   // Return value: 0, or a mosaic::StatusCode (runtime limit) of the first SIMD group that failed.
   int (*run)(const FusedFragment* self, const Resources* res, const FusedFragmentArgs* args) = nullptr;
+  // Whether the shader may read the input slots kSlotLayer, kSlotPrimitiveId
+  // or kSlotViewportIndex (the caller's rows of the primitive's values).
+  bool reads_primitive_slots = true;
 };
 // The routine for `state`, owned by the stage and valid as long as it is; or
 // nullptr where the backend has none (the interpreter, a state it does not take).

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+#include <cstddef>
 #include <cstring>
 
 #include "raster/tile.h"
@@ -60,15 +61,53 @@ const abi::FusedFragment* fused_fragment(const DrawContext& c) {
   return c.fused.load(std::memory_order_relaxed);
 }
 
+namespace {
+// Whether every edge value at the pixel centres of [x0, x1] x [y0, y1] is below
+// 2^53 in magnitude (affine: the extremes are at the corners).
+bool edges_fit(const TrianglePrim& t, int64_t x0, int64_t x1, int64_t y0, int64_t y1) {
+  bool fit = true;
+  for (int i = 0; i < 3; ++i)
+    for (int64_t x : {x0, x1})
+      for (int64_t y : {y0, y1}) {
+        const int64_t e = int64_t(t.edge_a[i]) * (x * kSubPixel + kCenter.x) + int64_t(t.edge_b[i]) * (y * kSubPixel + kCenter.y) + t.edge_c[i];
+        fit &= e > -(int64_t(1) << 53) && e < (int64_t(1) << 53);
+      }
+  return fit;
+}
+}  // namespace
+
+static_assert(sizeof(Quad) == sizeof(abi::FusedQuad) && offsetof(Quad, y) == offsetof(abi::FusedQuad, y) &&
+              offsetof(Quad, coverage) == offsetof(abi::FusedQuad, coverage));
+
 bool shade_quads_fused(TileCtx& tc, const TrianglePrim& t, const Quad* quads, const uint32_t* live, uint32_t nlive,
                        const abi::FusedFragment& routine) {
   const DrawContext& ctx = *t.ctx;
   const DrawState& s = ctx.state;
   const ViewportContext& vpc = ctx.viewports[t.viewport];
+  // The routine's arithmetic is exact for edge values below 2^53: checked for
+  // the primitive's quads in the tile once, else (a huge triangle) for these quads.
+  if (tc.fit_prim != &t) {
+    tc.fit_prim = &t;
+    tc.fit_all = edges_fit(t, std::max(t.min_px, tc.x0) & ~1, std::min(t.max_px, tc.x1 - 1) | 1,
+                           std::max(t.min_py, tc.y0) & ~1, std::min(t.max_py, tc.y1 - 1) | 1);
+  }
+  if (!tc.fit_all) {
+    int32_t x0 = quads[live[0]].x, x1 = x0, y0 = quads[live[0]].y, y1 = y0;
+    for (uint32_t i = 1; i < nlive; ++i) {
+      x0 = std::min(x0, quads[live[i]].x), x1 = std::max(x1, quads[live[i]].x);
+      y0 = std::min(y0, quads[live[i]].y), y1 = std::max(y1, quads[live[i]].y);
+    }
+    if (!edges_fit(t, x0, int64_t(x1) + 1, y0, int64_t(y1) + 1)) return false;
+  }
+  // The live quads: the batch itself when all are (live[] is increasing).
   abi::FusedQuad fq[kMaxShadeQuads];
-  for (uint32_t i = 0; i < nlive; ++i) fq[i] = abi::FusedQuad{quads[live[i]].x, quads[live[i]].y, quads[live[i]].coverage};
   abi::FusedFragmentArgs a;
-  a.quads = fq;
+  if (live[nlive - 1] == nlive - 1) {
+    a.quads = reinterpret_cast<const abi::FusedQuad*>(quads);
+  } else {
+    for (uint32_t i = 0; i < nlive; ++i) fq[i] = abi::FusedQuad{quads[live[i]].x, quads[live[i]].y, quads[live[i]].coverage};
+    a.quads = fq;
+  }
   a.quad_count = nlive;
   for (int i = 0; i < 3; ++i) {
     a.edge_a[i] = t.edge_a[i];
@@ -83,29 +122,16 @@ bool shade_quads_fused(TileCtx& tc, const TrianglePrim& t, const Quad* quads, co
   a.depth_min = vpc.depth_min;
   a.depth_max = vpc.depth_max;
   a.inputs = t.varyings();
-  // Every edge value over the quads' bounding box (affine: extremes at its corners) must be below 2^53.
-  int32_t x0 = fq[0].x, x1 = fq[0].x, y0 = fq[0].y, y1 = fq[0].y;
-  for (uint32_t i = 1; i < nlive; ++i) {
-    x0 = std::min(x0, fq[i].x), x1 = std::max(x1, fq[i].x);
-    y0 = std::min(y0, fq[i].y), y1 = std::max(y1, fq[i].y);
-  }
-  bool fit = true;
-  for (int i = 0; i < 3; ++i)
-    for (int64_t x : {int64_t(x0), int64_t(x1) + 1})
-      for (int64_t y : {int64_t(y0), int64_t(y1) + 1}) {
-        const int64_t e = int64_t(t.edge_a[i]) * (x * kSubPixel + kCenter.x) + int64_t(t.edge_b[i]) * (y * kSubPixel + kCenter.y) + t.edge_c[i];
-        fit &= e > -(int64_t(1) << 53) && e < (int64_t(1) << 53);
-      }
-  if (!fit) return false;  // a huge triangle: the routine's double arithmetic would not be exact
   FragmentScratch& fs = tc.w->frag;
   a.input_slots = fs.in_ptr;
   a.output_slots = fs.out_ptr;
   a.input_rows = fs.in[0];
-  for (uint32_t l = 0; l < abi::kMaxSimdWidth; ++l) {
-    fs.layer[l] = t.layer;
-    fs.primitive_id[l] = t.primitive_id;
-    fs.viewport_index[l] = t.viewport;
-  }
+  if (routine.reads_primitive_slots)
+    for (uint32_t l = 0; l < abi::kMaxSimdWidth; ++l) {
+      fs.layer[l] = t.layer;
+      fs.primitive_id[l] = t.primitive_id;
+      fs.viewport_index[l] = t.viewport;
+    }
   a.front_facing = t.front_facing ? 1 : 0;
   a.view_index = s.view_index;
   for (uint32_t i = 0; i < kMaxColorAttachments; ++i)

@@ -23,6 +23,10 @@ struct TileCtx {
   const ColorTarget* color;  // per attachment
   FormatId depth_fmt;
   uint32_t depth_bytes;
+  // shade_quads_fused: whether the edge values of `fit_prim` over its pixels
+  // in this tile are below 2^53 (checked once per primitive and tile).
+  const TrianglePrim* fit_prim = nullptr;
+  bool fit_all = false;
 
   uint8_t* color_at(uint32_t att, int32_t x, int32_t y, uint32_t s) const {
     return tb->color[att].data() + size_t(y - oy) * tb->color_pitch[att] +

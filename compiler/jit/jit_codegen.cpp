@@ -187,6 +187,13 @@ bool Codegen::build(const std::string& name) {
     fn = llvm::Function::Create(llvm::FunctionType::get(ptr, {ptr}, false), llvm::Function::InternalLinkage,
                                 name + "_coro", mod);
     fn->setPresplitCoroutine();
+  } else if (fused_interface) {
+    fn = llvm::Function::Create(llvm::FunctionType::get(i32, {ptr, ptr, ptr}, false), llvm::Function::InternalLinkage,
+                                name, mod);
+    fn->addFnAttr(llvm::Attribute::AlwaysInline);
+    in_area = fn->getArg(1);
+    out_area = fn->getArg(2);
+    exported = fn;
   } else {
     fn = llvm::Function::Create(llvm::FunctionType::get(i32, {ptr}, false), llvm::Function::ExternalLinkage, name, mod);
     exported = fn;

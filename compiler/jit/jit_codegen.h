@@ -59,6 +59,15 @@ struct Codegen {
   llvm::AllocaInst* scratch = nullptr;   // [8 x W x i32] thunk operands
   llvm::AllocaInst* image_area = nullptr;
   llvm::Constant* zero_word = nullptr;   // what out-of-bounds scalar loads read
+  // A fused fragment routine builds the program into its own module as an
+  // internal, always-inlined function whose input words [0, fused_inputs) and
+  // output words [0, fused_outputs) at constant offsets live in the caller's
+  // arrays (arguments 2 and 3, W words per slot), which the inliner and SROA
+  // then turn into registers; other interface words use the Frame's tables.
+  bool fused_interface = false;
+  uint32_t fused_inputs = 0, fused_outputs = 0;
+  llvm::Value* in_area = nullptr;
+  llvm::Value* out_area = nullptr;
 
   Codegen(const ir::Program& prog, uint32_t width, llvm::LLVMContext& c, llvm::Module& m)
       : p(prog), W(width), ctx(c), mod(m), b(c) {}

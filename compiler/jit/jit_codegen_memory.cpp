@@ -78,6 +78,18 @@ void Codegen::memory(uint32_t index, llvm::Value* m) {
       if (in.op == Op::kLoad) write(in.dst, splat(0), m);
       return;
     }
+    llvm::Value* area = in.space == Space::kInput ? (word < fused_inputs ? in_area : nullptr)
+                                                  : (word < fused_outputs ? out_area : nullptr);
+    if (area) {  // a fused routine's word (Codegen::fused_interface)
+      llvm::Value* cell = gep8(area, word * W * 4);
+      if (in.op == Op::kLoad) {
+        write(in.dst, b.CreateLoad(vi32, cell), m);
+      } else {
+        llvm::Value* old = b.CreateLoad(vi32, cell);
+        b.CreateStore(b.CreateSelect(b.CreateAnd(m, not_helper), read(in.src[2]), old), cell);
+      }
+      return;
+    }
     llvm::Value* table = frame_field(in.space == Space::kInput ? offsetof(Frame, inputs) : offsetof(Frame, outputs), ptr);
     llvm::Value* has_table = b.CreateICmpNE(table, llvm::ConstantPointerNull::get(b.getPtrTy()));
     auto* from = b.GetInsertBlock();

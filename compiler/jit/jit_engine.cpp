@@ -16,6 +16,7 @@
 #include <llvm/Transforms/Coroutines/CoroCleanup.h>
 #include <llvm/Transforms/Coroutines/CoroEarly.h>
 #include <llvm/Transforms/Coroutines/CoroSplit.h>
+#include <llvm/Transforms/IPO/AlwaysInliner.h>
 #include <llvm/Transforms/InstCombine/InstCombine.h>
 #include <llvm/Transforms/Scalar/ADCE.h>
 #include <llvm/Transforms/Scalar/EarlyCSE.h>
@@ -210,6 +211,14 @@ void optimize(Engine& e, llvm::Module& m, bool coroutine) {
     return fpm;
   };
   if (!coroutine) {
+    // A fused routine's shader (Codegen::fused_interface) is inlined first.
+    bool inlines = false;
+    for (llvm::Function& f : m) inlines |= f.hasFnAttribute(llvm::Attribute::AlwaysInline);
+    if (inlines) {
+      llvm::ModulePassManager mpm;
+      mpm.addPass(llvm::AlwaysInlinerPass());
+      mpm.run(m, mam);
+    }
     llvm::FunctionPassManager fpm = lean();
     for (llvm::Function& f : m)
       if (!f.isDeclaration()) fpm.run(f, fam);

@@ -6,8 +6,10 @@
 // rasterizer's (raster/fragment.cpp, raster/blend.cpp) one for one, in the
 // same order, so the images are bit-identical to its path; what that path
 // does per lane in C++ around the shader call is straight vector code here.
-// The shader itself stays its own compiled function (called, not inlined), so
-// a state costs only this small module to compile and shaders share it.
+// The shader is built into the routine's module and inlined, its interface
+// words in registers, when all its interface accesses are at constant offsets
+// (nearly always); otherwise it stays its own compiled function, called.
+#include <algorithm>
 #include <cstring>
 
 #include "compiler/jit/jit.h"
@@ -30,7 +32,9 @@ struct FusedGen {
   llvm::Module& mod;
   llvm::IRBuilder<> b;
   llvm::Function* fn = nullptr;
+  llvm::Function* inlined = nullptr;  // the shader, built into this module (else called through `shader`)
   llvm::Value *frame = nullptr, *args = nullptr, *shader = nullptr;
+  llvm::Value *in_area = nullptr, *out_area = nullptr;  // its interface words, with `inlined`
   llvm::Type *i32 = nullptr, *i64 = nullptr, *f32 = nullptr, *f64 = nullptr, *ptr = nullptr;
   llvm::VectorType *vi32 = nullptr, *vf32 = nullptr, *vf64 = nullptr, *vi1 = nullptr;
 
@@ -123,7 +127,8 @@ struct FusedGen {
   void store_to(llvm::Value* row, llvm::Value* v) { b.CreateAlignedStore(b.CreateBitCast(v, vi32), row, llvm::Align(4)); }
   llvm::Value* input_rows = nullptr;
   void store_in(uint32_t slot, llvm::Value* v) {
-    store_to(b.CreateConstInBoundsGEP1_64(i32, input_rows, uint64_t(slot) * abi::kMaxSimdWidth), v);
+    if (in_area) store_to(b.CreateConstInBoundsGEP1_64(i32, in_area, uint64_t(slot) * W), v);
+    else store_to(b.CreateConstInBoundsGEP1_64(i32, input_rows, uint64_t(slot) * abi::kMaxSimdWidth), v);
   }
   void set_builtin(llvm::Value* builtins, Builtin bi, uint32_t comp, llvm::Value* v) {
     if (!(builtins_used & (1u << uint32_t(bi)))) return;
@@ -152,6 +157,10 @@ bool FusedGen::build(const std::string& name) {
   shader = fn->getArg(2);
   auto* entry = llvm::BasicBlock::Create(ctx, "entry", fn);
   b.SetInsertPoint(entry);
+  if (inlined) {
+    in_area = b.CreateAlloca(llvm::ArrayType::get(i32, uint64_t(std::max<uint32_t>(st.input_count, 1)) * W));
+    out_area = b.CreateAlloca(llvm::ArrayType::get(i32, uint64_t(abi::kMaxFusedTargets) * 4 * W));
+  }
 
   // The shader's interface rows: inputs, gl_FragDepth, the colour outputs (the caller's memory).
   const uint32_t n_in = st.input_count;
@@ -291,7 +300,7 @@ bool FusedGen::build(const std::string& name) {
   for (uint32_t a = 0; a < abi::kMaxFusedTargets; ++a)
     if (color[a])
       for (uint32_t c = 0; c < 4; ++c) {
-        color_rows[a][c] = out_row(a * 4 + c);
+        color_rows[a][c] = out_area ? b.CreateConstInBoundsGEP1_64(i32, out_area, uint64_t(a * 4 + c) * W) : out_row(a * 4 + c);
         store_to(color_rows[a][c], splat_i(0));
       }
   if (priv_bytes) b.CreateMemSet(priv, b.getInt8(0), priv_bytes, llvm::Align(4));
@@ -302,7 +311,8 @@ bool FusedGen::build(const std::string& name) {
   set_frame(offsetof(Frame, helper_mask), helper_bits);
   set_frame(offsetof(Frame, killed_mask), b.getInt32(0));
   set_frame(offsetof(Frame, steps_left), steps);
-  llvm::Value* rc = b.CreateCall(llvm::FunctionType::get(i32, {ptr}, false), shader, {frame});
+  llvm::Value* rc = inlined ? b.CreateCall(inlined, {frame, in_area, out_area})
+                            : b.CreateCall(llvm::FunctionType::get(i32, {ptr}, false), shader, {frame});
   auto* shaded = llvm::BasicBlock::Create(ctx, "shaded", fn);
   b.CreateCondBr(b.CreateICmpEQ(rc, b.getInt32(0)), shaded, fail);
   b.SetInsertPoint(shaded);
@@ -371,6 +381,31 @@ bool FusedGen::build(const std::string& name) {
   return true;
 }
 
+// Whether every access to the program's inputs and outputs is a plain load or
+// store at a constant offset: then the routine can build the shader into its
+// own module with those words in registers (Codegen::fused_interface); the
+// other accesses read the Frame's slot tables, which the inlined words bypass.
+bool interface_at_constant_offsets(const Program& p) {
+  for (const Inst& in : p.insts) {
+    if (in.space != Space::kInput && in.space != Space::kOutput) continue;
+    if (in.op != Op::kLoad && in.op != Op::kStore) return false;
+    if (in.src[0] != kNoReg && !p.regs[in.src[0]].is_const) return false;
+  }
+  return !p.uses_barrier;
+}
+
+// Whether the program may read gl_Layer, gl_PrimitiveID or gl_ViewportIndex
+// through their input slots (any input access at a computed offset may).
+bool reads_primitive_slots(const Program& p) {
+  for (const Inst& in : p.insts) {
+    if (in.space != Space::kInput) continue;
+    if (in.src[0] != kNoReg && !p.regs[in.src[0]].is_const) return true;
+    const uint32_t word = ((in.src[0] == kNoReg ? 0 : p.regs[in.src[0]].value) + in.imm2) / 4;
+    if (word == abi::kSlotLayer || word == abi::kSlotPrimitiveId || word == abi::kSlotViewportIndex) return true;
+  }
+  return false;
+}
+
 struct FusedRoutine : abi::FusedFragment {
   std::shared_ptr<const Code> shader, glue;
   const Program* program = nullptr;
@@ -416,13 +451,24 @@ Status compile_fused_fragment(std::shared_ptr<const Code> shader, const Program&
   std::string key(reinterpret_cast<const char*>(&state), sizeof state);
   key.append(reinterpret_cast<const char*>(&shader->builtins_used), sizeof shader->builtins_used);
   key.append(reinterpret_cast<const char*>(&priv_words), sizeof priv_words);
+  const bool inline_shader = interface_at_constant_offsets(p);
+  if (inline_shader) key += "|inlined|" + code_key(p, state.simd_width);
   auto r = std::make_shared<FusedRoutine>();
   Status st = compile_glue(key, [&](llvm::Module& m, const std::string& name) {
     FusedGen gen(state, shader->builtins_used, priv_words, m);
+    if (inline_shader) {
+      Codegen cg(p, state.simd_width, m.getContext(), m);
+      cg.fused_interface = true;
+      cg.fused_inputs = state.input_count;
+      cg.fused_outputs = abi::kMaxFusedTargets * 4;
+      if (!cg.build(name + "_shader")) return false;
+      gen.inlined = cg.fn;
+    }
     return gen.build(name);
   }, r->glue);
   if (!st) return st;
   r->run = &run_fused;
+  r->reads_primitive_slots = reads_primitive_slots(p);
   r->shader = std::move(shader);
   r->program = &p;
   r->max_steps = max_steps;
