@@ -273,6 +273,7 @@ constexpr uint32_t kMaxFusedInputs = kMaxLocations * 4;
 constexpr uint32_t kMaxFusedTargets = 8;
 enum class FusedInterpolation : uint8_t { kPerspective, kFlat, kNoPerspective };
 enum class FusedTarget : uint8_t { kNone, kRGBA8, kBGRA8 };
+enum class FusedDepth : uint8_t { kNone, kD16, kX8D24, kD32F };
 // Vulkan's numbering of VkBlendFactor and VkBlendOp (Add .. Max); factors
 // with a second source (dual-source blending) are not taken.
 struct FusedBlend {
@@ -285,6 +286,12 @@ struct FusedFragmentState {
   FusedInterpolation interpolation[kMaxFusedInputs] = {};
   FusedTarget target[kMaxFusedTargets] = {};
   FusedBlend blend[kMaxFusedTargets] = {};
+  // The early depth test (no stencil test, no depth bounds, one sample), or
+  // kNone: the caller tests. Compare ops numbered as VkCompareOp.
+  FusedDepth depth_format = FusedDepth::kNone;
+  uint8_t depth_compare = 0;
+  uint8_t depth_write = 0;
+  uint8_t reserved = 0;
 };
 // A 2x2 quad: pixel i is (x + (i & 1), y + (i >> 1)), covered where bit i is set.
 struct FusedQuad {
@@ -318,6 +325,19 @@ struct FusedFragmentArgs {
   uint32_t color_pitch[kMaxFusedTargets] = {};
   int32_t origin_x = 0, origin_y = 0;
   float blend_constants[4] = {};  // clamped to [0, 1]
+  // With FusedFragmentState::depth_format: the tile's depth buffer (pixel
+  // (x, y) at depth + (y - origin_y) * depth_pitch + (x - origin_x) * bytes)
+  // and its 8x8 blocks' hierarchical bounds, which written quads widen as the
+  // rasterizer's early test does (raster/fragment.cpp); quads the test
+  // leaves without coverage are not shaded and counted in *depth_killed.
+  uint8_t* depth = nullptr;
+  uint32_t depth_pitch = 0;
+  float* block_zmin = nullptr;
+  float* block_zmax = nullptr;
+  bool* block_dirty = nullptr;
+  uint8_t* block_writes = nullptr;
+  uint32_t blocks_per_row = 0;  // block of (x, y): ((y - origin_y) / 8) * blocks_per_row + (x - origin_x) / 8
+  uint32_t* depth_killed = nullptr;
 };
 struct FusedFragment {
   // Return value: 0, or a mosaic::StatusCode (runtime limit) of the first SIMD group that failed.

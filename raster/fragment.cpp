@@ -82,6 +82,14 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
   // Occlusion and statistics queries: this worker's counters of the draw's slot.
   QueryCounters* qc = s.query_slot != kNoQuerySlot ? &tc.w->queries[s.query_slot] : nullptr;
 
+  // A fused routine that runs the early depth test itself takes the quads untested.
+  if (ctx.fused_possible && ctx.fused_state.depth_format != abi::FusedDepth::kNone)
+    if (const abi::FusedFragment* routine = fused_fragment(ctx)) {
+      uint32_t all[kMaxShadeQuads];
+      for (uint32_t q = 0; q < count; ++q) all[q] = q;
+      if (shade_quads_fused(tc, t, quads, all, count, *routine)) return;
+    }
+
   // Depth of every sample of every quad.
   alignas(16) float z[kMaxShadeQuads][4 * kMaxSamples];
   if (has_depth) {
@@ -159,7 +167,7 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
   for (uint32_t q = 0; q < count; ++q)
     if (quads[q].coverage) live[nlive++] = q;
   if (!nlive) return;
-  if (ctx.fused_possible)
+  if (ctx.fused_possible && ctx.fused_state.depth_format == abi::FusedDepth::kNone)  // else tested above
     if (const abi::FusedFragment* routine = fused_fragment(ctx))
       if (shade_quads_fused(tc, t, quads, live, nlive, *routine)) return;
 

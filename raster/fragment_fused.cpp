@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstring>
 
+#include "raster/format_ids.h"
 #include "raster/tile.h"
 
 namespace mosaic::raster::detail {
@@ -19,6 +20,7 @@ static_assert(uint8_t(Interpolation::Flat) == uint8_t(abi::FusedInterpolation::k
               uint8_t(Interpolation::NoPerspective) == uint8_t(abi::FusedInterpolation::kNoPerspective));
 static_assert(kSubPixel == 256 && kCenter.x == 128 && kCenter.y == 128);  // the ABI's fixed point, at pixel centres
 static_assert(uint8_t(BlendFactor::SrcAlphaSaturate) == 14 && uint8_t(BlendOp::Max) == 4);  // Vulkan's numbering
+static_assert(uint8_t(CompareOp::Never) == 0 && uint8_t(CompareOp::Always) == 7);
 
 bool fused_fragment_state(DrawContext& c, const ColorTarget* targets, FormatId depth_fmt, bool has_stencil) {
   const DrawState& s = c.state;
@@ -36,6 +38,15 @@ bool fused_fragment_state(DrawContext& c, const ColorTarget* targets, FormatId d
   if (c.color_write[0] && uses_src1(s.blend[0])) return false;
   abi::FusedFragmentState& st = c.fused_state;
   st = abi::FusedFragmentState{};
+  // The depth test alone (fragment.cpp's depth_only case) runs inside the routine.
+  if (has_depth && c.depth_test && !c.stencil_test && !s.depth_bounds_test) {
+    st.depth_format = depth_fmt == fmt::D16_UNORM           ? abi::FusedDepth::kD16
+                      : depth_fmt == fmt::X8_D24_UNORM_PACK32 ? abi::FusedDepth::kX8D24
+                      : depth_fmt == fmt::D32_SFLOAT          ? abi::FusedDepth::kD32F
+                                                              : abi::FusedDepth::kNone;
+    st.depth_compare = uint8_t(s.depth_compare);
+    st.depth_write = c.depth_write ? 1 : 0;
+  }
   st.simd_width = std::clamp<uint32_t>(s.fragment.simd_width, 4, abi::kMaxSimdWidth);
   st.input_count = c.varying_count;
   for (uint32_t i = 0; i < c.varying_count; ++i)
@@ -142,13 +153,26 @@ bool shade_quads_fused(TileCtx& tc, const TrianglePrim& t, const Quad* quads, co
   a.origin_x = tc.ox;
   a.origin_y = tc.oy;
   for (int c = 0; c < 4; ++c) a.blend_constants[c] = std::clamp(s.blend_constants[c], 0.0f, 1.0f);
+  uint32_t depth_killed = 0;
+  if (ctx.fused_state.depth_format != abi::FusedDepth::kNone) {
+    TileBuffers& tb = *tc.tb;
+    a.depth = tb.depth.data();
+    a.depth_pitch = tb.depth_pitch;
+    a.block_zmin = tb.block_zmin;
+    a.block_zmax = tb.block_zmax;
+    a.block_dirty = tb.block_dirty;
+    a.block_writes = tb.block_writes;
+    a.blocks_per_row = kBlocksPerTile;
+    a.depth_killed = &depth_killed;
+  }
   const int rc = routine.run(&routine, s.resources, &a);
   if (rc != 0) {
     int expected = 0;
     tc.pass->status.compare_exchange_strong(expected, rc);
   }
-  tc.w->stats.quads_shaded += nlive;
-  tc.w->stats.quads_fused += nlive;
+  tc.w->stats.quads_early_killed += depth_killed;
+  tc.w->stats.quads_shaded += nlive - depth_killed;
+  tc.w->stats.quads_fused += nlive - depth_killed;
   return true;
 }
 

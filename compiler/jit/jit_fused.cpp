@@ -136,8 +136,144 @@ struct FusedGen {
                          llvm::Align(4));
   }
 
+  // Stores v's lanes [4q, 4q + 4) as a quad's two rows of two at addr0 / addr1,
+  // for the valid quads only (an invalid one repeats a real quad's address).
+  void store_quads(llvm::Value* v, const std::vector<llvm::Value*>& addr0, const std::vector<llvm::Value*>& addr1,
+                   const std::vector<llvm::Value*>& qvalid) {
+    for (uint32_t q = 0; q < Q; ++q) {
+      llvm::BasicBlock* next = nullptr;
+      if (q > 0) {  // the group's first quad always exists
+        auto* store = llvm::BasicBlock::Create(ctx, "store", fn);
+        next = llvm::BasicBlock::Create(ctx, "stored", fn);
+        b.CreateCondBr(qvalid[q], store, next);
+        b.SetInsertPoint(store);
+      }
+      const int o = int(q * 4);
+      b.CreateAlignedStore(b.CreateShuffleVector(v, llvm::ArrayRef<int>{o, o + 1}), addr0[q], llvm::Align(2));
+      b.CreateAlignedStore(b.CreateShuffleVector(v, llvm::ArrayRef<int>{o + 2, o + 3}), addr1[q], llvm::Align(2));
+      if (next) {
+        b.CreateBr(next);
+        b.SetInsertPoint(next);
+      }
+    }
+  }
+  // Concatenates equal vectors pairwise (a power of two of them) into one.
+  llvm::Value* concat(std::vector<llvm::Value*> parts) {
+    while (parts.size() > 1) {
+      std::vector<llvm::Value*> next;
+      for (size_t i = 0; i < parts.size(); i += 2) {
+        const int n = int(llvm::cast<llvm::FixedVectorType>(parts[i]->getType())->getNumElements());
+        std::vector<int> cat(size_t(2 * n));
+        for (int j = 0; j < 2 * n; ++j) cat[size_t(j)] = j;
+        next.push_back(b.CreateShuffleVector(parts[i], parts[i + 1], cat));
+      }
+      parts = std::move(next);
+    }
+    return parts[0];
+  }
+  // The early depth test of the group's covered lanes, as raster/depth_quad.h's
+  // depth_test_x4 and fragment.cpp's block bounds per quad; returns the lanes that pass.
+  llvm::Value* depth_test(llvm::Value* z, llvm::Value* covered, const std::vector<llvm::Value*>& qx,
+                          const std::vector<llvm::Value*>& qy, const std::vector<llvm::Value*>& qvalid,
+                          llvm::Value* origin_x, llvm::Value* origin_y);
   bool build(const std::string& name);
 };
+
+llvm::Value* FusedGen::depth_test(llvm::Value* z, llvm::Value* covered, const std::vector<llvm::Value*>& qx,
+                                  const std::vector<llvm::Value*>& qy, const std::vector<llvm::Value*>& qvalid,
+                                  llvm::Value* origin_x, llvm::Value* origin_y) {
+  using A = abi::FusedFragmentArgs;
+  const abi::FusedDepth f = st.depth_format;
+  const bool d16 = f == abi::FusedDepth::kD16, d32f = f == abi::FusedDepth::kD32F;
+  // depth_keys_x4: the float itself, or floor(clamp(z) * (2^n - 1) + 0.5) in double.
+  llvm::Value* key = z;
+  if (!d32f) {
+    llvm::Value* zc = b.CreateSelect(b.CreateFCmpOGT(z, splat_f(0.0f)),
+                                     b.CreateSelect(b.CreateFCmpOLT(z, splat_f(1.0f)), z, splat_f(1.0f)), splat_f(0.0f));
+    llvm::Value* k = b.CreateFAdd(b.CreateFMul(b.CreateFPExt(zc, vf64), llvm::ConstantFP::get(vf64, d16 ? 65535.0 : 16777215.0)),
+                                  llvm::ConstantFP::get(vf64, 0.5));
+    key = b.CreateSIToFP(b.CreateFPToSI(k, vi32), vf32);
+  }
+  // The stored values, two rows of two per quad.
+  llvm::Value* depth = arg(offsetof(A, depth), ptr);
+  llvm::Value* pitch = b.CreateZExt(arg(offsetof(A, depth_pitch), i32), i64);
+  llvm::Type* word = d16 ? b.getInt16Ty() : i32;
+  llvm::VectorType* v2 = llvm::FixedVectorType::get(word, 2);
+  std::vector<llvm::Value*> addr0(Q), addr1(Q), parts(Q);
+  for (uint32_t q = 0; q < Q; ++q) {
+    llvm::Value* off = b.CreateAdd(b.CreateMul(b.CreateSExt(b.CreateSub(qy[q], origin_y), i64), pitch),
+                                   b.CreateMul(b.CreateSExt(b.CreateSub(qx[q], origin_x), i64), b.getInt64(d16 ? 2 : 4)));
+    addr0[q] = b.CreateGEP(b.getInt8Ty(), depth, {off});
+    addr1[q] = b.CreateGEP(b.getInt8Ty(), addr0[q], {pitch});
+    parts[q] = b.CreateShuffleVector(b.CreateAlignedLoad(v2, addr0[q], llvm::Align(2)),
+                                     b.CreateAlignedLoad(v2, addr1[q], llvm::Align(2)), llvm::ArrayRef<int>{0, 1, 2, 3});
+  }
+  llvm::Value* raw = concat(parts);
+  if (d16) raw = b.CreateZExt(raw, vi32);
+  llvm::Value* stored = d32f ? b.CreateBitCast(raw, vf32)
+                             : b.CreateSIToFP(d16 ? raw : b.CreateAnd(raw, splat_i(0xffffff)), vf32);
+  llvm::Value* pass;
+  switch (st.depth_compare) {  // C++'s float comparisons: ordered, except !=
+    case 0: pass = llvm::ConstantInt::getFalse(vi1); break;
+    case 1: pass = b.CreateFCmpOLT(key, stored); break;
+    case 2: pass = b.CreateFCmpOEQ(key, stored); break;
+    case 3: pass = b.CreateFCmpOLE(key, stored); break;
+    case 4: pass = b.CreateFCmpOGT(key, stored); break;
+    case 5: pass = b.CreateFCmpUNE(key, stored); break;
+    case 6: pass = b.CreateFCmpOGE(key, stored); break;
+    default: pass = llvm::ConstantInt::getTrue(vi1); break;
+  }
+  pass = b.CreateAnd(pass, covered);
+  // Quads left without coverage are not shaded: counted for the caller's statistics.
+  llvm::Value* pass_bits = bits(pass);
+  llvm::Value* dead = b.getInt32(0);
+  for (uint32_t q = 0; q < Q; ++q) {
+    llvm::Value* none = b.CreateICmpEQ(b.CreateAnd(b.CreateLShr(pass_bits, b.getInt32(4 * q)), b.getInt32(0xf)), b.getInt32(0));
+    dead = b.CreateAdd(dead, b.CreateZExt(b.CreateAnd(none, qvalid[q]), i32));
+  }
+  llvm::Value* killed_at = arg(offsetof(A, depth_killed), ptr);
+  b.CreateStore(b.CreateAdd(b.CreateLoad(i32, killed_at), dead), killed_at);
+  if (!st.depth_write) return pass;
+  llvm::Value* fresh = d32f ? b.CreateBitCast(key, vi32) : b.CreateFPToSI(key, vi32);  // keys are integers below 2^24
+  llvm::Value* result = b.CreateSelect(pass, fresh, raw);
+  store_quads(d16 ? b.CreateTrunc(result, llvm::FixedVectorType::get(word, W)) : result, addr0, addr1, qvalid);
+  // Each quad's written keys widen its block's bounds, in lane order, while
+  // they are exact; 16 written quads make them stale (refresh_block_depth).
+  llvm::Value* zmin = arg(offsetof(A, block_zmin), ptr);
+  llvm::Value* zmax = arg(offsetof(A, block_zmax), ptr);
+  llvm::Value* dirty = arg(offsetof(A, block_dirty), ptr);
+  llvm::Value* writes = arg(offsetof(A, block_writes), ptr);
+  llvm::Value* per_row = arg(offsetof(A, blocks_per_row), i32);
+  llvm::Type* i8 = b.getInt8Ty();
+  for (uint32_t q = 0; q < Q; ++q) {
+    llvm::Value* lo = llvm::ConstantFP::get(f32, 3.4e38f);
+    llvm::Value* hi = llvm::ConstantFP::get(f32, -3.4e38f);
+    for (uint32_t k = 0; k < 4; ++k) {
+      llvm::Value* p = b.CreateExtractElement(pass, uint64_t(q * 4 + k));
+      llvm::Value* kv = b.CreateExtractElement(key, uint64_t(q * 4 + k));
+      lo = b.CreateSelect(b.CreateAnd(p, b.CreateFCmpOLT(kv, lo)), kv, lo);  // std::min(lo, kv)
+      hi = b.CreateSelect(b.CreateAnd(p, b.CreateFCmpOLT(hi, kv)), kv, hi);  // std::max(hi, kv)
+    }
+    llvm::Value* block = b.CreateAdd(b.CreateMul(b.CreateLShr(b.CreateSub(qy[q], origin_y), 3), per_row),
+                                     b.CreateLShr(b.CreateSub(qx[q], origin_x), 3));
+    block = b.CreateZExt(block, i64);
+    llvm::Value* dp = b.CreateGEP(i8, dirty, {block});
+    llvm::Value* wp = b.CreateGEP(i8, writes, {block});
+    llvm::Value* minp = b.CreateGEP(f32, zmin, {block});
+    llvm::Value* maxp = b.CreateGEP(f32, zmax, {block});
+    llvm::Value* d = b.CreateLoad(i8, dp);
+    llvm::Value* upd = b.CreateAnd(b.CreateFCmpOLE(lo, hi), b.CreateICmpEQ(d, b.getInt8(0)));
+    llvm::Value* m0 = b.CreateLoad(f32, minp);
+    llvm::Value* m1 = b.CreateLoad(f32, maxp);
+    b.CreateStore(b.CreateSelect(upd, b.CreateSelect(b.CreateFCmpOLT(lo, m0), lo, m0), m0), minp);
+    b.CreateStore(b.CreateSelect(upd, b.CreateSelect(b.CreateFCmpOLT(m1, hi), hi, m1), m1), maxp);
+    llvm::Value* w = b.CreateLoad(i8, wp);
+    llvm::Value* w1 = b.CreateAdd(w, b.getInt8(1));
+    b.CreateStore(b.CreateSelect(upd, w1, w), wp);
+    b.CreateStore(b.CreateSelect(b.CreateAnd(upd, b.CreateICmpUGE(w1, b.getInt8(16))), b.getInt8(1), d), dp);
+  }
+  return pass;
+}
 
 bool FusedGen::build(const std::string& name) {
   i32 = b.getInt32Ty();
@@ -289,6 +425,14 @@ bool FusedGen::build(const std::string& name) {
   }
   llvm::Value* z = b.CreateFAdd(b.CreateFAdd(z0, b.CreateFMul(l[1], dz1)), b.CreateFMul(l[2], dz2));
   z = b.CreateSelect(b.CreateFCmpOLT(z, zlo), zlo, b.CreateSelect(b.CreateFCmpOLT(zhi, z), zhi, z));
+  auto* latch = llvm::BasicBlock::Create(ctx, "latch", fn);
+  if (st.depth_format != abi::FusedDepth::kNone) {
+    covered = depth_test(z, covered, qx, qy, qvalid, origin_x, origin_y);
+    helper = b.CreateAnd(valid, b.CreateNot(covered));
+    auto* live = llvm::BasicBlock::Create(ctx, "live", fn);
+    b.CreateCondBr(b.CreateICmpNE(bits(covered), b.getInt32(0)), live, latch);  // no lane left: nothing to shade
+    b.SetInsertPoint(live);
+  }
   set_builtin(builtins, Builtin::kFragCoord, 0, b.CreateFAdd(b.CreateSIToFP(X, vf32), splat_f(0.5f)));
   set_builtin(builtins, Builtin::kFragCoord, 1, b.CreateFAdd(b.CreateSIToFP(Y, vf32), splat_f(0.5f)));
   set_builtin(builtins, Builtin::kFragCoord, 2, z);
@@ -337,42 +481,17 @@ bool FusedGen::build(const std::string& name) {
       llvm::Value* r1 = b.CreateAlignedLoad(v2, addr1[q], llvm::Align(4));
       parts[q] = b.CreateShuffleVector(r0, r1, llvm::ArrayRef<int>{0, 1, 2, 3});
     }
-    // Concatenate pairwise (Q is a power of two) into the W lanes.
-    while (parts.size() > 1) {
-      std::vector<llvm::Value*> next;
-      for (size_t i = 0; i < parts.size(); i += 2) {
-        const int n = int(llvm::cast<llvm::FixedVectorType>(parts[i]->getType())->getNumElements());
-        std::vector<int> cat(size_t(2 * n));
-        for (int j = 0; j < 2 * n; ++j) cat[size_t(j)] = j;
-        next.push_back(b.CreateShuffleVector(parts[i], parts[i + 1], cat));
-      }
-      parts = std::move(next);
-    }
-    llvm::Value* old = parts[0];
+    llvm::Value* old = concat(parts);
     llvm::Value* src[4];
     for (uint32_t c = 0; c < 4; ++c)
       src[c] = b.CreateBitCast(b.CreateAlignedLoad(vi32, color_rows[a][c], llvm::Align(4)), vf32);
     llvm::Value* texel = st.blend[a].enable ? blend(st.blend[a], src, old, k, bgra) : encode(src, bgra);
-    llvm::Value* result = b.CreateSelect(keep, texel, old);
-    for (uint32_t q = 0; q < Q; ++q) {
-      llvm::BasicBlock* next = nullptr;
-      if (q > 0) {  // the group's first quad always exists
-        auto* store = llvm::BasicBlock::Create(ctx, "store", fn);
-        next = llvm::BasicBlock::Create(ctx, "stored", fn);
-        b.CreateCondBr(qvalid[q], store, next);
-        b.SetInsertPoint(store);
-      }
-      const int o = int(q * 4);
-      b.CreateAlignedStore(b.CreateShuffleVector(result, llvm::ArrayRef<int>{o, o + 1}), addr0[q], llvm::Align(4));
-      b.CreateAlignedStore(b.CreateShuffleVector(result, llvm::ArrayRef<int>{o + 2, o + 3}), addr1[q], llvm::Align(4));
-      if (next) {
-        b.CreateBr(next);
-        b.SetInsertPoint(next);
-      }
-    }
+    store_quads(b.CreateSelect(keep, texel, old), addr0, addr1, qvalid);
   }
+  b.CreateBr(latch);
+  b.SetInsertPoint(latch);
   llvm::Value* next_first = b.CreateAdd(first, b.getInt32(Q));
-  first->addIncoming(next_first, b.GetInsertBlock());
+  first->addIncoming(next_first, latch);
   b.CreateCondBr(b.CreateICmpULT(next_first, count), loop, done);
   b.SetInsertPoint(done);
   b.CreateRet(b.getInt32(0));
@@ -447,6 +566,12 @@ Status compile_fused_fragment(std::shared_ptr<const Code> shader, const Program&
     if (bl.enable && (bl.src_color > 14 || bl.dst_color > 14 || bl.src_alpha > 14 || bl.dst_alpha > 14 ||
                       bl.color_op > 4 || bl.alpha_op > 4))
       return Status::error(StatusCode::kUnsupported, "a blend factor or op outside the fused routine's");
+  // With the depth test inside, groups are formed before it (the rasterizer
+  // forms them from the quads that pass), so subgroup operations could see
+  // other lanes: such shaders keep the caller's test.
+  if (state.depth_format != abi::FusedDepth::kNone)
+    for (const Inst& in : p.insts)
+      if (in.op == Op::kSubgroup) return Status::error(StatusCode::kUnsupported, "subgroup operations with the depth test");
   const uint32_t priv_words = shader->uses_private ? p.private_bytes / 4 + 1 : 0;
   std::string key(reinterpret_cast<const char*>(&state), sizeof state);
   key.append(reinterpret_cast<const char*>(&shader->builtins_used), sizeof shader->builtins_used);

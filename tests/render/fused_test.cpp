@@ -98,7 +98,8 @@ Scene mix_scene(VkFormat format) {
 struct Case {
   std::string name;
   Scene scene;
-  bool fused;  // the routine must draw it (else: its conditions refuse it)
+  bool fused;  // the routine must draw it (else: its conditions refuse it, or nothing passes)
+  bool draws = true;  // some pixel differs from the clear colour
 };
 
 std::vector<Case> cases() {
@@ -137,6 +138,37 @@ std::vector<Case> cases() {
   c.push_back({"demote with derivatives", gradient_scene("demote.frag"), true});
   c.push_back({"terminate invocation", gradient_scene("terminate.frag"), true});
   c.push_back({"depth-tested lit sphere", lit_sphere_scene(VK_SAMPLE_COUNT_1_BIT), true});
+  // The depth test inside the routine: every format and compare op, with and
+  // without writes, over overlapping triangles of varying depth, interpolated colours.
+  const VkFormat depth_formats[3] = {VK_FORMAT_D16_UNORM, VK_FORMAT_X8_D24_UNORM_PACK32, VK_FORMAT_D32_SFLOAT};
+  const uint32_t op_format[][2] = {{0, 1}, {1, 0}, {1, 2}, {2, 0}, {2, 2}, {3, 1}, {3, 2}, {4, 0},
+                                   {4, 1}, {5, 2}, {5, 0}, {6, 1}, {6, 2}, {7, 0}, {7, 1}};
+  for (const auto& [op, f] : op_format) {
+    // Each triangle three times: again at the same depth in other colours
+    // (LESS and LESS_OR_EQUAL differ there), then every other one nearer in others.
+    std::vector<Vertex> tris = mixed_triangles(), same = tris, nearer;
+    for (Vertex& v : same) v.color[0] = 1.0f - v.color[0], v.color[2] = 0.5f * v.color[2];
+    for (size_t i = 3; i < tris.size(); i += 6)  // every other triangle
+      for (size_t k = 0; k < 3; ++k) {
+        Vertex v = tris[i + k];
+        v.pos[2] *= 0.7f, v.color[1] = 1.0f - v.color[1];
+        nearer.push_back(v);
+      }
+    tris.insert(tris.end(), same.begin(), same.end());
+    tris.insert(tris.end(), nearer.begin(), nearer.end());
+    Scene s = color_scene(tris);  // no discard (the mix shader's would make the tests late)
+    s.width = 96;
+    s.height = 80;
+    s.depth = true;
+    s.depth_format = depth_formats[f];
+    s.depth_compare = VkCompareOp(op);
+    s.depth_write = (op + f) % 3 != 2;
+    s.clear_depth = op == 4 || op == 6 ? 0.0f : 0.75f;
+    // NEVER draws nothing; EQUAL against the cleared 0.75 passes in a thin band at most.
+    const bool some = op != 0 && op != 2;
+    c.push_back({"depth test op " + std::to_string(op) + " format " + std::to_string(f) +
+                     (s.depth_write ? " writing" : ""), s, some, some});
+  }
   c.push_back({"trilinear ground plane", ground_plane_scene(), true});
   c.push_back({"texture operations", texture_ops_scene(), true});
   // Taken by the rasterizer's own path only.
@@ -168,8 +200,11 @@ TEST(FusedFragment, BitIdenticalToTheRasterizersPath) {
       unsetenv("MOSAIC_FUSED");
       ASSERT_TRUE(fused.ok && reference.ok) << name << ": " << fused.error << reference.error;
       ASSERT_GE(fused_quads, 0) << name << ": no MOSAIC_STATS lines";
-      if (c.fused) EXPECT_GT(fused_quads, 0) << name << ": the fused routine did not draw";
-      else EXPECT_EQ(fused_quads, 0) << name;
+      if (c.fused) {
+        EXPECT_GT(fused_quads, 0) << name << ": the fused routine did not draw";
+      } else if (c.draws) {
+        EXPECT_EQ(fused_quads, 0) << name;
+      }
       EXPECT_EQ(reference_fused, 0) << name << ": MOSAIC_FUSED=0 still fused";
       size_t differing = 0, first = 0;
       for (size_t i = 0; i < fused.rgba.size() && i < reference.rgba.size(); ++i)
@@ -182,7 +217,9 @@ TEST(FusedFragment, BitIdenticalToTheRasterizersPath) {
       bool drawn = false;  // some attachment holds more than the clear colour
       for (const std::vector<uint8_t>* img : {&fused.rgba, fused.extra.empty() ? &fused.rgba : &fused.extra[0]})
         for (size_t i = 4; i < img->size(); i += 4) drawn |= std::memcmp(&(*img)[i], &(*img)[0], 4) != 0;
-      EXPECT_TRUE(drawn) << name << ": nothing drawn";
+      if (c.draws) {
+        EXPECT_TRUE(drawn) << name << ": nothing drawn";
+      }
     }
   }
   std::remove(kStatsFile.c_str());

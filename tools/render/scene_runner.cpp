@@ -58,7 +58,7 @@ SceneResult SceneRunner::render(const Scene& sc) {
     res.error = d.error;
     return res;
   }
-  const VkFormat color_format = sc.color_format, depth_format = VK_FORMAT_D32_SFLOAT;
+  const VkFormat color_format = sc.color_format, depth_format = sc.depth_format;
   const bool msaa = sc.samples != VK_SAMPLE_COUNT_1_BIT;
   Image color = make_image(d, color_format, sc.width, sc.height, sc.samples,
                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,

@@ -43,7 +43,8 @@ struct Scene {
   uint32_t width = 64, height = 64;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
   VkFormat color_format = VK_FORMAT_R8G8B8A8_UNORM;  // or B8G8R8A8_UNORM (results are RGBA either way)
-  bool depth = false;                 // a D32_SFLOAT depth attachment, cleared to 1
+  bool depth = false;                 // a depth attachment (depth_format), cleared to clear_depth
+  VkFormat depth_format = VK_FORMAT_D32_SFLOAT;  // or D16_UNORM, X8_D24_UNORM_PACK32
   VkCompareOp depth_compare = VK_COMPARE_OP_LESS;
   bool dynamic_rendering = false;     // vkCmdBeginRendering instead of a render pass
   std::vector<uint32_t> vertex_spirv, fragment_spirv;
