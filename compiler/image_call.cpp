@@ -24,29 +24,30 @@ void zero_results(const abi::ImageOperands& op, uint32_t n, uint32_t lanes) {
 }  // namespace
 
 void call_image(const Program& p, const ImageInst& ii, const abi::Resources& res, uint32_t n, uint32_t mask,
-                const RegLanes& regs, uint32_t helpers) {
-  auto at = [&](Reg r) { return regs.at(regs.ctx, r); };
-  const uint32_t* img_idx = at(ii.image_index);
-  const uint32_t* smp_idx = at(ii.sampler_index);
+                const ImageLanes& lanes, uint32_t helpers) {
+  const uint32_t* const* at = lanes.at;
+  const uint32_t* img_idx = at[kOperandImageIndex];
+  const uint32_t* smp_idx = at[kOperandSamplerIndex];
   abi::ImageOperands op;
   op.lane_count = n;
   op.flags = ii.flags;
   for (int k = 0; k < 4; ++k) {
-    op.coord[k] = at(ii.coord[k]);
-    op.result[k] = at(ii.result[k]);
+    op.coord[k] = at[kOperandCoord + k];
+    op.result[k] = lanes.at[kOperandResult + k];
+    op.texel[k] = at[kOperandTexel + k];
   }
   for (int k = 0; k < 3; ++k) {
-    op.grad_x[k] = at(ii.grad_x[k]);
-    op.grad_y[k] = at(ii.grad_y[k]);
-    op.offset[k] = at(ii.offset[k]);
+    op.grad_x[k] = at[kOperandGradX + k];
+    op.grad_y[k] = at[kOperandGradY + k];
+    op.offset[k] = at[kOperandOffset + k];
   }
-  op.lod = at(ii.lod);
-  op.dref = at(ii.dref);
-  for (int k = 0; k < 4; ++k) op.texel[k] = at(ii.texel[k]);
+  op.lod = at[kOperandLod];
+  op.dref = at[kOperandDref];
   op.atomic = static_cast<uint32_t>(ii.atomic);
   op.component = ii.component;
-  for (int i = 0; i < 4; ++i)
-    for (int k = 0; k < 2; ++k) op.gather_offsets[i][k] = ii.gather_offsets[i][k];
+  if (ii.flags & abi::kImageGatherOffsets)
+    for (int i = 0; i < 4; ++i)
+      for (int k = 0; k < 2; ++k) op.gather_offsets[i][k] = ii.gather_offsets[i][k];
   uint32_t pending = mask & (n >= 32 ? ~0u : (1u << n) - 1);
   if (image_op_writes(ii.kind) && (pending & helpers)) {
     zero_results(op, n, pending & helpers);
@@ -55,9 +56,13 @@ void call_image(const Program& p, const ImageInst& ii, const abi::Resources& res
   while (pending) {
     const uint32_t first = static_cast<uint32_t>(__builtin_ctz(pending));
     const uint32_t ia = img_idx[first], sa = smp_idx[first];
-    uint32_t same = 0;
-    for (uint32_t l = first; l < n; ++l)
-      if (((pending >> l) & 1u) && img_idx[l] == ia && smp_idx[l] == sa) same |= 1u << l;
+    // Constant indices (no index registers, the usual case): one descriptor pair for the group.
+    uint32_t same = pending;
+    if (ii.image_index != kNoReg || ii.sampler_index != kNoReg) {
+      same = 0;
+      for (uint32_t l = first; l < n; ++l)
+        if (((pending >> l) & 1u) && img_idx[l] == ia && smp_idx[l] == sa) same |= 1u << l;
+    }
     pending &= ~same;
     op.mask = same;
     abi::ImageDescriptor d;

@@ -6,19 +6,10 @@
 namespace mosaic::interp {
 using namespace ir;
 
-namespace {
-struct GroupRegs {
-  State* s;
-  uint32_t base;
-};
-uint32_t* group_reg(void* ctx, Reg r) {
-  auto* g = static_cast<GroupRegs*>(ctx);
-  return g->s->reg(r) + (r == kNoReg ? 0 : g->base);
-}
-}  // namespace
-
 void exec_image(State& s, const Inst& in, const uint8_t* m) {
   const ImageInst& ii = s.p.images[in.imm];
+  Reg regs[kImageOperandCount];
+  image_operands(ii, regs);
   const uint32_t L = s.lanes, W = s.width;
   for (uint32_t base = 0; base < L; base += W) {
     const uint32_t n = L - base < W ? L - base : W;
@@ -28,8 +19,10 @@ void exec_image(State& s, const Inst& in, const uint8_t* m) {
       if (s.helper[base + l]) helpers |= 1u << l;
     }
     if (!mask) continue;
-    GroupRegs g{&s, base};
-    call_image(s.p, ii, s.res, n, mask, RegLanes{group_reg, &g}, helpers);
+    ImageLanes lanes;
+    for (uint32_t i = 0; i < kImageOperandCount; ++i)
+      lanes.at[i] = s.reg(regs[i]) + (regs[i] == kNoReg ? 0 : base);
+    call_image(s.p, ii, s.res, n, mask, lanes, helpers);
   }
 }
 

@@ -105,20 +105,29 @@ inline void linear_texels(V st, int32_t size, IV offset, bool unnormalized, Addr
   i1 = wrapped ? wrap(i + 1, size, m) : i + 1;
 }
 
-// The weighted sum of the 2^dims corners in a fixed order: corner c uses i1
+// The weighted sum of the 2^kDims corners in a fixed order: corner c uses i1
 // in dimension k when bit k is set; fetch(c) gives its texel. T is TexelValue
-// (float lanes) or a struct of four F4.
-template <class T, class V, class Fetch>
-inline T linear_sum(uint32_t dims, const V w[3], Fetch&& fetch) {
+// (float lanes) or a struct of four F4. kDims is a template argument so the
+// loops unroll (and the corners' shared address math folds).
+template <uint32_t kDims, class T, class V, class Fetch>
+[[gnu::always_inline]] inline T linear_sum(const V w[3], Fetch&& fetch) {
   T out;
   for (int j = 0; j < 4; ++j) out.f[j] = splat<V>(0.0f);
-  for (uint32_t c = 0; c < (1u << dims); ++c) {
+#pragma GCC unroll 8
+  for (uint32_t c = 0; c < (1u << kDims); ++c) {
     V weight = splat<V>(1.0f);
-    for (uint32_t k = 0; k < dims; ++k) weight *= ((c >> k) & 1u) ? w[k] : 1.0f - w[k];
+#pragma GCC unroll 3
+    for (uint32_t k = 0; k < kDims; ++k) weight *= ((c >> k) & 1u) ? w[k] : 1.0f - w[k];
     const T t = fetch(c);
     for (int j = 0; j < 4; ++j) out.f[j] += weight * t.f[j];
   }
   return out;
+}
+template <class T, class V, class Fetch>
+inline T linear_sum(uint32_t dims, const V w[3], Fetch&& fetch) {
+  if (dims == 1) return linear_sum<1, T>(w, fetch);
+  if (dims == 2) return linear_sum<2, T>(w, fetch);
+  return linear_sum<3, T>(w, fetch);
 }
 
 // Level selection ("Image Level(s) Selection") from lambda (bias and min/max

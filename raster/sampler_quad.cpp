@@ -24,7 +24,11 @@ struct Quad {
 };
 
 F4 abs4(F4 x) { return x < 0.0f ? -x : x; }
-bool all4(I4 m) { return (m[0] & m[1] & m[2] & m[3]) != 0; }
+// Whether every lane of a comparison mask is true (-1), in three vector operations.
+bool all4(I4 m) {
+  m &= __builtin_shufflevector(m, m, 2, 3, 0, 1);
+  return (m & __builtin_shufflevector(m, m, 1, 0, 3, 2))[0] != 0;
+}
 
 // A level the 4-lane path addresses: byte offsets within a layer in 32 bits.
 bool level_ok(const Surface& sf) {
@@ -188,13 +192,15 @@ bool QuadSampler::sample_as(const QuadRequest& q, uint32_t active, uint32_t* con
   // Texel-space coordinates of every probe stay below 2^24, where
   // lanes::floor_int's 4-lane form is exact; NaN fails too.
   const bool probes = q.probes > 1;
+  I4 in_range = lanes::splat_int<I4>(-1);
   for (int k = 0; k < 2; ++k) {
     const F4 reach = abs4(coord[k]) + (probes ? std::fabs(q.axis[k]) : 0.0f);
     const F4 u = reach * float(k == 0 ? big.width : big.height);
     const I4 off = offset[k];
-    if (!all4(u < 16777216.0f) || !all4(off < 65536) || !all4(off > -65536)) return false;
+    in_range &= (u < 16777216.0f) & (off < 65536) & (off > -65536);
   }
-  const F4 ref = lanes::depth_reference(img, q.dref);
+  if (!all4(in_range)) return false;
+  const F4 ref = compare_ ? lanes::depth_reference(img, q.dref) : F4{};
 
   // The texels (x, y) of a level after wrapping, as sampler.cpp's texel():
   // -1 (CLAMP_TO_BORDER) reads the border colour, then the depth compare.
@@ -223,7 +229,7 @@ bool QuadSampler::sample_as(const QuadRequest& q, uint32_t active, uint32_t* con
     F4 wt[3] = {};
     lanes::linear_texels(st[0], w, offset[0], false, s.address[0], true, x[0], x[1], wt[0]);
     lanes::linear_texels(st[1], h, offset[1], false, s.address[1], true, y[0], y[1], wt[1]);
-    return lanes::linear_sum<Quad>(2, wt, [&](uint32_t c) { return texels(sf, base, x[c & 1u], y[c >> 1]); });
+    return lanes::linear_sum<2, Quad>(wt, [&](uint32_t c) { return texels(sf, base, x[c & 1u], y[c >> 1]); });
   };
   auto isotropic = [&](const F4* st) {
     return lanes::filter_levels<Quad>(pick, [&](uint32_t level) { return sample_level(level, st); });

@@ -6,6 +6,7 @@
 // the interpreter's rule word for word.
 #include <llvm/IR/Intrinsics.h>
 
+#include "compiler/image_call.h"
 #include "compiler/jit/jit_codegen.h"
 #include "compiler/jit/jit_frame.h"
 
@@ -217,17 +218,17 @@ void Codegen::subgroup(const Inst& in, llvm::Value* m) {
 void Codegen::image(const Inst& in, llvm::Value* m) {
   if (in.imm >= p.images.size()) { error = "image operand index"; return; }
   const ImageInst& ii = p.images[in.imm];
-  Reg names[kMaxImageRegs];
-  const uint32_t n = image_regs(ii, names);
+  // Operand i in slot i (image_call.h's ImageOperand), so the runtime finds them without a search.
+  static_assert(kImageOperandCount <= kMaxImageRegs);
+  Reg regs[kImageOperandCount];
+  image_operands(ii, regs);
   auto slot = [&](uint32_t i) { return b.CreateConstInBoundsGEP1_64(i32, image_area, uint64_t(i) * W); };
-  for (uint32_t i = 0; i < n; ++i) b.CreateStore(read(names[i]), slot(i));
+  for (uint32_t i = 0; i < kOperandResult; ++i)
+    if (regs[i] != kNoReg) b.CreateStore(read(regs[i]), slot(i));
   thunk("mosaic_jit_image", b.getVoidTy(),
         {frame, b.getInt32(W), b.getInt32(in.imm), mask_bits(m), mask_bits(b.CreateLoad(vi1, helper)), image_area});
-  for (int k = 0; k < 4; ++k) {
-    if (ii.result[k] == kNoReg) continue;
-    for (uint32_t i = 0; i < n; ++i)
-      if (names[i] == ii.result[k]) write(ii.result[k], b.CreateLoad(vi32, slot(i)), m);
-  }
+  for (int k = 0; k < 4; ++k)
+    if (ii.result[k] != kNoReg) write(ii.result[k], b.CreateLoad(vi32, slot(kOperandResult + k)), m);
 }
 
 }  // namespace mosaic::jit

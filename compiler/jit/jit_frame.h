@@ -70,9 +70,10 @@ constexpr int32_t kGroupOk = 0;
 constexpr int32_t kGroupOverBudget = 1;
 constexpr int32_t kGroupAtBarrier = 2;  // suspended at a barrier: call again to resume
 
-// The distinct registers an Image instruction names, in the order the code
-// generator spills them and the runtime finds them (kNoReg excluded).
-constexpr uint32_t kMaxImageRegs = 21;
+// The distinct registers an Image instruction names (kNoReg excluded), which
+// identify its code in the cache key. The image area holds kMaxImageRegs
+// slots of W words: operand i (compiler/image_call.h's ImageOperand) in slot i.
+constexpr uint32_t kMaxImageRegs = 25;
 inline uint32_t image_regs(const ir::ImageInst& ii, ir::Reg out[kMaxImageRegs]) {
   uint32_t n = 0;
   auto add = [&](ir::Reg r) {
@@ -99,7 +100,7 @@ void mosaic_jit_memory(Frame* f, uint32_t width, uint32_t inst, uint32_t mask, u
 // holds 8 slots of W words: offset, descriptor, value lo/hi, comparator lo/hi
 // in, result lo/hi out.
 void mosaic_jit_atomic64(Frame* f, uint32_t width, uint32_t inst, uint32_t mask, uint32_t helper, uint32_t* area);
-// An Image instruction; `area` holds image_regs()' registers, W words each.
+// An Image instruction; `area` holds its operands by position (ImageOperand), W words each.
 // `helpers`: fragment helper (and demoted) lanes, whose image writes and atomics call_image drops.
 void mosaic_jit_image(Frame* f, uint32_t width, uint32_t image, uint32_t mask, uint32_t helpers, uint32_t* area);
 // A Subgroup instruction (compiler/subgroup.h) for the lanes in `mask`.

@@ -27,21 +27,6 @@ BufferSpan buffer(const Frame& f, uint32_t slot, uint32_t index) {
   return d ? BufferSpan{d->buffer.data, d->buffer.size} : BufferSpan{};
 }
 
-struct ImageArea {
-  const Reg* regs;
-  uint32_t count;
-  uint32_t* area;
-  uint32_t width;
-  const uint32_t* zero;
-};
-uint32_t* image_reg(void* ctx, Reg r) {
-  auto* a = static_cast<ImageArea*>(ctx);
-  if (r == kNoReg) return const_cast<uint32_t*>(a->zero);  // most operand slots are unused
-  for (uint32_t i = 0; i < a->count; ++i)
-    if (a->regs[i] == r) return a->area + size_t(i) * a->width;
-  return const_cast<uint32_t*>(a->zero);  // kNoReg: zeros, never written
-}
-
 }  // namespace
 
 extern "C" void mosaic_jit_pure(uint32_t op, uint32_t width, uint32_t* d, const uint32_t* a, const uint32_t* b,
@@ -130,11 +115,15 @@ extern "C" void mosaic_jit_atomic64(Frame* f, uint32_t width, uint32_t inst, uin
 extern "C" void mosaic_jit_image(Frame* f, uint32_t width, uint32_t image, uint32_t mask, uint32_t helpers,
                                  uint32_t* area) {
   const ImageInst& ii = f->program->images[image];
-  Reg regs[kMaxImageRegs];
-  const uint32_t n = image_regs(ii, regs);
+  // Operand i is in slot i of the area (Codegen::image); absent ones read zeros.
   static const uint32_t kZero[abi::kMaxSimdWidth] = {};
-  ImageArea a{regs, n, area, width, kZero};
-  call_image(*f->program, ii, *f->res, width, mask, RegLanes{image_reg, &a}, helpers);
+  Reg regs[kImageOperandCount];
+  image_operands(ii, regs);
+  ImageLanes lanes;
+#pragma GCC unroll 25
+  for (uint32_t i = 0; i < kImageOperandCount; ++i)
+    lanes.at[i] = regs[i] == kNoReg ? const_cast<uint32_t*>(kZero) : area + size_t(i) * width;
+  call_image(*f->program, ii, *f->res, width, mask, lanes, helpers);
 }
 
 extern "C" void mosaic_jit_subgroup(uint32_t imm, uint32_t imm2, uint32_t width, uint32_t mask, uint32_t* d,
