@@ -48,26 +48,21 @@ Quad transpose(const void* const p[4]) {
 
 constexpr int32_t texel_bytes(Texels t) { return t == Texels::kRgba32f ? 16 : t == Texels::kD16 ? 2 : 4; }
 
-// The uncompressed formats' texels at byte offsets `at` from each lane's base.
+// The formats of four bytes a texel, whose texels decode_words takes.
+constexpr bool word_texels(Texels t) { return t != Texels::kRgba32f && t != Texels::kBc && t != Texels::kD16; }
+
+// Four lanes' 32-bit texels decoded (word_texels formats).
 template <Texels kT>
-Quad load_texels(const uint8_t* const base[4], I4 at) {
+Quad decode_words(I4 w) {
   Quad t;
-  if constexpr (kT == Texels::kRgba32f) {
-    const void* const p[4] = {base[0] + at[0], base[1] + at[1], base[2] + at[2], base[3] + at[3]};
-    t = transpose(p);
-  } else if constexpr (kT == Texels::kD16 || kT == Texels::kD24 || kT == Texels::kD32) {
-    I4 w = {};
-    for (uint32_t l = 0; l < 4; ++l) std::memcpy(&w[l], base[l] + at[l], texel_bytes(kT));
+  if constexpr (kT == Texels::kD32 || kT == Texels::kD24) {
     if constexpr (kT == Texels::kD32) std::memcpy(&t.f[0], &w, 16);
-    else if constexpr (kT == Texels::kD16) t.f[0] = __builtin_convertvector(w, F4) / 65535.0f;
     else t.f[0] = __builtin_convertvector(w & 0xffffff, F4) / 16777215.0f;
     t.f[1] = t.f[2] = F4{};
     t.f[3] = lanes::splat<F4>(1.0f);
   } else {
     constexpr bool bgra = kT == Texels::kBgra8 || kT == Texels::kBgra8Srgb;
     constexpr bool srgb = kT == Texels::kRgba8Srgb || kT == Texels::kBgra8Srgb;
-    I4 w;
-    for (uint32_t l = 0; l < 4; ++l) std::memcpy(&w[l], base[l] + at[l], 4);
     for (int c = 0; c < 4; ++c) {
       const I4 byte = (w >> (8 * c)) & 0xff;
       const int j = bgra && (c == 0 || c == 2) ? 2 - c : c;
@@ -79,6 +74,45 @@ Quad load_texels(const uint8_t* const base[4], I4 at) {
     }
   }
   return t;
+}
+
+// The uncompressed formats' texels at byte offsets `at` from each lane's base.
+template <Texels kT>
+Quad load_texels(const uint8_t* const base[4], I4 at) {
+  Quad t;
+  if constexpr (kT == Texels::kRgba32f) {
+    const void* const p[4] = {base[0] + at[0], base[1] + at[1], base[2] + at[2], base[3] + at[3]};
+    t = transpose(p);
+  } else if constexpr (kT == Texels::kD16) {
+    I4 w = {};
+    for (uint32_t l = 0; l < 4; ++l) std::memcpy(&w[l], base[l] + at[l], 2);
+    t.f[0] = __builtin_convertvector(w, F4) / 65535.0f;
+    t.f[1] = t.f[2] = F4{};
+    t.f[3] = lanes::splat<F4>(1.0f);
+  } else {
+    I4 w;
+    for (uint32_t l = 0; l < 4; ++l) std::memcpy(&w[l], base[l] + at[l], 4);
+    t = decode_words<kT>(w);
+  }
+  return t;
+}
+
+// A bilinear footprint's four texels when each lane's two columns are
+// adjacent (x1 = x0 + 1, in range): one 8-byte load per lane and row instead
+// of two 4-byte ones. t[c] is corner c of linear_sum (x1 when bit 0, y1 when bit 1).
+template <Texels kT>
+void load_adjacent(const uint8_t* const base[4], int32_t pitch, I4 x0, const I4 y[2], Quad t[4]) {
+  const I4 col = x0 * 4;
+  for (int r = 0; r < 2; ++r) {
+    const I4 at = y[r] * pitch + col;
+    uint32_t pair[8];
+    for (uint32_t l = 0; l < 4; ++l) std::memcpy(&pair[2 * l], base[l] + at[l], 8);
+    I4 a, b;
+    std::memcpy(&a, pair, 16);
+    std::memcpy(&b, pair + 4, 16);
+    t[2 * r] = decode_words<kT>(__builtin_shufflevector(a, b, 0, 2, 4, 6));
+    t[2 * r + 1] = decode_words<kT>(__builtin_shufflevector(a, b, 1, 3, 5, 7));
+  }
 }
 
 // The texels (x, y) (in range) of each lane's layer `base`, decoded as
@@ -229,6 +263,14 @@ bool QuadSampler::sample_as(const QuadRequest& q, uint32_t active, uint32_t* con
     F4 wt[3] = {};
     lanes::linear_texels(st[0], w, offset[0], false, s.address[0], true, x[0], x[1], wt[0]);
     lanes::linear_texels(st[1], h, offset[1], false, s.address[1], true, y[0], y[1], wt[1]);
+    if constexpr (word_texels(kT)) {
+      if (!border_ && all4(x[1] == x[0] + 1)) {  // mostly: no lane wraps between its two columns
+        Quad t[4];
+        load_adjacent<kT>(base, int32_t(sf.row_pitch), x[0], y, t);
+        return lanes::linear_sum<2, Quad>(
+            wt, [&](uint32_t c) { return compare_ ? lanes::compare_texel<Quad>(s.compare_op, ref, t[c]) : t[c]; });
+      }
+    }
     return lanes::linear_sum<2, Quad>(wt, [&](uint32_t c) { return texels(sf, base, x[c & 1u], y[c >> 1]); });
   };
   auto isotropic = [&](const F4* st) {

@@ -190,6 +190,53 @@ TEST(SamplerQuadPath, BitIdenticalToPerLanePath) {
   std::printf("4-lane path: %llu of %llu lanes\n", (unsigned long long)quad_lanes, (unsigned long long)all_lanes);
 }
 
+// The bilinear footprint's one 8-byte load per lane and row (4-byte texel
+// formats, the two columns adjacent) and its fallback in the same SIMD groups:
+// coordinates on and next to the edges, where the columns wrap (REPEAT),
+// mirror or clamp, so quads mix both; partial masks; depth compare on the
+// depth formats.
+TEST(SamplerQuadPath, AdjacentColumnsMatchPerLanePath) {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+  const FormatId formats[] = {fmt::R8G8B8A8_UNORM, fmt::B8G8R8A8_UNORM, fmt::R8G8B8A8_SRGB, fmt::B8G8R8A8_SRGB,
+                              fmt::X8_D24_UNORM_PACK32, fmt::D32_SFLOAT};
+  uint32_t quads = 0, lanes = 0;
+  for (uint32_t t = 0; t < 600; ++t) {
+    const FormatId f = formats[t % 6];
+    const uint32_t w = 1 + rng() % 19, h = 1 + rng() % 9;
+    Texture tex(f, t % 3 == 0 ? ViewType::k2DArray : ViewType::k2D, w, h, 2, 1, rng);
+    SamplerState s;
+    s.mag_filter = s.min_filter = FilterMode::kLinear;
+    for (int k = 0; k < 2; ++k) s.address[k] = kModes[rng() % 3];  // REPEAT, MIRRORED_REPEAT, CLAMP_TO_EDGE
+    s.compare_op = DepthCompareOp(rng() % 8);
+    Group g;
+    g.op.flags = mosaic::abi::kImageLod | (tex.img.depth && rng() % 2 ? mosaic::abi::kImageDref : 0u);
+    g.op.mask = t % 4 == 0 ? uint32_t(rng()) & 0xffffu : 0xffffu;
+    for (uint32_t l = 0; l < kW; ++l) {
+      // s around the edges (0, 1) and inside, in texel steps with a random fraction.
+      const float edge = float(rng() % 3) * 0.5f;  // 0, 0.5, 1
+      g.c[0][l] = bits(edge + (float(int32_t(rng() % 5) - 2) + u01(rng)) / float(w));
+      g.c[1][l] = bits(u01(rng) * 1.2f - 0.1f);
+      g.c[2][l] = bits(float(rng() % 2));
+      g.dref[l] = bits(u01(rng));
+    }
+    quads += sample_group(tex.img, s, g.op, true);
+    uint32_t fast[4][kW];
+    std::memcpy(fast, g.res, sizeof fast);
+    std::memset(g.res, 0xEE, sizeof g.res);
+    sample_group(tex.img, s, g.op, false);
+    for (uint32_t l = 0; l < kW; ++l) {
+      if (!((g.op.mask >> l) & 1u)) continue;
+      ++lanes;
+      for (int k = 0; k < 4; ++k)
+        ASSERT_EQ(fast[k][l], g.res[k][l]) << "case " << t << " lane " << l << " component " << k << " format " << f
+                                           << " address " << int(s.address[0]) << int(s.address[1]) << " size " << w
+                                           << "x" << h;
+    }
+  }
+  EXPECT_EQ(quads, lanes);  // every lane through the 4-lane path (adjacent or not)
+}
+
 TEST(SamplerQuadPath, TakesOnlyItsCases) {
   std::mt19937 rng(2);
   Texture rgba(fmt::R8G8B8A8_UNORM, ViewType::k2D, 16, 16, 1, 1, rng);
