@@ -121,20 +121,20 @@ void load_adjacent(const uint8_t* const base[4], int32_t pitch, I4 x0, const I4 
 // code), depth as decode_texel's (d, 0, 0, 1) with texel()'s fix-up.
 template <Texels kT>
 Quad load(const FormatInfo& f, const uint8_t* const base[4], int32_t pitch, I4 x, I4 y,
-          QuadSampler::BlockCache& cache) {
+          QuadSampler::BlockCache* cache) {
   if constexpr (kT == Texels::kBc) {
     const I4 at = (y >> 2) * pitch + (x >> 2) * int32_t(f.block_bytes), t = (y & 3) * 4 + (x & 3);
     const uint8_t* block[4];
     for (uint32_t l = 0; l < 4; ++l) block[l] = base[l] + at[l];
     const void* p[4];
     if (block[0] == block[1] && block[0] == block[2] && block[0] == block[3]) {  // mostly: one block
-      const TexelValue* b = cache.block(f, block[0]);
+      const TexelValue* b = cache->block(f, block[0]);
       for (uint32_t l = 0; l < 4; ++l) p[l] = &b[t[l]];
       return transpose(p);
     }
     TexelValue v[4];  // copied: a later lane's block may replace an earlier one's
     for (uint32_t l = 0; l < 4; ++l) {
-      v[l] = cache.block(f, block[l])[t[l]];
+      v[l] = cache->block(f, block[l])[t[l]];
       p[l] = &v[l];
     }
     return transpose(p);
@@ -146,15 +146,31 @@ Quad load(const FormatInfo& f, const uint8_t* const base[4], int32_t pitch, I4 x
 }  // namespace
 
 const TexelValue* QuadSampler::BlockCache::block(const FormatInfo& f, const uint8_t* p) {
-  if (tag[last] == p) return texel[last];
+  // BC blocks are 8 or 16 bytes: the second word only for 16.
+  uint64_t now[2] = {0, 0};
+  std::memcpy(now, p, f.block_bytes == 16 ? 16 : 8);
+  auto hit = [&](uint32_t i) {
+    return tag[i] == p && format[i] == &f && bytes[i][0] == now[0] && bytes[i][1] == now[1];
+  };
+  if (hit(last)) return texel[last];
   for (uint32_t i = 0; i < kEntries; ++i)
-    if (tag[i] == p) return texel[last = i];
+    if (hit(i)) return texel[last = i];
   last = next;
   next = (next + 1) % kEntries;
   tag[last] = p;
+  format[last] = &f;
+  bytes[last][0] = now[0];
+  bytes[last][1] = now[1];
   decode_bc_block(f, p, texel[last]);
   return texel[last];
 }
+
+namespace {
+QuadSampler::BlockCache& thread_block_cache() {
+  thread_local QuadSampler::BlockCache cache;
+  return cache;
+}
+}  // namespace
 
 bool QuadSampler::init(const SampledImage& img, const SamplerState& s, uint32_t flags) {
   if (!img.format || (img.view_type != ViewType::k2D && img.view_type != ViewType::k2DArray)) return false;
@@ -174,6 +190,7 @@ bool QuadSampler::init(const SampledImage& img, const SamplerState& s, uint32_t 
       // BC6H decodes texel by texel (no block-wide work to share): per lane.
       if (!bc_decodable(id) || id == fmt::BC6H_UFLOAT_BLOCK || id == fmt::BC6H_SFLOAT_BLOCK) return false;
       texels_ = Texels::kBc;
+      cache_ = &thread_block_cache();
       break;
   }
   // Depth formats only as depth views (d, 0, 0, 1), the others only as colour.

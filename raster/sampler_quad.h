@@ -40,13 +40,18 @@ class QuadSampler {
 
   enum class Texels : uint8_t { kRgba8, kBgra8, kRgba8Srgb, kBgra8Srgb, kRgba32f, kBc, kD16, kD24, kD32 };
 
-  // Decoded BC blocks of this call (a block's palettes and header are read
-  // once, and the lanes of a quad mostly share blocks): the last kEntries
-  // blocks, replaced in turn. One call samples one image, whose memory does
-  // not change meanwhile, so the block's address is its key.
+  // Decoded BC blocks (a block's palettes and header are read once, and
+  // neighbouring lanes, quads and calls mostly share blocks): the last
+  // kEntries blocks, replaced in turn, one cache per thread kept across
+  // calls. The key is the block's address and format, and an entry counts
+  // only while the block's bytes are still those it was decoded from
+  // (decoding is a function of format and bytes), so an image rewritten or
+  // freed since then is never answered from the cache.
   struct BlockCache {
     static constexpr uint32_t kEntries = 8;
     const uint8_t* tag[kEntries] = {};
+    const FormatInfo* format[kEntries] = {};
+    uint64_t bytes[kEntries][2] = {};
     uint32_t last = 0, next = 0;
     TexelValue texel[kEntries][16];
     const TexelValue* block(const FormatInfo& f, const uint8_t* p);
@@ -63,7 +68,7 @@ class QuadSampler {
   bool border_ = false;   // an address mode is CLAMP_TO_BORDER
   bool compare_ = false;  // depth compare (Dref) per texel
   TexelValue border_value_;
-  BlockCache cache_;
+  BlockCache* cache_ = nullptr;  // this thread's, for BC formats
 };
 
 }  // namespace mosaic::raster

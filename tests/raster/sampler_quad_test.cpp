@@ -237,6 +237,35 @@ TEST(SamplerQuadPath, AdjacentColumnsMatchPerLanePath) {
   EXPECT_EQ(quads, lanes);  // every lane through the 4-lane path (adjacent or not)
 }
 
+// The BC block cache outlives a call (one per thread): after the image's
+// blocks are rewritten in place, at the same addresses, the next call must
+// decode the new bytes, not answer from the cache.
+TEST(SamplerQuadPath, BlockCacheSeesRewrittenBlocks) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+  for (FormatId f : {fmt::BC1_RGB_UNORM_BLOCK, fmt::BC3_UNORM_BLOCK, fmt::BC7_UNORM_BLOCK}) {
+    Texture tex(f, ViewType::k2D, 8, 8, 1, 1, rng);
+    SamplerState s;
+    Group g;
+    g.op.flags = mosaic::abi::kImageLod;
+    g.op.mask = 0xffffu;
+    for (uint32_t l = 0; l < kW; ++l) {
+      g.c[0][l] = bits(u01(rng));
+      g.c[1][l] = bits(u01(rng));
+    }
+    for (int round = 0; round < 3; ++round) {
+      if (round > 0) tex.levels[0]->randomize(rng);  // new bytes, same addresses
+      EXPECT_EQ(sample_group(tex.img, s, g.op, true), kW);
+      uint32_t fast[4][kW];
+      std::memcpy(fast, g.res, sizeof fast);
+      sample_group(tex.img, s, g.op, false);
+      for (uint32_t l = 0; l < kW; ++l)
+        for (int k = 0; k < 4; ++k)
+          ASSERT_EQ(fast[k][l], g.res[k][l]) << "format " << f << " round " << round << " lane " << l;
+    }
+  }
+}
+
 TEST(SamplerQuadPath, TakesOnlyItsCases) {
   std::mt19937 rng(2);
   Texture rgba(fmt::R8G8B8A8_UNORM, ViewType::k2D, 16, 16, 1, 1, rng);
