@@ -61,6 +61,10 @@ const abi::FusedFragment* fused_fragment_entry(const abi::CompiledStage* stage, 
   return stage->shader->fused_fragment(*state);
 }
 
+const abi::FusedVertex* fused_vertex_entry(const abi::CompiledStage* stage, const abi::FusedVertexState* state) {
+  return stage->shader->fused_vertex(*state);
+}
+
 void reflect(const ir::Program& p, Reflection& r) {
   r.inputs = p.inputs;
   r.outputs = p.outputs;
@@ -134,28 +138,59 @@ std::shared_ptr<const std::string> Shader::machine_code() const {
   return nullptr;
 }
 
+#if MOSAIC_HAVE_JIT
+namespace {
+// A fused routine of a state (its bytes the key) from `cache`, compiled by
+// `compile` at the first request; a refusal is kept too (not asked again).
+// `jit` (under `jit_mu`) is the shader's code.
+template <class Routine, class State, class Compile>
+const Routine* cached_routine(std::mutex& mu, std::vector<std::pair<std::string, std::shared_ptr<const Routine>>>& cache,
+                              const State& state, const char* what, const std::string& entry_name, std::mutex& jit_mu,
+                              const std::shared_ptr<const jit::Code>& jit, Compile&& compile) {
+  std::string key(reinterpret_cast<const char*>(&state), sizeof state);
+  std::lock_guard<std::mutex> lock(mu);
+  for (const auto& [k, r] : cache)
+    if (k == key) return r.get();
+  constexpr size_t kMaxStates = 64;  // a pipeline's states are few; past that the rasterizer's path runs
+  if (cache.size() >= kMaxStates) return nullptr;
+  std::shared_ptr<const jit::Code> code;
+  {
+    std::lock_guard<std::mutex> jit_lock(jit_mu);
+    code = jit;
+  }
+  std::shared_ptr<const Routine> r;
+  Status st = compile(std::move(code), r);
+  const char* debug = std::getenv("MOSAIC_DEBUG");
+  if (!st && debug && debug[0] == '1')
+    std::fprintf(stderr, "mosaic: %s '%s' runs without a fused routine: %s\n", what, entry_name.c_str(), st.message.c_str());
+  cache.emplace_back(std::move(key), r);
+  return r.get();
+}
+}  // namespace
+#endif
+
 const abi::FusedFragment* Shader::fused_fragment(const abi::FusedFragmentState& state) const {
 #if MOSAIC_HAVE_JIT
   if (program_.stage != abi::Stage::kFragment || !jit_code()) return nullptr;
-  std::string key(reinterpret_cast<const char*>(&state), sizeof state);
-  std::lock_guard<std::mutex> lock(fused_mu_);
-  for (const auto& [k, r] : fused_)
-    if (k == key) return r.get();
-  constexpr size_t kMaxStates = 64;  // a pipeline's states are few; past that the rasterizer's path runs
-  if (fused_.size() >= kMaxStates) return nullptr;
-  std::shared_ptr<const jit::Code> code;
-  {
-    std::lock_guard<std::mutex> jit_lock(jit_mu_);
-    code = jit_;
-  }
-  std::shared_ptr<const abi::FusedFragment> r;
-  Status st = jit::compile_fused_fragment(std::move(code), program_, options_.max_steps, state, r);
-  const char* debug = std::getenv("MOSAIC_DEBUG");
-  if (!st && debug && debug[0] == '1')
-    std::fprintf(stderr, "mosaic: fragment shader '%s' runs without a fused routine: %s\n", program_.entry_name.c_str(),
-                 st.message.c_str());
-  fused_.emplace_back(std::move(key), r);  // a refusal is kept too: not asked again
-  return r.get();
+  return cached_routine(fused_mu_, fused_, state, "fragment shader", program_.entry_name,
+                        jit_mu_, jit_,
+                        [&](std::shared_ptr<const jit::Code> code, std::shared_ptr<const abi::FusedFragment>& r) {
+                          return jit::compile_fused_fragment(std::move(code), program_, options_.max_steps, state, r);
+                        });
+#else
+  (void)state;
+  return nullptr;
+#endif
+}
+
+const abi::FusedVertex* Shader::fused_vertex(const abi::FusedVertexState& state) const {
+#if MOSAIC_HAVE_JIT
+  if (program_.stage != abi::Stage::kVertex || !jit_code()) return nullptr;
+  return cached_routine(fused_mu_, fused_vertex_, state, "vertex shader", program_.entry_name,
+                        jit_mu_, jit_,
+                        [&](std::shared_ptr<const jit::Code> code, std::shared_ptr<const abi::FusedVertex>& r) {
+                          return jit::compile_fused_vertex(std::move(code), program_, options_.max_steps, state, r);
+                        });
 #else
   (void)state;
   return nullptr;
@@ -169,6 +204,7 @@ abi::StageEntry Shader::entry() const {
   e.run_workgroup = program_.stage == abi::Stage::kCompute ? &run_workgroup_entry : nullptr;
   e.run_simd_group = program_.stage == abi::Stage::kCompute ? nullptr : &run_simd_group_entry;
   e.fused_fragment = program_.stage == abi::Stage::kFragment ? &fused_fragment_entry : nullptr;
+  e.fused_vertex = program_.stage == abi::Stage::kVertex ? &fused_vertex_entry : nullptr;
   return e;
 }
 
@@ -221,6 +257,7 @@ Status eliminate_unread_outputs(Shader& producer, const Shader& consumer) {
   {
     std::lock_guard<std::mutex> lock(producer.fused_mu_);
     producer.fused_.clear();
+    producer.fused_vertex_.clear();
   }
   return Status::ok();
 }

@@ -118,6 +118,10 @@ class Shader {
   // this shader or does not take the state (the rasterizer's own path runs then).
   // Thread-safe.
   const abi::FusedFragment* fused_fragment(const abi::FusedFragmentState& state) const;
+  // The fused vertex routine for `state` (shader_abi.h), likewise: nullptr
+  // where the JIT does not run this vertex shader or does not take the state
+  // (the front end's own fetch and shader call run then). Thread-safe.
+  const abi::FusedVertex* fused_vertex(const abi::FusedVertexState& state) const;
 
  private:
   friend Status compile(const Module&, const CompileOptions&, std::unique_ptr<Shader>&);
@@ -132,6 +136,7 @@ class Shader {
   mutable std::shared_ptr<const std::string> offered_object_;  // from a pipeline cache, until compiled
   mutable std::mutex fused_mu_;
   mutable std::vector<std::pair<std::string, std::shared_ptr<const abi::FusedFragment>>> fused_;  // by state bytes
+  mutable std::vector<std::pair<std::string, std::shared_ptr<const abi::FusedVertex>>> fused_vertex_;  // likewise
   abi::CompiledStage stage_{this};
 };
 

@@ -327,12 +327,68 @@ struct FusedFragment {
 // nullptr where the backend has none (the interpreter, a state it does not take).
 using FusedFragmentFn = const FusedFragment* (*)(const CompiledStage* stage, const FusedFragmentState* state);
 
+// ---- Fused vertex routines ---------------------------------------------------
+// A pipeline's vertex work for the vertices of one front-end task in one
+// compiled routine, specialised on the vertex input state below: per SIMD
+// group of vertex ids, the attributes fetched straight into the shader's
+// input rows (32-bit word formats, RGBA8 / BGRA8 UNORM), then the vertex
+// shader. Bit-identical to the front end's fetch (raster/vertex_fetch.cpp)
+// and shader call, which stay the reference and take every other state.
+constexpr uint32_t kMaxFusedVertexBindings = 32;
+enum class FusedFetch : uint8_t { kWords, kRGBA8Unorm, kBGRA8Unorm };
+struct FusedAttribute {
+  uint32_t slot = 0;     // first input slot (location * 4); 4 slots are written
+  uint32_t binding = 0;  // < kMaxFusedVertexBindings
+  uint32_t offset = 0, stride = 0;  // the attribute's byte offset, its binding's stride
+  FusedFetch fetch = FusedFetch::kWords;
+  uint8_t words = 0;  // kWords: the format's 32-bit components R, G, B, A (1..4)
+  uint8_t pad[2] = {};
+  // Each slot's word when the element is out of range (zero_texel), and of
+  // the components the format lacks.
+  uint32_t fill[4] = {};
+};
+// Compared as bytes: no padding.
+struct FusedVertexState {
+  uint32_t simd_width = 8;
+  uint32_t attribute_count = 0;  // per-vertex attributes, in the fetch's order
+  FusedAttribute attributes[kMaxLocations] = {};
+};
+// One call: group_count SIMD groups of W vertices. Vertex i of the task has
+// gl_VertexIndex vertex_ids[i], which is also its element index in every
+// binding; lanes past vertex_count are not live.
+struct FusedVertexArgs {
+  const uint32_t* vertex_ids = nullptr;  // group_count * W of them
+  uint32_t vertex_count = 0, group_count = 0;
+  const uint8_t* buffers[kMaxFusedVertexBindings] = {};
+  uint64_t buffer_sizes[kMaxFusedVertexBindings] = {};  // reads past it (or a null buffer) get the fill words
+  uint32_t instance_index = 0, base_vertex = 0, base_instance = 0, draw_index = 0, view_index = 0;
+  // The shader's interface, the caller's memory: the SimdGroup tables of
+  // input and output slots; input slot s of an attribute is the row
+  // input_rows + s * kMaxSimdWidth, which the routine writes per group.
+  // Output slot output_list[j] of group g is output_base[j] + g * W: the
+  // routine points the table there before each group.
+  const uint32_t* const* input_slots = nullptr;
+  uint32_t* input_rows = nullptr;
+  uint32_t** output_slots = nullptr;
+  const uint32_t* output_list = nullptr;
+  uint32_t* const* output_base = nullptr;
+  uint32_t output_count = 0;
+};
+struct FusedVertex {
+  // Return value: 0, or a mosaic::StatusCode (runtime limit) of the first SIMD group that failed.
+  int (*run)(const FusedVertex* self, const Resources* res, const FusedVertexArgs* args) = nullptr;
+};
+// The routine for `state`, owned by the stage and valid as long as it is; or
+// nullptr where the backend has none (the interpreter, a state it does not take).
+using FusedVertexFn = const FusedVertex* (*)(const CompiledStage* stage, const FusedVertexState* state);
+
 struct StageEntry {
   const CompiledStage* stage = nullptr;
   uint32_t simd_width = 8;
   ComputeWorkgroupFn run_workgroup = nullptr;  // compute
   SimdGroupFn run_simd_group = nullptr;        // vertex/geometry/fragment
   FusedFragmentFn fused_fragment = nullptr;    // fragment
+  FusedVertexFn fused_vertex = nullptr;        // vertex
 };
 
 // ---- Reflection ------------------------------------------------------------------

@@ -80,14 +80,15 @@ static void print_stats(const Queue* q, uint64_t n, const raster::RenderStats& s
                "mosaic-stats queue %u submission %llu: primitives in %llu culled %llu clipped %llu | "
                "tiles touched %llu skipped %llu | quads rasterized %llu early-killed %llu shaded %llu | "
                "blocks depth-rejected %llu | vertices shaded %llu | tile loads %llu stores %llu | "
-               "prims overwritten %llu | quads fused %llu | front end %.3f ms back end %.3f ms\n",
+               "prims overwritten %llu | quads fused %llu | vertices fused %llu | front end %.3f ms back end %.3f ms\n",
                q->index, (unsigned long long)n, (unsigned long long)s.primitives_in,
                (unsigned long long)s.primitives_culled, (unsigned long long)s.primitives_clipped,
                (unsigned long long)s.tiles_touched, (unsigned long long)s.tiles_skipped,
                (unsigned long long)s.quads_rasterized, (unsigned long long)s.quads_early_killed,
                (unsigned long long)s.quads_shaded, (unsigned long long)s.blocks_depth_rejected,
                (unsigned long long)s.vertices_shaded, (unsigned long long)s.tile_loads,
-               (unsigned long long)s.tile_stores, (unsigned long long)s.prims_overwritten, (unsigned long long)s.quads_fused, s.front_end_ms,
+               (unsigned long long)s.tile_stores, (unsigned long long)s.prims_overwritten, (unsigned long long)s.quads_fused,
+               (unsigned long long)s.vertices_fused, s.front_end_ms,
                s.back_end_ms);
   if (!to_stderr) std::fclose(f);
 }

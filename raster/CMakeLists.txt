@@ -39,6 +39,7 @@ target_sources(mosaic_raster PRIVATE
   clip.cpp
   setup.cpp
   fragment_fused.cpp
+  vertex_fused.cpp
   line_setup.cpp
   rasterize.cpp
   fragment.cpp

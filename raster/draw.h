@@ -304,6 +304,7 @@ struct RenderStats {
   uint64_t quads_fused = 0;  // of quads_shaded: by the fused fragment routine
   uint64_t blocks_depth_rejected = 0;  // 8x8 blocks a primitive skipped by hierarchical depth
   uint64_t vertices_shaded = 0;
+  uint64_t vertices_fused = 0;  // of vertices_shaded: by the fused vertex routine
   // Attachment tiles copied from memory (LoadOp LOAD, or a later flush of the
   // pass) and to memory (StoreOp STORE, resolves, between flushes).
   uint64_t tile_loads = 0, tile_stores = 0;

@@ -90,6 +90,12 @@ struct DrawContext {
   abi::FusedFragmentState fused_state;
   mutable std::atomic<const abi::FusedFragment*> fused{nullptr};
   mutable std::atomic<bool> fused_asked{false};
+  // The vertex fetch and shader as one compiled routine (raster/vertex_fused.cpp),
+  // likewise: the draw's vertex input state takes it; asked for by the first front-end task.
+  bool fused_vertex_possible = false;
+  abi::FusedVertexState fused_vertex_state;
+  mutable std::atomic<const abi::FusedVertex*> fused_vertex{nullptr};
+  mutable std::atomic<bool> fused_vertex_asked{false};
 };
 
 enum class PrimKind : uint8_t { Triangle, ClearColor, ClearDepthStencil };
@@ -212,6 +218,33 @@ struct BinSink {
 // Reads the attributes of `count` vertices into SoA words [location*4+c][i].
 void fetch_vertices(const DrawState& s, const DrawCall& c, const uint32_t* vertex_ids, uint32_t instance,
                     uint32_t count, uint32_t* const* inputs, uint32_t input_components);
+
+// The count n when format `f` is n 32-bit components R, G, B, A (in that
+// order, SFLOAT / UINT / SINT) that decode to their own bits; else 0.
+uint32_t word_components(const FormatInfo& f);
+// The fused vertex routine (vertex_fused.cpp): whether the draw takes it
+// (fills c.fused_vertex_state), and the routine, compiled at the first call
+// (nullptr: the backend has none; fetch_vertices and the group calls run).
+bool fused_vertex_state(DrawContext& c);
+const abi::FusedVertex* fused_vertex(const DrawContext& c);
+// A front-end task's vertex SIMD groups: `cap` (a multiple of `width`) vertex
+// ids, `count` of them live; the shader's SimdGroup tables of input and
+// output slots, the input rows the routine fetches into (slot s at
+// input_rows + s * abi::kMaxSimdWidth), and output slot output_list[j] of
+// group g at output_base[j] + g * width.
+struct VertexGroups {
+  const uint32_t* vertex_ids;
+  uint32_t count, cap, width;
+  const uint32_t* const* inputs;
+  uint32_t* input_rows;
+  uint32_t** outputs;
+  const uint32_t* output_list;
+  uint32_t* const* output_base;
+  uint32_t output_count;
+};
+// Fetches and shades the groups with the routine; 0 or the first failing group's status.
+int run_vertices_fused(const abi::FusedVertex& routine, const DrawContext& ctx, const DrawCall& c, uint32_t instance,
+                       const VertexGroups& g);
 
 // A vertex in framebuffer space: x, y in pixels, z in depth units, 1/w.
 struct ScreenVertex {

@@ -119,11 +119,9 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
   const bool geometry = s.geometry.entry.run_simd_group != nullptr;
   const bool next_stage = geometry || tess;
   uint32_t vc = next_stage ? std::min(s.interface.vertex_output_count, kMaxVaryingComponents) : ctx.varying_count;
-  uint32_t* in_soa = scratch.alloc_array<uint32_t>(size_t(in_comp) * cap);
   uint32_t* out_soa = scratch.alloc_array<uint32_t>(size_t(vc) * cap);
   float* pos_soa = scratch.alloc_array<float>(size_t(4) * cap);
   uint32_t* vid = scratch.alloc_array<uint32_t>(cap);
-  uint32_t* iid = scratch.alloc_array<uint32_t>(cap);
   uint32_t* sink_lanes = scratch.alloc_array<uint32_t>(abi::kMaxSimdWidth);
   std::memset(out_soa, 0, size_t(vc) * cap * 4);
   // gl_ClipDistance outputs, when written; unwritten elements stay 0 (inside).
@@ -157,54 +155,74 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
     uint32_t id = i < vcount ? ids[i] : ids[0];
     ids[i] = id;
     vid[i] = indexed ? uint32_t(int64_t(id) + c.vertex_offset) : id;
-    iid[i] = c.first_instance + instance;
   }
-  uint32_t* in_ptr[kMaxVaryingComponents];
-  for (uint32_t k = 0; k < in_comp; ++k) in_ptr[k] = in_soa + size_t(k) * cap;
-  std::memset(in_soa, 0, size_t(in_comp) * cap * 4);
-  fetch_vertices(s, c, vid, instance, vcount, in_ptr, in_comp);
 
   // The ABI's interface slots: user locations, then gl_Position and the other
   // built-in outputs (compiler/shader_abi.h).
   // The slots the stage does not use point at constant lanes, set once; the
-  // group loop moves only the used ones.
+  // group loop moves only the used ones: output slot out_list[j] of group g
+  // is out_base[j] + g.
   const uint32_t* group_in[abi::kSlotCount];
   uint32_t* group_out[abi::kSlotCount];
   for (uint32_t k = 0; k < abi::kSlotCount; ++k) {
     group_in[k] = kZeroLanes;
     group_out[k] = sink_lanes;
   }
-  for (uint32_t g = 0; g < cap; g += W) {
-    for (uint32_t k = 0; k < in_comp; ++k) group_in[k] = in_ptr[k] + g;
-    for (uint32_t k = 0; k < vc; ++k) group_out[k] = out_soa + size_t(k) * cap + g;
-    for (uint32_t k = 0; k < 4; ++k)
-      group_out[abi::kSlotPosition + k] = reinterpret_cast<uint32_t*>(pos_soa + size_t(k) * cap + g);
-    if (clipd)
-      for (uint32_t k = 0; k < kMaxClipDistances; ++k)
-        group_out[abi::kSlotClipDistance + k] = reinterpret_cast<uint32_t*>(clip_soa + size_t(k) * cap + g);
-    if (culld)
-      for (uint32_t k = 0; k < kMaxClipDistances; ++k)
-        group_out[abi::kSlotCullDistance + k] = reinterpret_cast<uint32_t*>(cull_soa + size_t(k) * cap + g);
-    if (psized) group_out[abi::kSlotPointSize] = reinterpret_cast<uint32_t*>(psize_soa + g);
-    if (layered) group_out[abi::kSlotLayer] = layer_soa + g;
-    if (viewported) group_out[abi::kSlotViewportIndex] = viewport_soa + g;
-    abi::SimdGroup grp;
-    grp.lane_count = W;
-    uint32_t live = std::min(W, vcount - std::min(vcount, g));
-    grp.exec_mask = live >= 32 ? 0xffffffffu : (1u << live) - 1;
-    grp.vertex_index = vid + g;
-    grp.instance_index = iid + g;
-    grp.base_vertex = indexed ? uint32_t(c.vertex_offset) : c.first;
-    grp.base_instance = c.first_instance;
-    grp.draw_index = c.draw_index;
-    grp.view_index = s.view_index;
-    grp.inputs = group_in;
-    grp.outputs = group_out;
-    if (s.vertex.run_simd_group) {
-      int r = s.vertex.run_simd_group(s.vertex.stage, s.resources, &grp);
-      if (r != 0) {
-        int expected = 0;
-        pass.status.compare_exchange_strong(expected, r);
+  uint32_t out_list[abi::kSlotCount];
+  uint32_t* out_base[abi::kSlotCount];
+  uint32_t out_count = 0;
+  auto add_out = [&](uint32_t slot, void* base) {
+    out_list[out_count] = slot;
+    out_base[out_count++] = static_cast<uint32_t*>(base);
+  };
+  for (uint32_t k = 0; k < vc; ++k) add_out(k, out_soa + size_t(k) * cap);
+  for (uint32_t k = 0; k < 4; ++k) add_out(abi::kSlotPosition + k, pos_soa + size_t(k) * cap);
+  for (uint32_t k = 0; clipd && k < kMaxClipDistances; ++k) add_out(abi::kSlotClipDistance + k, clip_soa + size_t(k) * cap);
+  for (uint32_t k = 0; culld && k < kMaxClipDistances; ++k) add_out(abi::kSlotCullDistance + k, cull_soa + size_t(k) * cap);
+  if (psized) add_out(abi::kSlotPointSize, psize_soa);
+  if (layered) add_out(abi::kSlotLayer, layer_soa);
+  if (viewported) add_out(abi::kSlotViewportIndex, viewport_soa);
+  const abi::FusedVertex* fused = ctx.fused_vertex_possible ? fused_vertex(ctx) : nullptr;
+  if (fused) {
+    // Attributes straight into the shader's input rows, the rest zero.
+    uint32_t* rows = scratch.alloc_array<uint32_t>(size_t(in_comp) * abi::kMaxSimdWidth);
+    std::memset(rows, 0, size_t(in_comp) * abi::kMaxSimdWidth * 4);
+    for (uint32_t k = 0; k < in_comp; ++k) group_in[k] = rows + size_t(k) * abi::kMaxSimdWidth;
+    const VertexGroups vg{vid, vcount, cap, W, group_in, rows, group_out, out_list, out_base, out_count};
+    if (int r = run_vertices_fused(*fused, ctx, c, instance, vg); r != 0) {
+      int expected = 0;
+      pass.status.compare_exchange_strong(expected, r);
+    }
+    w.stats.vertices_fused += vcount;
+  } else {
+    uint32_t* in_soa = scratch.alloc_array<uint32_t>(size_t(in_comp) * cap);
+    uint32_t* iid = scratch.alloc_array<uint32_t>(cap);
+    for (uint32_t i = 0; i < cap; ++i) iid[i] = c.first_instance + instance;
+    uint32_t* in_ptr[kMaxVaryingComponents];
+    for (uint32_t k = 0; k < in_comp; ++k) in_ptr[k] = in_soa + size_t(k) * cap;
+    std::memset(in_soa, 0, size_t(in_comp) * cap * 4);
+    fetch_vertices(s, c, vid, instance, vcount, in_ptr, in_comp);
+    for (uint32_t g = 0; g < cap; g += W) {
+      for (uint32_t k = 0; k < in_comp; ++k) group_in[k] = in_ptr[k] + g;
+      for (uint32_t j = 0; j < out_count; ++j) group_out[out_list[j]] = out_base[j] + g;
+      abi::SimdGroup grp;
+      grp.lane_count = W;
+      uint32_t live = std::min(W, vcount - std::min(vcount, g));
+      grp.exec_mask = live >= 32 ? 0xffffffffu : (1u << live) - 1;
+      grp.vertex_index = vid + g;
+      grp.instance_index = iid + g;
+      grp.base_vertex = indexed ? uint32_t(c.vertex_offset) : c.first;
+      grp.base_instance = c.first_instance;
+      grp.draw_index = c.draw_index;
+      grp.view_index = s.view_index;
+      grp.inputs = group_in;
+      grp.outputs = group_out;
+      if (s.vertex.run_simd_group) {
+        int r = s.vertex.run_simd_group(s.vertex.stage, s.resources, &grp);
+        if (r != 0) {
+          int expected = 0;
+          pass.status.compare_exchange_strong(expected, r);
+        }
       }
     }
   }

@@ -36,6 +36,7 @@ void RenderStats::add(const RenderStats& o) {
   quads_fused += o.quads_fused;
   blocks_depth_rejected += o.blocks_depth_rejected;
   vertices_shaded += o.vertices_shaded;
+  vertices_fused += o.vertices_fused;
   tile_loads += o.tile_loads;
   tile_stores += o.tile_stores;
   prims_overwritten += o.prims_overwritten;
@@ -203,6 +204,7 @@ void Renderer::Impl::setup_context(DrawContext& c, const DrawState& s) {
   c.depth_float = pass.depth_fmt == fmt::D32_SFLOAT;
   c.depth_r = pass.depth_fmt == fmt::D16_UNORM ? 1.0f / 65536.0f : 1.0f / 16777216.0f;
   c.fused_possible = fused_fragment_state(c, pass.color_targets, pass.depth_fmt, has_stencil);
+  c.fused_vertex_possible = fused_vertex_state(c);
 }
 
 void Renderer::draw(const DrawState& state, const DrawCall& call) {

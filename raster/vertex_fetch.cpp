@@ -13,7 +13,6 @@
 #include "raster/draw_internal.h"
 
 namespace mosaic::raster::detail {
-namespace {
 
 // Components read as words: the count n when the format is n 32-bit
 // non-packed components R, G, B, A at byte offsets 0, 4, 8, 12 that decode
@@ -27,8 +26,6 @@ uint32_t word_components(const FormatInfo& f) {
   }
   return f.component_count;
 }
-
-}  // namespace
 
 void fetch_vertices(const DrawState& s, const DrawCall& c, const uint32_t* vertex_ids, uint32_t instance,
                     uint32_t count, uint32_t* const* inputs, uint32_t input_components) {

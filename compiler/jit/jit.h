@@ -49,6 +49,12 @@ Status compile(const ir::Program& p, uint32_t simd_width, std::shared_ptr<const 
 Status compile_fused_fragment(std::shared_ptr<const Code> shader, const ir::Program& p, uint64_t max_steps,
                               const abi::FusedFragmentState& state, std::shared_ptr<const abi::FusedFragment>& out);
 
+// A fused vertex routine (shader_abi.h) around `shader`, the code of the
+// vertex program `p` at state.simd_width; kUnsupported for a state it does
+// not take. The routine keeps the code alive; `p` must outlive it.
+Status compile_fused_vertex(std::shared_ptr<const Code> shader, const ir::Program& p, uint64_t max_steps,
+                            const abi::FusedVertexState& state, std::shared_ptr<const abi::FusedVertex>& out);
+
 // Whether the JIT is the backend: MOSAIC_BACKEND=interp|jit (default jit).
 bool enabled();
 

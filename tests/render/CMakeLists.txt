@@ -22,3 +22,5 @@ mosaic_add_test(NAME render_line_test SOURCES line_test.cpp LIBS mosaic_scenes m
 add_dependencies(render_line_test mosaic_icd)
 mosaic_add_test(NAME render_fused_test SOURCES fused_test.cpp LIBS mosaic_scenes)
 add_dependencies(render_fused_test mosaic_icd)
+mosaic_add_test(NAME render_fused_vertex_test SOURCES fused_vertex_test.cpp LIBS mosaic_scenes)
+add_dependencies(render_fused_vertex_test mosaic_icd)
