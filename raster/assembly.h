@@ -135,6 +135,13 @@ inline AssembledPrim main_primitive(const AssembledPrim& a, uint32_t* slots) {
 template <class Emit>
 void assemble(Topology topo, bool last_provoking, const DrawCall& c, bool restart, uint32_t seg, uint32_t p0,
               uint32_t p1, Emit&& emit) {
+  if (topo == Topology::TriangleList && !restart) {
+    // The common case without the per-position tests: the positions k with
+    // (k - seg) % 3 == 2, each completing {k - 2, k - 1, k}.
+    const uint8_t provoking = uint8_t(last_provoking ? 2 : 0);
+    for (uint32_t k = p0 + (2 + 3 - (p0 - seg) % 3) % 3; k < p1; k += 3) emit(AssembledPrim{{k - 2, k - 1, k}, 3, provoking});
+    return;
+  }
   uint32_t rv = restart_value(c.index_size);
   auto in_segment = [&](uint32_t k) { return k < c.count && !(restart && read_index(c, k) == rv); };
   for (uint32_t k = p0; k < p1; ++k) {

@@ -164,11 +164,14 @@ ScreenVertex project(const Viewport& vp, const Vert& v) { return project(vp, v.p
 // inside the guard band: choose_planes would then choose no plane, so the
 // primitive needs neither clipping nor its vertices' copies (most triangles
 // of a scene take this path).
-bool inside_view_volume(const DrawContext& ctx, const Viewport& vp, const double (*p)[4], int n) {
+bool viewport_within_guard_band(const Viewport& vp) {
   const double g = double(1 << (kGuardBits - 1));
-  if (!(std::fabs(double(vp.x)) + std::fabs(double(vp.width)) <= g &&
-        std::fabs(double(vp.y)) + std::fabs(double(vp.height)) <= g))
-    return false;
+  return std::fabs(double(vp.x)) + std::fabs(double(vp.width)) <= g &&
+         std::fabs(double(vp.y)) + std::fabs(double(vp.height)) <= g;
+}
+
+// The vertices' part of inside_view_volume.
+bool vertices_inside(const DrawContext& ctx, const double (*p)[4], int n) {
   const bool clip_z = ctx.state.depth_clip;
   for (int i = 0; i < n; ++i) {
     const double* q = p[i];
@@ -176,6 +179,10 @@ bool inside_view_volume(const DrawContext& ctx, const Viewport& vp, const double
     if (clip_z && !(q[2] >= 0 && q[2] <= q[3])) return false;
   }
   return true;
+}
+
+bool inside_view_volume(const DrawContext& ctx, const Viewport& vp, const double (*p)[4], int n) {
+  return viewport_within_guard_band(vp) && vertices_inside(ctx, p, n);
 }
 
 bool finite4(const float* p) {
@@ -232,11 +239,12 @@ bool point_inside(const DrawContext& ctx, const float* pos, const float* clip) {
 
 void project_vertices(const DrawContext& ctx, const Viewport& vp, const float* pos, const uint32_t* var, uint32_t vc,
                       uint32_t count, ProjectedVertex* out) {
+  const bool band = viewport_within_guard_band(vp);  // inside_view_volume's test of the viewport, once
   for (uint32_t i = 0; i < count; ++i) {
     const float* q = pos + size_t(i) * 4;
     const double p[1][4] = {{q[0], q[1], q[2], q[3]}};
     ProjectedVertex& o = out[i];
-    o.inside = finite4(q) && inside_view_volume(ctx, vp, p, 1);
+    o.inside = band && finite4(q) && vertices_inside(ctx, p, 1);
     if (!o.inside) continue;
     o.sv = project(vp, p[0], var + size_t(i) * vc);
     o.x = snap_coord(o.sv.x);
@@ -244,19 +252,26 @@ void project_vertices(const DrawContext& ctx, const Viewport& vp, const float* p
   }
 }
 
-void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink) {
+bool process_projected_triangle(const DrawContext& ctx, const ProjectedVertex* const pv[3], const uint32_t* flat,
+                                BinSink& sink) {
+  if (!(pv[0]->inside && pv[1]->inside && pv[2]->inside)) return false;
+  // What process_triangle does for such a triangle, from the per-vertex results.
   RenderStats& st = *sink.stats;
   st.primitives_in++;
+  if (sink.query) sink.query->clip_primitives++;
+  const ScreenVertex* sv[3] = {&pv[0]->sv, &pv[1]->sv, &pv[2]->sv};
+  const int32_t x[3] = {pv[0]->x, pv[1]->x, pv[2]->x}, y[3] = {pv[0]->y, pv[1]->y, pv[2]->y};
+  if (!setup_snapped_triangle(ctx, sv, x, y, flat, -1, true, true, sink)) st.primitives_culled++;
+  return true;
+}
+
+void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink) {
   const ProjectedVertex* const* pv = in.projected;
-  if (pv[0] && pv[0]->inside && pv[1]->inside && pv[2]->inside && ctx.state.polygon_mode == PolygonMode::Fill &&
-      !in.clip[0]) {
-    // What the path below does for such a triangle, from the per-vertex results.
-    if (sink.query) sink.query->clip_primitives++;
-    const ScreenVertex* sv[3] = {&pv[0]->sv, &pv[1]->sv, &pv[2]->sv};
-    const int32_t x[3] = {pv[0]->x, pv[1]->x, pv[2]->x}, y[3] = {pv[0]->y, pv[1]->y, pv[2]->y};
-    if (!setup_snapped_triangle(ctx, sv, x, y, in.var[in.provoking], -1, true, true, sink)) st.primitives_culled++;
+  if (pv[0] && ctx.state.polygon_mode == PolygonMode::Fill && !in.clip[0] &&
+      process_projected_triangle(ctx, pv, in.var[in.provoking], sink))
     return;
-  }
+  RenderStats& st = *sink.stats;
+  st.primitives_in++;
   uint32_t vc = ctx.varying_count;
   for (int i = 0; i < 3; ++i)
     if (!finite4(in.pos[i])) { st.primitives_culled++; return; }

@@ -276,6 +276,11 @@ constexpr uint32_t kMaxClipDistances = 8;
 // for viewport `vp`; the result is what process_triangle computes for them.
 void project_vertices(const DrawContext& ctx, const Viewport& vp, const float* pos, const uint32_t* var, uint32_t vc,
                       uint32_t count, ProjectedVertex* out);
+// process_triangle of a fill-mode triangle without clip distances whose
+// vertices project_vertices found inside (pv, in the primitive's viewport;
+// flat: the provoking vertex's varyings); false, doing nothing, when one is not.
+bool process_projected_triangle(const DrawContext& ctx, const ProjectedVertex* const pv[3], const uint32_t* flat,
+                                BinSink& sink);
 // Clip, cull, project and set up (and bin) one primitive (clip.cpp).
 void process_triangle(const DrawContext& ctx, const PrimInput& in, BinSink& sink);
 void process_line(const DrawContext& ctx, const float* const pos[2], const uint32_t* const var[2],

@@ -284,6 +284,10 @@ void run_front_end_task(PassState& pass, const DrawJob& job, uint32_t task, unsi
       continue;
     }
     if (ap.count == 3) {
+      if (projected) {  // most triangles: straight to setup, without a PrimInput
+        const ProjectedVertex* pv[3] = {projected + sl[0], projected + sl[1], projected + sl[2]};
+        if (process_projected_triangle(ctx, pv, var + size_t(sl[ap.provoking]) * vc, sink)) continue;
+      }
       PrimInput in;
       for (int i = 0; i < 3; ++i) {
         in.pos[i] = pos + sl[i] * 4;

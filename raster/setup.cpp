@@ -88,6 +88,18 @@ bool pair_covers(const TrianglePrim& p, const TrianglePrim& t, const SampleRect&
 
 constexpr int kNext[3] = {1, 2, 0};
 
+// The pixels (inclusive bounds px0, py0, px1, py1) with a sample position in
+// the sub-pixel bounding box `box`, within the viewport's clip rectangle;
+// false when there are none.
+bool pixel_bounds(const DrawContext& ctx, const ViewportContext& vpc, const int64_t box[4], int64_t px[4]) {
+  const int32_t omin = ctx.samples == 1 ? 128 : 32, omax = ctx.samples == 1 ? 128 : 224;
+  px[0] = std::max<int64_t>(ceil_div256(box[0] - omax), vpc.clip_x0);
+  px[1] = std::max<int64_t>(ceil_div256(box[1] - omax), vpc.clip_y0);
+  px[2] = std::min<int64_t>(floor_div256(box[2] - omin), vpc.clip_x1 - 1);
+  px[3] = std::min<int64_t>(floor_div256(box[3] - omin), vpc.clip_y1 - 1);
+  return px[0] <= px[2] && px[1] <= px[3];
+}
+
 // Whether edge functions E_i = a*x + b*y + c hold a sample of the pixels
 // [px0, px1] x [py0, py1] (inside, or on an edge that owns it).
 bool covers_a_sample(const int32_t a[3], const int32_t b[3], const int64_t c[3], uint8_t owns, int64_t px0,
@@ -144,6 +156,13 @@ bool setup_triangle(const DrawContext& ctx, const ScreenVertex vin[3], const uin
 bool setup_snapped_triangle(const DrawContext& ctx, const ScreenVertex* const vin[3], const int32_t X[3],
                             const int32_t Y[3], const uint32_t* flat_var, int facing, bool cull_faces, bool polygon,
                             BinSink& sink, const float* point) {
+  // The bounding box does not depend on the vertex order: a triangle between
+  // pixel samples (half of a dense mesh's) is dropped before anything else,
+  // as setup_prim would drop it.
+  const int64_t box[4] = {std::min({X[0], X[1], X[2]}), std::min({Y[0], Y[1], Y[2]}), std::max({X[0], X[1], X[2]}),
+                          std::max({Y[0], Y[1], Y[2]})};
+  int64_t px[4];
+  if (!pixel_bounds(ctx, ctx.viewports[sink.viewport], box, px)) return false;
   int64_t d = (int64_t(X[1]) - X[0]) * (int64_t(Y[2]) - Y[0]) - (int64_t(Y[1]) - Y[0]) * (int64_t(X[2]) - X[0]);
   if (d == 0) return false;
   // Vulkan: a = -1/2 sum(x_i y_i+1 - x_i+1 y_i) > 0 is counter-clockwise; d = -2a here.
@@ -162,8 +181,6 @@ bool setup_snapped_triangle(const DrawContext& ctx, const ScreenVertex* const vi
   }
   int32_t x[3] = {X[o[0]], X[o[1]], X[o[2]]}, y[3] = {Y[o[0]], Y[o[1]], Y[o[2]]};
   const ScreenVertex* v[3] = {vin[o[0]], vin[o[1]], vin[o[2]]};
-  const int64_t box[4] = {std::min({x[0], x[1], x[2]}), std::min({y[0], y[1], y[2]}), std::max({x[0], x[1], x[2]}),
-                          std::max({y[0], y[1], y[2]})};
   return setup_prim(ctx, x, y, d, v, flat_var, front, polygon, sink, point, box, nullptr);
 }
 
@@ -173,12 +190,10 @@ bool setup_prim(const DrawContext& ctx, const int32_t x[3], const int32_t y[3], 
   // Pixel bounds: pixels with a sample position inside the bounding box,
   // within the primitive's viewport and scissor.
   const ViewportContext& vpc = ctx.viewports[sink.viewport];
-  int32_t omin = ctx.samples == 1 ? 128 : 32, omax = ctx.samples == 1 ? 128 : 224;
-  int64_t px0 = std::max<int64_t>(ceil_div256(box[0] - omax), vpc.clip_x0);
-  int64_t px1 = std::min<int64_t>(floor_div256(box[2] - omin), vpc.clip_x1 - 1);
-  int64_t py0 = std::max<int64_t>(ceil_div256(box[1] - omax), vpc.clip_y0);
-  int64_t py1 = std::min<int64_t>(floor_div256(box[3] - omin), vpc.clip_y1 - 1);
-  if (px0 > px1 || py0 > py1) return false;
+  const int32_t omin = ctx.samples == 1 ? 128 : 32, omax = ctx.samples == 1 ? 128 : 224;
+  int64_t px[4];
+  if (!pixel_bounds(ctx, vpc, box, px)) return false;
+  const int64_t px0 = px[0], py0 = px[1], px1 = px[2], py1 = px[3];
 
   int32_t edge_a[3], edge_b[3];
   int64_t edge_c[3];
@@ -314,9 +329,16 @@ bool setup_prim(const DrawContext& ctx, const int32_t x[3], const int32_t y[3], 
         if (vpc.clip_x0 <= rx0 && vpc.clip_y0 <= ry0 && vpc.clip_x1 > rx1 && vpc.clip_y1 > ry1) {
           const SampleRect r{int64_t(rx0) * kSubPixel + omin, int64_t(ry0) * kSubPixel + omin,
                              int64_t(rx1) * kSubPixel + omax, int64_t(ry1) * kSubPixel + omax};
+          // Pixel bounds first (a box holding r's samples holds its pixels
+          // within the clip rectangle): small triangles fail there cheaply.
+          auto spans = [&](int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
+            return x0 <= rx0 && y0 <= ry0 && x1 >= rx1 && y1 >= ry1;
+          };
           const auto* prev = static_cast<const TrianglePrim*>(sink.last_prim(tile));
-          if (covers(*t, r)) flags |= kCoversTile;
+          if (spans(t->min_px, t->min_py, t->max_px, t->max_py) && covers(*t, r)) flags |= kCoversTile;
           else if (prev && prev->kind == PrimKind::Triangle && prev->ctx == &ctx && !prev->line && prev->viewport == t->viewport &&
+                   spans(std::min(prev->min_px, t->min_px), std::min(prev->min_py, t->min_py), std::max(prev->max_px, t->max_px),
+                         std::max(prev->max_py, t->max_py)) &&
                    pair_covers(*prev, *t, r))
             flags |= kCoversTileWithPrevious;
         }
