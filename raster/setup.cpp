@@ -91,7 +91,7 @@ constexpr int kNext[3] = {1, 2, 0};
 // The pixels (inclusive bounds px0, py0, px1, py1) with a sample position in
 // the sub-pixel bounding box `box`, within the viewport's clip rectangle;
 // false when there are none.
-bool pixel_bounds(const DrawContext& ctx, const ViewportContext& vpc, const int64_t box[4], int64_t px[4]) {
+[[gnu::always_inline]] inline bool pixel_bounds(const DrawContext& ctx, const ViewportContext& vpc, const int64_t box[4], int64_t px[4]) {
   const int32_t omin = ctx.samples == 1 ? 128 : 32, omax = ctx.samples == 1 ? 128 : 224;
   px[0] = std::max<int64_t>(ceil_div256(box[0] - omax), vpc.clip_x0);
   px[1] = std::max<int64_t>(ceil_div256(box[1] - omax), vpc.clip_y0);
@@ -99,6 +99,10 @@ bool pixel_bounds(const DrawContext& ctx, const ViewportContext& vpc, const int6
   px[3] = std::min<int64_t>(floor_div256(box[3] - omin), vpc.clip_y1 - 1);
   return px[0] <= px[2] && px[1] <= px[3];
 }
+
+bool setup_prim_within(const DrawContext& ctx, const int32_t x[3], const int32_t y[3], int64_t d,
+                       const ScreenVertex* const v[3], const uint32_t* flat_var, bool front, bool polygon, BinSink& sink,
+                       const float* point, const int64_t px[4], const LineCoverage* line);
 
 // Whether edge functions E_i = a*x + b*y + c hold a sample of the pixels
 // [px0, px1] x [py0, py1] (inside, or on an edge that owns it).
@@ -181,7 +185,7 @@ bool setup_snapped_triangle(const DrawContext& ctx, const ScreenVertex* const vi
   }
   int32_t x[3] = {X[o[0]], X[o[1]], X[o[2]]}, y[3] = {Y[o[0]], Y[o[1]], Y[o[2]]};
   const ScreenVertex* v[3] = {vin[o[0]], vin[o[1]], vin[o[2]]};
-  return setup_prim(ctx, x, y, d, v, flat_var, front, polygon, sink, point, box, nullptr);
+  return setup_prim_within(ctx, x, y, d, v, flat_var, front, polygon, sink, point, px, nullptr);
 }
 
 bool setup_prim(const DrawContext& ctx, const int32_t x[3], const int32_t y[3], int64_t d, const ScreenVertex* const v[3],
@@ -189,10 +193,18 @@ bool setup_prim(const DrawContext& ctx, const int32_t x[3], const int32_t y[3], 
                 const int64_t box[4], const LineCoverage* line) {
   // Pixel bounds: pixels with a sample position inside the bounding box,
   // within the primitive's viewport and scissor.
+  int64_t px[4];
+  if (!pixel_bounds(ctx, ctx.viewports[sink.viewport], box, px)) return false;
+  return setup_prim_within(ctx, x, y, d, v, flat_var, front, polygon, sink, point, px, line);
+}
+
+namespace {
+// setup_prim of a primitive whose pixel bounds `px` (non-empty) are known.
+bool setup_prim_within(const DrawContext& ctx, const int32_t x[3], const int32_t y[3], int64_t d,
+                       const ScreenVertex* const v[3], const uint32_t* flat_var, bool front, bool polygon, BinSink& sink,
+                       const float* point, const int64_t px[4], const LineCoverage* line) {
   const ViewportContext& vpc = ctx.viewports[sink.viewport];
   const int32_t omin = ctx.samples == 1 ? 128 : 32, omax = ctx.samples == 1 ? 128 : 224;
-  int64_t px[4];
-  if (!pixel_bounds(ctx, vpc, box, px)) return false;
   const int64_t px0 = px[0], py0 = px[1], px1 = px[2], py1 = px[3];
 
   int32_t edge_a[3], edge_b[3];
@@ -348,5 +360,6 @@ bool setup_prim(const DrawContext& ctx, const int32_t x[3], const int32_t y[3], 
   }
   return true;
 }
+}  // namespace
 
 }  // namespace mosaic::raster::detail
