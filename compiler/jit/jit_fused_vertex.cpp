@@ -1,7 +1,7 @@
 // Fused vertex routines (shader_abi.h): one small LLVM function per vertex
 // input state that, for a SIMD group of vertex ids, fetches every attribute
-// straight into the shader's input rows (vector address arithmetic and masked
-// gathers, the format known when the routine is built) and calls the vertex
+// straight into the shader's input rows (vector address arithmetic, one load
+// of each lane's element, the format known when the routine is built) and calls the vertex
 // shader's group function. The fetch is raster/vertex_fetch.cpp's, value for
 // value: word formats copy their words, 8-bit UNORM divides by 255 as the
 // format table does, and an element past its buffer reads the fill words
@@ -77,17 +77,31 @@ bool VertexGen::build(const std::string& name) {
     llvm::Value* off = b.CreateAdd(b.CreateMul(vid64, llvm::ConstantInt::get(vi64, at_.stride)),
                                    llvm::ConstantInt::get(vi64, uint64_t(at_.offset)));
     llvm::Value* in = b.CreateICmpULE(b.CreateAdd(off, llvm::ConstantInt::get(vi64, bytes)), b.CreateVectorSplat(W, size));
-    llvm::Value* base = b.CreateGEP(b.getInt8Ty(), b.CreateVectorSplat(W, buf), {off});
-    auto gather = [&](uint32_t byte, uint32_t fill) {
-      llvm::Value* p = byte ? b.CreateGEP(b.getInt8Ty(), base, {b.getInt64(byte)}) : base;
-      return b.CreateMaskedGather(vi32, p, llvm::Align(1), in, splat_i(fill));
+    // Each lane loads its whole element, from the buffer where it is in range
+    // and else from the fill words (a constant of the module): no masked
+    // gathers (which x86 targets without fast gathers split per lane), and
+    // the element's words are transposed into the input rows.
+    const uint32_t n = at_.fetch == abi::FusedFetch::kWords ? at_.words : 1;
+    llvm::Constant* fill_words = llvm::ConstantDataArray::get(ctx, llvm::ArrayRef<uint32_t>(at_.fill, 4));
+    auto* fill = new llvm::GlobalVariable(mod, fill_words->getType(), true, llvm::GlobalValue::PrivateLinkage, fill_words,
+                                          "fill");
+    llvm::Value* src = b.CreateSelect(in, b.CreateGEP(b.getInt8Ty(), b.CreateVectorSplat(W, buf), {off}),
+                                      b.CreateVectorSplat(W, fill));
+    llvm::Type* elem_t = n == 1 ? i32 : static_cast<llvm::Type*>(llvm::FixedVectorType::get(i32, n));
+    std::vector<llvm::Value*> elems(W);
+    for (uint32_t l = 0; l < W; ++l) elems[l] = b.CreateAlignedLoad(elem_t, b.CreateExtractElement(src, uint64_t(l)), llvm::Align(1));
+    auto row_of = [&](uint32_t k) {
+      llvm::Value* r = llvm::PoisonValue::get(vi32);
+      for (uint32_t l = 0; l < W; ++l)
+        r = b.CreateInsertElement(r, n == 1 ? elems[l] : b.CreateExtractElement(elems[l], uint64_t(k)), uint64_t(l));
+      return r;
     };
     if (at_.fetch == abi::FusedFetch::kWords) {
-      for (uint32_t k = 0; k < 4; ++k) store_row(rows, at_.slot + k, k < at_.words ? gather(4 * k, at_.fill[k]) : splat_i(at_.fill[k]));
+      for (uint32_t k = 0; k < 4; ++k) store_row(rows, at_.slot + k, k < n ? row_of(k) : splat_i(at_.fill[k]));
       continue;
     }
     // 8-bit UNORM: float(byte) / 255.0f (the format table's, exactly).
-    llvm::Value* word = gather(0, 0);
+    llvm::Value* word = row_of(0);
     const bool bgra = at_.fetch == abi::FusedFetch::kBGRA8Unorm;
     for (uint32_t k = 0; k < 4; ++k) {
       const uint32_t byte = bgra && k != 1 && k != 3 ? 2 - k : k;
