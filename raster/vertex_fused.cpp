@@ -19,7 +19,6 @@ bool fused_vertex_state(DrawContext& c) {
   const DrawState& s = c.state;
   if (!s.vertex.fused_vertex || !s.vertex.run_simd_group) return false;
   if (const char* e = std::getenv("MOSAIC_FUSED"); e && e[0] == '0') return false;
-  if (std::getenv("MOSAIC_TMP_NO_FUSED_VERTEX")) return false;  // TEMPORARY: measurement only
   abi::FusedVertexState& st = c.fused_vertex_state;
   st = abi::FusedVertexState{};
   st.simd_width = std::clamp<uint32_t>(s.vertex.simd_width, 1, abi::kMaxSimdWidth);
