@@ -33,3 +33,6 @@ mosaic_add_test(NAME raster_small_triangle_tests
 add_executable(raster_bench raster_bench.cpp)
 target_link_libraries(raster_bench PRIVATE mosaic_raster Threads::Threads)
 target_include_directories(raster_bench PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+mosaic_add_test(NAME raster_vertex_fused_tests
+  SOURCES vertex_fused_state_test.cpp
+  LIBS mosaic_raster)
