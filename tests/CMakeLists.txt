@@ -16,6 +16,9 @@ function(mosaic_add_test)
   gtest_discover_tests(${T_NAME}
     # One variable only: gtest_discover_tests does not carry a list of them.
     PROPERTIES ENVIRONMENT "VK_ICD_FILENAMES=${MOSAIC_ICD_JSON}"
+               # Without the on-disk shader cache every compile is one (tests count them) and no
+               # test reads what an earlier run left; compiler_disk_cache_test turns it on itself.
+               ENVIRONMENT_MODIFICATION "MOSAIC_SHADER_CACHE_DISABLE=set:1"
                LABELS "${T_LABELS}"
     DISCOVERY_TIMEOUT 60)
 endfunction()

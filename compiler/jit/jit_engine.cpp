@@ -4,7 +4,8 @@
 // the SIMD width (identical pipelines share code; it is freed with the last user).
 // Each program is compiled to a relocatable object file, which is linked into
 // the process and kept with the code, so that pipeline caches can store it and
-// link it again later, in this process or another, without compiling.
+// link it again later, in this process or another, without compiling; the
+// on-disk cache (jit_disk_cache.h) keeps them across runs too.
 #include <llvm/Config/llvm-config.h>
 #include <llvm/ExecutionEngine/Orc/JITTargetMachineBuilder.h>
 #include <llvm/ExecutionEngine/Orc/LLJIT.h>
@@ -36,6 +37,7 @@
 
 #include "compiler/jit/jit.h"
 #include "compiler/jit/jit_codegen.h"
+#include "compiler/jit/jit_disk_cache.h"
 #include "compiler/jit/jit_frame.h"
 
 namespace mosaic::jit {
@@ -54,6 +56,15 @@ struct Engine {
   std::string key_prefix;   // the host CPU, its features, LLVM and this build: code_key()'s start
   std::map<std::string, std::weak_ptr<const Code>> cache;
 };
+
+// MOSAIC_JIT_OPT=2: LLVM's -O2 pipeline instead of the lean one (optimize()).
+bool full_pipeline() {
+  static const bool full = [] {
+    const char* o = std::getenv("MOSAIC_JIT_OPT");
+    return o && o[0] == '2';
+  }();
+  return full;
+}
 
 Engine* create_engine() {
   auto* e = new Engine();
@@ -96,7 +107,10 @@ Engine* create_engine() {
   e->lljit = std::move(*lljit);
   std::random_device rd;
   e->name_prefix = "mosaic_" + std::to_string((uint64_t(rd()) << 32) | rd()) + "_";
-  e->key_prefix = e->cpu + '|' + e->features + "|LLVM " LLVM_VERSION_STRING "|" __DATE__ " " __TIME__ "|";
+  // The build ID changes with any code of this binary (code generation is in
+  // other files than this one); the date only where a binary has no ID.
+  e->key_prefix = e->cpu + '|' + e->features + "|LLVM " LLVM_VERSION_STRING "|" __DATE__ " " __TIME__ "|" +
+                  build_id() + (full_pipeline() ? "|O2|" : "|");
   return e;
 }
 
@@ -188,11 +202,7 @@ void optimize(Engine& e, llvm::Module& m, bool coroutine) {
   pb.registerFunctionAnalyses(fam);
   pb.registerLoopAnalyses(lam);
   pb.crossRegisterProxies(lam, fam, cgam, mam);
-  static const bool full = [] {
-    const char* o = std::getenv("MOSAIC_JIT_OPT");
-    return o && o[0] == '2';
-  }();
-  if (full) {
+  if (full_pipeline()) {
     llvm::ModulePassManager mpm = pb.buildPerModuleDefaultPipeline(llvm::OptimizationLevel::O2);
     mpm.run(m, mam);
     return;
@@ -248,9 +258,9 @@ void stats_line(const char* fmt, ...) {
 
 // Links `object` and finds `name` (a program's function) in it; false (with
 // nothing left linked) when it does not link.
-bool link_object(Engine& e, JitCode& code, const std::string& object, std::string& error) {
+bool link_object(Engine& e, JitCode& code, llvm::StringRef object, std::string& error) {
   code.tracker = e.lljit->getMainJITDylib().createResourceTracker();
-  auto buffer = llvm::MemoryBuffer::getMemBufferCopy(llvm::StringRef(object.data(), object.size()), "mosaic-stage");
+  auto buffer = llvm::MemoryBuffer::getMemBufferCopy(object, "mosaic-stage");
   llvm::Error err = e.lljit->addObjectFile(code.tracker, std::move(buffer));
   llvm::Expected<llvm::orc::ExecutorAddr> sym = err ? llvm::Expected<llvm::orc::ExecutorAddr>(std::move(err))
                                                     : e.lljit->lookup(code.name);
@@ -263,6 +273,33 @@ bool link_object(Engine& e, JitCode& code, const std::string& object, std::strin
   }
   code.fn = sym->toPtr<GroupFn>();
   return true;
+}
+
+// Links a stored object (Code::object's layout: the object file, its
+// function's name, one byte of the name's length).
+bool link_stored(Engine& e, JitCode& code, const std::string& stored, std::string& error) {
+  error = "truncated";
+  if (stored.size() < 2) return false;
+  const size_t name_size = uint8_t(stored.back());
+  if (name_size + 1 >= stored.size()) return false;
+  const size_t object_size = stored.size() - 1 - name_size;
+  code.name = stored.substr(object_size, name_size);
+  return link_object(e, code, llvm::StringRef(stored.data(), object_size), error);
+}
+
+// Code::object's layout of an object file whose function is `name`.
+std::string stored_form(std::string obj, const std::string& name) {
+  obj += name;
+  obj += char(uint8_t(name.size()));
+  return obj;
+}
+
+// Makes `code` the cache's entry for `key`, forgetting entries whose code is
+// gone (so that the map does not grow forever).
+void remember(Engine& e, const std::string& key, const std::shared_ptr<const Code>& code) {
+  std::lock_guard<std::mutex> lock(e.mu);
+  e.cache[key] = code;
+  for (auto it = e.cache.begin(); it != e.cache.end();) it = it->second.expired() ? e.cache.erase(it) : std::next(it);
 }
 
 // An empty module with the host's data layout and triple.
@@ -335,23 +372,31 @@ Status compile(const Program& p, uint32_t simd_width, std::shared_ptr<const Code
   for (const Inst& in : p.insts)
     if (in.op == Op::kBuiltin && in.imm < 32) code->builtins_used |= 1u << in.imm;
   code->uses_private = p.private_bytes > 0;
-  // A pipeline cache's object: its function's name is stored after the object bytes.
-  if (object && object->size() > 1) {
-    const size_t name_size = uint8_t(object->back());
-    std::string error = "truncated";
-    if (name_size + 1 < object->size()) {
-      code->name = object->substr(object->size() - 1 - name_size, name_size);
-      if (link_object(e, *code, object->substr(0, object->size() - 1 - name_size), error)) {
-        code->object = std::move(object);
-        stats_line("mosaic jit: %s W=%u linked from a pipeline cache (%zu bytes) in %.2f ms\n", p.entry_name.c_str(),
-                   simd_width, code->object->size(), ms(t0, clock::now()));
-        std::lock_guard<std::mutex> lock(e.mu);
-        e.cache[key] = code;
-        out = code;
-        return Status::ok();
-      }
+  // A pipeline cache's object, else the disk cache's, links without compiling.
+  if (object) {
+    std::string error;
+    if (link_stored(e, *code, *object, error)) {
+      code->object = std::move(object);
+      stats_line("mosaic jit: %s W=%u linked from a pipeline cache (%zu bytes) in %.2f ms\n", p.entry_name.c_str(),
+                 simd_width, code->object->size(), ms(t0, clock::now()));
+      remember(e, key, code);
+      out = code;
+      return Status::ok();
     }
     stats_line("mosaic jit: %s W=%u: a pipeline cache's object does not link (%s); compiling\n", p.entry_name.c_str(),
+               simd_width, error.c_str());
+  }
+  if (std::string stored; disk_cache_load(key, stored)) {
+    std::string error;
+    if (link_stored(e, *code, stored, error)) {
+      code->object = std::make_shared<const std::string>(std::move(stored));
+      stats_line("mosaic jit: %s W=%u linked from the disk cache (%zu bytes) in %.2f ms\n", p.entry_name.c_str(),
+                 simd_width, code->object->size(), ms(t0, clock::now()));
+      remember(e, key, code);
+      out = code;
+      return Status::ok();
+    }
+    stats_line("mosaic jit: %s W=%u: the disk cache's object does not link (%s); compiling\n", p.entry_name.c_str(),
                simd_width, error.c_str());
   }
   auto ctx = std::make_unique<llvm::LLVMContext>();
@@ -369,17 +414,11 @@ Status compile(const Program& p, uint32_t simd_width, std::shared_ptr<const Code
   code->name = name;
   std::string error;
   if (!link_object(e, *code, obj, error)) return Status::error(StatusCode::kUnsupported, "JIT: " + error);
-  obj += name;
-  obj += char(uint8_t(name.size()));
-  code->object = std::make_shared<const std::string>(std::move(obj));
+  code->object = std::make_shared<const std::string>(stored_form(std::move(obj), name));
   stats_line("mosaic jit: %s W=%u %zu insts: IR %.2f ms, passes %.2f ms, machine code %.2f ms\n", p.entry_name.c_str(),
              simd_width, p.insts.size(), ms(t0, t1), ms(t1, t2), ms(t2, clock::now()));
-  {
-    std::lock_guard<std::mutex> lock(e.mu);
-    e.cache[key] = code;
-    // Forget entries whose code is gone, so the map does not grow forever.
-    for (auto it = e.cache.begin(); it != e.cache.end();) it = it->second.expired() ? e.cache.erase(it) : std::next(it);
-  }
+  disk_cache_store(key, *code->object);
+  remember(e, key, code);
   out = code;
   return Status::ok();
 }
@@ -398,8 +437,20 @@ Status compile_glue(const std::string& key, const std::function<bool(llvm::Modul
       if ((out = it->second.lock())) return Status::ok();
     name = e.name_prefix + std::to_string(e.next_id++);
   }
-  const auto t0 = std::chrono::steady_clock::now();
+  using clock = std::chrono::steady_clock;
+  auto ms = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+  const auto t0 = clock::now();
   auto code = std::make_shared<JitCode>();
+  if (std::string stored; disk_cache_load(full_key, stored)) {
+    std::string error;
+    if (link_stored(e, *code, stored, error)) {
+      stats_line("mosaic jit: glue %s linked from the disk cache in %.2f ms\n", code->name.c_str(), ms(t0, clock::now()));
+      remember(e, full_key, code);
+      out = code;
+      return Status::ok();
+    }
+    stats_line("mosaic jit: glue: the disk cache's object does not link (%s); compiling\n", error.c_str());
+  }
   auto ctx = std::make_unique<llvm::LLVMContext>();
   auto mod = new_module(e, *ctx, name);
   if (!build(*mod, name)) return Status::error(StatusCode::kUnsupported, "JIT: glue not built");
@@ -411,12 +462,9 @@ Status compile_glue(const std::string& key, const std::function<bool(llvm::Modul
   if (!emit_object(e, *mod, obj)) return Status::error(StatusCode::kUnsupported, "JIT: no object file");
   code->name = name;
   if (!link_object(e, *code, obj, error)) return Status::error(StatusCode::kUnsupported, "JIT: " + error);
-  stats_line("mosaic jit: glue %s in %.2f ms\n", name.c_str(),
-             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  {
-    std::lock_guard<std::mutex> lock(e.mu);
-    e.cache[full_key] = code;
-  }
+  stats_line("mosaic jit: glue %s in %.2f ms\n", name.c_str(), ms(t0, clock::now()));
+  if (name.size() <= 255) disk_cache_store(full_key, stored_form(std::move(obj), name));
+  remember(e, full_key, code);
   out = code;
   return Status::ok();
 }

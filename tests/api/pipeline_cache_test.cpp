@@ -153,6 +153,7 @@ class PipelineCacheData : public VkTest {
     stats_path_ = ::testing::TempDir() + "mosaic_jit_stats_" + std::to_string(::getpid()) + ".txt";
     std::remove(stats_path_.c_str());
     setenv("MOSAIC_JIT_STATS", stats_path_.c_str(), 1);
+    setenv("MOSAIC_SHADER_CACHE_DISABLE", "1", 1);  // the on-disk cache would turn compiles into links
     // A second device on the same physical device: another VkDevice, as another process would have.
     float prio = 1.0f;
     VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO, nullptr, 0, 0, 1, &prio};

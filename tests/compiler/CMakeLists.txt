@@ -88,4 +88,8 @@ if(MOSAIC_HAVE_JIT)
   mosaic_add_test(NAME compiler_barrier_test SOURCES barrier_test.cpp
     LIBS mosaic_compiler_harness mosaic_compiler LABELS compiler)
   add_dependencies(compiler_barrier_test mosaic_compiler_test_shaders)
+  # The on-disk cache of machine code: links from disk, damaged entries, the switches, eviction.
+  mosaic_add_test(NAME compiler_disk_cache_test SOURCES disk_cache_test.cpp
+    LIBS mosaic_compiler_harness mosaic_compiler LABELS compiler)
+  add_dependencies(compiler_disk_cache_test mosaic_compiler_test_shaders)
 endif()

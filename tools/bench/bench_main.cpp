@@ -2,8 +2,11 @@
 // lavapipe, each run in its own process chosen by VK_ICD_FILENAMES; per scene
 // the median frame time after a warm-up, the Mosaic/lavapipe ratio with its
 // spread, Mosaic's image error against lavapipe, both drivers' error against
-// an exact reference where there is one, and pipeline creation time. Then
-// Mosaic's thread scaling. Output: a table, and optionally CSV, JSON and PNG
+// an exact reference where there is one, pipeline creation time and the
+// first frame's time (shader compiles) cold and warm: per scene and driver a
+// cold child (one frame) starts with empty on-disk shader caches of its own,
+// which it fills, and the measured child after it finds its shaders there.
+// Then Mosaic's thread scaling. Output: a table, and optionally CSV, JSON and PNG
 // charts (time ratio against error; scaling).
 //
 //   mosaic-bench [--quick] [--frames N] [--backends a,b] [--threads 1,2,..]
@@ -17,6 +20,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -53,12 +57,13 @@ std::vector<std::string> split(const std::string& s) {
 
 // Runs this program as a child with `args`, the ICD `icd` and extra
 // environment variables; returns its result file's contents.
+// `frames` (0: o.frames) measured frames after the warm-up frame.
 ChildResult run_child(const Options& o, size_t scene, const std::string& icd,
-                      const std::vector<std::string>& extra_env) {
+                      const std::vector<std::string>& extra_env, uint32_t frames = 0) {
   static int counter = 0;
   const std::string out = "/tmp/mosaic-bench-" + std::to_string(getpid()) + "-" + std::to_string(counter++);
   std::vector<std::string> args = {"/proc/self/exe", "--child", std::to_string(scene), "--icd", icd,
-                                   "--frames", std::to_string(o.frames), "--out", out};
+                                   "--frames", std::to_string(frames ? frames : o.frames), "--out", out};
   if (o.quick) args.push_back("--quick");
   std::vector<std::string> env = {"VK_ICD_FILENAMES=" + icd};
   for (const std::string& e : extra_env) env.push_back(e);
@@ -109,9 +114,32 @@ Errors image_errors(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b
 
 std::string backend_label(const std::string& b) { return b.empty() ? "Mosaic" : "Mosaic (" + b + ")"; }
 
+// Both drivers' on-disk shader caches in a folder of this run's own.
+std::vector<std::string> cache_env(const std::string& dir) {
+  return {"MESA_SHADER_CACHE_DIR=" + dir, "MOSAIC_SHADER_CACHE_DIR=" + dir};
+}
+
+// The cold child (empty caches: every shader compiled, and stored), then the
+// measured child (warm: the shaders from those caches).
+struct Runs {
+  ChildResult cold, warm;
+};
+Runs run_cold_and_warm(const Options& o, size_t scene, bool compute, const std::string& icd,
+                       std::vector<std::string> env) {
+  static int counter = 0;
+  const std::string dir = "/tmp/mosaic-bench-cache-" + std::to_string(getpid()) + "-" + std::to_string(counter++);
+  for (const std::string& e : cache_env(dir)) env.push_back(e);
+  Runs r;
+  if (!compute) r.cold = run_child(o, scene, icd, env, 1);  // a compute kernel's first dispatch is not measured
+  r.warm = run_child(o, scene, icd, env);
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
+  return r;
+}
+
 struct Row {
   std::string scene, driver;
-  ChildResult r;
+  ChildResult r, cold;
   double ratio = NAN, ratio_spread = NAN;
   Errors vs_lavapipe, vs_reference;
   double compute_rel_err = NAN;  // compute: max |error| / max |reference|
@@ -150,20 +178,22 @@ int main(int argc, char** argv) {
   std::printf("mosaic-bench%s: %zu scenes, median of %u frames after a warm-up frame, each driver in its own process\n"
               "machine: %u hardware threads; Mosaic %s; lavapipe %s\n\n",
               o.quick ? " --quick" : "", scenes.size(), o.frames, cores, mosaic.c_str(), lavapipe.c_str());
-  std::printf("%-36s %-16s %9s %8s %13s %7s %7s %4s %6s %9s %8s %8s\n", "scene", "driver", "ms", "±%", "ratio M/L",
-              "RMSE", "PSNR", "max", "%diff", "ref RMSE", "pipe ms", "1st ms");
+  std::printf("%-36s %-16s %9s %8s %13s %7s %7s %4s %6s %9s %8s %8s %8s\n", "scene", "driver", "ms", "±%", "ratio M/L",
+              "RMSE", "PSNR", "max", "%diff", "ref RMSE", "pipe ms", "1st cold", "1st warm");
   std::vector<Row> rows;
   auto skipped = [&](size_t i) { return !o.only.empty() && scenes[i].name.find(o.only) == std::string::npos; };
   for (size_t i = 0; i < scenes.size(); ++i) {
     if (skipped(i)) continue;
     const BenchScene& s = scenes[i];
-    Row lvp{s.name, "lavapipe", run_child(o, i, lavapipe, {})};
+    Runs lvp_runs = run_cold_and_warm(o, i, s.is_compute, lavapipe, {});
+    Row lvp{s.name, "lavapipe", lvp_runs.warm, lvp_runs.cold};
     std::vector<uint8_t> reference = s.reference ? s.reference() : std::vector<uint8_t>{};
     std::vector<Row> group = {lvp};
     for (const std::string& b : o.backends) {
       std::vector<std::string> env;
       if (!b.empty()) env.push_back("MOSAIC_BACKEND=" + b);
-      group.push_back(Row{s.name, backend_label(b), run_child(o, i, mosaic, env)});
+      Runs runs = run_cold_and_warm(o, i, s.is_compute, mosaic, env);
+      group.push_back(Row{s.name, backend_label(b), runs.warm, runs.cold});
     }
     for (Row& r : group) {
       const bool is_lvp = &r == &group[0];
@@ -185,14 +215,15 @@ int main(int argc, char** argv) {
       if (std::isfinite(r.ratio)) std::snprintf(ratio, sizeof(ratio), "%.2f ±%.0f%%", r.ratio, r.ratio_spread * 100);
       if (r.vs_reference.valid) std::snprintf(ref, sizeof(ref), "%.4f", r.vs_reference.rmse);
       if (s.is_compute) std::snprintf(ref, sizeof(ref), "%.1e rel", r.compute_rel_err);
+      const double cold_pipe = r.cold.ok ? r.cold.pipeline_ms : NAN, cold_first = r.cold.ok ? r.cold.first_ms : NAN;
       if (r.vs_lavapipe.valid)
-        std::printf("%-36s %-16s %9.3f %7.0f%% %13s %7.4f %7.1f %4.0f %5.2f%% %9s %8.2f %8.1f\n", s.name.c_str(),
+        std::printf("%-36s %-16s %9.3f %7.0f%% %13s %7.4f %7.1f %4.0f %5.2f%% %9s %8.2f %8.1f %8.1f\n", s.name.c_str(),
                     r.driver.c_str(), r.r.median_ms, r.r.spread * 100, ratio, r.vs_lavapipe.rmse, r.vs_lavapipe.psnr,
-                    r.vs_lavapipe.max_abs, r.vs_lavapipe.differing, ref, r.r.pipeline_ms, r.r.first_ms);
+                    r.vs_lavapipe.max_abs, r.vs_lavapipe.differing, ref, cold_pipe, cold_first, r.r.first_ms);
       else
-        std::printf("%-36s %-16s %9.3f %7.0f%% %13s %7s %7s %4s %6s %9s %8.2f %8.1f\n", s.name.c_str(),
-                    r.driver.c_str(), r.r.median_ms, r.r.spread * 100, ratio, "", "", "", "", ref, r.r.pipeline_ms,
-                    r.r.first_ms);
+        std::printf("%-36s %-16s %9.3f %7.0f%% %13s %7s %7s %4s %6s %9s %8.2f %8.1f %8.1f\n", s.name.c_str(),
+                    r.driver.c_str(), r.r.median_ms, r.r.spread * 100, ratio, "", "", "", "", ref, cold_pipe,
+                    cold_first, r.r.first_ms);
     }
     for (Row& r : group) rows.push_back(r);
   }
@@ -200,8 +231,9 @@ int main(int argc, char** argv) {
               "ratio: Mosaic over lavapipe (< 1: Mosaic faster), ± combining both spreads. RMSE/PSNR/max/%%diff: "
               "Mosaic's image against lavapipe's (0..255).\nref RMSE: against the exact image computed by the tool "
               "(rasterization rules and interpolation in double precision); compute: max relative error.\n"
-              "pipe ms: vkCreateGraphicsPipelines; 1st ms: that plus the warm-up frame, where both drivers compile "
-              "their shaders' machine code.\n");
+              "pipe ms: vkCreateGraphicsPipelines with empty shader caches; 1st: that plus the warm-up frame, where "
+              "both drivers compile their shaders' machine code (cold: empty on-disk shader caches, in a process of "
+              "its own; warm: the next process, which finds the shaders the cold one stored).\n");
 
   // Thread scaling of Mosaic (default backend) on every scene.
   struct Scaling {
@@ -230,13 +262,14 @@ int main(int argc, char** argv) {
     FILE* f = std::fopen(o.csv.c_str(), "w");
     if (f) {
       std::fprintf(f, "scene,driver,median_ms,spread,ratio,ratio_spread,rmse,psnr_db,max_abs,differing_percent,"
-                      "reference_rmse,compute_max_rel_error,pipeline_ms,first_frame_ms\n");
+                      "reference_rmse,compute_max_rel_error,pipeline_ms,first_frame_ms,pipeline_cold_ms,"
+                      "first_frame_cold_ms\n");
       for (const Row& r : rows)
-        std::fprintf(f, "\"%s\",%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.0f,%.4f,%.4f,%.3e,%.3f,%.3f\n", r.scene.c_str(),
+        std::fprintf(f, "\"%s\",%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.0f,%.4f,%.4f,%.3e,%.3f,%.3f,%.3f,%.3f\n", r.scene.c_str(),
                      r.driver.c_str(), r.r.median_ms, r.r.spread, r.ratio, r.ratio_spread, r.vs_lavapipe.rmse,
                      r.vs_lavapipe.psnr, r.vs_lavapipe.max_abs, r.vs_lavapipe.differing,
                      r.vs_reference.valid ? r.vs_reference.rmse : NAN, r.compute_rel_err, r.r.pipeline_ms,
-                     r.r.first_ms);
+                     r.r.first_ms, r.cold.ok ? r.cold.pipeline_ms : NAN, r.cold.ok ? r.cold.first_ms : NAN);
       std::fclose(f);
     }
   }
@@ -253,7 +286,9 @@ int main(int argc, char** argv) {
         << num(r.vs_lavapipe.valid ? r.vs_lavapipe.rmse : NAN) << ", \"reference_rmse\": "
         << num(r.vs_reference.valid ? r.vs_reference.rmse : NAN) << ", \"compute_max_rel_error\": "
         << num(r.compute_rel_err) << ", \"pipeline_ms\": " << num(r.r.pipeline_ms)
-        << ", \"first_frame_ms\": " << num(r.r.first_ms) << "}"
+        << ", \"first_frame_ms\": " << num(r.r.first_ms)
+        << ", \"pipeline_cold_ms\": " << num(r.cold.ok ? r.cold.pipeline_ms : NAN)
+        << ", \"first_frame_cold_ms\": " << num(r.cold.ok ? r.cold.first_ms : NAN) << "}"
         << (i + 1 < rows.size() ? "," : "") << "\n";
     }
     f << "  ],\n  \"scaling\": {\"threads\": [";
