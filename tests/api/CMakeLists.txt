@@ -35,7 +35,8 @@ set_tests_properties(install_manifest PROPERTIES LABELS no-sanitize)
 file(GLOB QUERY_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag
      ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.geom ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.tesc ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.tese)
 mosaic_glsl_shaders(TARGET mosaic_api_graphics_shaders OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/shaders SOURCES ${QUERY_SHADERS})
-foreach(t api_query_test api_indirect_draw_test api_conditional_rendering_test)
+foreach(t api_query_test api_indirect_draw_test api_conditional_rendering_test
+    api_shader_disk_cache_test)
   string(REPLACE "api_" "" src ${t})
   mosaic_add_test(NAME ${t} SOURCES ${src}.cpp graphics_util.cpp LIBS mosaic_vk_fixture)
   add_dependencies(${t} mosaic_api_graphics_shaders mosaic_api_test_shaders mosaic_icd)
