@@ -41,7 +41,8 @@ add_library(mosaic_compiler STATIC
   subgroup.cpp
   geometry.cpp
   interp_subgroup.cpp
-  compiler.cpp)
+  compiler.cpp
+  background.cpp)
 target_include_directories(mosaic_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(mosaic_compiler PRIVATE ${GEN_DIR})
 target_link_libraries(mosaic_compiler PRIVATE SPIRV-Tools-opt SPIRV-Tools-static)

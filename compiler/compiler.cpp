@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <spirv/unified1/spirv.hpp11>
 
+#include "compiler/background.h"
 #include "compiler/interp.h"
 #if MOSAIC_HAVE_JIT
 #include "compiler/jit/jit.h"
@@ -59,6 +60,10 @@ int run_simd_group_entry(const abi::CompiledStage* stage, const abi::Resources* 
 
 const abi::FusedFragment* fused_fragment_entry(const abi::CompiledStage* stage, const abi::FusedFragmentState* state) {
   return stage->shader->fused_fragment(*state);
+}
+
+void prepare_fused_fragment_entry(const abi::CompiledStage* stage, const abi::FusedFragmentState* state) {
+  stage->shader->prepare_fused_fragment(*state);
 }
 
 void reflect(const ir::Program& p, Reflection& r) {
@@ -134,31 +139,124 @@ std::shared_ptr<const std::string> Shader::machine_code() const {
   return nullptr;
 }
 
-const abi::FusedFragment* Shader::fused_fragment(const abi::FusedFragmentState& state) const {
-#if MOSAIC_HAVE_JIT
-  if (program_.stage != abi::Stage::kFragment || !jit_code()) return nullptr;
+// A state's routine: `ready` once built (a refusal too: not asked again).
+struct Shader::Fused {
+  std::mutex mu;
+  std::condition_variable cv;
+  bool ready = false;
+  std::shared_ptr<const abi::FusedFragment> routine;
+};
+
+Shader::~Shader() {
+  std::unique_lock<std::mutex> lock(tasks_mu_);
+  tasks_cv_.wait(lock, [this] { return tasks_ == 0; });
+}
+
+void Shader::end_task() const {
+  std::lock_guard<std::mutex> lock(tasks_mu_);
+  if (--tasks_ == 0) tasks_cv_.notify_all();
+}
+
+// The entry for `state` (created, and `created` set, when there is none);
+// nullptr past the limit of states.
+std::shared_ptr<Shader::Fused> Shader::fused_entry(const abi::FusedFragmentState& state, bool& created) const {
   std::string key(reinterpret_cast<const char*>(&state), sizeof state);
   std::lock_guard<std::mutex> lock(fused_mu_);
-  for (const auto& [k, r] : fused_)
-    if (k == key) return r.get();
+  created = false;
+  for (const auto& [k, f] : fused_)
+    if (k == key) return f;
   constexpr size_t kMaxStates = 64;  // a pipeline's states are few; past that the rasterizer's path runs
   if (fused_.size() >= kMaxStates) return nullptr;
-  std::shared_ptr<const jit::Code> code;
-  {
-    std::lock_guard<std::mutex> jit_lock(jit_mu_);
-    code = jit_;
-  }
+  created = true;
+  return fused_.emplace_back(std::move(key), std::make_shared<Fused>()).second;
+}
+
+// Compiles this stage (if not yet) and the routine, and makes `f` ready.
+void Shader::build_fused(Fused& f, const abi::FusedFragmentState& state) const {
   std::shared_ptr<const abi::FusedFragment> r;
-  Status st = jit::compile_fused_fragment(std::move(code), program_, options_.max_steps, state, r);
-  const char* debug = std::getenv("MOSAIC_DEBUG");
-  if (!st && debug && debug[0] == '1')
-    std::fprintf(stderr, "mosaic: fragment shader '%s' runs without a fused routine: %s\n", program_.entry_name.c_str(),
-                 st.message.c_str());
-  fused_.emplace_back(std::move(key), r);  // a refusal is kept too: not asked again
-  return r.get();
+#if MOSAIC_HAVE_JIT
+  if (jit_code()) {
+    std::shared_ptr<const jit::Code> code;
+    {
+      std::lock_guard<std::mutex> jit_lock(jit_mu_);
+      code = jit_;
+    }
+    Status st = jit::compile_fused_fragment(std::move(code), program_, options_.max_steps, state, r);
+    const char* debug = std::getenv("MOSAIC_DEBUG");
+    if (!st && debug && debug[0] == '1')
+      std::fprintf(stderr, "mosaic: fragment shader '%s' runs without a fused routine: %s\n",
+                   program_.entry_name.c_str(), st.message.c_str());
+  }
+#else
+  (void)state;
+#endif
+  std::lock_guard<std::mutex> lock(f.mu);
+  f.routine = std::move(r);
+  f.ready = true;
+  f.cv.notify_all();
+}
+
+const abi::FusedFragment* Shader::fused_fragment(const abi::FusedFragmentState& state) const {
+#if MOSAIC_HAVE_JIT
+  if (program_.stage != abi::Stage::kFragment || !jit::enabled()) return nullptr;
+  bool created = false;
+  std::shared_ptr<Fused> f = fused_entry(state, created);
+  if (!f) return nullptr;
+  if (created) build_fused(*f, state);  // not prepared: compiled here
+  std::unique_lock<std::mutex> lock(f->mu);
+  f->cv.wait(lock, [&] { return f->ready; });
+  return f->routine.get();
 #else
   (void)state;
   return nullptr;
+#endif
+}
+
+void Shader::prepare_fused_fragment(const abi::FusedFragmentState& state) const {
+#if MOSAIC_HAVE_JIT
+  if (program_.stage != abi::Stage::kFragment || !jit::enabled()) return;
+  if (const char* b = std::getenv("MOSAIC_JIT_BACKGROUND"); b && b[0] == '0') return;  // compiled at the first quad
+  bool created = false;
+  std::shared_ptr<Fused> f = fused_entry(state, created);
+  if (!f || !created) return;
+  {
+    std::lock_guard<std::mutex> lock(tasks_mu_);
+    tasks_ += 2;
+  }
+  // The glue, compiled for a stand-in of this stage's code (it reads the
+  // code's shape only), lives in the JIT's cache while `glue` holds it: the
+  // real routine, built once the stage's code is there, finds it there.
+  struct Glue {
+    std::mutex mu;
+    std::condition_variable cv;
+    bool done = false;
+    std::shared_ptr<const abi::FusedFragment> keep;
+  };
+  auto glue = std::make_shared<Glue>();
+  run_in_background([this, glue, state] {
+    std::shared_ptr<const abi::FusedFragment> r;
+    (void)jit::compile_fused_fragment(jit::code_shape(program_, options_.simd_width), program_, options_.max_steps,
+                                      state, r);
+    {
+      std::lock_guard<std::mutex> lock(glue->mu);
+      glue->keep = std::move(r);
+      glue->done = true;
+      glue->cv.notify_all();
+    }
+    end_task();
+  });
+  run_in_background([this, glue, f, state] {
+    (void)jit_code();
+    {  // queued after the glue's task, so that one has started: waiting cannot block it
+      std::unique_lock<std::mutex> lock(glue->mu);
+      glue->cv.wait(lock, [&] { return glue->done; });
+    }
+    build_fused(*f, state);
+    glue->keep.reset();
+    end_task();
+  });
+#else
+  (void)state;
 #endif
 }
 
@@ -169,6 +267,7 @@ abi::StageEntry Shader::entry() const {
   e.run_workgroup = program_.stage == abi::Stage::kCompute ? &run_workgroup_entry : nullptr;
   e.run_simd_group = program_.stage == abi::Stage::kCompute ? nullptr : &run_simd_group_entry;
   e.fused_fragment = program_.stage == abi::Stage::kFragment ? &fused_fragment_entry : nullptr;
+  e.prepare_fused_fragment = program_.stage == abi::Stage::kFragment ? &prepare_fused_fragment_entry : nullptr;
   return e;
 }
 

@@ -11,6 +11,7 @@
 //   e.run_simd_group(e.stage, &resources, &group);            // vertex/fragment: per SIMD group
 #pragma once
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -88,6 +89,7 @@ namespace mosaic {
 class Shader {
  public:
   Shader() = default;
+  ~Shader();  // waits for its compiles in the background
   Shader(const Shader&) = delete;  // entry() hands out a pointer to this object
   Shader& operator=(const Shader&) = delete;
   const Reflection& reflection() const { return reflection_; }
@@ -118,11 +120,21 @@ class Shader {
   // this shader or does not take the state (the rasterizer's own path runs then).
   // Thread-safe.
   const abi::FusedFragment* fused_fragment(const abi::FusedFragmentState& state) const;
+  // Starts compiling this stage's machine code and the routine for `state` in
+  // the background (compiler/background.h), the routine's glue at the same
+  // time as the stage; fused_fragment(state) then waits for them. A draw calls
+  // it when its state is known, so that they compile while its vertex stage
+  // compiles and runs. Thread-safe.
+  void prepare_fused_fragment(const abi::FusedFragmentState& state) const;
 
  private:
   friend Status compile(const Module&, const CompileOptions&, std::unique_ptr<Shader>&);
   friend Status eliminate_unread_outputs(Shader&, const Shader&);
   void select_backend() const;
+  struct Fused;  // a state's fused routine, built or being built
+  std::shared_ptr<Fused> fused_entry(const abi::FusedFragmentState& state, bool& created) const;
+  void build_fused(Fused& f, const abi::FusedFragmentState& state) const;
+  void end_task() const;
   Reflection reflection_;
   ir::Program program_;
   CompileOptions options_;
@@ -131,7 +143,10 @@ class Shader {
   mutable std::shared_ptr<const jit::Code> jit_;
   mutable std::shared_ptr<const std::string> offered_object_;  // from a pipeline cache, until compiled
   mutable std::mutex fused_mu_;
-  mutable std::vector<std::pair<std::string, std::shared_ptr<const abi::FusedFragment>>> fused_;  // by state bytes
+  mutable std::vector<std::pair<std::string, std::shared_ptr<Fused>>> fused_;  // by state bytes
+  mutable std::mutex tasks_mu_;
+  mutable std::condition_variable tasks_cv_;
+  mutable int tasks_ = 0;  // background compiles of this shader not finished
   abi::CompiledStage stage_{this};
 };
 

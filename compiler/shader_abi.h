@@ -326,6 +326,9 @@ struct FusedFragment {
 // The routine for `state`, owned by the stage and valid as long as it is; or
 // nullptr where the backend has none (the interpreter, a state it does not take).
 using FusedFragmentFn = const FusedFragment* (*)(const CompiledStage* stage, const FusedFragmentState* state);
+// Starts building that routine off the calling thread, when a draw's state is
+// known and before its vertices are shaded; fused_fragment then waits for it.
+using PrepareFusedFragmentFn = void (*)(const CompiledStage* stage, const FusedFragmentState* state);
 
 struct StageEntry {
   const CompiledStage* stage = nullptr;
@@ -333,6 +336,7 @@ struct StageEntry {
   ComputeWorkgroupFn run_workgroup = nullptr;  // compute
   SimdGroupFn run_simd_group = nullptr;        // vertex/geometry/fragment
   FusedFragmentFn fused_fragment = nullptr;    // fragment
+  PrepareFusedFragmentFn prepare_fused_fragment = nullptr;  // fragment (optional)
 };
 
 // ---- Reflection ------------------------------------------------------------------

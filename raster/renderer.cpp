@@ -203,6 +203,8 @@ void Renderer::Impl::setup_context(DrawContext& c, const DrawState& s) {
   c.depth_float = pass.depth_fmt == fmt::D32_SFLOAT;
   c.depth_r = pass.depth_fmt == fmt::D16_UNORM ? 1.0f / 65536.0f : 1.0f / 16777216.0f;
   c.fused_possible = fused_fragment_state(c, pass.color_targets, pass.depth_fmt, has_stencil);
+  // The fragment stage and its routine compile while the front end runs the vertex stage.
+  if (c.fused_possible && s.fragment.prepare_fused_fragment) s.fragment.prepare_fused_fragment(s.fragment.stage, &c.fused_state);
 }
 
 void Renderer::draw(const DrawState& state, const DrawCall& call) {

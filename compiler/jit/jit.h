@@ -31,6 +31,12 @@ class Code {
   std::shared_ptr<const std::string> object;
 };
 
+// A Code with the width, built-ins and private-memory use that compile()
+// gives `p`, and no machine code: what a fused routine's glue depends on
+// (compile_fused_fragment reads these, not the function), so the glue can be
+// compiled while the program is.
+std::shared_ptr<const Code> code_shape(const ir::Program& p, uint32_t simd_width);
+
 // Everything the machine code depends on, as bytes: the program, the width,
 // the host CPU and its features, the LLVM version and this build. Equal keys:
 // interchangeable object files (pipeline caches persist them by this key).

@@ -339,7 +339,21 @@ bool emit_object(Engine& e, llvm::Module& m, std::string& out) {
   return true;
 }
 
+// What a Code says about its program besides the machine code.
+void fill_shape(Code& code, const Program& p, uint32_t simd_width) {
+  code.width = simd_width;
+  for (const Inst& in : p.insts)
+    if (in.op == Op::kBuiltin && in.imm < 32) code.builtins_used |= 1u << in.imm;
+  code.uses_private = p.private_bytes > 0;
+}
+
 }  // namespace
+
+std::shared_ptr<const Code> code_shape(const Program& p, uint32_t simd_width) {
+  auto code = std::make_shared<Code>();
+  fill_shape(*code, p, simd_width);
+  return code;
+}
 
 std::string code_key(const Program& p, uint32_t simd_width) {
   Engine& e = engine();
@@ -368,10 +382,7 @@ Status compile(const Program& p, uint32_t simd_width, std::shared_ptr<const Code
   auto ms = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
   const auto t0 = clock::now();
   auto code = std::make_shared<JitCode>();
-  code->width = simd_width;
-  for (const Inst& in : p.insts)
-    if (in.op == Op::kBuiltin && in.imm < 32) code->builtins_used |= 1u << in.imm;
-  code->uses_private = p.private_bytes > 0;
+  fill_shape(*code, p, simd_width);
   // A pipeline cache's object, else the disk cache's, links without compiling.
   if (object) {
     std::string error;

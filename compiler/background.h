@@ -1,0 +1,14 @@
+// Compiles off the calling thread: a few worker threads (started at the first
+// use, at most 4) that run queued work in order. Used to start a fragment
+// stage's machine code and its fused routine when a draw's state is known,
+// so that they compile while the vertex stage compiles and runs.
+// Work that is queued when the library is unloaded or the process exits is
+// still run before the workers are joined (its owners may be waiting for it).
+#pragma once
+#include <functional>
+
+namespace mosaic {
+
+void run_in_background(std::function<void()> work);
+
+}  // namespace mosaic
