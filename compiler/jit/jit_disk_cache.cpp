@@ -91,10 +91,12 @@ bool write_all(int fd, const char* p, size_t n) {
   return true;
 }
 
+// MOSAIC_SHADER_CACHE_MAX_MB, or 256 where it is unset, not a positive number or absurd.
 uint64_t size_limit() {
   const char* v = std::getenv("MOSAIC_SHADER_CACHE_MAX_MB");
-  const double mb = v && *v ? std::strtod(v, nullptr) : 256.0;
-  return mb > 0 ? uint64_t(mb * 1024 * 1024) : 0;
+  double mb = v && *v ? std::strtod(v, nullptr) : 0.0;
+  if (!(mb > 0 && mb < 1e9)) mb = 256.0;
+  return uint64_t(mb * 1024 * 1024);
 }
 
 // Removes the least recently used files until the folder is within the limit.

@@ -11,7 +11,8 @@
 // Settings, read at every call (tests change them):
 //   MOSAIC_SHADER_CACHE_DISABLE=1|true   no cache
 //   MOSAIC_SHADER_CACHE_DIR=DIR          the folder; else $XDG_CACHE_HOME/mosaic, else $HOME/.cache/mosaic
-//   MOSAIC_SHADER_CACHE_MAX_MB=N         size limit (default 256): past it the least recently used files go
+//   MOSAIC_SHADER_CACHE_MAX_MB=N         size limit (default 256, also for a value that is not a
+//                                        positive number): past it the least recently used files go
 #pragma once
 #include <string>
 

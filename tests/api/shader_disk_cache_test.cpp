@@ -3,8 +3,10 @@
 // and stores them; after the pipelines (and with them the code) are destroyed,
 // new pipelines of the same shaders link all three from the disk cache
 // (MOSAIC_JIT_STATS names a file here: one line per compile and per link) and
-// draw the same pixels, checked against the rectangle the test drew. With
-// MOSAIC_BACKEND=interp nothing is compiled and nothing is stored.
+// draw the same pixels, checked against the rectangle the test drew. A draw
+// whose primitives are all culled starts its fragment stage's compile in the
+// background too (Shader::prepare_fused_fragment); destroying the pipeline
+// waits for it. With MOSAIC_BACKEND=interp nothing is compiled and nothing is stored.
 #include <dirent.h>
 #include <unistd.h>
 
@@ -81,8 +83,7 @@ class ShaderDiskCache : public GraphicsTest {
   }
 
   // Draws one rectangle and checks that exactly its pixels are red.
-  void draw_and_check(Target& t) {
-    const PixelRect r{5, 9, 41, 60};
+  void draw_and_check(Target& t, const PixelRect& r = {5, 9, 41, 60}) {
     VkCommandBuffer cb = begin_commands();
     prepare(cb, t);
     begin_rendering(cb, t);
@@ -123,6 +124,24 @@ TEST_F(ShaderDiskCache, NewPipelinesLinkStagesAndFusedRoutineFromDisk) {
   EXPECT_EQ(second.compiles + second.glue_compiles, 0);
   EXPECT_EQ(second.disk_links, 2);
   EXPECT_EQ(second.glue_disk_links, 1);
+}
+
+TEST_F(ShaderDiskCache, CulledDrawsFragmentStageCompilesInTheBackground) {
+  setenv("MOSAIC_SHADER_CACHE_DISABLE", "1", 1);  // compiles only
+  Target& t = make_target(VK_SAMPLE_COUNT_1_BIT);
+  draw_and_check(t, {-40, -40, -8, -8});  // wholly outside the viewport: no pixel drawn
+  vkDeviceWaitIdle(device_);
+  vkDestroyPipeline(device_, t.pipeline, nullptr);  // waits for the background compiles
+  t.pipeline = VK_NULL_HANDLE;
+  const Counts c = take_counts();
+  if (!jit_backend()) {
+    EXPECT_EQ(c.compiles + c.glue_compiles, 0);
+    return;
+  }
+  EXPECT_EQ(c.compiles, 2) << "the vertex stage, and the fragment stage in the background";
+  EXPECT_EQ(c.glue_compiles, 1);
+  EXPECT_EQ(c.disk_links + c.glue_disk_links, 0);
+  EXPECT_EQ(remove_dir(false), 0u) << "the disabled cache stored entries";
 }
 
 }  // namespace
