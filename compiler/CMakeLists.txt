@@ -41,7 +41,8 @@ add_library(mosaic_compiler STATIC
   subgroup.cpp
   geometry.cpp
   interp_subgroup.cpp
-  compiler.cpp)
+  compiler.cpp
+  background.cpp)
 target_include_directories(mosaic_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(mosaic_compiler PRIVATE ${GEN_DIR})
 target_link_libraries(mosaic_compiler PRIVATE SPIRV-Tools-opt SPIRV-Tools-static)
@@ -61,7 +62,8 @@ if(MOSAIC_JIT)
 endif()
 if(MOSAIC_HAVE_JIT)
   set(JIT_SOURCES jit/jit_engine.cpp jit/jit_codegen.cpp jit/jit_codegen_ops.cpp jit/jit_codegen_f64.cpp jit/jit_codegen_math.cpp jit/jit_codegen_memory.cpp jit/jit_codegen_coro.cpp
-      jit/jit_runtime.cpp jit/jit_fused.cpp jit/jit_fused_vertex.cpp)
+      jit/jit_runtime.cpp jit/jit_fused.cpp jit/jit_fused_vertex.cpp
+      jit/jit_disk_cache.cpp)
   target_sources(mosaic_compiler PRIVATE ${JIT_SOURCES})
   set(LLVM_FLAGS)
   foreach(dir ${LLVM_INCLUDE_DIRS})

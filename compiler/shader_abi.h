@@ -349,6 +349,9 @@ struct FusedFragment {
 // The routine for `state`, owned by the stage and valid as long as it is; or
 // nullptr where the backend has none (the interpreter, a state it does not take).
 using FusedFragmentFn = const FusedFragment* (*)(const CompiledStage* stage, const FusedFragmentState* state);
+// Starts building that routine off the calling thread, when a draw's state is
+// known and before its vertices are shaded; fused_fragment then waits for it.
+using PrepareFusedFragmentFn = void (*)(const CompiledStage* stage, const FusedFragmentState* state);
 
 // ---- Fused vertex routines ---------------------------------------------------
 // A pipeline's vertex work for the vertices of one front-end task in one
@@ -412,6 +415,7 @@ struct StageEntry {
   SimdGroupFn run_simd_group = nullptr;        // vertex/geometry/fragment
   FusedFragmentFn fused_fragment = nullptr;    // fragment
   FusedVertexFn fused_vertex = nullptr;        // vertex
+  PrepareFusedFragmentFn prepare_fused_fragment = nullptr;  // fragment (optional)
 };
 
 // ---- Reflection ------------------------------------------------------------------
