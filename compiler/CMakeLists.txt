@@ -31,6 +31,7 @@ add_library(mosaic_compiler STATIC
   lower_cfg.cpp
   lower_module.cpp
   passes.cpp
+  write_masks.cpp
   ir_dump.cpp
   ir_verify.cpp
   glsl_math.cpp

@@ -194,6 +194,7 @@ Status compile(const Module& module, const CompileOptions& options, std::unique_
   }
   if (!err.empty()) return Status::error(StatusCode::kUnsupported, "internal: IR verification failed: " + err);
   ir::analyze_uniformity(sh->program_);
+  ir::mark_unmasked_writes(sh->program_);
   const char* dump_env = std::getenv("MOSAIC_DUMP_IR");
   if (dump_env && dump_env[0] == '1') std::fputs(ir::dump(sh->program_).c_str(), stderr);
   reflect(sh->program_, sh->reflection_);
@@ -210,6 +211,7 @@ Status eliminate_unread_outputs(Shader& producer, const Shader& consumer) {
   std::string err = ir::verify(producer.program_);
   if (!err.empty()) return Status::error(StatusCode::kUnsupported, "internal: IR verification failed: " + err);
   ir::analyze_uniformity(producer.program_);
+  ir::mark_unmasked_writes(producer.program_);
   producer.reflection_ = Reflection{};
   reflect(producer.program_, producer.reflection_);
   {  // the program changed: code compiled for it before (if any) is stale

@@ -25,12 +25,18 @@ void exec_pure(State& s, const Inst& in, const uint8_t* m) {
   const uint32_t* b = s.reg(in.src[1]);
   const uint32_t* c = s.reg(in.src[2]);
   const uint32_t* e = s.reg(in.src[3]);
-  // Switch outside, lanes inside: one dispatch per instruction, no calls per lane.
+  // Switch outside, lanes inside: one dispatch per instruction, no calls per
+  // lane. Writes marked kUnmaskedWrite (write_masks.cpp) take every lane, as
+  // the JIT's do: no read can tell, and the loop has no lane test.
+  const bool all = (in.imm & kUnmaskedWrite) != 0;
   switch (in.op) {
-#define MOSAIC_X(n, ar)                                           \
-  case Op::k##n:                                                  \
-    for (uint32_t l = 0; l < L; ++l)                              \
-      if (m[l]) d[l] = eval::ev_##n(a[l], b[l], c[l], e[l]);      \
+#define MOSAIC_X(n, ar)                                                                \
+  case Op::k##n:                                                                       \
+    if (all)                                                                           \
+      for (uint32_t l = 0; l < L; ++l) d[l] = eval::ev_##n(a[l], b[l], c[l], e[l]);    \
+    else                                                                               \
+      for (uint32_t l = 0; l < L; ++l)                                                 \
+        if (m[l]) d[l] = eval::ev_##n(a[l], b[l], c[l], e[l]);                         \
     break;
     MOSAIC_IR_PURE_OPS(MOSAIC_X)
 #undef MOSAIC_X

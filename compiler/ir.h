@@ -177,9 +177,12 @@ struct Inst {
   Space space = Space::kNone;
   Reg dst = kNoReg;
   Reg src[4] = {kNoReg, kNoReg, kNoReg, kNoReg};
-  uint32_t imm = 0;   // see MOSAIC_IR_SPECIAL_OPS
+  uint32_t imm = 0;   // see MOSAIC_IR_SPECIAL_OPS; pure ops: flags (kUnmaskedWrite)
   uint32_t imm2 = 0;
 };
+// Pure ops' imm: the write may ignore the execution mask, since no read can
+// observe the old value of the inactive lanes (passes.h: mark_unmasked_writes).
+constexpr uint32_t kUnmaskedWrite = 1;
 
 struct RegInfo {
   Type type = Type::kI32;

@@ -130,6 +130,7 @@ struct Dumper {
     } else {
       int n = op_arity(in.op);
       for (int k = 0; k < n; ++k) s += (k ? ", " : " ") + reg(in.src[k]);
+      if (in.imm & kUnmaskedWrite) s += "  (all lanes)";
     }
     line(depth, s);
   }

@@ -26,6 +26,15 @@ uint32_t eliminate_unread_outputs(Program& p, const std::vector<uint8_t>& live_s
 // uniform operands computed in uniform control flow.
 void analyze_uniformity(Program& p);
 
+// Sets kUnmaskedWrite in the imm of the pure instructions whose write needs
+// no execution mask: the only writer of a register that is read only later in
+// the same region (or in the continue construct of the loop whose body that
+// is, when no Continue precedes the write), and by no cross-lane operation
+// (write_masks.cpp). Both backends honour the flag, so they still agree bit
+// for bit. Returns the number of instructions marked; conservative: a
+// program without the marks runs the same.
+uint32_t mark_unmasked_writes(Program& p);
+
 // Applies f(region) to every region, outermost first.
 template <class F> void for_each_region(Program& p, F&& f) {
   f(p.body);

@@ -20,6 +20,12 @@ void Codegen::write(Reg r, llvm::Value* v, llvm::Value* mask) {
   b.CreateStore(b.CreateSelect(mask, v, old), regs[r]);
 }
 
+void Codegen::write_all(Reg r, llvm::Value* v) {
+  if (r == kNoReg || p.regs[r].is_const) return;
+  if (v->getType() != vi32) v = b.CreateBitCast(v, vi32);
+  b.CreateStore(v, regs[r]);
+}
+
 llvm::Value* Codegen::any(llvm::Value* mask) {
   return b.CreateICmpNE(b.CreateBitCast(mask, b.getIntNTy(W)), b.getIntN(W, 0));
 }
@@ -57,7 +63,9 @@ void Codegen::inst(uint32_t index, llvm::AllocaInst* mask_slot) {
   llvm::Value* m = b.CreateLoad(vi1, mask_slot);
   if (is_pure(in.op)) {
     llvm::Value* v = pure(in);
-    if (v) write(in.dst, v, m);
+    if (!v) return;
+    if (in.imm & kUnmaskedWrite) write_all(in.dst, v);  // no read sees the inactive lanes (write_masks.cpp)
+    else write(in.dst, v, m);
     return;
   }
   memory(index, m);

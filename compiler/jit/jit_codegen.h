@@ -73,6 +73,7 @@ struct Codegen {
   llvm::Value* read(ir::Reg r);                                  // <W x i32>
   llvm::Value* read_f(ir::Reg r) { return b.CreateBitCast(read(r), vf32); }
   void write(ir::Reg r, llvm::Value* v, llvm::Value* mask);       // v: <W x i32> or <W x float>
+  void write_all(ir::Reg r, llvm::Value* v);                      // every lane: ir::kUnmaskedWrite
   llvm::Value* splat(uint32_t v) { return llvm::ConstantInt::get(vi32, v); }
   llvm::Value* any(llvm::Value* mask);                            // i1
   llvm::Value* mask_bits(llvm::Value* mask);                      // i32 lane bits

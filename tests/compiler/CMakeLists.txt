@@ -79,6 +79,8 @@ add_dependencies(compiler_gather_test mosaic_compiler_test_shaders)
 mosaic_add_test(NAME compiler_storage_test SOURCES storage_test.cpp
   LIBS mosaic_compiler_harness mosaic_compiler mosaic_raster LABELS compiler)
 add_dependencies(compiler_storage_test mosaic_compiler_test_shaders)
+# Which register writes may ignore the execution mask, on hand-written programs.
+mosaic_add_test(NAME compiler_write_masks_test SOURCES write_masks_test.cpp LIBS mosaic_compiler LABELS compiler)
 # The JIT against the interpreter on random programs.
 if(MOSAIC_HAVE_JIT)
   mosaic_add_test(NAME compiler_jit_diff_test SOURCES jit_diff_test.cpp random_program.cpp

@@ -3,6 +3,8 @@
 // must write the same bits. A failure prints the seed, the first differing
 // word and the program (ir::dump). Mutating one inlined op (FMin's NaN rule)
 // makes the random test fail, so it sees the values the programs compute.
+// The programs carry the write masks the compiler computes (mark_unmasked_writes),
+// and UnmaskedWritesChangeNoResult checks those against programs without them.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -13,6 +15,7 @@
 
 #include "compiler/interp.h"
 #include "compiler/jit/jit.h"
+#include "compiler/passes.h"
 #include "random_program.h"
 
 namespace mosaic::test {
@@ -51,6 +54,13 @@ struct Buffers {
 
 constexpr uint32_t kInvocations = 32;  // two or four SIMD groups
 constexpr uint64_t kSteps = uint64_t(1) << 24;
+
+// A random program as the compiler hands it to the backends: writes marked.
+ir::Program marked_program(uint32_t seed) {
+  ir::Program p = random_program(seed, kInvocations);
+  ir::mark_unmasked_writes(p);
+  return p;
+}
 
 std::vector<uint32_t> run_interp(const ir::Program& p, uint32_t width, uint32_t seed) {
   Buffers bufs(kInvocations, seed);
@@ -94,7 +104,7 @@ std::string first_difference(const std::vector<uint32_t>& a, const std::vector<u
 TEST(JitDiff, RandomProgramsMatchTheInterpreterBitForBit) {
   const auto start = std::chrono::steady_clock::now();
   for (uint32_t seed = 1; seed <= 24; ++seed) {
-    ir::Program p = random_program(seed, kInvocations);
+    ir::Program p = marked_program(seed);
     ASSERT_EQ(ir::verify(p), "") << "generator produced an invalid program, seed " << seed;
     std::vector<uint32_t> ref = run_interp(p, 8, seed);
     std::vector<uint32_t> ref16 = run_interp(p, 16, seed);
@@ -109,7 +119,7 @@ TEST(JitDiff, RandomProgramsMatchTheInterpreterBitForBit) {
 
 TEST(JitDiff, Simd8And16GiveIdenticalResults) {
   for (uint32_t seed = 1000; seed < 1006; ++seed) {
-    ir::Program p = random_program(seed, kInvocations);
+    ir::Program p = marked_program(seed);
     std::vector<uint32_t> w8 = run_jit(p, 8, seed), w16 = run_jit(p, 16, seed);
     ASSERT_EQ(first_difference(w8, w16), "") << "seed " << seed;
     ASSERT_EQ(first_difference(run_interp(p, 8, seed), w8), "") << "seed " << seed;
@@ -123,7 +133,7 @@ TEST(JitDiff, CompilesOnSeveralThreadsAtOnce) {
   constexpr uint32_t kThreads = 4, kPerThread = 3;
   std::vector<std::vector<uint32_t>> got(kThreads * kPerThread);
   std::vector<ir::Program> programs;
-  for (uint32_t i = 0; i < kThreads * kPerThread; ++i) programs.push_back(random_program(2000 + i, kInvocations));
+  for (uint32_t i = 0; i < kThreads * kPerThread; ++i) programs.push_back(marked_program(2000 + i));
   std::vector<std::thread> threads;
   for (uint32_t t = 0; t < kThreads; ++t)
     threads.emplace_back([&, t] {
@@ -136,6 +146,32 @@ TEST(JitDiff, CompilesOnSeveralThreadsAtOnce) {
   for (uint32_t i = 0; i < kThreads * kPerThread; ++i)
     EXPECT_EQ(first_difference(run_interp(programs[i], 8, 2000 + i), got[i]), "") << "seed " << 2000 + i << "\n"
                                                                                   << ir::dump(programs[i]);
+}
+
+// The marks only drop masks no read can see: with and without them, every
+// backend and width writes the same bits. A mark on a write read after its
+// loop, or on a derivative's operand, makes this fail (mutations of
+// compiler/write_masks.cpp), so the programs do reach those cases.
+TEST(JitDiff, UnmaskedWritesChangeNoResult) {
+  uint32_t marked = 0, nested = 0;
+  for (uint32_t seed = 4000; seed < 4032; ++seed) {
+    ir::Program plain = random_program(seed, kInvocations);
+    ir::Program p = plain;
+    marked += ir::mark_unmasked_writes(p);
+    std::vector<uint8_t> top(p.insts.size(), 0);
+    for (ir::Stmt st : p.body)
+      if (!st.is_node) top[st.index] = 1;
+    for (size_t i = 0; i < p.insts.size(); ++i) nested += !top[i] && (p.insts[i].imm & ir::kUnmaskedWrite) && ir::is_pure(p.insts[i].op);
+    ASSERT_EQ(ir::verify(p), "") << "seed " << seed;
+    const std::vector<uint32_t> ref = run_interp(plain, 8, seed);
+    ASSERT_EQ(first_difference(ref, run_interp(p, 8, seed)), "") << "seed " << seed << "\n" << ir::dump(p);
+    ASSERT_EQ(first_difference(ref, run_interp(p, 16, seed)), "") << "seed " << seed << "\n" << ir::dump(p);
+    const uint32_t width = seed % 2 ? 8 : 16;
+    ASSERT_EQ(first_difference(ref, run_jit(p, width, seed)), "") << "seed " << seed << " W=" << width << "\n"
+                                                                   << ir::dump(p);
+  }
+  EXPECT_GT(nested, 100u);  // writes inside constructs, where the mask matters
+  std::printf("%u writes marked, %u of them inside constructs\n", marked, nested);
 }
 
 // The watchdog: an endless loop returns the runtime-limit status instead of hanging.
@@ -184,7 +220,7 @@ TEST(JitDiff, CompiledCodeIsCachedByProgramAndWidth) {
 TEST(JitDiff, RandomProgramsWithBarriersMatch) {
   uint32_t with_barriers = 0;
   for (uint32_t seed = 3000; seed < 3200 && with_barriers < 12; ++seed) {
-    ir::Program p = random_program(seed, kInvocations);
+    ir::Program p = marked_program(seed);
     if (!p.uses_barrier) continue;
     ++with_barriers;
     ASSERT_EQ(ir::verify(p), "") << "seed " << seed;

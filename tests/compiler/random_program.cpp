@@ -24,6 +24,8 @@ struct Gen {
   Program p;
   std::mt19937 rng;
   std::vector<Reg> pool;  // registers readable at the current point (dominating writes)
+  std::vector<Reg> last_defs;  // what the last region() defined at its top level
+  std::vector<uint8_t> hidden;  // registers not stored at the end: temporaries seen only through their uses
   Reg gid = kNoReg;
   uint32_t insts_left = 160;
 
@@ -78,6 +80,25 @@ struct Gen {
     in.op = o;
     in.dst = p.new_reg(Type::kI32);
     for (int k = 0; k < op_arity(o); ++k) in.src[k] = operand();
+    emit(r, in);
+    pool.push_back(in.dst);
+    // Temporaries read only where they are defined are the writes that
+    // may ignore the mask (compiler/write_masks.cpp).
+    if (chance(40)) hide(in.dst);
+  }
+  void hide(Reg r) {
+    if (hidden.size() <= r) hidden.resize(r + 1, 0);
+    hidden[r] = 1;
+  }
+  // A derivative (it reads the quad's other lanes, active or not).
+  void deriv(Region& r) {
+    Inst in;
+    in.op = Op::kDeriv;
+    in.type = Type::kF32;
+    in.imm = pick(2);
+    in.imm2 = pick(2);
+    in.src[0] = operand();
+    in.dst = p.new_reg(Type::kI32);
     emit(r, in);
     pool.push_back(in.dst);
   }
@@ -232,14 +253,17 @@ struct Gen {
         conditional(r, jump, open);
       } else if (k < 95) {
         conditional(r, node(NodeKind::kReturn), open);
-      } else if (k < 98) {
+      } else if (k < 96) {
         subgroup(r);
+      } else if (k < 98) {
+        deriv(r);
       } else if (depth == 0) {
         exchange(r);
       } else {
         pure(r);
       }
     }
+    last_defs.assign(pool.begin() + std::ptrdiff_t(pool_mark), pool.end());
     pool.resize(pool_mark);  // values defined here do not dominate what follows the construct
     return r;
   }
@@ -281,9 +305,12 @@ struct Gen {
     put_node(body, exit);
     pool.push_back(counter);
     Region rest = region(depth + 1, open, loops);
+    const std::vector<Reg> body_defs = last_defs;
     body.insert(body.end(), rest.begin(), rest.end());
     pool.pop_back();
     Region cont;
+    if (!body_defs.empty() && chance(60))  // a body value read in the continue construct
+      op(cont, Op::kBitXor, body_defs[pick(uint32_t(body_defs.size()))], operand());
     Inst inc;
     inc.op = Op::kIAdd;
     inc.dst = counter;
@@ -371,7 +398,10 @@ Program random_program(uint32_t seed, uint32_t invocations) {
   std::vector<uint8_t> seen(p.regs.size(), 0);
   std::vector<Reg> written;
   for (const Inst& in : p.insts)
-    if (in.dst != kNoReg && !seen[in.dst]) { seen[in.dst] = 1; written.push_back(in.dst); }
+    if (in.dst != kNoReg && !seen[in.dst] && !(in.dst < g.hidden.size() && g.hidden[in.dst])) {
+      seen[in.dst] = 1;
+      written.push_back(in.dst);
+    }
   Reg base = g.op(body, Op::kIMul, g.gid, g.constant(kOutputSlots * 4));
   for (uint32_t k = 0; k < kOutputSlots && k < written.size(); ++k) {
     Inst st;

@@ -1,6 +1,7 @@
 // Random Mosaic IR programs for differential testing of the backends: expression
-// trees over every pure op and subgroup operations, with adversarial constants (NaN, Inf, -0, denormals,
-// INT_MIN), nested If/Loop/Switch with Break/Continue/FallThrough/Return, and
+// trees over every pure op, subgroup operations and derivatives, with adversarial constants (NaN, Inf, -0, denormals,
+// INT_MIN), nested If/Loop/Switch with Break/Continue/FallThrough/Return, temporaries
+// read only where they are defined (and body values read in loops' continue constructs), and
 // loads/stores/atomics on buffers and private memory, in bounds and out of them.
 // Every loop counts towards a per-lane limit, so every program terminates.
 #pragma once
