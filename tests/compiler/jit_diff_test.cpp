@@ -154,7 +154,9 @@ TEST(JitDiff, CompilesOnSeveralThreadsAtOnce) {
 // compiler/write_masks.cpp), so the programs do reach those cases.
 TEST(JitDiff, UnmaskedWritesChangeNoResult) {
   uint32_t marked = 0, nested = 0;
-  for (uint32_t seed = 4000; seed < 4032; ++seed) {
+  // The interpreter honours the marks as the JIT does, and is quick: every
+  // seed on it, one in eight on the JIT too.
+  for (uint32_t seed = 4000; seed < 4400; ++seed) {
     ir::Program plain = random_program(seed, kInvocations);
     ir::Program p = plain;
     marked += ir::mark_unmasked_writes(p);
@@ -166,11 +168,12 @@ TEST(JitDiff, UnmaskedWritesChangeNoResult) {
     const std::vector<uint32_t> ref = run_interp(plain, 8, seed);
     ASSERT_EQ(first_difference(ref, run_interp(p, 8, seed)), "") << "seed " << seed << "\n" << ir::dump(p);
     ASSERT_EQ(first_difference(ref, run_interp(p, 16, seed)), "") << "seed " << seed << "\n" << ir::dump(p);
-    const uint32_t width = seed % 2 ? 8 : 16;
+    if (seed % 8) continue;
+    const uint32_t width = seed % 16 ? 8 : 16;
     ASSERT_EQ(first_difference(ref, run_jit(p, width, seed)), "") << "seed " << seed << " W=" << width << "\n"
                                                                    << ir::dump(p);
   }
-  EXPECT_GT(nested, 100u);  // writes inside constructs, where the mask matters
+  EXPECT_GT(nested, 1000u);  // writes inside constructs, where the mask matters
   std::printf("%u writes marked, %u of them inside constructs\n", marked, nested);
 }
 

@@ -26,6 +26,7 @@ struct Gen {
   std::vector<Reg> pool;  // registers readable at the current point (dominating writes)
   std::vector<Reg> last_defs;  // what the last region() defined at its top level
   std::vector<uint8_t> hidden;  // registers not stored at the end: temporaries seen only through their uses
+  Reg last_pure = kNoReg;
   Reg gid = kNoReg;
   uint32_t insts_left = 160;
 
@@ -82,6 +83,7 @@ struct Gen {
     for (int k = 0; k < op_arity(o); ++k) in.src[k] = operand();
     emit(r, in);
     pool.push_back(in.dst);
+    last_pure = in.dst;
     // Temporaries read only where they are defined are the writes that
     // may ignore the mask (compiler/write_masks.cpp).
     if (chance(40)) hide(in.dst);
@@ -97,7 +99,8 @@ struct Gen {
     in.type = Type::kF32;
     in.imm = pick(2);
     in.imm2 = pick(2);
-    in.src[0] = operand();
+    // Mostly a value just computed: a write whose mask the derivative depends on.
+    in.src[0] = last_pure != kNoReg && chance(70) ? last_pure : operand();
     in.dst = p.new_reg(Type::kI32);
     emit(r, in);
     pool.push_back(in.dst);
@@ -255,7 +258,7 @@ struct Gen {
         conditional(r, node(NodeKind::kReturn), open);
       } else if (k < 96) {
         subgroup(r);
-      } else if (k < 98) {
+      } else if (k < 99) {
         deriv(r);
       } else if (depth == 0) {
         exchange(r);
@@ -303,6 +306,11 @@ struct Gen {
     p.nodes[brk].target = n;
     p.nodes[exit].regions = {Region{Stmt{brk, 1}}, Region{}};
     put_node(body, exit);
+    if (chance(30)) {  // lanes that skip the body's values, then run the continue construct
+      uint32_t cont = node(NodeKind::kContinue);
+      p.nodes[cont].target = n;
+      conditional(body, cont, open);
+    }
     pool.push_back(counter);
     Region rest = region(depth + 1, open, loops);
     const std::vector<Reg> body_defs = last_defs;
