@@ -67,7 +67,13 @@ Status prepare(std::span<const uint32_t> words, const std::map<uint32_t, std::ve
       .RegisterPass(spvtools::CreateInlineExhaustivePass())
       .RegisterPass(spvtools::CreateEliminateDeadFunctionsPass());
   if (optimize) {
-    opt.RegisterPass(spvtools::CreateLocalSingleStoreElimPass())
+    // Access chains with constant indices into vectors and structs of local
+    // variables (c.y) become whole loads and stores first, and ADCE drops the
+    // chains left unused, so that the SSA rewrite keeps such variables in
+    // registers (phis in loops) rather than in private memory.
+    opt.RegisterPass(spvtools::CreateLocalAccessChainConvertPass())
+        .RegisterPass(spvtools::CreateAggressiveDCEPass())
+        .RegisterPass(spvtools::CreateLocalSingleStoreElimPass())
         .RegisterPass(spvtools::CreateScalarReplacementPass())
         .RegisterPass(spvtools::CreateSSARewritePass())
         .RegisterPass(spvtools::CreateCCPPass())
