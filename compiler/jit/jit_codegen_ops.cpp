@@ -24,10 +24,11 @@ llvm::Value* Codegen::pure(const Inst& in) {
   auto fmin = [&](llvm::Value* x, llvm::Value* y) { return b.CreateSelect(b.CreateFCmpOLT(y, x), y, x); };
   auto fmax = [&](llvm::Value* x, llvm::Value* y) { return b.CreateSelect(b.CreateFCmpOLT(x, y), y, x); };
   auto sel = [&](llvm::Value* c, llvm::Value* x, llvm::Value* y) { return b.CreateSelect(c, x, y); };
-  // In the integer domain: LLVM may fold a float select between NaNs away.
+  // The select in the integer domain: LLVM may fold a float select between
+  // NaNs away. The test is one unordered compare (x != x), not a mask and an
+  // integer compare: this follows every float op.
   auto canonical_nan = [&](llvm::Value* f) {
-    llvm::Value* bits = b.CreateBitCast(f, vi32);
-    return sel(b.CreateICmpUGT(b.CreateAnd(bits, splat(0x7fffffffu)), splat(0x7f800000u)), splat(0x7fc00000u), bits);
+    return sel(b.CreateFCmpUNO(f, f), splat(0x7fc00000u), b.CreateBitCast(f, vi32));
   };
   auto smin = [&](llvm::Value* x, llvm::Value* y) { return sel(b.CreateICmpSLT(y, x), y, x); };
   auto smax = [&](llvm::Value* x, llvm::Value* y) { return sel(b.CreateICmpSLT(x, y), y, x); };
