@@ -111,9 +111,9 @@ TEST_F(ShaderDiskCache, NewPipelinesLinkStagesAndFusedRoutineFromDisk) {
     return;
   }
   EXPECT_EQ(first.compiles, 2) << "the vertex and the fragment stage";
-  EXPECT_EQ(first.glue_compiles, 1) << "the fused fragment routine";
+  EXPECT_EQ(first.glue_compiles, 2) << "the fused fragment and vertex routines";
   EXPECT_EQ(first.disk_links + first.glue_disk_links, 0);
-  EXPECT_EQ(remove_dir(false), 3u) << "entries stored";
+  EXPECT_EQ(remove_dir(false), 4u) << "entries stored";
   vkDeviceWaitIdle(device_);
   vkDestroyPipeline(device_, t.pipeline, nullptr);
   vkDestroyPipeline(device_, t.depth_only, nullptr);
@@ -123,7 +123,7 @@ TEST_F(ShaderDiskCache, NewPipelinesLinkStagesAndFusedRoutineFromDisk) {
   const Counts second = take_counts();
   EXPECT_EQ(second.compiles + second.glue_compiles, 0);
   EXPECT_EQ(second.disk_links, 2);
-  EXPECT_EQ(second.glue_disk_links, 1);
+  EXPECT_EQ(second.glue_disk_links, 2);
 }
 
 TEST_F(ShaderDiskCache, CulledDrawsFragmentStageCompilesInTheBackground) {
@@ -139,7 +139,7 @@ TEST_F(ShaderDiskCache, CulledDrawsFragmentStageCompilesInTheBackground) {
     return;
   }
   EXPECT_EQ(c.compiles, 2) << "the vertex stage, and the fragment stage in the background";
-  EXPECT_EQ(c.glue_compiles, 1);
+  EXPECT_EQ(c.glue_compiles, 2) << "the fused vertex routine, and the fragment one in the background";
   EXPECT_EQ(c.disk_links + c.glue_disk_links, 0);
   EXPECT_EQ(remove_dir(false), 0u) << "the disabled cache stored entries";
 }
