@@ -18,7 +18,7 @@ Scene color_scene(const std::vector<Vertex>& verts) {
   s.vertex_spirv = spirv("color.vert");
   s.fragment_spirv = spirv("color.frag");
   s.vertices.resize(verts.size() * sizeof(Vertex));
-  std::memcpy(s.vertices.data(), verts.data(), s.vertices.size());
+  if (!verts.empty()) std::memcpy(s.vertices.data(), verts.data(), s.vertices.size());  // memcpy of null is undefined
   s.stride = sizeof(Vertex);
   s.attributes = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0}, {1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 16}};
   return s;
