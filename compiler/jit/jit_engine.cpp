@@ -303,6 +303,16 @@ std::string stored_form(std::string obj, const std::string& name) {
   return obj;
 }
 
+// The in-memory cache's code for `key` (true, in `out`), else a fresh function name.
+bool cached(Engine& e, const std::string& key, std::shared_ptr<const Code>& out, std::string& name) {
+  std::lock_guard<std::mutex> lock(e.mu);
+  auto it = e.cache.find(key);
+  if (it != e.cache.end())
+    if ((out = it->second.lock())) return true;
+  name = e.name_prefix + std::to_string(e.next_id++);
+  return false;
+}
+
 // Makes `code` the cache's entry for `key`, forgetting entries whose code is
 // gone (so that the map does not grow forever).
 void remember(Engine& e, const std::string& key, const std::shared_ptr<const Code>& code) {
@@ -380,13 +390,7 @@ Status compile(const Program& p, uint32_t simd_width, std::shared_ptr<const Code
   if (!e.lljit) return Status::error(StatusCode::kUnsupported, "JIT: no LLVM target for this host: " + e.error);
   std::string key = cache_key(e.key_prefix, p, simd_width);
   std::string name;
-  {
-    std::lock_guard<std::mutex> lock(e.mu);
-    auto it = e.cache.find(key);
-    if (it != e.cache.end())
-      if ((out = it->second.lock())) return Status::ok();
-    name = e.name_prefix + std::to_string(e.next_id++);
-  }
+  if (cached(e, key, out, name)) return Status::ok();
   using clock = std::chrono::steady_clock;
   auto ms = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
   const auto t0 = clock::now();
@@ -450,13 +454,7 @@ Status compile_glue(const std::string& key, const std::function<bool(llvm::Modul
   if (!e.lljit) return Status::error(StatusCode::kUnsupported, "JIT: no LLVM target for this host: " + e.error);
   const std::string full_key = e.key_prefix + "glue|" + key;
   std::string name;
-  {
-    std::lock_guard<std::mutex> lock(e.mu);
-    auto it = e.cache.find(full_key);
-    if (it != e.cache.end())
-      if ((out = it->second.lock())) return Status::ok();
-    name = e.name_prefix + std::to_string(e.next_id++);
-  }
+  if (cached(e, full_key, out, name)) return Status::ok();
   using clock = std::chrono::steady_clock;
   auto ms = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
   const auto t0 = clock::now();

@@ -5,6 +5,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 
 #include "compiler/ir.h"
 #include "compiler/shader_abi.h"
@@ -63,6 +64,15 @@ struct GroupFrame {
   GroupFrame(const Code& code, const ir::Program& p, const abi::Resources& res, uint64_t max_steps);
   GroupFrame(const GroupFrame&) = delete;
   GroupFrame& operator=(const GroupFrame&) = delete;
+};
+
+// What a fused routine (jit_fused.cpp, jit_fused_vertex.cpp) keeps besides
+// its ABI entry: the shader's code, the routine's own module, the program and
+// the step budget of each group.
+struct FusedCode {
+  std::shared_ptr<const Code> shader, glue;
+  const ir::Program* program = nullptr;
+  uint64_t max_steps = 0;
 };
 
 // Return codes of a compiled group function.

@@ -525,11 +525,7 @@ bool reads_primitive_slots(const Program& p) {
   return false;
 }
 
-struct FusedRoutine : abi::FusedFragment {
-  std::shared_ptr<const Code> shader, glue;
-  const Program* program = nullptr;
-  uint64_t max_steps = 0;
-};
+struct FusedRoutine : abi::FusedFragment, FusedCode {};
 
 int run_fused(const abi::FusedFragment* self, const abi::Resources* res, const abi::FusedFragmentArgs* a) {
   const auto& r = *static_cast<const FusedRoutine*>(self);

@@ -119,11 +119,7 @@ bool VertexGen::build(const std::string& name) {
   return true;
 }
 
-struct FusedVertexRoutine : abi::FusedVertex {
-  std::shared_ptr<const Code> shader, glue;
-  const Program* program = nullptr;
-  uint64_t max_steps = 0;
-};
+struct FusedVertexRoutine : abi::FusedVertex, FusedCode {};
 
 int run_fused_vertex(const abi::FusedVertex* self, const abi::Resources* res, const abi::FusedVertexArgs* a) {
   const auto& r = *static_cast<const FusedVertexRoutine*>(self);
