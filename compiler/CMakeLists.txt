@@ -62,7 +62,7 @@ if(MOSAIC_JIT)
   endif()
 endif()
 if(MOSAIC_HAVE_JIT)
-  set(JIT_SOURCES jit/jit_engine.cpp jit/jit_codegen.cpp jit/jit_codegen_ops.cpp jit/jit_codegen_f64.cpp jit/jit_codegen_math.cpp jit/jit_codegen_memory.cpp jit/jit_codegen_coro.cpp
+  set(JIT_SOURCES jit/jit_engine.cpp jit/jit_codegen.cpp jit/jit_codegen_ops.cpp jit/jit_codegen_f64.cpp jit/jit_codegen_math.cpp jit/jit_codegen_memory.cpp jit/jit_codegen_sample.cpp jit/jit_codegen_coro.cpp
       jit/jit_runtime.cpp jit/jit_fused.cpp jit/jit_fused_vertex.cpp
       jit/jit_disk_cache.cpp)
   target_sources(mosaic_compiler PRIVATE ${JIT_SOURCES})

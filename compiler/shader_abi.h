@@ -35,6 +35,34 @@ struct ImageDescriptor {
   const void* sampler = nullptr;
 };
 
+// The inline sampler: what JIT-compiled code reads of an image view and a
+// sampler to sample the common case itself, without ImageCallbacks::sample —
+// one level of a 2D view of RGBA8/BGRA8 UNORM or sRGB, identity swizzle,
+// nearest or linear filtering (the same for magnification and minification,
+// no anisotropy), REPEAT (power-of-two sizes) or CLAMP_TO_EDGE, implicit or
+// explicit LOD (which then changes nothing), no offset or depth compare.
+// raster::SampledImage and raster::SamplerState begin with these, so the
+// descriptor's handles point at them; raster fills them (sampler.h's
+// inline_image / inline_sampler) with the formulas of its sampler, which the
+// generated code must reproduce bit for bit. kNone: through the callback.
+enum class InlineTexels : uint8_t { kNone, kRgba8, kBgra8, kRgba8Srgb, kBgra8Srgb };
+struct InlineImage {
+  InlineTexels texels = InlineTexels::kNone;
+  uint8_t pow2 = 0;  // bit k: size[k] is a power of two
+  uint16_t reserved = 0;
+  int32_t size[2] = {0, 0};  // level 0's width and height, at most 2^24
+  int32_t row_pitch = 0;     // bytes; row_pitch * height < 2^31
+  const uint8_t* base = nullptr;
+  const float* srgb = nullptr;  // sRGB formats: the 256 linear values of the codes
+};
+enum class InlineFilter : uint8_t { kNone, kNearest, kLinear };
+enum class InlineAddress : uint8_t { kRepeat, kClampToEdge };
+struct InlineSampler {
+  InlineFilter filter = InlineFilter::kNone;
+  InlineAddress address[2] = {InlineAddress::kRepeat, InlineAddress::kRepeat};
+  uint8_t reserved = 0;
+};
+
 struct Descriptor {
   BufferDescriptor buffer;
   ImageDescriptor image;

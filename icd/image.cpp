@@ -211,6 +211,7 @@ void build_sampled_image(ImageView* v) {
     si.level[l] = img->surface(aspect, v->range.baseMipLevel + l, v->range.baseArrayLayer);
     si.level[l].format = f;
   }
+  si.inline_image = raster::inline_image(si);
 }
 }  // namespace
 

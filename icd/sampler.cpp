@@ -63,6 +63,7 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateSampler(VkDevice device, const VkSam
   } else {
     st.border = static_cast<raster::BorderColor>(pCreateInfo->borderColor);
   }
+  st.inline_sampler = raster::inline_sampler(st);
   *pSampler = to_handle<VkSampler>(s);
   return VK_SUCCESS;
 }

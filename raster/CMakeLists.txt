@@ -17,6 +17,7 @@ add_library(mosaic_raster STATIC
   blit.cpp
   sampler.cpp
   sampler_quad.cpp
+  sampler_inline.cpp
   bc_decode.cpp
   bc_decode_bptc.cpp
   storage_image.cpp

@@ -29,6 +29,9 @@ constexpr uint32_t kMaxSampledLevels = 15;
 // One image view as the sampler sees it: level[0] is the view's base mip level,
 // each Surface already starts at the view's base array layer.
 struct SampledImage {
+  // First, so that the descriptor's handle points at it (abi::InlineImage);
+  // set by inline_image() after the other fields, kNone until then.
+  abi::InlineImage inline_image;
   const FormatInfo* format = nullptr;  // the plane format (depth plane for depth views)
   ViewType view_type = ViewType::k2D;
   uint32_t levels = 1;  // view's level count
@@ -51,6 +54,7 @@ enum class BorderColor : uint8_t {
 enum class DepthCompareOp : uint8_t { kNever, kLess, kEqual, kLessOrEqual, kGreater, kNotEqual, kGreaterOrEqual, kAlways };
 
 struct SamplerState {
+  abi::InlineSampler inline_sampler;  // first, as SampledImage's; set by inline_sampler()
   FilterMode mag_filter = FilterMode::kNearest, min_filter = FilterMode::kNearest;
   MipmapMode mipmap_mode = MipmapMode::kNearest;
   AddressMode address[3] = {AddressMode::kRepeat, AddressMode::kRepeat, AddressMode::kRepeat};
@@ -64,6 +68,13 @@ struct SamplerState {
 };
 
 constexpr float kMaxAnisotropy = 16.0f;  // maxSamplerAnisotropy
+
+// What the JIT's inline sampler may do with this view / sampler (see
+// abi::InlineImage): kNone where it must call sample_group. The ICD stores
+// them in the structs' first members once it has filled the rest (a struct
+// changed later must be given them again).
+abi::InlineImage inline_image(const SampledImage& img);
+abi::InlineSampler inline_sampler(const SamplerState& s);
 
 // Mosaic's log2 for LOD: exact for powers of two, |error| < 1e-5 elsewhere.
 // x <= 0 gives -inf-like -1000 (so LOD clamps to min_lod), inf gives +1000.

@@ -32,6 +32,7 @@ const Tables& tables() {
 }  // namespace
 
 float srgb8_to_linear(uint8_t c) { return tables().decode[c]; }
+const float* srgb8_decode_table() { return tables().decode; }
 
 uint8_t linear_to_srgb8(float v) {
   if (!(v > 0.0f)) return 0;  // negative, zero, NaN

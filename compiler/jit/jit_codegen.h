@@ -7,7 +7,7 @@
 // control flow is the interpreter's, with branches around regions whose mask
 // is empty. Split by concern: jit_codegen.cpp (function, registers, control
 // flow), jit_codegen_ops.cpp (pure ops), jit_codegen_math.cpp (transcendentals), jit_codegen_memory.cpp (memory,
-// built-ins, derivatives, images, subgroup operations).
+// built-ins, derivatives, images, subgroup operations), jit_codegen_sample.cpp (the inline sampler).
 #pragma once
 #include <llvm/IR/IRBuilder.h>
 #include <llvm/IR/LLVMContext.h>
@@ -104,6 +104,19 @@ struct Codegen {
   // jit_codegen_memory.cpp
   void memory(uint32_t index, llvm::Value* mask);
   void image(const ir::Inst& in, llvm::Value* mask);
+  // jit_codegen_sample.cpp: the inline sampler. False (nothing emitted) for an
+  // instruction it never takes; otherwise it branches at run time to its own
+  // blocks, whose results `fast` lists, or leaves the builder in the block
+  // that is to call the runtime; both then go to `join`.
+  struct InlineSample {
+    struct Values {
+      llvm::Value* r[4];
+      llvm::BasicBlock* block;
+    };
+    std::vector<Values> fast;
+    llvm::BasicBlock* join = nullptr;
+  };
+  bool inline_sample(const ir::ImageInst& ii, llvm::Value* mask, InlineSample& out);
   void deriv(const ir::Inst& in, llvm::Value* mask);
   void subgroup(const ir::Inst& in, llvm::Value* mask);
 };

@@ -235,12 +235,27 @@ void Codegen::image(const Inst& in, llvm::Value* m) {
   Reg regs[kImageOperandCount];
   image_operands(ii, regs);
   auto slot = [&](uint32_t i) { return b.CreateConstInBoundsGEP1_64(i32, image_area, uint64_t(i) * W); };
+  InlineSample fast;
+  const bool inlined = inline_sample(ii, m, fast);  // the builder is then on the runtime's side
   for (uint32_t i = 0; i < kOperandResult; ++i)
     if (regs[i] != kNoReg) b.CreateStore(read(regs[i]), slot(i));
   thunk("mosaic_jit_image", b.getVoidTy(),
         {frame, b.getInt32(W), b.getInt32(in.imm), mask_bits(m), mask_bits(b.CreateLoad(vi1, helper)), image_area});
-  for (int k = 0; k < 4; ++k)
-    if (ii.result[k] != kNoReg) write(ii.result[k], b.CreateLoad(vi32, slot(kOperandResult + k)), m);
+  llvm::Value* result[4];
+  for (uint32_t k = 0; k < 4; ++k) result[k] = b.CreateLoad(vi32, slot(kOperandResult + k));
+  if (inlined) {
+    llvm::BasicBlock* called = b.GetInsertBlock();
+    b.CreateBr(fast.join);
+    b.SetInsertPoint(fast.join);
+    for (uint32_t k = 0; k < 4; ++k) {
+      auto* phi = b.CreatePHI(vi32, uint32_t(fast.fast.size()) + 1);
+      phi->addIncoming(result[k], called);
+      for (const InlineSample::Values& v : fast.fast) phi->addIncoming(v.r[k], v.block);
+      result[k] = phi;
+    }
+  }
+  for (uint32_t k = 0; k < 4; ++k)
+    if (ii.result[k] != kNoReg) write(ii.result[k], result[k], m);
 }
 
 }  // namespace mosaic::jit

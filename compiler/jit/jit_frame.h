@@ -16,6 +16,13 @@ struct BufferSpan {
   uint8_t* data = nullptr;
   uint64_t size = 0;
 };
+// An image binding's span (resolve_buffers): `data` is element 0's image
+// handle, `size` its sampler handle, read by the inline sampler as the
+// abi::InlineImage and abi::InlineSampler they begin with (never null: a
+// kNone one stands in for what is unbound).
+inline BufferSpan image_span(const void* image, const void* sampler) {
+  return {static_cast<uint8_t*>(const_cast<void*>(image)), uint64_t(reinterpret_cast<uintptr_t>(sampler))};
+}
 
 // One SIMD group's view of the world. Lanes are SoA: arrays of W words.
 struct Frame {

@@ -163,13 +163,22 @@ bool enabled() {
 }
 
 // Descriptor element 0 of every buffer binding, resolved once per call so
-// that loads and stores with a constant descriptor index need no lookup.
+// that loads and stores with a constant descriptor index need no lookup; for
+// image bindings, the inline sampler's view of element 0 (ImageSpan).
 void resolve_buffers(const Program& p, const abi::Resources& res, BufferSpan* out) {
+  static const abi::InlineImage no_image;
+  static const abi::InlineSampler no_sampler;
   for (size_t s = 0; s < p.bindings.size(); ++s) {
     new (&out[s]) BufferSpan{};  // `out` may be raw storage
     Space sp = p.bindings[s].space;
-    if (sp != Space::kStorageBuffer && sp != Space::kUniform) continue;
     const abi::Descriptor* d = descriptor_element(p, res, static_cast<uint32_t>(s), 0);
+    if (sp == Space::kImage) {
+      const void* image = d && d->image.image ? d->image.image : &no_image;
+      const void* sampler = d && d->image.sampler ? d->image.sampler : &no_sampler;
+      out[s] = image_span(image, sampler);
+      continue;
+    }
+    if (sp != Space::kStorageBuffer && sp != Space::kUniform) continue;
     if (d) out[s] = {d->buffer.data, d->buffer.size};
   }
 }

@@ -73,6 +73,9 @@ endwhile()
 mosaic_add_test(NAME compiler_texture_test SOURCES texture_test.cpp
   LIBS mosaic_compiler_harness mosaic_compiler mosaic_raster LABELS compiler)
 add_dependencies(compiler_texture_test mosaic_compiler_test_shaders)
+mosaic_add_test(NAME compiler_inline_sample_test SOURCES inline_sample_test.cpp
+  LIBS mosaic_compiler_harness mosaic_compiler mosaic_raster LABELS compiler)
+add_dependencies(compiler_inline_sample_test mosaic_compiler_test_shaders)
 mosaic_add_test(NAME compiler_gather_test SOURCES gather_test.cpp
   LIBS mosaic_compiler_harness mosaic_compiler mosaic_raster LABELS compiler)
 add_dependencies(compiler_gather_test mosaic_compiler_test_shaders)

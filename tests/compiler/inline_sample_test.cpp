@@ -1,0 +1,223 @@
+// The JIT's inline sampler (compiler/jit/jit_codegen_sample.cpp) against
+// raster's sampler: every lane's result equals raster::sample_lane's for the
+// same request, bit for bit, over the formats, filters, address modes and
+// sizes it takes and some it does not; with the JIT, the callback is never
+// called for the views and samplers it takes (unless a coordinate is out of
+// its range), always for the others.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+
+#include "harness.h"
+#include "raster/format_ids.h"
+#include "raster/sampler.h"
+
+namespace mosaic::test {
+namespace {
+
+uint32_t g_sample_calls = 0;
+void counting_sample(const abi::ImageDescriptor* d, const abi::ImageOperands* op) {
+  ++g_sample_calls;
+  raster::image_callbacks().sample(d, op);
+}
+
+bool jit_backend() {
+  const char* b = std::getenv("MOSAIC_BACKEND");
+  return !(b && std::strcmp(b, "interp") == 0);
+}
+
+struct Case {
+  raster::FormatId format;
+  raster::FilterMode filter;
+  raster::AddressMode address[2];
+  uint32_t width, height;
+  bool inline_expected;  // whether the view and sampler are ones the inline sampler takes
+};
+
+constexpr uint32_t kGroups = 4, kLanes = 64 * kGroups;
+
+// Coordinates around and outside [0, 1]: texel centres and edges, random
+// values; `wild` puts a huge, an infinite or a NaN coordinate into some groups.
+std::vector<float> coordinates(uint32_t w, uint32_t h, uint32_t seed, bool wild) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> any(-3.0f, 3.0f);
+  std::vector<float> c(2 * kLanes);
+  for (uint32_t i = 0; i < kLanes; ++i) {
+    for (uint32_t k = 0; k < 2; ++k) {
+      const float size = float(k == 0 ? w : h);
+      switch (rng() % 4) {
+        case 0: c[2 * i + k] = (float(int(rng() % 40) - 10) + 0.5f) / size; break;  // centres
+        case 1: c[2 * i + k] = float(int(rng() % 40) - 10) / size; break;            // edges
+        default: c[2 * i + k] = any(rng); break;
+      }
+    }
+  }
+  if (wild) {
+    c[2 * 3] = 3.0e9f;
+    c[2 * 70 + 1] = INFINITY;
+    c[2 * 140] = NAN;
+  }
+  return c;
+}
+
+void run_case(const Case& cs, const Config& cfg, bool wild) {
+  SCOPED_TRACE(testing::Message() << "format " << cs.format << " filter " << int(cs.filter) << " address "
+                                  << int(cs.address[0]) << "," << int(cs.address[1]) << " size " << cs.width << "x"
+                                  << cs.height << (wild ? " wild" : ""));
+  std::mt19937 rng(cs.width * 131 + cs.height + uint32_t(cs.format));
+  const uint32_t pitch = cs.width * 4 + 12;  // rows padded: the pitch is not width * 4
+  std::vector<uint8_t> texels(size_t(pitch) * cs.height);
+  for (uint8_t& t : texels) t = uint8_t(rng());
+  raster::SampledImage img;
+  img.format = raster::format_info(cs.format);
+  img.view_type = raster::ViewType::k2D;
+  raster::Surface& s = img.level[0];
+  s.base = texels.data();
+  s.format = cs.format;
+  s.width = cs.width;
+  s.height = cs.height;
+  s.row_pitch = pitch;
+  s.slice_pitch = s.layer_pitch = s.row_pitch * cs.height;
+  img.inline_image = raster::inline_image(img);
+  raster::SamplerState smp;
+  smp.mag_filter = smp.min_filter = cs.filter;
+  smp.address[0] = cs.address[0];
+  smp.address[1] = cs.address[1];
+  smp.inline_sampler = raster::inline_sampler(smp);
+  // REPEAT of a size that is no power of two: the structs allow it, the generated code declines it.
+  const bool npot_repeat = (cs.address[0] == raster::AddressMode::kRepeat && (cs.width & (cs.width - 1))) ||
+                           (cs.address[1] == raster::AddressMode::kRepeat && (cs.height & (cs.height - 1)));
+  const bool structs = img.inline_image.texels != abi::InlineTexels::kNone &&
+                       smp.inline_sampler.filter != abi::InlineFilter::kNone;
+  ASSERT_EQ(structs, cs.inline_expected || npot_repeat);
+
+  std::vector<float> coord = coordinates(cs.width, cs.height, cs.width ^ (cs.height << 8), wild);
+  std::vector<float> out(2 * kLanes * 4, -7.0f);
+  abi::Descriptor d[5];
+  d[0].buffer = {reinterpret_cast<uint8_t*>(out.data()), out.size() * 4};
+  d[1].buffer = {reinterpret_cast<uint8_t*>(coord.data()), coord.size() * 4};
+  d[2].image = {&img, &smp};
+  d[3].image = {&img, nullptr};
+  d[4].image = {nullptr, &smp};
+  abi::DescriptorBinding b[5] = {{&d[0], 1}, {&d[1], 1}, {&d[2], 1}, {&d[3], 1}, {&d[4], 1}};
+  abi::DescriptorSet set{b, 5};
+  abi::ImageCallbacks callbacks = raster::image_callbacks();
+  callbacks.sample = counting_sample;
+  abi::Resources res;
+  res.sets = &set;
+  res.set_count = 1;
+  res.images = &callbacks;
+  std::unique_ptr<Shader> sh;
+  ASSERT_OK(compile_named("inline_sample", cfg, sh));
+  g_sample_calls = 0;
+  const uint32_t groups[3] = {kGroups, 1, 1};
+  ASSERT_OK(dispatch(*sh, res, groups));
+
+  uint32_t mismatches = 0;
+  for (uint32_t i = 0; i < 2 * kLanes; ++i) {
+    const bool second = i >= kLanes;
+    const uint32_t lane = i % kLanes;
+    uint32_t expect[4] = {0xc0e00000u, 0xc0e00000u, 0xc0e00000u, 0xc0e00000u};  // -7.0f: not written
+    if (!second || (lane & 1u)) {
+      raster::SampleRequest r;
+      r.coord[0] = coord[2 * lane + (second ? 1 : 0)];
+      r.coord[1] = coord[2 * lane + (second ? 0 : 1)];
+      r.lod = raster::compute_lambda(smp, second ? 2.5f : 0.0f, 0.0f);
+      raster::sample_lane(img, smp, r, expect);
+    }
+    for (uint32_t k = 0; k < 4; ++k) {
+      uint32_t got;
+      std::memcpy(&got, &out[i * 4 + k], 4);
+      if (got != expect[k] && mismatches++ < 8)
+        ADD_FAILURE() << "invocation " << lane << (second ? " (separate sampler)" : "") << " component " << k
+                      << ": " << f32(got) << " expected " << f32(expect[k]) << " at (" << coord[2 * lane] << ", "
+                      << coord[2 * lane + 1] << ")";
+    }
+  }
+  EXPECT_EQ(mismatches, 0u);
+  // Two sample instructions per SIMD group.
+  const uint32_t group_calls = 2 * kLanes / cfg.width;
+  if (!jit_backend() || !cs.inline_expected) EXPECT_EQ(g_sample_calls, group_calls);
+  else if (!wild) EXPECT_EQ(g_sample_calls, 0u);
+  else {
+    EXPECT_GT(g_sample_calls, 0u);  // the groups with a wild coordinate
+    EXPECT_LT(g_sample_calls, group_calls);
+  }
+}
+
+using F = raster::FilterMode;
+using A = raster::AddressMode;
+const Case kCases[] = {
+    {raster::fmt::R8G8B8A8_UNORM, F::kLinear, {A::kRepeat, A::kRepeat}, 16, 8, true},
+    {raster::fmt::R8G8B8A8_UNORM, F::kNearest, {A::kRepeat, A::kRepeat}, 16, 8, true},
+    {raster::fmt::B8G8R8A8_UNORM, F::kLinear, {A::kClampToEdge, A::kRepeat}, 8, 32, true},
+    {raster::fmt::B8G8R8A8_UNORM, F::kNearest, {A::kClampToEdge, A::kClampToEdge}, 13, 7, true},
+    {raster::fmt::R8G8B8A8_SRGB, F::kLinear, {A::kClampToEdge, A::kClampToEdge}, 13, 7, true},
+    {raster::fmt::R8G8B8A8_SRGB, F::kNearest, {A::kRepeat, A::kClampToEdge}, 4, 5, true},
+    {raster::fmt::B8G8R8A8_SRGB, F::kLinear, {A::kRepeat, A::kRepeat}, 1, 64, true},
+    {raster::fmt::B8G8R8A8_SRGB, F::kNearest, {A::kRepeat, A::kRepeat}, 32, 1, true},
+    // Not taken: REPEAT of a size that is no power of two, other address
+    // modes, other formats.
+    {raster::fmt::R8G8B8A8_UNORM, F::kLinear, {A::kRepeat, A::kClampToEdge}, 13, 8, false},
+    {raster::fmt::R8G8B8A8_UNORM, F::kLinear, {A::kMirroredRepeat, A::kRepeat}, 16, 8, false},
+    {raster::fmt::R8G8B8A8_UNORM, F::kNearest, {A::kClampToBorder, A::kClampToEdge}, 16, 8, false},
+    {raster::fmt::R8G8B8A8_UINT, F::kNearest, {A::kRepeat, A::kRepeat}, 16, 8, false},
+};
+
+class InlineSample : public testing::TestWithParam<Config> {};
+
+TEST_P(InlineSample, MatchesRasterSampler) {
+  for (const Case& c : kCases) run_case(c, GetParam(), false);
+}
+
+TEST_P(InlineSample, OutOfRangeCoordinatesTakeTheCallback) {
+  for (const Case& c : kCases) run_case(c, GetParam(), true);
+}
+
+// What the ICD's structs say decides it: a second level, a swizzle, a
+// multisampled level, anisotropy or different filters each send it back.
+TEST(InlineSampleEligibility, DeclinesWhatLodOrLayoutWouldChange) {
+  std::vector<uint8_t> texels(16 * 16 * 4);
+  raster::SampledImage img;
+  img.format = raster::format_info(raster::fmt::R8G8B8A8_UNORM);
+  img.level[0].base = texels.data();
+  img.level[0].width = img.level[0].height = 16;
+  img.level[0].row_pitch = 64;
+  EXPECT_EQ(raster::inline_image(img).texels, abi::InlineTexels::kRgba8);
+  EXPECT_EQ(raster::inline_image(img).pow2, 3);
+  raster::SampledImage two = img;
+  two.levels = 2;
+  EXPECT_EQ(raster::inline_image(two).texels, abi::InlineTexels::kNone);
+  raster::SampledImage swz = img;
+  swz.swizzle[0] = raster::Swizzle::kG;
+  EXPECT_EQ(raster::inline_image(swz).texels, abi::InlineTexels::kNone);
+  swz.swizzle[0] = raster::Swizzle::kR;  // the identity spelled out
+  EXPECT_EQ(raster::inline_image(swz).texels, abi::InlineTexels::kRgba8);
+  raster::SampledImage ms = img;
+  ms.level[0].samples = 4;
+  EXPECT_EQ(raster::inline_image(ms).texels, abi::InlineTexels::kNone);
+  raster::SampledImage arr = img;
+  arr.view_type = raster::ViewType::k2DArray;
+  EXPECT_EQ(raster::inline_image(arr).texels, abi::InlineTexels::kNone);
+
+  raster::SamplerState s;
+  s.mag_filter = s.min_filter = raster::FilterMode::kLinear;
+  EXPECT_EQ(raster::inline_sampler(s).filter, abi::InlineFilter::kLinear);
+  raster::SamplerState aniso = s;
+  aniso.max_anisotropy = 4.0f;
+  EXPECT_EQ(raster::inline_sampler(aniso).filter, abi::InlineFilter::kNone);
+  raster::SamplerState mixed = s;
+  mixed.min_filter = raster::FilterMode::kNearest;
+  EXPECT_EQ(raster::inline_sampler(mixed).filter, abi::InlineFilter::kNone);
+  raster::SamplerState unnorm = s;
+  unnorm.unnormalized = true;
+  EXPECT_EQ(raster::inline_sampler(unnorm).filter, abi::InlineFilter::kNone);
+}
+
+INSTANTIATE_TEST_SUITE_P(All, InlineSample, testing::ValuesIn(kConfigs), config_name);
+
+}  // namespace
+}  // namespace mosaic::test
