@@ -36,31 +36,43 @@ struct ImageDescriptor {
 };
 
 // The inline sampler: what JIT-compiled code reads of an image view and a
-// sampler to sample the common case itself, without ImageCallbacks::sample —
-// one level of a 2D view of RGBA8/BGRA8 UNORM or sRGB, identity swizzle,
-// nearest or linear filtering (the same for magnification and minification,
-// no anisotropy), REPEAT (power-of-two sizes) or CLAMP_TO_EDGE, implicit or
-// explicit LOD (which then changes nothing), no offset or depth compare.
-// raster::SampledImage and raster::SamplerState begin with these, so the
-// descriptor's handles point at them; raster fills them (sampler.h's
-// inline_image / inline_sampler) with the formulas of its sampler, which the
-// generated code must reproduce bit for bit. kNone: through the callback.
+// sampler to sample the common cases itself, without ImageCallbacks::sample:
+// 2D views of RGBA8/BGRA8 UNORM or sRGB with the identity swizzle; one
+// filter for magnification and minification, no anisotropy, REPEAT
+// (power-of-two sizes) or CLAMP_TO_EDGE; one level with any filter, or
+// several with LINEAR filtering and either mipmap mode; implicit, explicit or
+// gradient LOD and bias; no offset or depth compare. raster::SampledImage and
+// raster::SamplerState begin with these, so the descriptor's handles point at
+// them; raster fills them (raster/sampler.h's inline_image and
+// inline_sampler), and the generated code must repeat raster's formulas bit
+// for bit. kNone: through the callback.
 enum class InlineTexels : uint8_t { kNone, kRgba8, kBgra8, kRgba8Srgb, kBgra8Srgb };
+constexpr uint32_t kInlineLevels = 15;  // raster's kMaxSampledLevels
+struct InlineLevel {
+  const uint8_t* base = nullptr;
+  int32_t size[2] = {0, 0};  // at most 2^24
+  int32_t row_pitch = 0;     // bytes; row_pitch * height < 2^31
+  uint32_t reserved = 0;
+};
 struct InlineImage {
   InlineTexels texels = InlineTexels::kNone;
-  uint8_t pow2 = 0;  // bit k: size[k] is a power of two
-  uint16_t reserved = 0;
-  int32_t size[2] = {0, 0};  // level 0's width and height, at most 2^24
-  int32_t row_pitch = 0;     // bytes; row_pitch * height < 2^31
-  const uint8_t* base = nullptr;
-  const float* srgb = nullptr;  // sRGB formats: the 256 linear values of the codes
+  uint8_t pow2 = 0;    // bit k: size[k] of every level is a power of two
+  uint8_t levels = 0;  // the view's level count, [1, kInlineLevels]
+  uint8_t reserved = 0;
+  // The decoded values of the 8-bit codes: red, green and blue (sRGB: the
+  // sRGB transfer function's) and alpha's (always UNORM), 256 each.
+  const float* rgb = nullptr;
+  const float* alpha = nullptr;
+  InlineLevel level[kInlineLevels];
 };
 enum class InlineFilter : uint8_t { kNone, kNearest, kLinear };
 enum class InlineAddress : uint8_t { kRepeat, kClampToEdge };
+enum class InlineMipmap : uint8_t { kNearest, kLinear };
 struct InlineSampler {
   InlineFilter filter = InlineFilter::kNone;
   InlineAddress address[2] = {InlineAddress::kRepeat, InlineAddress::kRepeat};
-  uint8_t reserved = 0;
+  InlineMipmap mipmap = InlineMipmap::kNearest;
+  float lod_bias = 0.0f, min_lod = 0.0f, max_lod = 0.0f;  // not NaN
 };
 
 struct Descriptor {

@@ -6,6 +6,7 @@
 // its range), always for the others.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -190,7 +191,13 @@ TEST(InlineSampleEligibility, DeclinesWhatLodOrLayoutWouldChange) {
   EXPECT_EQ(raster::inline_image(img).pow2, 3);
   raster::SampledImage two = img;
   two.levels = 2;
-  EXPECT_EQ(raster::inline_image(two).texels, abi::InlineTexels::kNone);
+  EXPECT_EQ(raster::inline_image(two).texels, abi::InlineTexels::kNone);  // level 1 has no texels
+  two.level[1] = img.level[0];
+  two.level[1].width = 12;  // no power of two: REPEAT then goes to the callback
+  const abi::InlineImage t = raster::inline_image(two);
+  EXPECT_EQ(t.texels, abi::InlineTexels::kRgba8);
+  EXPECT_EQ(t.levels, 2);
+  EXPECT_EQ(t.pow2, 2);
   raster::SampledImage swz = img;
   swz.swizzle[0] = raster::Swizzle::kG;
   EXPECT_EQ(raster::inline_image(swz).texels, abi::InlineTexels::kNone);
@@ -215,6 +222,238 @@ TEST(InlineSampleEligibility, DeclinesWhatLodOrLayoutWouldChange) {
   raster::SamplerState unnorm = s;
   unnorm.unnormalized = true;
   EXPECT_EQ(raster::inline_sampler(unnorm).filter, abi::InlineFilter::kNone);
+  raster::SamplerState nan_lod = s;
+  nan_lod.min_lod = NAN;
+  EXPECT_EQ(raster::inline_sampler(nan_lod).filter, abi::InlineFilter::kNone);
+}
+
+// Mipmapped views (LINEAR filtering, either mipmap mode): explicit LOD and
+// gradients, against sample_lane with raster's own lambda.
+struct MipCase {
+  raster::FormatId format;
+  raster::MipmapMode mipmap;
+  raster::AddressMode address;
+  uint32_t width, height, levels;
+  float bias, min_lod, max_lod;
+};
+
+// Many lanes: lambda's last bits show only where the quantised mip fraction steps.
+constexpr uint32_t kMipLanes = 64 * 64;
+
+void run_mip_case(const MipCase& cs, const Config& cfg) {
+  SCOPED_TRACE(testing::Message() << "format " << cs.format << " mipmap " << int(cs.mipmap) << " address "
+                                  << int(cs.address) << " size " << cs.width << "x" << cs.height << " levels "
+                                  << cs.levels << " bias " << cs.bias);
+  std::mt19937 rng(cs.width * 7 + cs.levels);
+  std::vector<std::vector<uint8_t>> mem(cs.levels);
+  raster::SampledImage img;
+  img.format = raster::format_info(cs.format);
+  img.levels = cs.levels;
+  for (uint32_t l = 0; l < cs.levels; ++l) {
+    raster::Surface& s = img.level[l];
+    s.width = std::max(1u, cs.width >> l);
+    s.height = std::max(1u, cs.height >> l);
+    s.row_pitch = s.width * 4 + 4 * l;
+    s.slice_pitch = s.layer_pitch = s.row_pitch * s.height;
+    mem[l].resize(s.row_pitch * s.height);
+    for (uint8_t& t : mem[l]) t = uint8_t(rng());
+    s.base = mem[l].data();
+    s.format = cs.format;
+  }
+  img.inline_image = raster::inline_image(img);
+  ASSERT_EQ(img.inline_image.levels, cs.levels);
+  raster::SamplerState smp;
+  smp.mag_filter = smp.min_filter = raster::FilterMode::kLinear;
+  smp.mipmap_mode = cs.mipmap;
+  smp.address[0] = smp.address[1] = cs.address;
+  smp.lod_bias = cs.bias;
+  smp.min_lod = cs.min_lod;
+  smp.max_lod = cs.max_lod;
+  smp.inline_sampler = raster::inline_sampler(smp);
+  ASSERT_EQ(smp.inline_sampler.filter, abi::InlineFilter::kLinear);
+
+  std::vector<float> req(4 * kMipLanes), grad(4 * kMipLanes);
+  std::uniform_real_distribution<float> any(-2.0f, 2.0f), lod(-2.0f, float(cs.levels) + 1.0f);
+  for (uint32_t i = 0; i < kMipLanes; ++i) {
+    req[4 * i] = any(rng);
+    req[4 * i + 1] = any(rng);
+    // LODs at level boundaries, at quantisation steps of the mip fraction, random.
+    // And far below 0, where a large sampler bias brings them back (its clamp to 16 shows).
+    const uint32_t kind = i % 4;
+    req[4 * i + 2] = kind == 0   ? float(int(rng() % (cs.levels + 2)) - 1)
+                     : kind == 1 ? float(rng() % 1024) / 256.0f
+                     : kind == 2 ? lod(rng)
+                                 : lod(rng) - 16.0f;
+    for (uint32_t k = 0; k < 4; ++k) {
+      // Derivatives from a fraction of a texel to many (and 0: a lambda of -inf).
+      const float scale = std::ldexp(1.0f, int(rng() % 12) - 8) / float(cs.width);
+      grad[4 * i + k] = i % 17 == 0 ? 0.0f : any(rng) * scale;
+    }
+  }
+  std::vector<float> out(2 * kMipLanes * 4, -7.0f);
+  abi::Descriptor d[4];
+  d[0].buffer = {reinterpret_cast<uint8_t*>(out.data()), out.size() * 4};
+  d[1].buffer = {reinterpret_cast<uint8_t*>(req.data()), req.size() * 4};
+  d[2].buffer = {reinterpret_cast<uint8_t*>(grad.data()), grad.size() * 4};
+  d[3].image = {&img, &smp};
+  abi::DescriptorBinding b[4] = {{&d[0], 1}, {&d[1], 1}, {&d[2], 1}, {&d[3], 1}};
+  abi::DescriptorSet set{b, 4};
+  abi::ImageCallbacks callbacks = raster::image_callbacks();
+  callbacks.sample = counting_sample;
+  abi::Resources res;
+  res.sets = &set;
+  res.set_count = 1;
+  res.images = &callbacks;
+  std::unique_ptr<Shader> sh;
+  ASSERT_OK(compile_named("inline_sample_mips", cfg, sh));
+  g_sample_calls = 0;
+  const uint32_t groups[3] = {kMipLanes / 64, 1, 1};
+  ASSERT_OK(dispatch(*sh, res, groups));
+
+  uint32_t mismatches = 0;
+  for (uint32_t i = 0; i < 2 * kMipLanes; ++i) {
+    const bool gradient = i >= kMipLanes;
+    const uint32_t lane = i % kMipLanes;
+    uint32_t expect[4] = {0xc0e00000u, 0xc0e00000u, 0xc0e00000u, 0xc0e00000u};  // -7.0f: not written
+    if (!gradient || lane % 3 != 1) {
+      raster::SampleRequest r;
+      r.coord[0] = req[4 * lane];
+      r.coord[1] = req[4 * lane + 1];
+      float base = req[4 * lane + 2];
+      if (gradient) {
+        const float dx[3] = {grad[4 * lane], grad[4 * lane + 1], 0.0f};
+        const float dy[3] = {grad[4 * lane + 2], grad[4 * lane + 3], 0.0f};
+        base = raster::lambda_from_gradients(img, dx, dy);
+      }
+      r.lod = raster::compute_lambda(smp, base, 0.0f);
+      raster::sample_lane(img, smp, r, expect);
+    }
+    for (uint32_t k = 0; k < 4; ++k) {
+      uint32_t got;
+      std::memcpy(&got, &out[i * 4 + k], 4);
+      if (got != expect[k] && mismatches++ < 8)
+        ADD_FAILURE() << "invocation " << lane << (gradient ? " (textureGrad)" : " (textureLod)") << " component "
+                      << k << ": " << f32(got) << " expected " << f32(expect[k]) << " lod " << req[4 * lane + 2];
+    }
+  }
+  EXPECT_EQ(mismatches, 0u);
+  if (jit_backend()) EXPECT_EQ(g_sample_calls, 0u);
+}
+
+const MipCase kMipCases[] = {
+    {raster::fmt::R8G8B8A8_UNORM, raster::MipmapMode::kLinear, A::kRepeat, 32, 16, 6, 0.0f, 0.0f, 1000.0f},
+    {raster::fmt::R8G8B8A8_UNORM, raster::MipmapMode::kNearest, A::kRepeat, 16, 16, 5, 0.0f, 0.0f, 1000.0f},
+    {raster::fmt::B8G8R8A8_SRGB, raster::MipmapMode::kLinear, A::kClampToEdge, 24, 10, 4, 0.75f, 0.5f, 2.25f},
+    {raster::fmt::R8G8B8A8_SRGB, raster::MipmapMode::kNearest, A::kClampToEdge, 9, 33, 3, -1.5f, 0.0f, 1000.0f},
+    {raster::fmt::B8G8R8A8_UNORM, raster::MipmapMode::kLinear, A::kRepeat, 64, 4, 7, 20.0f, -3.0f, 1000.0f},
+};
+
+TEST_P(InlineSample, MipmappedViewsMatchRasterSampler) {
+  for (const MipCase& c : kMipCases) run_mip_case(c, GetParam());
+}
+
+// Implicit LOD in a fragment stage: each quad's coarse derivatives (lanes
+// 4q+1 - 4q, 4q+2 - 4q) give the lambda of its lanes, helper lanes included.
+TEST_P(InlineSample, ImplicitLodPerQuadMatchesRasterSampler) {
+  const uint32_t W = GetParam().width;
+  std::unique_ptr<Module> mod;
+  ASSERT_OK(Module::create(load_spv("inline_sample_frag"), mod));
+  CompileOptions opt;
+  opt.stage = abi::Stage::kFragment;
+  opt.optimize = GetParam().optimize;
+  opt.simd_width = W;
+  std::unique_ptr<Shader> sh;
+  ASSERT_OK(compile(*mod, opt, sh));
+  std::mt19937 rng(99);
+  std::vector<std::vector<uint8_t>> mem(6);
+  raster::SampledImage img;
+  img.format = raster::format_info(raster::fmt::R8G8B8A8_SRGB);
+  img.levels = 6;
+  for (uint32_t l = 0; l < 6; ++l) {
+    raster::Surface& s = img.level[l];
+    s.width = 32u >> l;
+    s.height = 32u >> l;
+    s.row_pitch = s.width * 4;
+    mem[l].resize(s.row_pitch * s.height);
+    for (uint8_t& t : mem[l]) t = uint8_t(rng());
+    s.base = mem[l].data();
+    s.format = raster::fmt::R8G8B8A8_SRGB;
+  }
+  img.inline_image = raster::inline_image(img);
+  raster::SamplerState smp;
+  smp.mag_filter = smp.min_filter = raster::FilterMode::kLinear;
+  smp.mipmap_mode = raster::MipmapMode::kLinear;
+  smp.lod_bias = 0.25f;
+  smp.inline_sampler = raster::inline_sampler(smp);
+  abi::Descriptor d;
+  d.image = {&img, &smp};
+  abi::DescriptorBinding binding{&d, 1};
+  abi::DescriptorSet set{&binding, 1};
+  abi::ImageCallbacks callbacks = raster::image_callbacks();
+  callbacks.sample = counting_sample;
+  abi::Resources res;
+  res.sets = &set;
+  res.set_count = 1;
+  res.images = &callbacks;
+  // Inputs: uv at slots 0-1, bias at 4; outputs: plain at 0-3, biased at 4-7.
+  std::vector<std::vector<uint32_t>> slot(abi::kSlotCount, std::vector<uint32_t>(W, 0)), result = slot;
+  std::vector<const uint32_t*> in;
+  std::vector<uint32_t*> outs;
+  for (uint32_t k = 0; k < abi::kSlotCount; ++k) {
+    in.push_back(slot[k].data());
+    outs.push_back(result[k].data());
+  }
+  std::vector<float> fx(W), fy(W);
+  std::uniform_real_distribution<float> any(-1.0f, 2.0f);
+  uint32_t mismatches = 0;
+  for (uint32_t round = 0; round < 200; ++round) {
+    // Per quad a base point and a footprint from a fraction of a texel to several levels.
+    for (uint32_t q = 0; q < W; q += 4) {
+      const float u0 = any(rng), v0 = any(rng);
+      const float sx = std::ldexp(1.0f, int(rng() % 10) - 8), sy = std::ldexp(1.0f, int(rng() % 10) - 8);
+      for (uint32_t k = 0; k < 4; ++k) {
+        const uint32_t l = q + k;
+        fx[l] = float(k & 1) + 0.5f;
+        fy[l] = float(k >> 1) + 0.5f;
+        slot[0][l] = bits(u0 + sx * float(k & 1) + (rng() % 3 == 0 ? sx * 0.3f : 0.0f) * float(k >> 1));
+        slot[1][l] = bits(v0 + sy * float(k >> 1));
+        slot[4][l] = bits(float(int(rng() % 9) - 4) * 0.375f);
+      }
+    }
+    for (uint32_t o = 0; o < 8; ++o) std::fill(result[o].begin(), result[o].end(), 0xdeadbeefu);
+    abi::SimdGroup g;
+    g.lane_count = W;
+    g.exec_mask = (1u << W) - 1u;
+    g.helper_mask = round % 2 ? 0x5u : 0u;  // helper lanes take part in the derivatives
+    g.frag_coord[0] = fx.data();
+    g.frag_coord[1] = fy.data();
+    g.inputs = in.data();
+    g.outputs = outs.data();
+    g_sample_calls = 0;
+    abi::StageEntry e = sh->entry();
+    ASSERT_EQ(e.run_simd_group(e.stage, &res, &g), 0);
+    if (jit_backend()) EXPECT_EQ(g_sample_calls, 0u);
+    for (uint32_t l = 0; l < W; ++l) {
+      if ((g.helper_mask >> l) & 1u) continue;  // no outputs
+      const uint32_t q = l & ~3u;
+      const float dx[3] = {f32(slot[0][q + 1]) - f32(slot[0][q]), f32(slot[1][q + 1]) - f32(slot[1][q]), 0.0f};
+      const float dy[3] = {f32(slot[0][q + 2]) - f32(slot[0][q]), f32(slot[1][q + 2]) - f32(slot[1][q]), 0.0f};
+      const float base = raster::lambda_from_gradients(img, dx, dy);
+      for (uint32_t which = 0; which < 2; ++which) {
+        raster::SampleRequest r;
+        r.coord[0] = f32(slot[0][l]);
+        r.coord[1] = f32(slot[1][l]);
+        r.lod = raster::compute_lambda(smp, base, which ? f32(slot[4][l]) : 0.0f);
+        uint32_t expect[4];
+        raster::sample_lane(img, smp, r, expect);
+        for (uint32_t k = 0; k < 4; ++k)
+          if (result[4 * which + k][l] != expect[k] && mismatches++ < 8)
+            ADD_FAILURE() << "round " << round << " lane " << l << (which ? " biased" : "") << " component " << k
+                          << ": " << f32(result[4 * which + k][l]) << " expected " << f32(expect[k]);
+      }
+    }
+  }
+  EXPECT_EQ(mismatches, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(All, InlineSample, testing::ValuesIn(kConfigs), config_name);
