@@ -39,14 +39,16 @@ struct ImageDescriptor {
 // sampler to sample the common cases itself, without ImageCallbacks::sample:
 // 2D views of RGBA8/BGRA8 UNORM or sRGB with the identity swizzle; one
 // filter for magnification and minification, no anisotropy, REPEAT
-// (power-of-two sizes) or CLAMP_TO_EDGE; one level with any filter, or
-// several with LINEAR filtering and either mipmap mode; implicit, explicit or
-// gradient LOD and bias; no offset or depth compare. raster::SampledImage and
+// (power-of-two sizes), CLAMP_TO_EDGE or CLAMP_TO_BORDER; one level with any
+// filter, or several with LINEAR filtering and either mipmap mode; implicit,
+// explicit or gradient LOD and bias; texel offsets; and one-level depth views
+// (X8_D24, D32) with the depth compare. raster::SampledImage and
 // raster::SamplerState begin with these, so the descriptor's handles point at
 // them; raster fills them (raster/sampler.h's inline_image and
 // inline_sampler), and the generated code must repeat raster's formulas bit
 // for bit. kNone: through the callback.
-enum class InlineTexels : uint8_t { kNone, kRgba8, kBgra8, kRgba8Srgb, kBgra8Srgb };
+// kD24, kD32: depth views (X8_D24_UNORM_PACK32, D32_SFLOAT), decoded as (d, 0, 0, 1).
+enum class InlineTexels : uint8_t { kNone, kRgba8, kBgra8, kRgba8Srgb, kBgra8Srgb, kD24, kD32 };
 constexpr uint32_t kInlineLevels = 15;  // raster's kMaxSampledLevels
 struct InlineLevel {
   const uint8_t* base = nullptr;
@@ -66,13 +68,16 @@ struct InlineImage {
   InlineLevel level[kInlineLevels];
 };
 enum class InlineFilter : uint8_t { kNone, kNearest, kLinear };
-enum class InlineAddress : uint8_t { kRepeat, kClampToEdge };
+enum class InlineAddress : uint8_t { kRepeat, kClampToEdge, kClampToBorder };
 enum class InlineMipmap : uint8_t { kNearest, kLinear };
 struct InlineSampler {
   InlineFilter filter = InlineFilter::kNone;
   InlineAddress address[2] = {InlineAddress::kRepeat, InlineAddress::kRepeat};
   InlineMipmap mipmap = InlineMipmap::kNearest;
+  uint8_t compare_op = 0;  // the depth compare's VkCompareOp, for instructions with a Dref
+  uint8_t reserved[3] = {};
   float lod_bias = 0.0f, min_lod = 0.0f, max_lod = 0.0f;  // not NaN
+  uint32_t border[4] = {};  // CLAMP_TO_BORDER: the border texel's bits (before a depth compare)
 };
 
 struct Descriptor {

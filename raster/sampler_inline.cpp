@@ -8,6 +8,7 @@
 
 #include "raster/format_ids.h"
 #include "raster/sampler.h"
+#include "raster/sampler_lanes.h"
 #include "raster/srgb.h"
 
 namespace mosaic::raster {
@@ -40,7 +41,7 @@ const float* unorm8_table() {
 
 abi::InlineImage inline_image(const SampledImage& img) {
   abi::InlineImage out;
-  if (!img.format || img.view_type != ViewType::k2D || img.depth || img.levels == 0 ||
+  if (!img.format || img.view_type != ViewType::k2D || img.levels == 0 ||
       img.levels > abi::kInlineLevels || img.levels > kMaxSampledLevels)
     return out;
   abi::InlineTexels t;
@@ -49,8 +50,13 @@ abi::InlineImage inline_image(const SampledImage& img) {
     case fmt::B8G8R8A8_UNORM: t = abi::InlineTexels::kBgra8; break;
     case fmt::R8G8B8A8_SRGB: t = abi::InlineTexels::kRgba8Srgb; break;
     case fmt::B8G8R8A8_SRGB: t = abi::InlineTexels::kBgra8Srgb; break;
+    case fmt::X8_D24_UNORM_PACK32: t = abi::InlineTexels::kD24; break;
+    case fmt::D32_SFLOAT: t = abi::InlineTexels::kD32; break;
     default: return out;
   }
+  // Depth formats only as depth views (d, 0, 0, 1), the others only as colour.
+  const bool depth_format = t == abi::InlineTexels::kD24 || t == abi::InlineTexels::kD32;
+  if (img.depth != depth_format) return out;
   for (uint32_t k = 0; k < 4; ++k) {
     const Swizzle sw = img.swizzle[k];
     if (sw != Swizzle::kIdentity && uint32_t(sw) != uint32_t(Swizzle::kR) + k) return out;
@@ -83,8 +89,18 @@ abi::InlineSampler inline_sampler(const SamplerState& s) {
   for (int k = 0; k < 2; ++k) {
     if (s.address[k] == AddressMode::kRepeat) out.address[k] = abi::InlineAddress::kRepeat;
     else if (s.address[k] == AddressMode::kClampToEdge) out.address[k] = abi::InlineAddress::kClampToEdge;
+    else if (s.address[k] == AddressMode::kClampToBorder) out.address[k] = abi::InlineAddress::kClampToBorder;
     else return out;
   }
+  // The views it takes are all of float kind, which is what the border colour depends on.
+  static const SampledImage float_kind = [] {
+    SampledImage v;
+    v.format = format_info(fmt::R8G8B8A8_UNORM);
+    return v;
+  }();
+  const TexelValue border = lanes::border_value(float_kind, s);
+  for (int k = 0; k < 4; ++k) out.border[k] = border.u[k];
+  out.compare_op = uint8_t(s.compare_op);
   out.filter = s.mag_filter == FilterMode::kLinear ? abi::InlineFilter::kLinear : abi::InlineFilter::kNearest;
   out.mipmap = s.mipmap_mode == MipmapMode::kLinear ? abi::InlineMipmap::kLinear : abi::InlineMipmap::kNearest;
   out.lod_bias = s.lod_bias;

@@ -16,8 +16,10 @@ namespace mosaic::jit {
 using namespace ir;
 
 namespace {
-// Every LOD source is taken (they only pick levels on the views it takes).
-constexpr uint32_t kInlineFlags = abi::kImageImplicitLod | abi::kImageLod | abi::kImageBias | abi::kImageGrad;
+// Every LOD source is taken (they only pick levels on the views it takes),
+// texel offsets and the depth compare.
+constexpr uint32_t kInlineFlags = abi::kImageImplicitLod | abi::kImageLod | abi::kImageBias | abi::kImageGrad |
+                                  abi::kImageOffset | abi::kImageDref;
 }  // namespace
 
 bool Codegen::inline_sample(const ImageInst& ii, llvm::Value* m, InlineSample& out) {
@@ -45,17 +47,25 @@ bool Codegen::inline_sample(const ImageInst& ii, llvm::Value* m, InlineSample& o
   llvm::Value* filter = load8(smp, offsetof(InlineSampler, filter));
   llvm::Value* linear = b.CreateICmpEQ(filter, b.getInt8(uint8_t(abi::InlineFilter::kLinear)));
   llvm::Value* one_level = b.CreateICmpEQ(levels, b.getInt32(1));
-  // Several levels: LINEAR filtering only.
+  using T = abi::InlineTexels;
+  llvm::Value* depth = b.CreateICmpUGE(texels, b.getInt8(uint8_t(T::kD24)));
+  llvm::Value* d24 = b.CreateICmpEQ(texels, b.getInt8(uint8_t(T::kD24)));
+  // Several levels: LINEAR filtering only. The depth compare on depth views
+  // of one level; other instructions on colour views.
+  const bool dref = (ii.flags & abi::kImageDref) != 0;
   llvm::Value* ok = b.CreateAnd(b.CreateICmpNE(texels, b.getInt8(0)), b.CreateICmpNE(filter, b.getInt8(0)));
-  ok = b.CreateAnd(ok, b.CreateOr(one_level, linear));
+  ok = b.CreateAnd(ok, dref ? b.CreateAnd(depth, one_level) : b.CreateAnd(b.CreateNot(depth), b.CreateOr(one_level, linear)));
   llvm::Value* repeat[2];
+  llvm::Value* border[2];
+  llvm::Value* offset[2] = {nullptr, nullptr};  // texel_space's offset as float, with kImageOffset
   llvm::Value* fsize0[2];
   llvm::Value* coord[2] = {read_f(ii.coord[0]), read_f(ii.coord[1])};
   llvm::Value* in_range = nullptr;
   const uint64_t level0 = offsetof(InlineImage, level);
   for (uint32_t k = 0; k < 2; ++k) {
-    repeat[k] = b.CreateICmpEQ(load8(smp, offsetof(InlineSampler, address) + k),
-                               b.getInt8(uint8_t(abi::InlineAddress::kRepeat)));
+    llvm::Value* mode = load8(smp, offsetof(InlineSampler, address) + k);
+    repeat[k] = b.CreateICmpEQ(mode, b.getInt8(uint8_t(abi::InlineAddress::kRepeat)));
+    border[k] = b.CreateICmpEQ(mode, b.getInt8(uint8_t(abi::InlineAddress::kClampToBorder)));
     // REPEAT wraps by a mask: power-of-two sizes only.
     ok = b.CreateAnd(ok, b.CreateOr(b.CreateNot(repeat[k]),
                                     b.CreateICmpNE(b.CreateAnd(pow2, b.getInt8(uint8_t(1u << k))), b.getInt8(0))));
@@ -64,12 +74,16 @@ bool Codegen::inline_sample(const ImageInst& ii, llvm::Value* m, InlineSample& o
     // where floor is exact (NaN fails).
     llvm::Value* u = b.CreateFMul(coord[k], fsize0[k]);
     llvm::Value* fits = b.CreateFCmpOLT(b.CreateUnaryIntrinsic(llvm::Intrinsic::fabs, u), fsplat(16777216.0f));
+    if (ii.flags & abi::kImageOffset) {  // and offsets within +-2^16, as the 4-lane path
+      llvm::Value* off = read(ii.offset[k]);
+      fits = b.CreateAnd(fits, b.CreateAnd(b.CreateICmpSLT(off, splat(65536)), b.CreateICmpSGT(off, splat(uint32_t(-65536)))));
+      offset[k] = b.CreateSIToFP(off, vf32);
+    }
     in_range = in_range ? b.CreateAnd(in_range, fits) : fits;
   }
   ok = b.CreateAnd(ok, b.CreateNot(any(b.CreateAnd(m, b.CreateNot(in_range)))));
   llvm::Value* rgb_table = b.CreateLoad(ptr, at(img, offsetof(InlineImage, rgb)));
   llvm::Value* alpha_table = b.CreateLoad(ptr, at(img, offsetof(InlineImage, alpha)));
-  using T = abi::InlineTexels;
   llvm::Value* bgra = b.CreateOr(b.CreateICmpEQ(texels, b.getInt8(uint8_t(T::kBgra8))),
                                  b.CreateICmpEQ(texels, b.getInt8(uint8_t(T::kBgra8Srgb))));
 
@@ -85,38 +99,88 @@ bool Codegen::inline_sample(const ImageInst& ii, llvm::Value* m, InlineSample& o
     llvm::Value* t = b.CreateFPToSI(x, vi32);
     return b.CreateAdd(t, b.CreateSExt(b.CreateFCmpOGT(b.CreateSIToFP(t, vf32), x), vi32));
   };
-  auto wrap = [&](const Level& L, llvm::Value* i, uint32_t k) {  // lanes::wrap: REPEAT, CLAMP_TO_EDGE
+  // texel_space: u = s * size + offset.
+  auto texel_space = [&](const Level& L, uint32_t k) {
+    llvm::Value* u = b.CreateFMul(coord[k], L.fsize[k]);
+    return offset[k] ? b.CreateFAdd(u, offset[k]) : u;
+  };
+  // lanes::wrap: REPEAT, CLAMP_TO_EDGE, CLAMP_TO_BORDER (-1: the border texel).
+  auto wrap = [&](const Level& L, llvm::Value* i, uint32_t k) {
     llvm::Value* last = b.CreateSub(L.size[k], splat(1));
     llvm::Value* clamped = b.CreateBinaryIntrinsic(
         llvm::Intrinsic::smax, b.CreateBinaryIntrinsic(llvm::Intrinsic::smin, i, last), splat(0));
-    return b.CreateSelect(repeat[k], b.CreateAnd(i, last), clamped);
+    llvm::Value* outside = b.CreateOr(b.CreateICmpSLT(i, splat(0)), b.CreateICmpSGT(i, last));
+    llvm::Value* bordered = b.CreateSelect(outside, splat(~0u), i);
+    return b.CreateSelect(repeat[k], b.CreateAnd(i, last), b.CreateSelect(border[k], bordered, clamped));
   };
+  llvm::Value* border_texel[4];
+  for (uint32_t j = 0; j < 4; ++j)
+    border_texel[j] = vec(b.CreateLoad(f32, at(smp, offsetof(InlineSampler, border) + 4 * j)));
+  // The depth compare's reference (depth_reference: clamped to [0, 1] for UNORM depth).
+  llvm::Value* ref = nullptr;
+  llvm::Value* compare_op = nullptr;
+  if (dref) {
+    llvm::Value* r = read_f(ii.dref);
+    llvm::Value* clamped = select_f(b.CreateFCmpOLT(r, fsplat(0.0f)), 0.0f,
+                                    select_f(b.CreateFCmpOGT(r, fsplat(1.0f)), 1.0f, r));
+    ref = b.CreateSelect(d24, clamped, r);
+    compare_op = load8(smp, offsetof(InlineSampler, compare_op));
+  }
   // Texels (x, y), decoded through the view's tables (sampler_quad.cpp's
   // decode_words: UNORM float(c) / 255, sRGB colour srgb8_to_linear), BGRA swapped.
+  // Depth views: (d, 0, 0, 1) from D32's float or X8_D24's 24 bits / (2^24 - 1).
+  // Borders as sampler.cpp's texel(): (x, y) with -1 read the border texel;
+  // then the depth compare (compare_texel).
   auto texel = [&](const Level& L, llvm::Value* x, llvm::Value* y, llvm::Value* t[4]) {
+    llvm::Value* inside = b.CreateAnd(b.CreateICmpSGE(x, splat(0)), b.CreateICmpSGE(y, splat(0)));
+    llvm::Value* keep = b.CreateSExt(inside, vi32);
+    x = b.CreateAnd(x, keep);
+    y = b.CreateAnd(y, keep);
     llvm::Value* off = b.CreateAdd(b.CreateMul(y, L.pitch), b.CreateShl(x, 2));
     llvm::Value* word = b.CreateMaskedGather(vi32, b.CreateGEP(i8, L.base, off), llvm::Align(1), m, splat(0));
-    llvm::Value* c[4];
-    for (uint32_t j = 0; j < 4; ++j) {
-      llvm::Value* code = b.CreateAnd(b.CreateLShr(word, splat(8 * j)), splat(0xff));
-      c[j] = b.CreateMaskedGather(vf32, b.CreateGEP(f32, j == 3 ? alpha_table : rgb_table, code), llvm::Align(4), m,
-                                  llvm::Constant::getNullValue(vf32));
+    if (dref) {
+      llvm::Value* d32 = b.CreateBitCast(word, vf32);
+      llvm::Value* unorm24 = b.CreateFDiv(b.CreateSIToFP(b.CreateAnd(word, splat(0xffffff)), vf32), fsplat(16777215.0f));
+      t[0] = b.CreateSelect(d24, unorm24, d32);
+      t[1] = t[2] = fsplat(0.0f);
+      t[3] = fsplat(1.0f);
+    } else {
+      llvm::Value* c[4];
+      for (uint32_t j = 0; j < 4; ++j) {
+        llvm::Value* code = b.CreateAnd(b.CreateLShr(word, splat(8 * j)), splat(0xff));
+        c[j] = b.CreateMaskedGather(vf32, b.CreateGEP(f32, j == 3 ? alpha_table : rgb_table, code), llvm::Align(4), m,
+                                    llvm::Constant::getNullValue(vf32));
+      }
+      t[0] = b.CreateSelect(bgra, c[2], c[0]);
+      t[1] = c[1];
+      t[2] = b.CreateSelect(bgra, c[0], c[2]);
+      t[3] = c[3];
     }
-    t[0] = b.CreateSelect(bgra, c[2], c[0]);
-    t[1] = c[1];
-    t[2] = b.CreateSelect(bgra, c[0], c[2]);
-    t[3] = c[3];
+    for (uint32_t j = 0; j < 4; ++j) t[j] = b.CreateSelect(inside, t[j], border_texel[j]);
+    if (!dref) return;
+    // compare_texel: ops numbered as VkCompareOp.
+    llvm::Value* d = t[0];
+    llvm::Value* pass = b.CreateFCmpOLT(ref, d);  // kLess
+    const std::pair<uint32_t, llvm::Value*> ops[] = {
+        {0, llvm::ConstantVector::getSplat(llvm::ElementCount::getFixed(W), b.getFalse())},
+        {2, b.CreateFCmpOEQ(ref, d)}, {3, b.CreateFCmpOLE(ref, d)}, {4, b.CreateFCmpOGT(ref, d)},
+        {5, b.CreateFCmpUNE(ref, d)}, {6, b.CreateFCmpOGE(ref, d)},
+        {7, llvm::ConstantVector::getSplat(llvm::ElementCount::getFixed(W), b.getTrue())}};
+    for (const auto& [op, v] : ops) pass = b.CreateSelect(b.CreateICmpEQ(compare_op, b.getInt8(uint8_t(op))), v, pass);
+    t[0] = b.CreateSelect(pass, fsplat(1.0f), fsplat(0.0f));
+    t[1] = t[2] = fsplat(0.0f);
+    t[3] = fsplat(1.0f);
   };
   auto nearest = [&](const Level& L, llvm::Value* r[4]) {
-    llvm::Value* x = wrap(L, floor_int(b.CreateFMul(coord[0], L.fsize[0])), 0);
-    llvm::Value* y = wrap(L, floor_int(b.CreateFMul(coord[1], L.fsize[1])), 1);
+    llvm::Value* x = wrap(L, floor_int(texel_space(L, 0)), 0);
+    llvm::Value* y = wrap(L, floor_int(texel_space(L, 1)), 1);
     texel(L, x, y, r);
   };
   auto bilinear = [&](const Level& L, llvm::Value* r[4]) {
     llvm::Value* i0[2], *i1[2], *w[2];
     for (uint32_t k = 0; k < 2; ++k) {
       // linear_texels: b = s * size - 0.5, i0 = floor(b), the weight of i1 quantised to 1/256.
-      llvm::Value* bk = b.CreateFSub(b.CreateFMul(coord[k], L.fsize[k]), fsplat(0.5f));
+      llvm::Value* bk = b.CreateFSub(texel_space(L, k), fsplat(0.5f));
       llvm::Value* i = floor_int(bk);
       llvm::Value* frac = b.CreateFSub(bk, b.CreateSIToFP(i, vf32));
       llvm::Value* q = b.CreateFAdd(b.CreateFMul(frac, fsplat(256.0f)), fsplat(0.5f));  // in [0.5, 256.5)
@@ -133,9 +197,9 @@ bool Codegen::inline_sample(const ImageInst& ii, llvm::Value* m, InlineSample& o
       texel(L, (c & 1) ? i1[0] : i0[0], (c & 2) ? i1[1] : i0[1], t);
       llvm::Value* weight = b.CreateFMul(wx[c & 1], wy[c >> 1]);
       for (uint32_t j = 0; j < 4; ++j) {
-        // The first term is 0 + w t in linear_sum: w t >= +0 here, so the sum is w t.
+        // linear_sum starts from 0 (which turns a -0 term of a border texel into +0).
         llvm::Value* term = b.CreateFMul(weight, t[j]);
-        r[j] = c == 0 ? term : b.CreateFAdd(r[j], term);
+        r[j] = b.CreateFAdd(c == 0 ? fsplat(0.0f) : r[j], term);
       }
     }
   };

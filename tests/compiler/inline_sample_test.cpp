@@ -160,11 +160,12 @@ const Case kCases[] = {
     {raster::fmt::R8G8B8A8_SRGB, F::kNearest, {A::kRepeat, A::kClampToEdge}, 4, 5, true},
     {raster::fmt::B8G8R8A8_SRGB, F::kLinear, {A::kRepeat, A::kRepeat}, 1, 64, true},
     {raster::fmt::B8G8R8A8_SRGB, F::kNearest, {A::kRepeat, A::kRepeat}, 32, 1, true},
+    {raster::fmt::R8G8B8A8_UNORM, F::kLinear, {A::kClampToBorder, A::kRepeat}, 16, 8, true},
     // Not taken: REPEAT of a size that is no power of two, other address
     // modes, other formats.
     {raster::fmt::R8G8B8A8_UNORM, F::kLinear, {A::kRepeat, A::kClampToEdge}, 13, 8, false},
     {raster::fmt::R8G8B8A8_UNORM, F::kLinear, {A::kMirroredRepeat, A::kRepeat}, 16, 8, false},
-    {raster::fmt::R8G8B8A8_UNORM, F::kNearest, {A::kClampToBorder, A::kClampToEdge}, 16, 8, false},
+    {raster::fmt::R8G8B8A8_UNORM, F::kNearest, {A::kMirrorClampToEdge, A::kClampToEdge}, 16, 8, false},
     {raster::fmt::R8G8B8A8_UINT, F::kNearest, {A::kRepeat, A::kRepeat}, 16, 8, false},
 };
 
@@ -454,6 +455,135 @@ TEST_P(InlineSample, ImplicitLodPerQuadMatchesRasterSampler) {
     }
   }
   EXPECT_EQ(mismatches, 0u);
+}
+
+// Depth views with the depth compare, borders and texel offsets.
+struct DepthCase {
+  raster::FormatId depth_format;
+  raster::DepthCompareOp op;
+  raster::FilterMode filter;
+  raster::AddressMode address;
+  raster::BorderColor border;
+};
+
+void run_depth_case(const DepthCase& cs, const Config& cfg) {
+  SCOPED_TRACE(testing::Message() << "depth format " << cs.depth_format << " op " << int(cs.op) << " filter "
+                                  << int(cs.filter) << " address " << int(cs.address) << " border " << int(cs.border));
+  const uint32_t w = 16, h = 8;
+  std::mt19937 rng(uint32_t(cs.depth_format) * 31 + uint32_t(cs.op));
+  std::vector<uint32_t> depth(w * h), colour(w * h);
+  std::vector<float> values;  // depths the references hit exactly
+  for (uint32_t& d : depth) {
+    const float v = float(rng() % 4096) / 4096.0f;
+    if (cs.depth_format == raster::fmt::D32_SFLOAT) std::memcpy(&d, &v, 4);
+    else d = (rng() & 0xff000000u) | (rng() & 0xffffffu);  // the X8 bits must not matter
+    values.push_back(cs.depth_format == raster::fmt::D32_SFLOAT ? v : float(d & 0xffffff) / 16777215.0f);
+  }
+  for (uint32_t& c : colour) c = rng();
+  auto view = [&](raster::FormatId f, std::vector<uint32_t>& mem, bool is_depth) {
+    raster::SampledImage img;
+    img.format = raster::format_info(f);
+    img.depth = is_depth;
+    raster::Surface& s = img.level[0];
+    s.base = reinterpret_cast<uint8_t*>(mem.data());
+    s.format = f;
+    s.width = w;
+    s.height = h;
+    s.row_pitch = w * 4;
+    s.slice_pitch = s.layer_pitch = w * h * 4;
+    img.inline_image = raster::inline_image(img);
+    return img;
+  };
+  raster::SampledImage dimg = view(cs.depth_format, depth, true), cimg = view(raster::fmt::R8G8B8A8_UNORM, colour, false);
+  ASSERT_NE(dimg.inline_image.texels, abi::InlineTexels::kNone);
+  raster::SamplerState smp;
+  smp.mag_filter = smp.min_filter = cs.filter;
+  smp.address[0] = smp.address[1] = cs.address;
+  smp.border = cs.border;
+  const float custom[4] = {-0.0f, 0.25f, -1.5f, 0.5f};  // -0: linear_sum's 0 + w t shows
+  std::memcpy(smp.custom_border, custom, sizeof(custom));
+  smp.compare_enable = true;
+  smp.compare_op = cs.op;
+  smp.inline_sampler = raster::inline_sampler(smp);
+  ASSERT_NE(smp.inline_sampler.filter, abi::InlineFilter::kNone);
+
+  std::vector<float> req(4 * kLanes);
+  std::uniform_real_distribution<float> any(-0.3f, 1.3f);
+  for (uint32_t i = 0; i < kLanes; ++i) {
+    req[4 * i] = i % 3 ? any(rng) : (float(int(rng() % 24) - 4) + 0.5f) / float(w);
+    req[4 * i + 1] = i % 3 ? any(rng) : (float(int(rng() % 16) - 4) + 0.5f) / float(h);
+    req[4 * i + 2] = i % 5 == 0 ? values[rng() % values.size()] : i == 77 ? NAN : any(rng);
+  }
+  std::vector<float> out(2 * kLanes * 4, -7.0f);
+  abi::Descriptor d[4];
+  d[0].buffer = {reinterpret_cast<uint8_t*>(out.data()), out.size() * 4};
+  d[1].buffer = {reinterpret_cast<uint8_t*>(req.data()), req.size() * 4};
+  d[2].image = {&dimg, &smp};
+  d[3].image = {&cimg, &smp};
+  abi::DescriptorBinding b[4] = {{&d[0], 1}, {&d[1], 1}, {&d[2], 1}, {&d[3], 1}};
+  abi::DescriptorSet set{b, 4};
+  abi::ImageCallbacks callbacks = raster::image_callbacks();
+  callbacks.sample = counting_sample;
+  abi::Resources res;
+  res.sets = &set;
+  res.set_count = 1;
+  res.images = &callbacks;
+  std::unique_ptr<Shader> sh;
+  ASSERT_OK(compile_named("inline_sample_depth", cfg, sh));
+  g_sample_calls = 0;
+  const uint32_t groups[3] = {kGroups, 1, 1};
+  ASSERT_OK(dispatch(*sh, res, groups));
+
+  uint32_t mismatches = 0;
+  auto check = [&](uint32_t got, uint32_t expect, uint32_t lane, const char* what) {
+    if (got != expect && mismatches++ < 8)
+      ADD_FAILURE() << "invocation " << lane << " " << what << ": " << f32(got) << " expected " << f32(expect)
+                    << " at (" << req[4 * lane] << ", " << req[4 * lane + 1] << ") dref " << req[4 * lane + 2];
+  };
+  for (uint32_t lane = 0; lane < kLanes; ++lane) {
+    raster::SampleRequest r;
+    r.coord[0] = req[4 * lane];
+    r.coord[1] = req[4 * lane + 1];
+    r.dref = req[4 * lane + 2];
+    r.compare = true;
+    r.lod = raster::compute_lambda(smp, 0.0f, 0.0f);
+    uint32_t shifted[4], plain[4], offset_colour[4];
+    r.offset[0] = -1;
+    r.offset[1] = 2;
+    raster::sample_lane(dimg, smp, r, shifted);
+    r.offset[0] = r.offset[1] = 0;
+    raster::sample_lane(dimg, smp, r, plain);
+    r.compare = false;
+    r.offset[0] = 3;
+    r.offset[1] = -2;
+    raster::sample_lane(cimg, smp, r, offset_colour);
+    auto got = [&](uint32_t i, uint32_t k) {
+      uint32_t v;
+      std::memcpy(&v, &out[i * 4 + k], 4);
+      return v;
+    };
+    check(got(lane, 0), shifted[0], lane, "depth compare with offset");
+    check(got(lane, 1), plain[0], lane, "depth compare");
+    for (uint32_t k = 0; k < 4; ++k) check(got(kLanes + lane, k), offset_colour[k], lane, "colour with offset");
+  }
+  EXPECT_EQ(mismatches, 0u);
+  if (jit_backend()) EXPECT_EQ(g_sample_calls, 0u);
+}
+
+TEST_P(InlineSample, DepthCompareBordersAndOffsetsMatchRasterSampler) {
+  using O = raster::DepthCompareOp;
+  using B = raster::BorderColor;
+  const DepthCase cases[] = {
+      {raster::fmt::D32_SFLOAT, O::kLessOrEqual, F::kNearest, A::kClampToBorder, B::kFloatOpaqueWhite},
+      {raster::fmt::D32_SFLOAT, O::kLess, F::kLinear, A::kClampToBorder, B::kFloatCustom},
+      {raster::fmt::D32_SFLOAT, O::kEqual, F::kNearest, A::kClampToEdge, B::kFloatOpaqueBlack},
+      {raster::fmt::D32_SFLOAT, O::kGreater, F::kLinear, A::kRepeat, B::kFloatTransparentBlack},
+      {raster::fmt::X8_D24_UNORM_PACK32, O::kNotEqual, F::kNearest, A::kClampToBorder, B::kFloatTransparentBlack},
+      {raster::fmt::X8_D24_UNORM_PACK32, O::kGreaterOrEqual, F::kLinear, A::kClampToEdge, B::kFloatOpaqueWhite},
+      {raster::fmt::X8_D24_UNORM_PACK32, O::kAlways, F::kLinear, A::kClampToBorder, B::kFloatCustom},
+      {raster::fmt::X8_D24_UNORM_PACK32, O::kNever, F::kNearest, A::kRepeat, B::kFloatOpaqueBlack},
+  };
+  for (const DepthCase& c : cases) run_depth_case(c, GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(All, InlineSample, testing::ValuesIn(kConfigs), config_name);
