@@ -84,11 +84,8 @@ void shade_quads_w(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t cou
 
   // A fused routine that runs the early depth test itself takes the quads untested.
   if (ctx.fused_possible && ctx.fused_state.depth_format != abi::FusedDepth::kNone)
-    if (const abi::FusedFragment* routine = fused_fragment(ctx)) {
-      uint32_t all[kMaxShadeQuads];
-      for (uint32_t q = 0; q < count; ++q) all[q] = q;
-      if (shade_quads_fused(tc, t, quads, all, count, *routine)) return;
-    }
+    if (const abi::FusedFragment* routine = fused_fragment(ctx))
+      if (shade_quads_fused(tc, t, quads, nullptr, count, *routine)) return;
 
   // Depth of every sample of every quad.
   alignas(16) float z[kMaxShadeQuads][4 * kMaxSamples];

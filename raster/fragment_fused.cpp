@@ -64,6 +64,18 @@ bool fused_fragment_state(DrawContext& c, const ColorTarget* targets, FormatId d
   return true;
 }
 
+const abi::FusedFragment* fused_untested(const TileCtx& tc, const TrianglePrim& t) {
+  const DrawContext& ctx = *t.ctx;
+  if (!ctx.fused_possible) return nullptr;
+  if (ctx.fused_state.depth_format == abi::FusedDepth::kNone) {
+    // shade_quads_w's tests, which would then run before the routine.
+    const DrawState& s = ctx.state;
+    const bool has_depth = tc.depth_fmt != 0, has_stencil = !tc.tb->stencil.empty();
+    if ((has_depth && (ctx.depth_test || s.depth_bounds_test)) || (has_stencil && ctx.stencil_test)) return nullptr;
+  }
+  return fused_fragment(ctx);
+}
+
 const abi::FusedFragment* fused_fragment(const DrawContext& c) {
   if (!c.fused_asked.load(std::memory_order_acquire)) {
     c.fused.store(c.state.fragment.fused_fragment(c.state.fragment.stage, &c.fused_state), std::memory_order_relaxed);
@@ -102,18 +114,19 @@ bool shade_quads_fused(TileCtx& tc, const TrianglePrim& t, const Quad* quads, co
     tc.fit_all = edges_fit(t, std::max(t.min_px, tc.x0) & ~1, std::min(t.max_px, tc.x1 - 1) | 1,
                            std::max(t.min_py, tc.y0) & ~1, std::min(t.max_py, tc.y1 - 1) | 1);
   }
+  auto quad = [&](uint32_t i) -> const Quad& { return quads[live ? live[i] : i]; };
   if (!tc.fit_all) {
-    int32_t x0 = quads[live[0]].x, x1 = x0, y0 = quads[live[0]].y, y1 = y0;
+    int32_t x0 = quad(0).x, x1 = x0, y0 = quad(0).y, y1 = y0;
     for (uint32_t i = 1; i < nlive; ++i) {
-      x0 = std::min(x0, quads[live[i]].x), x1 = std::max(x1, quads[live[i]].x);
-      y0 = std::min(y0, quads[live[i]].y), y1 = std::max(y1, quads[live[i]].y);
+      x0 = std::min(x0, quad(i).x), x1 = std::max(x1, quad(i).x);
+      y0 = std::min(y0, quad(i).y), y1 = std::max(y1, quad(i).y);
     }
     if (!edges_fit(t, x0, int64_t(x1) + 1, y0, int64_t(y1) + 1)) return false;
   }
   // The live quads: the batch itself when all are (live[] is increasing).
   abi::FusedQuad fq[kMaxShadeQuads];
   abi::FusedFragmentArgs a;
-  if (live[nlive - 1] == nlive - 1) {
+  if (!live || live[nlive - 1] == nlive - 1) {
     a.quads = reinterpret_cast<const abi::FusedQuad*>(quads);
   } else {
     for (uint32_t i = 0; i < nlive; ++i) fq[i] = abi::FusedQuad{quads[live[i]].x, quads[live[i]].y, quads[live[i]].coverage};

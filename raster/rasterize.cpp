@@ -217,16 +217,24 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
   for (int i = 0; i < es.n; ++i) bias[i] = (es.owns >> i) & 1 ? 0 : -1;
   bool hiz = ctx.hiz_reject_ok && tc.depth_fmt != 0;
 
-  Quad batch[kMaxShadeQuads];
+  // Batches of kMaxShadeQuads for shade_quads, or of up to kMaxFusedQuads
+  // straight to a fused routine that takes them untested (its per-call
+  // set-up is then shared by up to a tile's quads). Both form the same
+  // consecutive runs of quads, so the SIMD groups are the same.
+  const abi::FusedFragment* fused = fused_untested(tc, t);
+  const uint32_t cap = fused ? kMaxFusedQuads : kMaxShadeQuads;
+  Quad batch[kMaxFusedQuads];
   uint32_t nq = 0;
   RenderStats& st = tc.w->stats;
+  auto flush = [&] {
+    st.quads_rasterized += nq;
+    if (!fused || !shade_quads_fused(tc, t, batch, nullptr, nq, *fused))
+      for (uint32_t i = 0; i < nq; i += kMaxShadeQuads) shade_quads(tc, t, batch + i, std::min(kMaxShadeQuads, nq - i));
+    nq = 0;
+  };
   auto emit = [&](int32_t qx, int32_t qy, uint32_t qc) {
-    st.quads_rasterized++;
     batch[nq++] = Quad{qx, qy, qc};
-    if (nq == kMaxShadeQuads) {
-      shade_quads(tc, t, batch, nq);
-      nq = 0;
-    }
+    if (nq == cap) flush();
   };
 
   for (int32_t by = (ry0 - tc.oy) / kBlockSize; by <= (ry1 - tc.oy) / kBlockSize; ++by) {
@@ -287,7 +295,7 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
       }
     }
   }
-  if (nq) shade_quads(tc, t, batch, nq);
+  if (nq) flush();
 }
 
 }  // namespace mosaic::raster::detail

@@ -54,8 +54,14 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
 // cannot, for a triangle too big for its arithmetic; nothing was done).
 bool fused_fragment_state(DrawContext& c, const ColorTarget* targets, FormatId depth_fmt, bool has_stencil);
 const abi::FusedFragment* fused_fragment(const DrawContext& c);
+// `live` null: all `nlive` quads, any number of them.
 bool shade_quads_fused(TileCtx& tc, const TrianglePrim& t, const Quad* quads, const uint32_t* live, uint32_t nlive,
                        const abi::FusedFragment& routine);
+// The draw's fused routine when it takes the rasterizer's quads as they are
+// (no test runs before it, or it runs the depth test itself), else null: then
+// rasterize_triangle hands it up to kMaxFusedQuads quads per call.
+const abi::FusedFragment* fused_untested(const TileCtx& tc, const TrianglePrim& t);
+inline constexpr uint32_t kMaxFusedQuads = 256;
 // Recomputes a block's hierarchical depth bounds if stale.
 void refresh_block_depth(TileCtx& tc, uint32_t block);
 
