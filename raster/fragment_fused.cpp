@@ -97,6 +97,16 @@ bool edges_fit(const TrianglePrim& t, int64_t x0, int64_t x1, int64_t y0, int64_
       }
   return fit;
 }
+// Whether every edge value at the tile origin (ox, oy) is below 2^52 in
+// magnitude: the routine evaluates the edges relative to it in double.
+bool origin_fits(const TrianglePrim& t, int32_t ox, int32_t oy) {
+  bool fit = true;
+  for (int i = 0; i < 3; ++i) {
+    const int64_t e = int64_t(t.edge_a[i]) * (int64_t(ox) * kSubPixel) + int64_t(t.edge_b[i]) * (int64_t(oy) * kSubPixel) + t.edge_c[i];
+    fit &= e > -(int64_t(1) << 52) && e < (int64_t(1) << 52);
+  }
+  return fit;
+}
 }  // namespace
 
 static_assert(sizeof(Quad) == sizeof(abi::FusedQuad) && offsetof(Quad, y) == offsetof(abi::FusedQuad, y) &&
@@ -107,13 +117,16 @@ bool shade_quads_fused(TileCtx& tc, const TrianglePrim& t, const Quad* quads, co
   const DrawContext& ctx = *t.ctx;
   const DrawState& s = ctx.state;
   const ViewportContext& vpc = ctx.viewports[t.viewport];
-  // The routine's arithmetic is exact for edge values below 2^53: checked for
-  // the primitive's quads in the tile once, else (a huge triangle) for these quads.
+  // The routine's arithmetic is exact for edge values below 2^53 (2^52 at the
+  // tile origin): checked for the primitive's quads in the tile once, else (a
+  // huge triangle) for these quads.
   if (tc.fit_prim != &t) {
     tc.fit_prim = &t;
     tc.fit_all = edges_fit(t, std::max(t.min_px, tc.x0) & ~1, std::min(t.max_px, tc.x1 - 1) | 1,
                            std::max(t.min_py, tc.y0) & ~1, std::min(t.max_py, tc.y1 - 1) | 1);
+    tc.fit_origin = origin_fits(t, tc.ox, tc.oy);
   }
+  if (!tc.fit_origin) return false;
   auto quad = [&](uint32_t i) -> const Quad& { return quads[live ? live[i] : i]; };
   if (!tc.fit_all) {
     int32_t x0 = quad(0).x, x1 = x0, y0 = quad(0).y, y1 = y0;

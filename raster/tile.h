@@ -24,9 +24,10 @@ struct TileCtx {
   FormatId depth_fmt;
   uint32_t depth_bytes;
   // shade_quads_fused: whether the edge values of `fit_prim` over its pixels
-  // in this tile are below 2^53 (checked once per primitive and tile).
+  // in this tile are below 2^53, and at the tile origin below 2^52 (checked
+  // once per primitive and tile).
   const TrianglePrim* fit_prim = nullptr;
-  bool fit_all = false;
+  bool fit_all = false, fit_origin = false;
 
   uint8_t* color_at(uint32_t att, int32_t x, int32_t y, uint32_t s) const {
     return tb->color[att].data() + size_t(y - oy) * tb->color_pitch[att] +

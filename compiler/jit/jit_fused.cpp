@@ -55,7 +55,11 @@ struct FusedGen {
     return llvm::ConstantVector::get(c);
   }
   llvm::Value* bits(llvm::Value* mask) { return b.CreateZExt(b.CreateBitCast(mask, b.getIntNTy(W)), i32); }
-  llvm::Value* mask_of(llvm::Value* bits32) { return b.CreateBitCast(b.CreateTrunc(bits32, b.getIntNTy(W)), vi1); }
+  // Lane l: bit l of bits32, as a test of the splat against each lane's bit
+  // (a bitcast of iW to <W x i1> becomes a byte insert per lane on AVX2).
+  llvm::Value* mask_of(llvm::Value* bits32) {
+    return b.CreateICmpNE(b.CreateAnd(vsplat(bits32), lane_const([](uint32_t l) { return 1u << l; })), splat_i(0));
+  }
 
   // raster/blend.cpp's vmin / vmax / vclamp: the same comparisons, so NaNs pass the same way.
   llvm::Value* vmin(llvm::Value* x, llvm::Value* y) { return b.CreateSelect(b.CreateFCmpOLT(y, x), y, x); }
@@ -310,20 +314,21 @@ bool FusedGen::build(const std::string& name) {
   llvm::Value* quads = arg(offsetof(A, quads), ptr);
   llvm::Value* count = arg(offsetof(A, quad_count), i32);
   llvm::Value* inputs = arg(offsetof(A, inputs), ptr);
-  llvm::Value *ea_s[3], *eb_s[3], *ec_s[3], *step[3];  // scalars, and each lane's step from its quad's first pixel
-  auto lane_f64 = [&](uint32_t (*f)(uint32_t)) {
-    std::vector<llvm::Constant*> c;
-    for (uint32_t l = 0; l < W; ++l) c.push_back(llvm::ConstantFP::get(f64, double(f(l))));
-    return llvm::ConstantVector::get(c);
-  };
-  for (int i = 0; i < 3; ++i) {
-    ea_s[i] = b.CreateSExt(arg(offsetof(A, edge_a) + 4 * i, i32), i64);
-    eb_s[i] = b.CreateSExt(arg(offsetof(A, edge_b) + 4 * i, i32), i64);
-    ec_s[i] = arg(offsetof(A, edge_c) + 8 * i, i64);
-    llvm::Value* ax = vsplat(b.CreateSIToFP(b.CreateMul(ea_s[i], b.getInt64(256)), f64));
-    llvm::Value* by = vsplat(b.CreateSIToFP(b.CreateMul(eb_s[i], b.getInt64(256)), f64));
-    step[i] = b.CreateFAdd(b.CreateFMul(ax, lane_f64([](uint32_t l) { return l & 1u; })),
-                           b.CreateFMul(by, lane_f64([](uint32_t l) { return (l >> 1) & 1u; })));
+  // Each edge as A x + B y + C' in sub-pixels relative to the tile origin:
+  // C' = C + A 256 origin_x + B 256 origin_y, once per call in 64 bits.
+  llvm::Value *ea_d[3], *eb_d[3], *ec_d[3];
+  {
+    llvm::Value* ox256 = b.CreateMul(b.CreateSExt(arg(offsetof(A, origin_x), i32), i64), b.getInt64(256));
+    llvm::Value* oy256 = b.CreateMul(b.CreateSExt(arg(offsetof(A, origin_y), i32), i64), b.getInt64(256));
+    for (int i = 0; i < 3; ++i) {
+      llvm::Value* ea = b.CreateSExt(arg(offsetof(A, edge_a) + 4 * i, i32), i64);
+      llvm::Value* eb = b.CreateSExt(arg(offsetof(A, edge_b) + 4 * i, i32), i64);
+      llvm::Value* ec = b.CreateAdd(b.CreateAdd(arg(offsetof(A, edge_c) + 8 * i, i64), b.CreateMul(ea, ox256)),
+                                    b.CreateMul(eb, oy256));
+      ea_d[i] = vsplat(b.CreateSIToFP(ea, f64));
+      eb_d[i] = vsplat(b.CreateSIToFP(eb, f64));
+      ec_d[i] = vsplat(b.CreateSIToFP(ec, f64));
+    }
   }
   llvm::Value* inv_area2 = vsplat(farg(offsetof(A, inv_area2)));
   llvm::Value* inv_w[3];
@@ -379,27 +384,20 @@ bool FusedGen::build(const std::string& name) {
   llvm::Value* helper = b.CreateAnd(valid, b.CreateNot(covered));
 
   // Exact edge values at the pixel centres, then barycentrics
-  // (barycentrics_from_edges). The caller guarantees every value is below
-  // 2^53 in magnitude (else it shades the quads itself), so the integers are
-  // exact in double: each quad's value at its first pixel (scalar 64-bit),
-  // plus the lanes' steps, then one rounding to float, which is the rounding
-  // of the 64-bit integer to float; that avoids 64-bit vector multiplies and
-  // conversions, which AVX2 lacks.
-  std::vector<llvm::Value*> fx0(Q), fy0(Q);
-  for (uint32_t q = 0; q < Q; ++q) {
-    fx0[q] = b.CreateAdd(b.CreateMul(b.CreateSExt(qx[q], i64), b.getInt64(256)), b.getInt64(128));
-    fy0[q] = b.CreateAdd(b.CreateMul(b.CreateSExt(qy[q], i64), b.getInt64(256)), b.getInt64(128));
-  }
+  // (barycentrics_from_edges). The caller guarantees |C'| < 2^52 and every
+  // edge value below 2^53 in magnitude (else it shades the quads itself);
+  // with |A|, |B| < 2^31 and coordinates below 2^14 inside the tile, every
+  // product and sum is an integer below 2^53, exact in double, and the one
+  // rounding to float is the rounding of the 64-bit integer to float (AVX2
+  // has no 64-bit vector multiply or conversion).
+  llvm::Value* fxr = b.CreateSIToFP(
+      b.CreateAdd(b.CreateMul(b.CreateSub(X, vsplat(origin_x)), splat_i(256)), splat_i(128)), vf64);
+  llvm::Value* fyr = b.CreateSIToFP(
+      b.CreateAdd(b.CreateMul(b.CreateSub(Y, vsplat(origin_y)), splat_i(256)), splat_i(128)), vf64);
   llvm::Value* e[3];
-  for (int i = 0; i < 3; ++i) {
-    llvm::Value* base = llvm::PoisonValue::get(vf64);
-    for (uint32_t q = 0; q < Q; ++q) {
-      llvm::Value* e00 = b.CreateAdd(b.CreateAdd(b.CreateMul(ea_s[i], fx0[q]), b.CreateMul(eb_s[i], fy0[q])), ec_s[i]);
-      llvm::Value* d = b.CreateSIToFP(e00, f64);
-      for (uint32_t p = 0; p < 4; ++p) base = b.CreateInsertElement(base, d, uint64_t(q * 4 + p));
-    }
-    e[i] = b.CreateFPTrunc(b.CreateFAdd(base, step[i]), vf32);
-  }
+  for (int i = 0; i < 3; ++i)
+    e[i] = b.CreateFPTrunc(b.CreateFAdd(b.CreateFAdd(b.CreateFMul(ea_d[i], fxr), b.CreateFMul(eb_d[i], fyr)), ec_d[i]),
+                           vf32);
   llvm::Value* l[3];
   for (int i = 0; i < 3; ++i) l[i] = b.CreateFMul(e[i], inv_area2);
   llvm::Value* q0 = b.CreateFMul(l[0], inv_w[0]);
