@@ -354,6 +354,14 @@ bool FusedGen::build(const std::string& name) {
   auto* loop = llvm::BasicBlock::Create(ctx, "group", fn);
   auto* done = llvm::BasicBlock::Create(ctx, "done", fn);
   auto* fail = llvm::BasicBlock::Create(ctx, "fail", fn);
+  // The primitive's input values and deltas, loaded before the loop (the
+  // routine's stores may alias them as far as LLVM knows).
+  llvm::Value *in_v0[abi::kMaxFusedInputs] = {}, *in_d1[abi::kMaxFusedInputs] = {}, *in_d2[abi::kMaxFusedInputs] = {};
+  for (uint32_t c = 0; c < n_in; ++c) {
+    in_v0[c] = vsplat(b.CreateLoad(i32, b.CreateConstInBoundsGEP1_64(i32, inputs, uint64_t(c) * 3)));
+    in_d1[c] = vsplat(b.CreateLoad(f32, b.CreateConstInBoundsGEP1_64(i32, inputs, uint64_t(c) * 3 + 1)));
+    in_d2[c] = vsplat(b.CreateLoad(f32, b.CreateConstInBoundsGEP1_64(i32, inputs, uint64_t(c) * 3 + 2)));
+  }
   b.CreateBr(loop);
   b.SetInsertPoint(loop);
   llvm::PHINode* first = b.CreatePHI(i32, 2);  // index of the group's first quad
@@ -410,16 +418,13 @@ bool FusedGen::build(const std::string& name) {
   llvm::Value* p1 = b.CreateFMul(q1, rcp);
   llvm::Value* p2 = b.CreateFMul(q2, rcp);
   for (uint32_t c = 0; c < n_in; ++c) {
-    llvm::Value* v0 = b.CreateLoad(i32, b.CreateConstInBoundsGEP1_64(i32, inputs, uint64_t(c) * 3));
     if (st.interpolation[c] == abi::FusedInterpolation::kFlat) {
-      store_in(c, vsplat(v0));
+      store_in(c, in_v0[c]);
       continue;
     }
     const bool linear = st.interpolation[c] == abi::FusedInterpolation::kNoPerspective;
-    llvm::Value* d1 = b.CreateLoad(f32, b.CreateConstInBoundsGEP1_64(i32, inputs, uint64_t(c) * 3 + 1));
-    llvm::Value* d2 = b.CreateLoad(f32, b.CreateConstInBoundsGEP1_64(i32, inputs, uint64_t(c) * 3 + 2));
-    llvm::Value* v = b.CreateFAdd(vsplat(b.CreateBitCast(v0, f32)), b.CreateFMul(linear ? l[1] : p1, vsplat(d1)));
-    store_in(c, b.CreateFAdd(v, b.CreateFMul(linear ? l[2] : p2, vsplat(d2))));
+    llvm::Value* v = b.CreateFAdd(b.CreateBitCast(in_v0[c], vf32), b.CreateFMul(linear ? l[1] : p1, in_d1[c]));
+    store_in(c, b.CreateFAdd(v, b.CreateFMul(linear ? l[2] : p2, in_d2[c])));
   }
   llvm::Value* z = b.CreateFAdd(b.CreateFAdd(z0, b.CreateFMul(l[1], dz1)), b.CreateFMul(l[2], dz2));
   z = b.CreateSelect(b.CreateFCmpOLT(z, zlo), zlo, b.CreateSelect(b.CreateFCmpOLT(zhi, z), zhi, z));
