@@ -95,6 +95,34 @@ Scene mix_scene(VkFormat format) {
   return s;
 }
 
+// Triangles over many tiles of a target whose width is not a multiple of the
+// tile (the rasterizer hands the routine up to 256 quads per call, the
+// routine evaluates the edges relative to each tile's origin): one with
+// perspective over most of it, one reaching far into the guard band (large
+// edge values at the tile origins), and one beyond 2^52 there (the routine
+// refuses it per tile and the rasterizer's own path shades it).
+Scene big_triangles_scene(bool depth, bool blend, VkFormat format) {
+  std::vector<Vertex> v;
+  auto tri = [&](float x0, float y0, float w0, float x1, float y1, float w1, float x2, float y2, float w2, float a) {
+    v.push_back({{x0 * w0, y0 * w0, 0.2f * w0, w0}, {0.9f, 0.1f, 0.3f, a}});
+    v.push_back({{x1 * w1, y1 * w1, 0.7f * w1, w1}, {0.2f, 0.8f, 0.1f, 1.0f - a}});
+    v.push_back({{x2 * w2, y2 * w2, 0.4f * w2, w2}, {0.1f, 0.3f, 0.95f, 0.5f}});
+  };
+  tri(-0.97f, -0.95f, 1.0f, 0.99f, -0.55f, 2.5f, -0.3f, 0.98f, 0.6f, 0.7f);
+  tri(-60.0f, -45.0f, 1.0f, 75.0f, -20.0f, 1.0f, 3.0f, 80.0f, 1.0f, 0.35f);
+  tri(-2900.0f, -1.0f, 1.0f, 3100.0f, -0.5f, 1.0f, 0.1f, 2500.0f, 1.0f, 0.6f);
+  Scene s = color_scene(v);
+  s.fragment_spirv = spirv("color.frag");
+  s.width = 600;
+  s.height = 330;
+  s.color_format = format;
+  s.clear[0] = 0.3f, s.clear[1] = 0.6f, s.clear[2] = 0.2f, s.clear[3] = 0.8f;
+  s.depth = depth;
+  s.depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
+  s.blend = blend;
+  return s;
+}
+
 struct Case {
   std::string name;
   Scene scene;
@@ -169,6 +197,9 @@ std::vector<Case> cases() {
     c.push_back({"depth test op " + std::to_string(op) + " format " + std::to_string(f) +
                      (s.depth_write ? " writing" : ""), s, some, some});
   }
+  c.push_back({"big triangles", big_triangles_scene(false, false, VK_FORMAT_R8G8B8A8_UNORM), true});
+  c.push_back({"big triangles, alpha blending, BGRA8", big_triangles_scene(false, true, VK_FORMAT_B8G8R8A8_UNORM), true});
+  c.push_back({"big triangles, depth test", big_triangles_scene(true, false, VK_FORMAT_R8G8B8A8_UNORM), true});
   c.push_back({"trilinear ground plane", ground_plane_scene(), true});
   c.push_back({"texture operations", texture_ops_scene(), true});
   // Taken by the rasterizer's own path only.
