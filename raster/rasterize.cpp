@@ -236,6 +236,41 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
     batch[nq++] = Quad{qx, qy, qc};
     if (nq == cap) flush();
   };
+  // A block inside every edge: each of its 16 quads has the sample mask at
+  // all four pixels; written at once where the batch has room (cap is a
+  // multiple of 16, so the batches stay the same).
+  const uint32_t full_qc = uint32_t(smask) * (S == 1 ? 0xfu : 0x1111u);
+  auto emit_full_block = [&](int32_t bx0, int32_t by0) {
+    if (!full_qc) return;
+    if (nq + 16 > cap) {
+      for (int32_t qy = by0; qy < by0 + kBlockSize; qy += 2)
+        for (int32_t qx = bx0; qx < bx0 + kBlockSize; qx += 2) emit(qx, qy, full_qc);
+      return;
+    }
+    Quad* q = batch + nq;
+    for (int32_t j = 0; j < kBlockSize; j += 2)
+      for (int32_t i = 0; i < kBlockSize; i += 2) *q++ = Quad{bx0 + i, by0 + j, full_qc};
+    nq += 16;
+    if (nq == cap) flush();
+  };
+
+  // A whole tile inside every edge, without hierarchical depth to consult:
+  // every block is full, in the block loop's order, without its tests.
+  if (!hiz && rx0 == tc.ox && ry0 == tc.oy && rx1 == tc.ox + kTileSize - 1 && ry1 == tc.oy + kTileSize - 1) {
+    const int64_t sxl = int64_t(rx0) * kSubPixel + omin, sxh = int64_t(rx1) * kSubPixel + omax;
+    const int64_t syl = int64_t(ry0) * kSubPixel + omin, syh = int64_t(ry1) * kSubPixel + omax;
+    bool inside = true;
+    for (int i = 0; i < es.n; ++i) {
+      const int64_t A = es.a[i], B = es.b[i];
+      inside &= A * (A > 0 ? sxl : sxh) + B * (B > 0 ? syl : syh) + es.c[i] + bias[i] >= 0;
+    }
+    if (inside) {
+      for (int32_t by0 = ry0; by0 <= ry1; by0 += kBlockSize)
+        for (int32_t bx0 = rx0; bx0 <= rx1; bx0 += kBlockSize) emit_full_block(bx0, by0);
+      if (nq) flush();
+      return;
+    }
+  }
 
   for (int32_t by = (ry0 - tc.oy) / kBlockSize; by <= (ry1 - tc.oy) / kBlockSize; ++by) {
     for (int32_t bx = (rx0 - tc.ox) / kBlockSize; bx <= (rx1 - tc.ox) / kBlockSize; ++bx) {
@@ -261,10 +296,7 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
 
       int w = bx1 - bx0 + 1, h = by1 - by0 + 1;
       if (!partial && w == kBlockSize && h == kBlockSize) {
-        // Inside every edge: each of the 16 quads has the sample mask at all four pixels.
-        const uint32_t qc = uint32_t(smask) * (S == 1 ? 0xfu : 0x1111u);
-        for (int32_t qy = by0; qc && qy <= by1; qy += 2)
-          for (int32_t qx = bx0; qx <= bx1; qx += 2) emit(qx, qy, qc);
+        emit_full_block(bx0, by0);
         continue;
       }
       uint8_t cov[kBlockSize][kBlockSize];
