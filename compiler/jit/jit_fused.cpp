@@ -28,6 +28,7 @@ struct FusedGen {
   uint32_t W, Q;              // lanes, quads per group
   uint32_t builtins_used;
   uint32_t priv_words;        // private memory per group (zeroed per group), words
+  bool frag_depth_read = true;  // the shader may read its gl_FragDepth output before writing it (it starts as z)
   llvm::LLVMContext& ctx;
   llvm::Module& mod;
   llvm::IRBuilder<> b;
@@ -441,7 +442,7 @@ bool FusedGen::build(const std::string& name) {
   set_builtin(builtins, Builtin::kFragCoord, 2, z);
   set_builtin(builtins, Builtin::kFragCoord, 3, sum);
   set_builtin(builtins, Builtin::kHelperInvocation, 0, b.CreateZExt(helper, vi32));
-  store_to(depth_row, z);
+  if (frag_depth_read) store_to(depth_row, z);
   // Outputs a shader leaves unwritten read as 0 (the rasterizer's rule).
   llvm::Value* color_rows[abi::kMaxFusedTargets][4] = {};
   for (uint32_t a = 0; a < abi::kMaxFusedTargets; ++a)
@@ -528,6 +529,19 @@ bool reads_primitive_slots(const Program& p) {
   return false;
 }
 
+// Whether the program may read its gl_FragDepth output (anything but a store
+// at a constant offset of another word): only then does the routine give
+// that row its starting value, the fragment's depth, as shade_quads does.
+bool reads_frag_depth_output(const Program& p) {
+  for (const Inst& in : p.insts) {
+    if (in.space != Space::kOutput) continue;
+    if (in.src[0] != kNoReg && !p.regs[in.src[0]].is_const) return true;
+    const uint32_t word = ((in.src[0] == kNoReg ? 0 : p.regs[in.src[0]].value) + in.imm2) / 4;
+    if (word == abi::kSlotFragDepth && in.op != Op::kStore) return true;
+  }
+  return false;
+}
+
 struct FusedRoutine : abi::FusedFragment, FusedCode {};
 
 int run_fused(const abi::FusedFragment* self, const abi::Resources* res, const abi::FusedFragmentArgs* a) {
@@ -575,11 +589,14 @@ Status compile_fused_fragment(std::shared_ptr<const Code> shader, const Program&
   std::string key(reinterpret_cast<const char*>(&state), sizeof state);
   key.append(reinterpret_cast<const char*>(&shader->builtins_used), sizeof shader->builtins_used);
   key.append(reinterpret_cast<const char*>(&priv_words), sizeof priv_words);
+  const bool frag_depth_read = reads_frag_depth_output(p);
+  key += frag_depth_read ? "|fragdepth" : "";
   const bool inline_shader = interface_at_constant_offsets(p);
   if (inline_shader) key += "|inlined|" + code_key(p, state.simd_width);
   auto r = std::make_shared<FusedRoutine>();
   Status st = compile_glue(key, [&](llvm::Module& m, const std::string& name) {
     FusedGen gen(state, shader->builtins_used, priv_words, m);
+    gen.frag_depth_read = frag_depth_read;
     if (inline_shader) {
       Codegen cg(p, state.simd_width, m.getContext(), m);
       cg.fused_interface = true;
