@@ -49,6 +49,22 @@ void block_coverage(const EdgeSet& es, const int64_t base[4], uint32_t edges, in
       E[n] = T(base[i]);
       ++n;
     }
+  if (S == 1 && !es.center_only && w == kBlockSize) {
+    // One sample, whole rows: the same sums a row at a time, in loops of
+    // eight lanes the compiler vectorizes (integers: the order of the
+    // additions does not matter).
+    for (int y = 0; y < h; ++y) {
+      uint8_t in[kBlockSize];
+      for (int x = 0; x < kBlockSize; ++x) in[x] = 1;
+      const T dy = T(y * kSubPixel + so[0].y);
+      for (int i = 0; i < n; ++i) {
+        const T row = E[i] + B[i] * dy;
+        for (int x = 0; x < kBlockSize; ++x) in[x] &= uint8_t(row + A[i] * T(x * kSubPixel + so[0].x) >= 0);
+      }
+      for (int x = 0; x < kBlockSize; ++x) cov[y][x] &= in[x];
+    }
+    return;
+  }
   const uint32_t evaluated = es.center_only ? 1 : S;
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
