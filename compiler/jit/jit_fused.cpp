@@ -475,22 +475,44 @@ bool FusedGen::build(const std::string& name) {
     if (!color[a]) continue;
     const bool bgra = st.target[a] == abi::FusedTarget::kBGRA8;
     std::vector<llvm::Value*> addr0(Q), addr1(Q);
-    std::vector<llvm::Value*> parts(Q);
     for (uint32_t q = 0; q < Q; ++q) {
       llvm::Value* off = b.CreateAdd(b.CreateMul(b.CreateSExt(b.CreateSub(qy[q], origin_y), i64), pitch[a]),
                                      b.CreateMul(b.CreateSExt(b.CreateSub(qx[q], origin_x), i64), b.getInt64(4)));
       addr0[q] = b.CreateGEP(b.getInt8Ty(), color[a], {off});
       addr1[q] = b.CreateGEP(b.getInt8Ty(), addr0[q], {pitch[a]});
-      llvm::Value* r0 = b.CreateAlignedLoad(v2, addr0[q], llvm::Align(4));
-      llvm::Value* r1 = b.CreateAlignedLoad(v2, addr1[q], llvm::Align(4));
-      parts[q] = b.CreateShuffleVector(r0, r1, llvm::ArrayRef<int>{0, 1, 2, 3});
     }
-    llvm::Value* old = concat(parts);
+    auto load_old = [&] {
+      std::vector<llvm::Value*> parts(Q);
+      for (uint32_t q = 0; q < Q; ++q)
+        parts[q] = b.CreateShuffleVector(b.CreateAlignedLoad(v2, addr0[q], llvm::Align(4)),
+                                         b.CreateAlignedLoad(v2, addr1[q], llvm::Align(4)), llvm::ArrayRef<int>{0, 1, 2, 3});
+      return concat(parts);
+    };
     llvm::Value* src[4];
     for (uint32_t c = 0; c < 4; ++c)
       src[c] = b.CreateBitCast(b.CreateAlignedLoad(vi32, color_rows[a][c], llvm::Align(4)), vf32);
-    llvm::Value* texel = st.blend[a].enable ? blend(st.blend[a], src, old, k, bgra) : encode(src, bgra);
-    store_quads(b.CreateSelect(keep, texel, old), addr0, addr1, qvalid);
+    if (st.blend[a].enable) {
+      llvm::Value* old = load_old();
+      store_quads(b.CreateSelect(keep, blend(st.blend[a], src, old, k, bgra), old), addr0, addr1, qvalid);
+      continue;
+    }
+    // Replaced: every lane kept (so every quad valid) needs no old texels.
+    llvm::Value* texel = encode(src, bgra);
+    auto* whole = llvm::BasicBlock::Create(ctx, "whole", fn);
+    auto* part = llvm::BasicBlock::Create(ctx, "part", fn);
+    auto* written = llvm::BasicBlock::Create(ctx, "written", fn);
+    b.CreateCondBr(b.CreateICmpEQ(bits(keep), b.getInt32(all)), whole, part);
+    b.SetInsertPoint(whole);
+    for (uint32_t q = 0; q < Q; ++q) {
+      const int o = int(q * 4);
+      b.CreateAlignedStore(b.CreateShuffleVector(texel, llvm::ArrayRef<int>{o, o + 1}), addr0[q], llvm::Align(4));
+      b.CreateAlignedStore(b.CreateShuffleVector(texel, llvm::ArrayRef<int>{o + 2, o + 3}), addr1[q], llvm::Align(4));
+    }
+    b.CreateBr(written);
+    b.SetInsertPoint(part);
+    store_quads(b.CreateSelect(keep, texel, load_old()), addr0, addr1, qvalid);
+    b.CreateBr(written);
+    b.SetInsertPoint(written);
   }
   b.CreateBr(latch);
   b.SetInsertPoint(latch);
