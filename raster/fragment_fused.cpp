@@ -64,16 +64,14 @@ bool fused_fragment_state(DrawContext& c, const ColorTarget* targets, FormatId d
   return true;
 }
 
-const abi::FusedFragment* fused_untested(const TileCtx& tc, const TrianglePrim& t) {
+bool fused_untested(const TileCtx& tc, const TrianglePrim& t) {
   const DrawContext& ctx = *t.ctx;
-  if (!ctx.fused_possible) return nullptr;
-  if (ctx.fused_state.depth_format == abi::FusedDepth::kNone) {
-    // shade_quads_w's tests, which would then run before the routine.
-    const DrawState& s = ctx.state;
-    const bool has_depth = tc.depth_fmt != 0, has_stencil = !tc.tb->stencil.empty();
-    if ((has_depth && (ctx.depth_test || s.depth_bounds_test)) || (has_stencil && ctx.stencil_test)) return nullptr;
-  }
-  return fused_fragment(ctx);
+  if (!ctx.fused_possible) return false;
+  if (ctx.fused_state.depth_format != abi::FusedDepth::kNone) return true;
+  // shade_quads_w's tests, which would then run before the routine.
+  const DrawState& s = ctx.state;
+  const bool has_depth = tc.depth_fmt != 0, has_stencil = !tc.tb->stencil.empty();
+  return !((has_depth && (ctx.depth_test || s.depth_bounds_test)) || (has_stencil && ctx.stencil_test));
 }
 
 const abi::FusedFragment* fused_fragment(const DrawContext& c) {

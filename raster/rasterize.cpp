@@ -237,13 +237,15 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
   // straight to a fused routine that takes them untested (its per-call
   // set-up is then shared by up to a tile's quads). Both form the same
   // consecutive runs of quads, so the SIMD groups are the same.
-  const abi::FusedFragment* fused = fused_untested(tc, t);
-  const uint32_t cap = fused ? kMaxFusedQuads : kMaxShadeQuads;
+  // The routine is asked for at the first batch (it may still be compiling).
+  const bool untested = fused_untested(tc, t);
+  const uint32_t cap = untested ? kMaxFusedQuads : kMaxShadeQuads;
   Quad batch[kMaxFusedQuads];
   uint32_t nq = 0;
   RenderStats& st = tc.w->stats;
   auto flush = [&] {
     st.quads_rasterized += nq;
+    const abi::FusedFragment* fused = untested ? fused_fragment(ctx) : nullptr;
     if (!fused || !shade_quads_fused(tc, t, batch, nullptr, nq, *fused))
       for (uint32_t i = 0; i < nq; i += kMaxShadeQuads) shade_quads(tc, t, batch + i, std::min(kMaxShadeQuads, nq - i));
     nq = 0;

@@ -58,10 +58,10 @@ const abi::FusedFragment* fused_fragment(const DrawContext& c);
 // `live` null: all `nlive` quads, any number of them.
 bool shade_quads_fused(TileCtx& tc, const TrianglePrim& t, const Quad* quads, const uint32_t* live, uint32_t nlive,
                        const abi::FusedFragment& routine);
-// The draw's fused routine when it takes the rasterizer's quads as they are
-// (no test runs before it, or it runs the depth test itself), else null: then
-// rasterize_triangle hands it up to kMaxFusedQuads quads per call.
-const abi::FusedFragment* fused_untested(const TileCtx& tc, const TrianglePrim& t);
+// Whether the draw's fused routine, if it compiles, takes the rasterizer's
+// quads as they are (no test runs before it, or it runs the depth test
+// itself): then rasterize_triangle hands it up to kMaxFusedQuads quads per call.
+bool fused_untested(const TileCtx& tc, const TrianglePrim& t);
 inline constexpr uint32_t kMaxFusedQuads = 256;
 // Recomputes a block's hierarchical depth bounds if stale.
 void refresh_block_depth(TileCtx& tc, uint32_t block);
