@@ -64,6 +64,16 @@ bool fused_fragment_state(DrawContext& c, const ColorTarget* targets, FormatId d
   return true;
 }
 
+bool fused_untested(const TileCtx& tc, const TrianglePrim& t) {
+  const DrawContext& ctx = *t.ctx;
+  if (!ctx.fused_possible) return false;
+  if (ctx.fused_state.depth_format != abi::FusedDepth::kNone) return true;
+  // shade_quads_w's tests, which would then run before the routine.
+  const DrawState& s = ctx.state;
+  const bool has_depth = tc.depth_fmt != 0, has_stencil = !tc.tb->stencil.empty();
+  return !((has_depth && (ctx.depth_test || s.depth_bounds_test)) || (has_stencil && ctx.stencil_test));
+}
+
 const abi::FusedFragment* fused_fragment(const DrawContext& c) {
   if (!c.fused_asked.load(std::memory_order_acquire)) {
     c.fused.store(c.state.fragment.fused_fragment(c.state.fragment.stage, &c.fused_state), std::memory_order_relaxed);
@@ -85,6 +95,16 @@ bool edges_fit(const TrianglePrim& t, int64_t x0, int64_t x1, int64_t y0, int64_
       }
   return fit;
 }
+// Whether every edge value at the tile origin (ox, oy) is below 2^52 in
+// magnitude: the routine evaluates the edges relative to it in double.
+bool origin_fits(const TrianglePrim& t, int32_t ox, int32_t oy) {
+  bool fit = true;
+  for (int i = 0; i < 3; ++i) {
+    const int64_t e = int64_t(t.edge_a[i]) * (int64_t(ox) * kSubPixel) + int64_t(t.edge_b[i]) * (int64_t(oy) * kSubPixel) + t.edge_c[i];
+    fit &= e > -(int64_t(1) << 52) && e < (int64_t(1) << 52);
+  }
+  return fit;
+}
 }  // namespace
 
 static_assert(sizeof(Quad) == sizeof(abi::FusedQuad) && offsetof(Quad, y) == offsetof(abi::FusedQuad, y) &&
@@ -95,25 +115,29 @@ bool shade_quads_fused(TileCtx& tc, const TrianglePrim& t, const Quad* quads, co
   const DrawContext& ctx = *t.ctx;
   const DrawState& s = ctx.state;
   const ViewportContext& vpc = ctx.viewports[t.viewport];
-  // The routine's arithmetic is exact for edge values below 2^53: checked for
-  // the primitive's quads in the tile once, else (a huge triangle) for these quads.
+  // The routine's arithmetic is exact for edge values below 2^53 (2^52 at the
+  // tile origin): checked for the primitive's quads in the tile once, else (a
+  // huge triangle) for these quads.
   if (tc.fit_prim != &t) {
     tc.fit_prim = &t;
     tc.fit_all = edges_fit(t, std::max(t.min_px, tc.x0) & ~1, std::min(t.max_px, tc.x1 - 1) | 1,
                            std::max(t.min_py, tc.y0) & ~1, std::min(t.max_py, tc.y1 - 1) | 1);
+    tc.fit_origin = origin_fits(t, tc.ox, tc.oy);
   }
+  if (!tc.fit_origin) return false;
+  auto quad = [&](uint32_t i) -> const Quad& { return quads[live ? live[i] : i]; };
   if (!tc.fit_all) {
-    int32_t x0 = quads[live[0]].x, x1 = x0, y0 = quads[live[0]].y, y1 = y0;
+    int32_t x0 = quad(0).x, x1 = x0, y0 = quad(0).y, y1 = y0;
     for (uint32_t i = 1; i < nlive; ++i) {
-      x0 = std::min(x0, quads[live[i]].x), x1 = std::max(x1, quads[live[i]].x);
-      y0 = std::min(y0, quads[live[i]].y), y1 = std::max(y1, quads[live[i]].y);
+      x0 = std::min(x0, quad(i).x), x1 = std::max(x1, quad(i).x);
+      y0 = std::min(y0, quad(i).y), y1 = std::max(y1, quad(i).y);
     }
     if (!edges_fit(t, x0, int64_t(x1) + 1, y0, int64_t(y1) + 1)) return false;
   }
   // The live quads: the batch itself when all are (live[] is increasing).
   abi::FusedQuad fq[kMaxShadeQuads];
   abi::FusedFragmentArgs a;
-  if (live[nlive - 1] == nlive - 1) {
+  if (!live || live[nlive - 1] == nlive - 1) {
     a.quads = reinterpret_cast<const abi::FusedQuad*>(quads);
   } else {
     for (uint32_t i = 0; i < nlive; ++i) fq[i] = abi::FusedQuad{quads[live[i]].x, quads[live[i]].y, quads[live[i]].coverage};

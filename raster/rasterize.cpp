@@ -49,6 +49,22 @@ void block_coverage(const EdgeSet& es, const int64_t base[4], uint32_t edges, in
       E[n] = T(base[i]);
       ++n;
     }
+  if (S == 1 && !es.center_only && w == kBlockSize) {
+    // One sample, whole rows: the same sums a row at a time, in loops of
+    // eight lanes the compiler vectorizes (integers: the order of the
+    // additions does not matter).
+    for (int y = 0; y < h; ++y) {
+      uint8_t in[kBlockSize];
+      for (int x = 0; x < kBlockSize; ++x) in[x] = 1;
+      const T dy = T(y * kSubPixel + so[0].y);
+      for (int i = 0; i < n; ++i) {
+        const T row = E[i] + B[i] * dy;
+        for (int x = 0; x < kBlockSize; ++x) in[x] &= uint8_t(row + A[i] * T(x * kSubPixel + so[0].x) >= 0);
+      }
+      for (int x = 0; x < kBlockSize; ++x) cov[y][x] &= in[x];
+    }
+    return;
+  }
   const uint32_t evaluated = es.center_only ? 1 : S;
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
@@ -217,17 +233,62 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
   for (int i = 0; i < es.n; ++i) bias[i] = (es.owns >> i) & 1 ? 0 : -1;
   bool hiz = ctx.hiz_reject_ok && tc.depth_fmt != 0;
 
-  Quad batch[kMaxShadeQuads];
+  // Batches of kMaxShadeQuads for shade_quads, or of up to kMaxFusedQuads
+  // straight to a fused routine that takes them untested (its per-call
+  // set-up is then shared by up to a tile's quads). Both form the same
+  // consecutive runs of quads, so the SIMD groups are the same.
+  // The routine is asked for at the first batch (it may still be compiling).
+  const bool untested = fused_untested(tc, t);
+  const uint32_t cap = untested ? kMaxFusedQuads : kMaxShadeQuads;
+  Quad batch[kMaxFusedQuads];
   uint32_t nq = 0;
   RenderStats& st = tc.w->stats;
-  auto emit = [&](int32_t qx, int32_t qy, uint32_t qc) {
-    st.quads_rasterized++;
-    batch[nq++] = Quad{qx, qy, qc};
-    if (nq == kMaxShadeQuads) {
-      shade_quads(tc, t, batch, nq);
-      nq = 0;
-    }
+  auto flush = [&] {
+    st.quads_rasterized += nq;
+    const abi::FusedFragment* fused = untested ? fused_fragment(ctx) : nullptr;
+    if (!fused || !shade_quads_fused(tc, t, batch, nullptr, nq, *fused))
+      for (uint32_t i = 0; i < nq; i += kMaxShadeQuads) shade_quads(tc, t, batch + i, std::min(kMaxShadeQuads, nq - i));
+    nq = 0;
   };
+  auto emit = [&](int32_t qx, int32_t qy, uint32_t qc) {
+    batch[nq++] = Quad{qx, qy, qc};
+    if (nq == cap) flush();
+  };
+  // A block inside every edge: each of its 16 quads has the sample mask at
+  // all four pixels; written at once where the batch has room (cap is a
+  // multiple of 16, so the batches stay the same).
+  const uint32_t full_qc = uint32_t(smask) * (S == 1 ? 0xfu : 0x1111u);
+  auto emit_full_block = [&](int32_t bx0, int32_t by0) {
+    if (!full_qc) return;
+    if (nq + 16 > cap) {
+      for (int32_t qy = by0; qy < by0 + kBlockSize; qy += 2)
+        for (int32_t qx = bx0; qx < bx0 + kBlockSize; qx += 2) emit(qx, qy, full_qc);
+      return;
+    }
+    Quad* q = batch + nq;
+    for (int32_t j = 0; j < kBlockSize; j += 2)
+      for (int32_t i = 0; i < kBlockSize; i += 2) *q++ = Quad{bx0 + i, by0 + j, full_qc};
+    nq += 16;
+    if (nq == cap) flush();
+  };
+
+  // A whole tile inside every edge, without hierarchical depth to consult:
+  // every block is full, in the block loop's order, without its tests.
+  if (!hiz && rx0 == tc.ox && ry0 == tc.oy && rx1 == tc.ox + kTileSize - 1 && ry1 == tc.oy + kTileSize - 1) {
+    const int64_t sxl = int64_t(rx0) * kSubPixel + omin, sxh = int64_t(rx1) * kSubPixel + omax;
+    const int64_t syl = int64_t(ry0) * kSubPixel + omin, syh = int64_t(ry1) * kSubPixel + omax;
+    bool inside = true;
+    for (int i = 0; i < es.n; ++i) {
+      const int64_t A = es.a[i], B = es.b[i];
+      inside &= A * (A > 0 ? sxl : sxh) + B * (B > 0 ? syl : syh) + es.c[i] + bias[i] >= 0;
+    }
+    if (inside) {
+      for (int32_t by0 = ry0; by0 <= ry1; by0 += kBlockSize)
+        for (int32_t bx0 = rx0; bx0 <= rx1; bx0 += kBlockSize) emit_full_block(bx0, by0);
+      if (nq) flush();
+      return;
+    }
+  }
 
   for (int32_t by = (ry0 - tc.oy) / kBlockSize; by <= (ry1 - tc.oy) / kBlockSize; ++by) {
     for (int32_t bx = (rx0 - tc.ox) / kBlockSize; bx <= (rx1 - tc.ox) / kBlockSize; ++bx) {
@@ -253,10 +314,7 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
 
       int w = bx1 - bx0 + 1, h = by1 - by0 + 1;
       if (!partial && w == kBlockSize && h == kBlockSize) {
-        // Inside every edge: each of the 16 quads has the sample mask at all four pixels.
-        const uint32_t qc = uint32_t(smask) * (S == 1 ? 0xfu : 0x1111u);
-        for (int32_t qy = by0; qc && qy <= by1; qy += 2)
-          for (int32_t qx = bx0; qx <= bx1; qx += 2) emit(qx, qy, qc);
+        emit_full_block(bx0, by0);
         continue;
       }
       uint8_t cov[kBlockSize][kBlockSize];
@@ -287,7 +345,7 @@ void rasterize_triangle(TileCtx& tc, const TrianglePrim& t) {
       }
     }
   }
-  if (nq) shade_quads(tc, t, batch, nq);
+  if (nq) flush();
 }
 
 }  // namespace mosaic::raster::detail

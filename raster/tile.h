@@ -24,9 +24,10 @@ struct TileCtx {
   FormatId depth_fmt;
   uint32_t depth_bytes;
   // shade_quads_fused: whether the edge values of `fit_prim` over its pixels
-  // in this tile are below 2^53 (checked once per primitive and tile).
+  // in this tile are below 2^53, and at the tile origin below 2^52 (checked
+  // once per primitive and tile).
   const TrianglePrim* fit_prim = nullptr;
-  bool fit_all = false;
+  bool fit_all = false, fit_origin = false;
 
   uint8_t* color_at(uint32_t att, int32_t x, int32_t y, uint32_t s) const {
     return tb->color[att].data() + size_t(y - oy) * tb->color_pitch[att] +
@@ -54,8 +55,14 @@ void shade_quads(TileCtx& tc, const TrianglePrim& t, Quad* quads, uint32_t count
 // cannot, for a triangle too big for its arithmetic; nothing was done).
 bool fused_fragment_state(DrawContext& c, const ColorTarget* targets, FormatId depth_fmt, bool has_stencil);
 const abi::FusedFragment* fused_fragment(const DrawContext& c);
+// `live` null: all `nlive` quads, any number of them.
 bool shade_quads_fused(TileCtx& tc, const TrianglePrim& t, const Quad* quads, const uint32_t* live, uint32_t nlive,
                        const abi::FusedFragment& routine);
+// Whether the draw's fused routine, if it compiles, takes the rasterizer's
+// quads as they are (no test runs before it, or it runs the depth test
+// itself): then rasterize_triangle hands it up to kMaxFusedQuads quads per call.
+bool fused_untested(const TileCtx& tc, const TrianglePrim& t);
+inline constexpr uint32_t kMaxFusedQuads = 256;
 // Recomputes a block's hierarchical depth bounds if stale.
 void refresh_block_depth(TileCtx& tc, uint32_t block);
 

@@ -28,6 +28,7 @@ struct FusedGen {
   uint32_t W, Q;              // lanes, quads per group
   uint32_t builtins_used;
   uint32_t priv_words;        // private memory per group (zeroed per group), words
+  bool frag_depth_read = true;  // the shader may read its gl_FragDepth output before writing it (it starts as z)
   llvm::LLVMContext& ctx;
   llvm::Module& mod;
   llvm::IRBuilder<> b;
@@ -55,7 +56,11 @@ struct FusedGen {
     return llvm::ConstantVector::get(c);
   }
   llvm::Value* bits(llvm::Value* mask) { return b.CreateZExt(b.CreateBitCast(mask, b.getIntNTy(W)), i32); }
-  llvm::Value* mask_of(llvm::Value* bits32) { return b.CreateBitCast(b.CreateTrunc(bits32, b.getIntNTy(W)), vi1); }
+  // Lane l: bit l of bits32, as a test of the splat against each lane's bit
+  // (a bitcast of iW to <W x i1> becomes a byte insert per lane on AVX2).
+  llvm::Value* mask_of(llvm::Value* bits32) {
+    return b.CreateICmpNE(b.CreateAnd(vsplat(bits32), lane_const([](uint32_t l) { return 1u << l; })), splat_i(0));
+  }
 
   // raster/blend.cpp's vmin / vmax / vclamp: the same comparisons, so NaNs pass the same way.
   llvm::Value* vmin(llvm::Value* x, llvm::Value* y) { return b.CreateSelect(b.CreateFCmpOLT(y, x), y, x); }
@@ -310,20 +315,21 @@ bool FusedGen::build(const std::string& name) {
   llvm::Value* quads = arg(offsetof(A, quads), ptr);
   llvm::Value* count = arg(offsetof(A, quad_count), i32);
   llvm::Value* inputs = arg(offsetof(A, inputs), ptr);
-  llvm::Value *ea_s[3], *eb_s[3], *ec_s[3], *step[3];  // scalars, and each lane's step from its quad's first pixel
-  auto lane_f64 = [&](uint32_t (*f)(uint32_t)) {
-    std::vector<llvm::Constant*> c;
-    for (uint32_t l = 0; l < W; ++l) c.push_back(llvm::ConstantFP::get(f64, double(f(l))));
-    return llvm::ConstantVector::get(c);
-  };
-  for (int i = 0; i < 3; ++i) {
-    ea_s[i] = b.CreateSExt(arg(offsetof(A, edge_a) + 4 * i, i32), i64);
-    eb_s[i] = b.CreateSExt(arg(offsetof(A, edge_b) + 4 * i, i32), i64);
-    ec_s[i] = arg(offsetof(A, edge_c) + 8 * i, i64);
-    llvm::Value* ax = vsplat(b.CreateSIToFP(b.CreateMul(ea_s[i], b.getInt64(256)), f64));
-    llvm::Value* by = vsplat(b.CreateSIToFP(b.CreateMul(eb_s[i], b.getInt64(256)), f64));
-    step[i] = b.CreateFAdd(b.CreateFMul(ax, lane_f64([](uint32_t l) { return l & 1u; })),
-                           b.CreateFMul(by, lane_f64([](uint32_t l) { return (l >> 1) & 1u; })));
+  // Each edge as A x + B y + C' in sub-pixels relative to the tile origin:
+  // C' = C + A 256 origin_x + B 256 origin_y, once per call in 64 bits.
+  llvm::Value *ea_d[3], *eb_d[3], *ec_d[3];
+  {
+    llvm::Value* ox256 = b.CreateMul(b.CreateSExt(arg(offsetof(A, origin_x), i32), i64), b.getInt64(256));
+    llvm::Value* oy256 = b.CreateMul(b.CreateSExt(arg(offsetof(A, origin_y), i32), i64), b.getInt64(256));
+    for (int i = 0; i < 3; ++i) {
+      llvm::Value* ea = b.CreateSExt(arg(offsetof(A, edge_a) + 4 * i, i32), i64);
+      llvm::Value* eb = b.CreateSExt(arg(offsetof(A, edge_b) + 4 * i, i32), i64);
+      llvm::Value* ec = b.CreateAdd(b.CreateAdd(arg(offsetof(A, edge_c) + 8 * i, i64), b.CreateMul(ea, ox256)),
+                                    b.CreateMul(eb, oy256));
+      ea_d[i] = vsplat(b.CreateSIToFP(ea, f64));
+      eb_d[i] = vsplat(b.CreateSIToFP(eb, f64));
+      ec_d[i] = vsplat(b.CreateSIToFP(ec, f64));
+    }
   }
   llvm::Value* inv_area2 = vsplat(farg(offsetof(A, inv_area2)));
   llvm::Value* inv_w[3];
@@ -349,6 +355,14 @@ bool FusedGen::build(const std::string& name) {
   auto* loop = llvm::BasicBlock::Create(ctx, "group", fn);
   auto* done = llvm::BasicBlock::Create(ctx, "done", fn);
   auto* fail = llvm::BasicBlock::Create(ctx, "fail", fn);
+  // The primitive's input values and deltas, loaded before the loop (the
+  // routine's stores may alias them as far as LLVM knows).
+  llvm::Value *in_v0[abi::kMaxFusedInputs] = {}, *in_d1[abi::kMaxFusedInputs] = {}, *in_d2[abi::kMaxFusedInputs] = {};
+  for (uint32_t c = 0; c < n_in; ++c) {
+    in_v0[c] = vsplat(b.CreateLoad(i32, b.CreateConstInBoundsGEP1_64(i32, inputs, uint64_t(c) * 3)));
+    in_d1[c] = vsplat(b.CreateLoad(f32, b.CreateConstInBoundsGEP1_64(i32, inputs, uint64_t(c) * 3 + 1)));
+    in_d2[c] = vsplat(b.CreateLoad(f32, b.CreateConstInBoundsGEP1_64(i32, inputs, uint64_t(c) * 3 + 2)));
+  }
   b.CreateBr(loop);
   b.SetInsertPoint(loop);
   llvm::PHINode* first = b.CreatePHI(i32, 2);  // index of the group's first quad
@@ -379,27 +393,20 @@ bool FusedGen::build(const std::string& name) {
   llvm::Value* helper = b.CreateAnd(valid, b.CreateNot(covered));
 
   // Exact edge values at the pixel centres, then barycentrics
-  // (barycentrics_from_edges). The caller guarantees every value is below
-  // 2^53 in magnitude (else it shades the quads itself), so the integers are
-  // exact in double: each quad's value at its first pixel (scalar 64-bit),
-  // plus the lanes' steps, then one rounding to float, which is the rounding
-  // of the 64-bit integer to float; that avoids 64-bit vector multiplies and
-  // conversions, which AVX2 lacks.
-  std::vector<llvm::Value*> fx0(Q), fy0(Q);
-  for (uint32_t q = 0; q < Q; ++q) {
-    fx0[q] = b.CreateAdd(b.CreateMul(b.CreateSExt(qx[q], i64), b.getInt64(256)), b.getInt64(128));
-    fy0[q] = b.CreateAdd(b.CreateMul(b.CreateSExt(qy[q], i64), b.getInt64(256)), b.getInt64(128));
-  }
+  // (barycentrics_from_edges). The caller guarantees |C'| < 2^52 and every
+  // edge value below 2^53 in magnitude (else it shades the quads itself);
+  // with |A|, |B| < 2^31 and coordinates below 2^14 inside the tile, every
+  // product and sum is an integer below 2^53, exact in double, and the one
+  // rounding to float is the rounding of the 64-bit integer to float (AVX2
+  // has no 64-bit vector multiply or conversion).
+  llvm::Value* fxr = b.CreateSIToFP(
+      b.CreateAdd(b.CreateMul(b.CreateSub(X, vsplat(origin_x)), splat_i(256)), splat_i(128)), vf64);
+  llvm::Value* fyr = b.CreateSIToFP(
+      b.CreateAdd(b.CreateMul(b.CreateSub(Y, vsplat(origin_y)), splat_i(256)), splat_i(128)), vf64);
   llvm::Value* e[3];
-  for (int i = 0; i < 3; ++i) {
-    llvm::Value* base = llvm::PoisonValue::get(vf64);
-    for (uint32_t q = 0; q < Q; ++q) {
-      llvm::Value* e00 = b.CreateAdd(b.CreateAdd(b.CreateMul(ea_s[i], fx0[q]), b.CreateMul(eb_s[i], fy0[q])), ec_s[i]);
-      llvm::Value* d = b.CreateSIToFP(e00, f64);
-      for (uint32_t p = 0; p < 4; ++p) base = b.CreateInsertElement(base, d, uint64_t(q * 4 + p));
-    }
-    e[i] = b.CreateFPTrunc(b.CreateFAdd(base, step[i]), vf32);
-  }
+  for (int i = 0; i < 3; ++i)
+    e[i] = b.CreateFPTrunc(b.CreateFAdd(b.CreateFAdd(b.CreateFMul(ea_d[i], fxr), b.CreateFMul(eb_d[i], fyr)), ec_d[i]),
+                           vf32);
   llvm::Value* l[3];
   for (int i = 0; i < 3; ++i) l[i] = b.CreateFMul(e[i], inv_area2);
   llvm::Value* q0 = b.CreateFMul(l[0], inv_w[0]);
@@ -412,16 +419,13 @@ bool FusedGen::build(const std::string& name) {
   llvm::Value* p1 = b.CreateFMul(q1, rcp);
   llvm::Value* p2 = b.CreateFMul(q2, rcp);
   for (uint32_t c = 0; c < n_in; ++c) {
-    llvm::Value* v0 = b.CreateLoad(i32, b.CreateConstInBoundsGEP1_64(i32, inputs, uint64_t(c) * 3));
     if (st.interpolation[c] == abi::FusedInterpolation::kFlat) {
-      store_in(c, vsplat(v0));
+      store_in(c, in_v0[c]);
       continue;
     }
     const bool linear = st.interpolation[c] == abi::FusedInterpolation::kNoPerspective;
-    llvm::Value* d1 = b.CreateLoad(f32, b.CreateConstInBoundsGEP1_64(i32, inputs, uint64_t(c) * 3 + 1));
-    llvm::Value* d2 = b.CreateLoad(f32, b.CreateConstInBoundsGEP1_64(i32, inputs, uint64_t(c) * 3 + 2));
-    llvm::Value* v = b.CreateFAdd(vsplat(b.CreateBitCast(v0, f32)), b.CreateFMul(linear ? l[1] : p1, vsplat(d1)));
-    store_in(c, b.CreateFAdd(v, b.CreateFMul(linear ? l[2] : p2, vsplat(d2))));
+    llvm::Value* v = b.CreateFAdd(b.CreateBitCast(in_v0[c], vf32), b.CreateFMul(linear ? l[1] : p1, in_d1[c]));
+    store_in(c, b.CreateFAdd(v, b.CreateFMul(linear ? l[2] : p2, in_d2[c])));
   }
   llvm::Value* z = b.CreateFAdd(b.CreateFAdd(z0, b.CreateFMul(l[1], dz1)), b.CreateFMul(l[2], dz2));
   z = b.CreateSelect(b.CreateFCmpOLT(z, zlo), zlo, b.CreateSelect(b.CreateFCmpOLT(zhi, z), zhi, z));
@@ -438,7 +442,7 @@ bool FusedGen::build(const std::string& name) {
   set_builtin(builtins, Builtin::kFragCoord, 2, z);
   set_builtin(builtins, Builtin::kFragCoord, 3, sum);
   set_builtin(builtins, Builtin::kHelperInvocation, 0, b.CreateZExt(helper, vi32));
-  store_to(depth_row, z);
+  if (frag_depth_read) store_to(depth_row, z);
   // Outputs a shader leaves unwritten read as 0 (the rasterizer's rule).
   llvm::Value* color_rows[abi::kMaxFusedTargets][4] = {};
   for (uint32_t a = 0; a < abi::kMaxFusedTargets; ++a)
@@ -471,22 +475,44 @@ bool FusedGen::build(const std::string& name) {
     if (!color[a]) continue;
     const bool bgra = st.target[a] == abi::FusedTarget::kBGRA8;
     std::vector<llvm::Value*> addr0(Q), addr1(Q);
-    std::vector<llvm::Value*> parts(Q);
     for (uint32_t q = 0; q < Q; ++q) {
       llvm::Value* off = b.CreateAdd(b.CreateMul(b.CreateSExt(b.CreateSub(qy[q], origin_y), i64), pitch[a]),
                                      b.CreateMul(b.CreateSExt(b.CreateSub(qx[q], origin_x), i64), b.getInt64(4)));
       addr0[q] = b.CreateGEP(b.getInt8Ty(), color[a], {off});
       addr1[q] = b.CreateGEP(b.getInt8Ty(), addr0[q], {pitch[a]});
-      llvm::Value* r0 = b.CreateAlignedLoad(v2, addr0[q], llvm::Align(4));
-      llvm::Value* r1 = b.CreateAlignedLoad(v2, addr1[q], llvm::Align(4));
-      parts[q] = b.CreateShuffleVector(r0, r1, llvm::ArrayRef<int>{0, 1, 2, 3});
     }
-    llvm::Value* old = concat(parts);
+    auto load_old = [&] {
+      std::vector<llvm::Value*> parts(Q);
+      for (uint32_t q = 0; q < Q; ++q)
+        parts[q] = b.CreateShuffleVector(b.CreateAlignedLoad(v2, addr0[q], llvm::Align(4)),
+                                         b.CreateAlignedLoad(v2, addr1[q], llvm::Align(4)), llvm::ArrayRef<int>{0, 1, 2, 3});
+      return concat(parts);
+    };
     llvm::Value* src[4];
     for (uint32_t c = 0; c < 4; ++c)
       src[c] = b.CreateBitCast(b.CreateAlignedLoad(vi32, color_rows[a][c], llvm::Align(4)), vf32);
-    llvm::Value* texel = st.blend[a].enable ? blend(st.blend[a], src, old, k, bgra) : encode(src, bgra);
-    store_quads(b.CreateSelect(keep, texel, old), addr0, addr1, qvalid);
+    if (st.blend[a].enable) {
+      llvm::Value* old = load_old();
+      store_quads(b.CreateSelect(keep, blend(st.blend[a], src, old, k, bgra), old), addr0, addr1, qvalid);
+      continue;
+    }
+    // Replaced: every lane kept (so every quad valid) needs no old texels.
+    llvm::Value* texel = encode(src, bgra);
+    auto* whole = llvm::BasicBlock::Create(ctx, "whole", fn);
+    auto* part = llvm::BasicBlock::Create(ctx, "part", fn);
+    auto* written = llvm::BasicBlock::Create(ctx, "written", fn);
+    b.CreateCondBr(b.CreateICmpEQ(bits(keep), b.getInt32(all)), whole, part);
+    b.SetInsertPoint(whole);
+    for (uint32_t q = 0; q < Q; ++q) {
+      const int o = int(q * 4);
+      b.CreateAlignedStore(b.CreateShuffleVector(texel, llvm::ArrayRef<int>{o, o + 1}), addr0[q], llvm::Align(4));
+      b.CreateAlignedStore(b.CreateShuffleVector(texel, llvm::ArrayRef<int>{o + 2, o + 3}), addr1[q], llvm::Align(4));
+    }
+    b.CreateBr(written);
+    b.SetInsertPoint(part);
+    store_quads(b.CreateSelect(keep, texel, load_old()), addr0, addr1, qvalid);
+    b.CreateBr(written);
+    b.SetInsertPoint(written);
   }
   b.CreateBr(latch);
   b.SetInsertPoint(latch);
@@ -521,6 +547,19 @@ bool reads_primitive_slots(const Program& p) {
     if (in.src[0] != kNoReg && !p.regs[in.src[0]].is_const) return true;
     const uint32_t word = ((in.src[0] == kNoReg ? 0 : p.regs[in.src[0]].value) + in.imm2) / 4;
     if (word == abi::kSlotLayer || word == abi::kSlotPrimitiveId || word == abi::kSlotViewportIndex) return true;
+  }
+  return false;
+}
+
+// Whether the program may read its gl_FragDepth output (anything but a store
+// at a constant offset of another word): only then does the routine give
+// that row its starting value, the fragment's depth, as shade_quads does.
+bool reads_frag_depth_output(const Program& p) {
+  for (const Inst& in : p.insts) {
+    if (in.space != Space::kOutput) continue;
+    if (in.src[0] != kNoReg && !p.regs[in.src[0]].is_const) return true;
+    const uint32_t word = ((in.src[0] == kNoReg ? 0 : p.regs[in.src[0]].value) + in.imm2) / 4;
+    if (word == abi::kSlotFragDepth && in.op != Op::kStore) return true;
   }
   return false;
 }
@@ -572,11 +611,14 @@ Status compile_fused_fragment(std::shared_ptr<const Code> shader, const Program&
   std::string key(reinterpret_cast<const char*>(&state), sizeof state);
   key.append(reinterpret_cast<const char*>(&shader->builtins_used), sizeof shader->builtins_used);
   key.append(reinterpret_cast<const char*>(&priv_words), sizeof priv_words);
+  const bool frag_depth_read = reads_frag_depth_output(p);
+  key += frag_depth_read ? "|fragdepth" : "";
   const bool inline_shader = interface_at_constant_offsets(p);
   if (inline_shader) key += "|inlined|" + code_key(p, state.simd_width);
   auto r = std::make_shared<FusedRoutine>();
   Status st = compile_glue(key, [&](llvm::Module& m, const std::string& name) {
     FusedGen gen(state, shader->builtins_used, priv_words, m);
+    gen.frag_depth_read = frag_depth_read;
     if (inline_shader) {
       Codegen cg(p, state.simd_width, m.getContext(), m);
       cg.fused_interface = true;
