@@ -4,6 +4,8 @@
 #include <condition_variable>
 #include <deque>
 #include <mutex>
+#include <pthread.h>
+#include <sched.h>
 #include <thread>
 #include <vector>
 
@@ -12,6 +14,8 @@ namespace {
 
 class Workers {
  public:
+  // At most `limit` threads; `batch`: they run under SCHED_BATCH.
+  Workers(size_t limit, bool batch) : limit_(limit), batch_(batch) {}
   ~Workers() {
     {
       std::lock_guard<std::mutex> lock(mu_);
@@ -26,14 +30,19 @@ class Workers {
       std::lock_guard<std::mutex> lock(mu_);
       queue_.push_back(std::move(work));
       // A new worker while all are busy, up to the limit.
-      const size_t limit = std::clamp<size_t>(std::thread::hardware_concurrency(), 2, 4);
-      if (idle_ == 0 && threads_.size() < limit) threads_.emplace_back([this] { loop(); });
+      if (idle_ == 0 && threads_.size() < limit_) threads_.emplace_back([this] { loop(); });
     }
     cv_.notify_one();
   }
 
  private:
   void loop() {
+    if (batch_) {
+      // A compile that wakes up does not preempt the thread that queued it
+      // (vkCreate*Pipelines returning): it takes an idle core, or its turn.
+      sched_param param{};
+      pthread_setschedparam(pthread_self(), SCHED_BATCH, &param);
+    }
     std::unique_lock<std::mutex> lock(mu_);
     for (;;) {
       ++idle_;
@@ -52,6 +61,8 @@ class Workers {
   std::condition_variable cv_;
   std::deque<std::function<void()>> queue_;
   std::vector<std::thread> threads_;
+  const size_t limit_;
+  const bool batch_;
   size_t idle_ = 0;
   bool stop_ = false;
 };
@@ -59,7 +70,14 @@ class Workers {
 }  // namespace
 
 void run_in_background(std::function<void()> work) {
-  static Workers workers;  // joined by its destructor: at exit, or when the ICD is unloaded
+  // A new worker while all are busy, up to the limit. Joined by its
+  // destructor: at exit, or when the ICD is unloaded.
+  static Workers workers(std::clamp<size_t>(std::thread::hardware_concurrency(), 2, 4), false);
+  workers.add(std::move(work));
+}
+
+void run_ahead(std::function<void()> work) {
+  static Workers workers(1, true);
   workers.add(std::move(work));
 }
 

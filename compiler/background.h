@@ -11,4 +11,10 @@ namespace mosaic {
 
 void run_in_background(std::function<void()> work);
 
+// Work done ahead of need (a pipeline's machine code, compiled from
+// vkCreate*Pipelines until its first draw): one thread, in order, that does
+// not preempt the thread that queued it, so that the application's thread and
+// the work needed now (run_in_background, the renderer) keep their cores.
+void run_ahead(std::function<void()> work);
+
 }  // namespace mosaic

@@ -261,10 +261,31 @@ const abi::FusedVertex* Shader::fused_vertex(const abi::FusedVertexState& state)
 #endif
 }
 
+namespace {
+bool background_compiles() {
+  const char* b = std::getenv("MOSAIC_JIT_BACKGROUND");
+  return !(b && b[0] == '0');
+}
+}  // namespace
+
+void Shader::prepare_machine_code() const {
+#if MOSAIC_HAVE_JIT
+  if (!jit::enabled() || !background_compiles() || jit_ready_.load(std::memory_order_acquire)) return;
+  {
+    std::lock_guard<std::mutex> lock(tasks_mu_);
+    ++tasks_;
+  }
+  run_ahead([this] {
+    (void)jit_code();
+    end_task();
+  });
+#endif
+}
+
 void Shader::prepare_fused_fragment(const abi::FusedFragmentState& state) const {
 #if MOSAIC_HAVE_JIT
   if (program_.stage != abi::Stage::kFragment || !jit::enabled()) return;
-  if (const char* b = std::getenv("MOSAIC_JIT_BACKGROUND"); b && b[0] == '0') return;  // compiled at the first quad
+  if (!background_compiles()) return;  // compiled at the first quad
   bool created = false;
   std::shared_ptr<Fused> f = fused_entry(state, created);
   if (!f || !created) return;
@@ -352,6 +373,10 @@ Status compile(const Module& module, const CompileOptions& options, std::unique_
 }
 
 Status eliminate_unread_outputs(Shader& producer, const Shader& consumer) {
+  {  // a compile started in the background reads the program changed here
+    std::unique_lock<std::mutex> lock(producer.tasks_mu_);
+    producer.tasks_cv_.wait(lock, [&] { return producer.tasks_ == 0; });
+  }
   std::vector<uint8_t> live(abi::kSlotCount, 0);
   for (const ir::InterfaceVar& v : consumer.program_.inputs)
     for (uint32_t k = 0; k < v.slots; ++k)

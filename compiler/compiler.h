@@ -130,6 +130,12 @@ class Shader {
   // it when its state is known, so that they compile while its vertex stage
   // compiles and runs. Thread-safe.
   void prepare_fused_fragment(const abi::FusedFragmentState& state) const;
+  // Starts compiling this stage's machine code in the background
+  // (compiler/background.h) where the JIT is its backend and
+  // MOSAIC_JIT_BACKGROUND is not 0: vkCreate*Pipelines calls it once the
+  // program is final (after linking), so that the first draw or dispatch finds
+  // the code made, or waits only for what is left. jit_code() waits for it.
+  void prepare_machine_code() const;
 
  private:
   friend Status compile(const Module&, const CompileOptions&, std::unique_ptr<Shader>&);

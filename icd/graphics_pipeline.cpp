@@ -277,6 +277,12 @@ VkResult create_graphics_pipeline(VkDevice device, PipelineCache* cache, const V
     destroy_object(p, pAllocator);
     return r;
   }
+  // The stages are final now: their machine code compiles in the background
+  // until the first draw needs it (a library's stages too: they are shared as
+  // they are).
+  for (const Shader* s : {p->vertex.get(), p->tess_control.get(), p->tess_evaluation.get(), p->geometry.get(),
+                          p->fragment.get()})
+    if (s) s->prepare_machine_code();
   *out = to_handle<VkPipeline>(p);
   return VK_SUCCESS;
 }

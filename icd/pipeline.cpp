@@ -181,6 +181,7 @@ static VkResult create_compute_pipeline(VkDevice device, PipelineCache* cache, c
     destroy_object(p, pAllocator);
     return r;
   }
+  p->compute->prepare_machine_code();  // compiles in the background until the first dispatch needs it
   *out = to_handle<VkPipeline>(p);
   return VK_SUCCESS;
 }

@@ -32,9 +32,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <condition_variable>
 #include <map>
 #include <mutex>
 #include <random>
+#include <set>
 
 #include "compiler/jit/jit.h"
 #include "compiler/jit/jit_codegen.h"
@@ -56,6 +58,10 @@ struct Engine {
   std::string name_prefix;  // unique per process: objects from other processes keep their own names
   std::string key_prefix;   // the host CPU, its features, LLVM and this build: code_key()'s start
   std::map<std::string, std::weak_ptr<const Code>> cache;
+  // Keys being compiled now: a second compile of one (two pipelines' equal
+  // stages compiling in the background at once) waits for the first's code.
+  std::set<std::string> compiling;
+  std::condition_variable compiled;
 };
 
 // MOSAIC_JIT_OPT=2: LLVM's -O2 pipeline instead of the lean one (optimize()).
@@ -303,12 +309,37 @@ std::string stored_form(std::string obj, const std::string& name) {
   return obj;
 }
 
-// The in-memory cache's code for `key` (true, in `out`), else a fresh function name.
-bool cached(Engine& e, const std::string& key, std::shared_ptr<const Code>& out, std::string& name) {
-  std::lock_guard<std::mutex> lock(e.mu);
+// While it lives, its key is being compiled (Engine::compiling).
+class CompilingKey {
+ public:
+  CompilingKey(Engine& e) : e_(e) {}
+  ~CompilingKey() {
+    if (key_.empty()) return;
+    {
+      std::lock_guard<std::mutex> lock(e_.mu);
+      e_.compiling.erase(key_);
+    }
+    e_.compiled.notify_all();
+  }
+  void hold(const std::string& key) { key_ = key; }  // under Engine::mu
+
+ private:
+  Engine& e_;
+  std::string key_;
+};
+
+// The in-memory cache's code for `key` (true, in `out`), after waiting for a
+// compile of it in progress; else a fresh function name, with `key` marked
+// as being compiled until `compiling` is destroyed.
+bool cached(Engine& e, const std::string& key, std::shared_ptr<const Code>& out, std::string& name,
+            CompilingKey& compiling) {
+  std::unique_lock<std::mutex> lock(e.mu);
+  e.compiled.wait(lock, [&] { return !e.compiling.count(key); });
   auto it = e.cache.find(key);
   if (it != e.cache.end())
     if ((out = it->second.lock())) return true;
+  e.compiling.insert(key);
+  compiling.hold(key);
   name = e.name_prefix + std::to_string(e.next_id++);
   return false;
 }
@@ -390,7 +421,8 @@ Status compile(const Program& p, uint32_t simd_width, std::shared_ptr<const Code
   if (!e.lljit) return Status::error(StatusCode::kUnsupported, "JIT: no LLVM target for this host: " + e.error);
   std::string key = cache_key(e.key_prefix, p, simd_width);
   std::string name;
-  if (cached(e, key, out, name)) return Status::ok();
+  CompilingKey compiling(e);
+  if (cached(e, key, out, name, compiling)) return Status::ok();
   using clock = std::chrono::steady_clock;
   auto ms = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
   const auto t0 = clock::now();
@@ -454,7 +486,8 @@ Status compile_glue(const std::string& key, const std::function<bool(llvm::Modul
   if (!e.lljit) return Status::error(StatusCode::kUnsupported, "JIT: no LLVM target for this host: " + e.error);
   const std::string full_key = e.key_prefix + "glue|" + key;
   std::string name;
-  if (cached(e, full_key, out, name)) return Status::ok();
+  CompilingKey compiling(e);
+  if (cached(e, full_key, out, name, compiling)) return Status::ok();
   using clock = std::chrono::steady_clock;
   auto ms = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
   const auto t0 = clock::now();

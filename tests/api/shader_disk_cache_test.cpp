@@ -144,4 +144,39 @@ TEST_F(ShaderDiskCache, CulledDrawsFragmentStageCompilesInTheBackground) {
   EXPECT_EQ(remove_dir(false), 0u) << "the disabled cache stored entries";
 }
 
+// vkCreateGraphicsPipelines starts its stages' compiles ahead of the first
+// draw (Shader::prepare_machine_code): with no draw at all, destroying the
+// pipelines waits for them, and the two pipelines' equal stages compile once.
+TEST_F(ShaderDiskCache, PipelineCreationCompilesItsStagesAhead) {
+  setenv("MOSAIC_SHADER_CACHE_DISABLE", "1", 1);  // compiles only
+  Target& t = make_target(VK_SAMPLE_COUNT_1_BIT);  // two pipelines of the same shaders
+  vkDestroyPipeline(device_, t.pipeline, nullptr);  // waits for the compiles
+  vkDestroyPipeline(device_, t.depth_only, nullptr);
+  t.pipeline = t.depth_only = VK_NULL_HANDLE;
+  const Counts c = take_counts();
+  if (!jit_backend()) {
+    EXPECT_EQ(c.compiles + c.glue_compiles, 0);
+    return;
+  }
+  EXPECT_EQ(c.compiles, 2) << "the vertex and the fragment stage, once for both pipelines";
+  EXPECT_EQ(c.glue_compiles, 0) << "the fused routines wait for a draw's state";
+}
+
+// MOSAIC_JIT_BACKGROUND=0: nothing compiles before the first draw, and the
+// draw's pixels are the rectangle either way.
+TEST_F(ShaderDiskCache, NoCompilesAheadWithoutBackground) {
+  setenv("MOSAIC_SHADER_CACHE_DISABLE", "1", 1);
+  setenv("MOSAIC_JIT_BACKGROUND", "0", 1);
+  Target& t = make_target(VK_SAMPLE_COUNT_1_BIT);
+  const Counts before = take_counts();
+  EXPECT_EQ(before.compiles + before.glue_compiles, 0);
+  draw_and_check(t);
+  vkDeviceWaitIdle(device_);
+  const Counts after = take_counts();
+  unsetenv("MOSAIC_JIT_BACKGROUND");
+  if (jit_backend()) EXPECT_EQ(after.compiles, 2) << "the vertex and the fragment stage, at the draw";
+  Target& ahead = make_target(VK_SAMPLE_COUNT_1_BIT);
+  draw_and_check(ahead);  // right after creation, the compiles in flight
+}
+
 }  // namespace
