@@ -4,6 +4,7 @@
 #include <spirv-tools/libspirv.h>
 
 #include <spirv-tools/optimizer.hpp>
+#include <spirv/unified1/spirv.hpp11>
 #include <unordered_map>
 
 #include "compiler/spirv_tables.h"
@@ -52,6 +53,74 @@ Status validate(std::span<const uint32_t> words) {
   return st;
 }
 
+namespace {
+
+// What decides which of prepare()'s passes can change a module, from one walk
+// over its words. Every flag errs towards running the pass.
+struct PassNeeds {
+  bool spec = true;           // spec constants: the three spec passes
+  bool calls = true;          // OpFunctionCall: inlining (which makes variables and chains)
+  bool functions = true;      // more than one function: dead-function elimination
+  bool chains = true;         // access chains into Function variables: LocalAccessChainConvert
+  bool variables = true;      // Function variables, or a MergeReturn that makes some: the store, SROA and SSA passes
+};
+
+PassNeeds pass_needs(std::span<const uint32_t> words) {
+  PassNeeds n;
+  if (words.size() < 5 || words[3] > (1u << 22)) return n;
+  std::vector<char> function_var(words[3], 0);  // ids of Function variables and their copies
+  bool spec = false, calls = false, chains = false, variables = false, returns_elsewhere = false;
+  uint32_t functions = 0, returns = 0;
+  size_t pos = 5;
+  while (pos < words.size()) {
+    const uint32_t count = words[pos] >> 16, op = words[pos] & 0xffffu;
+    if (count == 0 || pos + count > words.size()) return n;
+    auto id_at = [&](uint32_t i) { return i < count && words[pos + i] < function_var.size() ? words[pos + i] : 0; };
+    switch (static_cast<spv::Op>(op)) {
+      case spv::Op::OpSpecConstantTrue: case spv::Op::OpSpecConstantFalse: case spv::Op::OpSpecConstant:
+      case spv::Op::OpSpecConstantComposite: case spv::Op::OpSpecConstantOp:
+        spec = true;
+        break;
+      case spv::Op::OpFunction: ++functions; returns = 0; break;
+      case spv::Op::OpFunctionCall: calls = true; break;
+      case spv::Op::OpVariable:
+        if (count > 3 && words[pos + 3] == uint32_t(spv::StorageClass::Function)) {
+          variables = true;
+          function_var[id_at(2)] = 1;
+        }
+        break;
+      case spv::Op::OpCopyObject:
+        if (function_var[id_at(3)]) function_var[id_at(2)] = 1;
+        break;
+      case spv::Op::OpAccessChain: case spv::Op::OpInBoundsAccessChain: case spv::Op::OpPtrAccessChain:
+      case spv::Op::OpInBoundsPtrAccessChain:
+        if (function_var[id_at(3)]) chains = true;
+        break;
+      case spv::Op::OpReturn: case spv::Op::OpReturnValue: {
+        // MergeReturn leaves a function alone whose one return ends its last block.
+        const size_t next = pos + count;
+        const bool last = next < words.size() && (words[next] & 0xffffu) == uint32_t(spv::Op::OpFunctionEnd);
+        if (++returns > 1 || !last) returns_elsewhere = true;
+        break;
+      }
+      case spv::Op::OpUnreachable: case spv::Op::OpKill: case spv::Op::OpTerminateInvocation:
+        returns_elsewhere = true;  // a merge block that returns nowhere: the return may lie in a construct
+        break;
+      default: break;
+    }
+    pos += count;
+  }
+  function_var[0] = 0;
+  n.spec = spec;
+  n.calls = calls;
+  n.functions = functions > 1;
+  n.chains = calls || chains;
+  n.variables = calls || variables || returns_elsewhere;
+  return n;
+}
+
+}  // namespace
+
 Status prepare(std::span<const uint32_t> words, const std::map<uint32_t, std::vector<uint32_t>>& spec_constants,
                bool optimize, std::vector<uint32_t>& out) {
   spvtools::Optimizer opt(SPV_ENV_VULKAN_1_3);
@@ -59,30 +128,35 @@ Status prepare(std::span<const uint32_t> words, const std::map<uint32_t, std::ve
   opt.SetMessageConsumer([&](spv_message_level_t level, const char*, const spv_position_t&, const char* m) {
     if (level <= SPV_MSG_ERROR) { messages += m; messages += "; "; }
   });
-  std::unordered_map<uint32_t, std::vector<uint32_t>> spec(spec_constants.begin(), spec_constants.end());
-  opt.RegisterPass(spvtools::CreateSetSpecConstantDefaultValuePass(spec))
-      .RegisterPass(spvtools::CreateFreezeSpecConstantValuePass())
-      .RegisterPass(spvtools::CreateFoldSpecConstantOpAndCompositePass())
-      .RegisterPass(spvtools::CreateMergeReturnPass())
-      .RegisterPass(spvtools::CreateInlineExhaustivePass())
-      .RegisterPass(spvtools::CreateEliminateDeadFunctionsPass());
+  // The passes that cannot change this module are not run: each would build
+  // its analyses of the module only to find nothing (pipeline creation time).
+  const PassNeeds needs = pass_needs(words);
+  if (needs.spec) {
+    std::unordered_map<uint32_t, std::vector<uint32_t>> spec(spec_constants.begin(), spec_constants.end());
+    opt.RegisterPass(spvtools::CreateSetSpecConstantDefaultValuePass(spec))
+        .RegisterPass(spvtools::CreateFreezeSpecConstantValuePass())
+        .RegisterPass(spvtools::CreateFoldSpecConstantOpAndCompositePass());
+  }
+  opt.RegisterPass(spvtools::CreateMergeReturnPass());
+  if (needs.calls) opt.RegisterPass(spvtools::CreateInlineExhaustivePass());
+  if (needs.functions) opt.RegisterPass(spvtools::CreateEliminateDeadFunctionsPass());
   if (optimize) {
     // Access chains with constant indices into vectors and structs of local
     // variables (c.y) become whole loads and stores first, and ADCE drops the
     // chains left unused, so that the SSA rewrite keeps such variables in
     // registers (phis in loops) rather than in private memory.
-    opt.RegisterPass(spvtools::CreateLocalAccessChainConvertPass())
-        .RegisterPass(spvtools::CreateAggressiveDCEPass())
-        .RegisterPass(spvtools::CreateLocalSingleStoreElimPass())
-        .RegisterPass(spvtools::CreateScalarReplacementPass())
-        .RegisterPass(spvtools::CreateSSARewritePass())
-        .RegisterPass(spvtools::CreateCCPPass())
+    if (needs.chains) opt.RegisterPass(spvtools::CreateLocalAccessChainConvertPass());
+    opt.RegisterPass(spvtools::CreateAggressiveDCEPass());
+    if (needs.variables)
+      opt.RegisterPass(spvtools::CreateLocalSingleStoreElimPass())
+          .RegisterPass(spvtools::CreateScalarReplacementPass())
+          .RegisterPass(spvtools::CreateSSARewritePass());
+    opt.RegisterPass(spvtools::CreateCCPPass())
         .RegisterPass(spvtools::CreateSimplificationPass())
         .RegisterPass(spvtools::CreateDeadBranchElimPass())
         .RegisterPass(spvtools::CreateAggressiveDCEPass())
         .RegisterPass(spvtools::CreateCFGCleanupPass());
   }
-  spvtools::ValidatorOptions vopt;
   spvtools::OptimizerOptions oopt;
   oopt.set_run_validator(false);  // validated already, by validate()
   out.clear();

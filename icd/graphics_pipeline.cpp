@@ -5,6 +5,10 @@
 // is not a library links them: it compiles the vertex and fragment stages it
 // was given, links them (unread varyings removed), and derives the shader
 // interface. A monolithic pipeline is the case of all four parts given at once.
+#include <functional>
+#include <vector>
+
+#include "compiler/background.h"
 #include "icd/dynamic_state.h"
 #include "icd/graphics_state.h"
 #include "icd/physical_device.h"
@@ -129,32 +133,60 @@ VkResult add_direct_parts(const VkGraphicsPipelineCreateInfo& ci, VkGraphicsPipe
       p->dynamic_mask |= bit & dynamic_part_mask(parts);
     }
   if (VkResult r = fill_part_state(parts, ci, caps, p->state)) return r;
+  // The stages compile at once (run_together), each into its own place; the
+  // first failure in the order of pStages is the result.
+  struct Job {
+    const VkPipelineShaderStageCreateInfo* info;
+    abi::Stage stage;
+    std::shared_ptr<Shader>* out;
+    StageSource* source;  // kept (the vertex stage's), else `own`
+    StageSource own;
+    VkResult result = VK_SUCCESS;
+  };
+  std::vector<Job> jobs;
+  jobs.reserve(ci.stageCount);
+  VkShaderStageFlags seen = 0;
   for (uint32_t i = 0; i < ci.stageCount; ++i) {
     const VkPipelineShaderStageCreateInfo& st = ci.pStages[i];
-    VkResult r = VK_SUCCESS;
+    Job j{&st, abi::Stage::kVertex, nullptr, nullptr, {}};
     if (st.stage == VK_SHADER_STAGE_VERTEX_BIT) {
       if (!(parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT)) continue;
-      r = compile_stage(dev, st, abi::Stage::kVertex, p->vertex_source, p->vertex);
-      vertex_compiled = r == VK_SUCCESS;
+      j.out = &p->vertex;
+      j.source = &p->vertex_source;
     } else if (st.stage == VK_SHADER_STAGE_GEOMETRY_BIT) {
       if (!(parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT)) continue;
-      StageSource src;
-      r = compile_stage(dev, st, abi::Stage::kGeometry, src, p->geometry);
+      j.stage = abi::Stage::kGeometry;
+      j.out = &p->geometry;
     } else if (st.stage == VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT ||
                st.stage == VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT) {
       if (!(parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT)) continue;
-      StageSource src;
       const bool control = st.stage == VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT;
-      r = compile_stage(dev, st, control ? abi::Stage::kTessellationControl : abi::Stage::kTessellationEvaluation, src,
-                        control ? p->tess_control : p->tess_evaluation);
+      j.stage = control ? abi::Stage::kTessellationControl : abi::Stage::kTessellationEvaluation;
+      j.out = control ? &p->tess_control : &p->tess_evaluation;
     } else if (st.stage == VK_SHADER_STAGE_FRAGMENT_BIT) {
       if (!(parts & VK_GRAPHICS_PIPELINE_LIBRARY_FRAGMENT_SHADER_BIT_EXT)) continue;
-      StageSource src;
-      r = compile_stage(dev, st, abi::Stage::kFragment, src, p->fragment);
+      j.stage = abi::Stage::kFragment;
+      j.out = &p->fragment;
     } else {
       MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: shader stage 0x%x not supported", kWhere, unsigned(st.stage));
     }
-    if (r != VK_SUCCESS) return r;
+    if (seen & st.stage) MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: two shaders for stage 0x%x", kWhere, unsigned(st.stage));
+    seen |= st.stage;
+    jobs.push_back(std::move(j));
+  }
+  std::vector<std::function<void()>> work;
+  for (Job& j : jobs)
+    work.emplace_back([&dev, &j] {
+      try {
+        j.result = compile_stage(dev, *j.info, j.stage, j.source ? *j.source : j.own, *j.out);
+      } catch (const std::bad_alloc&) {
+        j.result = VK_ERROR_OUT_OF_HOST_MEMORY;
+      }
+    });
+  run_together(work);
+  for (const Job& j : jobs) {
+    if (j.result != VK_SUCCESS) return j.result;
+    if (j.stage == abi::Stage::kVertex) vertex_compiled = true;
   }
   if ((parts & VK_GRAPHICS_PIPELINE_LIBRARY_PRE_RASTERIZATION_SHADERS_BIT_EXT) && !p->vertex)
     MOSAIC_FAIL(VK_ERROR_UNKNOWN, "%s: pre-rasterization shader state without a vertex shader", kWhere);

@@ -3,6 +3,7 @@
 
 #include <cstring>
 
+#include "compiler/background.h"
 #include "compiler/subgroup.h"
 #include "icd/physical_device.h"
 #include "icd/pipeline_cache.h"
@@ -94,6 +95,7 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateShaderModule(VkDevice device, const 
     destroy_object(m, pAllocator);
     return VK_ERROR_OUT_OF_HOST_MEMORY;
   }
+  start_background();
   *pModule = to_handle<VkShaderModule>(m);
   return VK_SUCCESS;
 }

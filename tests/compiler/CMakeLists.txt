@@ -57,7 +57,8 @@ set(COMPILER_TESTS
   compiler_physical_test physical_test.cpp
   compiler_geometry_test geometry_test.cpp
   compiler_float64_test float64_test.cpp
-  compiler_atomic64_test atomic64_test.cpp)
+  compiler_atomic64_test atomic64_test.cpp
+  compiler_prepare_test prepare_test.cpp)
 # The harness is built once and shared by every test program.
 add_library(mosaic_compiler_harness STATIC harness.cpp)
 target_link_libraries(mosaic_compiler_harness PUBLIC mosaic_compiler GTest::gtest)
