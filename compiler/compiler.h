@@ -98,9 +98,10 @@ class Shader {
   abi::StageEntry entry() const;
   // The JIT's code for this shader, or nullptr: the interpreter runs it
   // (MOSAIC_BACKEND=interp, a build without LLVM, or a program the JIT refused).
-  // Compiled at the first call (the first draw or dispatch), as lavapipe
-  // compiles its shader variants: pipeline creation stays cheap, and a vertex
-  // stage that linking changes is compiled once. Thread-safe.
+  // Compiled at the first call (the first draw or dispatch, or the background
+  // compile prepare_machine_code starts), never in pipeline creation itself:
+  // it stays cheap, and a vertex stage that linking changes is compiled once.
+  // Thread-safe.
   const jit::Code* jit_code() const {
     if (!jit_ready_.load(std::memory_order_acquire)) select_backend();
     return jit_.get();
