@@ -98,9 +98,10 @@ class Shader {
   abi::StageEntry entry() const;
   // The JIT's code for this shader, or nullptr: the interpreter runs it
   // (MOSAIC_BACKEND=interp, a build without LLVM, or a program the JIT refused).
-  // Compiled at the first call (the first draw or dispatch), as lavapipe
-  // compiles its shader variants: pipeline creation stays cheap, and a vertex
-  // stage that linking changes is compiled once. Thread-safe.
+  // Compiled at the first call (the first draw or dispatch, or the background
+  // compile prepare_machine_code starts), never in pipeline creation itself:
+  // it stays cheap, and a vertex stage that linking changes is compiled once.
+  // Thread-safe.
   const jit::Code* jit_code() const {
     if (!jit_ready_.load(std::memory_order_acquire)) select_backend();
     return jit_.get();
@@ -130,6 +131,12 @@ class Shader {
   // it when its state is known, so that they compile while its vertex stage
   // compiles and runs. Thread-safe.
   void prepare_fused_fragment(const abi::FusedFragmentState& state) const;
+  // Starts compiling this stage's machine code in the background
+  // (compiler/background.h) where the JIT is its backend and
+  // MOSAIC_JIT_BACKGROUND is not 0: vkCreate*Pipelines calls it once the
+  // program is final (after linking), so that the first draw or dispatch finds
+  // the code made, or waits only for what is left. jit_code() waits for it.
+  void prepare_machine_code() const;
 
  private:
   friend Status compile(const Module&, const CompileOptions&, std::unique_ptr<Shader>&);

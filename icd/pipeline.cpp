@@ -3,6 +3,7 @@
 
 #include <cstring>
 
+#include "compiler/background.h"
 #include "compiler/subgroup.h"
 #include "icd/physical_device.h"
 #include "icd/pipeline_cache.h"
@@ -94,6 +95,7 @@ VKAPI_ATTR VkResult VKAPI_CALL mosaic_CreateShaderModule(VkDevice device, const 
     destroy_object(m, pAllocator);
     return VK_ERROR_OUT_OF_HOST_MEMORY;
   }
+  start_background();
   *pModule = to_handle<VkShaderModule>(m);
   return VK_SUCCESS;
 }
@@ -181,6 +183,7 @@ static VkResult create_compute_pipeline(VkDevice device, PipelineCache* cache, c
     destroy_object(p, pAllocator);
     return r;
   }
+  p->compute->prepare_machine_code();  // compiles in the background until the first dispatch needs it
   *out = to_handle<VkPipeline>(p);
   return VK_SUCCESS;
 }
