@@ -32,6 +32,7 @@ add_library(mosaic_compiler STATIC
   lower_module.cpp
   passes.cpp
   write_masks.cpp
+  nan_payloads.cpp
   ir_dump.cpp
   ir_verify.cpp
   glsl_math.cpp

@@ -35,6 +35,14 @@ void analyze_uniformity(Program& p);
 // program without the marks runs the same.
 uint32_t mark_unmasked_writes(Program& p);
 
+// Per register: 1 when no result can tell one NaN in it from another, so an
+// op writing it need not make its NaN results canonical (nan_payloads.cpp):
+// every reader gives a NaN (canonical) or the same result for any NaN operand,
+// or passes the value on to such a register. The JIT skips the canonical NaN
+// of the ops writing such a register; the interpreter keeps it, and both still
+// write the same bits everywhere a result can see.
+std::vector<uint8_t> unobserved_nan_payloads(const Program& p);
+
 // Applies f(region) to every region, outermost first.
 template <class F> void for_each_region(Program& p, F&& f) {
   f(p.body);

@@ -3,6 +3,7 @@
 #include "compiler/jit/jit_codegen.h"
 
 #include "compiler/jit/jit_frame.h"
+#include "compiler/passes.h"
 
 namespace mosaic::jit {
 using namespace ir;
@@ -210,6 +211,7 @@ bool Codegen::build(const std::string& name) {
   auto* entry = llvm::BasicBlock::Create(ctx, "entry", fn);
   b.SetInsertPoint(entry);
   if (coroutine) begin_coroutine();
+  nan_free = ir::unobserved_nan_payloads(p);
   regs.assign(p.regs.size(), nullptr);
   for (size_t r = 0; r < p.regs.size(); ++r) {
     if (p.regs[r].is_const) continue;

@@ -52,6 +52,7 @@ struct Codegen {
 
   std::vector<llvm::AllocaInst*> regs;   // per IR register (nullptr: constant)
   std::vector<llvm::AllocaInst*> masks;  // 4 per construct node, as in the interpreter
+  std::vector<uint8_t> nan_free;        // per IR register: no result sees its NaN payloads (passes.h)
   llvm::AllocaInst* helper = nullptr;    // <W x i1>: demoted / helper lanes
   llvm::AllocaInst* killed = nullptr;
   llvm::AllocaInst* steps = nullptr;     // i64 budget left

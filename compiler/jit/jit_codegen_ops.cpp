@@ -26,8 +26,11 @@ llvm::Value* Codegen::pure(const Inst& in) {
   auto sel = [&](llvm::Value* c, llvm::Value* x, llvm::Value* y) { return b.CreateSelect(c, x, y); };
   // The select in the integer domain: LLVM may fold a float select between
   // NaNs away. The test is one unordered compare (x != x), not a mask and an
-  // integer compare: this follows every float op.
+  // integer compare: this follows every float op whose result some later
+  // result could show the payload of (nan_payloads.cpp).
+  const bool any_nan = in.dst != kNoReg && in.dst < nan_free.size() && nan_free[in.dst];
   auto canonical_nan = [&](llvm::Value* f) {
+    if (any_nan) return b.CreateBitCast(f, vi32);
     return sel(b.CreateFCmpUNO(f, f), splat(0x7fc00000u), b.CreateBitCast(f, vi32));
   };
   auto smin = [&](llvm::Value* x, llvm::Value* y) { return sel(b.CreateICmpSLT(y, x), y, x); };

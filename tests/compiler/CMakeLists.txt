@@ -81,6 +81,8 @@ mosaic_add_test(NAME compiler_storage_test SOURCES storage_test.cpp
 add_dependencies(compiler_storage_test mosaic_compiler_test_shaders)
 # Which register writes may ignore the execution mask, on hand-written programs.
 mosaic_add_test(NAME compiler_write_masks_test SOURCES write_masks_test.cpp LIBS mosaic_compiler LABELS compiler)
+# Which registers' NaN payloads no result sees, on hand-written programs.
+mosaic_add_test(NAME compiler_nan_payloads_test SOURCES nan_payloads_test.cpp LIBS mosaic_compiler LABELS compiler)
 # The JIT against the interpreter on random programs.
 if(MOSAIC_HAVE_JIT)
   mosaic_add_test(NAME compiler_jit_diff_test SOURCES jit_diff_test.cpp random_program.cpp

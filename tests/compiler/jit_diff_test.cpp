@@ -101,6 +101,127 @@ std::string first_difference(const std::vector<uint32_t>& a, const std::vector<u
   return "";
 }
 
+// Every bit, NaN payloads included: the words where the two differ, or "".
+std::string first_exact_difference(const std::vector<uint32_t>& a, const std::vector<uint32_t>& b) {
+  if (a.size() != b.size()) return "sizes differ";
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i] != b[i]) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "invocation %zu word %zu: 0x%08x vs 0x%08x", i / kOutputSlots, i % kOutputSlots,
+                    a[i], b[i]);
+      return buf;
+    }
+  return "";
+}
+
+// A program of NaN chains: per lane t = FAdd(a, b) of input words (a quarter
+// of them NaNs with payloads 0, 1 or 2: Buffers), read only by one op of
+// every kind the payload analysis knows (ops blind to payloads, ops passing
+// their operand on, and ops that see the bits), alone or through FNegate /
+// Copy / Select / FMin first; each result is stored.
+ir::Program nan_chain_program() {
+  using namespace ir;
+  Program p = random_program(1, kInvocations);  // its bindings, ids and stores are reused below
+  p.insts.clear();
+  p.nodes.clear();
+  p.body.clear();
+  p.regs.clear();
+  p.uses_barrier = false;
+  auto konst = [&](uint32_t v) {
+    Reg r = p.new_reg(Type::kI32);
+    p.regs[r].is_const = true;
+    p.regs[r].value = v;
+    return r;
+  };
+  auto emit = [&](Op op, Reg a, Reg b = kNoReg, Reg c = kNoReg, Reg d = kNoReg) {
+    Inst in;
+    in.op = op;
+    in.dst = p.new_reg(Type::kI32);
+    in.src[0] = a; in.src[1] = b; in.src[2] = c; in.src[3] = d;
+    p.body.push_back(Stmt{uint32_t(p.insts.size()), 0});
+    p.insts.push_back(in);
+    return in.dst;
+  };
+  Inst gi;
+  gi.op = Op::kBuiltin;
+  gi.imm = uint32_t(Builtin::kGlobalInvocationId);
+  gi.dst = p.new_reg(Type::kI32);
+  p.body.push_back(Stmt{uint32_t(p.insts.size()), 0});
+  p.insts.push_back(gi);
+  std::vector<Reg> in;
+  for (uint32_t k = 0; k < 6; ++k) {
+    Inst ld;
+    ld.op = Op::kLoad;
+    ld.space = Space::kStorageBuffer;
+    ld.src[0] = emit(Op::kShl, emit(Op::kIAdd, gi.dst, konst(k * 41)), konst(2));
+    ld.dst = p.new_reg(Type::kI32);
+    p.body.push_back(Stmt{uint32_t(p.insts.size()), 0});
+    p.insts.push_back(ld);
+    in.push_back(ld.dst);
+  }
+  const Op readers[] = {Op::kFAdd, Op::kFMul, Op::kFDiv, Op::kFMix, Op::kFma, Op::kSqrt, Op::kFloor, Op::kRound,
+                        Op::kFract, Op::kExp, Op::kLog2, Op::kPow, Op::kSin, Op::kCos, Op::kAtan2, Op::kTanh,
+                        Op::kFOrdLt, Op::kFUnordNe, Op::kIsNan, Op::kIsInf, Op::kFToS, Op::kFToU, Op::kStep,
+                        Op::kCopy, Op::kFNegate, Op::kFAbs, Op::kFMin, Op::kFMax, Op::kFClamp, Op::kFSign,
+                        Op::kSelect, Op::kIAdd, Op::kBitAnd, Op::kFRem, Op::kSmoothStep, Op::kLdexp, Op::kIEq};
+  std::vector<Reg> stored;
+  for (uint32_t via = 0; via < 4; ++via)
+    for (Op op : readers)
+      for (int pos = 0; pos < op_arity(op); ++pos) {
+        Reg t = emit(Op::kFAdd, in[(pos + via) % 6], in[(pos + via + 1) % 6]);
+        if (via == 1) t = emit(Op::kFNegate, t);
+        if (via == 2) t = emit(Op::kSelect, emit(Op::kFOrdLt, in[2], in[3]), t, in[4]);
+        if (via == 3) t = emit(Op::kFMin, t, in[5]);
+        Reg ops[4] = {in[3], in[4], in[5], in[0]};
+        if (op == Op::kSelect && pos == 0) ops[0] = emit(Op::kFOrdLt, in[1], in[2]);
+        ops[pos] = t;
+        stored.push_back(emit(op, ops[0], ops[1], ops[2], ops[3]));
+      }
+  Reg base = emit(Op::kIMul, gi.dst, konst(kOutputSlots * 4));
+  for (uint32_t k = 0; k < kOutputSlots && k < stored.size(); ++k) {
+    Inst st;
+    st.op = Op::kStore;
+    st.space = Space::kStorageBuffer;
+    st.imm = 1;
+    st.src[0] = base;
+    st.imm2 = k * 4;
+    st.src[2] = stored[k];
+    p.body.push_back(Stmt{uint32_t(p.insts.size()), 0});
+    p.insts.push_back(st);
+  }
+  ir::mark_unmasked_writes(p);
+  return p;
+}
+
+// The JIT leaves NaN results uncanonical where no result can see the payload
+// (ir::unobserved_nan_payloads): the interpreter's canonical NaNs must still
+// come out bit for bit, payload included, wherever a stored value carries one.
+// Counting FMin as blind to payloads (it passes its NaN operand on) makes the
+// chain program fail.
+TEST(JitDiff, NanPayloadsMatchWhereResultsSeeThem) {
+  const ir::Program chains = nan_chain_program();
+  ASSERT_EQ(ir::verify(chains), "");
+  const std::vector<uint8_t> free = ir::unobserved_nan_payloads(chains);
+  uint32_t free_writes = 0;
+  for (const ir::Inst& in : chains.insts) free_writes += ir::is_pure(in.op) && in.dst != ir::kNoReg && free[in.dst];
+  EXPECT_GT(free_writes, 40u);
+  for (uint32_t seed = 1; seed <= 4; ++seed)
+    for (uint32_t width : {8u, 16u})
+      ASSERT_EQ(first_exact_difference(run_interp(chains, width, seed), run_jit(chains, width, seed)), "")
+          << "seed " << seed << " W=" << width << "\n" << ir::dump(chains);
+  // Random programs: every stored word, NaNs included, except where doubles
+  // (not made canonical, ir_eval_f64.h) may give either NaN operand's payload.
+  for (uint32_t seed = 5000; seed < 5004; ++seed) {
+    const ir::Program p = marked_program(seed);
+    const uint32_t width = seed % 2 ? 8 : 16;
+    const std::vector<uint32_t> ref = run_interp(p, width, seed), got = run_jit(p, width, seed);
+    bool doubles = false;
+    for (const ir::Inst& in : p.insts) doubles = doubles || (in.op >= ir::Op::kDAddLo && in.op <= ir::Op::kDToU64Hi);
+    if (doubles) continue;
+    ASSERT_EQ(first_exact_difference(ref, got), "") << "seed " << seed << " W=" << width;
+  }
+}
+
 TEST(JitDiff, RandomProgramsMatchTheInterpreterBitForBit) {
   const auto start = std::chrono::steady_clock::now();
   for (uint32_t seed = 1; seed <= 24; ++seed) {
