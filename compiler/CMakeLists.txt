@@ -33,6 +33,7 @@ add_library(mosaic_compiler STATIC
   passes.cpp
   write_masks.cpp
   nan_payloads.cpp
+  lockstep_loops.cpp
   ir_dump.cpp
   ir_verify.cpp
   glsl_math.cpp

@@ -35,6 +35,17 @@ void analyze_uniformity(Program& p);
 // program without the marks runs the same.
 uint32_t mark_unmasked_writes(Program& p);
 
+// Per construct node: whether it is a loop whose lanes run in lockstep (every
+// lane entering it runs every iteration and all leave together: its exits sit
+// under conditions with one value in all lanes, lockstep_loops.cpp), and then
+// the index of the first statement of its continue construct that holds an
+// exit (its size when none does).
+struct LockstepLoop {
+  bool lockstep = false;
+  uint32_t continue_exit = 0;
+};
+std::vector<LockstepLoop> lockstep_loops(const Program& p);
+
 // Per register: 1 when no result can tell one NaN in it from another, so an
 // op writing it need not make its NaN results canonical (nan_payloads.cpp):
 // every reader gives a NaN (canonical) or the same result for any NaN operand,

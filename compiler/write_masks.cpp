@@ -17,9 +17,17 @@
 //    lanes whatever their mask; subgroup and image operands are treated the
 //    same way, conservatively).
 // Everything else (several writers: phis; reads after a construct, at the
-// next iteration, before P) keeps the mask. Unmasked lanes then hold values
-// no lane can observe, so both backends give the same results whatever they
-// compute there.
+// next iteration, before P) keeps the mask, with one more case: a pure write
+// directly in the continue construct of a loop in lockstep (lockstep_loops.cpp),
+// before anything there that can end the iteration, whatever the register's
+// other writers (the phi copies of `for (int i = 0; i < 64; ++i)`). The
+// continue construct runs only when some lane reaches it (both backends skip
+// it otherwise), so then every lane that entered the loop is active there; the
+// write may take the others as well provided every read of the register is in
+// the loop or later in the loop's own run of its region (as above, with the
+// loop's position for P's), and none is cross-lane: only lanes that entered the
+// loop read it. Unmasked lanes then hold values no lane can observe, so both
+// backends give the same results whatever they compute there.
 #include <vector>
 
 #include "compiler/passes.h"
@@ -29,6 +37,7 @@ namespace mosaic::ir {
 namespace {
 
 constexpr uint32_t kNone = ~0u;
+constexpr uint32_t kMany = ~0u - 1;  // anchor: writes in the continue constructs of two loops
 
 struct Pos {
   uint32_t region = kNone;  // region id (see Marker::id)
@@ -46,6 +55,11 @@ struct Marker {
   std::vector<Pos> writer;             // register -> position of its pure writer
   std::vector<uint8_t> keep_mask;      // register -> some read may observe inactive lanes
   std::vector<uint32_t> at;            // region id -> index of the statement being walked, or kNone
+  std::vector<LockstepLoop> lockstep;  // node -> lockstep_loops()
+  std::vector<Pos> node_pos;           // node -> where its statement is
+  std::vector<uint32_t> anchor;        // register -> the lockstep loop of its continue-construct writes (kNone; kMany)
+  std::vector<uint8_t> anchor_seen;    // register -> some read is outside what the lockstep rule allows
+  std::vector<uint8_t> loop_write;     // instruction -> a write the lockstep rule covers
 
   explicit Marker(const Program& prog) : p(prog) {
     uint32_t next = 1;
@@ -67,6 +81,11 @@ struct Marker {
     writes.assign(p.regs.size(), 0);
     writer.assign(p.regs.size(), Pos{});
     keep_mask.assign(p.regs.size(), 0);
+    lockstep = lockstep_loops(p);
+    node_pos.assign(p.nodes.size(), Pos{});
+    anchor.assign(p.regs.size(), kNone);
+    anchor_seen.assign(p.regs.size(), 0);
+    loop_write.assign(p.insts.size(), 0);
   }
 
   uint32_t part(uint32_t region, uint32_t index) const { return prologue[region] && index >= prologue[region] ? 1 : 0; }
@@ -90,8 +109,14 @@ struct Marker {
         if (in.op == Op::kAtomic64 && in.imm2 < p.atomics64.size())
           for (Reg x : p.atomics64[in.imm2].result) count_write(x);
         if (is_pure(in.op) && in.dst != kNoReg) writer[in.dst] = Pos{id, i, part(id, i)};
+        const uint32_t loop = id ? loop_of_continue(id) : kNone;
+        if (loop != kNone && is_pure(in.op) && in.dst < p.regs.size() && i < lockstep[loop].continue_exit) {
+          loop_write[s.index] = 1;
+          anchor[in.dst] = anchor[in.dst] == kNone || anchor[in.dst] == loop ? loop : kMany;
+        }
         continue;
       }
+      node_pos[s.index] = Pos{id, i, part(id, i)};
       const Node& n = p.nodes[s.index];
       if (n.kind == NodeKind::kContinue && n.target < p.nodes.size()) {
         // The enclosing region that is the target loop's body, and this
@@ -117,8 +142,29 @@ struct Marker {
     return at[first_region[loop] + 1] != kNone && w.index < first_continue[loop];
   }
 
+  // The lockstep loop whose continue construct is region `id`, or kNone.
+  uint32_t loop_of_continue(uint32_t id) const {
+    const uint32_t loop = loop_of_body[id - 1];
+    return loop != kNone && p.nodes[loop].regions.size() > 1 && lockstep[loop].lockstep ? loop : kNone;
+  }
+
+  // The statement being walked is inside `loop`, or after it in its run of
+  // the region holding it (visible_here with the loop's position).
+  bool in_or_after(uint32_t loop) const {
+    const uint32_t body = first_region[loop];
+    if (at[body] != kNone || (p.nodes[loop].regions.size() > 1 && at[body + 1] != kNone)) return true;
+    const Pos& w = node_pos[loop];
+    const uint32_t i = at[w.region];
+    if (i != kNone && i > w.index && part(w.region, i) == w.part) return true;
+    const uint32_t outer = loop_of_body[w.region];
+    if (outer == kNone || p.nodes[outer].regions.size() < 2) return false;
+    return at[first_region[outer] + 1] != kNone && w.index < first_continue[outer];
+  }
+
   void read(Reg r, bool cross_lane) {
-    if (r == kNoReg || r >= p.regs.size() || p.regs[r].is_const || keep_mask[r]) return;
+    if (r == kNoReg || r >= p.regs.size() || p.regs[r].is_const) return;
+    if (anchor[r] < kMany && !anchor_seen[r] && (cross_lane || !in_or_after(anchor[r]))) anchor_seen[r] = 1;
+    if (keep_mask[r]) return;
     if (cross_lane || writer[r].region == kNone || !visible_here(r)) keep_mask[r] = 1;
   }
 
@@ -161,12 +207,15 @@ uint32_t mark_unmasked_writes(Program& p) {
   m.scan(p.body, 0, stack);
   m.reads(p.body, 0);
   uint32_t marked = 0;
-  for (Inst& in : p.insts) {
+  for (uint32_t i = 0; i < p.insts.size(); ++i) {
+    Inst& in = p.insts[i];
     if (!is_pure(in.op)) continue;
     in.imm &= ~kUnmaskedWrite;
     const Reg r = in.dst;
-    if (r == kNoReg || r >= p.regs.size() || p.regs[r].is_const || m.writes[r] != 1 || m.keep_mask[r]) continue;
-    if (m.writer[r].region == kNone) continue;  // not in the tree: never run
+    if (r == kNoReg || r >= p.regs.size() || p.regs[r].is_const) continue;
+    const bool single = m.writes[r] == 1 && !m.keep_mask[r] && m.writer[r].region != kNone;  // kNone: never run
+    const bool in_lockstep = m.loop_write[i] && m.anchor[r] < kMany && !m.anchor_seen[r];
+    if (!single && !in_lockstep) continue;
     in.imm |= kUnmaskedWrite;
     ++marked;
   }

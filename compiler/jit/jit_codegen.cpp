@@ -120,7 +120,10 @@ void Codegen::node(uint32_t idx, llvm::AllocaInst* mask) {
       b.CreateStore(none, nm[3]);
       region(n.regions[0], mask);
       b.CreateStore(b.CreateOr(b.CreateLoad(vi1, mask), b.CreateLoad(vi1, nm[3])), mask);
-      if (n.regions.size() > 1) region(n.regions[1], mask);
+      // The continue construct only when some lane reaches it, as in the
+      // interpreter: the writes write_masks.cpp lets a lockstep loop's
+      // continue construct make to every lane rely on it.
+      if (n.regions.size() > 1) guarded(n.regions[1], mask);
       // Every iteration spends the instructions it ran directly, and polls the
       // watchdog's word (a monotonic load, so it is re-read each time).
       uint64_t cost = 1 + direct_insts(n.regions[0]) + (n.regions.size() > 1 ? direct_insts(n.regions[1]) : 0);

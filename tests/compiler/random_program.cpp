@@ -295,7 +295,10 @@ struct Gen {
   void loop_node(Region& r, int depth, std::vector<uint32_t>& open, std::vector<uint32_t>& loops) {
     // counter = 0; limit = x & 7; loop { if (counter >= limit) break; body } continue { counter += 1 }
     Reg counter = op(r, Op::kCopy, constant(0));
-    Reg limit = op(r, Op::kBitAnd, operand(), constant(7));
+    // A constant limit now and then: the trip count is then the same in every
+    // lane, and the loop runs in lockstep unless a lane leaves it early
+    // (ir::lockstep_loops: its continue construct's writes take every lane).
+    Reg limit = op(r, Op::kBitAnd, chance(35) ? random_constant() : operand(), constant(7));
     uint32_t n = node(NodeKind::kLoop);
     open.push_back(n);
     loops.push_back(n);

@@ -2,7 +2,8 @@
 // trees over every pure op, subgroup operations and derivatives, with adversarial constants (NaN, Inf, -0, denormals,
 // INT_MIN), nested If/Loop/Switch with Break/Continue/FallThrough/Return, temporaries
 // read only where they are defined (and body values read in loops' continue constructs), and
-// loads/stores/atomics on buffers and private memory, in bounds and out of them.
+// loads/stores/atomics on buffers and private memory, in bounds and out of them,
+// and loops of per-lane or constant trip counts (lockstep loops).
 // Every loop counts towards a per-lane limit, so every program terminates.
 #pragma once
 #include <cstdint>

@@ -218,6 +218,121 @@ TEST(WriteMasks, LanesFallingThroughJoinAfterTheCasePrologue) {
   EXPECT_TRUE(b.unmasked(i_h));
 }
 
+// for (i = 0; i < 64; ++i) { c = c * x } with i and c phis, stored after the
+// loop; `divergent` adds `if (lane_value) break;` to the body. Returns the
+// loop node; the continue construct's writes are in `back`.
+struct CountedLoop {
+  Builder b;
+  Reg i, c, x, inext, cnext, lt, lane;
+  uint32_t loop, init_i, init_c;
+  std::vector<uint32_t> back;
+  explicit CountedLoop(bool divergent, bool exit_in_continue = false) {
+    i = b.p.new_reg(Type::kI32);
+    c = b.reg();
+    x = b.reg();
+    inext = b.p.new_reg(Type::kI32);
+    cnext = b.reg();
+    lt = b.p.new_reg(Type::kBool);
+    lane = b.p.new_reg(Type::kBool);
+    init_i = b.op(b.p.body, Op::kCopy, i, b.konst(0));
+    init_c = b.op(b.p.body, Op::kCopy, c, x);
+    loop = b.node(NodeKind::kLoop, 2);
+    b.put(b.p.body, loop);
+    b.op(b.in(loop, 0), Op::kSLt, lt, i, b.konst(64));
+    uint32_t test = b.node(NodeKind::kIf, 2);
+    b.p.nodes[test].cond = lt;
+    uint32_t brk = b.node(NodeKind::kBreak);
+    b.p.nodes[brk].target = loop;
+    b.put(b.in(test, 1), brk);
+    b.put(b.in(loop, 0), test);
+    if (divergent) b.jump_if(b.in(loop, 0), lane, NodeKind::kBreak, loop);
+    b.op(b.in(loop, 0), Op::kFMul, cnext, c, x);
+    if (exit_in_continue) {  // the test again, on a value of the continue construct's own
+      Reg again = b.p.new_reg(Type::kBool);
+      b.op(b.in(loop, 1), Op::kSLt, again, i, b.konst(63));
+      b.jump_if(b.in(loop, 1), again, NodeKind::kBreak, loop);
+    }
+    back.push_back(b.op(b.in(loop, 1), Op::kIAdd, inext, i, b.konst(1)));
+    back.push_back(b.op(b.in(loop, 1), Op::kCopy, c, cnext));
+    back.push_back(b.op(b.in(loop, 1), Op::kCopy, i, inext));
+  }
+};
+
+TEST(WriteMasks, ALoopOfAConstantTripCountRunsInLockstep) {
+  CountedLoop l(false);
+  EXPECT_TRUE(lockstep_loops(l.b.p)[l.loop].lockstep);
+  EXPECT_EQ(lockstep_loops(l.b.p)[l.loop].continue_exit, 3u);
+  CountedLoop d(true);  // a lane may leave before the others
+  EXPECT_FALSE(lockstep_loops(d.b.p)[d.loop].lockstep);
+  CountedLoop e(false, true);  // the same condition again in the continue construct
+  EXPECT_TRUE(lockstep_loops(e.b.p)[e.loop].lockstep);
+  EXPECT_EQ(lockstep_loops(e.b.p)[e.loop].continue_exit, 1u);
+}
+
+TEST(WriteMasks, ATripCountOfALaneValueIsNotLockstep) {
+  // i < n with n per lane; and i < 64 where i also steps by a lane value.
+  CountedLoop l(false);
+  Reg n = l.b.p.new_reg(Type::kI32);
+  l.b.p.insts[l.b.p.nodes[l.loop].regions[0][0].index].src[1] = n;
+  EXPECT_FALSE(lockstep_loops(l.b.p)[l.loop].lockstep);
+  CountedLoop s(false);
+  s.b.p.insts[s.back[0]].src[1] = s.b.p.new_reg(Type::kI32);
+  EXPECT_FALSE(lockstep_loops(s.b.p)[s.loop].lockstep);
+  CountedLoop u(false);  // ... unless that value is uniform
+  Reg step = u.b.p.new_reg(Type::kI32);
+  u.b.p.regs[step].uniform = true;
+  u.b.p.insts[u.back[0]].src[1] = step;
+  EXPECT_TRUE(lockstep_loops(u.b.p)[u.loop].lockstep);
+}
+
+TEST(WriteMasks, LockstepLoopsWriteTheirPhisToEveryLane) {
+  CountedLoop l(false);
+  l.b.store(l.b.p.body, l.c);  // after the loop: every lane that reads it ran every iteration
+  l.b.mark();
+  for (uint32_t k : l.back) EXPECT_TRUE(l.b.unmasked(k)) << k;
+  EXPECT_FALSE(l.b.unmasked(l.init_c));  // before the loop: the mask of whoever gets there
+  EXPECT_FALSE(l.b.unmasked(l.init_i));
+  CountedLoop d(true);
+  d.b.store(d.b.p.body, d.c);
+  d.b.mark();
+  EXPECT_FALSE(d.b.unmasked(d.back[1]));  // lanes that broke out early keep their c
+  EXPECT_TRUE(d.b.unmasked(d.back[0]));   // a temporary, read in the continue construct only
+}
+
+TEST(WriteMasks, LockstepPhisReadOutsideTheirLoopsRunKeepTheMask) {
+  // The phi read before the loop (at the next run of the region), by a
+  // derivative, or after an exit in the continue construct.
+  CountedLoop before(false);
+  before.b.store(before.b.in(before.loop, 0), before.c);
+  Builder& bb = before.b;
+  uint32_t outer = bb.node(NodeKind::kLoop, 2);
+  // Move everything into an outer loop whose body reads c first.
+  Region inner = bb.p.body;
+  bb.p.body.clear();
+  bb.put(bb.p.body, outer);
+  bb.store(bb.in(outer, 0), before.c);
+  for (Stmt s : inner) bb.in(outer, 0).push_back(s);
+  bb.mark();
+  EXPECT_FALSE(bb.unmasked(before.back[1]));  // c is read at the top of the outer body
+  EXPECT_TRUE(bb.unmasked(before.back[2]));   // i is not
+
+  CountedLoop cross(false);
+  Inst dx;
+  dx.op = Op::kDeriv;
+  dx.dst = cross.b.reg();
+  dx.src[0] = cross.c;
+  cross.b.special(cross.b.p.body, dx);
+  cross.b.store(cross.b.p.body, dx.dst);
+  cross.b.mark();
+  EXPECT_FALSE(cross.b.unmasked(cross.back[1]));  // the derivative reads lanes that never entered
+
+  CountedLoop late(false, true);
+  late.b.store(late.b.p.body, late.c);
+  late.b.mark();
+  EXPECT_FALSE(late.b.unmasked(late.back[1]));  // after the exit: may run for no lane
+  EXPECT_FALSE(late.b.unmasked(late.back[2]));
+}
+
 TEST(WriteMasks, MarkingTwiceGivesTheSameMarks) {
   Builder b;
   Reg x = b.reg(), t = b.reg(), self = b.reg();
