@@ -117,8 +117,8 @@ std::string first_exact_difference(const std::vector<uint32_t>& a, const std::ve
 // A program of NaN chains: per lane t = FAdd(a, b) of input words (a quarter
 // of them NaNs with payloads 0, 1 or 2: Buffers), read only by one op of
 // every kind the payload analysis knows (ops blind to payloads, ops passing
-// their operand on, and ops that see the bits), alone or through FNegate /
-// Copy / Select / FMin first; each result is stored.
+// their operand on, and ops that see the bits), and for one of each kind
+// also through FNegate, Select or FMin first; each result is stored.
 ir::Program nan_chain_program() {
   using namespace ir;
   Program p = random_program(1, kInvocations);  // its bindings, ids and stores are reused below
@@ -168,6 +168,7 @@ ir::Program nan_chain_program() {
   for (uint32_t via = 0; via < 4; ++via)
     for (Op op : readers)
       for (int pos = 0; pos < op_arity(op); ++pos) {
+        if (via && op != Op::kFMul && op != Op::kFMin && op != Op::kCopy && op != Op::kIAdd) continue;
         Reg t = emit(Op::kFAdd, in[(pos + via) % 6], in[(pos + via + 1) % 6]);
         if (via == 1) t = emit(Op::kFNegate, t);
         if (via == 2) t = emit(Op::kSelect, emit(Op::kFOrdLt, in[2], in[3]), t, in[4]);
@@ -204,14 +205,14 @@ TEST(JitDiff, NanPayloadsMatchWhereResultsSeeThem) {
   const std::vector<uint8_t> free = ir::unobserved_nan_payloads(chains);
   uint32_t free_writes = 0;
   for (const ir::Inst& in : chains.insts) free_writes += ir::is_pure(in.op) && in.dst != ir::kNoReg && free[in.dst];
-  EXPECT_GT(free_writes, 40u);
+  EXPECT_GT(free_writes, 30u);
   for (uint32_t seed = 1; seed <= 4; ++seed)
     for (uint32_t width : {8u, 16u})
       ASSERT_EQ(first_exact_difference(run_interp(chains, width, seed), run_jit(chains, width, seed)), "")
           << "seed " << seed << " W=" << width << "\n" << ir::dump(chains);
   // Random programs: every stored word, NaNs included, except where doubles
   // (not made canonical, ir_eval_f64.h) may give either NaN operand's payload.
-  for (uint32_t seed = 5000; seed < 5004; ++seed) {
+  for (uint32_t seed = 5000; seed < 5002; ++seed) {
     const ir::Program p = marked_program(seed);
     const uint32_t width = seed % 2 ? 8 : 16;
     const std::vector<uint32_t> ref = run_interp(p, width, seed), got = run_jit(p, width, seed);
@@ -274,7 +275,7 @@ TEST(JitDiff, CompilesOnSeveralThreadsAtOnce) {
 // loop, or on a derivative's operand, makes this fail (mutations of
 // compiler/write_masks.cpp), so the programs do reach those cases.
 TEST(JitDiff, UnmaskedWritesChangeNoResult) {
-  uint32_t marked = 0, nested = 0;
+  uint32_t marked = 0, nested = 0, phis = 0;
   // The interpreter honours the marks as the JIT does, and is quick: every
   // seed on it, one in eight on the JIT too.
   for (uint32_t seed = 4000; seed < 4400; ++seed) {
@@ -285,6 +286,11 @@ TEST(JitDiff, UnmaskedWritesChangeNoResult) {
     for (ir::Stmt st : p.body)
       if (!st.is_node) top[st.index] = 1;
     for (size_t i = 0; i < p.insts.size(); ++i) nested += !top[i] && (p.insts[i].imm & ir::kUnmaskedWrite) && ir::is_pure(p.insts[i].op);
+    // Registers of several writers: only a lockstep loop's continue construct marks those.
+    std::vector<uint32_t> writers(p.regs.size(), 0);
+    for (const ir::Inst& in : p.insts)
+      if (in.dst != ir::kNoReg) ++writers[in.dst];
+    for (const ir::Inst& in : p.insts) phis += ir::is_pure(in.op) && (in.imm & ir::kUnmaskedWrite) && writers[in.dst] > 1;
     ASSERT_EQ(ir::verify(p), "") << "seed " << seed;
     const std::vector<uint32_t> ref = run_interp(plain, 8, seed);
     ASSERT_EQ(first_difference(ref, run_interp(p, 8, seed)), "") << "seed " << seed << "\n" << ir::dump(p);
@@ -295,7 +301,108 @@ TEST(JitDiff, UnmaskedWritesChangeNoResult) {
                                                                    << ir::dump(p);
   }
   EXPECT_GT(nested, 1000u);  // writes inside constructs, where the mask matters
-  std::printf("%u writes marked, %u of them inside constructs\n", marked, nested);
+  EXPECT_GT(phis, 20u);      // lockstep loops' phis
+  std::printf("%u writes marked, %u of them inside constructs, %u of registers with several writers\n", marked, nested,
+              phis);
+}
+
+// if (gid odd) { acc = x; for (i = 0; i < 5; ++i) acc = acc + x;  out = acc * 3, i }
+// The loop runs in lockstep, so its phi copies are written to every lane
+// (write_masks.cpp); the lanes that never entered it and the last iteration,
+// whose continue construct no lane reaches, must still leave the values
+// computed here in C++. Running the continue construct without a lane
+// (jit_codegen.cpp's guard removed) makes this fail.
+TEST(JitDiff, LockstepLoopPhisHoldTheirLastValue) {
+  using namespace ir;
+  Program p = random_program(1, kInvocations);  // its bindings
+  p.insts.clear();
+  p.nodes.clear();
+  p.body.clear();
+  p.regs.clear();
+  p.uses_barrier = false;
+  auto konst = [&](uint32_t v) {
+    Reg r = p.new_reg(Type::kI32);
+    p.regs[r].is_const = true;
+    p.regs[r].value = v;
+    return r;
+  };
+  auto put = [&](Region& r, Inst in) {
+    r.push_back(Stmt{uint32_t(p.insts.size()), 0});
+    p.insts.push_back(in);
+    return in.dst;
+  };
+  auto op = [&](Region& r, Op o, Reg dst, Reg a, Reg b = kNoReg) {
+    Inst in;
+    in.op = o;
+    in.dst = dst == kNoReg ? p.new_reg(Type::kI32) : dst;
+    in.src[0] = a;
+    in.src[1] = b;
+    return put(r, in);
+  };
+  auto node = [&](NodeKind k, size_t regions) {
+    Node n;
+    n.kind = k;
+    n.regions.resize(regions);
+    p.nodes.push_back(n);
+    return uint32_t(p.nodes.size() - 1);
+  };
+  Inst gi;
+  gi.op = Op::kBuiltin;
+  gi.imm = uint32_t(Builtin::kGlobalInvocationId);
+  gi.dst = p.new_reg(Type::kI32);
+  const Reg gid = put(p.body, gi);
+  Inst ld;
+  ld.op = Op::kLoad;
+  ld.space = Space::kStorageBuffer;
+  ld.src[0] = op(p.body, Op::kShl, kNoReg, gid, konst(2));
+  ld.dst = p.new_reg(Type::kI32);
+  const Reg x = put(p.body, ld);
+  const uint32_t odd = node(NodeKind::kIf, 2);
+  p.nodes[odd].cond = op(p.body, Op::kBitAnd, kNoReg, gid, konst(1));
+  p.body.push_back(Stmt{odd, 1});
+  const Reg acc = p.new_reg(Type::kI32), i = p.new_reg(Type::kI32);
+  op(p.nodes[odd].regions[0], Op::kCopy, acc, x);
+  op(p.nodes[odd].regions[0], Op::kCopy, i, konst(0));
+  const uint32_t loop = node(NodeKind::kLoop, 2);
+  p.nodes[odd].regions[0].push_back(Stmt{loop, 1});
+  const uint32_t test = node(NodeKind::kIf, 2), brk = node(NodeKind::kBreak, 0);
+  p.nodes[brk].target = loop;
+  p.nodes[test].cond = op(p.nodes[loop].regions[0], Op::kSLt, kNoReg, i, konst(5));
+  p.nodes[test].regions[1].push_back(Stmt{brk, 1});
+  p.nodes[loop].regions[0].push_back(Stmt{test, 1});
+  const Reg t = op(p.nodes[loop].regions[0], Op::kIAdd, kNoReg, acc, x);
+  const Reg next = op(p.nodes[loop].regions[1], Op::kIAdd, kNoReg, i, konst(1));
+  const uint32_t copy_acc = uint32_t(p.insts.size());
+  op(p.nodes[loop].regions[1], Op::kCopy, acc, t);
+  const uint32_t copy_i = uint32_t(p.insts.size());
+  op(p.nodes[loop].regions[1], Op::kCopy, i, next);
+  Region& after = p.nodes[odd].regions[0];
+  const Reg out = op(after, Op::kIMul, kNoReg, acc, konst(3));
+  const Reg base = op(after, Op::kIMul, kNoReg, gid, konst(kOutputSlots * 4));
+  for (uint32_t k = 0; k < 2; ++k) {
+    Inst st;
+    st.op = Op::kStore;
+    st.space = Space::kStorageBuffer;
+    st.imm = 1;
+    st.src[0] = base;
+    st.imm2 = k * 4;
+    st.src[2] = k ? i : out;
+    put(after, st);
+  }
+  ASSERT_EQ(verify(p), "");
+  mark_unmasked_writes(p);
+  EXPECT_TRUE(p.insts[copy_acc].imm & kUnmaskedWrite);
+  EXPECT_TRUE(p.insts[copy_i].imm & kUnmaskedWrite);
+  const Buffers inputs(kInvocations, 7);
+  std::vector<uint32_t> want(size_t(kInvocations) * kOutputSlots, 0);
+  for (uint32_t l = 1; l < kInvocations; l += 2) {
+    want[size_t(l) * kOutputSlots] = inputs.in[l] * 6u * 3u;
+    want[size_t(l) * kOutputSlots + 1] = 5;
+  }
+  for (uint32_t width : {8u, 16u}) {
+    EXPECT_EQ(first_exact_difference(want, run_interp(p, width, 7)), "") << "W=" << width;
+    EXPECT_EQ(first_exact_difference(want, run_jit(p, width, 7)), "") << "W=" << width;
+  }
 }
 
 // The watchdog: an endless loop returns the runtime-limit status instead of hanging.

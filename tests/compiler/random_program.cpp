@@ -293,12 +293,15 @@ struct Gen {
     put_node(r, n);
   }
   void loop_node(Region& r, int depth, std::vector<uint32_t>& open, std::vector<uint32_t>& loops) {
-    // counter = 0; limit = x & 7; loop { if (counter >= limit) break; body } continue { counter += 1 }
+    // counter = 0; limit = x & 7; [acc = y;]
+    // loop { if (counter >= limit) break; body } continue { [acc = acc op z;] counter += 1 }
+    // counter and acc (phis) are readable after the loop.
     Reg counter = op(r, Op::kCopy, constant(0));
+    const Reg acc = chance(50) ? op(r, Op::kCopy, operand()) : kNoReg;
     // A constant limit now and then: the trip count is then the same in every
     // lane, and the loop runs in lockstep unless a lane leaves it early
     // (ir::lockstep_loops: its continue construct's writes take every lane).
-    Reg limit = op(r, Op::kBitAnd, chance(35) ? random_constant() : operand(), constant(7));
+    Reg limit = op(r, Op::kBitAnd, chance(50) ? random_constant() : operand(), constant(7));
     uint32_t n = node(NodeKind::kLoop);
     open.push_back(n);
     loops.push_back(n);
@@ -315,13 +318,23 @@ struct Gen {
       conditional(body, cont, open);
     }
     pool.push_back(counter);
+    if (acc != kNoReg) pool.push_back(acc);
     Region rest = region(depth + 1, open, loops);
     const std::vector<Reg> body_defs = last_defs;
     body.insert(body.end(), rest.begin(), rest.end());
+    if (acc != kNoReg) pool.pop_back();
     pool.pop_back();
     Region cont;
     if (!body_defs.empty() && chance(60))  // a body value read in the continue construct
       op(cont, Op::kBitXor, body_defs[pick(uint32_t(body_defs.size()))], operand());
+    if (acc != kNoReg) {
+      Inst step;
+      step.op = chance(50) ? Op::kIAdd : Op::kFMul;
+      step.dst = acc;
+      step.src[0] = acc;
+      step.src[1] = !body_defs.empty() && chance(50) ? body_defs[pick(uint32_t(body_defs.size()))] : operand();
+      emit(cont, step);
+    }
     Inst inc;
     inc.op = Op::kIAdd;
     inc.dst = counter;
@@ -332,6 +345,12 @@ struct Gen {
     open.pop_back();
     p.nodes[n].regions = {body, cont};
     put_node(r, n);
+    pool.push_back(counter);
+    if (acc != kNoReg) pool.push_back(acc);
+    if (chance(50)) {  // seen only through what reads them after the loop (not stored at the end)
+      hide(counter);
+      if (acc != kNoReg) hide(acc);
+    }
   }
   void switch_node(Region& r, int depth, std::vector<uint32_t>& open, std::vector<uint32_t>& loops) {
     uint32_t n = node(NodeKind::kSwitch);
