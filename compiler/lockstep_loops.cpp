@@ -213,11 +213,6 @@ std::vector<LockstepLoop> lockstep_loops(const Program& p) {
     }
     if (!ok) continue;
     out[n].lockstep = true;
-    for (uint32_t k = 0; k < p.nodes.size(); ++k) {
-      const Node& c = p.nodes[k];
-      if (c.kind == NodeKind::kIf && c.cond < same.size() && same[c.cond] && a.node_at[k].region != kNone && a.within(k, n))
-        out[k].same_cond = true;
-    }
     // The first statement of the continue construct that may end the iteration.
     out[n].continue_exit = l.regions.size() > 1 ? uint32_t(l.regions[1].size()) : 0;
     if (l.regions.size() > 1)

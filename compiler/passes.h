@@ -39,12 +39,10 @@ uint32_t mark_unmasked_writes(Program& p);
 // lane entering it runs every iteration and all leave together: its exits sit
 // under conditions with one value in all lanes, lockstep_loops.cpp), and then
 // the index of the first statement of its continue construct that holds an
-// exit (its size when none does); for an If inside such a loop, whether its
-// condition has one value in all the lanes that reach it.
+// exit (its size when none does).
 struct LockstepLoop {
   bool lockstep = false;
   uint32_t continue_exit = 0;
-  bool same_cond = false;
 };
 std::vector<LockstepLoop> lockstep_loops(const Program& p);
 

@@ -99,16 +99,8 @@ void Codegen::node(uint32_t idx, llvm::AllocaInst* mask) {
     case NodeKind::kIf: {
       llvm::Value* m = b.CreateLoad(vi1, mask);
       llvm::Value* c = b.CreateICmpNE(read(n.cond), splat(0));
-      if (lockstep[idx].same_cond) {
-        // One value in every lane of m (in a lockstep loop): all lanes take
-        // the same side, which LLVM then sees as a branch, not as masks.
-        llvm::Value* all = any(b.CreateAnd(m, c));
-        b.CreateStore(b.CreateSelect(all, m, none), nm[0]);
-        b.CreateStore(b.CreateSelect(all, none, m), nm[1]);
-      } else {
-        b.CreateStore(b.CreateAnd(m, c), nm[0]);
-        b.CreateStore(b.CreateAnd(m, b.CreateNot(c)), nm[1]);
-      }
+      b.CreateStore(b.CreateAnd(m, c), nm[0]);
+      b.CreateStore(b.CreateAnd(m, b.CreateNot(c)), nm[1]);
       b.CreateStore(none, nm[2]);
       guarded(n.regions[0], nm[0]);
       guarded(n.regions[1], nm[1]);
@@ -223,7 +215,6 @@ bool Codegen::build(const std::string& name) {
   b.SetInsertPoint(entry);
   if (coroutine) begin_coroutine();
   nan_free = ir::unobserved_nan_payloads(p);
-  lockstep = ir::lockstep_loops(p);
   regs.assign(p.regs.size(), nullptr);
   for (size_t r = 0; r < p.regs.size(); ++r) {
     if (p.regs[r].is_const) continue;

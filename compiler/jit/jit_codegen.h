@@ -19,7 +19,6 @@
 #include <vector>
 
 #include "compiler/ir.h"
-#include "compiler/passes.h"
 #include "compiler/status.h"
 
 namespace mosaic::jit {
@@ -54,7 +53,6 @@ struct Codegen {
   std::vector<llvm::AllocaInst*> regs;   // per IR register (nullptr: constant)
   std::vector<llvm::AllocaInst*> masks;  // 4 per construct node, as in the interpreter
   std::vector<uint8_t> nan_free;        // per IR register: no result sees its NaN payloads (passes.h)
-  std::vector<ir::LockstepLoop> lockstep;  // per node: ir::lockstep_loops
   llvm::AllocaInst* helper = nullptr;    // <W x i1>: demoted / helper lanes
   llvm::AllocaInst* killed = nullptr;
   llvm::AllocaInst* steps = nullptr;     // i64 budget left

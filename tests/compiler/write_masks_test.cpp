@@ -224,7 +224,7 @@ TEST(WriteMasks, LanesFallingThroughJoinAfterTheCasePrologue) {
 struct CountedLoop {
   Builder b;
   Reg i, c, x, inext, cnext, lt, lane;
-  uint32_t loop, init_i, init_c, test, lane_if = ~0u;
+  uint32_t loop, init_i, init_c;
   std::vector<uint32_t> back;
   explicit CountedLoop(bool divergent, bool exit_in_continue = false) {
     i = b.p.new_reg(Type::kI32);
@@ -239,16 +239,13 @@ struct CountedLoop {
     loop = b.node(NodeKind::kLoop, 2);
     b.put(b.p.body, loop);
     b.op(b.in(loop, 0), Op::kSLt, lt, i, b.konst(64));
-    test = b.node(NodeKind::kIf, 2);
+    uint32_t test = b.node(NodeKind::kIf, 2);
     b.p.nodes[test].cond = lt;
     uint32_t brk = b.node(NodeKind::kBreak);
     b.p.nodes[brk].target = loop;
     b.put(b.in(test, 1), brk);
     b.put(b.in(loop, 0), test);
-    if (divergent) {
-      lane_if = uint32_t(b.p.nodes.size());
-      b.jump_if(b.in(loop, 0), lane, NodeKind::kBreak, loop);
-    }
+    if (divergent) b.jump_if(b.in(loop, 0), lane, NodeKind::kBreak, loop);
     b.op(b.in(loop, 0), Op::kFMul, cnext, c, x);
     if (exit_in_continue) {  // the test again, on a value of the continue construct's own
       Reg again = b.p.new_reg(Type::kBool);
@@ -265,11 +262,8 @@ TEST(WriteMasks, ALoopOfAConstantTripCountRunsInLockstep) {
   CountedLoop l(false);
   EXPECT_TRUE(lockstep_loops(l.b.p)[l.loop].lockstep);
   EXPECT_EQ(lockstep_loops(l.b.p)[l.loop].continue_exit, 3u);
-  EXPECT_TRUE(lockstep_loops(l.b.p)[l.test].same_cond);  // i < 64: the same in every lane
   CountedLoop d(true);  // a lane may leave before the others
   EXPECT_FALSE(lockstep_loops(d.b.p)[d.loop].lockstep);
-  EXPECT_FALSE(lockstep_loops(d.b.p)[d.test].same_cond);
-  EXPECT_FALSE(lockstep_loops(d.b.p)[d.lane_if].same_cond);
   CountedLoop e(false, true);  // the same condition again in the continue construct
   EXPECT_TRUE(lockstep_loops(e.b.p)[e.loop].lockstep);
   EXPECT_EQ(lockstep_loops(e.b.p)[e.loop].continue_exit, 1u);
