@@ -23,10 +23,12 @@
 // other writers (the phi copies of `for (int i = 0; i < 64; ++i)`). The
 // continue construct runs only when some lane reaches it (both backends skip
 // it otherwise), so then every lane that entered the loop is active there; the
-// write may take the others as well provided every read of the register is in
-// the loop or later in the loop's own run of its region (as above, with the
-// loop's position for P's), and none is cross-lane: only lanes that entered the
-// loop read it. Unmasked lanes then hold values no lane can observe, so both
+// write may take the others as well provided the register is also written
+// directly before the loop in its region (the phi's entry copy: a lane that
+// skipped an earlier run of the loop gets a fresh value before this one),
+// every read of it is in the loop or later in the loop's own run of its region
+// (as above, with the loop's position for P's), and none is cross-lane: only
+// lanes that entered the loop read it. Unmasked lanes then hold values no lane can observe, so both
 // backends give the same results whatever they compute there.
 #include <vector>
 
@@ -60,6 +62,7 @@ struct Marker {
   std::vector<uint32_t> anchor;        // register -> the lockstep loop of its continue-construct writes (kNone; kMany)
   std::vector<uint8_t> anchor_seen;    // register -> some read is outside what the lockstep rule allows
   std::vector<uint8_t> loop_write;     // instruction -> a write the lockstep rule covers
+  std::vector<const Region*> region_of;  // region id -> the region
 
   explicit Marker(const Program& prog) : p(prog) {
     uint32_t next = 1;
@@ -86,6 +89,20 @@ struct Marker {
     anchor.assign(p.regs.size(), kNone);
     anchor_seen.assign(p.regs.size(), 0);
     loop_write.assign(p.insts.size(), 0);
+    region_of.assign(next, nullptr);
+    region_of[0] = &p.body;
+    for (size_t n = 0; n < p.nodes.size(); ++n)
+      for (size_t k = 0; k < p.nodes[n].regions.size(); ++k) region_of[first_region[n] + k] = &p.nodes[n].regions[k];
+  }
+
+  // Some instruction directly before `loop` in its region (and switch part) writes r.
+  bool written_before(uint32_t loop, Reg r) const {
+    const Pos& w = node_pos[loop];
+    if (w.region == kNone) return false;
+    const Region& reg = *region_of[w.region];
+    for (uint32_t i = 0; i < w.index && i < reg.size(); ++i)
+      if (!reg[i].is_node && p.insts[reg[i].index].dst == r && part(w.region, i) == w.part) return true;
+    return false;
   }
 
   uint32_t part(uint32_t region, uint32_t index) const { return prologue[region] && index >= prologue[region] ? 1 : 0; }
@@ -214,7 +231,8 @@ uint32_t mark_unmasked_writes(Program& p) {
     const Reg r = in.dst;
     if (r == kNoReg || r >= p.regs.size() || p.regs[r].is_const) continue;
     const bool single = m.writes[r] == 1 && !m.keep_mask[r] && m.writer[r].region != kNone;  // kNone: never run
-    const bool in_lockstep = m.loop_write[i] && m.anchor[r] < kMany && !m.anchor_seen[r];
+    const bool in_lockstep =
+        m.loop_write[i] && m.anchor[r] < kMany && !m.anchor_seen[r] && m.written_before(m.anchor[r], r);
     if (!single && !in_lockstep) continue;
     in.imm |= kUnmaskedWrite;
     ++marked;

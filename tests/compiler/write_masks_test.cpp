@@ -326,6 +326,13 @@ TEST(WriteMasks, LockstepPhisReadOutsideTheirLoopsRunKeepTheMask) {
   cross.b.mark();
   EXPECT_FALSE(cross.b.unmasked(cross.back[1]));  // the derivative reads lanes that never entered
 
+  CountedLoop fresh(false);  // no entry copy: a lane skipping an earlier run would read the other lanes' value
+  fresh.b.p.body.erase(fresh.b.p.body.begin() + 1);
+  fresh.b.store(fresh.b.p.body, fresh.c);
+  fresh.b.mark();
+  EXPECT_FALSE(fresh.b.unmasked(fresh.back[1]));
+  EXPECT_TRUE(fresh.b.unmasked(fresh.back[2]));
+
   CountedLoop late(false, true);
   late.b.store(late.b.p.body, late.c);
   late.b.mark();
