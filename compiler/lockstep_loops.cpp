@@ -91,8 +91,9 @@ struct Analysis {
   bool leaves(const Node& j, uint32_t loop) const {
     switch (j.kind) {
       case NodeKind::kBreak:
-      case NodeKind::kFallThrough: return j.target >= p.nodes.size() || j.target == loop || !within(j.target, loop);
-      case NodeKind::kContinue: return j.target >= p.nodes.size() || j.target == loop || !within(j.target, loop);
+      case NodeKind::kFallThrough:
+      case NodeKind::kContinue:  // to the loop itself too: those lanes skip the rest of the body
+        return j.target >= p.nodes.size() || j.target == loop || !within(j.target, loop);
       case NodeKind::kReturn:
       case NodeKind::kKill:
       case NodeKind::kUnreachable: return true;
