@@ -32,6 +32,8 @@ add_library(mosaic_compiler STATIC
   lower_module.cpp
   passes.cpp
   write_masks.cpp
+  nan_payloads.cpp
+  lockstep_loops.cpp
   ir_dump.cpp
   ir_verify.cpp
   glsl_math.cpp

@@ -101,6 +101,128 @@ std::string first_difference(const std::vector<uint32_t>& a, const std::vector<u
   return "";
 }
 
+// Every bit, NaN payloads included: the words where the two differ, or "".
+std::string first_exact_difference(const std::vector<uint32_t>& a, const std::vector<uint32_t>& b) {
+  if (a.size() != b.size()) return "sizes differ";
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i] != b[i]) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "invocation %zu word %zu: 0x%08x vs 0x%08x", i / kOutputSlots, i % kOutputSlots,
+                    a[i], b[i]);
+      return buf;
+    }
+  return "";
+}
+
+// A program of NaN chains: per lane t = FAdd(a, b) of input words (a quarter
+// of them NaNs with payloads 0, 1 or 2: Buffers), read only by one op of
+// every kind the payload analysis knows (ops blind to payloads, ops passing
+// their operand on, and ops that see the bits), and for one of each kind
+// also through FNegate, Select or FMin first; each result is stored.
+ir::Program nan_chain_program() {
+  using namespace ir;
+  Program p = random_program(1, kInvocations);  // its bindings, ids and stores are reused below
+  p.insts.clear();
+  p.nodes.clear();
+  p.body.clear();
+  p.regs.clear();
+  p.uses_barrier = false;
+  auto konst = [&](uint32_t v) {
+    Reg r = p.new_reg(Type::kI32);
+    p.regs[r].is_const = true;
+    p.regs[r].value = v;
+    return r;
+  };
+  auto emit = [&](Op op, Reg a, Reg b = kNoReg, Reg c = kNoReg, Reg d = kNoReg) {
+    Inst in;
+    in.op = op;
+    in.dst = p.new_reg(Type::kI32);
+    in.src[0] = a; in.src[1] = b; in.src[2] = c; in.src[3] = d;
+    p.body.push_back(Stmt{uint32_t(p.insts.size()), 0});
+    p.insts.push_back(in);
+    return in.dst;
+  };
+  Inst gi;
+  gi.op = Op::kBuiltin;
+  gi.imm = uint32_t(Builtin::kGlobalInvocationId);
+  gi.dst = p.new_reg(Type::kI32);
+  p.body.push_back(Stmt{uint32_t(p.insts.size()), 0});
+  p.insts.push_back(gi);
+  std::vector<Reg> in;
+  for (uint32_t k = 0; k < 6; ++k) {
+    Inst ld;
+    ld.op = Op::kLoad;
+    ld.space = Space::kStorageBuffer;
+    ld.src[0] = emit(Op::kShl, emit(Op::kIAdd, gi.dst, konst(k * 41)), konst(2));
+    ld.dst = p.new_reg(Type::kI32);
+    p.body.push_back(Stmt{uint32_t(p.insts.size()), 0});
+    p.insts.push_back(ld);
+    in.push_back(ld.dst);
+  }
+  const Op readers[] = {Op::kFAdd, Op::kFMul, Op::kFDiv, Op::kFMix, Op::kFma, Op::kSqrt, Op::kFloor, Op::kRound,
+                        Op::kFract, Op::kExp, Op::kLog2, Op::kPow, Op::kSin, Op::kCos, Op::kAtan2, Op::kTanh,
+                        Op::kFOrdLt, Op::kFUnordNe, Op::kIsNan, Op::kIsInf, Op::kFToS, Op::kFToU, Op::kStep,
+                        Op::kCopy, Op::kFNegate, Op::kFAbs, Op::kFMin, Op::kFMax, Op::kFClamp, Op::kFSign,
+                        Op::kSelect, Op::kIAdd, Op::kBitAnd, Op::kFRem, Op::kSmoothStep, Op::kLdexp, Op::kIEq};
+  std::vector<Reg> stored;
+  for (uint32_t via = 0; via < 4; ++via)
+    for (Op op : readers)
+      for (int pos = 0; pos < op_arity(op); ++pos) {
+        if (via && op != Op::kFMul && op != Op::kFMin && op != Op::kCopy && op != Op::kIAdd) continue;
+        Reg t = emit(Op::kFAdd, in[(pos + via) % 6], in[(pos + via + 1) % 6]);
+        if (via == 1) t = emit(Op::kFNegate, t);
+        if (via == 2) t = emit(Op::kSelect, emit(Op::kFOrdLt, in[2], in[3]), t, in[4]);
+        if (via == 3) t = emit(Op::kFMin, t, in[5]);
+        Reg ops[4] = {in[3], in[4], in[5], in[0]};
+        if (op == Op::kSelect && pos == 0) ops[0] = emit(Op::kFOrdLt, in[1], in[2]);
+        ops[pos] = t;
+        stored.push_back(emit(op, ops[0], ops[1], ops[2], ops[3]));
+      }
+  Reg base = emit(Op::kIMul, gi.dst, konst(kOutputSlots * 4));
+  for (uint32_t k = 0; k < kOutputSlots && k < stored.size(); ++k) {
+    Inst st;
+    st.op = Op::kStore;
+    st.space = Space::kStorageBuffer;
+    st.imm = 1;
+    st.src[0] = base;
+    st.imm2 = k * 4;
+    st.src[2] = stored[k];
+    p.body.push_back(Stmt{uint32_t(p.insts.size()), 0});
+    p.insts.push_back(st);
+  }
+  ir::mark_unmasked_writes(p);
+  return p;
+}
+
+// The JIT leaves NaN results uncanonical where no result can see the payload
+// (ir::unobserved_nan_payloads): the interpreter's canonical NaNs must still
+// come out bit for bit, payload included, wherever a stored value carries one.
+// Counting FMin as blind to payloads (it passes its NaN operand on) makes the
+// chain program fail.
+TEST(JitDiff, NanPayloadsMatchWhereResultsSeeThem) {
+  const ir::Program chains = nan_chain_program();
+  ASSERT_EQ(ir::verify(chains), "");
+  const std::vector<uint8_t> free = ir::unobserved_nan_payloads(chains);
+  uint32_t free_writes = 0;
+  for (const ir::Inst& in : chains.insts) free_writes += ir::is_pure(in.op) && in.dst != ir::kNoReg && free[in.dst];
+  EXPECT_GT(free_writes, 30u);
+  for (uint32_t seed = 1; seed <= 4; ++seed)
+    for (uint32_t width : {8u, 16u})
+      ASSERT_EQ(first_exact_difference(run_interp(chains, width, seed), run_jit(chains, width, seed)), "")
+          << "seed " << seed << " W=" << width << "\n" << ir::dump(chains);
+  // Random programs: every stored word, NaNs included, except where doubles
+  // (not made canonical, ir_eval_f64.h) may give either NaN operand's payload.
+  for (uint32_t seed = 5000; seed < 5002; ++seed) {
+    const ir::Program p = marked_program(seed);
+    const uint32_t width = seed % 2 ? 8 : 16;
+    const std::vector<uint32_t> ref = run_interp(p, width, seed), got = run_jit(p, width, seed);
+    bool doubles = false;
+    for (const ir::Inst& in : p.insts) doubles = doubles || (in.op >= ir::Op::kDAddLo && in.op <= ir::Op::kDToU64Hi);
+    if (doubles) continue;
+    ASSERT_EQ(first_exact_difference(ref, got), "") << "seed " << seed << " W=" << width;
+  }
+}
+
 TEST(JitDiff, RandomProgramsMatchTheInterpreterBitForBit) {
   const auto start = std::chrono::steady_clock::now();
   for (uint32_t seed = 1; seed <= 24; ++seed) {
@@ -153,7 +275,7 @@ TEST(JitDiff, CompilesOnSeveralThreadsAtOnce) {
 // loop, or on a derivative's operand, makes this fail (mutations of
 // compiler/write_masks.cpp), so the programs do reach those cases.
 TEST(JitDiff, UnmaskedWritesChangeNoResult) {
-  uint32_t marked = 0, nested = 0;
+  uint32_t marked = 0, nested = 0, phis = 0;
   // The interpreter honours the marks as the JIT does, and is quick: every
   // seed on it, one in eight on the JIT too.
   for (uint32_t seed = 4000; seed < 4400; ++seed) {
@@ -164,6 +286,11 @@ TEST(JitDiff, UnmaskedWritesChangeNoResult) {
     for (ir::Stmt st : p.body)
       if (!st.is_node) top[st.index] = 1;
     for (size_t i = 0; i < p.insts.size(); ++i) nested += !top[i] && (p.insts[i].imm & ir::kUnmaskedWrite) && ir::is_pure(p.insts[i].op);
+    // Registers of several writers: only a lockstep loop's continue construct marks those.
+    std::vector<uint32_t> writers(p.regs.size(), 0);
+    for (const ir::Inst& in : p.insts)
+      if (in.dst != ir::kNoReg) ++writers[in.dst];
+    for (const ir::Inst& in : p.insts) phis += ir::is_pure(in.op) && (in.imm & ir::kUnmaskedWrite) && writers[in.dst] > 1;
     ASSERT_EQ(ir::verify(p), "") << "seed " << seed;
     const std::vector<uint32_t> ref = run_interp(plain, 8, seed);
     ASSERT_EQ(first_difference(ref, run_interp(p, 8, seed)), "") << "seed " << seed << "\n" << ir::dump(p);
@@ -174,7 +301,108 @@ TEST(JitDiff, UnmaskedWritesChangeNoResult) {
                                                                    << ir::dump(p);
   }
   EXPECT_GT(nested, 1000u);  // writes inside constructs, where the mask matters
-  std::printf("%u writes marked, %u of them inside constructs\n", marked, nested);
+  EXPECT_GT(phis, 20u);      // lockstep loops' phis
+  std::printf("%u writes marked, %u of them inside constructs, %u of registers with several writers\n", marked, nested,
+              phis);
+}
+
+// if (gid odd) { acc = x; for (i = 0; i < 5; ++i) acc = acc + x;  out = acc * 3, i }
+// The loop runs in lockstep, so its phi copies are written to every lane
+// (write_masks.cpp); the lanes that never entered it and the last iteration,
+// whose continue construct no lane reaches, must still leave the values
+// computed here in C++. Running the continue construct without a lane
+// (jit_codegen.cpp's guard removed) makes this fail.
+TEST(JitDiff, LockstepLoopPhisHoldTheirLastValue) {
+  using namespace ir;
+  Program p = random_program(1, kInvocations);  // its bindings
+  p.insts.clear();
+  p.nodes.clear();
+  p.body.clear();
+  p.regs.clear();
+  p.uses_barrier = false;
+  auto konst = [&](uint32_t v) {
+    Reg r = p.new_reg(Type::kI32);
+    p.regs[r].is_const = true;
+    p.regs[r].value = v;
+    return r;
+  };
+  auto put = [&](Region& r, Inst in) {
+    r.push_back(Stmt{uint32_t(p.insts.size()), 0});
+    p.insts.push_back(in);
+    return in.dst;
+  };
+  auto op = [&](Region& r, Op o, Reg dst, Reg a, Reg b = kNoReg) {
+    Inst in;
+    in.op = o;
+    in.dst = dst == kNoReg ? p.new_reg(Type::kI32) : dst;
+    in.src[0] = a;
+    in.src[1] = b;
+    return put(r, in);
+  };
+  auto node = [&](NodeKind k, size_t regions) {
+    Node n;
+    n.kind = k;
+    n.regions.resize(regions);
+    p.nodes.push_back(n);
+    return uint32_t(p.nodes.size() - 1);
+  };
+  Inst gi;
+  gi.op = Op::kBuiltin;
+  gi.imm = uint32_t(Builtin::kGlobalInvocationId);
+  gi.dst = p.new_reg(Type::kI32);
+  const Reg gid = put(p.body, gi);
+  Inst ld;
+  ld.op = Op::kLoad;
+  ld.space = Space::kStorageBuffer;
+  ld.src[0] = op(p.body, Op::kShl, kNoReg, gid, konst(2));
+  ld.dst = p.new_reg(Type::kI32);
+  const Reg x = put(p.body, ld);
+  const uint32_t odd = node(NodeKind::kIf, 2);
+  p.nodes[odd].cond = op(p.body, Op::kBitAnd, kNoReg, gid, konst(1));
+  p.body.push_back(Stmt{odd, 1});
+  const Reg acc = p.new_reg(Type::kI32), i = p.new_reg(Type::kI32);
+  op(p.nodes[odd].regions[0], Op::kCopy, acc, x);
+  op(p.nodes[odd].regions[0], Op::kCopy, i, konst(0));
+  const uint32_t loop = node(NodeKind::kLoop, 2);
+  p.nodes[odd].regions[0].push_back(Stmt{loop, 1});
+  const uint32_t test = node(NodeKind::kIf, 2), brk = node(NodeKind::kBreak, 0);
+  p.nodes[brk].target = loop;
+  p.nodes[test].cond = op(p.nodes[loop].regions[0], Op::kSLt, kNoReg, i, konst(5));
+  p.nodes[test].regions[1].push_back(Stmt{brk, 1});
+  p.nodes[loop].regions[0].push_back(Stmt{test, 1});
+  const Reg t = op(p.nodes[loop].regions[0], Op::kIAdd, kNoReg, acc, x);
+  const Reg next = op(p.nodes[loop].regions[1], Op::kIAdd, kNoReg, i, konst(1));
+  const uint32_t copy_acc = uint32_t(p.insts.size());
+  op(p.nodes[loop].regions[1], Op::kCopy, acc, t);
+  const uint32_t copy_i = uint32_t(p.insts.size());
+  op(p.nodes[loop].regions[1], Op::kCopy, i, next);
+  Region& after = p.nodes[odd].regions[0];
+  const Reg out = op(after, Op::kIMul, kNoReg, acc, konst(3));
+  const Reg base = op(after, Op::kIMul, kNoReg, gid, konst(kOutputSlots * 4));
+  for (uint32_t k = 0; k < 2; ++k) {
+    Inst st;
+    st.op = Op::kStore;
+    st.space = Space::kStorageBuffer;
+    st.imm = 1;
+    st.src[0] = base;
+    st.imm2 = k * 4;
+    st.src[2] = k ? i : out;
+    put(after, st);
+  }
+  ASSERT_EQ(verify(p), "");
+  mark_unmasked_writes(p);
+  EXPECT_TRUE(p.insts[copy_acc].imm & kUnmaskedWrite);
+  EXPECT_TRUE(p.insts[copy_i].imm & kUnmaskedWrite);
+  const Buffers inputs(kInvocations, 7);
+  std::vector<uint32_t> want(size_t(kInvocations) * kOutputSlots, 0);
+  for (uint32_t l = 1; l < kInvocations; l += 2) {
+    want[size_t(l) * kOutputSlots] = inputs.in[l] * 6u * 3u;
+    want[size_t(l) * kOutputSlots + 1] = 5;
+  }
+  for (uint32_t width : {8u, 16u}) {
+    EXPECT_EQ(first_exact_difference(want, run_interp(p, width, 7)), "") << "W=" << width;
+    EXPECT_EQ(first_exact_difference(want, run_jit(p, width, 7)), "") << "W=" << width;
+  }
 }
 
 // The watchdog: an endless loop returns the runtime-limit status instead of hanging.
