@@ -83,7 +83,8 @@ bool Codegen::inline_sample(const ImageInst& ii, llvm::Value* m, InlineSample& o
   }
   ok = b.CreateAnd(ok, b.CreateNot(any(b.CreateAnd(m, b.CreateNot(in_range)))));
   llvm::Value* rgb_table = b.CreateLoad(ptr, at(img, offsetof(InlineImage, rgb)));
-  llvm::Value* alpha_table = b.CreateLoad(ptr, at(img, offsetof(InlineImage, alpha)));
+  llvm::Value* srgb = b.CreateAnd(b.CreateICmpUGE(texels, b.getInt8(uint8_t(abi::InlineTexels::kRgba8Srgb))),
+                                  b.CreateICmpULE(texels, b.getInt8(uint8_t(abi::InlineTexels::kBgra8Srgb))));
   llvm::Value* bgra = b.CreateOr(b.CreateICmpEQ(texels, b.getInt8(uint8_t(T::kBgra8))),
                                  b.CreateICmpEQ(texels, b.getInt8(uint8_t(T::kBgra8Srgb))));
 
@@ -126,8 +127,8 @@ bool Codegen::inline_sample(const ImageInst& ii, llvm::Value* m, InlineSample& o
     ref = b.CreateSelect(d24, clamped, r);
     compare_op = load8(smp, offsetof(InlineSampler, compare_op));
   }
-  // Texels (x, y), decoded through the view's tables (sampler_quad.cpp's
-  // decode_words: UNORM float(c) / 255, sRGB colour srgb8_to_linear), BGRA swapped.
+  // Texels (x, y), decoded as sampler_quad.cpp's decode_words (UNORM
+  // float(c) / 255, sRGB colour srgb8_to_linear's table), BGRA swapped.
   // Depth views: (d, 0, 0, 1) from D32's float or X8_D24's 24 bits / (2^24 - 1).
   // Borders as sampler.cpp's texel(): (x, y) with -1 read the border texel;
   // then the depth compare (compare_texel).
@@ -145,12 +146,32 @@ bool Codegen::inline_sample(const ImageInst& ii, llvm::Value* m, InlineSample& o
       t[1] = t[2] = fsplat(0.0f);
       t[3] = fsplat(1.0f);
     } else {
+      // UNORM by division; sRGB colour through the table, in a block of its
+      // own (gathers are per-lane loads on CPUs where LLVM avoids them).
+      llvm::Value* code[4];
+      for (uint32_t j = 0; j < 4; ++j) code[j] = b.CreateAnd(b.CreateLShr(word, splat(8 * j)), splat(0xff));
+      auto unorm = [&](llvm::Value* v) { return b.CreateFDiv(b.CreateUIToFP(v, vf32), fsplat(255.0f)); };
+      llvm::BasicBlock* from = b.GetInsertBlock();
+      auto* coded = llvm::BasicBlock::Create(ctx, "srgb_codes", fn);
+      auto* decoded = llvm::BasicBlock::Create(ctx, "codes_decoded", fn);
+      llvm::Value* plain[3];
+      for (uint32_t j = 0; j < 3; ++j) plain[j] = unorm(code[j]);
+      b.CreateCondBr(srgb, coded, decoded);
+      b.SetInsertPoint(coded);
+      llvm::Value* table[3];
+      for (uint32_t j = 0; j < 3; ++j)
+        table[j] = b.CreateMaskedGather(vf32, b.CreateGEP(f32, rgb_table, code[j]), llvm::Align(4), m,
+                                        llvm::Constant::getNullValue(vf32));
+      b.CreateBr(decoded);
+      b.SetInsertPoint(decoded);
       llvm::Value* c[4];
-      for (uint32_t j = 0; j < 4; ++j) {
-        llvm::Value* code = b.CreateAnd(b.CreateLShr(word, splat(8 * j)), splat(0xff));
-        c[j] = b.CreateMaskedGather(vf32, b.CreateGEP(f32, j == 3 ? alpha_table : rgb_table, code), llvm::Align(4), m,
-                                    llvm::Constant::getNullValue(vf32));
+      for (uint32_t j = 0; j < 3; ++j) {
+        auto* phi = b.CreatePHI(vf32, 2);
+        phi->addIncoming(plain[j], from);
+        phi->addIncoming(table[j], coded);
+        c[j] = phi;
       }
+      c[3] = unorm(code[3]);
       t[0] = b.CreateSelect(bgra, c[2], c[0]);
       t[1] = c[1];
       t[2] = b.CreateSelect(bgra, c[0], c[2]);

@@ -141,9 +141,11 @@ void run_case(const Case& cs, const Config& cfg, bool wild) {
   EXPECT_EQ(mismatches, 0u);
   // Two sample instructions per SIMD group.
   const uint32_t group_calls = 2 * kLanes / cfg.width;
-  if (!jit_backend() || !cs.inline_expected) EXPECT_EQ(g_sample_calls, group_calls);
-  else if (!wild) EXPECT_EQ(g_sample_calls, 0u);
-  else {
+  if (!jit_backend() || !cs.inline_expected) {
+    EXPECT_EQ(g_sample_calls, group_calls);
+  } else if (!wild) {
+    EXPECT_EQ(g_sample_calls, 0u);
+  } else {
     EXPECT_GT(g_sample_calls, 0u);  // the groups with a wild coordinate
     EXPECT_LT(g_sample_calls, group_calls);
   }
@@ -338,7 +340,9 @@ void run_mip_case(const MipCase& cs, const Config& cfg) {
     }
   }
   EXPECT_EQ(mismatches, 0u);
-  if (jit_backend()) EXPECT_EQ(g_sample_calls, 0u);
+  if (jit_backend()) {
+    EXPECT_EQ(g_sample_calls, 0u);
+  }
 }
 
 const MipCase kMipCases[] = {
@@ -433,7 +437,9 @@ TEST_P(InlineSample, ImplicitLodPerQuadMatchesRasterSampler) {
     g_sample_calls = 0;
     abi::StageEntry e = sh->entry();
     ASSERT_EQ(e.run_simd_group(e.stage, &res, &g), 0);
-    if (jit_backend()) EXPECT_EQ(g_sample_calls, 0u);
+    if (jit_backend()) {
+    EXPECT_EQ(g_sample_calls, 0u);
+  }
     for (uint32_t l = 0; l < W; ++l) {
       if ((g.helper_mask >> l) & 1u) continue;  // no outputs
       const uint32_t q = l & ~3u;
@@ -567,7 +573,9 @@ void run_depth_case(const DepthCase& cs, const Config& cfg) {
     for (uint32_t k = 0; k < 4; ++k) check(got(kLanes + lane, k), offset_colour[k], lane, "colour with offset");
   }
   EXPECT_EQ(mismatches, 0u);
-  if (jit_backend()) EXPECT_EQ(g_sample_calls, 0u);
+  if (jit_backend()) {
+    EXPECT_EQ(g_sample_calls, 0u);
+  }
 }
 
 TEST_P(InlineSample, DepthCompareBordersAndOffsetsMatchRasterSampler) {
