@@ -174,7 +174,9 @@ TEST_F(ShaderDiskCache, NoCompilesAheadWithoutBackground) {
   vkDeviceWaitIdle(device_);
   const Counts after = take_counts();
   unsetenv("MOSAIC_JIT_BACKGROUND");
-  if (jit_backend()) EXPECT_EQ(after.compiles, 2) << "the vertex and the fragment stage, at the draw";
+  if (jit_backend()) {
+    EXPECT_EQ(after.compiles, 2) << "the vertex and the fragment stage, at the draw";
+  }
   Target& ahead = make_target(VK_SAMPLE_COUNT_1_BIT);
   draw_and_check(ahead);  // right after creation, the compiles in flight
 }
