@@ -30,6 +30,28 @@ bool jit_backend() {
   return !(b && std::strcmp(b, "interp") == 0);
 }
 
+// Dispatches `shader` over `groups` workgroups with set 0 binding i =
+// descriptors[i], raster's callbacks behind it and sample calls counted in
+// g_sample_calls.
+Status dispatch_counted(const char* shader, const Config& cfg, std::vector<abi::Descriptor>& descriptors,
+                        uint32_t groups) {
+  std::vector<abi::DescriptorBinding> bindings;
+  for (abi::Descriptor& d : descriptors) bindings.push_back({&d, 1});
+  abi::DescriptorSet set{bindings.data(), uint32_t(bindings.size())};
+  abi::ImageCallbacks callbacks = raster::image_callbacks();
+  callbacks.sample = counting_sample;
+  abi::Resources res;
+  res.sets = &set;
+  res.set_count = 1;
+  res.images = &callbacks;
+  std::unique_ptr<Shader> sh;
+  Status st = compile_named(shader, cfg, sh);
+  if (!st) return st;
+  g_sample_calls = 0;
+  const uint32_t g[3] = {groups, 1, 1};
+  return dispatch(*sh, res, g);
+}
+
 struct Case {
   raster::FormatId format;
   raster::FilterMode filter;
@@ -97,25 +119,13 @@ void run_case(const Case& cs, const Config& cfg, bool wild) {
 
   std::vector<float> coord = coordinates(cs.width, cs.height, cs.width ^ (cs.height << 8), wild);
   std::vector<float> out(2 * kLanes * 4, -7.0f);
-  abi::Descriptor d[5];
+  std::vector<abi::Descriptor> d(5);
   d[0].buffer = {reinterpret_cast<uint8_t*>(out.data()), out.size() * 4};
   d[1].buffer = {reinterpret_cast<uint8_t*>(coord.data()), coord.size() * 4};
   d[2].image = {&img, &smp};
   d[3].image = {&img, nullptr};
   d[4].image = {nullptr, &smp};
-  abi::DescriptorBinding b[5] = {{&d[0], 1}, {&d[1], 1}, {&d[2], 1}, {&d[3], 1}, {&d[4], 1}};
-  abi::DescriptorSet set{b, 5};
-  abi::ImageCallbacks callbacks = raster::image_callbacks();
-  callbacks.sample = counting_sample;
-  abi::Resources res;
-  res.sets = &set;
-  res.set_count = 1;
-  res.images = &callbacks;
-  std::unique_ptr<Shader> sh;
-  ASSERT_OK(compile_named("inline_sample", cfg, sh));
-  g_sample_calls = 0;
-  const uint32_t groups[3] = {kGroups, 1, 1};
-  ASSERT_OK(dispatch(*sh, res, groups));
+  ASSERT_OK(dispatch_counted("inline_sample", cfg, d, kGroups));
 
   uint32_t mismatches = 0;
   for (uint32_t i = 0; i < 2 * kLanes; ++i) {
@@ -294,24 +304,12 @@ void run_mip_case(const MipCase& cs, const Config& cfg) {
     }
   }
   std::vector<float> out(2 * kMipLanes * 4, -7.0f);
-  abi::Descriptor d[4];
+  std::vector<abi::Descriptor> d(4);
   d[0].buffer = {reinterpret_cast<uint8_t*>(out.data()), out.size() * 4};
   d[1].buffer = {reinterpret_cast<uint8_t*>(req.data()), req.size() * 4};
   d[2].buffer = {reinterpret_cast<uint8_t*>(grad.data()), grad.size() * 4};
   d[3].image = {&img, &smp};
-  abi::DescriptorBinding b[4] = {{&d[0], 1}, {&d[1], 1}, {&d[2], 1}, {&d[3], 1}};
-  abi::DescriptorSet set{b, 4};
-  abi::ImageCallbacks callbacks = raster::image_callbacks();
-  callbacks.sample = counting_sample;
-  abi::Resources res;
-  res.sets = &set;
-  res.set_count = 1;
-  res.images = &callbacks;
-  std::unique_ptr<Shader> sh;
-  ASSERT_OK(compile_named("inline_sample_mips", cfg, sh));
-  g_sample_calls = 0;
-  const uint32_t groups[3] = {kMipLanes / 64, 1, 1};
-  ASSERT_OK(dispatch(*sh, res, groups));
+  ASSERT_OK(dispatch_counted("inline_sample_mips", cfg, d, kMipLanes / 64));
 
   uint32_t mismatches = 0;
   for (uint32_t i = 0; i < 2 * kMipLanes; ++i) {
@@ -521,24 +519,12 @@ void run_depth_case(const DepthCase& cs, const Config& cfg) {
     req[4 * i + 2] = i % 5 == 0 ? values[rng() % values.size()] : i == 77 ? NAN : any(rng);
   }
   std::vector<float> out(2 * kLanes * 4, -7.0f);
-  abi::Descriptor d[4];
+  std::vector<abi::Descriptor> d(4);
   d[0].buffer = {reinterpret_cast<uint8_t*>(out.data()), out.size() * 4};
   d[1].buffer = {reinterpret_cast<uint8_t*>(req.data()), req.size() * 4};
   d[2].image = {&dimg, &smp};
   d[3].image = {&cimg, &smp};
-  abi::DescriptorBinding b[4] = {{&d[0], 1}, {&d[1], 1}, {&d[2], 1}, {&d[3], 1}};
-  abi::DescriptorSet set{b, 4};
-  abi::ImageCallbacks callbacks = raster::image_callbacks();
-  callbacks.sample = counting_sample;
-  abi::Resources res;
-  res.sets = &set;
-  res.set_count = 1;
-  res.images = &callbacks;
-  std::unique_ptr<Shader> sh;
-  ASSERT_OK(compile_named("inline_sample_depth", cfg, sh));
-  g_sample_calls = 0;
-  const uint32_t groups[3] = {kGroups, 1, 1};
-  ASSERT_OK(dispatch(*sh, res, groups));
+  ASSERT_OK(dispatch_counted("inline_sample_depth", cfg, d, kGroups));
 
   uint32_t mismatches = 0;
   auto check = [&](uint32_t got, uint32_t expect, uint32_t lane, const char* what) {
