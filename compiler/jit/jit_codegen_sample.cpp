@@ -357,20 +357,46 @@ bool Codegen::inline_sample(const ImageInst& ii, llvm::Value* m, InlineSample& o
                                    vec(mip_linear));
   llvm::Value* first_level = b.CreateSelect(mip_linear, lin_level, near_level);
   // Each lane's level from the view's table.
+  // Each lane's level from the view's table: one scalar load per field when
+  // every active lane is on the same level (a quad's lanes share their LOD,
+  // neighbouring quads mostly their level), else a gather per field.
   auto level_at = [&](llvm::Value* index) {
+    llvm::Value* hi = b.CreateIntMaxReduce(b.CreateSelect(m, index, splat(0)), true);
+    llvm::Value* lo = b.CreateIntMinReduce(b.CreateSelect(m, index, splat(uint32_t(abi::kInlineLevels))), true);
+    auto* one = llvm::BasicBlock::Create(ctx, "level_uniform", fn);
+    auto* many = llvm::BasicBlock::Create(ctx, "level_per_lane", fn);
+    auto* done = llvm::BasicBlock::Create(ctx, "level_done", fn);
+    b.CreateCondBr(b.CreateICmpEQ(hi, lo), one, many);
+    Level u, g;
+    b.SetInsertPoint(one);
+    llvm::Value* row = b.CreateGEP(i8, at(img, level0), b.CreateMul(hi, b.getInt32(uint32_t(sizeof(InlineLevel)))));
+    for (uint32_t k = 0; k < 2; ++k) u.size[k] = vec(b.CreateLoad(i32, at(row, offsetof(InlineLevel, size) + 4 * k)));
+    u.pitch = vec(b.CreateLoad(i32, at(row, offsetof(InlineLevel, row_pitch))));
+    u.base = vec(b.CreateLoad(ptr, at(row, offsetof(InlineLevel, base))));
+    b.CreateBr(done);
+    b.SetInsertPoint(many);
     llvm::Value* entry = b.CreateGEP(i8, at(img, level0), b.CreateMul(index, splat(uint32_t(sizeof(InlineLevel)))));
     auto field = [&](uint64_t off) {
       return b.CreateMaskedGather(vi32, b.CreateGEP(i8, entry, llvm::ConstantInt::get(vi64, off)), llvm::Align(4), m,
                                   splat(0));
     };
-    Level L;
-    for (uint32_t k = 0; k < 2; ++k) {
-      L.size[k] = field(offsetof(InlineLevel, size) + 4 * k);
-      L.fsize[k] = b.CreateSIToFP(L.size[k], vf32);
-    }
-    L.pitch = field(offsetof(InlineLevel, row_pitch));
-    L.base = b.CreateMaskedGather(vptr, b.CreateGEP(i8, entry, llvm::ConstantInt::get(vi64, offsetof(InlineLevel, base))),
+    for (uint32_t k = 0; k < 2; ++k) g.size[k] = field(offsetof(InlineLevel, size) + 4 * k);
+    g.pitch = field(offsetof(InlineLevel, row_pitch));
+    g.base = b.CreateMaskedGather(vptr, b.CreateGEP(i8, entry, llvm::ConstantInt::get(vi64, offsetof(InlineLevel, base))),
                                   llvm::Align(8), m, llvm::Constant::getNullValue(vptr));
+    b.CreateBr(done);
+    b.SetInsertPoint(done);
+    auto merge = [&](llvm::Value* x, llvm::Value* y) {
+      auto* phi = b.CreatePHI(x->getType(), 2);
+      phi->addIncoming(x, one);
+      phi->addIncoming(y, many);
+      return phi;
+    };
+    Level L;
+    for (uint32_t k = 0; k < 2; ++k) L.size[k] = merge(u.size[k], g.size[k]);
+    L.pitch = merge(u.pitch, g.pitch);
+    L.base = merge(u.base, g.base);
+    for (uint32_t k = 0; k < 2; ++k) L.fsize[k] = b.CreateSIToFP(L.size[k], vf32);  // after the phis
     return L;
   };
   llvm::Value* a[4];

@@ -302,6 +302,11 @@ void run_mip_case(const MipCase& cs, const Config& cfg) {
       const float scale = std::ldexp(1.0f, int(rng() % 12) - 8) / float(cs.width);
       grad[4 * i + k] = i % 17 == 0 ? 0.0f : any(rng) * scale;
     }
+    // Workgroups 1 and 2: one LOD and one footprint for all their lanes, so
+    // every lane of a SIMD group reads the same levels.
+    if (i / 64 == 1) req[4 * i + 2] = 1.375f;
+    if (i / 64 == 2)
+      for (uint32_t k = 0; k < 4; ++k) grad[4 * i + k] = (k == 0 || k == 3 ? 1.7f : 0.3f) / float(cs.width);
   }
   std::vector<float> out(2 * kMipLanes * 4, -7.0f);
   std::vector<abi::Descriptor> d(4);
