@@ -137,8 +137,11 @@ bool Codegen::inline_sample(const ImageInst& ii, llvm::Value* m, InlineSample& o
     llvm::Value* keep = b.CreateSExt(inside, vi32);
     x = b.CreateAnd(x, keep);
     y = b.CreateAnd(y, keep);
-    llvm::Value* off = b.CreateAdd(b.CreateMul(y, L.pitch), b.CreateShl(x, 2));
-    llvm::Value* word = b.CreateMaskedGather(vi32, b.CreateGEP(i8, L.base, off), llvm::Align(1), m, splat(0));
+    // Inactive lanes read the level's first texel: gathers without a mask,
+    // which LLVM turns into plain loads where it avoids gathers (a masked one
+    // becomes a branch per lane, slow to compile and to run).
+    llvm::Value* off = b.CreateSelect(m, b.CreateAdd(b.CreateMul(y, L.pitch), b.CreateShl(x, 2)), splat(0));
+    llvm::Value* word = b.CreateMaskedGather(vi32, b.CreateGEP(i8, L.base, off), llvm::Align(1));
     if (dref) {
       llvm::Value* d32 = b.CreateBitCast(word, vf32);
       llvm::Value* unorm24 = b.CreateFDiv(b.CreateSIToFP(b.CreateAnd(word, splat(0xffffff)), vf32), fsplat(16777215.0f));
@@ -160,8 +163,7 @@ bool Codegen::inline_sample(const ImageInst& ii, llvm::Value* m, InlineSample& o
       b.SetInsertPoint(coded);
       llvm::Value* table[3];
       for (uint32_t j = 0; j < 3; ++j)
-        table[j] = b.CreateMaskedGather(vf32, b.CreateGEP(f32, rgb_table, code[j]), llvm::Align(4), m,
-                                        llvm::Constant::getNullValue(vf32));
+        table[j] = b.CreateMaskedGather(vf32, b.CreateGEP(f32, rgb_table, code[j]), llvm::Align(4));
       b.CreateBr(decoded);
       b.SetInsertPoint(decoded);
       llvm::Value* c[4];
@@ -375,15 +377,15 @@ bool Codegen::inline_sample(const ImageInst& ii, llvm::Value* m, InlineSample& o
     u.base = vec(b.CreateLoad(ptr, at(row, offsetof(InlineLevel, base))));
     b.CreateBr(done);
     b.SetInsertPoint(many);
-    llvm::Value* entry = b.CreateGEP(i8, at(img, level0), b.CreateMul(index, splat(uint32_t(sizeof(InlineLevel)))));
+    llvm::Value* safe = b.CreateSelect(m, index, splat(0));  // inactive lanes: level 0
+    llvm::Value* entry = b.CreateGEP(i8, at(img, level0), b.CreateMul(safe, splat(uint32_t(sizeof(InlineLevel)))));
     auto field = [&](uint64_t off) {
-      return b.CreateMaskedGather(vi32, b.CreateGEP(i8, entry, llvm::ConstantInt::get(vi64, off)), llvm::Align(4), m,
-                                  splat(0));
+      return b.CreateMaskedGather(vi32, b.CreateGEP(i8, entry, llvm::ConstantInt::get(vi64, off)), llvm::Align(4));
     };
     for (uint32_t k = 0; k < 2; ++k) g.size[k] = field(offsetof(InlineLevel, size) + 4 * k);
     g.pitch = field(offsetof(InlineLevel, row_pitch));
     g.base = b.CreateMaskedGather(vptr, b.CreateGEP(i8, entry, llvm::ConstantInt::get(vi64, offsetof(InlineLevel, base))),
-                                  llvm::Align(8), m, llvm::Constant::getNullValue(vptr));
+                                  llvm::Align(8));
     b.CreateBr(done);
     b.SetInsertPoint(done);
     auto merge = [&](llvm::Value* x, llvm::Value* y) {
